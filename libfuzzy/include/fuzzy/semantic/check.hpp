@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <fuzzy/diagnostic.hpp>
+#include <fuzzy/model/engine.hpp>
+#include <fuzzy/syntax/ast.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fuzzy::semantic {
+
+struct CheckOptions {
+    model::Dialect dialect = model::Dialect::iec;
+    /// fuzzylite-compatible sampling for integral defuzzifiers; 0 = exact.
+    std::uint32_t resolution = 0;
+    /// Run the lint checks (warnings); errors are always reported.
+    bool lint = true;
+    std::uint32_t max_terms_per_variable = 10'000;
+    std::uint32_t max_rules = 10'000'000;
+    std::uint32_t max_points_per_term = 100'000;
+};
+
+/// Resolves names, validates values, applies the dialect's defaults and runs the lint checks.
+/// Returns nullopt if any error was reported; warnings do not prevent a result.
+[[nodiscard]] std::optional<model::Library> check(const syntax::Document& document,
+                                                  DiagnosticSink& sink,
+                                                  const CheckOptions& options = {});
+
+} // namespace fuzzy::semantic

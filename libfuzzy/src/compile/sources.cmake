@@ -1,0 +1,1 @@
+# sources of the compile stage (relative to libfuzzy/)

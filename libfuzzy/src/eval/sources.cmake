@@ -1,0 +1,1 @@
+# sources of the eval stage (relative to libfuzzy/)

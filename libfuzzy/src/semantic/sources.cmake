@@ -1,0 +1,1 @@
+# sources of the semantic stage (relative to libfuzzy/)

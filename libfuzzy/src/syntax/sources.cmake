@@ -1,0 +1,1 @@
+# sources of the syntax stage (relative to libfuzzy/)

@@ -1,0 +1,1 @@
+fuzzy_add_test(diagnostic_test SOURCES diagnostic_test.cpp)
