@@ -2,7 +2,7 @@ add_library(fuzzy)
 add_library(fuzzy::fuzzy ALIAS fuzzy)
 
 # Each stage lists its own sources in src/<stage>/sources.cmake (FUZZY_SOURCES, relative to this dir).
-set(FUZZY_SOURCES src/source.cpp src/diagnostic.cpp src/diagnostic_render.cpp)
+set(FUZZY_SOURCES src/source.cpp src/diagnostic.cpp src/diagnostic_render.cpp src/model.cpp)
 foreach(stage syntax semantic compile eval io)
   include(${CMAKE_CURRENT_SOURCE_DIR}/src/${stage}/sources.cmake OPTIONAL)
 endforeach()
