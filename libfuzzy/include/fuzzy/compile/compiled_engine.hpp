@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <fuzzy/model/engine.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fuzzy {
+
+struct CompileOptions {
+    /// fuzzylite-compatible midpoint sampling for every integral defuzzifier; 0 keeps each
+    /// output's own setting (exact unless its METHOD gives a resolution).
+    std::uint32_t resolution = 0;
+};
+
+namespace detail {
+struct CompiledData;
+} // namespace detail
+
+/// An engine lowered to flat immutable arrays: every term's membership evaluated once per
+/// evaluation and shared by all rules, rule antecedents as a node tape, output terms as PODs.
+/// Immutable after construction: share one instance between any number of threads, each with
+/// its own Workspace. Cheap to move; copying shares the immutable data.
+class CompiledEngine {
+public:
+    CompiledEngine(CompiledEngine&&) noexcept = default;
+    CompiledEngine& operator=(CompiledEngine&&) noexcept = default;
+    CompiledEngine(const CompiledEngine&) = default;
+    CompiledEngine& operator=(const CompiledEngine&) = default;
+    ~CompiledEngine();
+
+    [[nodiscard]] const std::string& name() const noexcept;
+    [[nodiscard]] std::size_t input_count() const noexcept;
+    [[nodiscard]] std::size_t output_count() const noexcept;
+    [[nodiscard]] const std::string& input_name(std::size_t i) const;
+    [[nodiscard]] const std::string& output_name(std::size_t i) const;
+    /// Index in the input (output) vector; nullopt when there is no such variable.
+    [[nodiscard]] std::optional<std::size_t> find_input(std::string_view name) const noexcept;
+    [[nodiscard]] std::optional<std::size_t> find_output(std::string_view name) const noexcept;
+    /// The checked model it was compiled from (for explain, plot and the writers).
+    [[nodiscard]] const model::Engine& model() const noexcept;
+
+    [[nodiscard]] const detail::CompiledData& data() const noexcept { return *data_; }
+
+private:
+    friend CompiledEngine compile(const model::Engine&, const CompileOptions&);
+    explicit CompiledEngine(std::shared_ptr<const detail::CompiledData> data);
+    std::shared_ptr<const detail::CompiledData> data_;
+};
+
+/// Lowers a checked model. Cannot fail on a model produced by semantic::check.
+[[nodiscard]] CompiledEngine compile(const model::Engine& engine, const CompileOptions& options = {});
+
+} // namespace fuzzy

@@ -1,0 +1,246 @@
+// SPDX-License-Identifier: MIT
+#include "compile/compiled_data.hpp"
+#include "eval/kernels.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace fuzzy {
+
+using detail::no_index;
+using model::index;
+
+CompiledEngine::CompiledEngine(std::shared_ptr<const detail::CompiledData> data) : data_(std::move(data)) {}
+CompiledEngine::~CompiledEngine() = default;
+
+const std::string& CompiledEngine::name() const noexcept { return data_->model.name; }
+std::size_t CompiledEngine::input_count() const noexcept { return data_->input_names.size(); }
+std::size_t CompiledEngine::output_count() const noexcept { return data_->output_names.size(); }
+const std::string& CompiledEngine::input_name(std::size_t i) const { return data_->input_names.at(i); }
+const std::string& CompiledEngine::output_name(std::size_t i) const { return data_->output_names.at(i); }
+const model::Engine& CompiledEngine::model() const noexcept { return data_->model; }
+
+std::optional<std::size_t> CompiledEngine::find_input(std::string_view name) const noexcept {
+    const auto& names = data_->input_names;
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) return std::nullopt;
+    return static_cast<std::size_t>(it - names.begin());
+}
+
+std::optional<std::size_t> CompiledEngine::find_output(std::string_view name) const noexcept {
+    const auto& names = data_->output_names;
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) return std::nullopt;
+    return static_cast<std::size_t>(it - names.begin());
+}
+
+namespace {
+
+std::uint32_t u32(std::size_t n) { return static_cast<std::uint32_t>(n); }
+
+class Lowering {
+public:
+    Lowering(const model::Engine& engine, const CompileOptions& options)
+        : engine_(engine), options_(options), data_(std::make_shared<detail::CompiledData>()) {}
+
+    std::shared_ptr<detail::CompiledData> run() {
+        auto& d = *data_;
+        d.model = engine_;
+        d.fuzzylite_thresholds = engine_.dialect == model::Dialect::fuzzylite;
+        lower_variables();
+        find_last_writers();
+        for (std::size_t b = 0; b < engine_.blocks.size(); ++b) lower_block(b);
+        size_outputs();
+        return data_;
+    }
+
+private:
+    void lower_variables() {
+        auto& d = *data_;
+        d.term_base.resize(engine_.variables.size());
+        d.output_of_variable.assign(engine_.variables.size(), no_index);
+        for (std::size_t v = 0; v < engine_.variables.size(); ++v) {
+            const auto& var = engine_.variables[v];
+            d.term_base[v] = u32(d.terms.size());
+            for (const auto& t : var.terms) {
+                detail::Term term{t.shape, t.height, !t.bindings.empty(), no_index};
+                if (term.bound) {
+                    term.bound_index = u32(d.bound_term_slot.size());
+                    d.bound_term_slot.push_back(u32(d.terms.size()));
+                    d.binding_begin.push_back(u32(d.bindings.size()));
+                    d.bindings.insert(d.bindings.end(), t.bindings.begin(), t.bindings.end());
+                }
+                d.terms.push_back(std::move(term));
+            }
+            if (var.kind == model::VariableKind::input) d.fuzzified_variables.push_back(u32(v));
+        }
+        d.binding_begin.push_back(u32(d.bindings.size()));
+        d.term_base.push_back(u32(d.terms.size()));
+        for (const auto id : engine_.inputs) {
+            d.input_variables.push_back(index(id));
+            d.input_names.push_back(engine_.variable(id).name);
+        }
+        for (const auto id : engine_.outputs) {
+            const auto& var = engine_.variable(id);
+            d.output_of_variable[index(id)] = u32(d.outputs.size());
+            d.output_names.push_back(var.name);
+            detail::Output out;
+            out.variable = id;
+            out.defuzzifier = var.defuzzifier;
+            out.resolution = options_.resolution != 0 ? options_.resolution : var.resolution;
+            out.low = var.range_low;
+            out.high = var.range_high;
+            out.default_value = var.default_value;
+            out.no_change = var.no_change;
+            out.lock_range = var.lock_range;
+            out.enabled = var.enabled;
+            out.term_begin = d.term_base[index(id)];
+            out.term_end = out.term_begin + u32(var.terms.size());
+            if (!model::is_integral(var.defuzzifier)) {
+                out.tsukamoto = !var.terms.empty() && std::all_of(var.terms.begin(), var.terms.end(), [](const model::Term& t) {
+                    return model::is_monotonic(t.shape);
+                });
+                out.merge_singletons = engine_.dialect == model::Dialect::jfuzzylogic &&
+                                       var.defuzzifier == model::Defuzzifier::weighted_average;
+            }
+            d.outputs.push_back(out);
+        }
+    }
+
+    void find_last_writers() {
+        last_writer_.assign(data_->outputs.size(), no_index);
+        first_writer_.assign(data_->outputs.size(), no_index);
+        for (std::size_t b = 0; b < engine_.blocks.size(); ++b) {
+            for (const auto& rule : engine_.blocks[b].rules) {
+                for (const auto& c : rule.consequents) {
+                    const auto o = data_->output_of_variable[index(c.variable)];
+                    if (o == no_index) continue;
+                    last_writer_[o] = u32(b);
+                    if (first_writer_[o] == no_index) first_writer_[o] = u32(b);
+                }
+            }
+        }
+    }
+
+    std::uint32_t push(detail::Node node) {
+        data_->nodes.push_back(node);
+        return u32(data_->nodes.size() - 1);
+    }
+
+    std::uint32_t wrap_hedges(std::uint32_t node, const std::vector<model::Hedge>& hedges) {
+        // `very somewhat t` is very(somewhat(t)): apply the innermost (last written) first.
+        for (auto it = hedges.rbegin(); it != hedges.rend(); ++it)
+            node = push({detail::Node::Op::hedge, static_cast<std::uint8_t>(*it), node, 0});
+        return node;
+    }
+
+    void lower_block(std::size_t b) {
+        auto& d = *data_;
+        const auto& block = engine_.blocks[b];
+        detail::Block out;
+        out.rule_begin = u32(d.rules.size());
+        out.activation = block.activation;
+        out.enabled = block.enabled;
+        for (const auto& rule : block.rules) {
+            detail::Rule r;
+            r.node_begin = u32(d.nodes.size());
+            std::vector<std::uint32_t> at(rule.nodes.size());
+            for (std::size_t i = 0; i < rule.nodes.size(); ++i) {
+                const auto& n = rule.nodes[i];
+                using K = model::ConditionNode::Kind;
+                using Op = detail::Node::Op;
+                switch (n.kind) {
+                case K::proposition: {
+                    const auto v = index(n.variable);
+                    const auto o = d.output_of_variable[v];
+                    std::uint32_t leaf;
+                    // An output read by rules: fuzzylite reads the degree its term has reached in
+                    // the output's activated set so far; otherwise an output finished by an earlier
+                    // block is read as its crisp value through its terms.
+                    if (o != no_index && (d.fuzzylite_thresholds || last_writer_[o] == no_index || last_writer_[o] >= b)) {
+                        leaf = push({Op::output_degree, 0, o, index(n.term)});
+                    } else {
+                        if (o != no_index) crisp_feedback_.push_back(o);
+                        leaf = push({Op::membership, 0, d.term_base[v] + index(n.term), 0});
+                    }
+                    at[i] = wrap_hedges(leaf, n.hedges);
+                    break;
+                }
+                case K::degree: at[i] = push({Op::variable_degree, 0, index(n.variable), 0}); break;
+                case K::negation: at[i] = push({Op::negate, 0, at[n.a], 0}); break;
+                case K::conjunction:
+                    at[i] = push({Op::t_norm, static_cast<std::uint8_t>(block.conjunction), at[n.a], at[n.b]});
+                    break;
+                case K::disjunction:
+                    at[i] = push({Op::s_norm, static_cast<std::uint8_t>(block.disjunction), at[n.a], at[n.b]});
+                    break;
+                }
+            }
+            r.node_end = u32(d.nodes.size());
+            if (r.node_end == r.node_begin) throw std::logic_error("fuzzy::compile: rule without antecedent");
+            // The root must be the last node so evaluate() finds it at node_end − 1.
+            if (!at.empty() && at.back() != r.node_end - 1)
+                throw std::logic_error("fuzzy::compile: rule root is not last");
+            r.weight = rule.weight;
+            r.weight_variable = rule.weight_variable == model::VariableId::none ? no_index : index(rule.weight_variable);
+            r.consequent_begin = u32(d.consequents.size());
+            for (const auto& c : rule.consequents) {
+                const auto o = d.output_of_variable[index(c.variable)];
+                if (o == no_index) continue;
+                detail::Consequent cc;
+                cc.output = o;
+                cc.term = index(c.term);
+                cc.hedge_begin = u32(d.hedges.size());
+                d.hedges.insert(d.hedges.end(), c.hedges.begin(), c.hedges.end());
+                cc.hedge_end = u32(d.hedges.size());
+                cc.weight = c.weight;
+                cc.weight_variable = c.weight_variable == model::VariableId::none ? no_index : index(c.weight_variable);
+                d.consequents.push_back(cc);
+                auto& output = d.outputs[o];
+                ++output.activated_capacity;
+                // The implication and accumulation of the block that writes the output.
+                output.activation = block.activation;
+                const auto& var = engine_.variable(c.variable);
+                output.accumulation = var.accumulation.value_or(block.accumulation);
+            }
+            r.consequent_end = u32(d.consequents.size());
+            d.rules.push_back(r);
+        }
+        out.rule_end = u32(d.rules.size());
+        for (std::uint32_t o = 0; o < d.outputs.size(); ++o)
+            if (last_writer_[o] == b) out.finished_outputs.push_back(o);
+        d.blocks.push_back(std::move(out));
+    }
+
+    void size_outputs() {
+        auto& d = *data_;
+        std::size_t slot = 0;
+        for (auto& out : d.outputs) {
+            out.activated_begin = u32(slot);
+            slot += out.activated_capacity;
+            const auto& var = engine_.variable(out.variable);
+            if (!var.accumulation && out.activated_capacity == 0) out.accumulation = model::SNorm::maximum;
+            out.scratch = eval::kernel_scratch_size(var.terms, out.activated_capacity, out.resolution);
+            d.max_scratch = std::max(d.max_scratch, out.scratch);
+        }
+        d.activated_slots = slot;
+        for (std::uint32_t o = 0; o < d.outputs.size(); ++o)
+            if (last_writer_[o] == no_index) d.unwritten_outputs.push_back(o);
+        std::sort(crisp_feedback_.begin(), crisp_feedback_.end());
+        crisp_feedback_.erase(std::unique(crisp_feedback_.begin(), crisp_feedback_.end()), crisp_feedback_.end());
+        for (const auto o : crisp_feedback_) d.outputs[o].fuzzify_after = true;
+    }
+
+    const model::Engine& engine_;
+    const CompileOptions& options_;
+    std::shared_ptr<detail::CompiledData> data_;
+    std::vector<std::uint32_t> last_writer_, first_writer_, crisp_feedback_;
+};
+
+} // namespace
+
+CompiledEngine compile(const model::Engine& engine, const CompileOptions& options) {
+    return CompiledEngine(Lowering(engine, options).run());
+}
+
+} // namespace fuzzy

@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: MIT
+#include <fuzzy/eval/evaluate.hpp>
+#include <fuzzy/eval/workspace.hpp>
+
+#include "compile/compiled_data.hpp"
+#include "eval/kernels.hpp"
+#include "eval/workspace_data.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace fuzzy {
+
+using detail::no_index;
+
+namespace {
+
+constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
+
+// fuzzylite fires a rule only when Op::isGt(degree, 0) holds, with its global tolerance 1e-6.
+constexpr double fuzzylite_epsilon = 1e-6;
+
+const model::Membership& shape_of(const detail::CompiledData& d, const detail::WorkspaceData& w, std::uint32_t slot) noexcept {
+    const auto& term = d.terms[slot];
+    return term.bound ? w.bound_shapes[term.bound_index] : term.shape;
+}
+
+void bind_parameters(const detail::CompiledData& d, detail::WorkspaceData& w) noexcept {
+    for (std::size_t i = 0; i < d.bound_term_slot.size(); ++i) {
+        for (std::uint32_t k = d.binding_begin[i]; k < d.binding_begin[i + 1]; ++k) {
+            const auto& b = d.bindings[k];
+            const double value = w.values[model::index(b.variable)];
+            eval::set_parameter(w.bound_shapes[i], b.slot, b.negated ? -value : value);
+        }
+    }
+}
+
+void fuzzify(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t variable) noexcept {
+    const double x = w.values[variable];
+    for (std::uint32_t slot = d.term_base[variable]; slot < d.term_base[variable + 1]; ++slot)
+        w.memberships[slot] = d.terms[slot].height * eval::membership(shape_of(d, w, slot), x);
+}
+
+double output_degree(const detail::CompiledData& d, const detail::WorkspaceData& w, std::uint32_t output,
+                     std::uint32_t term) noexcept {
+    const auto& out = d.outputs[output];
+    double degree = 0.0;
+    for (std::uint32_t i = 0; i < w.activated_count[output]; ++i) {
+        const auto slot = out.activated_begin + i;
+        if (w.activated_term[slot] == term) degree = eval::s_norm(out.accumulation, degree, w.activated_degree[slot]);
+    }
+    return degree;
+}
+
+double run_rule(const detail::CompiledData& d, detail::WorkspaceData& w, const detail::Rule& rule) noexcept {
+    using Op = detail::Node::Op;
+    for (std::uint32_t i = rule.node_begin; i < rule.node_end; ++i) {
+        const auto& n = d.nodes[i];
+        double v = 0.0;
+        switch (n.op) {
+        case Op::membership: v = w.memberships[n.a]; break;
+        case Op::output_degree: v = output_degree(d, w, n.a, n.b); break;
+        case Op::variable_degree: v = std::clamp(w.values[n.a], 0.0, 1.0); break;
+        case Op::hedge: v = eval::hedge(static_cast<model::Hedge>(n.code), w.nodes[n.a]); break;
+        case Op::negate: v = 1.0 - w.nodes[n.a]; break;
+        case Op::t_norm: {
+            const double a = w.nodes[n.a], b = w.nodes[n.b];
+            v = (std::isnan(a) || std::isnan(b)) ? nan_value : eval::t_norm(static_cast<model::TNorm>(n.code), a, b);
+            break;
+        }
+        case Op::s_norm: {
+            const double a = w.nodes[n.a], b = w.nodes[n.b];
+            v = (std::isnan(a) || std::isnan(b)) ? nan_value : eval::s_norm(static_cast<model::SNorm>(n.code), a, b);
+            break;
+        }
+        }
+        w.nodes[i] = v;
+    }
+    return w.nodes[rule.node_end - 1];
+}
+
+double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o) noexcept {
+    const auto& out = d.outputs[o];
+    const std::uint32_t count = w.activated_count[o];
+    if (count == 0 || !out.enabled) return nan_value;
+    if (model::is_integral(out.defuzzifier)) {
+        auto* activated = w.activated.data() + out.activated_begin;
+        for (std::uint32_t i = 0; i < count; ++i) {
+            const auto slot = out.activated_begin + i;
+            const auto term_slot = out.term_begin + w.activated_term[slot];
+            activated[i] = {&shape_of(d, w, term_slot), d.terms[term_slot].height, w.activated_degree[slot]};
+        }
+        eval::DefuzzifyRequest request;
+        request.method = out.defuzzifier;
+        request.activation = out.activation;
+        request.accumulation = out.accumulation;
+        request.nsum = d.model.nsum_mode;
+        request.low = out.low;
+        request.high = out.high;
+        request.resolution = out.resolution;
+        return eval::defuzzify(request, std::span<const eval::Activated>(activated, count),
+                               std::span<double>(w.scratch.data(), w.scratch.size()));
+    }
+    auto* items = w.weighted.data() + out.activated_begin;
+    for (std::uint32_t i = 0; i < count; ++i) {
+        const auto slot = out.activated_begin + i;
+        const auto term_slot = out.term_begin + w.activated_term[slot];
+        const double degree = w.activated_degree[slot];
+        const auto& shape = shape_of(d, w, term_slot);
+        const double z = out.tsukamoto ? eval::tsukamoto(shape, degree, out.low, out.high)
+                                       : eval::crisp_value(shape, w.values);
+        items[i] = {degree, z};
+    }
+    eval::WeightedRequest request;
+    request.method = out.defuzzifier;
+    request.merge_equal_values = out.merge_singletons;
+    request.accumulation = out.accumulation;
+    return eval::weighted(request, std::span<eval::Weighted>(items, count));
+}
+
+void finish_output(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o) noexcept {
+    const auto& out = d.outputs[o];
+    double value = defuzzify_output(d, w, o);
+    if (std::isnan(value)) {
+        const double previous = w.previous[o];
+        value = (out.no_change && !std::isnan(previous)) ? previous : out.default_value;
+    }
+    if (out.lock_range && !std::isnan(value)) value = std::clamp(value, out.low, out.high);
+    const auto v = model::index(out.variable);
+    w.values[v] = value;
+    if (out.fuzzify_after) fuzzify(d, w, v);
+}
+
+} // namespace
+
+void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std::span<double> outputs,
+              Workspace& workspace) noexcept {
+    const auto& d = engine.data();
+    auto& w = workspace.data();
+    assert(w.owner == &d);
+    assert(inputs.size() == d.input_variables.size() && outputs.size() == d.outputs.size());
+
+    for (std::size_t i = 0; i < d.input_variables.size(); ++i) {
+        double x = inputs[i];
+        const auto& var = d.model.variables[d.input_variables[i]];
+        if (var.lock_range && !std::isnan(x)) x = std::clamp(x, var.range_low, var.range_high);
+        w.values[d.input_variables[i]] = x;
+    }
+    for (const auto& out : d.outputs) w.values[model::index(out.variable)] = nan_value;
+    if (!d.bound_term_slot.empty()) bind_parameters(d, w);
+    for (const auto v : d.fuzzified_variables) fuzzify(d, w, v);
+    std::fill(w.activated_count.begin(), w.activated_count.end(), 0u);
+
+    const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
+    std::size_t rule_index = 0;
+    for (const auto& block : d.blocks) {
+        for (std::uint32_t r = block.rule_begin; r < block.rule_end; ++r, ++rule_index) {
+            const auto& rule = d.rules[r];
+            double degree = block.enabled ? run_rule(d, w, rule) : 0.0;
+            if (std::isnan(degree)) degree = 0.0;
+            w.rule_degrees[rule_index] = degree;
+            double fired = degree * rule.weight;
+            if (rule.weight_variable != no_index) fired *= std::clamp(w.values[rule.weight_variable], 0.0, 1.0);
+            if (!(fired > threshold)) continue;
+            for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
+                const auto& cons = d.consequents[c];
+                double level = fired * cons.weight;
+                if (cons.weight_variable != no_index) level *= std::clamp(w.values[cons.weight_variable], 0.0, 1.0);
+                for (std::uint32_t h = cons.hedge_end; h > cons.hedge_begin; --h)
+                    level = eval::hedge(d.hedges[h - 1], level);
+                const auto& out = d.outputs[cons.output];
+                const auto slot = out.activated_begin + w.activated_count[cons.output]++;
+                w.activated_term[slot] = cons.term;
+                w.activated_degree[slot] = level;
+            }
+        }
+        for (const auto o : block.finished_outputs) finish_output(d, w, o);
+    }
+    for (const auto o : d.unwritten_outputs) finish_output(d, w, o);
+    for (std::uint32_t o = 0; o < d.outputs.size(); ++o) {
+        outputs[o] = w.values[model::index(d.outputs[o].variable)];
+        w.previous[o] = outputs[o];
+    }
+}
+
+} // namespace fuzzy

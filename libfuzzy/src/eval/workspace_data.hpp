@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <fuzzy/eval/workspace.hpp>
+
+#include "eval/defuzzify.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace fuzzy::detail {
+
+struct WorkspaceData {
+    const CompiledData* owner = nullptr;
+    std::vector<double> values;           ///< by variable id
+    std::vector<double> memberships;      ///< by term slot
+    std::vector<double> nodes;            ///< by node index
+    std::vector<double> rule_degrees;     ///< by rule index
+    std::vector<double> activated_degree; ///< by activated slot
+    std::vector<std::uint32_t> activated_term;
+    std::vector<std::uint32_t> activated_count; ///< by output
+    std::vector<eval::Activated> activated;
+    std::vector<eval::Weighted> weighted;
+    std::vector<double> previous;         ///< by output
+    std::vector<double> scratch;
+    std::vector<model::Membership> bound_shapes; ///< copies of terms bound to variables
+};
+
+} // namespace fuzzy::detail
