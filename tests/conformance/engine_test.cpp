@@ -1,0 +1,209 @@
+// SPDX-License-Identifier: MIT
+// End-to-end tests of the compiled evaluator: FCL text → parse → check → compile → evaluate.
+#include <fuzzy/compile/compiled_engine.hpp>
+#include <fuzzy/diagnostic_render.hpp>
+#include <fuzzy/eval/evaluate.hpp>
+#include <fuzzy/load.hpp>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstring>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <sstream>
+#include <thread>
+
+using namespace fuzzy;
+
+// Counts heap allocations, to prove evaluate() makes none.
+namespace {
+std::atomic<long> allocations{0};
+}
+void* operator new(std::size_t n) {
+    ++allocations;
+    if (void* p = std::malloc(n ? n : 1)) return p;
+    throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+CompiledEngine load(const std::string& text, model::Dialect dialect = model::Dialect::iec, std::uint32_t resolution = 0) {
+    SourceManager sources;
+    DiagnosticBag diags;
+    LoadOptions options;
+    options.dialect = dialect;
+    options.resolution = resolution;
+    auto engine = load_string(text, "test.fcl", sources, diags, options);
+    if (!engine) {
+        std::ostringstream s;
+        render_text(s, diags.diagnostics(), sources);
+        throw std::runtime_error(s.str());
+    }
+    return std::move(*engine);
+}
+
+std::vector<double> run(const CompiledEngine& engine, std::vector<double> in) {
+    Workspace ws(engine);
+    std::vector<double> out(engine.output_count());
+    evaluate(engine, in, out, ws);
+    return out;
+}
+
+const char* tipper = R"(
+FUNCTION_BLOCK tipper
+VAR_INPUT service : REAL; food : REAL; END_VAR
+VAR_OUTPUT tip : REAL; END_VAR
+FUZZIFY service
+  RANGE := (0 .. 10);
+  TERM poor := (0, 1) (4, 0);
+  TERM good := (1, 0) (4, 1) (6, 1) (9, 0);
+  TERM excellent := (6, 0) (9, 1);
+END_FUZZIFY
+FUZZIFY food
+  RANGE := (0 .. 10);
+  TERM rancid := (0, 1) (1, 1) (3, 0);
+  TERM delicious := (7, 0) (9, 1);
+END_FUZZIFY
+DEFUZZIFY tip
+  RANGE := (0 .. 30);
+  TERM cheap := (0, 0) (5, 1) (10, 0);
+  TERM average := (10, 0) (15, 1) (20, 0);
+  TERM generous := (20, 0) (25, 1) (30, 0);
+  METHOD : COG;
+  DEFAULT := 0;
+END_DEFUZZIFY
+RULEBLOCK No1
+  AND : MIN; OR : MAX; ACT : MIN; ACCU : MAX;
+  RULE 1 : IF service IS poor OR food IS rancid THEN tip IS cheap;
+  RULE 2 : IF service IS good THEN tip IS average;
+  RULE 3 : IF service IS excellent AND food IS delicious THEN tip IS generous;
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)";
+
+} // namespace
+
+TEST(Engine, TipperExactCentroid) {
+    const auto engine = load(tipper);
+    EXPECT_NEAR(run(engine, {3, 7})[0], 11.7015706806, 1e-9);
+}
+
+TEST(Engine, TipperFuzzyliteSampling) {
+    // fuzzylite 6.0 at its default 100 midpoint samples prints 11.7021031208 (anchors §4.3).
+    const auto engine = load(tipper, model::Dialect::iec, 100);
+    EXPECT_NEAR(run(engine, {3, 7})[0], 11.7021031208, 1e-9);
+}
+
+TEST(Engine, NoRuleFiresGivesDefault) {
+    const auto engine = load(tipper);
+    // service = 10 is 'excellent' only; food = 5 is neither: rule 3 needs delicious, so nothing fires.
+    EXPECT_EQ(run(engine, {10, 5})[0], 0.0);
+}
+
+TEST(Engine, NanInputNeverCrashes) {
+    const auto engine = load(tipper);
+    const auto out = run(engine, {std::nan(""), std::nan("")});
+    EXPECT_EQ(out[0], 0.0); // nothing can fire: the DEFAULT
+    const auto partly = run(engine, {std::nan(""), 0.0});
+    EXPECT_TRUE(std::isfinite(partly[0]));
+}
+
+TEST(Engine, EvaluateAllocatesNothing) {
+    const auto engine = load(tipper);
+    Workspace ws(engine);
+    std::vector<double> in{3, 7}, out(1);
+    evaluate(engine, in, out, ws);
+    const long before = allocations.load();
+    for (int i = 0; i < 1000; ++i) {
+        in[0] = i % 11;
+        in[1] = (i * 7) % 11;
+        evaluate(engine, in, out, ws);
+    }
+    EXPECT_EQ(allocations.load() - before, 0);
+}
+
+TEST(Engine, ThreadsShareOneEngine) {
+    const auto engine = load(tipper);
+    std::vector<double> expected(121);
+    {
+        Workspace ws(engine);
+        for (int i = 0; i < 121; ++i) {
+            double in[] = {i / 11 * 1.0, i % 11 * 1.0}, out[1];
+            evaluate(engine, in, out, ws);
+            expected[i] = out[0];
+        }
+    }
+    std::atomic<int> mismatches{0};
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 8; ++t) {
+        threads.emplace_back([&] {
+            Workspace ws(engine);
+            for (int rep = 0; rep < 50; ++rep)
+                for (int i = 0; i < 121; ++i) {
+                    double in[] = {i / 11 * 1.0, i % 11 * 1.0}, out[1];
+                    evaluate(engine, in, out, ws);
+                    if (std::memcmp(&out[0], &expected[i], sizeof(double)) != 0) ++mismatches;
+                }
+        });
+    }
+    for (auto& t : threads) t.join();
+    EXPECT_EQ(mismatches.load(), 0);
+}
+
+TEST(Engine, NoChangeKeepsPreviousValue) {
+    const std::string text = std::string(tipper).replace(std::string(tipper).find("DEFAULT := 0;"), 13, "DEFAULT := NC;");
+    const auto engine = load(text);
+    Workspace ws(engine);
+    double out[1];
+    const double fire[] = {3, 7}, none[] = {10, 5};
+    evaluate(engine, fire, out, ws);
+    const double first = out[0];
+    evaluate(engine, none, out, ws);
+    EXPECT_EQ(out[0], first);
+    ws.reset();
+    evaluate(engine, none, out, ws);
+    EXPECT_TRUE(std::isnan(out[0]));
+}
+
+TEST(Engine, RuleWeightScalesActivation) {
+    const char* text = R"(
+FUNCTION_BLOCK w
+VAR_INPUT x : REAL; END_VAR
+VAR_OUTPUT y : REAL; END_VAR
+FUZZIFY x RANGE := (0 .. 1); TERM hi := (0, 0) (1, 1); END_FUZZIFY
+DEFUZZIFY y RANGE := (0 .. 10); TERM a := 2; TERM b := 8; METHOD : COGS; DEFAULT := 0; END_DEFUZZIFY
+RULEBLOCK r
+  RULE 1 : IF x IS hi THEN y IS a;
+  RULE 2 : IF x IS NOT hi THEN y IS b WITH 0.5;
+END_RULEBLOCK
+END_FUNCTION_BLOCK)";
+    const auto engine = load(text);
+    // x = 0.5: degrees 0.5 (a) and 0.5·0.5 (b): (0.5·2 + 0.25·8) / 0.75 = 4
+    EXPECT_NEAR(run(engine, {0.5})[0], 4.0, 1e-12);
+}
+
+TEST(Engine, ChainedBlocksReadCrispOutput) {
+    const char* text = R"(
+FUNCTION_BLOCK chain
+VAR_INPUT x : REAL; END_VAR
+VAR_OUTPUT mid : REAL; y : REAL; END_VAR
+FUZZIFY x RANGE := (0 .. 1); TERM hi := (0, 0) (1, 1); END_FUZZIFY
+DEFUZZIFY mid RANGE := (0 .. 1); TERM high := (0, 0) (1, 1); METHOD : COG; DEFAULT := 0; END_DEFUZZIFY
+DEFUZZIFY y RANGE := (0 .. 10); TERM a := 10; TERM z := 0; METHOD : COGS; DEFAULT := 0; END_DEFUZZIFY
+RULEBLOCK first RULE 1 : IF x IS hi THEN mid IS high; END_RULEBLOCK
+RULEBLOCK second
+  RULE 1 : IF mid IS high THEN y IS a;
+  RULE 2 : IF mid IS NOT high THEN y IS z;
+END_RULEBLOCK
+END_FUNCTION_BLOCK)";
+    const auto engine = load(text);
+    const auto out = run(engine, {1.0});
+    // mid: the ramp 0→1 over [0, 1] (unclipped at x = 1): centroid ∫x·x / ∫x = 2/3.
+    EXPECT_NEAR(out[0], 2.0 / 3.0, 1e-12);
+    // y: 'high' to degree 2/3 → 10, 'not high' to 1/3 → 0: weighted average 20/3.
+    EXPECT_NEAR(out[1], 20.0 / 3.0, 1e-12);
+}

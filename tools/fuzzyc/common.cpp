@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: MIT
+#include "common.hpp"
+
+#include <fuzzy/diagnostic_render.hpp>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+namespace fuzzyc {
+
+void add_input_options(CLI::App& command, InputOptions& options) {
+    command.add_option("--dialect", options.dialect,
+                       "whose meaning applies where FCL dialects disagree (precedence, defaults, NSUM)")
+        ->check(CLI::IsMember({"iec", "jfuzzylogic", "fuzzylite"}))
+        ->capture_default_str();
+    command.add_option("--resolution", options.resolution,
+                       "sample integral defuzzifiers at N midpoints like fuzzylite (0 = exact)");
+    command.add_option("--block", options.block, "the FUNCTION_BLOCK to use when the file has several");
+}
+
+fuzzy::LoadOptions to_load_options(const InputOptions& options) {
+    fuzzy::LoadOptions load;
+    load.dialect = options.dialect == "jfuzzylogic" ? fuzzy::model::Dialect::jfuzzylogic
+                   : options.dialect == "fuzzylite" ? fuzzy::model::Dialect::fuzzylite
+                                                    : fuzzy::model::Dialect::iec;
+    load.resolution = options.resolution;
+    load.block = options.block;
+    return load;
+}
+
+void add_warning_options(CLI::App& command, WarningOptions& options) {
+    command.add_option("-W", options.flags, "-Wno-NAME silences warning NAME; -Werror makes warnings errors")
+        ->type_name("FLAG")
+        ->allow_extra_args(false);
+    command.add_flag("--werror", options.werror, "treat warnings as errors");
+}
+
+bool apply_warning_options(const WarningOptions& options, std::vector<fuzzy::Diagnostic>& diagnostics) {
+    bool werror = options.werror;
+    std::vector<fuzzy::DiagId> disabled;
+    for (const auto& flag : options.flags) {
+        if (flag == "error") {
+            werror = true;
+            continue;
+        }
+        std::string_view name = flag;
+        if (name.substr(0, 3) == "no-") name.remove_prefix(3);
+        const auto id = fuzzy::diag_from_name(name);
+        if (!id) {
+            std::cerr << fmt::format("fuzzyc: error: unknown warning '-W{}'\n", flag);
+            return false;
+        }
+        if (flag.rfind("no-", 0) == 0) disabled.push_back(*id);
+    }
+    std::erase_if(diagnostics, [&](const fuzzy::Diagnostic& d) {
+        return d.severity == fuzzy::Severity::warning &&
+               std::find(disabled.begin(), disabled.end(), d.id) != disabled.end();
+    });
+    if (werror) {
+        for (auto& d : diagnostics)
+            if (d.severity == fuzzy::Severity::warning) d.severity = fuzzy::Severity::error;
+    }
+    return true;
+}
+
+void print_diagnostics(const std::vector<fuzzy::Diagnostic>& diagnostics, const fuzzy::SourceManager& sources) {
+    fuzzy::render_text(std::cerr, diagnostics, sources);
+}
+
+bool has_io_error(const std::vector<fuzzy::Diagnostic>& diagnostics) {
+    return std::any_of(diagnostics.begin(), diagnostics.end(),
+                       [](const fuzzy::Diagnostic& d) { return d.id == fuzzy::DiagId::file_unreadable; });
+}
+
+std::optional<fuzzy::CompiledEngine> load_engine(const std::string& path, const InputOptions& options,
+                                                 fuzzy::SourceManager& sources, int& exit_code, bool quiet_warnings) {
+    fuzzy::DiagnosticBag bag;
+    auto load_options = to_load_options(options);
+    load_options.lint = !quiet_warnings;
+    auto engine = fuzzy::load_file(path, sources, bag, load_options);
+    std::vector<fuzzy::Diagnostic> shown;
+    for (const auto& d : bag.diagnostics())
+        if (!quiet_warnings || d.severity == fuzzy::Severity::error) shown.push_back(d);
+    print_diagnostics(shown, sources);
+    if (!engine) exit_code = has_io_error(bag.diagnostics()) ? exit_io : exit_findings;
+    return engine;
+}
+
+std::string format_number(double value) {
+    if (std::isnan(value)) return "nan";
+    if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+    return fmt::format("{:.12g}", value);
+}
+
+} // namespace fuzzyc
