@@ -1,4 +1,4 @@
-foreach(tool fuzzyc auv-sim)
+foreach(tool svgplot fuzzyc auv-sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)
     add_subdirectory(${tool})
   endif()

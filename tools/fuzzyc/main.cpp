@@ -2,6 +2,8 @@
 // fuzzyc: check, evaluate and transform fuzzy rule files.
 #include "check_command.hpp"
 #include "eval_command.hpp"
+#include "explain_command.hpp"
+#include "plot_command.hpp"
 
 #include <fuzzy/version.hpp>
 
@@ -17,6 +19,9 @@ int main(int argc, char** argv) {
     int exit_code = fuzzyc::exit_ok;
     fuzzyc::setup_check_command(app, exit_code);
     fuzzyc::setup_eval_command(app, exit_code);
+    fuzzyc::setup_explain_command(app, exit_code);
+    fuzzyc::setup_plot_command(app, exit_code);
+    fuzzyc::setup_surface_command(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
