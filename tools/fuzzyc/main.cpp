@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // fuzzyc: check, evaluate and transform fuzzy rule files.
+#include "bench_command.hpp"
 #include "check_command.hpp"
 #include "eval_command.hpp"
 #include "explain_command.hpp"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
     fuzzyc::setup_explain_command(app, exit_code);
     fuzzyc::setup_plot_command(app, exit_code);
     fuzzyc::setup_surface_command(app, exit_code);
+    fuzzyc::setup_bench_command(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
