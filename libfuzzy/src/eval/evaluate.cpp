@@ -40,7 +40,7 @@ void bind_parameters(const detail::CompiledData& d, detail::WorkspaceData& w) no
 void fuzzify(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t variable) noexcept {
     const double x = w.values[variable];
     for (std::uint32_t slot = d.term_base[variable]; slot < d.term_base[variable + 1]; ++slot)
-        w.memberships[slot] = d.terms[slot].height * eval::membership(shape_of(d, w, slot), x);
+        w.memberships[slot] = d.terms[slot].height * eval::membership(shape_of(d, w, slot), x, w.values, {});
 }
 
 double output_degree(const detail::CompiledData& d, const detail::WorkspaceData& w, std::uint32_t output,
@@ -92,15 +92,15 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
             const auto term_slot = out.term_begin + w.activated_term[slot];
             activated[i] = {&shape_of(d, w, term_slot), d.terms[term_slot].height, w.activated_degree[slot]};
         }
-        eval::DefuzzifyRequest request;
-        request.method = out.defuzzifier;
-        request.activation = out.activation;
-        request.accumulation = out.accumulation;
-        request.nsum = d.model.nsum_mode;
-        request.low = out.low;
-        request.high = out.high;
-        request.resolution = out.resolution;
-        return eval::defuzzify(request, std::span<const eval::Activated>(activated, count),
+        eval::Aggregation aggregation;
+        aggregation.activation = out.activation;
+        aggregation.accumulation = out.accumulation;
+        aggregation.nsum = d.model.nsum_mode;
+        aggregation.low = out.low;
+        aggregation.high = out.high;
+        aggregation.resolution = out.resolution;
+        aggregation.variable_values = w.values;
+        return eval::defuzzify(out.defuzzifier, std::span<const eval::Activated>(activated, count), aggregation,
                                std::span<double>(w.scratch.data(), w.scratch.size()));
     }
     auto* items = w.weighted.data() + out.activated_begin;
@@ -109,15 +109,14 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
         const auto term_slot = out.term_begin + w.activated_term[slot];
         const double degree = w.activated_degree[slot];
         const auto& shape = shape_of(d, w, term_slot);
-        const double z = out.tsukamoto ? eval::tsukamoto(shape, degree, out.low, out.high)
+        const double z = out.tsukamoto ? eval::tsukamoto(shape, degree, out.low, out.high, d.terms[term_slot].height)
                                        : eval::crisp_value(shape, w.values);
         items[i] = {degree, z};
     }
-    eval::WeightedRequest request;
-    request.method = out.defuzzifier;
-    request.merge_equal_values = out.merge_singletons;
-    request.accumulation = out.accumulation;
-    return eval::weighted(request, std::span<eval::Weighted>(items, count));
+    eval::WeightedOptions weighted_options;
+    weighted_options.merge_equal_values = out.merge_singletons;
+    weighted_options.accumulation = out.accumulation;
+    return eval::weighted(out.defuzzifier, std::span<const eval::Weighted>(items, count), weighted_options);
 }
 
 void finish_output(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o) noexcept {

@@ -19,3 +19,11 @@ namespace fuzzy::eval {
                                               std::uint32_t resolution);
 
 } // namespace fuzzy::eval
+
+namespace fuzzy::eval {
+
+/// Sets parameter `slot` of a shape, counting its numeric fields in declaration order (Points and
+/// Singletons: x0, y0, x1, y1, ...). Out-of-range slots are ignored. Allocation-free.
+void set_parameter(model::Membership& shape, std::uint32_t slot, double value) noexcept;
+
+} // namespace fuzzy::eval
