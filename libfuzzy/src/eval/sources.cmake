@@ -1,1 +1,5 @@
 # sources of the eval stage (relative to libfuzzy/)
+list(APPEND FUZZY_SOURCES
+  src/eval/membership.cpp
+  src/eval/defuzzify.cpp
+  src/eval/model_functions.cpp)

@@ -1,0 +1,860 @@
+// SPDX-License-Identifier: MIT
+#include "eval/defuzzify.hpp"
+
+#include "eval/membership.hpp"
+#include "eval/norms.hpp"
+#include "eval/quadrature.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <variant>
+
+namespace fuzzy::eval {
+namespace {
+
+using model::Defuzzifier;
+using model::SNorm;
+using model::TNorm;
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double inf = std::numeric_limits<double>::infinity();
+/// Below this a curved shape is treated as 0 (its tails are cut there and the cut is a breakpoint).
+constexpr double negligible = 1e-17;
+/// Gaussian tail cut: exp(−c²/2) = 1e-17.
+const double gauss_cut = std::sqrt(2.0 * std::log(1.0 / negligible));
+/// Relative tolerance deciding that a value attains the maximum.
+constexpr double max_tolerance = 1e-12;
+
+// ---------------------------------------------------------------------------------------------
+// Per-shape facts: breakpoints (kinks, tail cuts, helpful splits) and effective support.
+
+bool zero_measure(const model::Membership& m) noexcept {
+    return std::holds_alternative<model::Singleton>(m) || std::holds_alternative<model::Singletons>(m) ||
+           std::holds_alternative<model::Linear>(m);
+}
+
+/// Shapes that are straight segments between their breakpoints.
+bool linear_pieces(const model::Membership& m) noexcept {
+    return std::holds_alternative<model::Triangle>(m) || std::holds_alternative<model::Trapezoid>(m) ||
+           std::holds_alternative<model::Rectangle>(m) || std::holds_alternative<model::Ramp>(m) ||
+           std::holds_alternative<model::Points>(m) || std::holds_alternative<model::Binary>(m) ||
+           std::holds_alternative<model::Constant>(m) || zero_measure(m);
+}
+
+constexpr std::size_t function_splits = 15;
+
+std::size_t kink_capacity(const model::Membership& m) noexcept {
+    return std::visit(
+        [](const auto& s) -> std::size_t {
+            using T = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<T, model::Triangle>) return 3;
+            else if constexpr (std::is_same_v<T, model::Trapezoid>) return 4;
+            else if constexpr (std::is_same_v<T, model::Rectangle> || std::is_same_v<T, model::Ramp>) return 2;
+            else if constexpr (std::is_same_v<T, model::Points>) return s.x.size();
+            else if constexpr (std::is_same_v<T, model::Binary>) return 1;
+            else if constexpr (std::is_same_v<T, model::Gaussian>) return 7;
+            else if constexpr (std::is_same_v<T, model::GaussianProduct> || std::is_same_v<T, model::Gauss2>) return 8;
+            else if constexpr (std::is_same_v<T, model::Bell>) return 9;
+            else if constexpr (std::is_same_v<T, model::Cosine>) return 5;
+            else if constexpr (std::is_same_v<T, model::Sigmoid>) return 5;
+            else if constexpr (std::is_same_v<T, model::SigmoidDifference> ||
+                               std::is_same_v<T, model::SigmoidProduct>) return 11;
+            else if constexpr (std::is_same_v<T, model::PiShape>) return 6;
+            else if constexpr (std::is_same_v<T, model::SShape> || std::is_same_v<T, model::ZShape>) return 3;
+            else if constexpr (std::is_same_v<T, model::Spike>) return 7;
+            else if constexpr (std::is_same_v<T, model::Concave>) return 5;
+            else if constexpr (std::is_same_v<T, model::Function>) return function_splits;
+            else return 0;
+        },
+        m);
+}
+
+/// Writes the shape's breakpoints (any order, possibly outside the range) to `out`; returns
+/// how many (≤ kink_capacity).
+std::size_t kinks(const model::Membership& m, double low, double high, double* out) noexcept {
+    std::size_t n = 0;
+    const auto put = [&](double x) { if (std::isfinite(x)) out[n++] = x; };
+    std::visit(
+        [&](const auto& s) {
+            using T = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<T, model::Triangle>) { put(s.a); put(s.b); put(s.c); }
+            else if constexpr (std::is_same_v<T, model::Trapezoid>) { put(s.a); put(s.b); put(s.c); put(s.d); }
+            else if constexpr (std::is_same_v<T, model::Rectangle>) { put(s.start); put(s.end); }
+            else if constexpr (std::is_same_v<T, model::Ramp>) { put(s.start); put(s.end); }
+            else if constexpr (std::is_same_v<T, model::Points>) { for (double x : s.x) put(x); }
+            else if constexpr (std::is_same_v<T, model::Binary>) { put(s.start); }
+            else if constexpr (std::is_same_v<T, model::Gaussian>) {
+                const double sd = std::abs(s.sd);
+                put(s.mean);
+                for (double k : {2.0, 4.0, gauss_cut}) { put(s.mean - k * sd); put(s.mean + k * sd); }
+            } else if constexpr (std::is_same_v<T, model::GaussianProduct> || std::is_same_v<T, model::Gauss2>) {
+                put(s.mean_a); put(s.mean_b);
+                for (double k : {2.0, 4.0, gauss_cut}) {
+                    put(s.mean_a - k * std::abs(s.sd_a));
+                    put(s.mean_b + k * std::abs(s.sd_b));
+                }
+            } else if constexpr (std::is_same_v<T, model::Bell>) {
+                const double w = std::abs(s.width);
+                put(s.center);
+                for (double k : {0.5, 1.0, 2.0, 4.0}) { put(s.center - k * w); put(s.center + k * w); }
+            } else if constexpr (std::is_same_v<T, model::Cosine>) {
+                put(s.center); put(s.center - 0.5 * s.width); put(s.center + 0.5 * s.width);
+                put(s.center - 0.25 * s.width); put(s.center + 0.25 * s.width);
+            } else if constexpr (std::is_same_v<T, model::Sigmoid>) {
+                put(s.inflection);
+                if (s.slope != 0.0) {
+                    const double k = 1.0 / std::abs(s.slope);
+                    put(s.inflection - 3.0 * k); put(s.inflection + 3.0 * k);
+                    put(s.inflection - 39.0 * k); put(s.inflection + 39.0 * k);
+                }
+            } else if constexpr (std::is_same_v<T, model::SigmoidDifference> ||
+                                 std::is_same_v<T, model::SigmoidProduct>) {
+                put(s.left); put(s.right); put(0.5 * (s.left + s.right));
+                if (s.rising != 0.0) {
+                    const double k = 1.0 / std::abs(s.rising);
+                    put(s.left - 3.0 * k); put(s.left + 3.0 * k); put(s.left - 39.0 * k); put(s.left + 39.0 * k);
+                }
+                if (s.falling != 0.0) {
+                    const double k = 1.0 / std::abs(s.falling);
+                    put(s.right - 3.0 * k); put(s.right + 3.0 * k); put(s.right - 39.0 * k); put(s.right + 39.0 * k);
+                }
+            } else if constexpr (std::is_same_v<T, model::PiShape>) {
+                put(s.bottom_left); put(s.top_left); put(s.top_right); put(s.bottom_right);
+                put(0.5 * (s.bottom_left + s.top_left)); put(0.5 * (s.top_right + s.bottom_right));
+            } else if constexpr (std::is_same_v<T, model::SShape> || std::is_same_v<T, model::ZShape>) {
+                put(s.start); put(s.end); put(0.5 * (s.start + s.end));
+            } else if constexpr (std::is_same_v<T, model::Spike>) {
+                const double w = std::abs(s.width) / 10.0; // decay length
+                put(s.center);
+                for (double k : {1.0, 4.0, 39.2}) { put(s.center - k * w); put(s.center + k * w); }
+            } else if constexpr (std::is_same_v<T, model::Concave>) {
+                const double d = std::abs(s.end - s.inflection);
+                put(s.end);
+                for (double k : {1.0, 4.0}) { put(s.end - k * d); put(s.end + k * d); }
+            } else if constexpr (std::is_same_v<T, model::Function>) {
+                for (std::size_t k = 1; k <= function_splits; ++k)
+                    put(low + (high - low) * static_cast<double>(k) / (function_splits + 1));
+            }
+        },
+        m);
+    return n;
+}
+
+struct Support { double lo = -inf, hi = inf; };
+
+/// Where μ may exceed `negligible` (curved tails are cut there; the cut is one of the kinks).
+Support support(const model::Membership& m) noexcept {
+    return std::visit(
+        [](const auto& s) -> Support {
+            using T = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<T, model::Triangle>) return {s.a, s.c};
+            else if constexpr (std::is_same_v<T, model::Trapezoid>) return {s.a, s.d};
+            else if constexpr (std::is_same_v<T, model::Rectangle>) return {s.start, s.end};
+            else if constexpr (std::is_same_v<T, model::Ramp>) {
+                if (s.start < s.end) return {s.start, inf};
+                if (s.start > s.end) return {-inf, s.start};
+                return {0.0, 0.0};
+            } else if constexpr (std::is_same_v<T, model::Points>) {
+                if (s.x.empty() || s.y.size() < s.x.size()) return {};
+                return {s.y.front() != 0.0 ? -inf : s.x.front(), s.y.back() != 0.0 ? inf : s.x.back()};
+            } else if constexpr (std::is_same_v<T, model::Binary>) {
+                if (s.direction > s.start) return {s.start, inf};
+                if (s.direction < s.start) return {-inf, s.start};
+                return {0.0, 0.0};
+            } else if constexpr (std::is_same_v<T, model::Gaussian>) {
+                const double sd = std::abs(s.sd);
+                return {s.mean - gauss_cut * sd, s.mean + gauss_cut * sd};
+            } else if constexpr (std::is_same_v<T, model::GaussianProduct>) {
+                return {s.mean_a - gauss_cut * std::abs(s.sd_a), s.mean_b + gauss_cut * std::abs(s.sd_b)};
+            } else if constexpr (std::is_same_v<T, model::Cosine>) {
+                return {s.center - 0.5 * std::abs(s.width), s.center + 0.5 * std::abs(s.width)};
+            } else if constexpr (std::is_same_v<T, model::PiShape>) {
+                return {s.bottom_left, s.bottom_right};
+            } else if constexpr (std::is_same_v<T, model::SShape>) {
+                return {s.start, inf};
+            } else if constexpr (std::is_same_v<T, model::ZShape>) {
+                return {-inf, s.end};
+            } else if constexpr (std::is_same_v<T, model::Spike>) {
+                const double w = 39.2 * std::abs(s.width) / 10.0;
+                return {s.center - w, s.center + w};
+            } else if constexpr (std::is_same_v<T, model::Sigmoid>) {
+                if (s.slope > 0.0) return {s.inflection - 39.0 / s.slope, inf};
+                if (s.slope < 0.0) return {-inf, s.inflection - 39.0 / s.slope};
+                return {};
+            } else {
+                return {};
+            }
+        },
+        m);
+}
+
+/// Shapes with cut tails: μ is forced to 0 outside the support so the integrand is exactly
+/// the one the breakpoints describe.
+bool has_cut_tails(const model::Membership& m) noexcept {
+    return std::holds_alternative<model::Gaussian>(m) || std::holds_alternative<model::GaussianProduct>(m) ||
+           std::holds_alternative<model::Spike>(m) || std::holds_alternative<model::Sigmoid>(m);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The aggregate and its switch functions.
+
+/// Accumulations whose fold is piecewise linear in linear arguments.
+bool linear_accumulation(SNorm s) noexcept {
+    return s == SNorm::maximum || s == SNorm::bounded_sum || s == SNorm::normalized_sum ||
+           s == SNorm::nilpotent_maximum || s == SNorm::drastic_sum || s == SNorm::unbounded_sum;
+}
+
+bool linear_activation(TNorm t) noexcept {
+    return t == TNorm::minimum || t == TNorm::product || t == TNorm::bounded_difference ||
+           t == TNorm::drastic_product || t == TNorm::nilpotent_minimum;
+}
+
+constexpr std::size_t switches_per_item = 4;
+
+struct Workspace {
+    std::span<const Activated> terms;
+    TNorm act = TNorm::minimum;
+    SNorm acc = SNorm::maximum;
+    std::span<const double> vars;
+    std::span<double> stack;
+    double* lo = nullptr;       // per term: support
+    double* hi = nullptr;
+    double* active = nullptr;   // indices (as doubles) of the terms active on the current interval
+    std::size_t n_active = 0;
+    double* sig_l = nullptr;    // switch signs at the left/right end of an interval
+    double* sig_r = nullptr;
+
+    [[nodiscard]] const Activated& term(std::size_t j) const noexcept {
+        return terms[static_cast<std::size_t>(active[j])];
+    }
+
+    [[nodiscard]] double value_of(std::size_t j, double x) const noexcept {
+        const Activated& t = term(j);
+        const std::size_t i = static_cast<std::size_t>(active[j]);
+        if (x < lo[i] || x > hi[i]) return 0.0;
+        return t.height * membership(*t.shape, x, vars, stack);
+    }
+
+    /// The aggregate at x (the active terms only).
+    [[nodiscard]] double value(double x) const noexcept {
+        double g = 0.0;
+        for (std::size_t j = 0; j < n_active; ++j)
+            g = s_norm(acc, g, t_norm(act, term(j).degree, value_of(j, x)));
+        return g;
+    }
+
+    /// Writes the switch values at x into `sig` (switches_per_item per active term). A switch
+    /// changes sign where the aggregate has a kink or a jump.
+    void switches(double x, double* sig) const noexcept {
+        double g = 0.0;
+        for (std::size_t j = 0; j < n_active; ++j) {
+            const double d = term(j).degree;
+            const double v = value_of(j, x);
+            double* s = sig + switches_per_item * j;
+            s[0] = s[1] = s[2] = s[3] = 0.0;
+            switch (act) {
+            case TNorm::minimum: s[0] = v - d; break;
+            case TNorm::bounded_difference: s[0] = v + d - 1.0; break;
+            case TNorm::nilpotent_minimum: s[0] = v + d - 1.0; s[1] = v - d; break;
+            default: break;
+            }
+            const double f = t_norm(act, d, v);
+            switch (acc) {
+            case SNorm::maximum: s[2] = g - f; break;
+            case SNorm::bounded_sum: case SNorm::normalized_sum: s[2] = g + f - 1.0; break;
+            case SNorm::nilpotent_maximum: s[2] = g + f - 1.0; s[3] = g - f; break;
+            default: break;
+            }
+            g = s_norm(acc, g, f);
+        }
+    }
+
+    /// One switch value (index k of the layout above) at x.
+    [[nodiscard]] double switch_value(std::size_t k, double x, double* tmp) const noexcept {
+        // Cheap enough: the whole fold up to the switch's term.
+        const std::size_t j_end = k / switches_per_item + 1;
+        const std::size_t saved = n_active;
+        auto* self = const_cast<Workspace*>(this);
+        self->n_active = j_end;
+        switches(x, tmp);
+        self->n_active = saved;
+        return tmp[k];
+    }
+};
+
+/// Finds a root of s on [a, b] given s(a)·s(b) < 0 (Illinois variant of regula falsi; exact in
+/// one step when s is linear).
+template <class S>
+double find_root(S&& s, double a, double b, double fa, double fb) noexcept {
+    const double scale = std::abs(fa) + std::abs(fb);
+    int side = 0;
+    for (int it = 0; it < 200; ++it) {
+        double x = b - fb * (b - a) / (fb - fa);
+        if (!(x > std::min(a, b) && x < std::max(a, b))) x = 0.5 * (a + b);
+        const double fx = s(x);
+        if (fx == 0.0 || std::abs(fx) <= 4e-16 * scale) return x;
+        if ((fx > 0.0) == (fb > 0.0)) {
+            b = x; fb = fx;
+            if (side == -1) fa *= 0.5;
+            side = -1;
+        } else {
+            a = b; fa = fb;
+            b = x; fb = fx;
+            if (side == +1) fa *= 0.5;
+            side = +1;
+        }
+        if (std::abs(b - a) <= 1e-15 * std::max(std::abs(a), std::abs(b)) || std::abs(b - a) < 1e-300)
+            return 0.5 * (a + b);
+    }
+    return 0.5 * (a + b);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Accumulators fed with the smooth pieces in increasing x.
+
+/// What a consumer needs to know about a smooth piece [a, b].
+enum class PieceKind { linear, polynomial, curved };
+
+struct Moments {
+    double area = 0.0;
+    double moment = 0.0;
+    double error = 0.0;
+};
+
+struct Integrator {
+    const Workspace* ws;
+    double tol_density; // absolute tolerance per unit length for ∫μ
+    double moment_scale;
+    std::uint32_t pieces = 0;
+    bool exact = true;
+
+    Moments gk15(double a, double b) const noexcept {
+        const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+        double kf = 0.0, km = 0.0, gf = 0.0, gm = 0.0;
+        const double f0 = ws->value(c);
+        kf = quadrature::kronrod_w[7] * f0;
+        km = kf * c;
+        gf = quadrature::gauss7_w[3] * f0;
+        gm = gf * c;
+        for (std::size_t i = 0; i < 7; ++i) {
+            const double dx = h * quadrature::kronrod_x[i];
+            const double x1 = c - dx, x2 = c + dx;
+            const double f1 = ws->value(x1), f2 = ws->value(x2);
+            kf += quadrature::kronrod_w[i] * (f1 + f2);
+            km += quadrature::kronrod_w[i] * (f1 * x1 + f2 * x2);
+            if (i % 2 == 1) {
+                gf += quadrature::gauss7_w[i / 2] * (f1 + f2);
+                gm += quadrature::gauss7_w[i / 2] * (f1 * x1 + f2 * x2);
+            }
+        }
+        Moments r;
+        r.area = kf * h;
+        r.moment = km * h;
+        r.error = std::abs(kf - gf) * h + std::abs(km - gm) * h / moment_scale;
+        return r;
+    }
+
+    Moments adaptive(double a, double b) const noexcept {
+        struct Seg { double a, b; int depth; };
+        std::array<Seg, 64> stack{};
+        std::size_t top = 0;
+        stack[top++] = {a, b, 0};
+        Moments total;
+        while (top > 0) {
+            const Seg s = stack[--top];
+            const Moments m = gk15(s.a, s.b);
+            const double tol = tol_density * (s.b - s.a);
+            if (m.error <= tol || s.depth >= 40 || top + 2 > stack.size() ||
+                (s.b - s.a) <= 1e-13 * std::max(std::abs(s.a), std::abs(s.b))) {
+                total.area += m.area;
+                total.moment += m.moment;
+                total.error += m.error;
+                continue;
+            }
+            const double mid = 0.5 * (s.a + s.b);
+            stack[top++] = {mid, s.b, s.depth + 1};
+            stack[top++] = {s.a, mid, s.depth + 1};
+        }
+        return total;
+    }
+
+    Moments gauss_legendre(double a, double b, std::size_t n) const noexcept {
+        const auto& t = quadrature::legendre();
+        const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+        Moments r;
+        for (std::size_t i = 0; i < n; ++i) {
+            const double x = c + h * t.nodes[n][i];
+            const double f = ws->value(x);
+            r.area += t.weights[n][i] * f;
+            r.moment += t.weights[n][i] * f * x;
+        }
+        r.area *= h;
+        r.moment *= h;
+        return r;
+    }
+
+    Moments integrate(double a, double b, PieceKind kind) noexcept {
+        ++pieces;
+        switch (kind) {
+        case PieceKind::linear: return gauss_legendre(a, b, 2);
+        case PieceKind::polynomial: {
+            // ∫x·μ has degree n_active + 1; an m-point rule is exact to degree 2m − 1.
+            const std::size_t m = (ws->n_active + 3) / 2;
+            if (m <= quadrature::max_legendre) return gauss_legendre(a, b, std::max<std::size_t>(m, 2));
+            exact = false;
+            return adaptive(a, b);
+        }
+        case PieceKind::curved: exact = false; return adaptive(a, b);
+        }
+        return {};
+    }
+};
+
+/// Tracks the maximum and its first plateau over a stream of (x, μ) events in increasing x,
+/// consecutive events being joined by pieces on which μ lies between them (linear) or was
+/// sampled for dips.
+struct MaxTracker {
+    double best = -inf;
+    double smallest = nan, largest = nan, plateau_end = nan;
+    bool open = false;
+
+    [[nodiscard]] double tolerance() const noexcept {
+        return max_tolerance * std::max(std::abs(best), 1e-300);
+    }
+
+    void event(double x, double y) noexcept {
+        if (std::isnan(y)) return;
+        if (best == -inf || y > best + tolerance()) {
+            best = y;
+            smallest = largest = plateau_end = x;
+            open = true;
+        } else if (y >= best - tolerance()) {
+            largest = x;
+            if (open) plateau_end = x;
+        } else {
+            open = false;
+        }
+    }
+};
+
+/// Extracts (x, μ) events from a smooth piece for the MaxTracker.
+void max_events(const Workspace& ws, double a, double b, PieceKind kind, MaxTracker& tracker) noexcept {
+    const double da = (b - a) * 1e-13;
+    if (kind == PieceKind::linear) {
+        // μ is linear on (a, b): its one-sided end values by extrapolation from two inner points.
+        const double t1 = a + 0.25 * (b - a), t2 = b - 0.25 * (b - a);
+        const double f1 = ws.value(t1), f2 = ws.value(t2);
+        const double slope = (f2 - f1) / (t2 - t1);
+        tracker.event(a, f1 + slope * (a - t1));
+        tracker.event(b, f2 + slope * (b - t2));
+        return;
+    }
+    // Sample, then refine the best interior sample by golden section.
+    constexpr std::size_t samples = 17;
+    std::array<double, samples> xs{}, ys{};
+    for (std::size_t i = 0; i < samples; ++i) {
+        const double t = static_cast<double>(i) / (samples - 1);
+        xs[i] = i == 0 ? a + da : (i + 1 == samples ? b - da : a + t * (b - a));
+        ys[i] = ws.value(xs[i]);
+    }
+    std::size_t best = 0, worst = 0;
+    for (std::size_t i = 1; i < samples; ++i) {
+        if (ys[i] > ys[best]) best = i;
+        if (ys[i] < ys[worst]) worst = i;
+    }
+    double xm = xs[best], ym = ys[best];
+    if (best > 0 && best + 1 < samples) {
+        double lo = xs[best - 1], hi = xs[best + 1];
+        const double r = 0.5 * (std::sqrt(5.0) - 1.0);
+        double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
+        double y1 = ws.value(x1), y2 = ws.value(x2);
+        for (int it = 0; it < 80 && (hi - lo) > 1e-15 * std::max(std::abs(lo), std::abs(hi)); ++it) {
+            if (y1 < y2) { lo = x1; x1 = x2; y1 = y2; x2 = lo + r * (hi - lo); y2 = ws.value(x2); }
+            else { hi = x2; x2 = x1; y2 = y1; x1 = hi - r * (hi - lo); y1 = ws.value(x1); }
+        }
+        if (std::max(y1, y2) >= ym) { xm = y1 >= y2 ? x1 : x2; ym = std::max(y1, y2); }
+    }
+    const double fa = ys.front(), fb = ys.back();
+    tracker.event(a, fa);
+    // A dip between two maximal ends must break the plateau.
+    if (worst > 0 && worst + 1 < samples && xs[worst] < xm) tracker.event(xs[worst], ys[worst]);
+    if (best > 0 && best + 1 < samples) tracker.event(xm, ym);
+    if (worst > 0 && worst + 1 < samples && xs[worst] > xm) tracker.event(xs[worst], ys[worst]);
+    tracker.event(b, fb);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Breakpoint sweep.
+
+struct Sweep {
+    Workspace ws;
+    double low, high;
+    double* breaks = nullptr;
+    std::size_t n_breaks = 0;
+    double* tmp = nullptr; // switches_per_item · n scratch for switch_value
+
+    PieceKind kind_of_active() const noexcept {
+        bool pl = linear_activation(ws.act);
+        for (std::size_t j = 0; j < ws.n_active && pl; ++j) pl = linear_pieces(*ws.term(j).shape);
+        if (!pl) return PieceKind::curved;
+        if (linear_accumulation(ws.acc)) return PieceKind::linear;
+        if (ws.acc == SNorm::algebraic_sum) return PieceKind::polynomial;
+        return PieceKind::curved;
+    }
+
+    void select_active(double a, double b) noexcept {
+        ws.n_active = 0;
+        for (std::size_t i = 0; i < ws.terms.size(); ++i) {
+            if (!(ws.terms[i].degree > 0.0) || zero_measure(*ws.terms[i].shape)) continue;
+            if (ws.lo[i] < b && ws.hi[i] > a) ws.active[ws.n_active++] = static_cast<double>(i);
+        }
+    }
+
+    /// Calls piece(a, b, kind) for every smooth piece of the aggregate, in increasing x.
+    template <class Piece>
+    void run(Piece&& piece) noexcept {
+        for (std::size_t k = 0; k + 1 < n_breaks; ++k) {
+            const double a = breaks[k], b = breaks[k + 1];
+            if (!(b > a)) continue;
+            select_active(a, b);
+            if (ws.n_active == 0) { piece(a, b, PieceKind::linear, true); continue; }
+            const PieceKind kind = kind_of_active();
+            refine(a, b, kind, piece);
+        }
+    }
+
+    template <class Piece>
+    void refine(double a, double b, PieceKind kind, Piece& piece) noexcept {
+        struct Seg { double a, b; };
+        std::array<Seg, 96> stack{};
+        std::size_t top = 0;
+        stack[top++] = {a, b};
+        const std::size_t n_sw = switches_per_item * ws.n_active;
+        std::size_t splits = 0;
+        const std::size_t max_splits = 16 + 8 * ws.n_active;
+        while (top > 0) {
+            const Seg s = stack[--top];
+            const double len = s.b - s.a;
+            if (!(len > 0.0)) continue;
+            bool split = false;
+            if (splits < max_splits && top + 2 <= stack.size() &&
+                len > 1e-14 * std::max({std::abs(s.a), std::abs(s.b), 1e-300})) {
+                const double l = s.a + len * 1e-12, r = s.b - len * 1e-12;
+                ws.switches(l, ws.sig_l);
+                ws.switches(r, ws.sig_r);
+                for (std::size_t k = 0; k < n_sw; ++k) {
+                    const double sl = ws.sig_l[k], sr = ws.sig_r[k];
+                    if (!((sl < 0.0 && sr > 0.0) || (sl > 0.0 && sr < 0.0))) continue;
+                    const double x = find_root([&](double t) { return ws.switch_value(k, t, tmp); }, l, r, sl, sr);
+                    if (!(x > s.a && x < s.b)) continue;
+                    ++splits;
+                    stack[top++] = {x, s.b};
+                    stack[top++] = {s.a, x};
+                    split = true;
+                    break;
+                }
+            }
+            if (!split) piece(s.a, s.b, kind, false);
+        }
+    }
+};
+
+std::size_t prepare_breaks(std::span<const Activated> terms, double low, double high, double* out) noexcept {
+    std::size_t n = 0;
+    out[n++] = low;
+    for (const Activated& t : terms) {
+        if (!(t.degree > 0.0) || zero_measure(*t.shape)) continue;
+        const std::size_t k = kinks(*t.shape, low, high, out + n);
+        std::size_t w = n;
+        for (std::size_t i = 0; i < k; ++i) {
+            const double x = out[n + i];
+            if (x > low && x < high) out[w++] = x;
+        }
+        n = w;
+    }
+    out[n++] = high;
+    std::sort(out, out + n);
+    return static_cast<std::size_t>(std::unique(out, out + n) - out);
+}
+
+// ---------------------------------------------------------------------------------------------
+// fuzzylite 6.0 sampled algorithms (its Op::isEq tolerance on the comparisons).
+
+constexpr double fl_eps = 1e-6;
+bool fl_eq(double a, double b) noexcept { return a == b || std::abs(a - b) < fl_eps; }
+bool fl_gt(double a, double b) noexcept { return !fl_eq(a, b) && a > b; }
+bool fl_lt(double a, double b) noexcept { return !fl_eq(a, b) && a < b; }
+bool fl_le(double a, double b) noexcept { return fl_eq(a, b) || a < b; }
+bool fl_ge(double a, double b) noexcept { return fl_eq(a, b) || a > b; }
+
+double sampled(Defuzzifier d, const Workspace& ws, double low, double high, std::uint32_t resolution) noexcept {
+    const double dx = (high - low) / resolution;
+    const auto mu = [&](double x) { return ws.value(x); };
+    switch (d) {
+    case Defuzzifier::centroid: {
+        double area = 0.0, xc = 0.0;
+        for (std::uint32_t i = 0; i < resolution; ++i) {
+            const double x = low + (i + 0.5) * dx;
+            const double y = mu(x);
+            xc += y * x;
+            area += y;
+        }
+        return xc / area;
+    }
+    case Defuzzifier::bisector: {
+        // Two running sums meeting in the middle, then an inverse-weighted average.
+        std::int64_t counter = resolution, left = 0, right = 0;
+        double left_area = 0.0, right_area = 0.0, x_left = low, x_right = high;
+        while (counter-- > 0) {
+            if (fl_le(left_area, right_area)) {
+                x_left = low + (static_cast<double>(left) + 0.5) * dx;
+                left_area += mu(x_left);
+                ++left;
+            } else {
+                x_right = high - (static_cast<double>(right) + 0.5) * dx;
+                right_area += mu(x_right);
+                ++right;
+            }
+        }
+        return (left_area * x_right + right_area * x_left) / (left_area + right_area);
+    }
+    case Defuzzifier::smallest_of_maximum: {
+        double ymax = -1.0, xs = low;
+        for (std::uint32_t i = 0; i < resolution; ++i) {
+            const double x = low + (i + 0.5) * dx;
+            const double y = mu(x);
+            if (fl_gt(y, ymax)) { xs = x; ymax = y; }
+        }
+        return ymax > 0.0 ? xs : nan;
+    }
+    case Defuzzifier::largest_of_maximum: {
+        double ymax = -1.0, xl = high;
+        for (std::uint32_t i = 0; i < resolution; ++i) {
+            const double x = low + (i + 0.5) * dx;
+            const double y = mu(x);
+            if (fl_ge(y, ymax)) { ymax = y; xl = x; }
+        }
+        return ymax > 0.0 ? xl : nan;
+    }
+    case Defuzzifier::mean_of_maximum: {
+        // The first maximal plateau only (fuzzylite 6.0).
+        double ymax = -1.0, xs = low, xl = high;
+        bool same_plateau = false;
+        for (std::uint32_t i = 0; i < resolution; ++i) {
+            const double x = low + (i + 0.5) * dx;
+            const double y = mu(x);
+            if (fl_gt(y, ymax)) {
+                ymax = y; xs = x; xl = x; same_plateau = true;
+            } else if (same_plateau && fl_eq(y, ymax)) {
+                xl = x;
+            } else if (fl_lt(y, ymax)) {
+                same_plateau = false;
+            }
+        }
+        return ymax > 0.0 ? 0.5 * (xl + xs) : nan;
+    }
+    default: return nan;
+    }
+}
+
+std::size_t max_stack(std::span<const Activated> terms) noexcept {
+    std::size_t s = 1;
+    for (const Activated& t : terms)
+        if (const auto* f = std::get_if<model::Function>(t.shape)) s = std::max(s, stack_size(f->expr));
+    return s;
+}
+
+std::size_t layout_size(std::size_t n_terms, std::size_t total_kinks, std::size_t stack) noexcept {
+    // breaks + (lo, hi, active) + 3 switch arrays + expression stack + slack
+    return (total_kinks + 2) + 3 * n_terms + 3 * switches_per_item * n_terms + stack + 8;
+}
+
+} // namespace
+
+std::size_t scratch_size(std::span<const Activated> terms) noexcept {
+    std::size_t kinks_total = 0;
+    for (const Activated& t : terms) kinks_total += kink_capacity(*t.shape);
+    return layout_size(terms.size(), kinks_total, max_stack(terms));
+}
+
+std::size_t scratch_size(std::span<const model::Term> output_terms, std::size_t max_activated) noexcept {
+    if (max_activated == 0) max_activated = output_terms.size();
+    std::size_t k_max = 0, stack = 1;
+    for (const model::Term& t : output_terms) {
+        k_max = std::max(k_max, kink_capacity(t.shape));
+        if (const auto* f = std::get_if<model::Function>(&t.shape)) stack = std::max(stack, stack_size(f->expr));
+    }
+    return layout_size(max_activated, max_activated * k_max, stack);
+}
+
+double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, const Aggregation& agg,
+                 std::span<double> scratch, DefuzzifyReport* report) noexcept {
+    if (report) *report = {};
+    if (!model::is_integral(defuzzifier)) return nan;
+    const double low = agg.low, high = agg.high;
+    if (!std::isfinite(low) || !std::isfinite(high) || !(high > low)) return nan;
+    if (scratch.size() < scratch_size(terms)) return nan;
+
+    const std::size_t n = terms.size();
+    double* p = scratch.data();
+    Sweep sweep;
+    Workspace& ws = sweep.ws;
+    ws.terms = terms;
+    ws.act = agg.activation;
+    // IEC's global NSUM divides the unbounded sum by a constant: every defuzzifier is invariant
+    // under that scaling. The pointwise NSUM (a+b)/max(1, a+b) equals the bounded sum for a, b ≥ 0.
+    ws.acc = agg.accumulation;
+    if (ws.acc == SNorm::normalized_sum && agg.nsum == model::NormalizedSumMode::global)
+        ws.acc = SNorm::unbounded_sum;
+    ws.vars = agg.variable_values;
+    ws.lo = p; p += n;
+    ws.hi = p; p += n;
+    ws.active = p; p += n;
+    ws.sig_l = p; p += switches_per_item * n;
+    ws.sig_r = p; p += switches_per_item * n;
+    sweep.tmp = p; p += switches_per_item * n;
+    const std::size_t stack = max_stack(terms);
+    ws.stack = {p, stack}; p += stack;
+    sweep.breaks = p;
+    sweep.low = low;
+    sweep.high = high;
+
+    bool any = false;
+    double height = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Support s = has_cut_tails(*terms[i].shape) || linear_pieces(*terms[i].shape)
+                              ? support(*terms[i].shape) : Support{};
+        ws.lo[i] = s.lo;
+        ws.hi[i] = s.hi;
+        if (terms[i].degree > 0.0 && !zero_measure(*terms[i].shape)) {
+            any = true;
+            height = std::max(height, std::abs(terms[i].height) * std::max(1.0, terms[i].degree));
+        }
+    }
+    if (!any) return nan;
+
+    if (agg.resolution > 0) {
+        ws.n_active = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            if (terms[i].degree > 0.0 && !zero_measure(*terms[i].shape)) ws.active[ws.n_active++] = static_cast<double>(i);
+        for (std::size_t i = 0; i < n; ++i) { ws.lo[i] = -inf; ws.hi[i] = inf; }
+        return sampled(defuzzifier, ws, low, high, agg.resolution);
+    }
+
+    sweep.n_breaks = prepare_breaks(terms, low, high, sweep.breaks);
+
+    Integrator integ{&ws, 1e-10 * height, std::max({std::abs(low), std::abs(high), 1.0})};
+    if (defuzzifier == Defuzzifier::centroid || defuzzifier == Defuzzifier::bisector) {
+        Moments total;
+        sweep.run([&](double a, double b, PieceKind kind, bool empty) {
+            if (empty) return;
+            const Moments m = integ.integrate(a, b, kind);
+            total.area += m.area;
+            total.moment += m.moment;
+            total.error += m.error;
+        });
+        if (report) {
+            report->area = total.area;
+            report->area_error = total.error;
+            report->pieces = integ.pieces;
+            report->exact = integ.exact;
+        }
+        if (!(total.area > 0.0)) return nan;
+        if (defuzzifier == Defuzzifier::centroid) return total.moment / total.area;
+
+        // Bisector: a second sweep to the piece holding half the area, then solve inside it.
+        const double half = 0.5 * total.area;
+        double cumulative = 0.0, result = nan;
+        bool done = false;
+        sweep.run([&](double a, double b, PieceKind kind, bool empty) {
+            if (done || empty) return;
+            const Moments m = integ.integrate(a, b, kind);
+            if (cumulative + m.area < half) { cumulative += m.area; return; }
+            const double target = half - cumulative;
+            done = true;
+            if (kind == PieceKind::linear) {
+                // μ(a + t) = α + β t; ∫₀ᵗ = α t + β t²/2 = target.
+                const double t1 = a + 0.25 * (b - a), t2 = b - 0.25 * (b - a);
+                const double f1 = ws.value(t1), f2 = ws.value(t2);
+                const double beta = (f2 - f1) / (t2 - t1);
+                const double alpha = f1 + beta * (a - t1);
+                const double disc = std::max(0.0, alpha * alpha + 2.0 * beta * target);
+                const double den = alpha + std::sqrt(disc);
+                result = den > 0.0 ? a + 2.0 * target / den : a;
+                result = std::clamp(result, a, b);
+                return;
+            }
+            // Newton on Φ(x) = ∫ₐˣ μ − target, safeguarded by the bracket [a, b].
+            double lo = a, hi = b;
+            double x = a + (b - a) * (m.area > 0.0 ? target / m.area : 0.5);
+            for (int it = 0; it < 60; ++it) {
+                const double phi = integ.integrate(a, x, kind).area - target;
+                if (std::abs(phi) <= 1e-14 * total.area) break;
+                if (phi > 0.0) hi = x; else lo = x;
+                const double f = ws.value(x);
+                double next = f > 0.0 ? x - phi / f : 0.5 * (lo + hi);
+                if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+                if (std::abs(next - x) <= 1e-15 * std::max(std::abs(x), 1.0)) { x = next; break; }
+                x = next;
+            }
+            result = x;
+        });
+        if (report) report->pieces = integ.pieces;
+        return result;
+    }
+
+    MaxTracker tracker;
+    sweep.run([&](double a, double b, PieceKind kind, bool empty) {
+        if (empty) { tracker.event(a, 0.0); tracker.event(b, 0.0); return; }
+        max_events(ws, a, b, kind, tracker);
+    });
+    if (!(tracker.best > 0.0)) return nan;
+    switch (defuzzifier) {
+    case Defuzzifier::smallest_of_maximum: return tracker.smallest;
+    case Defuzzifier::largest_of_maximum: return tracker.largest;
+    case Defuzzifier::mean_of_maximum: return 0.5 * (tracker.smallest + tracker.plateau_end);
+    default: return nan;
+    }
+}
+
+double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, TNorm activation,
+                 SNorm accumulation, model::NormalizedSumMode nsum, double low, double high,
+                 std::uint32_t resolution, std::span<double> scratch) noexcept {
+    Aggregation agg;
+    agg.activation = activation;
+    agg.accumulation = accumulation;
+    agg.nsum = nsum;
+    agg.low = low;
+    agg.high = high;
+    agg.resolution = resolution;
+    return defuzzify(defuzzifier, terms, agg, scratch);
+}
+
+double weighted(Defuzzifier defuzzifier, std::span<const Weighted> items, const WeightedOptions& options) noexcept {
+    double sum = 0.0, weights = 0.0;
+    bool any = false;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        if (!(items[i].degree != 0.0)) continue;
+        double w = items[i].degree;
+        const double z = items[i].value;
+        if (options.merge_equal_values) {
+            bool seen = false;
+            for (std::size_t j = 0; j < i && !seen; ++j) seen = items[j].degree != 0.0 && items[j].value == z;
+            if (seen) continue;
+            w = 0.0;
+            for (std::size_t j = i; j < items.size(); ++j)
+                if (items[j].degree != 0.0 && items[j].value == z) w = s_norm(options.accumulation, w, items[j].degree);
+        }
+        any = true;
+        sum += w * z;
+        weights += w;
+    }
+    if (!any) return nan;
+    if (defuzzifier == Defuzzifier::weighted_sum) return sum;
+    if (defuzzifier == Defuzzifier::weighted_average) return weights == 0.0 ? nan : sum / weights;
+    return nan;
+}
+
+} // namespace fuzzy::eval

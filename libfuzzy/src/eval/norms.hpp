@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// T-norms, S-norms and hedges on degrees in [0, 1]. Exact comparisons (no epsilon): the
+// formulas of operators.hpp, which are fuzzylite 6.0's and jFuzzyLogic's.
+
+#include <fuzzy/model/operators.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fuzzy::eval {
+
+[[nodiscard]] inline double t_norm(model::TNorm n, double a, double b) noexcept {
+    using model::TNorm;
+    switch (n) {
+    case TNorm::minimum: return std::min(a, b);
+    case TNorm::product: return a * b;
+    case TNorm::bounded_difference: return std::max(0.0, a + b - 1.0);
+    case TNorm::drastic_product:
+        if (a == 1.0) return b;
+        if (b == 1.0) return a;
+        return 0.0;
+    case TNorm::einstein_product: return a * b / (2.0 - (a + b - a * b));
+    case TNorm::hamacher_product: {
+        const double den = a + b - a * b;
+        return den == 0.0 ? 0.0 : a * b / den;
+    }
+    case TNorm::nilpotent_minimum: return a + b > 1.0 ? std::min(a, b) : 0.0;
+    }
+    return std::nan("");
+}
+
+[[nodiscard]] inline double s_norm(model::SNorm n, double a, double b) noexcept {
+    using model::SNorm;
+    switch (n) {
+    case SNorm::maximum: return std::max(a, b);
+    case SNorm::algebraic_sum: return a + b - a * b;
+    case SNorm::bounded_sum: return std::min(1.0, a + b);
+    case SNorm::drastic_sum:
+        if (a == 0.0) return b;
+        if (b == 0.0) return a;
+        return 1.0;
+    case SNorm::einstein_sum: return (a + b) / (1.0 + a * b);
+    case SNorm::hamacher_sum: {
+        const double ab = a * b;
+        return ab == 1.0 ? 1.0 : (a + b - 2.0 * ab) / (1.0 - ab);
+    }
+    case SNorm::nilpotent_maximum: return a + b < 1.0 ? std::max(a, b) : 1.0;
+    // Pointwise (jFuzzyLogic, fuzzylite): (a+b)/max(1, a+b). The IEC global form is handled by
+    // the defuzzifier, where it reduces to the unbounded sum (every defuzzifier is scale-free).
+    case SNorm::normalized_sum: return (a + b) / std::max(1.0, a + b);
+    case SNorm::unbounded_sum: return a + b;
+    }
+    return std::nan("");
+}
+
+[[nodiscard]] inline double hedge(model::Hedge h, double mu) noexcept {
+    using model::Hedge;
+    switch (h) {
+    case Hedge::negation: return 1.0 - mu;
+    case Hedge::very: return mu * mu;
+    case Hedge::somewhat: return std::sqrt(mu);
+    case Hedge::extremely: return mu <= 0.5 ? 2.0 * mu * mu : 1.0 - 2.0 * (1.0 - mu) * (1.0 - mu);
+    case Hedge::seldom: return mu <= 0.5 ? std::sqrt(0.5 * mu) : 1.0 - std::sqrt(0.5 * (1.0 - mu));
+    case Hedge::any: return 1.0;
+    }
+    return std::nan("");
+}
+
+} // namespace fuzzy::eval
