@@ -96,8 +96,9 @@ template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
 
 // The x interval where a shape does something interesting.
+constexpr double none = std::numeric_limits<double>::quiet_NaN();
+
 std::pair<double, double> shape_span(const model::Membership& m) {
-    constexpr double none = std::numeric_limits<double>::quiet_NaN();
     return std::visit(
         Overloaded{
             [](const model::Triangle& s) { return std::pair{s.a, s.c}; },
