@@ -1,0 +1,549 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The grammar's own X3 primitives: tokens (keywords, names, numbers) that record byte-offset spans,
+// and the directives that carry our error reporting (expect, soft, missing, junk, guarded, spanned).
+// Every message here is in the user's words; X3 rule names never reach the user.
+
+#include "syntax/parser_state.hpp"
+
+#include <fuzzy/syntax/ast.hpp>
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <type_traits>
+
+namespace fuzzy::syntax::parser {
+
+template <typename Context>
+ParserState& state_of(const Context& context) {
+    return x3::get<state_tag>(context).get();
+}
+
+template <typename Value, typename Attribute>
+void store(Value&& value, Attribute& attribute) {
+    if constexpr (!std::is_same_v<Attribute, x3::unused_type>) {
+        attribute = std::forward<Value>(value);
+    }
+}
+
+inline const char* scan_word(const char* it, const char* last) noexcept {
+    while (it != last && is_word_char(*it)) ++it;
+    return it;
+}
+
+/// The message text an expectation carries through x3::expectation_failure::which().
+/// `noun` may be "" ("after 'x'"), a noun ("after term name 'x'"), "@rule" ("in rule 3") or
+/// "@rule_after" ("after 'x' in rule 3"); the handler formats it (see ParserState::expected()).
+inline constexpr char nesting_marker[] = "\x01nesting";
+inline constexpr char field_separator = '\x1f';
+
+// ---------------------------------------------------------------------------------------------
+// Tokens
+
+/// A case-insensitive keyword that ends at a word boundary. Its attribute is the keyword as
+/// written, with its span.
+struct keyword_parser : x3::parser<keyword_parser> {
+    using attribute_type = Identifier;
+    static bool const has_attribute = true;
+
+    std::array<std::string_view, 5> words{};
+    template <typename... Words>
+    constexpr explicit keyword_parser(Words... w) : words{std::string_view(w)...} {}
+
+    [[nodiscard]] bool matches(std::string_view text) const noexcept {
+        for (std::string_view w : words) {
+            if (!w.empty() && iequals(text, w)) return true;
+        }
+        return false;
+    }
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr& attr) const {
+        x3::skip_over(first, last, context);
+        const It end = scan_word(first, last);
+        if (end == first || !matches(std::string_view(first, static_cast<std::size_t>(end - first)))) {
+            return false;
+        }
+        store(Identifier{std::string(first, end), state_of(context).span(first, end)}, attr);
+        first = end;
+        return true;
+    }
+};
+
+/// `kw("AND", "OR")`: any one of up to five keywords.
+template <typename... Words>
+constexpr keyword_parser kw(Words... words) { return keyword_parser{words...}; }
+
+/// `RULE`, also glued to its number (`RULE1`, IEC Annex D): the attribute holds the glued number
+/// (empty text when there is none).
+struct rule_keyword_parser : x3::parser<rule_keyword_parser> {
+    using attribute_type = Identifier;
+    static bool const has_attribute = true;
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr& attr) const {
+        x3::skip_over(first, last, context);
+        const It end = scan_word(first, last);
+        if (end - first < 4 || !iequals(std::string_view(first, 4), "RULE")) return false;
+        Identifier label;
+        for (It p = first + 4; p != end; ++p) {
+            if (!is_digit(*p)) return false;
+        }
+        if (end - first > 4) label = Identifier{std::string(first + 4, end), state_of(context).span(first + 4, end)};
+        store(std::move(label), attr);
+        first = end;
+        return true;
+    }
+};
+
+/// A name: `[A-Za-z_][A-Za-z0-9_]*`, not a reserved word. A dotted name (`color.brown`, a struct
+/// member in IEC Annex D) is accepted with a warning.
+struct name_parser : x3::parser<name_parser> {
+    using attribute_type = Identifier;
+    static bool const has_attribute = true;
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr& attr) const {
+        x3::skip_over(first, last, context);
+        if (first == last || !is_word_start(*first)) return false;
+        It end = scan_word(first, last);
+        if (is_reserved_word(std::string_view(first, static_cast<std::size_t>(end - first)))) return false;
+        bool dotted = false;
+        while (end != last && *end == '.' && end + 1 != last && is_word_start(end[1])) {
+            end = scan_word(end + 1, last);
+            dotted = true;
+        }
+        ParserState& state = state_of(context);
+        Identifier id{std::string(first, end), state.span(first, end)};
+        if (dotted) {
+            state.report(DiagId::dotted_identifier, id.span,
+                         "dotted name '" + id.text + "' is an extension of IEC 61131-7 (a structure member)");
+        }
+        store(std::move(id), attr);
+        first = end;
+        return true;
+    }
+};
+
+/// Any word, reserved or not (setting values such as `RANGE` in `LOCK : RANGE`, type names).
+struct word_parser : x3::parser<word_parser> {
+    using attribute_type = Identifier;
+    static bool const has_attribute = true;
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr& attr) const {
+        x3::skip_over(first, last, context);
+        if (first == last || !is_word_start(*first)) return false;
+        const It end = scan_word(first, last);
+        store(Identifier{std::string(first, end), state_of(context).span(first, end)}, attr);
+        first = end;
+        return true;
+    }
+};
+
+/// A rule or rule-table label: a name or a number (`RULE 1 :`, `RULE r1 :`, `RULE 1.5 :`).
+struct label_parser : x3::parser<label_parser> {
+    using attribute_type = Identifier;
+    static bool const has_attribute = true;
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr& attr) const {
+        x3::skip_over(first, last, context);
+        It end = first;
+        while (end != last && (is_word_char(*end) || (*end == '.' && end != first && end + 1 != last && is_word_char(end[1])))) ++end;
+        if (end == first) return false;
+        const std::string_view text(first, static_cast<std::size_t>(end - first));
+        if (is_reserved_word(text)) return false;
+        store(Identifier{std::string(text), state_of(context).span(first, end)}, attr);
+        first = end;
+        return true;
+    }
+};
+
+/// A number in IEC 61131-3 REAL form (digits may be grouped with `_`), also `.5`, `5.`, `nan`,
+/// `inf` and, when signed, a leading `+` or `-` glued to it. `0..10` reads as `0`, `..`, `10`.
+struct number_parser : x3::parser<number_parser> {
+    using attribute_type = Number;
+    static bool const has_attribute = true;
+
+    bool is_signed = true;
+    constexpr explicit number_parser(bool signed_) : is_signed(signed_) {}
+
+    static const char* digits(const char* p, const char* last) noexcept {
+        if (p == last || !is_digit(*p)) return p;
+        ++p;
+        while (p != last) {
+            if (is_digit(*p)) {
+                ++p;
+            } else if (*p == '_' && p + 1 != last && is_digit(p[1])) {
+                p += 2;
+            } else {
+                break;
+            }
+        }
+        return p;
+    }
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr& attr) const {
+        x3::skip_over(first, last, context);
+        It p = first;
+        bool negative = false;
+        if (is_signed && p != last && (*p == '+' || *p == '-')) {
+            negative = *p == '-';
+            ++p;
+        }
+        ParserState& state = state_of(context);
+        double value = 0.0;
+        if (p != last && is_word_start(*p)) {
+            const It end = scan_word(p, last);
+            const std::string_view word(p, static_cast<std::size_t>(end - p));
+            if (iequals(word, "nan")) {
+                value = std::numeric_limits<double>::quiet_NaN();
+            } else if (iequals(word, "inf") || iequals(word, "infinity")) {
+                value = std::numeric_limits<double>::infinity();
+            } else {
+                return false;
+            }
+            store(Number{negative ? -value : value, state.span(first, end)}, attr);
+            first = end;
+            return true;
+        }
+        const It int_end = digits(p, last);
+        It end = int_end;
+        if (end != last && *end == '.' && !(end + 1 != last && end[1] == '.')) {
+            const It frac_end = digits(end + 1, last);
+            if (int_end == p && frac_end == end + 1) return false; // a lone '.'
+            end = frac_end;
+        } else if (int_end == p) {
+            return false;
+        }
+        if (end != last && (*end == 'e' || *end == 'E')) {
+            It q = end + 1;
+            if (q != last && (*q == '+' || *q == '-')) ++q;
+            const It exp_end = digits(q, last);
+            if (exp_end != q) end = exp_end;
+        }
+        std::string clean;
+        for (It c = p; c != end; ++c) {
+            if (*c != '_') clean.push_back(*c);
+        }
+        const auto [ptr, ec] = std::from_chars(clean.data(), clean.data() + clean.size(), value);
+        (void)ptr;
+        if (end != last && (is_word_char(*end) || *end == '.')) {
+            // `5abc`, `1e`, `1.2.3`: one bad number, not a number followed by a name
+            It bad = end;
+            while (bad != last && (is_word_char(*bad) || *bad == '.')) ++bad;
+            state.report(DiagId::invalid_number, state.span(first, bad),
+                         "invalid number '" + std::string(first, bad) + "'");
+            value = std::numeric_limits<double>::quiet_NaN();
+            end = bad;
+        } else if (ec == std::errc::result_out_of_range) {
+            state.report(DiagId::invalid_number, state.span(first, end),
+                         "number '" + std::string(first, end) + "' is out of range");
+        }
+        store(Number{negative ? -value : value, state.span(first, end)}, attr);
+        first = end;
+        return true;
+    }
+};
+
+/// `:=`, or `=` with a warning (jFuzzyLogic's own tests/junit_functions.fcl writes `DEFAULT = 0`).
+struct assign_parser : x3::parser<assign_parser> {
+    using attribute_type = x3::unused_type;
+    static bool const has_attribute = false;
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr&) const {
+        x3::skip_over(first, last, context);
+        if (last - first >= 2 && first[0] == ':' && first[1] == '=') {
+            first += 2;
+            return true;
+        }
+        if (first != last && *first == '=') {
+            ParserState& state = state_of(context);
+            state.report(DiagId::equals_assignment, state.span(first, first + 1), "'=' used for ':='");
+            ++first;
+            return true;
+        }
+        return false;
+    }
+};
+
+/// The span of a `-` cell in a rule table.
+struct dash_parser : x3::parser<dash_parser> {
+    using attribute_type = SourceSpan;
+    static bool const has_attribute = true;
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr& attr) const {
+        x3::skip_over(first, last, context);
+        if (first == last || *first != '-') return false;
+        if (first + 1 != last && (is_digit(first[1]) || first[1] == '.')) return false;
+        store(state_of(context).span(first, first + 1), attr);
+        ++first;
+        return true;
+    }
+};
+
+/// Succeeds, consuming nothing, where a statement may end without `;`: before a keyword that
+/// starts a statement or a block, or at the end of the file.
+struct boundary_parser : x3::parser<boundary_parser> {
+    using attribute_type = x3::unused_type;
+    static bool const has_attribute = false;
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr&) const {
+        It p = first;
+        x3::skip_over(p, last, context);
+        return p == last || state_of(context).at_statement_start(p);
+    }
+};
+
+/// OPTION ... END_OPTION (or OPTIONS/END_OPTIONS): the body is kept as written.
+struct opaque_parser : x3::parser<opaque_parser> {
+    using attribute_type = std::string;
+    static bool const has_attribute = true;
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr& attr) const {
+        ParserState& state = state_of(context);
+        It p = first;
+        while (p != last) {
+            if (is_word_start(*p) && (p == state.begin() || !is_word_char(p[-1]))) {
+                const It end = scan_word(p, last);
+                const std::string_view word(p, static_cast<std::size_t>(end - p));
+                if (iequals(word, "END_OPTION") || iequals(word, "END_OPTIONS")) {
+                    store(std::string(state.original(state.span(first, p))), attr);
+                    first = end;
+                    return true;
+                }
+                p = end;
+            } else {
+                ++p;
+            }
+        }
+        state.report(DiagId::expected_token, state.token_at(last), "expected 'END_OPTION' to close the OPTION block");
+        store(std::string(state.original(state.span(first, last))), attr);
+        first = last;
+        return true;
+    }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Directives
+
+/// `expect(p, what, noun)`: p must match here; otherwise the enclosing statement reports
+/// "expected WHAT ..." at the offending token and recovers (see the rule classes' on_error).
+template <typename Subject>
+struct expect_parser : x3::unary_parser<Subject, expect_parser<Subject>> {
+    using base_type = x3::unary_parser<Subject, expect_parser<Subject>>;
+    static bool const is_pass_through_unary = true;
+
+    const char* what;
+    const char* noun;
+    constexpr expect_parser(const Subject& subject, const char* what_, const char* noun_)
+        : base_type(subject), what(what_), noun(noun_) {}
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
+        if (this->subject.parse(first, last, context, rcontext, attr)) return true;
+        throw x3::expectation_failure<It>(first, std::string(what) + field_separator + noun);
+    }
+};
+
+template <typename P>
+constexpr auto expect(const P& p, const char* what, const char* noun = "") {
+    using subject = std::decay_t<decltype(x3::as_parser(p))>;
+    return expect_parser<subject>(x3::as_parser(p), what, noun);
+}
+
+/// `soft(p, what, noun)`: like expect, but reports and carries on without consuming anything
+/// (a missing block name does not hide the errors in the block's body).
+template <typename Subject>
+struct soft_parser : x3::unary_parser<Subject, soft_parser<Subject>> {
+    using base_type = x3::unary_parser<Subject, soft_parser<Subject>>;
+    static bool const is_pass_through_unary = true;
+
+    const char* what;
+    const char* noun;
+    constexpr soft_parser(const Subject& subject, const char* what_, const char* noun_)
+        : base_type(subject), what(what_), noun(noun_) {}
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
+        if (this->subject.parse(first, last, context, rcontext, attr)) return true;
+        ParserState& state = state_of(context);
+        state.report_expected(first, std::string(what) + field_separator + noun);
+        return true;
+    }
+};
+
+template <typename P>
+constexpr auto soft(const P& p, const char* what, const char* noun = "") {
+    using subject = std::decay_t<decltype(x3::as_parser(p))>;
+    return soft_parser<subject>(x3::as_parser(p), what, noun);
+}
+
+/// Reports a missing end keyword (`expected 'END_FUZZIFY' to close the FUZZIFY block`) at the
+/// token found instead; consumes nothing.
+struct missing_parser : x3::parser<missing_parser> {
+    using attribute_type = x3::unused_type;
+    static bool const has_attribute = false;
+
+    const char* message;
+    constexpr explicit missing_parser(const char* m) : message(m) {}
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr&) const {
+        ParserState& state = state_of(context);
+        const SourceSpan at = state.token_at(first);
+        std::string text = message;
+        const std::string_view found = state.token_text(at);
+        if (!found.empty()) text += ", found '" + std::string(found) + "'";
+        state.report(DiagId::expected_token, at, std::move(text));
+        (void)last;
+        return true;
+    }
+};
+
+constexpr missing_parser missing(const char* message) { return missing_parser{message}; }
+
+/// Where junk is found, which decides where recovery resumes.
+enum class JunkLevel : std::uint8_t { statement, block, file };
+
+/// Reports one unexpected token and skips to where parsing can resume. Fails (so the enclosing
+/// loop ends) at the boundary of its level: a block keyword inside a block, a function block
+/// boundary inside a function block, the end of the file at top level.
+struct junk_parser : x3::parser<junk_parser> {
+    using attribute_type = x3::unused_type;
+    static bool const has_attribute = false;
+
+    JunkLevel level;
+    const char* where;
+    constexpr junk_parser(JunkLevel l, const char* w) : level(l), where(w) {}
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr&) const {
+        x3::skip_over(first, last, context);
+        if (first == last) return false;
+        ParserState& state = state_of(context);
+        if (level == JunkLevel::statement && state.at_block_keyword(first)) return false;
+        if (level == JunkLevel::block && state.at_function_block_boundary(first)) return false;
+        if (state.gave_up()) {
+            first = last;
+            return true;
+        }
+        const SourceSpan token = state.token_at(first);
+        const std::string text(state.token_text(token));
+        if (level == JunkLevel::file) {
+            state.report(DiagId::expected_token, token, "expected 'FUNCTION_BLOCK', found '" + text + "'");
+        } else {
+            state.report(DiagId::unexpected_token, token, "unexpected '" + text + "' " + where);
+        }
+        const It after = state.begin() + token.end;
+        switch (level) {
+        case JunkLevel::statement: first = state.statement_sync(after); break;
+        case JunkLevel::block: first = state.block_sync(after); break;
+        case JunkLevel::file: first = state.function_block_sync(after); break;
+        }
+        return true;
+    }
+};
+
+/// Counts parenthesis nesting; beyond ParseOptions::max_nesting_depth the statement fails with
+/// nesting-too-deep instead of overflowing the stack.
+template <typename Subject>
+struct guarded_parser : x3::unary_parser<Subject, guarded_parser<Subject>> {
+    using base_type = x3::unary_parser<Subject, guarded_parser<Subject>>;
+    static bool const is_pass_through_unary = true;
+
+    constexpr explicit guarded_parser(const Subject& subject) : base_type(subject) {}
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
+        ParserState& state = state_of(context);
+        if (state.depth >= state.options().max_nesting_depth) {
+            It at = first;
+            x3::skip_over(at, last, context);
+            throw x3::expectation_failure<It>(at, nesting_marker);
+        }
+        struct Level {
+            ParserState& s;
+            explicit Level(ParserState& st) : s(st) { ++s.depth; }
+            ~Level() { --s.depth; }
+            Level(const Level&) = delete;
+            Level& operator=(const Level&) = delete;
+        } level(state);
+        return this->subject.parse(first, last, context, rcontext, attr);
+    }
+};
+
+template <typename P>
+constexpr auto guarded(const P& p) {
+    using subject = std::decay_t<decltype(x3::as_parser(p))>;
+    return guarded_parser<subject>(x3::as_parser(p));
+}
+
+/// Sets the enclosing rule's attribute `.span` to what its body matched (X3 gives on_success no
+/// attribute when the body has semantic actions, so spans are recorded here).
+template <typename Subject>
+struct spanned_parser : x3::unary_parser<Subject, spanned_parser<Subject>> {
+    using base_type = x3::unary_parser<Subject, spanned_parser<Subject>>;
+    static bool const is_pass_through_unary = true;
+
+    constexpr explicit spanned_parser(const Subject& subject) : base_type(subject) {}
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
+        x3::skip_over(first, last, context);
+        const It start = first;
+        if (!this->subject.parse(first, last, context, rcontext, attr)) return false;
+        rcontext.span = state_of(context).span(start, first);
+        return true;
+    }
+};
+
+template <typename P>
+constexpr auto spanned(const P& p) {
+    using subject = std::decay_t<decltype(x3::as_parser(p))>;
+    return spanned_parser<subject>(x3::as_parser(p));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rule classes
+
+/// A statement: on a syntax error, report it and resume at the next statement.
+struct statement_class {
+    template <typename It, typename Exception, typename Ctx>
+    x3::error_handler_result on_error(It& first, const It& last, const Exception& failure,
+                                      const Ctx& context) const {
+        ParserState& state = state_of(context);
+        state.report_expected(failure.where(), failure.which());
+        It resume = state.gave_up() ? last : state.statement_sync(failure.where());
+        if (resume <= first) resume = state.statement_sync(state.begin() + state.token_at(first).end);
+        first = resume;
+        return x3::error_handler_result::accept;
+    }
+};
+
+/// A block: on an error that escapes its statements, resume at the next block.
+struct block_class {
+    template <typename It, typename Exception, typename Ctx>
+    x3::error_handler_result on_error(It& first, const It& last, const Exception& failure,
+                                      const Ctx& context) const {
+        ParserState& state = state_of(context);
+        state.report_expected(failure.where(), failure.which());
+        It resume = state.gave_up() ? last : state.block_sync(failure.where());
+        if (resume <= first) resume = state.block_sync(state.begin() + state.token_at(first).end);
+        first = resume;
+        return x3::error_handler_result::accept;
+    }
+};
+
+} // namespace fuzzy::syntax::parser
