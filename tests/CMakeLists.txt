@@ -20,7 +20,7 @@ endfunction()
 if(FUZZY_BUILD_TESTS)
   # Each area owns a CMakeLists.txt under unit/<area>/ (and golden/, conformance/, ...).
   file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/* ${CMAKE_CURRENT_SOURCE_DIR}/golden
-       ${CMAKE_CURRENT_SOURCE_DIR}/conformance ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_SOURCE_DIR}/package)
+       ${CMAKE_CURRENT_SOURCE_DIR}/conformance ${CMAKE_CURRENT_SOURCE_DIR}/oracle ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_SOURCE_DIR}/package)
   foreach(dir ${test_dirs})
     if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
       add_subdirectory(${dir})

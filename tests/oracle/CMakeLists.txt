@@ -1,0 +1,3 @@
+find_program(FUZZYLITE_CLI fuzzylite)
+fuzzy_add_test(fuzzylite_differential_test SOURCES fuzzylite_differential_test.cpp)
+target_compile_definitions(fuzzylite_differential_test PRIVATE FUZZYLITE_CLI="${FUZZYLITE_CLI}")

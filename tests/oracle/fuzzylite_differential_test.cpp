@@ -1,0 +1,239 @@
+// SPDX-License-Identifier: MIT
+// Differential test against Debian's fuzzylite 6.0 CLI on generated random engines of every
+// shape, norm and defuzzifier: our fuzzylite-compatible sampling must agree within 1e-9, and our
+// exact mode within 1e-5 of the range with fuzzylite at resolution 100000. Skipped when the
+// fuzzylite CLI is not installed. fuzzylite is run as a separate process; nothing links it.
+#include <fuzzy/compile/compiled_engine.hpp>
+#include <fuzzy/diagnostic_render.hpp>
+#include <fuzzy/eval/evaluate.hpp>
+#include <fuzzy/eval/inspect.hpp>
+#include <fuzzy/load.hpp>
+
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace fuzzy;
+
+namespace {
+
+bool have_fuzzylite() { return std::string(FUZZYLITE_CLI).find("NOTFOUND") == std::string::npos && fs::exists(FUZZYLITE_CLI); }
+
+struct Spec {
+    std::string fcl;  // our side (fuzzylite dialect FCL)
+    std::string fll;  // fuzzylite's side
+    std::string defuzzifier;
+    bool weighted = false;
+    double low = 0, high = 10;
+};
+
+std::string shape(std::mt19937_64& random, double lo, double hi) {
+    std::uniform_real_distribution<double> u(lo, hi);
+    const double a = u(random), span = (hi - lo) * std::uniform_real_distribution<double>(0.1, 0.5)(random);
+    const double c = a, w = span;
+    switch (std::uniform_int_distribution<int>(0, 11)(random)) {
+    case 0: return fmt::format("Triangle {:.6f} {:.6f} {:.6f}", c - w, c, c + w * 0.7);
+    case 1: return fmt::format("Trapezoid {:.6f} {:.6f} {:.6f} {:.6f}", c - w, c - w / 3, c + w / 4, c + w);
+    case 2: return fmt::format("Rectangle {:.6f} {:.6f}", c - w / 2, c + w / 2);
+    case 3: return fmt::format("Gaussian {:.6f} {:.6f}", c, w / 2);
+    case 4: return fmt::format("Bell {:.6f} {:.6f} {:.6f}", c, w / 2, 2.0);
+    case 5: return fmt::format("Sigmoid {:.6f} {:.6f}", c, 4.0 / w);
+    case 6: return fmt::format("Ramp {:.6f} {:.6f}", c - w / 2, c + w / 2);
+    case 7: return fmt::format("Cosine {:.6f} {:.6f}", c, w);
+    case 8: return fmt::format("PiShape {:.6f} {:.6f} {:.6f} {:.6f}", c - w, c - w / 4, c + w / 4, c + w);
+    case 9: return fmt::format("SShape {:.6f} {:.6f}", c - w / 2, c + w / 2);
+    case 10: return fmt::format("ZShape {:.6f} {:.6f}", c - w / 2, c + w / 2);
+    default: return fmt::format("Spike {:.6f} {:.6f}", c, w);
+    }
+}
+
+Spec generate(std::uint64_t seed, std::uint32_t resolution) {
+    std::mt19937_64 random(seed);
+    static const char* tnorms[][2] = {{"MIN", "Minimum"}, {"PROD", "AlgebraicProduct"}, {"BDIF", "BoundedDifference"},
+                                      {"EPROD", "EinsteinProduct"}, {"HPROD", "HamacherProduct"}, {"NMIN", "NilpotentMinimum"}};
+    static const char* snorms[][2] = {{"MAX", "Maximum"}, {"ASUM", "AlgebraicSum"}, {"BSUM", "BoundedSum"},
+                                      {"ESUM", "EinsteinSum"}, {"HSUM", "HamacherSum"}, {"NMAX", "NilpotentMaximum"},
+                                      {"NSUM", "NormalizedSum"}, {"USUM", "UnboundedSum"}};
+    static const char* methods[][2] = {{"COG", "Centroid"}, {"COA", "Bisector"}, {"MM", "MeanOfMaximum"},
+                                       {"LM", "SmallestOfMaximum"}, {"RM", "LargestOfMaximum"},
+                                       {"COGS", "WeightedAverage"}, {"COGSS", "WeightedSum"}};
+    auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(random); };
+    const auto* conj = tnorms[pick(6)];
+    const auto* disj = snorms[pick(6)];
+    const auto* impl = tnorms[pick(2)];
+    const auto* accu = snorms[pick(8)];
+    const auto* method = methods[pick(7)];
+    Spec spec;
+    spec.defuzzifier = method[1];
+    spec.weighted = std::string(method[0]).rfind("COGS", 0) == 0;
+    const int n_terms = 3;
+    std::string fcl = "FUNCTION_BLOCK rnd\nVAR_INPUT\n  a: REAL;\n  b: REAL;\nEND_VAR\nVAR_OUTPUT\n  y: REAL;\nEND_VAR\n";
+    std::string fll = "Engine: rnd\n";
+    for (const char* in : {"a", "b"}) {
+        fcl += fmt::format("FUZZIFY {}\n  RANGE := (0.000 .. 10.000);\n", in);
+        fll += fmt::format("InputVariable: {}\n  enabled: true\n  range: 0.000 10.000\n  lock-range: false\n", in);
+        for (int t = 0; t < n_terms; ++t) {
+            const std::string s = shape(random, 0, 10);
+            fcl += fmt::format("  TERM t{} := {};\n", t, s);
+            fll += fmt::format("  term: t{} {}\n", t, s);
+        }
+        fcl += "END_FUZZIFY\n";
+    }
+    fcl += "DEFUZZIFY y\n  RANGE := (0.000 .. 10.000);\n";
+    fll += fmt::format("OutputVariable: y\n  enabled: true\n  range: 0.000 10.000\n  lock-range: false\n"
+                       "  aggregation: {}\n  defuzzifier: {}{}\n  default: nan\n  lock-previous: false\n",
+                       spec.weighted ? "none" : accu[1], method[1], spec.weighted ? "" : fmt::format(" {}", resolution));
+    for (int t = 0; t < n_terms; ++t) {
+        std::string s;
+        if (spec.weighted) {
+            s = pick(2) ? fmt::format("Constant {:.6f}", std::uniform_real_distribution<double>(0, 10)(random))
+                        : fmt::format("Linear {:.6f} {:.6f} {:.6f}", std::uniform_real_distribution<double>(-1, 1)(random),
+                                      std::uniform_real_distribution<double>(-1, 1)(random),
+                                      std::uniform_real_distribution<double>(0, 5)(random));
+        } else {
+            s = shape(random, 0, 10);
+        }
+        fcl += fmt::format("  TERM o{} := {};\n", t, s);
+        fll += fmt::format("  term: o{} {}\n", t, s);
+    }
+    fcl += fmt::format("  METHOD : {};\n{}  DEFAULT := nan;\nEND_DEFUZZIFY\n", method[0],
+                       spec.weighted ? "" : fmt::format("  ACCU : {};\n", accu[0]));
+    fcl += fmt::format("RULEBLOCK rb\n  AND : {};\n  OR : {};\n  ACT : {};\n", conj[0], disj[0], impl[0]);
+    fll += fmt::format("RuleBlock: rb\n  enabled: true\n  conjunction: {}\n  disjunction: {}\n  implication: {}\n"
+                       "  activation: General\n",
+                       conj[1], disj[1], spec.weighted ? "none" : impl[1]);
+    for (int r = 0; r < 6; ++r) {
+        const char* connective = pick(2) ? "and" : "or";
+        const std::string hedge = pick(4) == 0 ? "very " : (pick(4) == 0 ? "not " : "");
+        const std::string rule = fmt::format("if a is {}t{} {} b is t{} then y is o{}{}", hedge, pick(n_terms), connective,
+                                             pick(n_terms), pick(n_terms), pick(3) == 0 ? " with 0.5" : "");
+        fcl += fmt::format("  RULE {} : {}\n", r + 1, rule);
+        fll += fmt::format("  rule: {}\n", rule);
+    }
+    fcl += "END_RULEBLOCK\nEND_FUNCTION_BLOCK\n";
+    spec.fcl = fcl;
+    spec.fll = fll;
+    return spec;
+}
+
+std::vector<std::vector<double>> run_fuzzylite(const Spec& spec, const std::vector<std::pair<double, double>>& rows,
+                                               const fs::path& dir) {
+    fs::create_directories(dir);
+    { std::ofstream(dir / "engine.fll") << spec.fll; }
+    {
+        std::ofstream data(dir / "inputs.fld");
+        data << "a b\n";
+        for (const auto& [a, b] : rows) data << fmt::format("{:.9f} {:.9f}\n", a, b);
+    }
+    const std::string command = fmt::format("'{}' -i '{}' -if fll -o '{}' -of fld -d '{}' -decimals 12 > '{}' 2>&1",
+                                            FUZZYLITE_CLI, (dir / "engine.fll").string(), (dir / "out.fld").string(),
+                                            (dir / "inputs.fld").string(), (dir / "log.txt").string());
+    std::vector<std::vector<double>> result;
+    if (std::system(command.c_str()) != 0) return result;
+    std::ifstream out(dir / "out.fld");
+    std::string line;
+    std::getline(out, line); // header
+    while (std::getline(out, line)) {
+        std::istringstream fields(line);
+        std::vector<double> row;
+        for (std::string f; fields >> f;) row.push_back(std::strtod(f.c_str(), nullptr));
+        if (!row.empty()) result.push_back(row);
+    }
+    return result;
+}
+
+CompiledEngine ours(const Spec& spec, std::uint32_t resolution) {
+    SourceManager sources;
+    DiagnosticBag diags;
+    LoadOptions options;
+    options.dialect = model::Dialect::fuzzylite;
+    options.resolution = resolution;
+    options.lint = false;
+    auto engine = load_string(spec.fcl, "random.fcl", sources, diags, options);
+    if (!engine) {
+        std::ostringstream s;
+        render_text(s, diags.diagnostics(), sources);
+        throw std::runtime_error(s.str() + "\n" + spec.fcl);
+    }
+    return std::move(*engine);
+}
+
+/// True when the aggregate's maximum is reached (within 1e-6) in two places more than 1 % of
+/// the range apart with lower values between: sampled maxima can then land on either.
+bool maxima_tie(const CompiledEngine& engine, const Workspace& ws, double lo, double hi) {
+    constexpr int n = 4000;
+    std::vector<double> mu(n + 1);
+    double top = 0;
+    for (int i = 0; i <= n; ++i) top = std::max(top, mu[i] = aggregated_membership(engine, ws, 0, lo + (hi - lo) * i / n));
+    int regions = 0;
+    bool inside = false;
+    for (int i = 0; i <= n; ++i) {
+        const bool at_top = mu[i] >= top - 1e-6;
+        if (at_top && !inside) ++regions;
+        inside = at_top;
+    }
+    return regions > 1;
+}
+
+} // namespace
+
+class FuzzyliteDifferential : public ::testing::TestWithParam<int> {};
+
+TEST_P(FuzzyliteDifferential, AgreesWithFuzzylite) {
+    if (!have_fuzzylite()) GTEST_SKIP() << "Debian's fuzzylite CLI is not installed";
+    const std::uint64_t seed = 1000 + GetParam();
+    std::mt19937_64 random(seed * 7);
+    std::vector<std::pair<double, double>> rows;
+    for (int r = 0; r < 40; ++r)
+        rows.emplace_back(std::uniform_real_distribution<double>(0, 10)(random),
+                          std::uniform_real_distribution<double>(0, 10)(random));
+    const fs::path dir = fs::temp_directory_path() / fmt::format("fuzzyc-diff-{}-{}", ::getpid(), seed);
+
+    // 1. Same sampling: fuzzylite at 1000 samples against our compatible mode at 1000.
+    const Spec sampled = generate(seed, 1000);
+    const auto theirs = run_fuzzylite(sampled, rows, dir);
+    ASSERT_EQ(theirs.size(), rows.size()) << "fuzzylite failed on\n" << sampled.fll;
+    const CompiledEngine compat = ours(sampled, 1000);
+    Workspace ws(compat);
+    double out[1];
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        const double in[] = {rows[r].first, rows[r].second};
+        evaluate(compat, in, out, ws);
+        const double expected = theirs[r].back();
+        if (std::isnan(expected)) {
+            EXPECT_TRUE(std::isnan(out[0])) << sampled.fcl << "row " << r;
+        } else {
+            EXPECT_NEAR(out[0], expected, 1e-9 * 10 + 1e-9) << sampled.fcl << "row " << r;
+        }
+    }
+
+    // 2. Exact against fuzzylite at 100000 samples (integral defuzzifiers only).
+    if (sampled.weighted) return;
+    const Spec fine = generate(seed, 100000);
+    const auto reference = run_fuzzylite(fine, rows, dir);
+    ASSERT_EQ(reference.size(), rows.size());
+    const CompiledEngine exact = ours(fine, 0);
+    Workspace wx(exact);
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        const double in[] = {rows[r].first, rows[r].second};
+        evaluate(exact, in, out, wx);
+        const double expected = reference[r].back();
+        if (std::isnan(expected) || std::isnan(out[0])) {
+            EXPECT_EQ(std::isnan(expected), std::isnan(out[0])) << fine.fcl << "row " << r;
+            continue;
+        }
+        if (fine.defuzzifier.find("Maximum") != std::string::npos && maxima_tie(exact, wx, 0, 10)) continue;
+        EXPECT_NEAR(out[0], expected, 1e-5 * 10) << fine.fcl << "row " << r << " (" << fine.defuzzifier << ")";
+    }
+    fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(RandomEngines, FuzzyliteDifferential, ::testing::Range(0, 60));
