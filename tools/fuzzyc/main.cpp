@@ -2,6 +2,7 @@
 // fuzzyc: check, evaluate and transform fuzzy rule files.
 #include "bench_command.hpp"
 #include "check_command.hpp"
+#include "compile_command.hpp"
 #include "eval_command.hpp"
 #include "explain_command.hpp"
 #include "plot_command.hpp"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
     fuzzyc::setup_plot_command(app, exit_code);
     fuzzyc::setup_surface_command(app, exit_code);
     fuzzyc::setup_bench_command(app, exit_code);
+    fuzzyc::setup_compile_command(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
