@@ -235,10 +235,13 @@ struct number_parser : x3::parser<number_parser> {
         }
         const auto [ptr, ec] = std::from_chars(clean.data(), clean.data() + clean.size(), value);
         (void)ptr;
-        if (end != last && (is_word_char(*end) || *end == '.')) {
+        const auto continues = [&](It c) {
+            return c != last && (is_word_char(*c) || (*c == '.' && !(c + 1 != last && c[1] == '.')));
+        };
+        if (continues(end)) {
             // `5abc`, `1e`, `1.2.3`: one bad number, not a number followed by a name
             It bad = end;
-            while (bad != last && (is_word_char(*bad) || *bad == '.')) ++bad;
+            while (continues(bad)) ++bad;
             state.report(DiagId::invalid_number, state.span(first, bad),
                          "invalid number '" + std::string(first, bad) + "'");
             value = std::numeric_limits<double>::quiet_NaN();
