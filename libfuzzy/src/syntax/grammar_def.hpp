@@ -160,6 +160,11 @@ inline Expr binary(Expr::Kind kind, Expr lhs, Expr rhs) {
 }
 
 constexpr auto fold_binary = [](auto& ctx) {
+    ParserState& state = state_of(ctx);
+    if (++state.chain_operators > ParserState::max_chain_operators) {
+        throw x3::expectation_failure<iterator_type>(state.begin() + boost::fusion::at_c<1>(_attr(ctx)).span.begin,
+                                                     chain_marker);
+    }
     const char op = boost::fusion::at_c<0>(_attr(ctx));
     Expr::Kind kind = Expr::Kind::add;
     switch (op) {
@@ -173,13 +178,11 @@ constexpr auto fold_binary = [](auto& ctx) {
     _val(ctx) = binary(kind, std::move(_val(ctx)), std::move(boost::fusion::at_c<1>(_attr(ctx))));
 };
 
-const auto expr_def = product[assign_val]
-                      >> *(x3::char_("+-")
-                           >> expect(product, "an operand", ""))[fold_binary];
+const auto expr_def = chain(product[assign_val]
+                            >> *(x3::char_("+-") >> expect(product, "an operand", ""))[fold_binary]);
 
-const auto product_def = unary[assign_val]
-                         >> *(x3::char_("*/%")
-                              >> expect(unary, "an operand", ""))[fold_binary];
+const auto product_def = chain(unary[assign_val]
+                               >> *(x3::char_("*/%") >> expect(unary, "an operand", ""))[fold_binary]);
 
 constexpr auto negate = [](auto& ctx) {
     Expr operand = std::move(_attr(ctx));
@@ -200,7 +203,7 @@ const auto unary_def = spanned((lit('-') >> guarded(expect(unary, "an operand", 
 
 const auto power_def =
     spanned(primary[assign_val]
-            >> -(lit('^') >> expect(unary, "an operand", ""))[([](auto& ctx) {
+            >> -(lit('^') >> guarded(expect(unary, "an operand", "")))[([](auto& ctx) {
                    _val(ctx) = binary(Expr::Kind::power, std::move(_val(ctx)), std::move(_attr(ctx)));
                })]);
 

@@ -79,6 +79,8 @@ public:
     [[nodiscard]] const char* function_block_sync(const char* it) const noexcept;
 
     std::uint32_t depth = 0;     ///< current parenthesis nesting
+    std::uint32_t chain_operators = 0; ///< binary operators in the current expression chain
+    static constexpr std::uint32_t max_chain_operators = 500;
     std::string rule_label;      ///< label of the rule being parsed, for "in rule 3"
     bool in_rule = false;
 

@@ -92,6 +92,11 @@ void ParserState::report_expected(const char* where, const std::string& which) {
                "parentheses nested deeper than " + std::to_string(options_.max_nesting_depth) + " levels");
         return;
     }
+    if (which == "\x01chain") {
+        report(DiagId::nesting_too_deep, at,
+               "expression has more than " + std::to_string(max_chain_operators) + " operators in a row");
+        return;
+    }
     const std::size_t sep = which.find('\x1f');
     const std::string what = which.substr(0, sep);
     const std::string noun = sep == std::string::npos ? std::string() : which.substr(sep + 1);

@@ -40,6 +40,7 @@ inline const char* scan_word(const char* it, const char* last) noexcept {
 /// `noun` may be "" ("after 'x'"), a noun ("after term name 'x'"), "@rule" ("in rule 3") or
 /// "@rule_after" ("after 'x' in rule 3"); the handler formats it (see ParserState::expected()).
 inline constexpr char nesting_marker[] = "\x01nesting";
+inline constexpr char chain_marker[] = "\x01chain";
 inline constexpr char field_separator = '\x1f';
 
 // ---------------------------------------------------------------------------------------------
@@ -491,6 +492,36 @@ template <typename P>
 constexpr auto guarded(const P& p) {
     using subject = std::decay_t<decltype(x3::as_parser(p))>;
     return guarded_parser<subject>(x3::as_parser(p));
+}
+
+/// Gives each operator chain of an expression its own operator count (restored on exit), so
+/// that `1+1+...` cannot build a tree deeper than ParserState::max_chain_operators.
+template <typename Subject>
+struct chain_parser : x3::unary_parser<Subject, chain_parser<Subject>> {
+    using base_type = x3::unary_parser<Subject, chain_parser<Subject>>;
+    static bool const is_pass_through_unary = true;
+
+    constexpr explicit chain_parser(const Subject& subject) : base_type(subject) {}
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
+        ParserState& state = state_of(context);
+        struct Saved {
+            ParserState& s;
+            std::uint32_t count;
+            explicit Saved(ParserState& st) : s(st), count(st.chain_operators) { s.chain_operators = 0; }
+            ~Saved() { s.chain_operators = count; }
+            Saved(const Saved&) = delete;
+            Saved& operator=(const Saved&) = delete;
+        } saved(state);
+        return this->subject.parse(first, last, context, rcontext, attr);
+    }
+};
+
+template <typename P>
+constexpr auto chain(const P& p) {
+    using subject = std::decay_t<decltype(x3::as_parser(p))>;
+    return chain_parser<subject>(x3::as_parser(p));
 }
 
 /// Sets the enclosing rule's attribute `.span` to what its body matched (X3 gives on_success no

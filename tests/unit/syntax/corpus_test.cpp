@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace fuzzy::syntax::test {
@@ -33,6 +34,21 @@ Parsed parse_path(const fs::path& path) {
     return p;
 }
 
+/// Files jFuzzyLogic itself only loads through ANTLR's error recovery (fuzzy-anchors.md §2.4).
+/// We accept all three; the only one that earns a diagnostic is the `=` for `:=`.
+struct Lenient {
+    const char* path;
+    const char* reason;
+    std::optional<DiagId> warning;
+    std::uint32_t line, column;
+};
+
+const Lenient lenient_files[] = {
+    {"tests/junit_functions.fcl", "`DEFAULT = 0` without ':'", DiagId::equals_assignment, 26, 10},
+    {"fcl/s2.fcl", "starts with a UTF-8 byte-order mark", std::nullopt, 0, 0},
+    {"fcl/cinthia.fcl", "an unnamed RULEBLOCK", std::nullopt, 0, 0},
+};
+
 void expect_corpus_parses(const std::string& dialect, std::size_t expected_count) {
     const fs::path root = fs::path(FUZZY_SHARED_DIR) / "corpus" / dialect;
     const std::vector<fs::path> files = corpus_files(root);
@@ -50,6 +66,29 @@ void expect_corpus_parses(const std::string& dialect, std::size_t expected_count
 TEST(Corpus, FuzzyliteFilesParse) { expect_corpus_parses("fuzzylite", 39); }
 
 TEST(Corpus, JFuzzyLogicFilesParse) { expect_corpus_parses("jfuzzylogic", 64); }
+
+TEST(Corpus, FilesJFuzzyLogicOnlyRecovers) {
+    const fs::path root = fs::path(FUZZY_SHARED_DIR) / "corpus" / "jfuzzylogic";
+    if (!fs::is_directory(root)) GTEST_SKIP() << "corpus not found under " << root;
+    for (const Lenient& file : lenient_files) {
+        const Parsed p = parse_path(root / file.path);
+        ASSERT_TRUE(p.document) << file.path << " (" << file.reason << ")\n" << p.dump();
+        if (file.warning) {
+            EXPECT_TRUE(p.has(*file.warning, file.line, file.column)) << file.path << "\n" << p.dump();
+            EXPECT_EQ(p.diagnostics.warning_count(), 1u) << file.path << "\n" << p.dump();
+        } else {
+            EXPECT_TRUE(p.diagnostics.empty()) << file.path << "\n" << p.dump();
+        }
+    }
+}
+
+TEST(Corpus, FuzzyliteHedgesAndAny) {
+    const fs::path path = fs::path(FUZZY_SHARED_DIR) / "corpus" / "fuzzylite" / "takagi-sugeno" / "approximation.fcl";
+    if (!fs::exists(path)) GTEST_SKIP() << "corpus not found: " << path;
+    const Parsed p = parse_path(path);
+    ASSERT_TRUE(p.document) << p.dump();
+    EXPECT_TRUE(p.diagnostics.empty()) << p.dump();
+}
 
 } // namespace
 } // namespace fuzzy::syntax::test

@@ -156,6 +156,19 @@ TEST(Errors, DeepNestingIsRefusedNotOverflowed) {
     EXPECT_EQ(c.count(DiagId::nesting_too_deep), 1u) << c.dump();
 }
 
+TEST(Errors, LongAndRightNestedExpressionsAreRefused) {
+    std::string chain = "1";
+    for (int i = 0; i < 5000; ++i) chain += "+1";
+    const Parsed a = parse_text(in_block("FUZZIFY x\n TERM t := FUNCTION " + chain + ";\nEND_FUZZIFY"));
+    EXPECT_FALSE(a.document);
+    EXPECT_EQ(a.count(DiagId::nesting_too_deep), 1u) << a.dump();
+    std::string power = "2";
+    for (int i = 0; i < 100000; ++i) power += "^2";
+    const Parsed b = parse_text(in_block("FUZZIFY x\n TERM t := " + power + ";\nEND_FUZZIFY"));
+    EXPECT_FALSE(b.document);
+    EXPECT_EQ(b.count(DiagId::nesting_too_deep), 1u) << b.dump();
+}
+
 TEST(Errors, NestingWithinTheLimitIsFine) {
     const std::string open(30, '('), close(30, ')');
     const Parsed p = parse_text(in_block("RULEBLOCK r\n RULE 1 : IF " + open + "a IS b" + close + " THEN c IS d;\nEND_RULEBLOCK"));
