@@ -1,0 +1,445 @@
+// SPDX-License-Identifier: MIT
+#include "semantic/lint.hpp"
+
+#include "semantic/intervals.hpp"
+#include "semantic/names.hpp"
+#include "semantic/terms.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace fuzzy::semantic::detail {
+namespace {
+
+using model::ConditionNode;
+
+/// The region where a rule antecedent can be > 0: a union of boxes, each a set per variable
+/// (a variable missing from a box is unconstrained). nullopt = unknown (treated as everywhere).
+using Box = std::map<std::uint32_t, IntervalSet>;
+using Region = std::optional<std::vector<Box>>;
+
+constexpr std::size_t max_boxes = 512;
+
+class Analysis {
+public:
+    Analysis(Context& cx, const EngineState& st) : cx_(cx), st_(st) {
+        for (const auto& v : st.engine.variables) {
+            ranges_.push_back(IntervalSet::of({v.range_low, v.range_high, std::isfinite(v.range_low),
+                                               std::isfinite(v.range_high)}));
+            std::vector<TermSets> sets;
+            for (const auto& t : v.terms) sets.push_back(term_sets(t));
+            terms_.push_back(std::move(sets));
+        }
+    }
+
+    void run() {
+        const auto& e = st_.engine;
+        lint_names();
+        lint_usage();
+        lint_operators();
+        lint_ranges();
+        lint_coverage();
+        for (std::size_t b = 0; b < e.blocks.size(); ++b) {
+            lint_duplicates(b);
+            lint_dead_rules(b);
+            lint_no_rule_fires(b);
+        }
+    }
+
+private:
+    Context& cx_;
+    const EngineState& st_;
+    std::vector<IntervalSet> ranges_;
+    std::vector<std::vector<TermSets>> terms_;
+    std::vector<IntervalSet> gaps_ = std::vector<IntervalSet>(st_.engine.variables.size());
+
+    [[nodiscard]] const model::Variable& var(std::uint32_t i) const { return st_.engine.variables[i]; }
+
+    // --- names and usage ---------------------------------------------------------------------
+
+    void lint_names() {
+        const auto& vars = st_.engine.variables;
+        auto same_but_case = [](const std::string& a, const std::string& b) { return a != b && iequals(a, b); };
+        for (std::size_t i = 0; i < vars.size(); ++i) {
+            for (std::size_t j = 0; j < i; ++j) {
+                if (!same_but_case(vars[i].name, vars[j].name)) continue;
+                Diagnostic d = make_diagnostic(DiagId::case_only_difference, vars[i].name_span,
+                                               fmt::format("variables '{}' and '{}' differ only in case",
+                                                           vars[i].name, vars[j].name));
+                d.notes.push_back({vars[j].name_span, fmt::format("'{}' is declared here", vars[j].name)});
+                cx_.lint(std::move(d));
+            }
+            const auto& terms = vars[i].terms;
+            for (std::size_t a = 0; a < terms.size(); ++a) {
+                for (std::size_t b = 0; b < a; ++b) {
+                    if (!same_but_case(terms[a].name, terms[b].name)) continue;
+                    Diagnostic d = make_diagnostic(DiagId::case_only_difference, terms[a].name_span,
+                                                   fmt::format("terms '{}' and '{}' of '{}' differ only in case",
+                                                               terms[a].name, terms[b].name, vars[i].name));
+                    d.notes.push_back({terms[b].name_span, fmt::format("'{}' is defined here", terms[b].name)});
+                    cx_.lint(std::move(d));
+                }
+            }
+        }
+    }
+
+    void lint_usage() {
+        const auto& vars = st_.engine.variables;
+        for (std::size_t i = 0; i < vars.size(); ++i) {
+            const auto& v = vars[i];
+            const auto& info = st_.info[i];
+            const bool is_input = v.kind == model::VariableKind::input;
+            if (is_input && !info.used_in_rules) {
+                cx_.lint(make_diagnostic(DiagId::unused_variable, v.name_span,
+                                         fmt::format("input '{}' is not used by any rule", v.name)));
+                continue;
+            }
+            if (!is_input && !info.assigned && info.defuzzify) {
+                cx_.lint(make_diagnostic(DiagId::unassigned_output, v.name_span,
+                                         fmt::format("no rule assigns output '{}'", v.name)));
+                continue;
+            }
+            for (std::size_t t = 0; t < v.terms.size() && t < info.term_used.size(); ++t) {
+                if (info.term_used[t]) continue;
+                cx_.lint(make_diagnostic(DiagId::unused_term, v.terms[t].name_span,
+                                         fmt::format("term '{}' of '{}' is not used by any rule", v.terms[t].name,
+                                                     v.name)));
+            }
+        }
+    }
+
+    void lint_operators() {
+        const auto& e = st_.engine;
+        for (std::size_t b = 0; b < e.blocks.size(); ++b) {
+            const auto& block = e.blocks[b];
+            const auto& given = st_.block_settings[b];
+            if (cx_.dialect() != model::Dialect::jfuzzylogic && given.and_given && given.or_given &&
+                dual_of(block.conjunction) != block.disjunction) {
+                Diagnostic d = make_diagnostic(
+                    DiagId::non_dual_operators, given.or_span,
+                    fmt::format("OR : {} is not the De Morgan dual of AND : {}{}", name_of(block.disjunction),
+                                name_of(block.conjunction),
+                                dual_of(block.conjunction)
+                                    ? fmt::format(" (its dual is {})", name_of(*dual_of(block.conjunction)))
+                                    : std::string()));
+                d.notes.push_back({given.and_span, "AND is set here"});
+                cx_.lint(std::move(d));
+            }
+            // ACCU given both in DEFUZZIFY and in a rule block that writes the output: the
+            // variable's wins.
+            if (!given.accu_given) continue;
+            std::vector<bool> reported(e.variables.size(), false);
+            for (const auto& r : block.rules) {
+                for (const auto& c : r.consequents) {
+                    if (c.variable == model::VariableId::none || reported[index(c.variable)]) continue;
+                    const auto& v = e.variable(c.variable);
+                    if (!v.accumulation || *v.accumulation == block.accumulation) continue;
+                    reported[index(c.variable)] = true;
+                    Diagnostic d = make_diagnostic(
+                        DiagId::conflicting_accumulation, st_.info[index(c.variable)].accumulation_span,
+                        fmt::format("ACCU : {} of '{}' overrides the rule block's ACCU : {}",
+                                    name_of(*v.accumulation), v.name, name_of(block.accumulation)));
+                    d.notes.push_back({given.accu_span, "the rule block's ACCU is here"});
+                    cx_.report(std::move(d));
+                }
+            }
+        }
+    }
+
+    void lint_ranges() {
+        const auto& vars = st_.engine.variables;
+        for (std::size_t i = 0; i < vars.size(); ++i) {
+            const auto& v = vars[i];
+            if (!v.range_given) continue;
+            for (const auto& t : v.terms) {
+                // Crisp output values (Takagi-Sugeno) have no membership support to compare.
+                if (std::holds_alternative<model::Linear>(t.shape) || std::holds_alternative<model::Function>(t.shape) ||
+                    std::holds_alternative<model::Constant>(t.shape))
+                    continue;
+                const auto u = term_universe(t);
+                const IntervalSet support = terms_[i][&t - v.terms.data()].support;
+                if (!support.intersect(ranges_[i]).empty() || !u) continue;
+                cx_.lint(make_diagnostic(DiagId::term_outside_range, t.span,
+                                         fmt::format("term '{}' lies outside the range [{}, {}] of '{}'", t.name,
+                                                     number_text(v.range_low), number_text(v.range_high), v.name)));
+            }
+        }
+    }
+
+    void lint_coverage() {
+        const auto& vars = st_.engine.variables;
+        for (std::size_t i = 0; i < vars.size(); ++i) {
+            const auto& v = vars[i];
+            if (v.kind != model::VariableKind::input || !v.range_given || v.terms.empty()) continue;
+            if (!std::isfinite(v.range_low) || !std::isfinite(v.range_high) || v.range_low >= v.range_high) continue;
+            IntervalSet covered;
+            for (const auto& s : terms_[i]) covered = covered.unite(s.support);
+            const IntervalSet gaps = covered.complement().intersect(ranges_[i]);
+            for (const Interval& g : gaps.parts()) {
+                if (!(g.hi > g.lo)) continue; // a single point between touching feet
+                gaps_[i].add(g);
+                const SourceSpan at = st_.info[i].header_span.is_valid() ? st_.info[i].header_span : v.name_span;
+                cx_.lint(make_diagnostic(DiagId::coverage_gap, at,
+                                         fmt::format("'{}' in [{}, {}] has membership 0 in every term", v.name,
+                                                     number_text(g.lo), number_text(g.hi))));
+            }
+        }
+    }
+
+    // --- rules ---------------------------------------------------------------------------------
+
+    /// A canonical text of the subtree at `i`, to compare antecedents.
+    std::string key(const model::Rule& r, std::uint32_t i) const {
+        const ConditionNode& n = r.nodes[i];
+        std::string hedges;
+        for (auto h : n.hedges) hedges += fmt::format("{}.", static_cast<int>(h));
+        switch (n.kind) {
+        case ConditionNode::Kind::proposition:
+            return fmt::format("p{}:{}:{}", index(n.variable), index(n.term), hedges);
+        case ConditionNode::Kind::degree: return fmt::format("d{}:{}", index(n.variable), hedges);
+        case ConditionNode::Kind::negation: return "!(" + key(r, n.a) + ")";
+        case ConditionNode::Kind::conjunction: return "&(" + key(r, n.a) + "," + key(r, n.b) + ")";
+        case ConditionNode::Kind::disjunction: return "|(" + key(r, n.a) + "," + key(r, n.b) + ")";
+        }
+        return "?";
+    }
+
+    static std::string rule_name(const model::Rule& r) {
+        return r.label.empty() ? std::string("this rule") : fmt::format("rule '{}'", r.label);
+    }
+
+    void lint_duplicates(std::size_t b) {
+        const auto& rules = st_.engine.blocks[b].rules;
+        std::map<std::string, std::vector<std::size_t>> by_antecedent;
+        for (std::size_t i = 0; i < rules.size(); ++i) {
+            if (rules[i].nodes.empty()) continue;
+            const std::string k = key(rules[i], static_cast<std::uint32_t>(rules[i].nodes.size() - 1));
+            auto& earlier = by_antecedent[k];
+            for (std::size_t j : earlier) {
+                const auto& a = rules[j];
+                const auto& r = rules[i];
+                auto same = [](const model::Consequent& x, const model::Consequent& y) {
+                    return x.variable == y.variable && x.term == y.term && x.hedges == y.hedges &&
+                           x.weight == y.weight && x.weight_variable == y.weight_variable;
+                };
+                const bool duplicate = a.consequents.size() == r.consequents.size() &&
+                                       std::is_permutation(a.consequents.begin(), a.consequents.end(),
+                                                           r.consequents.begin(), same) &&
+                                       a.weight == r.weight && a.weight_variable == r.weight_variable;
+                if (duplicate) {
+                    Diagnostic d = make_diagnostic(DiagId::duplicate_rule, r.span,
+                                                   fmt::format("{} repeats {}", rule_name(r), rule_name(a)));
+                    d.notes.push_back({a.span, "the same rule is here"});
+                    cx_.lint(std::move(d));
+                    break;
+                }
+                bool conflict = false;
+                std::string what;
+                if (a.weight == r.weight && a.weight_variable == r.weight_variable) {
+                    for (const auto& x : r.consequents) {
+                        for (const auto& y : a.consequents) {
+                            if (x.variable == y.variable && x.term != y.term && x.weight == y.weight &&
+                                x.variable != model::VariableId::none && x.term != model::TermId::none &&
+                                y.term != model::TermId::none) {
+                                const auto& v = st_.engine.variable(x.variable);
+                                what = fmt::format("'{}' is '{}' here but '{}' there", v.name,
+                                                   v.terms[index(x.term)].name, v.terms[index(y.term)].name);
+                                conflict = true;
+                            }
+                        }
+                    }
+                }
+                if (conflict) {
+                    Diagnostic d = make_diagnostic(DiagId::conflicting_rules, r.span,
+                                                   fmt::format("{} has the same condition as {}, but {}",
+                                                               rule_name(r), rule_name(a), what));
+                    d.notes.push_back({a.span, "the other rule is here"});
+                    cx_.lint(std::move(d));
+                    break;
+                }
+            }
+            earlier.push_back(i);
+        }
+    }
+
+    /// Where the subtree at `i` can be > 0 (over-approximated).
+    Region region(const model::Rule& r, std::uint32_t i) const {
+        const ConditionNode& n = r.nodes[i];
+        switch (n.kind) {
+        case ConditionNode::Kind::proposition: {
+            if (n.variable == model::VariableId::none || n.term == model::TermId::none) return std::nullopt;
+            const TermSets s = apply_hedges(terms_[index(n.variable)][index(n.term)], n.hedges);
+            return std::vector<Box>{Box{{index(n.variable), s.support.intersect(ranges_[index(n.variable)])}}};
+        }
+        case ConditionNode::Kind::negation: {
+            const ConditionNode& c = r.nodes[n.a];
+            if (c.kind != ConditionNode::Kind::proposition || c.term == model::TermId::none) return std::nullopt;
+            const TermSets s = apply_hedges(terms_[index(c.variable)][index(c.term)], c.hedges);
+            return std::vector<Box>{Box{{index(c.variable), s.core.complement().intersect(ranges_[index(c.variable)])}}};
+        }
+        case ConditionNode::Kind::conjunction: {
+            Region a = region(r, n.a), b = region(r, n.b);
+            if (!a) return b;
+            if (!b) return a;
+            std::vector<Box> out;
+            for (const Box& x : *a) {
+                for (const Box& y : *b) {
+                    Box z = x;
+                    bool empty = false;
+                    for (const auto& [v, set] : y) {
+                        auto it = z.find(v);
+                        if (it == z.end()) z.emplace(v, set);
+                        else it->second = it->second.intersect(set);
+                        if (z[v].empty()) empty = true;
+                    }
+                    if (!empty) out.push_back(std::move(z));
+                    if (out.size() > max_boxes) return std::nullopt;
+                }
+            }
+            return out;
+        }
+        case ConditionNode::Kind::disjunction: {
+            Region a = region(r, n.a), b = region(r, n.b);
+            if (!a || !b) return std::nullopt;
+            a->insert(a->end(), b->begin(), b->end());
+            if (a->size() > max_boxes) return std::nullopt;
+            return a;
+        }
+        case ConditionNode::Kind::degree: return std::nullopt;
+        }
+        return std::nullopt;
+    }
+
+    static bool box_empty(const Box& b) {
+        return std::any_of(b.begin(), b.end(), [](const auto& kv) { return kv.second.empty(); });
+    }
+
+    Region rule_region(const model::Rule& r) const {
+        if (r.nodes.empty()) return std::nullopt;
+        Region g = region(r, static_cast<std::uint32_t>(r.nodes.size() - 1));
+        if (!g) return g;
+        std::vector<Box> out;
+        for (auto& b : *g)
+            if (!box_empty(b)) out.push_back(std::move(b));
+        return out;
+    }
+
+    void lint_dead_rules(std::size_t b) {
+        for (const auto& r : st_.engine.blocks[b].rules) {
+            const Region g = rule_region(r);
+            if (!g || !g->empty()) continue;
+            cx_.lint(make_diagnostic(DiagId::dead_rule, r.span,
+                                     fmt::format("{} never fires: its condition is 0 everywhere in the ranges of "
+                                                 "its variables",
+                                                 r.label.empty() ? std::string("this rule")
+                                                                 : fmt::format("rule '{}'", r.label))));
+        }
+    }
+
+    void lint_no_rule_fires(std::size_t b) {
+        const auto& block = st_.engine.blocks[b];
+        if (!block.enabled || block.rules.empty()) return;
+        std::vector<Box> boxes;
+        for (const auto& r : block.rules) {
+            Region g = rule_region(r);
+            if (!g) return; // some rule may fire anywhere
+            if (r.weight == 0.0 && r.weight_variable == model::VariableId::none) continue;
+            boxes.insert(boxes.end(), g->begin(), g->end());
+        }
+        std::vector<std::uint32_t> dims;
+        for (const Box& x : boxes)
+            for (const auto& kv : x)
+                if (std::find(dims.begin(), dims.end(), kv.first) == dims.end()) dims.push_back(kv.first);
+        std::sort(dims.begin(), dims.end());
+        if (dims.empty() || dims.size() > 6) return;
+        // Elementary open cells between every breakpoint of every box, per dimension.
+        std::vector<std::vector<double>> cuts(dims.size());
+        std::size_t cells = 1;
+        for (std::size_t k = 0; k < dims.size(); ++k) {
+            const auto& v = var(dims[k]);
+            if (!std::isfinite(v.range_low) || !std::isfinite(v.range_high) || !(v.range_low < v.range_high)) return;
+            auto& c = cuts[k];
+            c = {v.range_low, v.range_high};
+            for (const Box& x : boxes) {
+                auto it = x.find(dims[k]);
+                if (it == x.end()) continue;
+                for (const Interval& i : it->second.parts()) {
+                    if (i.lo > v.range_low && i.lo < v.range_high) c.push_back(i.lo);
+                    if (i.hi > v.range_low && i.hi < v.range_high) c.push_back(i.hi);
+                }
+            }
+            std::sort(c.begin(), c.end());
+            c.erase(std::unique(c.begin(), c.end()), c.end());
+            cells *= c.size() - 1;
+            if (cells > 200000) return;
+        }
+        std::vector<std::size_t> at(dims.size(), 0);
+        auto mid = [&](std::size_t k, std::size_t j) { return 0.5 * (cuts[k][j] + cuts[k][j + 1]); };
+        auto covered = [&](const std::vector<std::size_t>& cell) {
+            for (const Box& x : boxes) {
+                bool inside = true;
+                for (const auto& [v, set] : x) {
+                    const std::size_t k = static_cast<std::size_t>(
+                        std::find(dims.begin(), dims.end(), v) - dims.begin());
+                    if (!set.contains(mid(k, cell[k]))) {
+                        inside = false;
+                        break;
+                    }
+                }
+                if (inside) return true;
+            }
+            return false;
+        };
+        auto in_gap = [&](const std::vector<std::size_t>& cell) {
+            for (std::size_t k = 0; k < dims.size(); ++k)
+                if (gaps_[dims[k]].contains(mid(k, cell[k]))) return true;
+            return false;
+        };
+        std::optional<std::vector<std::size_t>> first;
+        std::size_t uncovered = 0;
+        for (std::size_t n = 0; n < cells; ++n) {
+            std::size_t rest = n;
+            for (std::size_t k = dims.size(); k-- > 0;) {
+                at[k] = rest % (cuts[k].size() - 1);
+                rest /= cuts[k].size() - 1;
+            }
+            if (covered(at) || in_gap(at)) continue;
+            ++uncovered;
+            if (!first) first = at;
+        }
+        if (!first) return;
+        // Grow the first empty cell along the last dimension while its neighbours are empty too.
+        std::vector<std::size_t> end = *first;
+        const std::size_t last = dims.size() - 1;
+        while (end[last] + 2 < cuts[last].size()) {
+            std::vector<std::size_t> next = end;
+            ++next[last];
+            if (covered(next) || in_gap(next)) break;
+            end = next;
+            --uncovered;
+        }
+        std::string where;
+        for (std::size_t k = 0; k < dims.size(); ++k) {
+            if (k) where += " and ";
+            where += fmt::format("{} in [{}, {}]", var(dims[k]).name, number_text(cuts[k][(*first)[k]]),
+                                 number_text(cuts[k][end[k] + 1]));
+        }
+        const syntax::RuleBlock* syn = st_.rule_blocks[b];
+        const SourceSpan span = syn && syn->name ? syn->name->span : block.span;
+        const std::string name = block.name.empty() ? std::string("the rule block") : "rule block '" + block.name + "'";
+        cx_.lint(make_diagnostic(DiagId::no_rule_fires, span,
+                                 fmt::format("no rule of {} fires when {}{}", name, where,
+                                             uncovered > 1 ? std::string(", and elsewhere too") : std::string())));
+    }
+};
+
+} // namespace
+
+void lint_engine(Context& context, const EngineState& state) {
+    Analysis(context, state).run();
+}
+
+} // namespace fuzzy::semantic::detail

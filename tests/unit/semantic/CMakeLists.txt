@@ -1,0 +1,3 @@
+fuzzy_add_test(semantic_check_test SOURCES check_test.cpp)
+fuzzy_add_test(semantic_lint_test SOURCES lint_test.cpp)
+fuzzy_add_test(semantic_intervals_test SOURCES intervals_test.cpp)
