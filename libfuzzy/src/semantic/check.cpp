@@ -181,8 +181,14 @@ private:
             Diagnostic d = make_diagnostic(DiagId::duplicate_term, decl.name.span,
                                            fmt::format("term '{}' of '{}' is defined twice", decl.name.text, v.name));
             d.notes.push_back({v.terms[index(*t)].name_span, "first defined here"});
+            // fuzzylite keeps both and its rules find the first (its MATLAB exports do this).
+            const bool keep = cx_.dialect() == model::Dialect::fuzzylite;
+            if (keep) {
+                d.severity = Severity::warning;
+                d.message += "; rules use the first";
+            }
             cx_.report(std::move(d));
-            return;
+            if (!keep) return;
         }
         if (v.terms.size() >= cx_.options().max_terms_per_variable) {
             if (v.terms.size() == cx_.options().max_terms_per_variable) {
@@ -332,8 +338,14 @@ private:
             if (v.kind != model::VariableKind::output) continue;
             if (!info.defuzzify) {
                 if (info.header_span.is_valid()) continue; // a duplicate or misplaced block was reported
-                cx_.error(DiagId::missing_defuzzify, v.name_span,
-                          fmt::format("output '{}' has no DEFUZZIFY block", v.name));
+                // An output nothing assigns (jFuzzyLogic's demo files have them) only warns.
+                Diagnostic d = make_diagnostic(DiagId::missing_defuzzify, v.name_span,
+                                               fmt::format("output '{}' has no DEFUZZIFY block", v.name));
+                if (!info.assigned) {
+                    d.severity = Severity::warning;
+                    d.message += " and no rule assigns it";
+                }
+                cx_.report(std::move(d));
                 continue;
             }
             check_output_kind(v, info);

@@ -88,6 +88,16 @@ struct RuleBuilder {
         n.variable = variable(p.variable);
         if (n.variable != model::VariableId::none) {
             st.info[index(n.variable)].used_in_rules = true;
+            const model::Variable& v = st.engine.variable(n.variable);
+            if (p.term && iequals(p.term->text, "any") && p.hedges.empty() && !find_term(v, p.term->text) &&
+                !v.terms.empty()) {
+                // fuzzylite's `x is any`: the hedge alone, 1 whatever x is; any term of x carries it.
+                n.kind = ConditionNode::Kind::proposition;
+                n.term = model::TermId{0};
+                n.hedges = hedges({}, p.is_not);
+                n.hedges.push_back(model::Hedge::any);
+                return push(std::move(n));
+            }
             if (p.term) {
                 n.kind = ConditionNode::Kind::proposition;
                 n.term = term(n.variable, *p.term);

@@ -1,3 +1,4 @@
 fuzzy_add_test(semantic_check_test SOURCES check_test.cpp)
 fuzzy_add_test(semantic_lint_test SOURCES lint_test.cpp)
 fuzzy_add_test(semantic_intervals_test SOURCES intervals_test.cpp)
+fuzzy_add_test(semantic_corpus_test SOURCES corpus_check_test.cpp)
