@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -113,7 +115,9 @@ Outcome run(const std::string& file, bool sampled, double relative_tolerance,
         for (std::size_t o = 0; o < out.size(); ++o) {
             const auto& var = engine.variable(engine.outputs[o]);
             if (!which(var)) continue;
-            const double range = std::isfinite(var.range_high - var.range_low) ? var.range_high - var.range_low : 1.0;
+            // Tolerances are relative to the output's range (at least 1: some MATLAB exports give (0 .. 0)).
+            const double span = var.range_high - var.range_low;
+            const double range = std::isfinite(span) && span > 1.0 ? span : 1.0;
             const double expected = data.rows[r][output_column[o]];
             ++outcome.compared;
             const double error = std::isfinite(expected) && std::isfinite(out[o]) ? std::abs(expected - out[o]) / range : 0.0;

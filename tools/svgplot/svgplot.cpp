@@ -116,7 +116,7 @@ void axes(std::string& svg, const Frame& f, const std::string& x_label, const st
     svg += fmt::format(R"(<text x="{:.1f}" y="{:.1f}" font-size="12" text-anchor="middle">{}</text>)"
                        "\n",
                        f.left + f.width / 2, f.top + f.height + 34, escape(x_label));
-    svg += fmt::format(R"(<text x="{0:.1f}" y="{1:.1f}" font-size="12" text-anchor="middle" transform="rotate(-90 {0:.1f} {1:.1f})">{2}</text>)"
+    svg += fmt::format(R"svg(<text x="{0:.1f}" y="{1:.1f}" font-size="12" text-anchor="middle" transform="rotate(-90 {0:.1f} {1:.1f})">{2}</text>)svg"
                        "\n",
                        f.left - 46, f.top + f.height / 2, escape(y_label));
 }
@@ -170,7 +170,7 @@ std::string render(const std::vector<Panel>& panels, int width, int panel_height
                            "\n",
                            f.left, f.top - 10, escape(panel.title));
         axes(svg, f, panel.x_label, panel.y_label);
-        svg += fmt::format(R"(<clipPath id="clip{0}"><rect x="{1:.1f}" y="{2:.1f}" width="{3:.1f}" height="{4:.1f}"/></clipPath><g clip-path="url(#clip{0})">)"
+        svg += fmt::format(R"svg(<clipPath id="clip{0}"><rect x="{1:.1f}" y="{2:.1f}" width="{3:.1f}" height="{4:.1f}"/></clipPath><g clip-path="url(#clip{0})">)svg"
                            "\n",
                            p, f.left, f.top, f.width, f.height);
         std::size_t legend_row = 0;

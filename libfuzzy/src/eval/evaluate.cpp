@@ -163,12 +163,18 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
             double fired = degree * rule.weight;
             if (rule.weight_variable != no_index) fired *= std::clamp(w.values[rule.weight_variable], 0.0, 1.0);
             if (!(fired > threshold)) continue;
+            // fuzzylite applies each conclusion's hedges to the rule's running degree, so they carry
+            // over to the conclusions after it (its corpus datasets depend on it); the other
+            // dialects hedge each conclusion alone.
+            double running = fired;
             for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
                 const auto& cons = d.consequents[c];
-                double level = fired * cons.weight;
-                if (cons.weight_variable != no_index) level *= std::clamp(w.values[cons.weight_variable], 0.0, 1.0);
+                double hedged = d.fuzzylite_thresholds ? running : fired;
                 for (std::uint32_t h = cons.hedge_end; h > cons.hedge_begin; --h)
-                    level = eval::hedge(d.hedges[h - 1], level);
+                    hedged = eval::hedge(d.hedges[h - 1], hedged);
+                running = hedged;
+                double level = hedged * cons.weight;
+                if (cons.weight_variable != no_index) level *= std::clamp(w.values[cons.weight_variable], 0.0, 1.0);
                 const auto& out = d.outputs[cons.output];
                 const auto slot = out.activated_begin + w.activated_count[cons.output]++;
                 w.activated_term[slot] = cons.term;
