@@ -88,17 +88,17 @@ std::size_t kinks(const model::Membership& m, double low, double high, double* o
             else if constexpr (std::is_same_v<T, model::Gaussian>) {
                 const double sd = std::abs(s.sd);
                 put(s.mean);
-                for (double k : {2.0, 4.0, gauss_cut}) { put(s.mean - k * sd); put(s.mean + k * sd); }
+                for (double k : {2.0, gauss_cut}) { put(s.mean - k * sd); put(s.mean + k * sd); }
             } else if constexpr (std::is_same_v<T, model::GaussianProduct> || std::is_same_v<T, model::Gauss2>) {
                 put(s.mean_a); put(s.mean_b);
-                for (double k : {2.0, 4.0, gauss_cut}) {
+                for (double k : {2.0, gauss_cut}) {
                     put(s.mean_a - k * std::abs(s.sd_a));
                     put(s.mean_b + k * std::abs(s.sd_b));
                 }
             } else if constexpr (std::is_same_v<T, model::Bell>) {
                 const double w = std::abs(s.width);
                 put(s.center);
-                for (double k : {0.5, 1.0, 2.0, 4.0}) { put(s.center - k * w); put(s.center + k * w); }
+                for (double k : {1.0, 4.0}) { put(s.center - k * w); put(s.center + k * w); }
             } else if constexpr (std::is_same_v<T, model::Cosine>) {
                 put(s.center); put(s.center - 0.5 * s.width); put(s.center + 0.5 * s.width);
                 put(s.center - 0.25 * s.width); put(s.center + 0.25 * s.width);
@@ -197,6 +197,13 @@ bool has_cut_tails(const model::Membership& m) noexcept {
            std::holds_alternative<model::Spike>(m) || std::holds_alternative<model::Sigmoid>(m);
 }
 
+/// Shapes monotonic between consecutive breakpoints of their own (their modes are breakpoints).
+bool monotonic_on_pieces(const model::Membership& m) noexcept {
+    if (const auto* g = std::get_if<model::GaussianProduct>(&m)) return g->mean_a <= g->mean_b;
+    return !std::holds_alternative<model::SigmoidDifference>(m) &&
+           !std::holds_alternative<model::SigmoidProduct>(m) && !std::holds_alternative<model::Function>(m);
+}
+
 // ---------------------------------------------------------------------------------------------
 // The aggregate and its switch functions.
 
@@ -225,6 +232,9 @@ struct Workspace {
     std::size_t n_active = 0;
     double* sig_l = nullptr;    // switch signs at the left/right end of an interval
     double* sig_r = nullptr;
+    double* f_l = nullptr;      // activated values at the two ends (for pruning under MAX)
+    double* f_r = nullptr;
+    double* kept = nullptr;     // the active terms that can reach the MAX envelope on a piece
 
     [[nodiscard]] const Activated& term(std::size_t j) const noexcept {
         return terms[static_cast<std::size_t>(active[j])];
@@ -247,7 +257,7 @@ struct Workspace {
 
     /// Writes the switch values at x into `sig` (switches_per_item per active term). A switch
     /// changes sign where the aggregate has a kink or a jump.
-    void switches(double x, double* sig) const noexcept {
+    void switches(double x, double* sig, double* f_out = nullptr) const noexcept {
         double g = 0.0;
         for (std::size_t j = 0; j < n_active; ++j) {
             const double d = term(j).degree;
@@ -261,6 +271,7 @@ struct Workspace {
             default: break;
             }
             const double f = t_norm(act, d, v);
+            if (f_out) f_out[j] = f;
             switch (acc) {
             case SNorm::maximum: s[2] = g - f; break;
             case SNorm::bounded_sum: case SNorm::normalized_sum: s[2] = g + f - 1.0; break;
@@ -332,27 +343,46 @@ struct Integrator {
 
     Moments gk15(double a, double b) const noexcept {
         const double c = 0.5 * (a + b), h = 0.5 * (b - a);
-        double kf = 0.0, km = 0.0, gf = 0.0, gm = 0.0;
-        const double f0 = ws->value(c);
-        kf = quadrature::kronrod_w[7] * f0;
-        km = kf * c;
-        gf = quadrature::gauss7_w[3] * f0;
-        gm = gf * c;
+        std::array<double, 15> fs{}, xs{};
+        xs[7] = c;
         for (std::size_t i = 0; i < 7; ++i) {
             const double dx = h * quadrature::kronrod_x[i];
-            const double x1 = c - dx, x2 = c + dx;
-            const double f1 = ws->value(x1), f2 = ws->value(x2);
-            kf += quadrature::kronrod_w[i] * (f1 + f2);
-            km += quadrature::kronrod_w[i] * (f1 * x1 + f2 * x2);
-            if (i % 2 == 1) {
-                gf += quadrature::gauss7_w[i / 2] * (f1 + f2);
-                gm += quadrature::gauss7_w[i / 2] * (f1 * x1 + f2 * x2);
+            xs[i] = c - dx;
+            xs[14 - i] = c + dx;
+        }
+        for (std::size_t i = 0; i < 15; ++i) fs[i] = ws->value(xs[i]);
+        const auto weight_k = [](std::size_t i) { return quadrature::kronrod_w[i < 8 ? i : 14 - i]; };
+        double kf = 0.0, km = 0.0, gf = 0.0, gm = 0.0;
+        for (std::size_t i = 0; i < 15; ++i) {
+            kf += weight_k(i) * fs[i];
+            km += weight_k(i) * fs[i] * xs[i];
+            const std::size_t k = i < 8 ? i : 14 - i;
+            if (k % 2 == 1 || k == 7) {
+                const double wg = quadrature::gauss7_w[k / 2];
+                gf += wg * fs[i];
+                gm += wg * fs[i] * xs[i];
             }
         }
+        // QUADPACK's estimate: |K15 − G7| scaled by the integrand's variation (resasc), which
+        // tracks the true error of K15 on smooth pieces far better than |K15 − G7| itself.
+        double asc_f = 0.0, asc_m = 0.0, abs_f = 0.0, abs_m = 0.0;
+        const double mf = 0.5 * kf, mm = 0.5 * km;
+        for (std::size_t i = 0; i < 15; ++i) {
+            asc_f += weight_k(i) * std::abs(fs[i] - mf);
+            asc_m += weight_k(i) * std::abs(fs[i] * xs[i] - mm);
+            abs_f += weight_k(i) * std::abs(fs[i]);
+            abs_m += weight_k(i) * std::abs(fs[i] * xs[i]);
+        }
+        const auto estimate = [h](double k, double g, double asc, double abs_sum) {
+            double err = std::abs(k - g) * h;
+            const double resasc = asc * h;
+            if (resasc != 0.0 && err != 0.0) err = resasc * std::min(1.0, std::pow(200.0 * err / resasc, 1.5));
+            return std::max(err, 50.0 * std::numeric_limits<double>::epsilon() * abs_sum * h);
+        };
         Moments r;
         r.area = kf * h;
         r.moment = km * h;
-        r.error = std::abs(kf - gf) * h + std::abs(km - gm) * h / moment_scale;
+        r.error = estimate(kf, gf, asc_f, abs_f) + estimate(km, gm, asc_m, abs_m) / moment_scale;
         return r;
     }
 
@@ -451,7 +481,8 @@ void max_events(const Workspace& ws, double a, double b, PieceKind kind, MaxTrac
         tracker.event(b, f2 + slope * (b - t2));
         return;
     }
-    // Sample, then refine the best interior sample by golden section.
+    // Sample; every interior local maximum is refined by golden section. All samples become
+    // events, so dips between maxima close a plateau.
     constexpr std::size_t samples = 17;
     std::array<double, samples> xs{}, ys{};
     for (std::size_t i = 0; i < samples; ++i) {
@@ -459,30 +490,39 @@ void max_events(const Workspace& ws, double a, double b, PieceKind kind, MaxTrac
         xs[i] = i == 0 ? a + da : (i + 1 == samples ? b - da : a + t * (b - a));
         ys[i] = ws.value(xs[i]);
     }
-    std::size_t best = 0, worst = 0;
-    for (std::size_t i = 1; i < samples; ++i) {
-        if (ys[i] > ys[best]) best = i;
-        if (ys[i] < ys[worst]) worst = i;
-    }
-    double xm = xs[best], ym = ys[best];
-    if (best > 0 && best + 1 < samples) {
-        double lo = xs[best - 1], hi = xs[best + 1];
-        const double r = 0.5 * (std::sqrt(5.0) - 1.0);
+    const double r = 0.5 * (std::sqrt(5.0) - 1.0);
+    const auto refine_peak = [&](double lo, double hi, double& xm, double& ym) {
         double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
         double y1 = ws.value(x1), y2 = ws.value(x2);
-        for (int it = 0; it < 80 && (hi - lo) > 1e-15 * std::max(std::abs(lo), std::abs(hi)); ++it) {
+        for (int it = 0; it < 100 && (hi - lo) > 1e-14 * std::max({std::abs(lo), std::abs(hi), 1e-300}); ++it) {
             if (y1 < y2) { lo = x1; x1 = x2; y1 = y2; x2 = lo + r * (hi - lo); y2 = ws.value(x2); }
             else { hi = x2; x2 = x1; y2 = y1; x1 = hi - r * (hi - lo); y1 = ws.value(x1); }
         }
-        if (std::max(y1, y2) >= ym) { xm = y1 >= y2 ? x1 : x2; ym = std::max(y1, y2); }
+        xm = y1 >= y2 ? x1 : x2;
+        ym = std::max(y1, y2);
+    };
+    for (std::size_t i = 0; i < samples; ++i) {
+        const double x_event = i == 0 ? a : (i + 1 == samples ? b : xs[i]);
+        const bool left_ok = i == 0 || ys[i] >= ys[i - 1];
+        const bool right_ok = i + 1 == samples || ys[i] >= ys[i + 1];
+        const bool strict = (i > 0 && ys[i] > ys[i - 1]) || (i + 1 < samples && ys[i] > ys[i + 1]);
+        if (!(left_ok && right_ok && strict)) {
+            tracker.event(x_event, ys[i]);
+            continue;
+        }
+        // A local maximum among the samples: the true one lies within a step of it (also next
+        // to an end, where the piece may stop just after the peak).
+        double xm = 0.0, ym = -inf;
+        refine_peak(i == 0 ? xs[0] : xs[i - 1], i + 1 == samples ? xs[i] : xs[i + 1], xm, ym);
+        if (i + 1 == samples) {
+            if (ym > ys[i]) tracker.event(xm, ym);
+            tracker.event(x_event, ys[i]);
+        } else {
+            if (i == 0) tracker.event(x_event, ys[i]);
+            if (ym >= ys[i]) tracker.event(xm, ym);
+            else if (i != 0) tracker.event(x_event, ys[i]);
+        }
     }
-    const double fa = ys.front(), fb = ys.back();
-    tracker.event(a, fa);
-    // A dip between two maximal ends must break the plateau.
-    if (worst > 0 && worst + 1 < samples && xs[worst] < xm) tracker.event(xs[worst], ys[worst]);
-    if (best > 0 && best + 1 < samples) tracker.event(xm, ym);
-    if (worst > 0 && worst + 1 < samples && xs[worst] > xm) tracker.event(xs[worst], ys[worst]);
-    tracker.event(b, fb);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -512,6 +552,25 @@ struct Sweep {
         }
     }
 
+    /// Under MAX, drops (in place, keeping the order) the active terms that stay below the
+    /// envelope on (a, b): each term is monotonic there, so its values at the ends bound it.
+    void prune_below_envelope(double a, double b) noexcept {
+        const double len = b - a;
+        ws.switches(a + len * 1e-12, ws.sig_l, ws.f_l);
+        ws.switches(b - len * 1e-12, ws.sig_r, ws.f_r);
+        double floor = -inf;
+        for (std::size_t j = 0; j < ws.n_active; ++j)
+            if (monotonic_on_pieces(*ws.term(j).shape)) floor = std::max(floor, std::min(ws.f_l[j], ws.f_r[j]));
+        const double margin = 1e-12 * std::abs(floor);
+        std::size_t n_kept = 0;
+        for (std::size_t j = 0; j < ws.n_active; ++j) {
+            const bool below = monotonic_on_pieces(*ws.term(j).shape) &&
+                               std::max(ws.f_l[j], ws.f_r[j]) < floor - margin;
+            if (!below) ws.active[n_kept++] = ws.active[j];
+        }
+        ws.n_active = n_kept;
+    }
+
     /// Calls piece(a, b, kind) for every smooth piece of the aggregate, in increasing x.
     template <class Piece>
     void run(Piece&& piece) noexcept {
@@ -519,6 +578,7 @@ struct Sweep {
             const double a = breaks[k], b = breaks[k + 1];
             if (!(b > a)) continue;
             select_active(a, b);
+            if (ws.acc == SNorm::maximum && ws.n_active > 1) prune_below_envelope(a, b);
             if (ws.n_active == 0) { piece(a, b, PieceKind::linear, true); continue; }
             const PieceKind kind = kind_of_active();
             refine(a, b, kind, piece);
@@ -538,12 +598,13 @@ struct Sweep {
             const Seg s = stack[--top];
             const double len = s.b - s.a;
             if (!(len > 0.0)) continue;
-            bool split = false;
+            bool split = false, evaluated = false;
             if (splits < max_splits && top + 2 <= stack.size() &&
                 len > 1e-14 * std::max({std::abs(s.a), std::abs(s.b), 1e-300})) {
                 const double l = s.a + len * 1e-12, r = s.b - len * 1e-12;
-                ws.switches(l, ws.sig_l);
-                ws.switches(r, ws.sig_r);
+                ws.switches(l, ws.sig_l, ws.f_l);
+                ws.switches(r, ws.sig_r, ws.f_r);
+                evaluated = true;
                 for (std::size_t k = 0; k < n_sw; ++k) {
                     const double sl = ws.sig_l[k], sr = ws.sig_r[k];
                     if (!((sl < 0.0 && sr > 0.0) || (sl > 0.0 && sr < 0.0))) continue;
@@ -556,7 +617,35 @@ struct Sweep {
                     break;
                 }
             }
-            if (!split) piece(s.a, s.b, kind, false);
+            if (split) continue;
+            if (ws.acc == SNorm::maximum && ws.n_active > 1 && len > 0.0) {
+                // Every term is monotonic on a piece (its mode is a breakpoint), so a term whose
+                // larger end value is below some other term's smaller end value never reaches
+                // the envelope there: integrate without it.
+                if (!evaluated) {
+                    ws.switches(s.a + len * 1e-12, ws.sig_l, ws.f_l);
+                    ws.switches(s.b - len * 1e-12, ws.sig_r, ws.f_r);
+                }
+                double floor = -inf;
+                for (std::size_t j = 0; j < ws.n_active; ++j)
+                    if (monotonic_on_pieces(*ws.term(j).shape)) floor = std::max(floor, std::min(ws.f_l[j], ws.f_r[j]));
+                const double margin = 1e-12 * std::abs(floor);
+                std::size_t n_kept = 0;
+                for (std::size_t j = 0; j < ws.n_active; ++j) {
+                    const bool below = monotonic_on_pieces(*ws.term(j).shape) &&
+                                       std::max(ws.f_l[j], ws.f_r[j]) < floor - margin;
+                    if (!below) ws.kept[n_kept++] = ws.active[j];
+                }
+                double* const saved = ws.active;
+                const std::size_t saved_n = ws.n_active;
+                ws.active = ws.kept;
+                ws.n_active = n_kept;
+                piece(s.a, s.b, kind_of_active(), false);
+                ws.active = saved;
+                ws.n_active = saved_n;
+                continue;
+            }
+            piece(s.a, s.b, kind, false);
         }
     }
 };
@@ -667,8 +756,8 @@ std::size_t max_stack(std::span<const Activated> terms) noexcept {
 }
 
 std::size_t layout_size(std::size_t n_terms, std::size_t total_kinks, std::size_t stack) noexcept {
-    // breaks + (lo, hi, active) + 3 switch arrays + expression stack + slack
-    return (total_kinks + 2) + 3 * n_terms + 3 * switches_per_item * n_terms + stack + 8;
+    // breaks + (lo, hi, active, f_l, f_r, kept) + 3 switch arrays + expression stack + slack
+    return (total_kinks + 2) + 6 * n_terms + 3 * switches_per_item * n_terms + stack + 8;
 }
 
 } // namespace
@@ -715,6 +804,9 @@ double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     ws.sig_l = p; p += switches_per_item * n;
     ws.sig_r = p; p += switches_per_item * n;
     sweep.tmp = p; p += switches_per_item * n;
+    ws.f_l = p; p += n;
+    ws.f_r = p; p += n;
+    ws.kept = p; p += n;
     const std::size_t stack = max_stack(terms);
     ws.stack = {p, stack}; p += stack;
     sweep.breaks = p;

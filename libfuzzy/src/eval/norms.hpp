@@ -11,13 +11,19 @@
 
 namespace fuzzy::eval {
 
+// min/max that propagate NaN from either side (std::min/max are asymmetric on NaN).
+[[nodiscard]] inline double nan_min(double a, double b) noexcept { return a < b || std::isnan(a) ? a : b; }
+[[nodiscard]] inline double nan_max(double a, double b) noexcept { return a > b || std::isnan(a) ? a : b; }
+
+/// NaN in gives NaN out for every norm (a missing input stays visible).
 [[nodiscard]] inline double t_norm(model::TNorm n, double a, double b) noexcept {
     using model::TNorm;
     switch (n) {
-    case TNorm::minimum: return std::min(a, b);
+    case TNorm::minimum: return nan_min(a, b);
     case TNorm::product: return a * b;
-    case TNorm::bounded_difference: return std::max(0.0, a + b - 1.0);
+    case TNorm::bounded_difference: return nan_max(0.0, a + b - 1.0);
     case TNorm::drastic_product:
+        if (std::isnan(a) || std::isnan(b)) return a + b;
         if (a == 1.0) return b;
         if (b == 1.0) return a;
         return 0.0;
@@ -26,7 +32,7 @@ namespace fuzzy::eval {
         const double den = a + b - a * b;
         return den == 0.0 ? 0.0 : a * b / den;
     }
-    case TNorm::nilpotent_minimum: return a + b > 1.0 ? std::min(a, b) : 0.0;
+    case TNorm::nilpotent_minimum: return a + b > 1.0 || std::isnan(a + b) ? nan_min(a, b) : 0.0;
     }
     return std::nan("");
 }
@@ -34,10 +40,11 @@ namespace fuzzy::eval {
 [[nodiscard]] inline double s_norm(model::SNorm n, double a, double b) noexcept {
     using model::SNorm;
     switch (n) {
-    case SNorm::maximum: return std::max(a, b);
+    case SNorm::maximum: return nan_max(a, b);
     case SNorm::algebraic_sum: return a + b - a * b;
-    case SNorm::bounded_sum: return std::min(1.0, a + b);
+    case SNorm::bounded_sum: return nan_min(1.0, a + b);
     case SNorm::drastic_sum:
+        if (std::isnan(a) || std::isnan(b)) return a + b;
         if (a == 0.0) return b;
         if (b == 0.0) return a;
         return 1.0;
@@ -46,10 +53,10 @@ namespace fuzzy::eval {
         const double ab = a * b;
         return ab == 1.0 ? 1.0 : (a + b - 2.0 * ab) / (1.0 - ab);
     }
-    case SNorm::nilpotent_maximum: return a + b < 1.0 ? std::max(a, b) : 1.0;
+    case SNorm::nilpotent_maximum: return a + b < 1.0 || std::isnan(a + b) ? nan_max(a, b) : 1.0;
     // Pointwise (jFuzzyLogic, fuzzylite): (a+b)/max(1, a+b). The IEC global form is handled by
     // the defuzzifier, where it reduces to the unbounded sum (every defuzzifier is scale-free).
-    case SNorm::normalized_sum: return (a + b) / std::max(1.0, a + b);
+    case SNorm::normalized_sum: return (a + b) / nan_max(1.0, a + b);
     case SNorm::unbounded_sum: return a + b;
     }
     return std::nan("");

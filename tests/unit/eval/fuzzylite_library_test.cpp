@@ -1,0 +1,2 @@
+#include <gtest/gtest.h>
+TEST(FuzzyliteLibrary, Placeholder) { GTEST_SKIP() << "todo"; }

@@ -1,0 +1,265 @@
+// SPDX-License-Identifier: MIT
+#include "eval/membership.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace fuzzy::eval {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+struct Row {
+    std::string name;
+    model::Membership shape;
+    double x;
+    double expected; // NaN = expect NaN
+};
+
+void PrintTo(const Row& r, std::ostream* os) { *os << r.name << " at " << r.x; }
+
+class MembershipTable : public ::testing::TestWithParam<Row> {};
+
+TEST_P(MembershipTable, MatchesFormula) {
+    const Row& r = GetParam();
+    const double got = membership(r.shape, r.x);
+    if (std::isnan(r.expected)) {
+        EXPECT_TRUE(std::isnan(got)) << got;
+    } else {
+        EXPECT_NEAR(got, r.expected, 1e-15 * std::max(1.0, std::abs(r.expected))) << r.name << " x=" << r.x;
+    }
+}
+
+const double e = std::exp(1.0);
+
+std::vector<Row> rows() {
+    using namespace model;
+    const double s2 = 1.0 / (1.0 + std::exp(-2.0)); // sigmoid(1) with slope 2
+    return {
+        {"triangle left foot", Triangle{0, 5, 10}, 0, 0},
+        {"triangle rising", Triangle{0, 5, 10}, 2.5, 0.5},
+        {"triangle peak", Triangle{0, 5, 10}, 5, 1},
+        {"triangle falling", Triangle{0, 5, 10}, 7.5, 0.5},
+        {"triangle outside", Triangle{0, 5, 10}, 11, 0},
+        {"triangle nan", Triangle{0, 5, 10}, nan, nan},
+        {"triangle -inf", Triangle{0, 5, 10}, -inf, 0},
+        {"triangle +inf", Triangle{0, 5, 10}, inf, 0},
+        {"triangle vertical left a==b at b", Triangle{0, 0, 4}, 0, 1},
+        {"triangle vertical left a==b", Triangle{0, 0, 4}, 1, 0.75},
+        {"triangle vertical right b==c", Triangle{0, 4, 4}, 4, 1},
+        {"triangle degenerate a==b==c", Triangle{2, 2, 2}, 2, 1},
+        {"triangle degenerate off", Triangle{2, 2, 2}, 2.1, 0},
+        {"triangle open left", Triangle{-inf, 0, 1}, -1e300, 1},
+        {"triangle open right", Triangle{0, 1, inf}, inf, 1},
+        {"trapezoid rising", Trapezoid{0, 2, 4, 8}, 1, 0.5},
+        {"trapezoid plateau start", Trapezoid{0, 2, 4, 8}, 2, 1},
+        {"trapezoid plateau end", Trapezoid{0, 2, 4, 8}, 4, 1},
+        {"trapezoid falling", Trapezoid{0, 2, 4, 8}, 6, 0.5},
+        {"trapezoid right foot", Trapezoid{0, 2, 4, 8}, 8, 0},
+        {"trapezoid vertical a==b", Trapezoid{0, 0, 4, 8}, 0, 1},
+        {"trapezoid vertical c==d at d", Trapezoid{0, 2, 4, 4}, 4, 1},
+        {"trapezoid open right", Trapezoid{0, 2, 4, inf}, inf, 1},
+        {"trapezoid open left", Trapezoid{-inf, -inf, 0, 1}, -inf, 1},
+        {"trapezoid nan", Trapezoid{0, 2, 4, 8}, nan, nan},
+        {"rectangle inside", Rectangle{1, 2}, 1.5, 1},
+        {"rectangle start", Rectangle{1, 2}, 1, 1},
+        {"rectangle end", Rectangle{1, 2}, 2, 1},
+        {"rectangle outside", Rectangle{1, 2}, 2.0000001, 0},
+        {"rectangle +inf", Rectangle{1, 2}, inf, 0},
+        {"ramp rising below", Ramp{0, 10}, -1, 0},
+        {"ramp rising start", Ramp{0, 10}, 0, 0},
+        {"ramp rising mid", Ramp{0, 10}, 2.5, 0.25},
+        {"ramp rising end", Ramp{0, 10}, 10, 1},
+        {"ramp rising +inf", Ramp{0, 10}, inf, 1},
+        {"ramp falling mid", Ramp{10, 0}, 2.5, 0.75},
+        {"ramp falling -inf", Ramp{10, 0}, -inf, 1},
+        {"ramp falling +inf", Ramp{10, 0}, inf, 0},
+        {"ramp zero width", Ramp{3, 3}, 3, 0},
+        {"points flat left", Points{{1, 4}, {0.5, 0}}, -5, 0.5},
+        {"points -inf", Points{{1, 4}, {0.5, 0}}, -inf, 0.5},
+        {"points interpolate", Points{{1, 4, 6, 9}, {0, 1, 1, 0}}, 2.5, 0.5},
+        {"points vertex", Points{{1, 4, 6, 9}, {0, 1, 1, 0}}, 6, 1},
+        {"points flat right", Points{{0, 1, 3}, {1, 1, 0.2}}, 100, 0.2},
+        {"points +inf", Points{{0, 1, 3}, {1, 1, 0.2}}, inf, 0.2},
+        {"points nan", Points{{0, 1}, {0, 1}}, nan, nan},
+        {"singleton at", Singleton{3}, 3, 1},
+        {"singleton off", Singleton{3}, 3.0000000001, 0},
+        {"singletons at", Singletons{{1, 2}, {0.3, 0.7}}, 2, 0.7},
+        {"singletons off", Singletons{{1, 2}, {0.3, 0.7}}, 1.5, 0},
+        {"gaussian mean", Gaussian{1, 2}, 1, 1},
+        {"gaussian one sd", Gaussian{1, 2}, 3, std::exp(-0.5)},
+        {"gaussian -inf", Gaussian{1, 2}, -inf, 0},
+        {"gaussian +inf", Gaussian{1, 2}, inf, 0},
+        {"gaussian zero sd", Gaussian{1, 0}, 1, 1},
+        {"gaussian nan", Gaussian{1, 2}, nan, nan},
+        {"gaussian product between", GaussianProduct{0, 1, 2, 1}, 1, 1},
+        {"gaussian product left", GaussianProduct{0, 1, 2, 1}, -1, std::exp(-0.5)},
+        {"gaussian product right", GaussianProduct{0, 1, 2, 1}, 4, std::exp(-2.0)},
+        {"gaussian product crossed", GaussianProduct{2, 1, 0, 1}, 1, std::exp(-0.5) * std::exp(-0.5)},
+        {"gaussian product +inf", GaussianProduct{0, 1, 2, 1}, inf, 0},
+        {"gauss2 between", Gauss2{0, 1, 2, 1}, 1, 1},
+        {"gauss2 left", Gauss2{0, 1, 2, 1}, -2, std::exp(-2.0)},
+        {"gauss2 crossed uses left", Gauss2{2, 1, 0, 1}, 1, std::exp(-0.5)},
+        {"bell center", Bell{0, 2, 3}, 0, 1},
+        {"bell at width", Bell{0, 2, 3}, 2, 0.5},
+        {"bell twice width", Bell{0, 2, 1}, 4, 1.0 / (1.0 + 4.0)},
+        {"bell +inf", Bell{0, 2, 3}, inf, 0},
+        {"cosine center", Cosine{5, 4}, 5, 1},
+        {"cosine quarter", Cosine{5, 4}, 6, 0.5},
+        {"cosine edge", Cosine{5, 4}, 7, 0},
+        {"cosine outside", Cosine{5, 4}, 7.5, 0},
+        {"cosine -inf", Cosine{5, 4}, -inf, 0},
+        {"sigmoid inflection", Sigmoid{1, 2}, 1, 0.5},
+        {"sigmoid one above", Sigmoid{0, 2}, 1, s2},
+        {"sigmoid +inf", Sigmoid{0, 2}, inf, 1},
+        {"sigmoid -inf", Sigmoid{0, 2}, -inf, 0},
+        {"sigmoid falling +inf", Sigmoid{0, -2}, inf, 0},
+        {"sigmoid zero slope", Sigmoid{0, 0}, inf, 0.5},
+        {"sigmoid difference", SigmoidDifference{0, 2, 2, 1, false}, 1,
+         std::abs(s2 - 0.5)},
+        {"sigmoid difference abs", SigmoidDifference{1, 2, 2, 0, false}, 1, std::abs(0.5 - s2)},
+        {"sigmoid difference clamped", SigmoidDifference{1, 2, 2, 0, true}, 1, 0},
+        {"sigmoid difference +inf", SigmoidDifference{0, 2, 2, 1, false}, inf, 0},
+        {"sigmoid product", SigmoidProduct{0, 2, -2, 2}, 1, s2 * s2},
+        {"sigmoid product -inf", SigmoidProduct{0, 2, -2, 2}, -inf, 0},
+        {"pi shape foot", PiShape{0, 2, 4, 6}, 0, 0},
+        {"pi shape quarter", PiShape{0, 2, 4, 6}, 0.5, 2.0 * 0.25 * 0.25},
+        {"pi shape mid rise", PiShape{0, 2, 4, 6}, 1, 0.5},
+        {"pi shape upper rise", PiShape{0, 2, 4, 6}, 1.5, 1.0 - 2.0 * 0.25 * 0.25},
+        {"pi shape top", PiShape{0, 2, 4, 6}, 3, 1},
+        {"pi shape mid fall", PiShape{0, 2, 4, 6}, 5, 0.5},
+        {"pi shape lower fall", PiShape{0, 2, 4, 6}, 5.5, 2.0 * 0.25 * 0.25},
+        {"pi shape +inf", PiShape{0, 2, 4, 6}, inf, 0},
+        {"s shape start", SShape{0, 4}, 0, 0},
+        {"s shape mid", SShape{0, 4}, 2, 0.5},
+        {"s shape 3", SShape{0, 4}, 3, 1.0 - 2.0 / 16.0},
+        {"s shape +inf", SShape{0, 4}, inf, 1},
+        {"z shape mid", ZShape{0, 4}, 2, 0.5},
+        {"z shape 1", ZShape{0, 4}, 1, 1.0 - 2.0 / 16.0},
+        {"z shape -inf", ZShape{0, 4}, -inf, 1},
+        {"spike center", Spike{0, 10}, 0, 1},
+        {"spike one", Spike{0, 10}, 1, 1.0 / e},
+        {"spike -inf", Spike{0, 10}, -inf, 0},
+        {"binary rising at start", Binary{2, inf}, 2, 1},
+        {"binary rising below", Binary{2, inf}, 1.9, 0},
+        {"binary falling", Binary{2, -inf}, 1, 1},
+        {"binary falling above", Binary{2, -inf}, 3, 0},
+        {"binary +inf", Binary{2, inf}, inf, 1},
+        {"concave rising end", Concave{0, 1}, 1, 1},
+        {"concave rising inflection", Concave{0, 1}, 0, 0.5},
+        {"concave rising far", Concave{0, 1}, -2, 0.25},
+        {"concave rising -inf", Concave{0, 1}, -inf, 0},
+        {"concave falling inflection", Concave{1, 0}, 1, 0.5},
+        {"concave falling +inf", Concave{1, 0}, inf, 0},
+        {"constant", Constant{0.3}, 17, 0.3},
+        {"constant nan", Constant{0.3}, nan, nan},
+    };
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, MembershipTable, ::testing::ValuesIn(rows()));
+
+model::Expression expr(std::vector<model::Expression::Node> tape) {
+    model::Expression e;
+    e.tape = std::move(tape);
+    return e;
+}
+
+using Op = model::Expression::Op;
+model::Expression::Node num(double v) { return {Op::number, v, model::VariableId::none}; }
+model::Expression::Node var(std::uint32_t i) { return {Op::variable, 0.0, static_cast<model::VariableId>(i)}; }
+model::Expression::Node op(Op o) { return {o, 0.0, model::VariableId::none}; }
+
+TEST(Expression, EvaluatesPostfixTape) {
+    // 2 * v0 + sin(v1) − x^2
+    const auto e = expr({num(2), var(0), op(Op::multiply), var(1), op(Op::sin), op(Op::add),
+                         op(Op::argument), num(2), op(Op::power), op(Op::subtract)});
+    const std::vector<double> vars{1.5, 0.5};
+    std::vector<double> stack(stack_size(e));
+    EXPECT_EQ(stack_size(e), 3u);
+    EXPECT_DOUBLE_EQ(evaluate_expression(e, vars, 3.0, stack), 3.0 + std::sin(0.5) - 9.0);
+    // a too-small stack is NaN, not a crash
+    std::vector<double> small(1);
+    EXPECT_TRUE(std::isnan(evaluate_expression(e, vars, 3.0, small)));
+    // unknown variable index
+    const auto bad = expr({var(7)});
+    std::vector<double> s1(1);
+    EXPECT_TRUE(std::isnan(evaluate_expression(bad, vars, 0.0, s1)));
+    // malformed tape
+    const auto malformed = expr({op(Op::add)});
+    EXPECT_TRUE(std::isnan(evaluate_expression(malformed, vars, 0.0, s1)));
+}
+
+TEST(Expression, TwoArgumentFunctions) {
+    const std::vector<double> none;
+    std::vector<double> stack(4);
+    EXPECT_DOUBLE_EQ(evaluate_expression(expr({num(3), num(5), op(Op::min)}), none, 0, stack), 3);
+    EXPECT_DOUBLE_EQ(evaluate_expression(expr({num(3), num(5), op(Op::max)}), none, 0, stack), 5);
+    EXPECT_DOUBLE_EQ(evaluate_expression(expr({num(7), num(5), op(Op::modulo)}), none, 0, stack), 2);
+    EXPECT_DOUBLE_EQ(evaluate_expression(expr({num(1), num(1), op(Op::atan2)}), none, 0, stack),
+                     std::numbers::pi / 4);
+    EXPECT_DOUBLE_EQ(evaluate_expression(expr({num(2), op(Op::negate), op(Op::abs)}), none, 0, stack), 2);
+}
+
+TEST(CrispValue, ConstantLinearFunctionSingleton) {
+    const std::vector<double> vars{2.0, 3.0};
+    EXPECT_EQ(crisp_value(model::Constant{4.5}, vars), 4.5);
+    model::Linear lin{{0.5, -1.0}, {model::VariableId{0}, model::VariableId{1}}, 10.0};
+    EXPECT_DOUBLE_EQ(crisp_value(lin, vars), 10.0 + 1.0 - 3.0);
+    model::Function f{expr({var(0), var(1), op(Op::multiply)})};
+    EXPECT_DOUBLE_EQ(crisp_value(f, vars), 6.0);
+    EXPECT_EQ(crisp_value(model::Singleton{7}, vars), 7);
+    EXPECT_TRUE(std::isnan(crisp_value(model::Triangle{0, 1, 2}, vars)));
+    // Linear as a membership without inputs is NaN
+    EXPECT_TRUE(std::isnan(membership(lin, 1.0)));
+    // a Function membership of x
+    model::Function fx{expr({op(Op::argument), num(2), op(Op::divide)})};
+    EXPECT_DOUBLE_EQ(membership(fx, 1.0), 0.5);
+}
+
+TEST(Tsukamoto, Fuzzylite60Inverses) {
+    // Ramp: linear scale of the degree onto [start, end]
+    EXPECT_DOUBLE_EQ(tsukamoto(model::Ramp{0, 10}, 0.25, 0, 10), 2.5);
+    EXPECT_DOUBLE_EQ(tsukamoto(model::Ramp{10, 0}, 0.25, 0, 10), 7.5);
+    // Sigmoid: b + ln(1/w − 1)/−a, range ends at degrees 0 and 1
+    EXPECT_NEAR(tsukamoto(model::Sigmoid{5, 2}, 0.5, 0, 10), 5.0, 1e-15);
+    const double z = tsukamoto(model::Sigmoid{5, 2}, 0.8, 0, 10);
+    EXPECT_NEAR(membership(model::Sigmoid{5, 2}, z), 0.8, 1e-14);
+    EXPECT_EQ(tsukamoto(model::Sigmoid{5, 2}, 1.0, 0, 10), 10);
+    EXPECT_EQ(tsukamoto(model::Sigmoid{5, 2}, 0.0, 0, 10), 0);
+    EXPECT_EQ(tsukamoto(model::Sigmoid{5, -2}, 1.0, 0, 10), 0);
+    // SShape / ZShape invert their membership on the half where fuzzylite's first root is right
+    for (double w : {0.1, 0.3, 0.5})
+        EXPECT_NEAR(membership(model::SShape{0, 4}, tsukamoto(model::SShape{0, 4}, w, 0, 4)), w, 1e-12);
+    for (double w : {0.5, 0.7, 0.9})
+        EXPECT_NEAR(membership(model::ZShape{0, 4}, tsukamoto(model::ZShape{0, 4}, w, 0, 4)), w, 1e-12);
+    // fuzzylite 6.0's second root is end + √(…) (past the end): reproduced, not corrected
+    EXPECT_DOUBLE_EQ(tsukamoto(model::SShape{0, 4}, 0.7, 0, 4), std::sqrt(0.5 * 0.7 * 16));
+    EXPECT_DOUBLE_EQ(tsukamoto(model::SShape{0, 4}, 0.9, 0, 4), 4 + std::sqrt(0.5 * 0.1 * 16));
+    EXPECT_DOUBLE_EQ(tsukamoto(model::ZShape{0, 4}, 0.1, 0, 4), 4 + std::sqrt(0.5 * 0.1 * 16));
+    // Concave 6.0 quirk: (i − e)/μ(w) + 2e − i with μ evaluated at w
+    const model::Concave c{0, 1};
+    const double mu = membership(c, 0.4);
+    EXPECT_DOUBLE_EQ(tsukamoto(c, 0.4, 0, 1), (0.0 - 1.0) / mu + 2.0);
+    EXPECT_TRUE(std::isnan(tsukamoto(model::Triangle{0, 1, 2}, 0.5, 0, 2)));
+}
+
+TEST(ModelFunctions, Classification) {
+    EXPECT_TRUE(model::is_piecewise_linear(model::Triangle{0, 1, 2}));
+    EXPECT_TRUE(model::is_piecewise_linear(model::Points{{0, 1}, {0, 1}}));
+    EXPECT_FALSE(model::is_piecewise_linear(model::Gaussian{0, 1}));
+    EXPECT_TRUE(model::is_crisp_value(model::Constant{1}));
+    EXPECT_TRUE(model::is_crisp_value(model::Singleton{1}));
+    EXPECT_FALSE(model::is_crisp_value(model::Ramp{0, 1}));
+    EXPECT_TRUE(model::is_monotonic(model::Ramp{0, 1}));
+    EXPECT_TRUE(model::is_monotonic(model::Concave{0, 1}));
+    EXPECT_FALSE(model::is_monotonic(model::Gaussian{0, 1}));
+}
+
+} // namespace
+} // namespace fuzzy::eval
