@@ -220,6 +220,33 @@ bool linear_activation(TNorm t) noexcept {
 
 constexpr std::size_t switches_per_item = 4;
 
+// fuzzylite 6.0 compares with Op::isEq (|a − b| < 1e-6); its norms branch on those comparisons.
+// The sampled mode uses these so that it reproduces fuzzylite even where a tail is below 1e-6.
+constexpr double fl_eps = 1e-6;
+bool fl_eq(double a, double b) noexcept { return a == b || std::abs(a - b) < fl_eps; }
+bool fl_gt(double a, double b) noexcept { return !fl_eq(a, b) && a > b; }
+bool fl_lt(double a, double b) noexcept { return !fl_eq(a, b) && a < b; }
+bool fl_le(double a, double b) noexcept { return fl_eq(a, b) || a < b; }
+bool fl_ge(double a, double b) noexcept { return fl_eq(a, b) || a > b; }
+
+double fl_t_norm(TNorm n, double a, double b) noexcept {
+    switch (n) {
+    case TNorm::drastic_product: return fl_eq(std::max(a, b), 1.0) ? std::min(a, b) : 0.0;
+    case TNorm::hamacher_product: return fl_eq(a + b, 0.0) ? 0.0 : a * b / (a + b - a * b);
+    case TNorm::nilpotent_minimum: return fl_gt(a + b, 1.0) ? std::min(a, b) : 0.0;
+    default: return t_norm(n, a, b);
+    }
+}
+
+double fl_s_norm(SNorm n, double a, double b) noexcept {
+    switch (n) {
+    case SNorm::drastic_sum: return fl_eq(std::min(a, b), 0.0) ? std::max(a, b) : 1.0;
+    case SNorm::hamacher_sum: return fl_eq(a * b, 1.0) ? 1.0 : (a + b - 2.0 * a * b) / (1.0 - a * b);
+    case SNorm::nilpotent_maximum: return fl_lt(a + b, 1.0) ? std::max(a, b) : 1.0;
+    default: return s_norm(n, a, b);
+    }
+}
+
 struct Workspace {
     std::span<const Activated> terms;
     TNorm act = TNorm::minimum;
@@ -247,9 +274,17 @@ struct Workspace {
         return t.height * membership(*t.shape, x, vars, stack);
     }
 
+    bool fuzzylite_norms = false; // sampled mode: fuzzylite's epsilon comparisons
+
     /// The aggregate at x (the active terms only).
     [[nodiscard]] double value(double x) const noexcept {
         double g = 0.0;
+        if (fuzzylite_norms) {
+            // fuzzylite: Activated = implication(μ, degree); Aggregated folds from 0.
+            for (std::size_t j = 0; j < n_active; ++j)
+                g = fl_s_norm(acc, g, fl_t_norm(act, value_of(j, x), term(j).degree));
+            return g;
+        }
         for (std::size_t j = 0; j < n_active; ++j)
             g = s_norm(acc, g, t_norm(act, term(j).degree, value_of(j, x)));
         return g;
@@ -671,13 +706,6 @@ std::size_t prepare_breaks(std::span<const Activated> terms, double low, double 
 // ---------------------------------------------------------------------------------------------
 // fuzzylite 6.0 sampled algorithms (its Op::isEq tolerance on the comparisons).
 
-constexpr double fl_eps = 1e-6;
-bool fl_eq(double a, double b) noexcept { return a == b || std::abs(a - b) < fl_eps; }
-bool fl_gt(double a, double b) noexcept { return !fl_eq(a, b) && a > b; }
-bool fl_lt(double a, double b) noexcept { return !fl_eq(a, b) && a < b; }
-bool fl_le(double a, double b) noexcept { return fl_eq(a, b) || a < b; }
-bool fl_ge(double a, double b) noexcept { return fl_eq(a, b) || a > b; }
-
 double sampled(Defuzzifier d, const Workspace& ws, double low, double high, std::uint32_t resolution) noexcept {
     const double dx = (high - low) / resolution;
     const auto mu = [&](double x) { return ws.value(x); };
@@ -832,6 +860,7 @@ double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
         for (std::size_t i = 0; i < n; ++i)
             if (terms[i].degree > 0.0 && !zero_measure(*terms[i].shape)) ws.active[ws.n_active++] = static_cast<double>(i);
         for (std::size_t i = 0; i < n; ++i) { ws.lo[i] = -inf; ws.hi[i] = inf; }
+        ws.fuzzylite_norms = true;
         return sampled(defuzzifier, ws, low, high, agg.resolution);
     }
 
