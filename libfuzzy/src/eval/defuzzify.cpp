@@ -290,43 +290,53 @@ struct Workspace {
         return g;
     }
 
-    /// Writes the switch values at x into `sig` (switches_per_item per active term). A switch
-    /// changes sign where the aggregate has a kink or a jump.
+    [[nodiscard]] double activation_switch(std::size_t slot, double v, double d) const noexcept {
+        switch (act) {
+        case TNorm::minimum: return slot == 0 ? v - d : 0.0;
+        case TNorm::bounded_difference: return slot == 0 ? v + d - 1.0 : 0.0;
+        case TNorm::nilpotent_minimum: return slot == 0 ? v + d - 1.0 : v - d;
+        default: return 0.0;
+        }
+    }
+
+    [[nodiscard]] double fold_switch(std::size_t slot, double g, double f) const noexcept {
+        switch (acc) {
+        case SNorm::maximum: return slot == 2 ? g - f : 0.0;
+        case SNorm::bounded_sum: case SNorm::normalized_sum: return slot == 2 ? g + f - 1.0 : 0.0;
+        case SNorm::nilpotent_maximum: return slot == 2 ? g + f - 1.0 : g - f;
+        default: return 0.0;
+        }
+    }
+
+    /// Writes the switch values at x into `sig` (switches_per_item per active term: two for
+    /// the activation, two for the accumulation step). A switch changes sign where the
+    /// aggregate has a kink or a jump.
     void switches(double x, double* sig, double* f_out = nullptr) const noexcept {
         double g = 0.0;
         for (std::size_t j = 0; j < n_active; ++j) {
             const double d = term(j).degree;
             const double v = value_of(j, x);
             double* s = sig + switches_per_item * j;
-            s[0] = s[1] = s[2] = s[3] = 0.0;
-            switch (act) {
-            case TNorm::minimum: s[0] = v - d; break;
-            case TNorm::bounded_difference: s[0] = v + d - 1.0; break;
-            case TNorm::nilpotent_minimum: s[0] = v + d - 1.0; s[1] = v - d; break;
-            default: break;
-            }
+            s[0] = activation_switch(0, v, d);
+            s[1] = activation_switch(1, v, d);
             const double f = t_norm(act, d, v);
             if (f_out) f_out[j] = f;
-            switch (acc) {
-            case SNorm::maximum: s[2] = g - f; break;
-            case SNorm::bounded_sum: case SNorm::normalized_sum: s[2] = g + f - 1.0; break;
-            case SNorm::nilpotent_maximum: s[2] = g + f - 1.0; s[3] = g - f; break;
-            default: break;
-            }
+            s[2] = fold_switch(2, g, f);
+            s[3] = fold_switch(3, g, f);
             g = s_norm(acc, g, f);
         }
     }
 
-    /// One switch value (index k of the layout above) at x.
-    [[nodiscard]] double switch_value(std::size_t k, double x, double* tmp) const noexcept {
-        // Cheap enough: the whole fold up to the switch's term.
-        const std::size_t j_end = k / switches_per_item + 1;
-        const std::size_t saved = n_active;
-        auto* self = const_cast<Workspace*>(this);
-        self->n_active = j_end;
-        switches(x, tmp);
-        self->n_active = saved;
-        return tmp[k];
+    /// One switch value (index k of the layout above) at x: an activation switch needs its own
+    /// term only, an accumulation switch the fold up to its term.
+    [[nodiscard]] double switch_value(std::size_t k, double x) const noexcept {
+        const std::size_t j = k / switches_per_item, slot = k % switches_per_item;
+        const double d = term(j).degree;
+        const double v = value_of(j, x);
+        if (slot < 2) return activation_switch(slot, v, d);
+        double g = 0.0;
+        for (std::size_t i = 0; i < j; ++i) g = s_norm(acc, g, t_norm(act, term(i).degree, value_of(i, x)));
+        return fold_switch(slot, g, t_norm(act, d, v));
     }
 };
 
@@ -568,7 +578,6 @@ struct Sweep {
     double low, high;
     double* breaks = nullptr;
     std::size_t n_breaks = 0;
-    double* tmp = nullptr; // switches_per_item · n scratch for switch_value
 
     PieceKind kind_of_active() const noexcept {
         bool pl = linear_activation(ws.act);
@@ -643,7 +652,7 @@ struct Sweep {
                 for (std::size_t k = 0; k < n_sw; ++k) {
                     const double sl = ws.sig_l[k], sr = ws.sig_r[k];
                     if (!((sl < 0.0 && sr > 0.0) || (sl > 0.0 && sr < 0.0))) continue;
-                    const double x = find_root([&](double t) { return ws.switch_value(k, t, tmp); }, l, r, sl, sr);
+                    const double x = find_root([&](double t) { return ws.switch_value(k, t); }, l, r, sl, sr);
                     if (!(x > s.a && x < s.b)) continue;
                     ++splits;
                     stack[top++] = {x, s.b};
@@ -784,8 +793,8 @@ std::size_t max_stack(std::span<const Activated> terms) noexcept {
 }
 
 std::size_t layout_size(std::size_t n_terms, std::size_t total_kinks, std::size_t stack) noexcept {
-    // breaks + (lo, hi, active, f_l, f_r, kept) + 3 switch arrays + expression stack + slack
-    return (total_kinks + 2) + 6 * n_terms + 3 * switches_per_item * n_terms + stack + 8;
+    // breaks + (lo, hi, active, f_l, f_r, kept) + 2 switch arrays + expression stack + slack
+    return (total_kinks + 2) + 6 * n_terms + 2 * switches_per_item * n_terms + stack + 8;
 }
 
 } // namespace
@@ -831,7 +840,6 @@ double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     ws.active = p; p += n;
     ws.sig_l = p; p += switches_per_item * n;
     ws.sig_r = p; p += switches_per_item * n;
-    sweep.tmp = p; p += switches_per_item * n;
     ws.f_l = p; p += n;
     ws.f_r = p; p += n;
     ws.kept = p; p += n;
