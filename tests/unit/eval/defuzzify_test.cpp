@@ -299,6 +299,60 @@ void check_against_brute_force(bool curved, int cases, std::size_t samples) {
 TEST(Defuzzify, PiecewiseLinearMatchesBruteForce) { check_against_brute_force(false, 9, 2'000'000); }
 TEST(Defuzzify, CurvedMatchesBruteForce) { check_against_brute_force(true, 6, 2'000'000); }
 
+TEST(Defuzzify, EveryActivationMatchesBruteForce) {
+    std::mt19937 rng(99);
+    for (int k = 0; k < 4; ++k) {
+        const Case c = k % 2 ? random_curved_case(rng) : random_linear_case(rng, true);
+        for (int t = 0; t <= int(TNorm::nilpotent_minimum); ++t) {
+            for (SNorm acc : {SNorm::maximum, SNorm::unbounded_sum, SNorm::algebraic_sum, SNorm::bounded_sum}) {
+                Aggregation agg;
+                agg.activation = TNorm(t);
+                agg.accumulation = acc;
+                agg.low = -2;
+                agg.high = 14;
+                const std::size_t n = 1'000'000;
+                const Reference ref = brute_force(c.terms, agg, n);
+                const double h = (agg.high - agg.low) / n;
+                // NMIN and DPROD jump where μ crosses 1 − degree (or reaches 1): O(h) reference
+                const bool jumps = agg.activation == TNorm::nilpotent_minimum ||
+                                   agg.activation == TNorm::drastic_product;
+                const double tol = jumps ? 20 * h : 1e-8 * (agg.high - agg.low);
+                SCOPED_TRACE(::testing::Message() << "case " << k << " " << model::keyword(TNorm(t)) << "/"
+                                                  << model::keyword(acc));
+                if (std::isnan(ref.centroid)) {
+                    EXPECT_TRUE(std::isnan(run(Defuzzifier::centroid, c.terms, agg)));
+                    continue;
+                }
+                EXPECT_NEAR(run(Defuzzifier::centroid, c.terms, agg), ref.centroid, tol);
+                EXPECT_NEAR(run(Defuzzifier::bisector, c.terms, agg), ref.bisector, std::max(tol, 1e-7));
+            }
+        }
+    }
+}
+
+TEST(Defuzzify, FunctionTermsReadVariables) {
+    // μ(x) = max(0, 1 − |x − v0| / 2) as a Function term centred on a variable
+    using Op = model::Expression::Op;
+    model::Function f;
+    const auto node = [](Op op, double v = 0.0, std::uint32_t var = 0) {
+        return model::Expression::Node{op, v, static_cast<model::VariableId>(var)};
+    };
+    f.expr.tape = {node(Op::number, 0.0), node(Op::number, 1.0), node(Op::argument), node(Op::variable, 0, 0),
+                   node(Op::subtract), node(Op::abs), node(Op::number, 2.0), node(Op::divide),
+                   node(Op::subtract), node(Op::max)};
+    const model::Membership shape = f;
+    const std::vector<double> vars{3.25};
+    const std::vector<Activated> terms{{&shape, 1.0, 0.5}};
+    Aggregation agg;
+    agg.low = 0;
+    agg.high = 10;
+    agg.variable_values = vars;
+    EXPECT_NEAR(run(Defuzzifier::centroid, terms, agg), 3.25, 1e-9);
+    EXPECT_NEAR(run(Defuzzifier::mean_of_maximum, terms, agg), 3.25, 1e-9);
+    agg.resolution = 100;
+    EXPECT_NEAR(run(Defuzzifier::centroid, terms, agg), 3.25, 1e-9);
+}
+
 TEST(Defuzzify, MaximaMatchDenseSampling) {
     std::mt19937 rng(77);
     for (int k = 0; k < 20; ++k) {
