@@ -4,6 +4,7 @@
 #include "eval/membership.hpp"
 #include "eval/norms.hpp"
 #include "eval/quadrature.hpp"
+#include "eval/shapes.hpp"
 
 #include <algorithm>
 #include <array>
@@ -271,18 +272,34 @@ struct Workspace {
         const Activated& t = term(j);
         const std::size_t i = static_cast<std::size_t>(active[j]);
         if (x < lo[i] || x > hi[i]) return 0.0;
-        return t.height * membership(*t.shape, x, vars, stack);
+        return t.height * shapes::evaluate(*t.shape, x, vars, stack);
     }
 
     bool fuzzylite_norms = false; // sampled mode: fuzzylite's epsilon comparisons
 
+    /// Only these operators branch on fuzzylite's 1e-6 comparisons; the others are the same.
+    [[nodiscard]] bool fuzzylite_differs() const noexcept {
+        return act == TNorm::drastic_product || act == TNorm::hamacher_product ||
+               act == TNorm::nilpotent_minimum || acc == SNorm::drastic_sum ||
+               acc == SNorm::hamacher_sum || acc == SNorm::nilpotent_maximum;
+    }
+
     /// The aggregate at x (the active terms only).
     [[nodiscard]] double value(double x) const noexcept {
         double g = 0.0;
-        if (fuzzylite_norms) {
+        if (fuzzylite_norms && fuzzylite_differs()) {
             // fuzzylite: Activated = implication(μ, degree); Aggregated folds from 0.
             for (std::size_t j = 0; j < n_active; ++j)
                 g = fl_s_norm(acc, g, fl_t_norm(act, value_of(j, x), term(j).degree));
+            return g;
+        }
+        // The common Mamdani pairs get their own loops (no operator dispatch per term).
+        if (act == TNorm::minimum && acc == SNorm::maximum) {
+            for (std::size_t j = 0; j < n_active; ++j) g = nan_max(g, nan_min(term(j).degree, value_of(j, x)));
+            return g;
+        }
+        if (act == TNorm::product && acc == SNorm::maximum) {
+            for (std::size_t j = 0; j < n_active; ++j) g = nan_max(g, term(j).degree * value_of(j, x));
             return g;
         }
         for (std::size_t j = 0; j < n_active; ++j)
@@ -433,7 +450,7 @@ struct Integrator {
 
     Moments adaptive(double a, double b) const noexcept {
         struct Seg { double a, b; int depth; };
-        std::array<Seg, 64> stack{};
+        std::array<Seg, 64> stack; // uninitialised: only pushed entries are read
         std::size_t top = 0;
         stack[top++] = {a, b, 0};
         Moments total;
@@ -632,7 +649,7 @@ struct Sweep {
     template <class Piece>
     void refine(double a, double b, PieceKind kind, Piece& piece) noexcept {
         struct Seg { double a, b; };
-        std::array<Seg, 96> stack{};
+        std::array<Seg, 96> stack; // uninitialised: only pushed entries are read
         std::size_t top = 0;
         stack[top++] = {a, b};
         const std::size_t n_sw = switches_per_item * ws.n_active;

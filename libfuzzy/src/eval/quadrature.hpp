@@ -43,7 +43,7 @@ inline const LegendreTable& legendre() noexcept {
                 double x = std::cos(std::numbers::pi * (static_cast<double>(i) + 0.75) /
                                     (static_cast<double>(n) + 0.5));
                 double dp = 1.0;
-                for (int it = 0; it < 100; ++it) {
+                for (int it = 0; it < 30; ++it) {
                     double p0 = 1.0, p1 = x;
                     for (std::size_t k = 2; k <= n; ++k) {
                         const double kk = static_cast<double>(k);
@@ -56,7 +56,7 @@ inline const LegendreTable& legendre() noexcept {
                     dp = static_cast<double>(n) * (x * p1 - p0) / (x * x - 1.0);
                     const double dx = p1 / dp;
                     x -= dx;
-                    if (std::abs(dx) < 1e-17) break;
+                    if (std::abs(dx) <= 1e-16) break; // Newton from Tricomi's guess: a few steps
                 }
                 // recompute the derivative at the converged node
                 double p0 = 1.0, p1 = x;
