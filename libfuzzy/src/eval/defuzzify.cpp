@@ -605,10 +605,28 @@ struct Sweep {
         return PieceKind::curved;
     }
 
+    double* dominated = nullptr; // per term: 1 when a copy of it with a larger degree exists (MAX)
+
+    /// Under MAX, a term activated by several rules counts once, with its largest degree: every
+    /// T-norm is monotonic in the degree, so MAX(ACT(d₁, μ), ACT(d₂, μ)) = ACT(max(d₁, d₂), μ).
+    void mark_duplicates() noexcept {
+        const std::size_t n = ws.terms.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            dominated[i] = 0.0;
+            if (ws.acc != SNorm::maximum) continue;
+            const Activated& t = ws.terms[i];
+            for (std::size_t j = 0; j < n && dominated[i] == 0.0; ++j) {
+                const Activated& u = ws.terms[j];
+                if (j == i || u.shape != t.shape || u.height != t.height) continue;
+                if (u.degree > t.degree || (u.degree == t.degree && j < i)) dominated[i] = 1.0;
+            }
+        }
+    }
+
     void select_active(double a, double b) noexcept {
         ws.n_active = 0;
         for (std::size_t i = 0; i < ws.terms.size(); ++i) {
-            if (!(ws.terms[i].degree > 0.0) || zero_measure(*ws.terms[i].shape)) continue;
+            if (!(ws.terms[i].degree > 0.0) || zero_measure(*ws.terms[i].shape) || dominated[i] != 0.0) continue;
             if (ws.lo[i] < b && ws.hi[i] > a) ws.active[ws.n_active++] = static_cast<double>(i);
         }
     }
@@ -810,8 +828,8 @@ std::size_t max_stack(std::span<const Activated> terms) noexcept {
 }
 
 std::size_t layout_size(std::size_t n_terms, std::size_t total_kinks, std::size_t stack) noexcept {
-    // breaks + (lo, hi, active, f_l, f_r, kept) + 2 switch arrays + expression stack + slack
-    return (total_kinks + 2) + 6 * n_terms + 2 * switches_per_item * n_terms + stack + 8;
+    // breaks + (lo, hi, active, f_l, f_r, kept, dominated) + 2 switch arrays + expression stack + slack
+    return (total_kinks + 2) + 7 * n_terms + 2 * switches_per_item * n_terms + stack + 8;
 }
 
 } // namespace
@@ -890,6 +908,8 @@ double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     }
 
     sweep.n_breaks = prepare_breaks(terms, low, high, sweep.breaks);
+    sweep.dominated = sweep.breaks + sweep.n_breaks;
+    sweep.mark_duplicates();
 
     Integrator integ{&ws, 1e-10 * height, std::max({std::abs(low), std::abs(high), 1.0})};
     if (defuzzifier == Defuzzifier::centroid || defuzzifier == Defuzzifier::bisector) {
