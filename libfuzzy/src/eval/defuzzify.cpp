@@ -89,7 +89,8 @@ std::size_t kinks(const model::Membership& m, double low, double high, double* o
             else if constexpr (std::is_same_v<T, model::Gaussian>) {
                 const double sd = std::abs(s.sd);
                 put(s.mean);
-                for (double k : {2.0, gauss_cut}) { put(s.mean - k * sd); put(s.mean + k * sd); }
+                put(s.mean - gauss_cut * sd);
+                put(s.mean + gauss_cut * sd);
             } else if constexpr (std::is_same_v<T, model::GaussianProduct> || std::is_same_v<T, model::Gauss2>) {
                 put(s.mean_a); put(s.mean_b);
                 for (double k : {2.0, gauss_cut}) {
@@ -99,7 +100,8 @@ std::size_t kinks(const model::Membership& m, double low, double high, double* o
             } else if constexpr (std::is_same_v<T, model::Bell>) {
                 const double w = std::abs(s.width);
                 put(s.center);
-                for (double k : {1.0, 4.0}) { put(s.center - k * w); put(s.center + k * w); }
+                put(s.center - 4.0 * w);
+                put(s.center + 4.0 * w);
             } else if constexpr (std::is_same_v<T, model::Cosine>) {
                 put(s.center); put(s.center - 0.5 * s.width); put(s.center + 0.5 * s.width);
                 put(s.center - 0.25 * s.width); put(s.center + 0.25 * s.width);
