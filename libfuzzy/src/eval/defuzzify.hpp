@@ -63,7 +63,10 @@ struct DefuzzifyReport {
                                std::uint32_t resolution, std::span<double> scratch) noexcept;
 
 /// Doubles of scratch defuzzify() needs for an output with these terms when at most
-/// `max_activated` Activated entries are passed (default: each term once). Called at compile time.
+/// `max_activated` Activated entries are passed. Called once at compile time. Pass the number
+/// of consequents that conclude on this output (one Activated per rule and consequent): the
+/// default, 0, means each term at most once, which is too small when several rules share a
+/// term (defuzzify then returns NaN rather than overrun).
 [[nodiscard]] std::size_t scratch_size(std::span<const model::Term> output_terms,
                                        std::size_t max_activated = 0) noexcept;
 /// The same bound for an explicit list of activated terms.
