@@ -456,11 +456,16 @@ struct Integrator {
         std::size_t top = 0;
         stack[top++] = {a, b, 0};
         Moments total;
+        // A bound on the work per piece, so no integrand (a jump the breakpoints missed, a tolerance
+        // below rounding noise) can make evaluation take unbounded time: past it, segments are
+        // accepted with their error estimate, which the report carries.
+        constexpr std::uint32_t max_rules_per_piece = 400;
+        std::uint32_t rules = 0;
         while (top > 0) {
             const Seg s = stack[--top];
             const Moments m = gk15(s.a, s.b);
             const double tol = tol_density * (s.b - s.a);
-            if (m.error <= tol || s.depth >= 40 || top + 2 > stack.size() ||
+            if (m.error <= tol || s.depth >= 40 || top + 2 > stack.size() || ++rules >= max_rules_per_piece ||
                 (s.b - s.a) <= 1e-13 * std::max(std::abs(s.a), std::abs(s.b))) {
                 total.area += m.area;
                 total.moment += m.moment;
