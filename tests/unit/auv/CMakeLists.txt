@@ -1,0 +1,3 @@
+if(TARGET auv)
+  fuzzy_add_test(auv_vehicle_test SOURCES vehicle_test.cpp LIBS auv)
+endif()
