@@ -90,6 +90,7 @@ SimulationResult Simulator::run(DepthPitchController& controller) const {
             ci.commanded_heading_rad = o.commanded_heading_rad;
             ci.depth_m = s.depth_m;
             ci.altitude_m = s.altitude_m;
+            ci.range_m = s.range_m;
             ci.theta_rad = x.eta_n(4);
             ci.q_radps = x.nu_b(4);
             ci.psi_rad = x.eta_n(5);

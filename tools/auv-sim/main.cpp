@@ -3,6 +3,7 @@
 #include "mission.hpp"
 #include "output.hpp"
 
+#include <auv/fuzzy_controller.hpp>
 #include <auv/scenario.hpp>
 #include <auv/vehicle.hpp>
 
@@ -70,12 +71,9 @@ std::optional<auv_sim::Mission> setup(const RunOptions& o, const fs::path& execu
     resolve(rp.pitch, "pitch.fcl");
     resolve(rp.heading, "heading.fcl");
     m.controller = o.controller.empty() ? m.scenario.controller : o.controller;
-    if (o.controller.empty() && m.controller == "fuzzy") {
-        std::vector<std::string> probe;
-        if (!auv_sim::make_controller(m, probe)) {
-            std::fprintf(stderr, "auv-sim: note: the fuzzy controller is not available in this build; flying the PID baseline\n");
-            m.controller = "pid";
-        }
+    if (o.controller.empty() && m.controller == "fuzzy" && !auv::fuzzy_controller_available()) {
+        std::fprintf(stderr, "auv-sim: note: this build's libfuzzy cannot load rule files yet; flying the PID baseline\n");
+        m.controller = "pid";
     }
     return m;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "mission.hpp"
 
+#include <auv/fuzzy_controller.hpp>
 #include <auv/pid_controller.hpp>
 
 #include <fmt/format.h>
@@ -26,10 +27,10 @@ std::filesystem::path default_rules_dir(const std::filesystem::path& executable)
 std::unique_ptr<auv::DepthPitchController> make_controller(const Mission& mission, std::vector<std::string>& errors) {
     if (mission.controller == "pid") return std::make_unique<auv::PidController>(mission.scenario.pid);
     if (mission.controller == "fuzzy") {
-        errors.push_back(
-            "auv-sim: error: the fuzzy controller is not built into this version yet (it needs libfuzzy's engine); "
-            "use --controller pid");
-        return nullptr;
+        auv::FuzzyControllerOptions options;
+        options.altimeter_max_range_m = mission.scenario.simulation.sensors.altimeter_max_range_m;
+        options.fin_max_rad = mission.vehicle.fins.max_angle_rad;
+        return auv::FuzzyController::load(mission.scenario.rules, options, errors);
     }
     errors.push_back(fmt::format("auv-sim: error: unknown controller '{}' (expected 'fuzzy' or 'pid')", mission.controller));
     return nullptr;

@@ -16,6 +16,8 @@ struct ControllerInput {
     /// Measured altitude above the bottom (slant range x cos(phi) cos(theta)); NaN when the
     /// altimeter has no return (dropout, out of range).
     double altitude_m = std::numeric_limits<double>::quiet_NaN();
+    /// Measured slant range of the altimeter along body +z; NaN when there is no return.
+    double range_m = std::numeric_limits<double>::quiet_NaN();
     double theta_rad = 0.0;           ///< pitch, > 0 nose up
     double q_radps = 0.0;             ///< pitch rate
     double psi_rad = 0.0;             ///< heading
