@@ -85,9 +85,11 @@ std::optional<Block> load_block(const std::filesystem::path& file, std::initiali
 
 struct FuzzyController::Impl {
     FuzzyControllerOptions options;
-    Block depth, avoidance, arbiter, pitch, heading;
+    Block depth_rules, avoidance, arbiter, pitch, heading;
     double last_range = 0.0;
     double last_range_t = -1e9;
+    double depth = 0.0;
+    bool started = false;
 };
 
 std::unique_ptr<FuzzyController> FuzzyController::load(const RulePaths& rules, const FuzzyControllerOptions& options,
@@ -107,6 +109,7 @@ std::unique_ptr<FuzzyController> FuzzyController::load(const RulePaths& rules, c
 void FuzzyController::reset() {
     impl_->last_range = 0.0;
     impl_->last_range_t = -1e9;
+    impl_->started = false;
 }
 
 ControllerOutput FuzzyController::update(const ControllerInput& in) {
@@ -114,15 +117,22 @@ ControllerOutput FuzzyController::update(const ControllerInput& in) {
     ControllerOutput out;
     const double max_range = s.options.altimeter_max_range_m;
 
+    // Sensor conditioning: first-order low-pass filters (exact discretisation) on depth and range.
+    const auto blend = [&](double tau) { return tau > 0.0 ? std::exp(-in.dt_s / tau) : 0.0; };
+    const double a_depth = blend(s.options.depth_filter_s);
+    s.depth = s.started ? a_depth * s.depth + (1.0 - a_depth) * in.depth_m : in.depth_m;
+    s.started = true;
     // A dropout keeps the last range for a while; no return at all reads as the maximum range.
     if (!std::isnan(in.range_m)) {
-        s.last_range = in.range_m;
+        const bool fresh = in.t_s - s.last_range_t > s.options.altitude_hold_s;
+        const double a_range = blend(s.options.range_filter_s);
+        s.last_range = fresh ? in.range_m : a_range * s.last_range + (1.0 - a_range) * in.range_m;
         s.last_range_t = in.t_s;
     }
     const double range =
         std::clamp(in.t_s - s.last_range_t <= s.options.altitude_hold_s ? s.last_range : max_range, 0.0, max_range);
 
-    const double theta_depth = s.depth.run({in.commanded_depth_m - in.depth_m});
+    const double theta_depth = s.depth_rules.run({in.commanded_depth_m - s.depth});
     const double theta_avoid = s.avoidance.run({range});
     double theta_d = s.arbiter.run({range, theta_depth, theta_avoid});
     // Arbiter weights: the firing degrees of its two rules (keep depth, avoid), normalised.

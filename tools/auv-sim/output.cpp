@@ -106,7 +106,8 @@ bool write_plots(const std::filesystem::path& dir, const Mission& mission, const
         p.x_label = "horizontal distance x (m)";
         p.y_label = "depth (m)";
         p.y_down = true;
-        const double x_end = x.empty() ? 1.0 : std::max(x.back(), x.front() + 1.0);
+        double x_end = x.empty() ? 1.0 : std::max(x.back(), x.front() + 1.0);
+        if (r.collision && !x.empty()) x_end += 0.1 * (x_end - x.front()); // show what was hit
         std::vector<double> bx, bd;
         const int samples = 1200;
         const double x0 = x.empty() ? 0.0 : x.front();

@@ -14,6 +14,8 @@ namespace auv {
 struct FuzzyControllerOptions {
     double altimeter_max_range_m = 50.0; ///< a missing return is given to the rules as this range
     double altitude_hold_s = 3.0;        ///< a dropout keeps the last range this long
+    double depth_filter_s = 1.0;         ///< first-order low-pass on the measured depth (0: none)
+    double range_filter_s = 1.0;         ///< first-order low-pass on the measured range (0: none)
     double fin_max_rad = 0.2374;
 };
 

@@ -4,6 +4,7 @@
 
 #include <auv/actuator.hpp>
 #include <auv/bottom.hpp>
+#include <auv/fuzzy_controller.hpp>
 #include <auv/metrics.hpp>
 #include <auv/pid_controller.hpp>
 #include <auv/scenario.hpp>
@@ -272,6 +273,45 @@ TEST(Scenario, ExampleScenariosLoad) {
         ++count;
     }
     EXPECT_GE(count, 7);
+}
+
+} // namespace
+} // namespace auv
+
+namespace auv {
+namespace {
+
+RulePaths project_rules() {
+    const std::filesystem::path dir = std::filesystem::path(FUZZY_SOURCE_DIR) / "rules" / "auv";
+    return {dir / "depth.fcl", dir / "avoidance.fcl", dir / "arbiter.fcl", dir / "pitch.fcl", dir / "heading.fcl"};
+}
+
+TEST(FuzzyController, MissingRuleFileIsReported) {
+    if (!fuzzy_controller_available()) {
+        std::vector<std::string> errors;
+        EXPECT_EQ(FuzzyController::load(project_rules(), {}, errors), nullptr);
+        EXPECT_FALSE(errors.empty());
+        GTEST_SKIP() << "libfuzzy cannot load rule files in this build";
+    }
+    RulePaths rules = project_rules();
+    rules.pitch = "/nonexistent/pitch.fcl";
+    std::vector<std::string> errors;
+    EXPECT_EQ(FuzzyController::load(rules, {}, errors), nullptr);
+    ASSERT_FALSE(errors.empty());
+    EXPECT_NE(errors[0].find("pitch.fcl"), std::string::npos) << errors[0];
+}
+
+TEST(FuzzyController, FliesTheDescentAndHoldsDepth) {
+    if (!fuzzy_controller_available()) GTEST_SKIP() << "libfuzzy cannot load rule files in this build";
+    if (!std::filesystem::exists(project_rules().depth)) GTEST_SKIP() << "rules/auv/ not in this tree";
+    std::vector<std::string> errors;
+    std::unique_ptr<FuzzyController> c = FuzzyController::load(project_rules(), {}, errors);
+    ASSERT_NE(c, nullptr) << (errors.empty() ? "" : errors[0]);
+    const Simulator sim(test::load_remus(), Bottom::flat(400.0), mission(50.0, 250.0, 600.0));
+    const SimulationResult r = sim.run(*c);
+    EXPECT_FALSE(r.collision.has_value());
+    EXPECT_NEAR(r.final_state.eta_n(2), 250.0, 2.0);
+    EXPECT_NEAR(r.final_state.eta_n(5), 0.0, 2 * deg);
 }
 
 } // namespace
