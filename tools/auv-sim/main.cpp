@@ -13,9 +13,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <mutex>
 #include <random>
 #include <thread>
 

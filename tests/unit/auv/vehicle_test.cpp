@@ -111,7 +111,6 @@ TEST(Vehicle, ZeroSpeedPitchPendulum) {
 /// Finite-difference Jacobian of the chosen state components at level trim.
 Eigen::MatrixXd jacobian(const VehicleParams& p, const std::vector<std::pair<bool, int>>& states) {
     const State x0 = level_flight(p.trim_speed_mps());
-    const auto get = [](const State& s, std::pair<bool, int> id) { return id.first ? s.eta_n(id.second) : s.nu_b(id.second); };
     const auto get_dot = [](const StateDerivative& d, std::pair<bool, int> id) {
         return id.first ? d.eta_dot_n(id.second) : d.nu_dot_b(id.second);
     };
@@ -125,7 +124,6 @@ Eigen::MatrixXd jacobian(const VehicleParams& p, const std::vector<std::pair<boo
         const StateDerivative dp = derivatives(p, xp, Input{});
         const StateDerivative dm = derivatives(p, xm, Input{});
         for (int i = 0; i < n; ++i) A(i, j) = (get_dot(dp, states[i]) - get_dot(dm, states[i])) / (2 * h);
-        (void)get;
     }
     return A;
 }
