@@ -40,7 +40,7 @@ struct Block {
     std::vector<double> in_values;
     std::vector<double> out_values;
 
-    Block(fuzzy::CompiledEngine e) : engine(std::move(e)), workspace(engine) {
+    explicit Block(fuzzy::CompiledEngine e) : engine(std::move(e)), workspace(engine) {
         in_values.assign(engine.input_count(), 0.0);
         out_values.assign(engine.output_count(), 0.0);
     }

@@ -1,0 +1,5 @@
+if(TARGET auv)
+  add_executable(auv_fly_mission fly_mission.cpp)
+  target_link_libraries(auv_fly_mission PRIVATE auv fuzzy_warnings)
+  target_compile_definitions(auv_fly_mission PRIVATE AUV_EXAMPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
