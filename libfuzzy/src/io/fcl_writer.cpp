@@ -230,14 +230,8 @@ private:
                 const bool differs = std::any_of(blocks.begin(), blocks.end(), [&](const m::RuleBlock* b) {
                     return b->accumulation != *v.accumulation;
                 });
-                if (differs) {
-                    if (jfl())
-                        fail(v.span, fmt::format("jFuzzyLogic accumulates per rule block; '{}' has its own "
-                                                 "accumulation",
-                                                 v.name));
-                    else
-                        line(1, stmt(fmt::format("ACCU : {}", detail::fcl_snorm(*v.accumulation))));
-                }
+                // jFuzzyLogic: the ACCU line of the rule block carries it (see jfl_operators)
+                if (differs && !jfl()) line(1, stmt(fmt::format("ACCU : {}", detail::fcl_snorm(*v.accumulation))));
             }
         }
         // DEFAULT
@@ -503,14 +497,21 @@ private:
             fail(b.span, fmt::format("jFuzzyLogic activation is MIN or PROD, not {}", detail::fcl_tnorm(b.activation)));
         line(1, stmt(fmt::format("ACT : {}", b.activation == m::TNorm::product ? "PROD" : "MIN")));
         // the accumulation of the outputs this block writes (a variable's own wins)
-        m::SNorm accu = b.accumulation;
+        std::optional<m::SNorm> accu;
         for (const auto& r : b.rules)
             for (const auto& c : r.consequents) {
                 const auto& v = e_.variable(c.variable);
-                if (v.accumulation && m::is_integral(v.defuzzifier)) accu = *v.accumulation;
+                if (!m::is_integral(v.defuzzifier)) continue;
+                const auto own = v.accumulation.value_or(b.accumulation);
+                if (accu && *accu != own)
+                    fail(v.span, fmt::format("jFuzzyLogic accumulates per rule block; the outputs of block '{}' "
+                                             "accumulate differently",
+                                             b.name));
+                accu = own;
             }
-        const auto name = jfl_accumulation(accu);
-        if (name.empty()) fail(b.span, fmt::format("jFuzzyLogic cannot accumulate with {}", detail::fcl_snorm(accu)));
+        if (!accu) accu = b.accumulation;
+        const auto name = jfl_accumulation(*accu);
+        if (name.empty()) fail(b.span, fmt::format("jFuzzyLogic cannot accumulate with {}", detail::fcl_snorm(*accu)));
         line(1, stmt(fmt::format("ACCU : {}", name.empty() ? "MAX" : name)));
     }
 

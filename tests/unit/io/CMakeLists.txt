@@ -1,0 +1,2 @@
+fuzzy_add_test(io_structural_test SOURCES io_structural_test.cpp)
+fuzzy_add_test(io_roundtrip_test SOURCES io_roundtrip_test.cpp)
