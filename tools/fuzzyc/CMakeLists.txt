@@ -1,4 +1,4 @@
-add_executable(fuzzyc main.cpp common.cpp check_command.cpp eval_command.cpp)
+add_executable(fuzzyc main.cpp common.cpp check_command.cpp eval_command.cpp convert_command.cpp)
 target_link_libraries(fuzzyc PRIVATE fuzzy::fuzzy CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json fuzzy_warnings)
 if(FUZZY_INSTALL)
   install(TARGETS fuzzyc RUNTIME DESTINATION bin)

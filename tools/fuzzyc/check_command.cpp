@@ -30,13 +30,8 @@ int run_check(const CheckOptions& options) {
     bool io_error = false;
     for (const auto& path : options.files) {
         fuzzy::DiagnosticBag bag;
-        const fuzzy::SourceFile* file = sources.load(path);
-        if (file == nullptr) {
-            bag.report(fuzzy::make_diagnostic(fuzzy::DiagId::file_unreadable, {}, fmt::format("cannot read '{}'", path)));
-            io_error = true;
-        } else {
-            (void)fuzzy::load_model(*file, bag, to_load_options(options.input));
-        }
+        (void)fuzzy::io::load_any(path, sources, bag, input_format(options.input), to_load_options(options.input));
+        io_error = io_error || has_io_error(bag.diagnostics());
         all.insert(all.end(), bag.diagnostics().begin(), bag.diagnostics().end());
     }
     if (!apply_warning_options(options.warnings, all)) return exit_usage;

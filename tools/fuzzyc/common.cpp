@@ -19,6 +19,13 @@ void add_input_options(CLI::App& command, InputOptions& options) {
     command.add_option("--resolution", options.resolution,
                        "sample integral defuzzifiers at N midpoints like fuzzylite (0 = exact)");
     command.add_option("--block", options.block, "the FUNCTION_BLOCK to use when the file has several");
+    command.add_option("--from", options.from, "format of the rule file, overriding its extension (.fcl .json .fll .fis)")
+        ->check(CLI::IsMember({"fcl", "json", "fll", "fis"}));
+}
+
+fuzzy::io::Format input_format(const InputOptions& options) {
+    return options.from.empty() ? fuzzy::io::Format::by_extension
+                                : fuzzy::io::parse_format(options.from).value_or(fuzzy::io::Format::fcl);
 }
 
 fuzzy::LoadOptions to_load_options(const InputOptions& options) {
@@ -80,7 +87,17 @@ std::optional<fuzzy::CompiledEngine> load_engine(const std::string& path, const 
     fuzzy::DiagnosticBag bag;
     auto load_options = to_load_options(options);
     load_options.lint = !quiet_warnings;
-    auto engine = fuzzy::load_file(path, sources, bag, load_options);
+    std::optional<fuzzy::CompiledEngine> engine;
+    if (auto library = fuzzy::io::load_any(path, sources, bag, input_format(options), load_options)) {
+        const fuzzy::model::Engine* chosen = options.block.empty() ? (library->engines.empty() ? nullptr : &library->engines.front())
+                                                                   : library->find(options.block);
+        if (chosen == nullptr)
+            bag.report(fuzzy::make_diagnostic(fuzzy::DiagId::unknown_variable, {},
+                                              options.block.empty() ? fmt::format("'{}' has no function block", path)
+                                                                    : fmt::format("'{}' has no function block named '{}'", path, options.block)));
+        else
+            engine = fuzzy::compile(*chosen, fuzzy::CompileOptions{options.resolution});
+    }
     std::vector<fuzzy::Diagnostic> shown;
     for (const auto& d : bag.diagnostics())
         if (!quiet_warnings || d.severity == fuzzy::Severity::error) shown.push_back(d);

@@ -3,6 +3,7 @@
 
 #include <fuzzy/compile/compiled_engine.hpp>
 #include <fuzzy/diagnostic.hpp>
+#include <fuzzy/io/load_any.hpp>
 #include <fuzzy/load.hpp>
 #include <fuzzy/source.hpp>
 
@@ -22,10 +23,13 @@ struct InputOptions {
     std::string dialect = "iec";
     std::uint32_t resolution = 0;
     std::string block;
+    std::string from; ///< fcl, json, fll or fis; empty: by the file's extension
 };
 
 void add_input_options(CLI::App& command, InputOptions& options);
 [[nodiscard]] fuzzy::LoadOptions to_load_options(const InputOptions& options);
+/// The format named by --from, or by the file's extension when --from is empty.
+[[nodiscard]] fuzzy::io::Format input_format(const InputOptions& options);
 
 /// How warnings are filtered and promoted (-Wno-NAME, -Werror / --werror).
 struct WarningOptions {

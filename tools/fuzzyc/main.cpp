@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // fuzzyc: check, evaluate and transform fuzzy rule files.
 #include "check_command.hpp"
+#include "convert_command.hpp"
 #include "eval_command.hpp"
 
 #include <fuzzy/version.hpp>
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
     int exit_code = fuzzyc::exit_ok;
     fuzzyc::setup_check_command(app, exit_code);
     fuzzyc::setup_eval_command(app, exit_code);
+    fuzzyc::setup_convert_command(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -572,7 +572,8 @@ private:
             v.kind = output ? m::VariableKind::output : m::VariableKind::input;
             v.name = required_string(*s, "Name").value_or(name);
             v.span = span(s->begin, s->end);
-            v.name_span = v.span;
+            const auto* name_entry = entry(*s, "Name");
+            v.name_span = name_entry != nullptr ? span(name_entry->value_begin, name_entry->end) : v.span;
             v.block_span = v.span;
             if (output) v.defuzzifier = defuzz;
             if (e_.find_variable(v.name))

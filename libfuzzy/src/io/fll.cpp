@@ -463,9 +463,13 @@ private:
         t.span = span(l.key_begin, l.end);
         for (const auto& existing : v.terms)
             if (existing.name == t.name) {
-                error(DiagId::duplicate_term, w[0].second, w[0].second + t.name.size(),
-                      fmt::format("duplicate term '{}' in '{}'", t.name, v.name));
-                return;
+                // fuzzylite accepts it and its rules use the first; so do we, with a warning
+                auto d = make_diagnostic(DiagId::duplicate_term, span(w[0].second, w[0].second + t.name.size()),
+                                         fmt::format("duplicate term '{}' in '{}'; rules use the first", t.name, v.name));
+                d.severity = Severity::warning;
+                d.notes.push_back({existing.name_span, "first defined here"});
+                sink_.report(std::move(d));
+                break;
             }
         const auto cls = w[1].first;
         if (cls == "Function") {

@@ -374,7 +374,9 @@ public:
             text += ' ';
             text += h == m::Hedge::negation && !style_.not_as_hedge ? kw("NOT") : std::string(hedge_word(h));
         }
-        if (t != m::TermId::none && index(t) < var.terms.size()) {
+        // `x is any` takes no term (fuzzylite drops a rule that names one after `any`)
+        const bool any_last = !hedges.empty() && hedges.back() == m::Hedge::any;
+        if (!any_last && t != m::TermId::none && index(t) < var.terms.size()) {
             text += ' ';
             text += var.terms[index(t)].name;
         }

@@ -379,10 +379,8 @@ private:
             const auto& terms = array(vj, "terms", p);
             for (std::size_t i = 0; i < terms.size(); ++i) {
                 const auto tp = fmt::format("{}/terms/{}", p, i);
-                auto t = term(object(terms[i], tp), tp);
-                for (const auto& existing : v.terms)
-                    if (existing.name == t.name) throw SchemaError{tp + "/name", fmt::format("duplicate term '{}'", t.name)};
-                v.terms.push_back(std::move(t));
+                // duplicate names are kept (fuzzylite allows them; rules name the first)
+                v.terms.push_back(term(object(terms[i], tp), tp));
             }
         }
     }

@@ -1,2 +1,3 @@
 fuzzy_add_test(io_structural_test SOURCES io_structural_test.cpp)
 fuzzy_add_test(io_roundtrip_test SOURCES io_roundtrip_test.cpp)
+fuzzy_add_test(io_fuzzylite_cli_test SOURCES io_fuzzylite_cli_test.cpp)

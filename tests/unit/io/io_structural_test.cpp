@@ -411,7 +411,7 @@ TEST(FclIec, WritesEverythingTheModelHas) {
     EXPECT_TRUE(contains(text, "DEFAULT := NC;"));
     EXPECT_TRUE(contains(text, "LOCK : RANGE;"));
     EXPECT_TRUE(contains(text, "THEN y IS mid WITH 0.5, z IS lin WITH 0.75;")) << text;
-    EXPECT_TRUE(contains(text, "IF x IS NOT any trap THEN y IS NOT s1 WITH w WITH w;"));
+    EXPECT_TRUE(contains(text, "IF x IS NOT any THEN y IS NOT s1 WITH w WITH w;"));
     EXPECT_TRUE(contains(text, "ENABLED : FALSE;"));
 }
 
