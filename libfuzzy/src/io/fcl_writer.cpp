@@ -577,6 +577,26 @@ private:
         return true;
     }
 
+    /// IEC has a WITH per conclusion and one after the whole conclusion, and a trailing WITH is
+    /// the rule's. So the last conclusion carries no weight of its own: one without weight goes
+    /// last, or the last one's weight moves into the rule weight (the others divided by it).
+    void iec_weights(m::Rule& r) const {
+        const bool literal = std::all_of(r.consequents.begin(), r.consequents.end(),
+                                         [](const m::Consequent& c) { return c.weight_variable == m::VariableId::none; });
+        if (!literal || r.consequents.empty() || fold_weights(r)) return;
+        if (r.weight_variable != m::VariableId::none) return;
+        auto last = std::find_if(r.consequents.begin(), r.consequents.end(),
+                                 [](const m::Consequent& c) { return c.weight == 1.0; });
+        if (last == r.consequents.end())
+            last = std::find_if(r.consequents.begin(), r.consequents.end(),
+                                [](const m::Consequent& c) { return c.weight != 0.0; });
+        if (last == r.consequents.end()) return;
+        std::rotate(last, last + 1, r.consequents.end());
+        const double w = r.consequents.back().weight;
+        for (auto& c : r.consequents) c.weight /= w;
+        r.weight *= w;
+    }
+
     void rule(const m::RuleBlock& b, const m::Rule& original, std::size_t i) {
         m::Rule r = original;
         detail::RuleStyle style;
@@ -585,6 +605,7 @@ private:
             fail(original.span, fmt::format("{} cannot express rule {}: {}", dialect_name(), label(original, i), why));
             ok = false;
         };
+        if (!fl() && !jfl()) iec_weights(r);
         if (fl() || jfl()) {
             if (!fold_weights(r)) refuse("different weights per conclusion");
             if (r.weight_variable != m::VariableId::none) refuse("a variable as the rule weight");

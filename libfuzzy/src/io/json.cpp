@@ -13,7 +13,7 @@
 namespace fuzzy::io {
 
 namespace m = fuzzy::model;
-using nlohmann::json;
+using json = nlohmann::ordered_json; // keeps the schema's field order in the output
 using Kind = m::ConditionNode::Kind;
 
 namespace {
