@@ -249,7 +249,7 @@ private:
             if (jfl()) fail(v.span, fmt::format("jFuzzyLogic cannot lock the range of '{}'", v.name));
             else line(1, stmt("LOCK : RANGE"));
         }
-        if (!fl() && has_range(v) && !(jfl() && false)) line(1, range(v));
+        if (!fl() && has_range(v)) line(1, range(v));
         if (!v.enabled) {
             if (jfl()) fail(v.span, fmt::format("jFuzzyLogic cannot disable variable '{}'", v.name));
             else line(1, stmt("ENABLED : FALSE"));
@@ -311,7 +311,8 @@ private:
                 using T = std::decay_t<decltype(s)>;
                 if constexpr (std::is_same_v<T, m::Points>) return points_form(t, s.x, s.y, t.height);
                 else if constexpr (std::is_same_v<T, m::Singleton>) {
-                    if (t.height != 1.0) return class_form(t, "Rectangle", {s.x, s.x}, true); // unreachable in practice
+                    if (t.height != 1.0)
+                        return fail(t.span, fmt::format("term '{}': FCL singletons take no height", t.name)), std::nullopt;
                     return param(t, 0, s.x);
                 } else if constexpr (std::is_same_v<T, m::Singletons>) {
                     if (t.height != 1.0) return fail(t.span, fmt::format("term '{}': SINGLETONS take no height", t.name)), std::nullopt;

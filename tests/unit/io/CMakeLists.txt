@@ -1,3 +1,8 @@
 fuzzy_add_test(io_structural_test SOURCES io_structural_test.cpp)
 fuzzy_add_test(io_roundtrip_test SOURCES io_roundtrip_test.cpp)
 fuzzy_add_test(io_fuzzylite_cli_test SOURCES io_fuzzylite_cli_test.cpp)
+if(TARGET fuzzyc)
+  fuzzy_add_test(io_convert_cli_test SOURCES io_convert_cli_test.cpp)
+  target_compile_definitions(io_convert_cli_test PRIVATE FUZZYC_PATH="$<TARGET_FILE:fuzzyc>")
+  add_dependencies(io_convert_cli_test fuzzyc)
+endif()
