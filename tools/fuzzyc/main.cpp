@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: MIT
 // fuzzyc: check, evaluate and transform fuzzy rule files.
+#include "bench_command.hpp"
 #include "check_command.hpp"
+#include "compile_command.hpp"
 #include "convert_command.hpp"
 #include "eval_command.hpp"
+#include "explain_command.hpp"
+#include "plot_command.hpp"
 
 #include <fuzzy/version.hpp>
 
@@ -19,6 +23,11 @@ int main(int argc, char** argv) {
     fuzzyc::setup_check_command(app, exit_code);
     fuzzyc::setup_eval_command(app, exit_code);
     fuzzyc::setup_convert_command(app, exit_code);
+    fuzzyc::setup_explain_command(app, exit_code);
+    fuzzyc::setup_plot_command(app, exit_code);
+    fuzzyc::setup_surface_command(app, exit_code);
+    fuzzyc::setup_bench_command(app, exit_code);
+    fuzzyc::setup_compile_command(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
