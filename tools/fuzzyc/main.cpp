@@ -3,6 +3,7 @@
 #include "bench_command.hpp"
 #include "check_command.hpp"
 #include "compile_command.hpp"
+#include "convert_command.hpp"
 #include "eval_command.hpp"
 #include "explain_command.hpp"
 #include "plot_command.hpp"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
     int exit_code = fuzzyc::exit_ok;
     fuzzyc::setup_check_command(app, exit_code);
     fuzzyc::setup_eval_command(app, exit_code);
+    fuzzyc::setup_convert_command(app, exit_code);
     fuzzyc::setup_explain_command(app, exit_code);
     fuzzyc::setup_plot_command(app, exit_code);
     fuzzyc::setup_surface_command(app, exit_code);
