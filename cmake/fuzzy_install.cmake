@@ -38,6 +38,7 @@ else()
 endif()
 # Relocatable: the prefix is found from where the .pc file is (cmake --install --prefix works).
 file(RELATIVE_PATH FUZZY_PC_UP /fuzzy-prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /fuzzy-prefix)
+string(REGEX REPLACE "/$" "" FUZZY_PC_UP "${FUZZY_PC_UP}")
 set(FUZZY_PC_PREFIX "\${pcfiledir}/${FUZZY_PC_UP}")
 if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
   set(FUZZY_PC_LIBDIR "${CMAKE_INSTALL_LIBDIR}")

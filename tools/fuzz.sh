@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer target (clang, ASan + UBSan, in build-fuzz/) and runs it for N seconds.
+#   tools/fuzz.sh [SECONDS=60]
+# Seeds: rules/, tests/ and the shared corpus (FUZZY_SHARED_DIR, default ../shared). The growing
+# corpus stays in build-fuzz/fuzz-corpus/; a crash leaves its input in build-fuzz/fuzz-artifacts/
+# and makes this script fail: copy it to tests/fuzz/regressions/ (tests/unit/hardening runs them).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-60}"
+build="${FUZZY_FUZZ_BUILD:-build-fuzz}"
+shared="${FUZZY_SHARED_DIR:-$(cd .. && pwd)/shared}"
+
+CC="${CC:-clang}" CXX="${CXX:-clang++}" cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DFUZZY_BUILD_FUZZERS=ON -DFUZZY_BUILD_TESTS=OFF -DFUZZY_BUILD_TOOLS=OFF -DFUZZY_BUILD_EXAMPLES=OFF \
+  -DFUZZY_BUILD_AUV=OFF -DFUZZY_INSTALL=OFF >/dev/null
+cmake --build "$build" -j "${FUZZY_JOBS:-2}" --target fuzz_load
+
+seeds="$build/fuzz-seeds"
+corpus="$build/fuzz-corpus"
+artifacts="$build/fuzz-artifacts"
+rm -rf "$seeds"
+mkdir -p "$seeds" "$corpus" "$artifacts"
+n=0
+while IFS= read -r -d '' file; do
+  cp "$file" "$seeds/seed_$n.fcl"
+  n=$((n + 1))
+done < <(find rules tests "$shared/corpus" -type f \( -name '*.fcl' -o -name '*.fll' \) -size -64k -print0 2>/dev/null)
+echo "fuzz: $n seed files, $seconds s"
+
+ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}" \
+UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}" \
+"$build/tests/fuzz/fuzz_load" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+  -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" "$seeds"
