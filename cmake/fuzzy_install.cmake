@@ -6,12 +6,14 @@ set(FUZZY_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/fuzzy CACHE STRING
     "Where fuzzyConfig.cmake is installed, relative to the prefix")
 mark_as_advanced(FUZZY_CMAKE_INSTALL_DIR)
 
+# Everything a consumer builds against is the component fuzzy_development
+# (cmake --install build --component fuzzy_development installs just that).
 install(TARGETS fuzzy EXPORT fuzzyTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-        FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT fuzzyTargets NAMESPACE fuzzy:: DESTINATION ${FUZZY_CMAKE_INSTALL_DIR})
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT fuzzy_development
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT fuzzy_development
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT fuzzy_development
+        FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT fuzzy_development)
+install(EXPORT fuzzyTargets NAMESPACE fuzzy:: DESTINATION ${FUZZY_CMAKE_INSTALL_DIR} COMPONENT fuzzy_development)
 
 # A static libfuzzy exports its compiled private dependencies as $<LINK_ONLY:...>: the config file
 # must find them (header-only ones are BUILD_INTERFACE-only and never reach consumers).
@@ -26,7 +28,7 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/fuzzyConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/fuzzyConfigVersion.cmake
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/fuzzyConfig.cmake ${PROJECT_BINARY_DIR}/fuzzyConfigVersion.cmake
-        DESTINATION ${FUZZY_CMAKE_INSTALL_DIR})
+        DESTINATION ${FUZZY_CMAKE_INSTALL_DIR} COMPONENT fuzzy_development)
 
 # pkg-config: a static libfuzzy needs fmt, the C++ runtime and threads when linked by a C program.
 if(FUZZY_STATIC)
@@ -51,4 +53,4 @@ else()
   set(FUZZY_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
 endif()
 configure_file(${PROJECT_SOURCE_DIR}/cmake/fuzzy.pc.in ${PROJECT_BINARY_DIR}/fuzzy.pc @ONLY)
-install(FILES ${PROJECT_BINARY_DIR}/fuzzy.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+install(FILES ${PROJECT_BINARY_DIR}/fuzzy.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT fuzzy_development)

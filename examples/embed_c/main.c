@@ -48,7 +48,13 @@ int main(int argc, char** argv) {
 
     /* The non-throwing path reports mistakes as rendered diagnostics in the message buffer. */
     {
-        static const char broken[] = "FUNCTION_BLOCK broken\nVAR_INPUT x : REAL END_VAR\nEND_FUNCTION_BLOCK\n";
+        static const char broken[] = "FUNCTION_BLOCK broken\n"
+                                     "VAR_INPUT x : REAL; END_VAR\n"
+                                     "VAR_OUTPUT y : REAL; END_VAR\n"
+                                     "FUZZIFY x TERM low := (0, 1) (1, 0); END_FUZZIFY\n"
+                                     "DEFUZZIFY y TERM a := 1; METHOD : COGS; END_DEFUZZIFY\n"
+                                     "RULEBLOCK r RULE 1 : IF x IS lwo THEN y IS a; END_RULEBLOCK\n"
+                                     "END_FUNCTION_BLOCK\n";
         fuzzy_engine* bad = NULL;
         if (fuzzy_engine_load_string(broken, sizeof broken - 1, "broken.fcl", NULL, &bad, message, sizeof message) !=
             FUZZY_OK)

@@ -20,7 +20,8 @@ set(config_args)
 if(CONFIG)
   set(config_args --config ${CONFIG})
 endif()
-run(${CMAKE_COMMAND} --install ${FUZZY_BUILD_DIR} --prefix ${prefix} ${config_args})
+# Only the library's component: the test does not depend on which tools were built.
+run(${CMAKE_COMMAND} --install ${FUZZY_BUILD_DIR} --prefix ${prefix} --component fuzzy_development ${config_args})
 message(STATUS "installed into ${prefix}")
 
 # 2. Configure and build the consumer against it, and nothing else of this source tree.

@@ -43,7 +43,9 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 }
 
 // The tipper with the 'average' tip peaking elsewhere: same interface, another value at (3, 7).
+// k = 1..7 (k = 3 is the original peak at 15, so it is skipped).
 std::string variant(int k) {
+    if (k >= 3) ++k;
     return replaced(tipper, "TERM average  := (10, 0) (15, 1) (20, 0);",
                     "TERM average  := (10, 0) (" + std::to_string(12 + k) + ", 1) (20, 0);");
 }
@@ -285,16 +287,20 @@ TEST(Reload, ConcurrentEvaluationSeesOldOrNewEngineNeverAMix) {
     ReloadingEngine engine(file.string(), options);
 
     std::atomic<bool> done{false};
-    std::atomic<long> evaluations{0}, strangers{0}, refreshes{0};
+    std::atomic<long> evaluations{0}, strangers{0};
+    std::atomic<std::uint64_t> evaluated_generation{0}; // the newest generation some thread evaluated
     std::vector<std::thread> threads;
     for (int t = 0; t < 4; ++t) {
         threads.emplace_back([&] {
             ReloadingEvaluator evaluator(engine);
             double in[] = {3, 7}, out[1];
             while (!done.load()) {
-                if (evaluator.refresh()) ++refreshes;
+                evaluator.refresh();
                 evaluator.evaluate(in, out);
                 ++evaluations;
+                std::uint64_t seen = evaluated_generation.load();
+                while (seen < evaluator.generation() && !evaluated_generation.compare_exchange_weak(seen, evaluator.generation())) {
+                }
                 if (std::memcmp(&out[0], &value_a, sizeof(double)) != 0 &&
                     std::memcmp(&out[0], &value_b, sizeof(double)) != 0)
                     ++strangers;
@@ -309,7 +315,11 @@ TEST(Reload, ConcurrentEvaluationSeesOldOrNewEngineNeverAMix) {
         else
             write_in_place(file, text);
         const std::uint64_t want = static_cast<std::uint64_t>(i) + 2;
-        ASSERT_TRUE(eventually([&] { return engine.generation() >= want; })) << "write " << i;
+        // ... and until an evaluating thread has used the new engine. (No ASSERT: the threads must be joined.)
+        const bool swapped = eventually([&] { return engine.generation() >= want; }) &&
+                             eventually([&] { return evaluated_generation.load() >= want; });
+        EXPECT_TRUE(swapped) << "write " << i;
+        if (!swapped) break;
     }
     // Also check_now() racing with the watcher thread.
     for (int i = 0; i < 20; ++i) {
