@@ -1,8 +1,16 @@
-# The package test: install this build into a scratch prefix, build tests/package/consumer/ against
-# it with find_package(fuzzy CONFIG REQUIRED), run it; then compile the C example with pkg-config.
+# The examples run as tests too (from the repository root, as their comments say).
+foreach(example embed_example embed_c_example)
+  if(TARGET ${example})
+    add_test(NAME examples.${example} COMMAND ${example} rules/tipper.fcl WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(examples.${example} PROPERTIES PASS_REGULAR_EXPRESSION "tip = 11\\.7015706806")
+  endif()
+endforeach()
+
 if(NOT FUZZY_INSTALL)
   return()
 endif()
+# The package test: install this build into a scratch prefix, build tests/package/consumer/ against
+# it with find_package(fuzzy CONFIG REQUIRED), run it; then compile the C example with pkg-config.
 find_program(FUZZY_PKG_CONFIG pkg-config)
 add_test(NAME package.install_and_consume
          COMMAND ${CMAKE_COMMAND}
@@ -20,10 +28,3 @@ add_test(NAME package.install_and_consume
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_package_test.cmake)
 set_tests_properties(package.install_and_consume PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 
-# The examples run as tests too (from the repository root, as their comments say).
-foreach(example embed_example embed_c_example)
-  if(TARGET ${example})
-    add_test(NAME examples.${example} COMMAND ${example} rules/tipper.fcl WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(examples.${example} PROPERTIES PASS_REGULAR_EXPRESSION "tip = 11\\.7015706806")
-  endif()
-endforeach()
