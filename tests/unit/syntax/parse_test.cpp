@@ -634,5 +634,14 @@ TEST(IecExamples, Quirks) {
     EXPECT_EQ(r2.conclusions.at(0).weight->variable->text, "w_rule1");
 }
 
+TEST(DocsExamples, LanguageMdSnippetsParse) {
+    const Parsed p = parse_text(read_input("docs_examples.fcl"));
+    ASSERT_TRUE(p.document) << p.dump();
+    EXPECT_EQ(p.diagnostics.warning_count(), 1u) << p.dump(); // color.brown
+    const RuleBlock& rb = rule_block(p);
+    ASSERT_EQ(rb.items.size(), 7u);
+    EXPECT_TRUE(std::holds_alternative<RuleTable>(rb.items.at(6)));
+}
+
 } // namespace
 } // namespace fuzzy::syntax::test
