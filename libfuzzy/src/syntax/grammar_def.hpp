@@ -52,7 +52,7 @@ struct condition_class;
 struct conclusion_class;
 struct rule_class : statement_class {};
 struct table_row_class;
-struct rule_table_class : statement_class {};
+struct rule_table_class : table_class {};
 struct var_decl_class : statement_class {};
 struct var_block_class : block_class {};
 struct fuzzify_block_class : block_class {};

@@ -75,6 +75,8 @@ public:
     /// Like statement_sync, but only stops before a keyword that starts a block (or
     /// END_FUNCTION_BLOCK).
     [[nodiscard]] const char* block_sync(const char* it) const noexcept;
+    /// Just past the next END_RULETABLE, or before the next RULETABLE or block keyword.
+    [[nodiscard]] const char* table_sync(const char* it) const noexcept;
     /// The next FUNCTION_BLOCK keyword, or the end.
     [[nodiscard]] const char* function_block_sync(const char* it) const noexcept;
 
@@ -82,7 +84,6 @@ public:
     std::uint32_t chain_operators = 0; ///< binary operators in the current expression chain
     static constexpr std::uint32_t max_chain_operators = 500;
     std::string rule_label;      ///< label of the rule being parsed, for "in rule 3"
-    bool in_rule = false;
 
     static constexpr std::size_t error_limit = 100;
 

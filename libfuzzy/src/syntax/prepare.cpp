@@ -247,6 +247,17 @@ const char* ParserState::block_sync(const char* it) const noexcept {
         [](const char*) -> const char* { return nullptr; });
 }
 
+const char* ParserState::table_sync(const char* it) const noexcept {
+    return scan_tokens(
+        it, begin(), end(),
+        [](const char* w, const char* e) -> const char* {
+            const std::string_view word(w, static_cast<std::size_t>(e - w));
+            if (iequals(word, "END_RULETABLE")) return e;
+            return iequals(word, "RULETABLE") || is_block_keyword(word) ? w : nullptr;
+        },
+        [](const char*) -> const char* { return nullptr; });
+}
+
 const char* ParserState::function_block_sync(const char* it) const noexcept {
     return scan_tokens(
         it, begin(), end(),

@@ -409,7 +409,7 @@ struct missing_parser : x3::parser<missing_parser> {
         const SourceSpan at = state.token_at(first);
         std::string text = message;
         const std::string_view found = state.token_text(at);
-        if (!found.empty()) text += ", found '" + std::string(found) + "'";
+        text += found.empty() ? std::string(", found the end of the file") : ", found '" + std::string(found) + "'";
         state.report(DiagId::expected_token, at, std::move(text));
         (void)last;
         return true;
@@ -560,6 +560,20 @@ struct statement_class {
         ParserState& state = state_of(context);
         state.report_expected(failure.where(), failure.which());
         It resume = state.gave_up() ? last : state.statement_sync(failure.where());
+        if (resume <= first) resume = state.statement_sync(state.begin() + state.token_at(first).end);
+        first = resume;
+        return x3::error_handler_result::accept;
+    }
+};
+
+/// A rule table: on a syntax error, skip the rest of the table (up to END_RULETABLE).
+struct table_class {
+    template <typename It, typename Exception, typename Ctx>
+    x3::error_handler_result on_error(It& first, const It& last, const Exception& failure,
+                                      const Ctx& context) const {
+        ParserState& state = state_of(context);
+        state.report_expected(failure.where(), failure.which());
+        It resume = state.gave_up() ? last : state.table_sync(failure.where());
         if (resume <= first) resume = state.statement_sync(state.begin() + state.token_at(first).end);
         first = resume;
         return x3::error_handler_result::accept;
