@@ -82,6 +82,48 @@ TEST(Corpus, FilesJFuzzyLogicOnlyRecovers) {
     }
 }
 
+/// Every corpus file, damaged in many small ways: the parser reports or accepts, never crashes.
+TEST(Corpus, DamagedFilesNeverCrash) {
+    const fs::path root = fs::path(FUZZY_SHARED_DIR) / "corpus";
+    const std::vector<fs::path> files = corpus_files(root);
+    if (files.empty()) GTEST_SKIP() << "corpus not found under " << root;
+    std::uint32_t seed = 2026;
+    const auto next = [&seed] {
+        seed = seed * 1664525u + 1013904223u;
+        return seed >> 8;
+    };
+    const std::string alphabet = "();:=.,-|*/(*)\n\"#%0123456789eE";
+    std::size_t parsed = 0;
+    for (const fs::path& path : files) {
+        std::ifstream in(path, std::ios::binary);
+        std::ostringstream buffer;
+        buffer << in.rdbuf();
+        const std::string original = buffer.str();
+        if (original.empty()) continue;
+        for (int round = 0; round < 12; ++round) {
+            std::string text = original;
+            const int edits = 1 + static_cast<int>(next() % 4);
+            for (int e = 0; e < edits; ++e) {
+                const std::size_t at = next() % text.size();
+                switch (next() % 3) {
+                case 0: text[at] = alphabet[next() % alphabet.size()]; break;
+                case 1: text.erase(at, 1 + next() % 8); break;
+                default: text = text.substr(0, at) + alphabet[next() % alphabet.size()] + text.substr(at); break;
+                }
+                if (text.empty()) text.push_back('x');
+            }
+            Parsed p;
+            p.file = &p.sources->add(path.string(), text);
+            p.document = parse(*p.file, p.diagnostics);
+            if (!p.document) {
+                EXPECT_GT(p.diagnostics.error_count(), 0u) << path;
+            }
+            ++parsed;
+        }
+    }
+    EXPECT_GT(parsed, 1000u);
+}
+
 TEST(Corpus, FuzzyliteHedgesAndAny) {
     const fs::path path = fs::path(FUZZY_SHARED_DIR) / "corpus" / "fuzzylite" / "takagi-sugeno" / "approximation.fcl";
     if (!fs::exists(path)) GTEST_SKIP() << "corpus not found: " << path;
