@@ -391,10 +391,13 @@ constexpr auto set_rule_label = [](auto& ctx) {
 };
 
 /// A WITH after the last conclusion weighs the whole rule (jFuzzyLogic, fuzzylite, the IEC
-/// grammar); one after an earlier conclusion stays with it (the IEC text).
+/// grammar), unless an earlier conclusion has its own WITH: then every WITH stays with its
+/// conclusion (the IEC text, `THEN v1 IS a WITH 0.5, v2 IS b WITH 0.3`).
 constexpr auto finish_rule = [](auto& ctx) {
     Rule& r = _val(ctx);
-    if (!r.weight && !r.conclusions.empty() && r.conclusions.back().weight) {
+    bool earlier_weights = false;
+    for (std::size_t i = 0; i + 1 < r.conclusions.size(); ++i) earlier_weights |= r.conclusions[i].weight.has_value();
+    if (!r.weight && !earlier_weights && !r.conclusions.empty() && r.conclusions.back().weight) {
         r.weight = std::move(r.conclusions.back().weight);
         r.conclusions.back().weight.reset();
     }

@@ -486,14 +486,23 @@ TEST(Rules, ConclusionsAndWeights) {
     ASSERT_EQ(r1.conclusions.size(), 3u);
     ASSERT_TRUE(r1.conclusions.at(0).weight);
     EXPECT_DOUBLE_EQ(r1.conclusions.at(0).weight->number->value, 0.5);
-    EXPECT_FALSE(r1.conclusions.at(2).weight);
-    ASSERT_TRUE(r1.weight);
-    EXPECT_EQ(r1.weight->variable->text, "w_rule");
+    ASSERT_TRUE(r1.conclusions.at(2).weight); // an earlier conclusion has its own WITH
+    EXPECT_EQ(r1.conclusions.at(2).weight->variable->text, "w_rule");
+    EXPECT_FALSE(r1.weight);
     const Rule& r2 = rule_at(p, 1);
     ASSERT_EQ(r2.conclusions.size(), 1u);
     ASSERT_TRUE(r2.weight);
     EXPECT_DOUBLE_EQ(r2.weight->number->value, 0.25);
     EXPECT_EQ(rule_at(p, 2).conclusions.size(), 2u);
+}
+
+TEST(Rules, WeightsOnEveryConclusionStayThere) {
+    const Parsed p = parse_rules("RULE 1 : IF a IS x THEN o1 IS t WITH 0.5, o2 IS u WITH 0.3;");
+    const Rule& r = rule_at(p);
+    EXPECT_FALSE(r.weight);
+    ASSERT_EQ(r.conclusions.size(), 2u);
+    ASSERT_TRUE(r.conclusions.at(1).weight);
+    EXPECT_DOUBLE_EQ(r.conclusions.at(1).weight->number->value, 0.3);
 }
 
 TEST(Rules, Labels) {
