@@ -49,6 +49,7 @@ public:
     /// Reports once per (diagnostic, position): backtracking may visit a token twice. After
     /// `error_limit` errors the rest are dropped, so hostile input cannot flood the sink.
     void report(DiagId id, SourceSpan span, std::string message);
+    void report(Diagnostic diagnostic);
     [[nodiscard]] std::size_t error_count() const noexcept { return errors_; }
     [[nodiscard]] bool gave_up() const noexcept { return errors_ >= error_limit; }
 

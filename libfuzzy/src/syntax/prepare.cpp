@@ -70,8 +70,12 @@ bool is_reserved_word(std::string_view word) noexcept {
 // ParserState
 
 void ParserState::report(DiagId id, SourceSpan span, std::string message) {
-    if (!reported_.emplace(static_cast<std::uint16_t>(id), span.begin).second) return;
-    Diagnostic d = make_diagnostic(id, span, std::move(message));
+    report(make_diagnostic(id, span, std::move(message)));
+}
+
+void ParserState::report(Diagnostic d) {
+    const SourceSpan span = d.span;
+    if (!reported_.emplace(static_cast<std::uint16_t>(d.id), span.begin).second) return;
     if (d.severity == Severity::error) {
         if (errors_ >= error_limit) return;
         ++errors_;
@@ -435,13 +439,17 @@ std::optional<PreparedText> prepare(const SourceFile& file, DiagnosticSink& sink
         while (i < text.size() && !is_token_char(text[i])) {
             std::uint32_t code = 0;
             std::size_t len = utf8_length(bytes + i, bytes + text.size(), code);
-            if (len == 0) len = 1;
+            if (len == 0) {
+                len = 1;
+                code = 0xFFFFFFFFu; // not UTF-8: shown as a byte
+            }
             if (shown.empty()) {
                 char buffer[32];
                 if (code >= 0x21 && code < 0x7F) {
                     std::snprintf(buffer, sizeof buffer, "'%c'", static_cast<char>(code));
-                } else if (len > 1 || code >= 0x80) {
-                    std::snprintf(buffer, sizeof buffer, "U+%04X", static_cast<unsigned>(code));
+                } else if (len > 1) {
+                    std::snprintf(buffer, sizeof buffer, "'%s' (U+%04X)", text.substr(i, len).c_str(),
+                                  static_cast<unsigned>(code));
                 } else {
                     std::snprintf(buffer, sizeof buffer, "0x%02X", static_cast<unsigned>(bytes[i]));
                 }

@@ -13,6 +13,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -404,15 +405,32 @@ struct missing_parser : x3::parser<missing_parser> {
     constexpr explicit missing_parser(const char* m) : message(m) {}
 
     template <typename It, typename Ctx, typename RCtx, typename Attr>
-    bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr&) const {
+    bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr&) const {
         ParserState& state = state_of(context);
         const SourceSpan at = state.token_at(first);
         std::string text = message;
         const std::string_view found = state.token_text(at);
         text += found.empty() ? std::string(", found the end of the file") : ", found '" + std::string(found) + "'";
-        state.report(DiagId::expected_token, at, std::move(text));
+        Diagnostic d = make_diagnostic(DiagId::expected_token, at, std::move(text));
+        if (const std::optional<SourceSpan> opened = opened_at(rcontext)) {
+            d.notes.push_back(Note{*opened, "the block begins here"});
+        }
+        state.report(std::move(d));
         (void)last;
         return true;
+    }
+
+    /// Where the block being closed was named (its variable, name or keyword).
+    template <typename Block>
+    static std::optional<SourceSpan> opened_at(const Block& block) {
+        if constexpr (requires { block.variable.span; }) {
+            if (block.variable.span.is_valid()) return block.variable.span;
+        } else if constexpr (requires { block.keyword.span; }) {
+            if (block.keyword.span.is_valid()) return block.keyword.span;
+        } else if constexpr (requires { block.name->span; }) {
+            if (block.name) return block.name->span;
+        }
+        return std::nullopt;
     }
 };
 
