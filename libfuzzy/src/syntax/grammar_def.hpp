@@ -28,7 +28,6 @@ struct atom_class;
 struct point_class;
 struct committed_point_class;
 struct expr_class;
-struct term_expr_class;
 struct product_class;
 struct unary_class;
 struct power_class;
