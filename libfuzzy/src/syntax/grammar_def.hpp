@@ -274,6 +274,24 @@ const auto function_body_def =
               })],
               "an expression", "");
 
+/// An expression without an operator (`- 5`, `(x)`) is a singleton after all.
+inline TermBody expression_term(Expr e) {
+    if (e.kind == Expr::Kind::number || e.kind == Expr::Kind::name
+        || (e.kind == Expr::Kind::negate && e.args.front().kind == Expr::Kind::name)) {
+        Atom atom;
+        atom.span = e.span;
+        if (e.kind == Expr::Kind::number) {
+            atom.number = Number{e.value, e.span};
+        } else {
+            const Expr& named = e.kind == Expr::Kind::negate ? e.args.front() : e;
+            atom.name = Identifier{named.name, named.name_span};
+            atom.negated = e.kind == Expr::Kind::negate;
+        }
+        return TermBody(std::in_place_type<SingletonBody>, SingletonBody{std::move(atom)});
+    }
+    return TermBody(std::in_place_type<ExpressionBody>, ExpressionBody{std::move(e)});
+}
+
 template <typename Body>
 constexpr auto assign_body = [](auto& ctx) { _val(ctx) = TermBody(std::in_place_type<Body>, std::move(_attr(ctx))); };
 
@@ -284,9 +302,7 @@ const auto term_body_def =
     | (atom >> &end_of_statement)[([](auto& ctx) {
           _val(ctx) = TermBody(std::in_place_type<SingletonBody>, SingletonBody{std::move(_attr(ctx))});
       })]
-    | (expr >> &end_of_statement)[([](auto& ctx) {
-          _val(ctx) = TermBody(std::in_place_type<ExpressionBody>, ExpressionBody{std::move(_attr(ctx))});
-      })]
+    | (expr >> &end_of_statement)[([](auto& ctx) { _val(ctx) = expression_term(std::move(_attr(ctx))); })]
     | generic_shape[assign_body<ShapeBody>];
 
 const auto term_decl_def = spanned(

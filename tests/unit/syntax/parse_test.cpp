@@ -326,6 +326,15 @@ TEST(Terms, Singletons) {
     EXPECT_EQ(as<SingletonBody>(term(b).body).value.name->text, "setpoint");
 }
 
+TEST(Terms, ExpressionsWithoutOperatorsAreSingletons) {
+    const Parsed a = parse_term("- 5;");
+    EXPECT_DOUBLE_EQ(as<SingletonBody>(term(a).body).value.number->value, -5);
+    const Parsed b = parse_term("(x);");
+    EXPECT_EQ(as<SingletonBody>(term(b).body).value.name->text, "x");
+    const Parsed c = parse_term("- (x);");
+    EXPECT_TRUE(as<SingletonBody>(term(c).body).value.negated);
+}
+
 TEST(Terms, JflShapes) {
     for (const char* body : {"TRIAN 0 5 10", "TRAPE 0 1 2 3", "GAUSS 5 2", "GAUSS2 1 2 3 4", "GBELL 2 4 5",
                              "SIGM -4 125", "DSIGM 1 2 3 4", "COSINE 2 5", "trian a b c"}) {
