@@ -217,8 +217,7 @@ const auto primary_def = spanned(
           _val(ctx).name = std::move(_attr(ctx).text);
           _val(ctx).name_span = _attr(ctx).span;
       })]
-    | guarded(lit('(') >> expect(expr[assign_val], "an expression", "")
-              >> expect(lit(')'), "')'", "")));
+    | (lit('(') >> guarded(expect(expr[assign_val], "an expression", "") >> expect(lit(')'), "')'", ""))));
 
 const auto call_def = spanned(name[([](auto& ctx) {
                                   _val(ctx).kind = Expr::Kind::call;
@@ -364,8 +363,8 @@ const auto proposition_def = spanned(
 
 const auto operand_def = spanned(
     *kw("NOT")[([](auto& ctx) { ++_val(ctx).negations; })]
-    >> (guarded(lit('(') >> expect(condition[push<&Operand::group>], "a condition", "@rule_after")
-                >> expect(lit(')'), "')'", "@rule_after"))
+    >> ((lit('(') >> guarded(expect(condition[push<&Operand::group>], "a condition", "@rule_after")
+                             >> expect(lit(')'), "')'", "@rule_after")))
         | proposition[set<&Operand::proposition>]));
 
 template <Connective C>

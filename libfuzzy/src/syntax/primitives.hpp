@@ -478,7 +478,8 @@ struct junk_parser : x3::parser<junk_parser> {
     }
 };
 
-/// Counts parenthesis nesting; beyond ParseOptions::max_nesting_depth the statement fails with
+/// Counts nesting (put it after the `(`, `-` or `^` that opens a level, so that merely trying an
+/// alternative does not count); beyond ParseOptions::max_nesting_depth the statement fails with
 /// nesting-too-deep instead of overflowing the stack.
 template <typename Subject>
 struct guarded_parser : x3::unary_parser<Subject, guarded_parser<Subject>> {
@@ -491,8 +492,10 @@ struct guarded_parser : x3::unary_parser<Subject, guarded_parser<Subject>> {
     bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
         ParserState& state = state_of(context);
         if (state.depth >= state.options().max_nesting_depth) {
+            // report at the `(`, `-` or `^` that opened the level one too many
             It at = first;
-            x3::skip_over(at, last, context);
+            while (at != state.begin() && is_blank(at[-1])) --at;
+            if (at != state.begin()) --at;
             throw x3::expectation_failure<It>(at, nesting_marker);
         }
         struct Level {

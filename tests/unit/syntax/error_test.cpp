@@ -169,6 +169,26 @@ TEST(Errors, LongAndRightNestedExpressionsAreRefused) {
     EXPECT_EQ(b.count(DiagId::nesting_too_deep), 1u) << b.dump();
 }
 
+TEST(Errors, NestingLimitIsAnOption) {
+    ParseOptions options;
+    options.max_nesting_depth = 2;
+    const std::string rules = "RULEBLOCK r\n RULE 1 : IF ((a IS b)) THEN c IS d;\n RULE 2 : IF (((a IS b))) THEN c IS d;\nEND_RULEBLOCK";
+    const Parsed p = parse_text(in_block(rules), options);
+    EXPECT_FALSE(p.document);
+    EXPECT_TRUE(p.has(DiagId::nesting_too_deep, 4, 16)) << p.dump();
+    EXPECT_EQ(p.diagnostics.error_count(), 1u) << p.dump();
+}
+
+TEST(Errors, ErrorFloodStopsAtTheLimit) {
+    std::string body = "FUZZIFY x\n";
+    for (int i = 0; i < 500; ++i) body += "  TERM t" + std::to_string(i) + " 1;\n";
+    body += "END_FUZZIFY";
+    const Parsed p = parse_text(in_block(body));
+    EXPECT_FALSE(p.document);
+    EXPECT_EQ(p.diagnostics.error_count(), 101u) << p.dump(); // 100, then "too many errors"
+    EXPECT_NE(p.diagnostics.diagnostics().back().message.find("too many errors"), std::string::npos);
+}
+
 TEST(Errors, NestingWithinTheLimitIsFine) {
     const std::string open(30, '('), close(30, ')');
     const Parsed p = parse_text(in_block("RULEBLOCK r\n RULE 1 : IF " + open + "a IS b" + close + " THEN c IS d;\nEND_RULEBLOCK"));
