@@ -49,7 +49,8 @@ std::string_view shape_word(const model::Membership& m) {
 
 class EngineChecker {
 public:
-    EngineChecker(Context& cx, const syntax::FunctionBlock& fb) : cx_(cx), fb_(fb) {}
+    EngineChecker(Context& cx, const syntax::FunctionBlock& fb)
+        : cx_(cx), fb_(fb), errors_at_start_(cx.error_count()) {}
 
     model::Engine run() {
         auto& e = st_.engine;
@@ -64,17 +65,24 @@ public:
             if (const auto* f = std::get_if<syntax::FuzzifyBlock>(&item)) fuzzify(*f);
             else if (const auto* d = std::get_if<syntax::DefuzzifyBlock>(&item)) defuzzify(*d);
         }
+        // An output without DEFUZZIFY is reported once (missing-defuzzify), not at every use.
+        for (std::size_t i = 0; i < st_.info.size(); ++i)
+            if (st_.engine.variables[i].kind == model::VariableKind::output && !st_.info[i].defuzzify)
+                st_.info[i].terms_valid = false;
         for (const auto& item : fb_.items)
             if (const auto* r = std::get_if<syntax::RuleBlock>(&item)) detail::build_rule_block(cx_, st_, *r);
         finish_outputs();
         order_blocks();
-        detail::lint_engine(cx_, st_); // lints check options().lint themselves
+        // After an error the model is partial (rules dropped, terms missing): the lints would only
+        // echo it.
+        if (cx_.error_count() == errors_at_start_) detail::lint_engine(cx_, st_);
         return std::move(st_.engine);
     }
 
 private:
     Context& cx_;
     const syntax::FunctionBlock& fb_;
+    std::size_t errors_at_start_;
     EngineState st_;
 
     void declare(const syntax::VarBlock& block) {
@@ -144,8 +152,7 @@ private:
         std::string_view keyword = output ? "DEFUZZIFY" : "FUZZIFY";
         if (id == model::VariableId::none) {
             cx_.unknown_name(DiagId::undeclared_variable, name.span,
-                             fmt::format("{} for undeclared variable '{}'", output ? "defuzzify" : "fuzzify",
-                                         name.text),
+                             fmt::format("{} block for undeclared variable '{}'", keyword, name.text),
                              name.text, st_.variable_names(),
                              [&](const std::string& n) { return st_.declaration_of(n); });
             return id;
@@ -299,6 +306,8 @@ private:
                 info.method_given = true;
                 info.method_span = s.span;
             } else if (!iequals(value.text, "NONE")) {
+                info.method_given = true; // reported here; no missing-method on top
+                info.method_span = s.span;
                 cx_.unknown_name(DiagId::unknown_method, value.span,
                                  fmt::format("unknown defuzzification method '{}'", value.text), value.text,
                                  detail::defuzzifier_names(), [](const std::string&) { return SourceSpan{}; });
@@ -383,6 +392,22 @@ private:
                 v.defuzzifier = model::Defuzzifier::weighted_average;
                 return;
             }
+            const bool all_values = std::all_of(v.terms.begin(), v.terms.end(), [](const model::Term& t) {
+                return is_crisp(t.shape) && !is_singleton(t.shape);
+            });
+            if (all_values) {
+                Diagnostic d = make_diagnostic(
+                    DiagId::method_needs_terms, method,
+                    fmt::format("{} needs membership functions, but the terms of '{}' are crisp Takagi-Sugeno "
+                                "values; use COGS (weighted average) or COGSS (weighted sum)",
+                                detail::name_of(v.defuzzifier), v.name));
+                d.notes.push_back({v.terms.front().name_span,
+                                   fmt::format("'{}' is a {} value", v.terms.front().name,
+                                               shape_word(v.terms.front().shape))});
+                d.fix = FixIt{method, "METHOD : COGS;"};
+                cx_.report(std::move(d));
+                return;
+            }
             for (const auto& t : v.terms) {
                 if (!is_crisp(t.shape)) continue;
                 Diagnostic d = make_diagnostic(
@@ -399,6 +424,21 @@ private:
             return;
         }
         // Weighted methods: crisp values (Takagi-Sugeno, singletons) or monotonic terms (Tsukamoto).
+        const bool none_fit = std::none_of(v.terms.begin(), v.terms.end(), [](const model::Term& t) {
+            return is_crisp(t.shape) || is_tsukamoto(t.shape);
+        });
+        if (none_fit) {
+            Diagnostic d = make_diagnostic(
+                DiagId::mixed_output_kinds, method,
+                fmt::format("{} needs crisp values or monotonic (Tsukamoto) terms, but the terms of '{}' are "
+                            "membership functions; use COG for a Mamdani output",
+                            detail::name_of(v.defuzzifier), v.name));
+            d.notes.push_back({v.terms.front().name_span, fmt::format("'{}' is a {}", v.terms.front().name,
+                                                                      shape_word(v.terms.front().shape))});
+            d.fix = FixIt{method, "METHOD : COG;"};
+            cx_.report(std::move(d));
+            return;
+        }
         for (const auto& t : v.terms) {
             if (is_crisp(t.shape) || is_tsukamoto(t.shape)) continue;
             Diagnostic d = make_diagnostic(

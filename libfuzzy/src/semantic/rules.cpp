@@ -52,6 +52,13 @@ struct RuleBuilder {
             st.info[index(id)].term_used[index(*t)] = true;
             return *t;
         }
+        if (v.kind == model::VariableKind::input && v.terms.empty() && !st.info[index(id)].fuzzify &&
+            st.info[index(id)].terms_valid) {
+            cx.error(DiagId::unknown_term, name.span,
+                     fmt::format("unknown term '{}': variable '{}' has no FUZZIFY block", name.text, v.name));
+            ok = false;
+            return model::TermId::none;
+        }
         // A term that failed its own checks was reported already; don't pile on.
         if (!st.info[index(id)].terms_valid) {
             ok = false;

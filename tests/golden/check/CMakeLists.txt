@@ -1,0 +1,1 @@
+fuzzy_add_test(golden_check_test SOURCES golden_check_test.cpp)
