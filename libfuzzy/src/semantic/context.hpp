@@ -84,6 +84,7 @@ struct EngineState {
         bool and_given = false, or_given = false, accu_given = false;
     };
     std::vector<BlockSettings> block_settings;
+    bool hedge_extension_reported = false;
 
     [[nodiscard]] const model::Variable* find(std::string_view name) const;
     [[nodiscard]] model::VariableId find_id(std::string_view name) const;

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace fuzzy::semantic::detail {
@@ -77,6 +78,13 @@ struct RuleBuilder {
     std::vector<model::Hedge> hedges(const std::vector<syntax::Identifier>& names, bool is_not) {
         std::vector<model::Hedge> out;
         if (is_not) out.push_back(model::Hedge::negation);
+        if (!names.empty() && cx.dialect() != model::Dialect::fuzzylite && !st.hedge_extension_reported) {
+            st.hedge_extension_reported = true;
+            cx.lint(make_diagnostic(DiagId::dialect_extension, names.front().span,
+                                    fmt::format("hedge '{}' is a fuzzylite extension; {} has no hedges",
+                                                names.front().text,
+                                                cx.dialect() == model::Dialect::iec ? "IEC 61131-7" : "jFuzzyLogic")));
+        }
         for (const auto& h : names) {
             if (auto hedge = hedge_from_name(h.text)) {
                 out.push_back(*hedge);
@@ -491,6 +499,20 @@ void build_rule_block(Context& cx, EngineState& st, const syntax::RuleBlock& blo
     for (const auto& item : block.items) {
         if (const auto* r = std::get_if<syntax::Rule>(&item)) b.rule(*r);
         else if (const auto* t = std::get_if<syntax::RuleTable>(&item)) b.table(*t);
+    }
+    if (cx.dialect() != model::Dialect::jfuzzylogic && !and_seen && !or_seen) {
+        const bool connects = std::any_of(b.out.rules.begin(), b.out.rules.end(), [](const model::Rule& r) {
+            return std::any_of(r.nodes.begin(), r.nodes.end(), [](const ConditionNode& n) {
+                return n.kind == ConditionNode::Kind::conjunction || n.kind == ConditionNode::Kind::disjunction;
+            });
+        });
+        if (connects) {
+            cx.lint(make_diagnostic(DiagId::missing_operator, block.name ? block.name->span : block.span,
+                                    fmt::format("rule block{} combines conditions but sets neither AND nor OR; "
+                                                "using AND : {} and OR : {}",
+                                                block.name ? " '" + block.name->text + "'" : std::string(),
+                                                name_of(b.out.conjunction), name_of(b.out.disjunction))));
+        }
     }
     st.engine.blocks.push_back(std::move(b.out));
     st.rule_blocks.push_back(&block);
