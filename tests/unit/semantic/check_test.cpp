@@ -88,7 +88,9 @@ struct Tipper {
 
 TEST(Check, TipperBuildsTheModel) {
     Tipper t;
-    const auto r = run(t.doc(t.all_rules()));
+    auto rules = t.all_rules();
+    rules.insert(rules.begin(), t.b.setting("AND", "MIN"));
+    const auto r = run(t.doc(rules));
     ASSERT_TRUE(r.library) << r.dump();
     EXPECT_EQ(r.bag.error_count(), 0u);
     EXPECT_EQ(r.bag.warning_count(), 0u) << r.dump();
