@@ -62,10 +62,12 @@ private:
 
     void lint_names() {
         const auto& vars = st_.engine.variables;
-        auto same_but_case = [](const std::string& a, const std::string& b) { return a != b && iequals(a, b); };
+        // Lower-cased name → the first name spelled that way (one report per differing spelling).
+        std::map<std::string, std::size_t> seen_vars;
         for (std::size_t i = 0; i < vars.size(); ++i) {
-            for (std::size_t j = 0; j < i; ++j) {
-                if (!same_but_case(vars[i].name, vars[j].name)) continue;
+            auto [it, fresh] = seen_vars.emplace(to_lower(vars[i].name), i);
+            if (!fresh && vars[it->second].name != vars[i].name) {
+                const std::size_t j = it->second;
                 Diagnostic d = make_diagnostic(DiagId::case_only_difference, vars[i].name_span,
                                                fmt::format("variables '{}' and '{}' differ only in case",
                                                            vars[i].name, vars[j].name));
@@ -73,9 +75,11 @@ private:
                 cx_.lint(std::move(d));
             }
             const auto& terms = vars[i].terms;
+            std::map<std::string, std::size_t> seen_terms;
             for (std::size_t a = 0; a < terms.size(); ++a) {
-                for (std::size_t b = 0; b < a; ++b) {
-                    if (!same_but_case(terms[a].name, terms[b].name)) continue;
+                auto [at, first] = seen_terms.emplace(to_lower(terms[a].name), a);
+                if (!first && terms[at->second].name != terms[a].name) {
+                    const std::size_t b = at->second;
                     Diagnostic d = make_diagnostic(DiagId::case_only_difference, terms[a].name_span,
                                                    fmt::format("terms '{}' and '{}' of '{}' differ only in case",
                                                                terms[a].name, terms[b].name, vars[i].name));
@@ -376,6 +380,7 @@ private:
             cells *= c.size() - 1;
             if (cells > 200000) return;
         }
+        if (cells * boxes.size() > 20'000'000) return; // too big to enumerate; say nothing rather than guess
         std::vector<std::size_t> at(dims.size(), 0);
         auto mid = [&](std::size_t k, std::size_t j) { return 0.5 * (cuts[k][j] + cuts[k][j + 1]); };
         auto covered = [&](const std::vector<std::size_t>& cell) {
