@@ -28,7 +28,6 @@ struct atom_class;
 struct point_class;
 struct committed_point_class;
 struct expr_class;
-struct term_expr_class;
 struct product_class;
 struct unary_class;
 struct power_class;
@@ -52,7 +51,7 @@ struct condition_class;
 struct conclusion_class;
 struct rule_class : statement_class {};
 struct table_row_class;
-struct rule_table_class : statement_class {};
+struct rule_table_class : table_class {};
 struct var_decl_class : statement_class {};
 struct var_block_class : block_class {};
 struct fuzzify_block_class : block_class {};
@@ -160,6 +159,11 @@ inline Expr binary(Expr::Kind kind, Expr lhs, Expr rhs) {
 }
 
 constexpr auto fold_binary = [](auto& ctx) {
+    ParserState& state = state_of(ctx);
+    if (++state.chain_operators > ParserState::max_chain_operators) {
+        throw x3::expectation_failure<iterator_type>(state.begin() + boost::fusion::at_c<1>(_attr(ctx)).span.begin,
+                                                     chain_marker);
+    }
     const char op = boost::fusion::at_c<0>(_attr(ctx));
     Expr::Kind kind = Expr::Kind::add;
     switch (op) {
@@ -173,13 +177,11 @@ constexpr auto fold_binary = [](auto& ctx) {
     _val(ctx) = binary(kind, std::move(_val(ctx)), std::move(boost::fusion::at_c<1>(_attr(ctx))));
 };
 
-const auto expr_def = product[assign_val]
-                      >> *(x3::char_("+-")
-                           >> expect(product, "an operand", ""))[fold_binary];
+const auto expr_def = chain(product[assign_val]
+                            >> *(x3::char_("+-") >> expect(product, "an operand", ""))[fold_binary]);
 
-const auto product_def = unary[assign_val]
-                         >> *(x3::char_("*/%")
-                              >> expect(unary, "an operand", ""))[fold_binary];
+const auto product_def = chain(unary[assign_val]
+                               >> *(x3::char_("*/%") >> expect(unary, "an operand", ""))[fold_binary]);
 
 constexpr auto negate = [](auto& ctx) {
     Expr operand = std::move(_attr(ctx));
@@ -200,7 +202,7 @@ const auto unary_def = spanned((lit('-') >> guarded(expect(unary, "an operand", 
 
 const auto power_def =
     spanned(primary[assign_val]
-            >> -(lit('^') >> expect(unary, "an operand", ""))[([](auto& ctx) {
+            >> -(lit('^') >> guarded(expect(unary, "an operand", "")))[([](auto& ctx) {
                    _val(ctx) = binary(Expr::Kind::power, std::move(_val(ctx)), std::move(_attr(ctx)));
                })]);
 
@@ -388,10 +390,13 @@ constexpr auto set_rule_label = [](auto& ctx) {
 };
 
 /// A WITH after the last conclusion weighs the whole rule (jFuzzyLogic, fuzzylite, the IEC
-/// grammar); one after an earlier conclusion stays with it (the IEC text).
+/// grammar), unless an earlier conclusion has its own WITH: then every WITH stays with its
+/// conclusion (the IEC text, `THEN v1 IS a WITH 0.5, v2 IS b WITH 0.3`).
 constexpr auto finish_rule = [](auto& ctx) {
     Rule& r = _val(ctx);
-    if (!r.weight && !r.conclusions.empty() && r.conclusions.back().weight) {
+    bool earlier_weights = false;
+    for (std::size_t i = 0; i + 1 < r.conclusions.size(); ++i) earlier_weights |= r.conclusions[i].weight.has_value();
+    if (!r.weight && !earlier_weights && !r.conclusions.empty() && r.conclusions.back().weight) {
         r.weight = std::move(r.conclusions.back().weight);
         r.conclusions.back().weight.reset();
     }

@@ -49,6 +49,7 @@ public:
     /// Reports once per (diagnostic, position): backtracking may visit a token twice. After
     /// `error_limit` errors the rest are dropped, so hostile input cannot flood the sink.
     void report(DiagId id, SourceSpan span, std::string message);
+    void report(Diagnostic diagnostic);
     [[nodiscard]] std::size_t error_count() const noexcept { return errors_; }
     [[nodiscard]] bool gave_up() const noexcept { return errors_ >= error_limit; }
 
@@ -75,12 +76,15 @@ public:
     /// Like statement_sync, but only stops before a keyword that starts a block (or
     /// END_FUNCTION_BLOCK).
     [[nodiscard]] const char* block_sync(const char* it) const noexcept;
+    /// Just past the next END_RULETABLE, or before the next RULETABLE or block keyword.
+    [[nodiscard]] const char* table_sync(const char* it) const noexcept;
     /// The next FUNCTION_BLOCK keyword, or the end.
     [[nodiscard]] const char* function_block_sync(const char* it) const noexcept;
 
     std::uint32_t depth = 0;     ///< current parenthesis nesting
+    std::uint32_t chain_operators = 0; ///< binary operators in the current expression chain
+    static constexpr std::uint32_t max_chain_operators = 500;
     std::string rule_label;      ///< label of the rule being parsed, for "in rule 3"
-    bool in_rule = false;
 
     static constexpr std::size_t error_limit = 100;
 

@@ -13,6 +13,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -40,6 +41,7 @@ inline const char* scan_word(const char* it, const char* last) noexcept {
 /// `noun` may be "" ("after 'x'"), a noun ("after term name 'x'"), "@rule" ("in rule 3") or
 /// "@rule_after" ("after 'x' in rule 3"); the handler formats it (see ParserState::expected()).
 inline constexpr char nesting_marker[] = "\x01nesting";
+inline constexpr char chain_marker[] = "\x01chain";
 inline constexpr char field_separator = '\x1f';
 
 // ---------------------------------------------------------------------------------------------
@@ -235,10 +237,13 @@ struct number_parser : x3::parser<number_parser> {
         }
         const auto [ptr, ec] = std::from_chars(clean.data(), clean.data() + clean.size(), value);
         (void)ptr;
-        if (end != last && (is_word_char(*end) || *end == '.')) {
+        const auto continues = [&](It c) {
+            return c != last && (is_word_char(*c) || (*c == '.' && !(c + 1 != last && c[1] == '.')));
+        };
+        if (continues(end)) {
             // `5abc`, `1e`, `1.2.3`: one bad number, not a number followed by a name
             It bad = end;
-            while (bad != last && (is_word_char(*bad) || *bad == '.')) ++bad;
+            while (continues(bad)) ++bad;
             state.report(DiagId::invalid_number, state.span(first, bad),
                          "invalid number '" + std::string(first, bad) + "'");
             value = std::numeric_limits<double>::quiet_NaN();
@@ -400,15 +405,32 @@ struct missing_parser : x3::parser<missing_parser> {
     constexpr explicit missing_parser(const char* m) : message(m) {}
 
     template <typename It, typename Ctx, typename RCtx, typename Attr>
-    bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr&) const {
+    bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr&) const {
         ParserState& state = state_of(context);
         const SourceSpan at = state.token_at(first);
         std::string text = message;
         const std::string_view found = state.token_text(at);
-        if (!found.empty()) text += ", found '" + std::string(found) + "'";
-        state.report(DiagId::expected_token, at, std::move(text));
+        text += found.empty() ? std::string(", found the end of the file") : ", found '" + std::string(found) + "'";
+        Diagnostic d = make_diagnostic(DiagId::expected_token, at, std::move(text));
+        if (const std::optional<SourceSpan> opened = opened_at(rcontext)) {
+            d.notes.push_back(Note{*opened, "the block begins here"});
+        }
+        state.report(std::move(d));
         (void)last;
         return true;
+    }
+
+    /// Where the block being closed was named (its variable, name or keyword).
+    template <typename Block>
+    static std::optional<SourceSpan> opened_at(const Block& block) {
+        if constexpr (requires { block.variable.span; }) {
+            if (block.variable.span.is_valid()) return block.variable.span;
+        } else if constexpr (requires { block.keyword.span; }) {
+            if (block.keyword.span.is_valid()) return block.keyword.span;
+        } else if constexpr (requires { block.name->span; }) {
+            if (block.name) return block.name->span;
+        }
+        return std::nullopt;
     }
 };
 
@@ -490,6 +512,36 @@ constexpr auto guarded(const P& p) {
     return guarded_parser<subject>(x3::as_parser(p));
 }
 
+/// Gives each operator chain of an expression its own operator count (restored on exit), so
+/// that `1+1+...` cannot build a tree deeper than ParserState::max_chain_operators.
+template <typename Subject>
+struct chain_parser : x3::unary_parser<Subject, chain_parser<Subject>> {
+    using base_type = x3::unary_parser<Subject, chain_parser<Subject>>;
+    static bool const is_pass_through_unary = true;
+
+    constexpr explicit chain_parser(const Subject& subject) : base_type(subject) {}
+
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
+        ParserState& state = state_of(context);
+        struct Saved {
+            ParserState& s;
+            std::uint32_t count;
+            explicit Saved(ParserState& st) : s(st), count(st.chain_operators) { s.chain_operators = 0; }
+            ~Saved() { s.chain_operators = count; }
+            Saved(const Saved&) = delete;
+            Saved& operator=(const Saved&) = delete;
+        } saved(state);
+        return this->subject.parse(first, last, context, rcontext, attr);
+    }
+};
+
+template <typename P>
+constexpr auto chain(const P& p) {
+    using subject = std::decay_t<decltype(x3::as_parser(p))>;
+    return chain_parser<subject>(x3::as_parser(p));
+}
+
 /// Sets the enclosing rule's attribute `.span` to what its body matched (X3 gives on_success no
 /// attribute when the body has semantic actions, so spans are recorded here).
 template <typename Subject>
@@ -526,6 +578,20 @@ struct statement_class {
         ParserState& state = state_of(context);
         state.report_expected(failure.where(), failure.which());
         It resume = state.gave_up() ? last : state.statement_sync(failure.where());
+        if (resume <= first) resume = state.statement_sync(state.begin() + state.token_at(first).end);
+        first = resume;
+        return x3::error_handler_result::accept;
+    }
+};
+
+/// A rule table: on a syntax error, skip the rest of the table (up to END_RULETABLE).
+struct table_class {
+    template <typename It, typename Exception, typename Ctx>
+    x3::error_handler_result on_error(It& first, const It& last, const Exception& failure,
+                                      const Ctx& context) const {
+        ParserState& state = state_of(context);
+        state.report_expected(failure.where(), failure.which());
+        It resume = state.gave_up() ? last : state.table_sync(failure.where());
         if (resume <= first) resume = state.statement_sync(state.begin() + state.token_at(first).end);
         first = resume;
         return x3::error_handler_result::accept;
