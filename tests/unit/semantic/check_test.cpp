@@ -618,5 +618,87 @@ TEST(Check, WeightsAndVariableWeights) {
     EXPECT_EQ(last.weight_variable, model::VariableId{1});
 }
 
+TEST(Check, LimitsAreErrors) {
+    Builder b;
+    std::vector<syntax::FuzzifyItem> terms;
+    for (int i = 0; i < 4; ++i) {
+        std::string name = "t";
+        name += std::to_string(i);
+        terms.push_back(b.shape(name, "TRIAN", {0, 1, 2}));
+    }
+    auto doc = b.document({b.inputs({"x", "z"}), b.outputs({"y"}), b.fuzzify("x", terms),
+                           b.fuzzify("z", {b.points("p", {{0, 0}, {0.5, 1}, {1, 0}})}),
+                           b.defuzzify("y", {b.range(0, 1), b.shape("p", "TRIAN", {0, 0.5, 1}),
+                                             b.setting("METHOD", "COG")}),
+                           b.block("b", {b.rule("1", b.when("x", "t0"), {b.then("y", "p")}),
+                                         b.rule("2", b.when("x", "t1"), {b.then("y", "p")}),
+                                         b.rule("3", b.when("x", "t2"), {b.then("y", "p")})})});
+    DiagnosticBag bag;
+    semantic::CheckOptions options;
+    options.max_terms_per_variable = 3;
+    options.max_points_per_term = 2;
+    options.max_rules = 2;
+    EXPECT_FALSE(semantic::check(doc, bag, options));
+    const auto n = std::count_if(bag.diagnostics().begin(), bag.diagnostics().end(),
+                                 [](const Diagnostic& d) { return d.id == DiagId::too_many_items; });
+    EXPECT_EQ(n, 3) << [&] {
+        std::string out;
+        for (const auto& d : bag.diagnostics()) out += d.message + "\n";
+        return out;
+    }();
+}
+
+TEST(Check, LinearNeedsOneCoefficientPerInput) {
+    Builder b;
+    auto doc = b.document({b.inputs({"x", "z"}), b.outputs({"y"}), b.fuzzify("x", {b.shape("a", "TRIAN", {0, 1, 2})}),
+                           b.defuzzify("y", {b.shape("l", "Linear", {1, 2, 3, 4}), b.setting("METHOD", "COGS")})});
+    auto r = run(doc, model::Dialect::fuzzylite);
+    EXPECT_FALSE(r.library);
+    ASSERT_NE(r.first(DiagId::wrong_parameter_count), nullptr);
+    EXPECT_EQ(r.first(DiagId::wrong_parameter_count)->message,
+              "'Linear' takes one coefficient per input variable (2) and an optional constant, got 4");
+}
+
+TEST(Check, NegatedBindingAndBadSettings) {
+    Builder b;
+    std::vector<syntax::Atom> params{b.atom(0.0), b.atom("w"), b.atom(2.0)};
+    params[1].negated = true;
+    auto method = b.setting("METHOD", "COG");
+    method.number = b.num(2.5);
+    auto doc = b.document({b.inputs({"x", "w"}), b.outputs({"y"}),
+                           b.fuzzify("x", {b.shape_atoms("a", "TRIAN", params), b.setting("LOCK", "PREVIOUS")}),
+                           b.defuzzify("y", {b.range(0, 1), b.shape("t", "TRIAN", {0, 0.5, 1}), method}),
+                           b.block("b", {b.rule("1", b.when("x", "a"), {b.then("y", "t")})})});
+    auto r = run(doc);
+    EXPECT_FALSE(r.library);
+    EXPECT_EQ(r.count(DiagId::invalid_parameter), 2u) << r.dump(); // LOCK : PREVIOUS on an input, resolution 2.5
+
+    auto ok = b.document({b.inputs({"x", "w"}), b.outputs({"y"}), b.fuzzify("x", {b.shape_atoms("a", "TRIAN", params)}),
+                          b.defuzzify("y", {b.range(0, 1), b.shape("t", "TRIAN", {0, 0.5, 1}), b.setting("METHOD", "COG")}),
+                          b.block("b", {b.rule("1", b.when("x", "a"), {b.then("y", "t")})})});
+    auto r2 = run(ok);
+    ASSERT_TRUE(r2.library) << r2.dump();
+    const auto& term = r2.engine().variables[0].terms[0];
+    ASSERT_EQ(term.bindings.size(), 1u);
+    EXPECT_EQ(term.bindings[0].slot, 1u);
+    EXPECT_TRUE(term.bindings[0].negated);
+}
+
+TEST(Check, LocalVariablesAreInputsAndOtherTypesWarn) {
+    Builder b;
+    auto locals = b.vars(syntax::VarSection::local, {"k"});
+    locals.declarations[0].type = b.id("INT");
+    auto doc = b.document({b.inputs({"x"}), locals, b.outputs({"y"}),
+                           b.fuzzify("x", {b.shape("a", "TRIAN", {0, 1, 2})}),
+                           b.fuzzify("k", {b.shape("on", "TRIAN", {0, 1, 2})}),
+                           b.defuzzify("y", {b.range(0, 1), b.shape("t", "TRIAN", {0, 0.5, 1}), b.setting("METHOD", "COG")}),
+                           b.block("b", {b.rule("1", b.chain({b.operand(b.prop("x", "a")), b.operand(b.prop("k", "on"))}, {AND}),
+                                                {b.then("y", "t")})})});
+    auto r = run(doc);
+    ASSERT_TRUE(r.library) << r.dump();
+    EXPECT_EQ(r.engine().inputs.size(), 2u);
+    EXPECT_EQ(r.count(DiagId::unsupported_type), 1u);
+}
+
 } // namespace
 } // namespace fuzzy
