@@ -215,7 +215,7 @@ struct RuleBuilder {
         }
     }
 
-    /// Returns false (after reporting) when the weight is not usable.
+    /// A number must lie in [0, 1]; a name must be a variable. Clears `ok` after reporting.
     void weight(const syntax::Weight& w, double& value, model::VariableId& variable_out) {
         if (w.number) {
             const double v = w.number->value;

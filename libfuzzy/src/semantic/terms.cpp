@@ -201,7 +201,6 @@ Constraints constraints_of(const Membership& m) {
         m);
 }
 
-double field_value(const Fields& f, std::uint8_t i) { return f[i]; }
 
 bool validate_fields(Context& cx, std::string_view shape, const Membership& m, const Fields& f,
                      const FieldInfo& info) {
@@ -232,7 +231,7 @@ bool validate_fields(Context& cx, std::string_view shape, const Membership& m, c
         for (std::size_t j = k; j-- > 0;) {
             const std::uint8_t p = c.ordered[j];
             if (info.bound[p]) continue;
-            if (field_value(f, i) < field_value(f, p)) {
+            if (f[i] < f[p]) {
                 std::string order;
                 for (std::size_t q = 0; q < c.ordered.size(); ++q) {
                     if (q) order += " <= ";
@@ -300,8 +299,8 @@ struct TermBuilder {
     void check_limit(std::size_t n, SourceSpan span) {
         if (n > cx.options().max_points_per_term) {
             cx.error(DiagId::too_many_items, span,
-                     fmt::format("term '{}' has {} points, more than the limit of {}", decl.name.text, n,
-                                 cx.options().max_points_per_term));
+                     fmt::format("term '{}' of '{}' has {} points, more than the limit of {}", decl.name.text,
+                                 owner.name, n, cx.options().max_points_per_term));
             ok = false;
         }
     }

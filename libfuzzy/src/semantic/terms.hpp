@@ -12,7 +12,7 @@
 namespace fuzzy::semantic::detail {
 
 /// Checks one TERM and builds its model value; nullopt after reporting errors. `owner` is the
-/// variable the term belongs to (its kind decides what a bare number means).
+/// variable the term belongs to (named in messages).
 [[nodiscard]] std::optional<model::Term> build_term(Context& context, EngineState& state,
                                                     const syntax::TermDecl& decl,
                                                     const model::Variable& owner);
