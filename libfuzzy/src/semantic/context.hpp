@@ -9,6 +9,8 @@
 #include <fuzzy/semantic/check.hpp>
 #include <fuzzy/syntax/ast.hpp>
 
+#include <algorithm>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -53,11 +55,24 @@ public:
 
     /// Reports an unknown name with a "did you mean" note and fix-it when a candidate is close.
     /// `where` gives the declaration span of a candidate (or an invalid span when it has none).
+    /// Keywords (shapes, norms, methods, hedges, functions) are compared case-insensitively.
     template <class Where>
     void unknown_name(DiagId id, SourceSpan span, std::string message, std::string_view word,
                       const std::vector<std::string>& candidates, Where&& where) {
         Diagnostic d = make_diagnostic(id, span, std::move(message));
-        if (auto best = closest_match(word, candidates)) {
+        std::optional<std::string> best;
+        if (is_keyword(id)) {
+            std::vector<std::string> folded;
+            folded.reserve(candidates.size());
+            for (const auto& c : candidates) folded.push_back(to_lower(c));
+            if (auto hit = closest_match(to_lower(word), folded)) {
+                const auto at = std::find(folded.begin(), folded.end(), *hit) - folded.begin();
+                best = candidates[static_cast<std::size_t>(at)];
+            }
+        } else {
+            best = closest_match(word, candidates);
+        }
+        if (best) {
             SourceSpan at = where(*best);
             d.notes.push_back({at.is_valid() ? at : span, "did you mean '" + *best + "'?"});
             d.fix = FixIt{span, *best};
@@ -66,6 +81,11 @@ public:
     }
 
 private:
+    static bool is_keyword(DiagId id) noexcept {
+        return id == DiagId::unknown_shape || id == DiagId::unknown_operator || id == DiagId::unknown_method ||
+               id == DiagId::unknown_hedge || id == DiagId::unknown_function;
+    }
+
     DiagnosticSink& sink_;
     const CheckOptions& options_;
     std::size_t errors_ = 0;

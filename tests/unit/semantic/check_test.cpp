@@ -320,6 +320,8 @@ TEST(Check, ReportsEveryErrorAndKeepsGoing) {
     EXPECT_EQ(r.first(DiagId::wrong_parameter_count)->message, "'TRIAN' takes 3 parameters, got 2");
     EXPECT_EQ(r.first(DiagId::parameters_out_of_order)->message,
               "parameters of 'TRIAN' out of order: b 3 is less than a 5 (need a <= b <= c)");
+    ASSERT_TRUE(r.first(DiagId::unknown_shape)->fix); // keywords are matched case-insensitively
+    EXPECT_EQ(r.first(DiagId::unknown_shape)->fix->replacement, "Triangle");
     EXPECT_EQ(r.first(DiagId::unknown_method)->fix->replacement, "COG");
     EXPECT_EQ(r.first(DiagId::unknown_hedge)->fix->replacement, "very");
 }
