@@ -269,7 +269,46 @@ private:
         }
     }
 
-    /// Where the subtree at `i` can be > 0 (over-approximated).
+    static bool box_empty(const Box& b) {
+        return std::any_of(b.begin(), b.end(), [](const auto& kv) { return kv.second.empty(); });
+    }
+
+    /// The pairwise intersection of two unions of boxes; nullopt past max_boxes.
+    static std::optional<std::vector<Box>> intersect(const std::vector<Box>& a, const std::vector<Box>& b) {
+        std::vector<Box> out;
+        for (const Box& x : a) {
+            for (const Box& y : b) {
+                Box z = x;
+                bool empty = false;
+                for (const auto& [v, set] : y) {
+                    auto it = z.find(v);
+                    if (it == z.end()) it = z.emplace(v, set).first;
+                    else it->second = it->second.intersect(set);
+                    if (it->second.empty()) empty = true;
+                }
+                if (!empty) out.push_back(std::move(z));
+                if (out.size() > max_boxes) return std::nullopt;
+            }
+        }
+        return out;
+    }
+
+    /// The complement (within the variables' ranges) of a union of boxes; nullopt past max_boxes.
+    std::optional<std::vector<Box>> complement(const std::vector<Box>& boxes) const {
+        std::vector<Box> result{Box{}};
+        for (const Box& b : boxes) {
+            if (box_empty(b)) continue;     // nowhere: its complement is everything
+            if (b.empty()) return std::vector<Box>{}; // everywhere
+            std::vector<Box> outside;
+            for (const auto& [v, set] : b) outside.push_back(Box{{v, set.complement().intersect(ranges_[v])}});
+            auto next = intersect(result, outside);
+            if (!next) return std::nullopt;
+            result = std::move(*next);
+        }
+        return result;
+    }
+
+    /// Where the subtree at `i` can be > 0 (over-approximated); nullopt = anywhere.
     Region region(const model::Rule& r, std::uint32_t i) const {
         const ConditionNode& n = r.nodes[i];
         switch (n.kind) {
@@ -278,32 +317,12 @@ private:
             const TermSets s = apply_hedges(terms_[index(n.variable)][index(n.term)], n.hedges);
             return std::vector<Box>{Box{{index(n.variable), s.support.intersect(ranges_[index(n.variable)])}}};
         }
-        case ConditionNode::Kind::negation: {
-            const ConditionNode& c = r.nodes[n.a];
-            if (c.kind != ConditionNode::Kind::proposition || c.term == model::TermId::none) return std::nullopt;
-            const TermSets s = apply_hedges(terms_[index(c.variable)][index(c.term)], c.hedges);
-            return std::vector<Box>{Box{{index(c.variable), s.core.complement().intersect(ranges_[index(c.variable)])}}};
-        }
+        case ConditionNode::Kind::negation: return complement(core(r, n.a)); // 1 − a > 0 where a < 1
         case ConditionNode::Kind::conjunction: {
             Region a = region(r, n.a), b = region(r, n.b);
             if (!a) return b;
             if (!b) return a;
-            std::vector<Box> out;
-            for (const Box& x : *a) {
-                for (const Box& y : *b) {
-                    Box z = x;
-                    bool empty = false;
-                    for (const auto& [v, set] : y) {
-                        auto it = z.find(v);
-                        if (it == z.end()) z.emplace(v, set);
-                        else it->second = it->second.intersect(set);
-                        if (z[v].empty()) empty = true;
-                    }
-                    if (!empty) out.push_back(std::move(z));
-                    if (out.size() > max_boxes) return std::nullopt;
-                }
-            }
-            return out;
+            return intersect(*a, *b); // every t-norm is 0 when one side is
         }
         case ConditionNode::Kind::disjunction: {
             Region a = region(r, n.a), b = region(r, n.b);
@@ -317,8 +336,34 @@ private:
         return std::nullopt;
     }
 
-    static bool box_empty(const Box& b) {
-        return std::any_of(b.begin(), b.end(), [](const auto& kv) { return kv.second.empty(); });
+    /// Where the subtree at `i` is exactly 1 (under-approximated: an empty list is "nowhere").
+    std::vector<Box> core(const model::Rule& r, std::uint32_t i) const {
+        const ConditionNode& n = r.nodes[i];
+        switch (n.kind) {
+        case ConditionNode::Kind::proposition: {
+            if (n.variable == model::VariableId::none || n.term == model::TermId::none) return {};
+            const TermSets s = apply_hedges(terms_[index(n.variable)][index(n.term)], n.hedges);
+            return {Box{{index(n.variable), s.core.intersect(ranges_[index(n.variable)])}}};
+        }
+        case ConditionNode::Kind::negation: { // 1 − a = 1 where a = 0
+            Region support = region(r, n.a);
+            if (!support) return {};
+            auto zero = complement(*support);
+            return zero ? std::move(*zero) : std::vector<Box>{};
+        }
+        case ConditionNode::Kind::conjunction: { // T(a, b) = 1 iff a = b = 1
+            auto both = intersect(core(r, n.a), core(r, n.b));
+            return both ? std::move(*both) : std::vector<Box>{};
+        }
+        case ConditionNode::Kind::disjunction: { // S(1, b) = 1 for every s-norm
+            std::vector<Box> a = core(r, n.a), b = core(r, n.b);
+            a.insert(a.end(), b.begin(), b.end());
+            if (a.size() > max_boxes) a.resize(max_boxes); // fewer boxes stay an under-approximation
+            return a;
+        }
+        case ConditionNode::Kind::degree: return {};
+        }
+        return {};
     }
 
     Region rule_region(const model::Rule& r) const {

@@ -168,5 +168,32 @@ TEST(Lint, OffMeansNoWarnings) {
     EXPECT_TRUE(bag.empty());
 }
 
+TEST(Lint, DeadRuleThroughNegatedGroups) {
+    Builder b;
+    // `all` is 1 on the whole range, so NOT (x IS all OR y IS all) and NOT (x IS all AND y IS all)
+    // are 0 everywhere (jFuzzyLogic's testDeMorgan files); NOT (x IS all AND y IS half) is not.
+    auto doc = b.document(
+        {b.inputs({"x", "y"}), b.outputs({"z"}),
+         b.fuzzify("x", {b.range(0, 10), b.points("all", {{0, 1}, {10, 1}})}),
+         b.fuzzify("y", {b.range(0, 10), b.points("all", {{0, 1}, {10, 1}}), b.points("half", {{0, 1}, {5, 1}, {6, 0}})}),
+         b.defuzzify("z", {b.range(0, 1), b.shape("t", "TRIAN", {0, 0.5, 1}), b.setting("METHOD", "COG")}),
+         b.block("b", {b.setting("AND", "MIN"),
+                       b.rule("1", b.chain({b.group(b.chain({b.operand(b.prop("x", "all")), b.operand(b.prop("y", "all"))}, {OR}))}),
+                              {b.then("z", "t")}),
+                       b.rule("2", b.chain({b.group(b.chain({b.operand(b.prop("x", "all")), b.operand(b.prop("y", "all"))}, {AND}))}),
+                              {b.then("z", "t")}),
+                       b.rule("3", b.chain({b.group(b.chain({b.operand(b.prop("x", "all")), b.operand(b.prop("y", "half"))}, {AND}))}),
+                              {b.then("z", "t")}),
+                       b.rule("4", b.when("x", "all"), {b.then("z", "t")})})});
+    // the builder's group() holds the condition; negate the operand that wraps it
+    auto& rules = std::get<syntax::RuleBlock>(doc.function_blocks[0].items.back()).items;
+    for (std::size_t i = 1; i <= 3; ++i) std::get<syntax::Rule>(rules[i]).condition.operands[0].negations = 1;
+    auto l = lint(doc);
+    ASSERT_TRUE(l.library) << l.dump();
+    std::vector<std::string> dead;
+    for (const auto* d : l.all(DiagId::dead_rule)) dead.push_back(d->message.substr(0, 8));
+    EXPECT_THAT(dead, ::testing::ElementsAre("rule '1'", "rule '2'")) << l.dump();
+}
+
 } // namespace
 } // namespace fuzzy
