@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace fuzzy::semantic::detail {
@@ -52,6 +53,13 @@ struct RuleBuilder {
             st.info[index(id)].term_used[index(*t)] = true;
             return *t;
         }
+        if (v.kind == model::VariableKind::input && v.terms.empty() && !st.info[index(id)].fuzzify &&
+            st.info[index(id)].terms_valid) {
+            cx.error(DiagId::unknown_term, name.span,
+                     fmt::format("unknown term '{}': variable '{}' has no FUZZIFY block", name.text, v.name));
+            ok = false;
+            return model::TermId::none;
+        }
         // A term that failed its own checks was reported already; don't pile on.
         if (!st.info[index(id)].terms_valid) {
             ok = false;
@@ -70,6 +78,13 @@ struct RuleBuilder {
     std::vector<model::Hedge> hedges(const std::vector<syntax::Identifier>& names, bool is_not) {
         std::vector<model::Hedge> out;
         if (is_not) out.push_back(model::Hedge::negation);
+        if (!names.empty() && cx.dialect() != model::Dialect::fuzzylite && !st.hedge_extension_reported) {
+            st.hedge_extension_reported = true;
+            cx.lint(make_diagnostic(DiagId::dialect_extension, names.front().span,
+                                    fmt::format("hedge '{}' is a fuzzylite extension; {} has no hedges",
+                                                names.front().text,
+                                                cx.dialect() == model::Dialect::iec ? "IEC 61131-7" : "jFuzzyLogic")));
+        }
         for (const auto& h : names) {
             if (auto hedge = hedge_from_name(h.text)) {
                 out.push_back(*hedge);
@@ -200,7 +215,7 @@ struct RuleBuilder {
         }
     }
 
-    /// Returns false (after reporting) when the weight is not usable.
+    /// A number must lie in [0, 1]; a name must be a variable. Clears `ok` after reporting.
     void weight(const syntax::Weight& w, double& value, model::VariableId& variable_out) {
         if (w.number) {
             const double v = w.number->value;
@@ -484,6 +499,20 @@ void build_rule_block(Context& cx, EngineState& st, const syntax::RuleBlock& blo
     for (const auto& item : block.items) {
         if (const auto* r = std::get_if<syntax::Rule>(&item)) b.rule(*r);
         else if (const auto* t = std::get_if<syntax::RuleTable>(&item)) b.table(*t);
+    }
+    if (cx.dialect() != model::Dialect::jfuzzylogic && !and_seen && !or_seen) {
+        const bool connects = std::any_of(b.out.rules.begin(), b.out.rules.end(), [](const model::Rule& r) {
+            return std::any_of(r.nodes.begin(), r.nodes.end(), [](const ConditionNode& n) {
+                return n.kind == ConditionNode::Kind::conjunction || n.kind == ConditionNode::Kind::disjunction;
+            });
+        });
+        if (connects) {
+            cx.lint(make_diagnostic(DiagId::missing_operator, block.name ? block.name->span : block.span,
+                                    fmt::format("rule block{} combines conditions but sets neither AND nor OR; "
+                                                "using AND : {} and OR : {}",
+                                                block.name ? " '" + block.name->text + "'" : std::string(),
+                                                name_of(b.out.conjunction), name_of(b.out.disjunction))));
+        }
     }
     st.engine.blocks.push_back(std::move(b.out));
     st.rule_blocks.push_back(&block);
