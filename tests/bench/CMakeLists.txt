@@ -1,0 +1,17 @@
+# Google Benchmark programs (FUZZY_BUILD_BENCHMARKS=ON; not run by the test command).
+find_package(benchmark REQUIRED)
+add_executable(engine_bench engine_bench.cpp)
+target_link_libraries(engine_bench PRIVATE fuzzy::fuzzy benchmark::benchmark fuzzy_warnings)
+target_compile_definitions(engine_bench PRIVATE FUZZY_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FUZZY_SHARED_DIR="${FUZZY_SHARED_DIR}")
+if(TARGET Eigen3::Eigen)
+  target_link_libraries(engine_bench PRIVATE Eigen3::Eigen)
+  target_compile_definitions(engine_bench PRIVATE FUZZY_BENCH_BATCH)
+endif()
+# The same engines through Debian's fuzzylite in the same binary, when libfuzzylite-dev is there.
+find_library(FUZZYLITE_LIBRARY NAMES fuzzylite)
+find_path(FUZZYLITE_INCLUDE_DIR fl/Headers.h)
+if(FUZZYLITE_LIBRARY AND FUZZYLITE_INCLUDE_DIR)
+  target_compile_definitions(engine_bench PRIVATE FUZZY_BENCH_WITH_FUZZYLITE)
+  target_include_directories(engine_bench SYSTEM PRIVATE ${FUZZYLITE_INCLUDE_DIR})
+  target_link_libraries(engine_bench PRIVATE ${FUZZYLITE_LIBRARY})
+endif()
