@@ -4,6 +4,7 @@
 
 #include <fuzzy/eval/evaluate.hpp>
 #include <fuzzy/eval/inspect.hpp>
+#include <fuzzy/io/fll.hpp>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -145,9 +146,12 @@ int run_bench(const BenchOptions& options) {
                                    machine_name(), ours.ns_per_eval, ours.evals_per_s);
     if (options.vs_fuzzylite) {
 #ifdef FUZZYC_WITH_FUZZYLITE
+        // fuzzylite gets our checked model written in its own FLL, so it runs the very engine we
+        // run (any dialect, rule tables expanded), at its own default resolution.
         std::unique_ptr<fl::Engine> fl_engine;
         try {
-            fl_engine.reset(fl::FclImporter().fromFile(options.file));
+            fuzzy::DiagnosticBag diags;
+            fl_engine.reset(fl::FllImporter().fromString(fuzzy::io::to_fll(model, diags)));
         } catch (const std::exception& e) {
             std::cerr << fmt::format("fuzzyc: error: fuzzylite cannot load '{}': {}\n", options.file, e.what());
             return exit_findings;
