@@ -87,10 +87,29 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     if (count == 0 || !out.enabled) return nan_value;
     if (model::is_integral(out.defuzzifier)) {
         auto* activated = w.activated.data() + out.activated_begin;
-        for (std::uint32_t i = 0; i < count; ++i) {
-            const auto slot = out.activated_begin + i;
-            const auto term_slot = out.term_begin + w.activated_term[slot];
-            activated[i] = {&shape_of(d, w, term_slot), d.terms[term_slot].height, w.activated_degree[slot]};
+        std::uint32_t n = 0;
+        if (out.accumulation == model::SNorm::maximum) {
+            // MAX is idempotent: copies of one term activated by several rules aggregate to that term
+            // activated once at the largest degree (ACT is monotonic in the degree), so the
+            // defuzzifier sees each term at most once.
+            double* best = w.term_degree.data() + out.term_begin;
+            std::fill(best, best + (out.term_end - out.term_begin), -1.0);
+            for (std::uint32_t i = 0; i < count; ++i) {
+                const auto slot = out.activated_begin + i;
+                double& b = best[w.activated_term[slot]];
+                b = std::max(b, w.activated_degree[slot]);
+            }
+            for (std::uint32_t t = 0; t < out.term_end - out.term_begin; ++t) {
+                if (best[t] < 0.0) continue;
+                const auto term_slot = out.term_begin + t;
+                activated[n++] = {&shape_of(d, w, term_slot), d.terms[term_slot].height, best[t]};
+            }
+        } else {
+            for (std::uint32_t i = 0; i < count; ++i) {
+                const auto slot = out.activated_begin + i;
+                const auto term_slot = out.term_begin + w.activated_term[slot];
+                activated[n++] = {&shape_of(d, w, term_slot), d.terms[term_slot].height, w.activated_degree[slot]};
+            }
         }
         eval::Aggregation aggregation;
         aggregation.activation = out.activation;
@@ -100,7 +119,7 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
         aggregation.high = out.high;
         aggregation.resolution = out.resolution;
         aggregation.variable_values = w.values;
-        return eval::defuzzify(out.defuzzifier, std::span<const eval::Activated>(activated, count), aggregation,
+        return eval::defuzzify(out.defuzzifier, std::span<const eval::Activated>(activated, n), aggregation,
                                std::span<double>(w.scratch.data(), w.scratch.size()));
     }
     auto* items = w.weighted.data() + out.activated_begin;

@@ -21,6 +21,7 @@ Workspace::Workspace(const CompiledEngine& engine) : data_(std::make_unique<deta
     w.activated_term.assign(d.activated_slots, 0);
     w.activated_count.assign(d.outputs.size(), 0);
     w.activated.resize(d.activated_slots);
+    w.term_degree.assign(d.terms.size(), 0.0);
     w.weighted.resize(d.activated_slots);
     w.previous.assign(d.outputs.size(), nan);
     w.scratch.assign(d.max_scratch, 0.0);

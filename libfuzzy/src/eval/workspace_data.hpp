@@ -20,6 +20,7 @@ struct WorkspaceData {
     std::vector<std::uint32_t> activated_term;
     std::vector<std::uint32_t> activated_count; ///< by output
     std::vector<eval::Activated> activated;
+    std::vector<double> term_degree;      ///< by term slot: largest degree of a MAX-accumulated term
     std::vector<eval::Weighted> weighted;
     std::vector<double> previous;         ///< by output
     std::vector<double> scratch;
