@@ -130,7 +130,7 @@ int run_explain(const ExplainOptions& options) {
         int line = 0;
         const std::string source = source_of(sources, rule.span, line);
         const std::string label = rule.label.empty() ? fmt::format("#{}", order[r].rule + 1) : rule.label;
-        text += fmt::format("  {:>4}  line {:<4} {:<10} {}\n", label, line, format_number(degrees[r]), source);
+        text += fmt::format("  {:>4}  line {:<4} {:<15} {}\n", label, line, format_number(degrees[r]), source);
         json["rules"].push_back({{"block", block.name},
                                  {"rule", label},
                                  {"line", line},
