@@ -97,21 +97,23 @@ void axes(std::string& svg, const Frame& f, const std::string& x_label, const st
     svg += fmt::format(R"(<rect x="{:.1f}" y="{:.1f}" width="{:.1f}" height="{:.1f}" fill="{}" stroke="#444" stroke-width="1"/>)"
                        "\n",
                        f.left, f.top, f.width, f.height, opaque_background ? "white" : "none");
+    // Grid lines only on plain plots; over a colour map they would hide the colours.
+    const char* grid = opaque_background ? "#e5e5e5" : "none";
     for (const double t : nice_ticks(f.x0, f.x1, 8)) {
         const double x = f.px(t);
-        svg += fmt::format(R"(<line x1="{0:.1f}" y1="{1:.1f}" x2="{0:.1f}" y2="{2:.1f}" stroke="#e5e5e5"/>)"
+        svg += fmt::format(R"(<line x1="{0:.1f}" y1="{1:.1f}" x2="{0:.1f}" y2="{2:.1f}" stroke="{6}"/>)"
                            R"(<line x1="{0:.1f}" y1="{2:.1f}" x2="{0:.1f}" y2="{3:.1f}" stroke="#444"/>)"
                            R"(<text x="{0:.1f}" y="{4:.1f}" font-size="11" text-anchor="middle">{5}</text>)"
                            "\n",
-                           x, f.top, f.top + f.height, f.top + f.height + 4, f.top + f.height + 16, number(t));
+                           x, f.top, f.top + f.height, f.top + f.height + 4, f.top + f.height + 16, number(t), grid);
     }
     for (const double t : nice_ticks(f.y0, f.y1, 6)) {
         const double y = f.py(t);
-        svg += fmt::format(R"(<line x1="{0:.1f}" y1="{2:.1f}" x2="{1:.1f}" y2="{2:.1f}" stroke="#e5e5e5"/>)"
+        svg += fmt::format(R"(<line x1="{0:.1f}" y1="{2:.1f}" x2="{1:.1f}" y2="{2:.1f}" stroke="{7}"/>)"
                            R"(<line x1="{3:.1f}" y1="{2:.1f}" x2="{0:.1f}" y2="{2:.1f}" stroke="#444"/>)"
                            R"(<text x="{4:.1f}" y="{5:.1f}" font-size="11" text-anchor="end">{6}</text>)"
                            "\n",
-                           f.left, f.left + f.width, y, f.left - 4, f.left - 6, y + 4, number(t));
+                           f.left, f.left + f.width, y, f.left - 4, f.left - 6, y + 4, number(t), grid);
     }
     svg += fmt::format(R"(<text x="{:.1f}" y="{:.1f}" font-size="12" text-anchor="middle">{}</text>)"
                        "\n",
@@ -279,7 +281,11 @@ std::string render_heatmap(const Heatmap& map, int width, int height) {
     svg += "</g>\n";
     // Contour lines by marching squares on each level.
     svg += "<g class=\"contours\" fill=\"none\" stroke=\"white\" stroke-width=\"1\" stroke-opacity=\"0.85\">\n";
-    const auto levels = nice_ticks(z0, z1, map.contour_levels);
+    // Contours halfway between round values: control surfaces often have plateaus exactly at a
+    // round value (a term's centre), where a contour would trace the plateau's ragged edge.
+    const auto ticks = nice_ticks(z0, z1, map.contour_levels);
+    std::vector<double> levels;
+    for (std::size_t k = 0; k + 1 < ticks.size(); ++k) levels.push_back((ticks[k] + ticks[k + 1]) / 2);
     for (const double level : levels) {
         if (level <= z0 || level >= z1) continue;
         std::string d;
