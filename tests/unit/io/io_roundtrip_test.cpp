@@ -122,6 +122,10 @@ std::optional<model::Engine> through(const model::Engine& e, const std::string& 
         // the engine-level dialect flags are not part of FLL/FIS: compare like with like
         back->dialect = e.dialect;
         back->nsum_mode = e.nsum_mode;
+        // FCL and FIS cannot state a sampling resolution (a lossy-conversion warning): keep the original's
+        if (format != "json" && format != "fll")
+            for (std::size_t i = 0; i < e.outputs.size() && i < back->outputs.size(); ++i)
+                back->variable(back->outputs[i]).resolution = e.variable(e.outputs[i]).resolution;
     }
     return back;
 }
