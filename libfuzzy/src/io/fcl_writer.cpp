@@ -332,6 +332,12 @@ private:
                     return class_form(t, "SigmoidDifference", {s.left, s.rising, s.falling, s.right}, true);
                 } else if constexpr (std::is_same_v<T, m::Function>) {
                     return "FUNCTION " + s.expr.text;
+                } else if constexpr (std::is_same_v<T, m::Cosine>) {
+                    // `Cosine c w` reads as jFuzzyLogic's `COSINE w c` under --dialect jfuzzylogic;
+                    // upper-case COSINE (half width first) means the same in every dialect
+                    if (t.height == 1.0 && t.bindings.empty())
+                        return fmt::format("COSINE {} {}", number(s.width / 2), number(s.center));
+                    return class_form(t, "Cosine", {s.center, s.width}, true);
                 } else {
                     const auto shape = detail::fuzzylite_shape(t.shape, e_);
                     if (!shape) return fail(t.span, fmt::format("term '{}' cannot be written", t.name)), std::nullopt;

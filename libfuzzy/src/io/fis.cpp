@@ -689,8 +689,15 @@ private:
             error(DiagId::invalid_parameter, type_begin, type_end,
                   fmt::format("'{}' is only for the outputs of a Sugeno system", type));
         for (const auto& existing : v.terms)
-            if (existing.name == t.name)
-                error(DiagId::duplicate_term, en.value_begin, en.end, fmt::format("duplicate term '{}' in '{}'", t.name, v.name));
+            if (existing.name == t.name) {
+                // MATLAB refers to terms by index, so a repeated name is harmless here
+                auto d = make_diagnostic(DiagId::duplicate_term, t.name_span,
+                                         fmt::format("duplicate term '{}' in '{}'", t.name, v.name));
+                d.severity = Severity::warning;
+                d.notes.push_back({existing.name_span, "first defined here"});
+                sink_.report(std::move(d));
+                break;
+            }
         v.terms.push_back(std::move(t));
     }
 

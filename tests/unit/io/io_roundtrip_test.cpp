@@ -112,7 +112,8 @@ std::optional<model::Engine> through(const model::Engine& e, const std::string& 
     else if (format == "fis") back = io::from_fis(file, read);
     else {
         LoadOptions options;
-        options.dialect = fcl.dialect;
+        // canonical IEC text carries no dialect: read it with the meaning the engine had
+        options.dialect = format == "fcl" ? e.dialect : fcl.dialect;
         options.lint = false;
         auto lib = load_model(file, read, options);
         if (lib && !lib->engines.empty()) back = std::move(lib->engines.front());
@@ -123,9 +124,17 @@ std::optional<model::Engine> through(const model::Engine& e, const std::string& 
         back->dialect = e.dialect;
         back->nsum_mode = e.nsum_mode;
         // FCL and FIS cannot state a sampling resolution (a lossy-conversion warning): keep the original's
-        if (format != "json" && format != "fll")
-            for (std::size_t i = 0; i < e.outputs.size() && i < back->outputs.size(); ++i)
-                back->variable(back->outputs[i]).resolution = e.variable(e.outputs[i]).resolution;
+        for (std::size_t i = 0; i < e.outputs.size() && i < back->outputs.size(); ++i) {
+            const auto& original = e.variable(e.outputs[i]);
+            auto& read = back->variable(back->outputs[i]);
+            if (format != "json" && format != "fll") read.resolution = original.resolution;
+            // a FIS has no DEFAULT, NC or LOCK (lossy-conversion warnings): they matter only when no rule fires
+            if (format == "fis") {
+                read.default_value = original.default_value;
+                read.no_change = original.no_change;
+                read.lock_range = original.lock_range;
+            }
+        }
     }
     return back;
 }
