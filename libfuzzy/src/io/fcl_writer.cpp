@@ -359,6 +359,8 @@ private:
         }
         if (const auto* s = std::get_if<m::Singleton>(&t.shape)) {
             if (weighted && t.height == 1.0) return number(s->x);
+            // an input singleton is 1 at exactly x: fuzzylite's Rectangle x x
+            if (v.kind == m::VariableKind::input) return class_form(t, "Rectangle", {s->x, s->x}, true);
             fail(t.span, fmt::format("fuzzylite has no singleton term ('{}' of '{}')", t.name, v.name));
             return std::nullopt;
         }

@@ -91,7 +91,11 @@ private:
         }
         const bool weighted = v.kind == m::VariableKind::output && !m::is_integral(v.defuzzifier);
         std::string body;
-        if (const auto* s = std::get_if<m::Singleton>(&t.shape)) {
+        if (const auto* s = std::get_if<m::Singleton>(&t.shape); s != nullptr && v.kind == m::VariableKind::input) {
+            // 1 at exactly x: fuzzylite's Rectangle x x
+            body = fmt::format("Rectangle {} {}", number(s->x), number(s->x));
+            if (t.height != 1.0) body += ' ' + number(t.height);
+        } else if (s != nullptr) {
             if (!weighted || t.height != 1.0) {
                 fail(t.span, fmt::format("FLL has no singleton term ('{}' of '{}')", t.name, v.name));
                 return;
