@@ -22,6 +22,14 @@ bool IntervalSet::is_all() const noexcept {
     return parts_.size() == 1 && parts_[0].lo == -inf && parts_[0].hi == inf;
 }
 
+IntervalSet IntervalSet::of_all(std::vector<Interval> parts) {
+    IntervalSet s;
+    for (const Interval& i : parts)
+        if (!i.empty()) s.parts_.push_back(i);
+    s.normalize();
+    return s;
+}
+
 void IntervalSet::add(Interval i) {
     if (i.empty()) return;
     parts_.push_back(i);
@@ -131,18 +139,22 @@ TermSets points_sets(const std::vector<double>& x, const std::vector<double>& y)
     TermSets s;
     const std::size_t n = x.size();
     if (n == 0) return s;
-    if (y[0] > 0) s.support.add({-inf, x[0], false, true});
-    if (y[n - 1] > 0) s.support.add({x[n - 1], inf, true, false});
-    if (y[0] >= 1) s.core.add({-inf, x[0], false, true});
-    if (y[n - 1] >= 1) s.core.add({x[n - 1], inf, true, false});
+    // Collected, then normalised once: adding one by one made a 100 000-point term take minutes.
+    std::vector<Interval> support, core;
+    if (y[0] > 0) support.push_back({-inf, x[0], false, true});
+    if (y[n - 1] > 0) support.push_back({x[n - 1], inf, true, false});
+    if (y[0] >= 1) core.push_back({-inf, x[0], false, true});
+    if (y[n - 1] >= 1) core.push_back({x[n - 1], inf, true, false});
     for (std::size_t i = 0; i < n; ++i) {
-        if (y[i] > 0) s.support.add({x[i], x[i], true, true});
-        if (y[i] >= 1) s.core.add({x[i], x[i], true, true});
+        if (y[i] > 0) support.push_back({x[i], x[i], true, true});
+        if (y[i] >= 1) core.push_back({x[i], x[i], true, true});
         if (i + 1 < n) {
-            if (y[i] > 0 || y[i + 1] > 0) s.support.add({x[i], x[i + 1], y[i] > 0, y[i + 1] > 0});
-            if (y[i] >= 1 && y[i + 1] >= 1) s.core.add({x[i], x[i + 1], true, true});
+            if (y[i] > 0 || y[i + 1] > 0) support.push_back({x[i], x[i + 1], y[i] > 0, y[i + 1] > 0});
+            if (y[i] >= 1 && y[i + 1] >= 1) core.push_back({x[i], x[i + 1], true, true});
         }
     }
+    s.support = IntervalSet::of_all(std::move(support));
+    s.core = IntervalSet::of_all(std::move(core));
     return s;
 }
 
@@ -181,12 +193,12 @@ TermSets term_sets(const model::Term& term) {
             else if constexpr (std::is_same_v<T, model::Singleton>)
                 return {IntervalSet::closed(m.x, m.x), IntervalSet::closed(m.x, m.x)};
             else if constexpr (std::is_same_v<T, model::Singletons>) {
-                TermSets out;
+                std::vector<Interval> support, core;
                 for (std::size_t i = 0; i < m.x.size(); ++i) {
-                    if (m.y[i] > 0) out.support.add({m.x[i], m.x[i], true, true});
-                    if (m.y[i] >= 1) out.core.add({m.x[i], m.x[i], true, true});
+                    if (m.y[i] > 0) support.push_back({m.x[i], m.x[i], true, true});
+                    if (m.y[i] >= 1) core.push_back({m.x[i], m.x[i], true, true});
                 }
-                return out;
+                return TermSets{IntervalSet::of_all(std::move(support)), IntervalSet::of_all(std::move(core))};
             } else if constexpr (std::is_same_v<T, model::Cosine>)
                 return {open(m.center - m.width / 2, m.center + m.width / 2), IntervalSet::closed(m.center, m.center)};
             else if constexpr (std::is_same_v<T, model::Gaussian>)

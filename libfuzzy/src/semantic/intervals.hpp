@@ -29,6 +29,8 @@ public:
     IntervalSet() = default;
     static IntervalSet all();
     static IntervalSet of(Interval i);
+    /// The union of many intervals, normalised once (add() in a loop is quadratic).
+    static IntervalSet of_all(std::vector<Interval> parts);
     static IntervalSet closed(double lo, double hi) { return of({lo, hi, true, true}); }
 
     [[nodiscard]] bool empty() const noexcept { return parts_.empty(); }

@@ -5,7 +5,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace fuzzy::semantic::detail {
 namespace {
@@ -343,7 +345,30 @@ struct BlockBuilder {
         }
     }
 
+    // The depth of a rule's condition tree (postfix tape: children come before their parent).
+    static std::uint32_t condition_depth(const model::Rule& rule) {
+        std::vector<std::uint32_t> depth(rule.nodes.size(), 1);
+        std::uint32_t deepest = 0;
+        for (std::size_t i = 0; i < rule.nodes.size(); ++i) {
+            const model::ConditionNode& n = rule.nodes[i];
+            using Kind = model::ConditionNode::Kind;
+            if (n.kind == Kind::negation && n.a < i) depth[i] = depth[n.a] + 1;
+            if ((n.kind == Kind::conjunction || n.kind == Kind::disjunction) && n.a < i && n.b < i)
+                depth[i] = std::max(depth[n.a], depth[n.b]) + 1;
+            deepest = std::max(deepest, depth[i]);
+        }
+        return deepest;
+    }
+
     void add_rule(model::Rule rule) {
+        // Later passes (lint, compile, the writers) walk condition trees recursively: a 100 000-long
+        // AND chain or NOT NOT ... must end here as a diagnostic, not as a stack overflow.
+        if (const std::uint32_t depth = condition_depth(rule); depth > cx.options().max_condition_depth) {
+            cx.error(DiagId::nesting_too_deep, rule.span,
+                     fmt::format("this rule's condition is {} levels deep; the limit is {}", depth,
+                                 cx.options().max_condition_depth));
+            return;
+        }
         std::size_t total = 0;
         for (const auto& b : st.engine.blocks) total += b.rules.size();
         total += out.rules.size();

@@ -94,3 +94,50 @@ TEST(Hardening, TipperSpecialValuesGiveDefinedResults) {
             EXPECT_TRUE(out[0] >= 0.0 && out[0] <= 30.0) << "service " << service << " food " << food << " -> " << out[0];
         }
 }
+
+namespace {
+
+std::string one_rule_engine(const std::string& condition, const std::string& x_terms = "TERM low := (0, 1) (1, 0);") {
+    return "FUNCTION_BLOCK f\nVAR_INPUT x : REAL; END_VAR\nVAR_OUTPUT y : REAL; END_VAR\n"
+           "FUZZIFY x RANGE := (0 .. 1); " + x_terms + " END_FUZZIFY\n"
+           "DEFUZZIFY y RANGE := (0 .. 2); TERM a := 1; METHOD : COGS; DEFAULT := 0; END_DEFUZZIFY\n"
+           "RULEBLOCK r\nRULE 1 : IF " + condition + " THEN y IS a;\nEND_RULEBLOCK\nEND_FUNCTION_BLOCK\n";
+}
+
+std::string repeat(const std::string& s, int n) {
+    std::string out;
+    out.reserve(s.size() * static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) out += s;
+    return out;
+}
+
+} // namespace
+
+// Nesting that would overflow the stack of a naive recursive parser or checker must end as a
+// diagnostic (or a correct engine), never as a crash.
+TEST(Hardening, DeepNestingDoesNotOverflowTheStack) {
+    for (const int depth : {100, 10'000, 200'000}) {
+        load_and_poke(one_rule_engine(repeat("(", depth) + "x IS low" + repeat(")", depth)), "parens.fcl");
+        load_and_poke(one_rule_engine(repeat("NOT ", depth) + "x IS low"), "nots.fcl");
+        load_and_poke(one_rule_engine("x IS " + repeat("very ", depth) + "low"), "hedges.fcl");
+    }
+}
+
+TEST(Hardening, LongChainsAndManyTermsLoadOrAreDiagnosed) {
+    load_and_poke(one_rule_engine("x IS low" + repeat(" AND x IS low", 100'000)), "and_chain.fcl");
+    load_and_poke(one_rule_engine("x IS low" + repeat(" OR x IS low AND x IS low", 50'000)), "mixed_chain.fcl");
+    std::string terms;
+    for (int i = 0; i < 20'000; ++i) {
+        terms += "TERM t";
+        terms += std::to_string(i);
+        terms += " := (0, 1) (1, 0);\n"; // one per line: see docs/reliability.md on very long lines
+    }
+    load_and_poke(one_rule_engine("x IS t0", terms), "many_terms.fcl");
+    std::string points = "TERM low := ";
+    for (int i = 0; i < 200'000; ++i) {
+        points += "(";
+        points += std::to_string(i);
+        points += i % 2 == 0 ? ", 0) " : ", 1) ";
+    }
+    load_and_poke(one_rule_engine("x IS low", points + ";"), "many_points.fcl");
+}

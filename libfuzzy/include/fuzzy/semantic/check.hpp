@@ -20,6 +20,8 @@ struct CheckOptions {
     std::uint32_t max_terms_per_variable = 10'000;
     std::uint32_t max_rules = 10'000'000;
     std::uint32_t max_points_per_term = 100'000;
+    /// Depth of a rule's condition tree (operators and NOTs; an AND chain of n operands is n deep).
+    std::uint32_t max_condition_depth = 1'000;
 };
 
 /// Resolves names, validates values, applies the dialect's defaults and runs the lint checks.
