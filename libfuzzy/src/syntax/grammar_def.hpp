@@ -28,7 +28,6 @@ struct atom_class;
 struct point_class;
 struct committed_point_class;
 struct expr_class;
-struct term_expr_class;
 struct product_class;
 struct unary_class;
 struct power_class;
@@ -52,7 +51,7 @@ struct condition_class;
 struct conclusion_class;
 struct rule_class : statement_class {};
 struct table_row_class;
-struct rule_table_class : statement_class {};
+struct rule_table_class : table_class {};
 struct var_decl_class : statement_class {};
 struct var_block_class : block_class {};
 struct fuzzify_block_class : block_class {};
@@ -218,8 +217,7 @@ const auto primary_def = spanned(
           _val(ctx).name = std::move(_attr(ctx).text);
           _val(ctx).name_span = _attr(ctx).span;
       })]
-    | guarded(lit('(') >> expect(expr[assign_val], "an expression", "")
-              >> expect(lit(')'), "')'", "")));
+    | (lit('(') >> guarded(expect(expr[assign_val], "an expression", "") >> expect(lit(')'), "')'", ""))));
 
 const auto call_def = spanned(name[([](auto& ctx) {
                                   _val(ctx).kind = Expr::Kind::call;
@@ -275,6 +273,24 @@ const auto function_body_def =
               })],
               "an expression", "");
 
+/// An expression without an operator (`- 5`, `(x)`) is a singleton after all.
+inline TermBody expression_term(Expr e) {
+    if (e.kind == Expr::Kind::number || e.kind == Expr::Kind::name
+        || (e.kind == Expr::Kind::negate && e.args.front().kind == Expr::Kind::name)) {
+        Atom atom;
+        atom.span = e.span;
+        if (e.kind == Expr::Kind::number) {
+            atom.number = Number{e.value, e.span};
+        } else {
+            const Expr& named = e.kind == Expr::Kind::negate ? e.args.front() : e;
+            atom.name = Identifier{named.name, named.name_span};
+            atom.negated = e.kind == Expr::Kind::negate;
+        }
+        return TermBody(std::in_place_type<SingletonBody>, SingletonBody{std::move(atom)});
+    }
+    return TermBody(std::in_place_type<ExpressionBody>, ExpressionBody{std::move(e)});
+}
+
 template <typename Body>
 constexpr auto assign_body = [](auto& ctx) { _val(ctx) = TermBody(std::in_place_type<Body>, std::move(_attr(ctx))); };
 
@@ -285,9 +301,7 @@ const auto term_body_def =
     | (atom >> &end_of_statement)[([](auto& ctx) {
           _val(ctx) = TermBody(std::in_place_type<SingletonBody>, SingletonBody{std::move(_attr(ctx))});
       })]
-    | (expr >> &end_of_statement)[([](auto& ctx) {
-          _val(ctx) = TermBody(std::in_place_type<ExpressionBody>, ExpressionBody{std::move(_attr(ctx))});
-      })]
+    | (expr >> &end_of_statement)[([](auto& ctx) { _val(ctx) = expression_term(std::move(_attr(ctx))); })]
     | generic_shape[assign_body<ShapeBody>];
 
 const auto term_decl_def = spanned(
@@ -349,8 +363,8 @@ const auto proposition_def = spanned(
 
 const auto operand_def = spanned(
     *kw("NOT")[([](auto& ctx) { ++_val(ctx).negations; })]
-    >> (guarded(lit('(') >> expect(condition[push<&Operand::group>], "a condition", "@rule_after")
-                >> expect(lit(')'), "')'", "@rule_after"))
+    >> ((lit('(') >> guarded(expect(condition[push<&Operand::group>], "a condition", "@rule_after")
+                             >> expect(lit(')'), "')'", "@rule_after")))
         | proposition[set<&Operand::proposition>]));
 
 template <Connective C>
@@ -391,10 +405,13 @@ constexpr auto set_rule_label = [](auto& ctx) {
 };
 
 /// A WITH after the last conclusion weighs the whole rule (jFuzzyLogic, fuzzylite, the IEC
-/// grammar); one after an earlier conclusion stays with it (the IEC text).
+/// grammar), unless an earlier conclusion has its own WITH: then every WITH stays with its
+/// conclusion (the IEC text, `THEN v1 IS a WITH 0.5, v2 IS b WITH 0.3`).
 constexpr auto finish_rule = [](auto& ctx) {
     Rule& r = _val(ctx);
-    if (!r.weight && !r.conclusions.empty() && r.conclusions.back().weight) {
+    bool earlier_weights = false;
+    for (std::size_t i = 0; i + 1 < r.conclusions.size(); ++i) earlier_weights |= r.conclusions[i].weight.has_value();
+    if (!r.weight && !earlier_weights && !r.conclusions.empty() && r.conclusions.back().weight) {
         r.weight = std::move(r.conclusions.back().weight);
         r.conclusions.back().weight.reset();
     }

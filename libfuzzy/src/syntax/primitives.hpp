@@ -13,6 +13,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -404,15 +405,32 @@ struct missing_parser : x3::parser<missing_parser> {
     constexpr explicit missing_parser(const char* m) : message(m) {}
 
     template <typename It, typename Ctx, typename RCtx, typename Attr>
-    bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr&) const {
+    bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr&) const {
         ParserState& state = state_of(context);
         const SourceSpan at = state.token_at(first);
         std::string text = message;
         const std::string_view found = state.token_text(at);
-        if (!found.empty()) text += ", found '" + std::string(found) + "'";
-        state.report(DiagId::expected_token, at, std::move(text));
+        text += found.empty() ? std::string(", found the end of the file") : ", found '" + std::string(found) + "'";
+        Diagnostic d = make_diagnostic(DiagId::expected_token, at, std::move(text));
+        if (const std::optional<SourceSpan> opened = opened_at(rcontext)) {
+            d.notes.push_back(Note{*opened, "the block begins here"});
+        }
+        state.report(std::move(d));
         (void)last;
         return true;
+    }
+
+    /// Where the block being closed was named (its variable, name or keyword).
+    template <typename Block>
+    static std::optional<SourceSpan> opened_at(const Block& block) {
+        if constexpr (requires { block.variable.span; }) {
+            if (block.variable.span.is_valid()) return block.variable.span;
+        } else if constexpr (requires { block.keyword.span; }) {
+            if (block.keyword.span.is_valid()) return block.keyword.span;
+        } else if constexpr (requires { block.name->span; }) {
+            if (block.name) return block.name->span;
+        }
+        return std::nullopt;
     }
 };
 
@@ -460,7 +478,8 @@ struct junk_parser : x3::parser<junk_parser> {
     }
 };
 
-/// Counts parenthesis nesting; beyond ParseOptions::max_nesting_depth the statement fails with
+/// Counts nesting (put it after the `(`, `-` or `^` that opens a level, so that merely trying an
+/// alternative does not count); beyond ParseOptions::max_nesting_depth the statement fails with
 /// nesting-too-deep instead of overflowing the stack.
 template <typename Subject>
 struct guarded_parser : x3::unary_parser<Subject, guarded_parser<Subject>> {
@@ -473,8 +492,10 @@ struct guarded_parser : x3::unary_parser<Subject, guarded_parser<Subject>> {
     bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
         ParserState& state = state_of(context);
         if (state.depth >= state.options().max_nesting_depth) {
+            // report at the `(`, `-` or `^` that opened the level one too many
             It at = first;
-            x3::skip_over(at, last, context);
+            while (at != state.begin() && is_blank(at[-1])) --at;
+            if (at != state.begin()) --at;
             throw x3::expectation_failure<It>(at, nesting_marker);
         }
         struct Level {
@@ -560,6 +581,20 @@ struct statement_class {
         ParserState& state = state_of(context);
         state.report_expected(failure.where(), failure.which());
         It resume = state.gave_up() ? last : state.statement_sync(failure.where());
+        if (resume <= first) resume = state.statement_sync(state.begin() + state.token_at(first).end);
+        first = resume;
+        return x3::error_handler_result::accept;
+    }
+};
+
+/// A rule table: on a syntax error, skip the rest of the table (up to END_RULETABLE).
+struct table_class {
+    template <typename It, typename Exception, typename Ctx>
+    x3::error_handler_result on_error(It& first, const It& last, const Exception& failure,
+                                      const Ctx& context) const {
+        ParserState& state = state_of(context);
+        state.report_expected(failure.where(), failure.which());
+        It resume = state.gave_up() ? last : state.table_sync(failure.where());
         if (resume <= first) resume = state.statement_sync(state.begin() + state.token_at(first).end);
         first = resume;
         return x3::error_handler_result::accept;

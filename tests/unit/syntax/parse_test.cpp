@@ -326,6 +326,15 @@ TEST(Terms, Singletons) {
     EXPECT_EQ(as<SingletonBody>(term(b).body).value.name->text, "setpoint");
 }
 
+TEST(Terms, ExpressionsWithoutOperatorsAreSingletons) {
+    const Parsed a = parse_term("- 5;");
+    EXPECT_DOUBLE_EQ(as<SingletonBody>(term(a).body).value.number->value, -5);
+    const Parsed b = parse_term("(x);");
+    EXPECT_EQ(as<SingletonBody>(term(b).body).value.name->text, "x");
+    const Parsed c = parse_term("- (x);");
+    EXPECT_TRUE(as<SingletonBody>(term(c).body).value.negated);
+}
+
 TEST(Terms, JflShapes) {
     for (const char* body : {"TRIAN 0 5 10", "TRAPE 0 1 2 3", "GAUSS 5 2", "GAUSS2 1 2 3 4", "GBELL 2 4 5",
                              "SIGM -4 125", "DSIGM 1 2 3 4", "COSINE 2 5", "trian a b c"}) {
@@ -486,14 +495,23 @@ TEST(Rules, ConclusionsAndWeights) {
     ASSERT_EQ(r1.conclusions.size(), 3u);
     ASSERT_TRUE(r1.conclusions.at(0).weight);
     EXPECT_DOUBLE_EQ(r1.conclusions.at(0).weight->number->value, 0.5);
-    EXPECT_FALSE(r1.conclusions.at(2).weight);
-    ASSERT_TRUE(r1.weight);
-    EXPECT_EQ(r1.weight->variable->text, "w_rule");
+    ASSERT_TRUE(r1.conclusions.at(2).weight); // an earlier conclusion has its own WITH
+    EXPECT_EQ(r1.conclusions.at(2).weight->variable->text, "w_rule");
+    EXPECT_FALSE(r1.weight);
     const Rule& r2 = rule_at(p, 1);
     ASSERT_EQ(r2.conclusions.size(), 1u);
     ASSERT_TRUE(r2.weight);
     EXPECT_DOUBLE_EQ(r2.weight->number->value, 0.25);
     EXPECT_EQ(rule_at(p, 2).conclusions.size(), 2u);
+}
+
+TEST(Rules, WeightsOnEveryConclusionStayThere) {
+    const Parsed p = parse_rules("RULE 1 : IF a IS x THEN o1 IS t WITH 0.5, o2 IS u WITH 0.3;");
+    const Rule& r = rule_at(p);
+    EXPECT_FALSE(r.weight);
+    ASSERT_EQ(r.conclusions.size(), 2u);
+    ASSERT_TRUE(r.conclusions.at(1).weight);
+    EXPECT_DOUBLE_EQ(r.conclusions.at(1).weight->number->value, 0.3);
 }
 
 TEST(Rules, Labels) {
@@ -632,6 +650,15 @@ TEST(IecExamples, Quirks) {
     const Rule& r2 = as<Rule>(rb.items.at(3));
     ASSERT_TRUE(r2.conclusions.at(0).weight);
     EXPECT_EQ(r2.conclusions.at(0).weight->variable->text, "w_rule1");
+}
+
+TEST(DocsExamples, LanguageMdSnippetsParse) {
+    const Parsed p = parse_text(read_input("docs_examples.fcl"));
+    ASSERT_TRUE(p.document) << p.dump();
+    EXPECT_EQ(p.diagnostics.warning_count(), 1u) << p.dump(); // color.brown
+    const RuleBlock& rb = rule_block(p);
+    ASSERT_EQ(rb.items.size(), 7u);
+    EXPECT_TRUE(std::holds_alternative<RuleTable>(rb.items.at(6)));
 }
 
 } // namespace
