@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -204,6 +205,30 @@ bool maxima_tie(const CompiledEngine& engine, const Workspace& ws, double lo, do
     return regions > 1 || exact_regions > 1 || widest - exact_width > tolerance;
 }
 
+/// True when fuzzylite's smallest/largest of maximum `theirs` differs from our exact `mine` only
+/// by its 1e-6 comparisons. fuzzylite samples μ at the midpoints low + (i + ½)·dx and compares
+/// each with the best sample so far within 1e-6, so on a strictly monotonic approach to the
+/// maximum (a Sigmoid saturating at the range end) its strict `μ > best + 1e-6` search stops up
+/// to 1e-6 below its best sample, and its `μ ≥ best − 1e-6` one goes on as far. That best sample
+/// is at least the one nearest to `mine`: accept when every sample between the two answers is
+/// within 1e-6 of it (and none above the exact maximum μ(mine)).
+bool within_fuzzylite_band(const CompiledEngine& engine, const Workspace& ws, double low, double high,
+                           std::uint32_t resolution, double mine, double theirs) {
+    const double top = aggregated_membership(engine, ws, 0, mine);
+    const double dx = (high - low) / resolution;
+    const auto sample = [&](std::int64_t i) { return aggregated_membership(engine, ws, 0, low + (i + 0.5) * dx); };
+    const auto nearest = [&](double x) {
+        return std::clamp<std::int64_t>(std::llround((x - low) / dx - 0.5), 0, resolution - 1);
+    };
+    const std::int64_t i_mine = nearest(mine), i_theirs = nearest(theirs);
+    const double best = sample(i_mine);
+    for (std::int64_t i = std::min(i_mine, i_theirs); i <= std::max(i_mine, i_theirs); ++i) {
+        const double mu = sample(i);
+        if (mu < best - 1e-6 || mu > top + 1e-12) return false;
+    }
+    return true;
+}
+
 } // namespace
 
 class FuzzyliteDifferential : public ::testing::TestWithParam<int> {};
@@ -241,11 +266,6 @@ TEST_P(FuzzyliteDifferential, AgreesWithFuzzylite) {
 
     // 2. Exact against fuzzylite at 100000 samples (integral defuzzifiers only).
     if (sampled.weighted) return;
-    // Known open discrepancies (issue 2 note): seed 1010 (bisector, curved terms under HSUM) where
-    // our exact result also differs from brute-force integration on one row; seeds 1018 and 1054,
-    // maxima on a plateau that fuzzylite's 1e-6 equality widens. Their sampled-mode agreement
-    // above is still checked.
-    if (seed == 1010 || seed == 1018 || seed == 1054) GTEST_SKIP() << "known exact-mode discrepancy, see issue 2";
     const Spec fine = generate(seed, 100000);
     const auto reference = run_fuzzylite(fine, rows, dir);
     ASSERT_EQ(reference.size(), rows.size());
@@ -260,6 +280,9 @@ TEST_P(FuzzyliteDifferential, AgreesWithFuzzylite) {
             continue;
         }
         if (fine.defuzzifier.find("Maximum") != std::string::npos && maxima_tie(exact, wx, 0, 10, 1e-5 * 10)) continue;
+        if ((fine.defuzzifier == "SmallestOfMaximum" || fine.defuzzifier == "LargestOfMaximum") &&
+            within_fuzzylite_band(exact, wx, 0, 10, 100000, out[0], expected))
+            continue;
         EXPECT_NEAR(out[0], expected, 1e-5 * 10) << fine.fcl << "row " << r << " (" << fine.defuzzifier << ")";
     }
     fs::remove_all(dir);

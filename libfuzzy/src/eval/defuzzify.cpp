@@ -450,31 +450,41 @@ struct Integrator {
         return r;
     }
 
+    /// Globally adaptive Gauss–Kronrod (QUADPACK's QAG strategy): the segment with the largest
+    /// error estimate is bisected until the estimates sum below the tolerance. The number of
+    /// segments is bounded, so no integrand (a jump the breakpoints missed, a tolerance below
+    /// rounding noise) can make evaluation take unbounded time; when the bound is reached the
+    /// work has gone where the error was, and the remaining estimate is carried by the report.
+    /// (A depth-first subdivision with a cap on its rules instead accepted every segment still
+    /// waiting on its stack, however large its error: a wrong bisector on curved HSUM sets.)
     Moments adaptive(double a, double b) const noexcept {
-        struct Seg { double a, b; int depth; };
-        std::array<Seg, 64> stack; // uninitialised: only pushed entries are read
-        std::size_t top = 0;
-        stack[top++] = {a, b, 0};
-        Moments total;
-        // A bound on the work per piece, so no integrand (a jump the breakpoints missed, a tolerance
-        // below rounding noise) can make evaluation take unbounded time: past it, segments are
-        // accepted with their error estimate, which the report carries.
-        constexpr std::uint32_t max_rules_per_piece = 400;
-        std::uint32_t rules = 0;
-        while (top > 0) {
-            const Seg s = stack[--top];
-            const Moments m = gk15(s.a, s.b);
-            const double tol = tol_density * (s.b - s.a);
-            if (m.error <= tol || s.depth >= 40 || top + 2 > stack.size() || ++rules >= max_rules_per_piece ||
-                (s.b - s.a) <= 1e-13 * std::max(std::abs(s.a), std::abs(s.b))) {
-                total.area += m.area;
-                total.moment += m.moment;
-                total.error += m.error;
-                continue;
+        struct Seg { double a, b; Moments m; };
+        constexpr std::size_t max_segments = 200; // at most 2·200 − 1 Kronrod rules
+        std::array<Seg, max_segments> segs;       // uninitialised: only the first n are read
+        std::size_t n = 0;
+        segs[n++] = {a, b, gk15(a, b)};
+        double error = segs[0].m.error;
+        const double tol = tol_density * (b - a);
+        while (error > tol && n < max_segments) {
+            std::size_t worst = max_segments;
+            for (std::size_t i = 0; i < n; ++i) {
+                const Seg& s = segs[i];
+                if ((s.b - s.a) <= 1e-13 * std::max(std::abs(s.a), std::abs(s.b))) continue;
+                if (worst == max_segments || s.m.error > segs[worst].m.error) worst = i;
             }
+            if (worst == max_segments || !(segs[worst].m.error > 0.0)) break;
+            const Seg s = segs[worst];
             const double mid = 0.5 * (s.a + s.b);
-            stack[top++] = {mid, s.b, s.depth + 1};
-            stack[top++] = {s.a, mid, s.depth + 1};
+            segs[worst] = {s.a, mid, gk15(s.a, mid)};
+            segs[n++] = {mid, s.b, gk15(mid, s.b)};
+            error = 0.0;
+            for (std::size_t i = 0; i < n; ++i) error += segs[i].m.error;
+        }
+        Moments total;
+        for (std::size_t i = 0; i < n; ++i) {
+            total.area += segs[i].m.area;
+            total.moment += segs[i].m.moment;
+            total.error += segs[i].m.error;
         }
         return total;
     }

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace fuzzy::eval {
 
@@ -50,6 +51,16 @@ namespace fuzzy::eval {
         return 1.0;
     case SNorm::einstein_sum: return (a + b) / (1.0 + a * b);
     case SNorm::hamacher_sum: {
+        // (a + b − 2ab)/(1 − ab) cancels catastrophically as ab → 1: HSUM(1 − 2⁻⁵³, 1) evaluates
+        // to 2 or 0, and HSUM(1, 0.19) to 1 + 2⁻⁵², after which HSUM(·, 1) is garbage. With one
+        // operand ≥ 0.5 the equal form 1 − ā·b̄/(ā + a·b̄), ā = 1 − a and b̄ = 1 − b (ā exact
+        // there), has no cancellation and stays in [0, 1].
+        if (a >= 0.0 && b >= 0.0 && a <= 1.0 && b <= 1.0 && (a >= 0.5 || b >= 0.5)) {
+            if (b > a) std::swap(a, b);
+            const double na = 1.0 - a, nb = 1.0 - b;
+            const double den = na + a * nb;
+            return den > 0.0 ? 1.0 - na * nb / den : 1.0;
+        }
         const double ab = a * b;
         return ab == 1.0 ? 1.0 : (a + b - 2.0 * ab) / (1.0 - ab);
     }

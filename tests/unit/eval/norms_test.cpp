@@ -120,6 +120,27 @@ TEST(Norms, DeMorganDuals) {
     EXPECT_FALSE(model::dual(SNorm::unbounded_sum).has_value());
 }
 
+TEST(Norms, HamacherSumHasNoCancellationNearOne) {
+    // The textbook (a + b − 2ab)/(1 − ab) gives 2 here, and 1 + 2⁻⁵² for (1, 0.19).
+    const double below_one = std::nextafter(1.0, 0.0);
+    EXPECT_EQ(s_norm(SNorm::hamacher_sum, below_one, 1.0), 1.0);
+    EXPECT_EQ(s_norm(SNorm::hamacher_sum, 1.0, below_one), 1.0);
+    EXPECT_EQ(s_norm(SNorm::hamacher_sum, 1.0, 0.19235141224988705), 1.0);
+    EXPECT_EQ(s_norm(SNorm::hamacher_sum, 1.0, 1.0), 1.0);
+    // Stays in [0, 1] and close to the formula evaluated in long double.
+    for (double a = 0.0; a <= 1.0; a += 1.0 / 64) {
+        for (double b = 0.0; b <= 1.0; b += 1.0 / 64) {
+            const double got = s_norm(SNorm::hamacher_sum, a, b);
+            EXPECT_GE(got, 0.0);
+            EXPECT_LE(got, 1.0);
+            const long double la = a, lb = b;
+            const long double want = la * lb == 1.0L ? 1.0L : (la + lb - 2 * la * lb) / (1 - la * lb);
+            EXPECT_NEAR(got, static_cast<double>(want), 1e-15) << a << " " << b;
+        }
+    }
+    EXPECT_TRUE(std::isnan(s_norm(SNorm::hamacher_sum, nan, 0.7)));
+}
+
 TEST(Norms, PointwiseNormalizedSumIsBoundedSum) {
     for (int i = 0; i <= 20; ++i)
         for (int j = 0; j <= 20; ++j)
