@@ -528,9 +528,26 @@ struct MaxTracker {
     double best = -inf;
     double smallest = nan, largest = nan, plateau_end = nan;
     bool open = false;
+    // The maximal set up to measure zero: runs of events at the maximum of positive width. An
+    // isolated point at the maximum (a Triangle's apex reaching the level of a later plateau)
+    // has measure zero; every sampled method, at any resolution, sees the plateau instead.
+    double run_start = nan, run_end = nan;
+    double wide_smallest = nan, wide_first_end = nan, wide_largest = nan;
+    bool first_wide_open = false;
 
     [[nodiscard]] double tolerance() const noexcept {
         return max_tolerance * std::max(std::abs(best), 1e-300);
+    }
+
+    void extend_run(double x) noexcept {
+        run_end = x;
+        if (!(run_end - run_start > 1e-9 * std::max(1.0, std::abs(run_start)))) return;
+        if (std::isnan(wide_smallest)) {
+            wide_smallest = run_start;
+            first_wide_open = true;
+        }
+        if (first_wide_open) wide_first_end = run_end;
+        wide_largest = run_end;
     }
 
     void event(double x, double y) noexcept {
@@ -539,12 +556,25 @@ struct MaxTracker {
             best = y;
             smallest = largest = plateau_end = x;
             open = true;
+            run_start = run_end = x;
+            wide_smallest = wide_first_end = wide_largest = nan;
+            first_wide_open = false;
         } else if (y >= best - tolerance()) {
             largest = x;
             if (open) plateau_end = x;
+            if (std::isnan(run_start)) run_start = x;
+            extend_run(x);
         } else {
             open = false;
+            run_start = run_end = nan;
+            first_wide_open = false;
         }
+    }
+
+    [[nodiscard]] double smallest_of_maximum() const noexcept { return std::isnan(wide_smallest) ? smallest : wide_smallest; }
+    [[nodiscard]] double largest_of_maximum() const noexcept { return std::isnan(wide_largest) ? largest : wide_largest; }
+    [[nodiscard]] double mean_of_maximum() const noexcept {
+        return std::isnan(wide_smallest) ? 0.5 * (smallest + plateau_end) : 0.5 * (wide_smallest + wide_first_end);
     }
 };
 
@@ -995,9 +1025,9 @@ double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     });
     if (!(tracker.best > 0.0)) return nan;
     switch (defuzzifier) {
-    case Defuzzifier::smallest_of_maximum: return tracker.smallest;
-    case Defuzzifier::largest_of_maximum: return tracker.largest;
-    case Defuzzifier::mean_of_maximum: return 0.5 * (tracker.smallest + tracker.plateau_end);
+    case Defuzzifier::smallest_of_maximum: return tracker.smallest_of_maximum();
+    case Defuzzifier::largest_of_maximum: return tracker.largest_of_maximum();
+    case Defuzzifier::mean_of_maximum: return tracker.mean_of_maximum();
     default: return nan;
     }
 }
