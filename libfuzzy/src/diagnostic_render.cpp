@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <ostream>
+#include <vector>
 
 namespace fuzzy {
 namespace {
@@ -35,19 +36,34 @@ void render_one(std::ostream& out, const SourceManager& sources, const SourceSpa
     out << '\n';
     if (!options.show_source_line || file == nullptr) return;
     const LineColumn lc = file->line_column(span.begin);
-    const std::string_view line = file->line_text(lc.line);
+    std::string_view line = file->line_text(lc.line);
     if (line.empty() && span.size() == 0) return;
+    // Very long lines (generated files) are quoted as a window around the column, so one
+    // diagnostic never prints megabytes.
+    constexpr std::uint32_t max_quoted = 200;
+    std::uint32_t column = lc.column;
+    std::string prefix, suffix;
+    if (line.size() > max_quoted) {
+        const std::uint32_t start = column > 81 ? column - 81 : 0;
+        const std::uint32_t length = std::min<std::uint32_t>(max_quoted, static_cast<std::uint32_t>(line.size()) - start);
+        if (start > 0) prefix = "...";
+        if (start + length < line.size()) suffix = "...";
+        line = line.substr(start, length);
+        column = column - start + static_cast<std::uint32_t>(prefix.size());
+    }
     const std::string number = fmt::format("{:>5}", lc.line);
-    out << number << " | " << line << '\n';
+    out << number << " | " << prefix << line << suffix << '\n';
     std::string marker(number.size(), ' ');
     marker += " | ";
-    for (std::uint32_t i = 1; i < lc.column && i - 1 < line.size(); ++i) marker += line[i - 1] == '\t' ? '\t' : ' ';
+    marker += std::string(prefix.size(), ' ');
+    for (std::uint32_t i = static_cast<std::uint32_t>(prefix.size()) + 1; i < column && i - 1 - prefix.size() < line.size(); ++i)
+        marker += line[i - 1 - prefix.size()] == '\t' ? '\t' : ' ';
     marker += '^';
-    // Tildes until the end of the span or of the line, whichever comes first.
-    const std::uint32_t line_end_col = static_cast<std::uint32_t>(line.size()) + 1;
+    // Tildes until the end of the span or of the quoted line, whichever comes first.
+    const std::uint32_t line_end_col = static_cast<std::uint32_t>(line.size() + prefix.size()) + 1;
     const std::uint32_t span_cols = span.size() > 0 ? span.size() : 1;
-    const std::uint32_t end_col = std::min(lc.column + span_cols, line_end_col);
-    for (std::uint32_t c = lc.column + 1; c < end_col; ++c) marker += '~';
+    const std::uint32_t end_col = std::min(column + span_cols, line_end_col);
+    for (std::uint32_t c = column + 1; c < end_col; ++c) marker += '~';
     out << marker << '\n';
 }
 
@@ -59,15 +75,24 @@ void render_text(std::ostream& out, const std::vector<Diagnostic>& diagnostics, 
         return d.severity == Severity::error && !d.follow_on;
     });
     const Diagnostic* previous = nullptr;
+    // At most this many warnings of one kind are printed; the rest are counted in a closing note.
+    constexpr std::size_t max_per_kind = 100;
+    std::vector<std::size_t> shown(static_cast<std::size_t>(DiagId::count_), 0);
     for (const auto& d : diagnostics) {
         if (options.hide_follow_on && d.follow_on && has_primary_error) continue;
         if (previous != nullptr && previous->span == d.span && previous->message == d.message) continue;
+        if (d.severity == Severity::warning && ++shown[static_cast<std::size_t>(d.id)] > max_per_kind) continue;
         render_one(out, sources, d.span, d.severity, d.message, diag_name(d.id), options);
         for (const auto& note : d.notes) {
             render_one(out, sources, note.span.is_valid() ? note.span : d.span, Severity::note, note.message, {},
                        options);
         }
         previous = &d;
+    }
+    for (std::size_t id = 0; id < shown.size(); ++id) {
+        if (shown[id] > max_per_kind)
+            out << fmt::format("fuzzyc: note: {} more '{}' warnings not shown\n", shown[id] - max_per_kind,
+                               diag_name(static_cast<DiagId>(id)));
     }
 }
 

@@ -51,3 +51,33 @@ TEST(Diagnostic, ClosestMatch) {
     EXPECT_FALSE(closest_match("xyz", {"shallow", "deep"}).has_value());
     EXPECT_EQ(edit_distance("ab", "ba"), 1u);
 }
+
+TEST(Diagnostic, LongLinesAreQuotedAsAWindow) {
+    SourceManager sources;
+    std::string text(5000, 'a');
+    text.replace(3000, 7, "shallow");
+    const SourceFile& f = sources.add("long.fcl", text);
+    std::vector<Diagnostic> diags{make_diagnostic(DiagId::unknown_term, {f.id(), 3000, 3007}, "unknown term 'shallow'")};
+    std::ostringstream out;
+    render_text(out, diags, sources);
+    const std::string s = out.str();
+    EXPECT_LT(s.size(), 600u);
+    EXPECT_NE(s.find("long.fcl:1:3001: error"), std::string::npos);
+    // The caret sits under the quoted 'shallow'.
+    const auto quoted = s.find("shallow", s.find('\n'));
+    const auto line_start = s.rfind('\n', quoted) + 1;
+    const auto caret = s.find('^');
+    const auto caret_line_start = s.rfind('\n', caret) + 1;
+    EXPECT_EQ(quoted - line_start, caret - caret_line_start);
+}
+
+TEST(Diagnostic, RepeatedWarningsAreCapped) {
+    SourceManager sources;
+    const SourceFile& f = sources.add("many.fcl", "TERM x;\n");
+    std::vector<Diagnostic> diags;
+    for (int i = 0; i < 250; ++i) diags.push_back(make_diagnostic(DiagId::unused_term, {f.id(), 5, 6}, "unused term " + std::to_string(i)));
+    std::ostringstream out;
+    render_text(out, diags, sources);
+    EXPECT_NE(out.str().find("150 more 'unused-term' warnings not shown"), std::string::npos);
+    EXPECT_EQ(out.str().find("unused term 100"), std::string::npos);
+}
