@@ -23,7 +23,7 @@ if(fuzzy_type STREQUAL "STATIC_LIBRARY")
 else()
   set(FUZZY_STATIC OFF)
 endif()
-configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/fuzzyConfig.cmake.in
+configure_package_config_file(${PROJECT_SOURCE_DIR}/tools/cmake/fuzzyConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/fuzzyConfig.cmake INSTALL_DESTINATION ${FUZZY_CMAKE_INSTALL_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/fuzzyConfigVersion.cmake
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
@@ -52,5 +52,5 @@ if(IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
 else()
   set(FUZZY_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
 endif()
-configure_file(${PROJECT_SOURCE_DIR}/cmake/fuzzy.pc.in ${PROJECT_BINARY_DIR}/fuzzy.pc @ONLY)
+configure_file(${PROJECT_SOURCE_DIR}/tools/cmake/fuzzy.pc.in ${PROJECT_BINARY_DIR}/fuzzy.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/fuzzy.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT fuzzy_development)
