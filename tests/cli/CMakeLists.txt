@@ -1,0 +1,5 @@
+if(TARGET fuzzyc)
+  fuzzy_add_test(cli_test SOURCES cli_test.cpp)
+  target_compile_definitions(cli_test PRIVATE FUZZYC_BIN="$<TARGET_FILE:fuzzyc>")
+  add_dependencies(cli_test fuzzyc)
+endif()
