@@ -1,5 +1,6 @@
 add_executable(fuzzyc main.cpp common.cpp check_command.cpp eval_command.cpp explain_command.cpp plot_command.cpp
-               bench_command.cpp compile_command.cpp convert_command.cpp)
+               bench_command.cpp compile_command.cpp convert_command.cpp
+               fmt_command.cpp)
 target_link_libraries(fuzzyc PRIVATE fuzzy::fuzzy CLI11::CLI11 svgplot fmt::fmt nlohmann_json::nlohmann_json fuzzy_warnings)
 
 # `fuzzyc bench --vs-fuzzylite` links Debian's fuzzylite when present (benchmarks only, never the library).

@@ -6,6 +6,7 @@
 #include "convert_command.hpp"
 #include "eval_command.hpp"
 #include "explain_command.hpp"
+#include "fmt_command.hpp"
 #include "plot_command.hpp"
 
 #include <fuzzy/version.hpp>
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
     int exit_code = fuzzyc::exit_ok;
     fuzzyc::setup_check_command(app, exit_code);
     fuzzyc::setup_eval_command(app, exit_code);
+    fuzzyc::setup_fmt_command(app, exit_code);
     fuzzyc::setup_convert_command(app, exit_code);
     fuzzyc::setup_explain_command(app, exit_code);
     fuzzyc::setup_plot_command(app, exit_code);

@@ -1,0 +1,1 @@
+fuzzy_add_test(fmt_test SOURCES fmt_test.cpp)

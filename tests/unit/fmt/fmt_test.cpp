@@ -1,0 +1,226 @@
+// SPDX-License-Identifier: MIT
+// `fuzzyc fmt`: the formatter is idempotent, its output parses, and it never changes what a file
+// computes (bit-identical outputs on random inputs), over our rules and the shared corpus.
+#include <fuzzy/compile/compiled_engine.hpp>
+#include <fuzzy/diagnostic_render.hpp>
+#include <fuzzy/eval/evaluate.hpp>
+#include <fuzzy/eval/workspace.hpp>
+#include <fuzzy/io/format.hpp>
+#include <fuzzy/load.hpp>
+#include <fuzzy/syntax/parse.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <random>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace fuzzy;
+
+namespace {
+
+std::string read(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+/// Parses and formats `text`; nullopt (with the diagnostics in `errors`) when it does not parse.
+std::optional<std::string> format_text(const std::string& text, const std::string& name, std::string& errors) {
+    SourceManager sources;
+    const auto& file = sources.add(name, text);
+    DiagnosticBag bag;
+    const auto doc = syntax::parse(file, bag);
+    if (!doc || bag.has_errors()) {
+        std::ostringstream out;
+        render_text(out, bag.diagnostics(), sources);
+        errors = out.str();
+        return std::nullopt;
+    }
+    return io::format_fcl(*doc, file);
+}
+
+bool same_bits(double a, double b) {
+    if (std::isnan(a) && std::isnan(b)) return true;
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+/// Checks one file; returns false when the original itself does not load (not a formatter matter).
+bool check_file(const fs::path& path, model::Dialect dialect) {
+    SCOPED_TRACE(path.string());
+    const std::string original = read(path);
+    LoadOptions options;
+    options.dialect = dialect;
+    options.lint = false;
+    SourceManager sources;
+    DiagnosticBag bag;
+    auto before = load_string(original, path.string(), sources, bag, options);
+    std::string errors;
+    const auto formatted = format_text(original, path.string(), errors);
+    if (!before) return false;
+    EXPECT_TRUE(formatted.has_value()) << errors;
+    if (!formatted) return true;
+    const auto twice = format_text(*formatted, path.string() + " (formatted)", errors);
+    EXPECT_TRUE(twice.has_value()) << "formatted text does not parse:\n" << errors << *formatted;
+    if (twice) {
+        EXPECT_EQ(*twice, *formatted) << "not idempotent";
+    }
+
+    DiagnosticBag bag2;
+    auto after = load_string(*formatted, path.string() + " (formatted)", sources, bag2, options);
+    if (!after) {
+        std::ostringstream out;
+        render_text(out, bag2.diagnostics(), sources);
+        ADD_FAILURE() << "formatted text does not load:\n" << out.str() << *formatted;
+        return true;
+    }
+    EXPECT_EQ(before->input_count(), after->input_count());
+    EXPECT_EQ(before->output_count(), after->output_count());
+    if (before->input_count() != after->input_count() || before->output_count() != after->output_count()) return true;
+
+    std::mt19937 rng(1234);
+    Workspace ws1{*before}, ws2{*after};
+    const auto& m = before->model();
+    for (int sample = 0; sample < 50; ++sample) {
+        std::vector<double> in;
+        for (const auto id : m.inputs) {
+            const auto& v = m.variable(id);
+            double lo = v.range_low, hi = v.range_high;
+            if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi)) lo = -10, hi = 10;
+            in.push_back(std::uniform_real_distribution<double>(lo, hi)(rng));
+        }
+        std::vector<double> o1(before->output_count()), o2(after->output_count());
+        evaluate(*before, in, o1, ws1);
+        evaluate(*after, in, o2, ws2);
+        for (std::size_t k = 0; k < o1.size(); ++k)
+            EXPECT_TRUE(same_bits(o1[k], o2[k])) << "sample " << sample << " output " << k << ": " << o1[k]
+                                                 << " vs " << o2[k];
+    }
+    return true;
+}
+
+std::size_t check_dir(const fs::path& dir, model::Dialect dialect, bool recursive, std::size_t& skipped) {
+    std::size_t checked = 0;
+    std::vector<fs::path> files;
+    if (recursive) {
+        for (const auto& e : fs::recursive_directory_iterator(dir))
+            if (e.is_regular_file() && e.path().extension() == ".fcl") files.push_back(e.path());
+    } else {
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.is_regular_file() && e.path().extension() == ".fcl") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+        if (check_file(f, dialect)) ++checked;
+        else ++skipped;
+    }
+    return checked;
+}
+
+} // namespace
+
+TEST(Fmt, OurRules) {
+    std::size_t skipped = 0;
+    const fs::path root = fs::path(FUZZY_SOURCE_DIR) / "rules";
+    const auto n = check_dir(root, model::Dialect::iec, false, skipped) + check_dir(root / "auv", model::Dialect::iec, false, skipped);
+    EXPECT_GE(n, 6u);
+    EXPECT_EQ(skipped, 0u);
+}
+
+TEST(Fmt, Corpus) {
+    const fs::path corpus = fs::path(FUZZY_SHARED_DIR) / "corpus";
+    if (!fs::exists(corpus)) GTEST_SKIP() << "no corpus at " << corpus;
+    std::size_t skipped = 0, checked = 0;
+    if (fs::exists(corpus / "jfuzzylogic")) checked += check_dir(corpus / "jfuzzylogic", model::Dialect::jfuzzylogic, true, skipped);
+    if (fs::exists(corpus / "fuzzylite")) checked += check_dir(corpus / "fuzzylite", model::Dialect::fuzzylite, true, skipped);
+    EXPECT_GT(checked, 50u) << skipped << " files skipped (they do not load as written)";
+    RecordProperty("checked", static_cast<int>(checked));
+    RecordProperty("skipped", static_cast<int>(skipped));
+}
+
+TEST(Fmt, Golden) {
+    const std::string messy = R"((* a messy file *)
+function_block demo  // the demo
+var_input x:real; y : Real; end_var
+var_output z : real; END_VAR
+fuzzify x
+range := (0 .. 10);
+term low := (0,1) (5,0); // low end
+term high:=TRIAN 2.50 5 10.0;
+(* before end *)
+end_fuzzify
+FUZZIFY y RANGE := (0 .. 1); TERM a := (0, 1) (1, 0); TERM bb := (0, 0) (1, 1); END_FUZZIFY
+defuzzify z
+  term s := 1;  term big := 20;
+  method : cog; default := 0;
+end_defuzzify
+ruleblock r
+and:min;
+rule 1 : if x is VERY low and (y is a or not y is bb) then z is s;
+ruletable if x and y then z
+a bb
+low : s -
+high : big s
+end_ruletable
+end_ruleblock
+end_function_block
+)";
+    const std::string expected = R"((* a messy file *)
+FUNCTION_BLOCK demo // the demo
+
+    VAR_INPUT
+        x : REAL;
+        y : REAL;
+    END_VAR
+
+    VAR_OUTPUT
+        z : REAL;
+    END_VAR
+
+    FUZZIFY x
+        RANGE := (0 .. 10);
+        TERM low  := (0, 1) (5, 0); // low end
+        TERM high := TRIAN 2.50 5 10.0;
+        (* before end *)
+    END_FUZZIFY
+
+    FUZZIFY y
+        RANGE := (0 .. 1);
+        TERM a  := (0, 1) (1, 0);
+        TERM bb := (0, 0) (1, 1);
+    END_FUZZIFY
+
+    DEFUZZIFY z
+        TERM s   := 1;
+        TERM big := 20;
+        METHOD : COG;
+        DEFAULT := 0;
+    END_DEFUZZIFY
+
+    RULEBLOCK r
+        AND : MIN;
+        RULE 1 : IF x IS very low AND (y IS a OR NOT y IS bb) THEN z IS s;
+        RULETABLE IF x AND y THEN z
+                    a    bb
+            low  :  s    -
+            high :  big  s
+        END_RULETABLE
+    END_RULEBLOCK
+
+END_FUNCTION_BLOCK
+)";
+    std::string errors;
+    const auto got = format_text(messy, "messy.fcl", errors);
+    ASSERT_TRUE(got.has_value()) << errors;
+    EXPECT_EQ(*got, expected);
+    const auto again = format_text(*got, "formatted.fcl", errors);
+    ASSERT_TRUE(again.has_value()) << errors;
+    EXPECT_EQ(*again, *got);
+}
