@@ -52,8 +52,8 @@ std::string unified_diff(const std::string& before, const std::string& after, co
     std::size_t i = 0, j = 0;
     while (i < n || j < m) {
         if (i < n && j < m && a[i] == b[j]) ops.push_back({' ', i++, j++});
-        else if (j < m && (i == n || lcs[i][j + 1] >= lcs[i + 1][j])) ops.push_back({'+', i, j++});
-        else ops.push_back({'-', i++, j});
+        else if (i < n && (j == m || lcs[i + 1][j] >= lcs[i][j + 1])) ops.push_back({'-', i++, j});
+        else ops.push_back({'+', i, j++});
     }
     std::ostringstream out;
     out << "--- " << old_name << "\n+++ " << new_name << "\n";

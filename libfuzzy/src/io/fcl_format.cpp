@@ -55,10 +55,39 @@ public:
         // no trailing blank lines, exactly one final newline
         while (out_.size() >= 2 && out_[out_.size() - 1] == '\n' && out_[out_.size() - 2] == '\n') out_.pop_back();
         if (!out_.empty() && out_.back() != '\n') out_ += '\n';
-        return out_;
+        return align_trailing(out_);
     }
 
 private:
+    /// Put between a statement and its trailing comment; align_trailing replaces it by blanks.
+    static constexpr char marker = '\x01';
+
+    /// Aligns the trailing comments of consecutive lines one blank after the longest statement.
+    static std::string align_trailing(const std::string& text) {
+        std::vector<std::string> lines;
+        std::size_t start = 0;
+        while (start < text.size()) {
+            const auto nl = text.find('\n', start);
+            lines.push_back(text.substr(start, nl - start));
+            start = nl + 1;
+        }
+        for (std::size_t i = 0; i < lines.size();) {
+            if (lines[i].find(marker) == std::string::npos) {
+                ++i;
+                continue;
+            }
+            std::size_t j = i, column = 0;
+            while (j < lines.size() && lines[j].find(marker) != std::string::npos) column = std::max(column, lines[j++].find(marker));
+            for (; i < j; ++i) {
+                const auto at = lines[i].find(marker);
+                lines[i].replace(at, 1, std::string(column - at + 1, ' '));
+            }
+        }
+        std::string out;
+        for (const auto& l : lines) out += l + '\n';
+        return out;
+    }
+
     const Document& document_;
     const SourceFile& file_;
     std::vector<Comment> comments_;
@@ -109,13 +138,15 @@ private:
     void trailing(std::uint32_t end) {
         if (end == 0) return;
         const auto end_line = line_of(end - 1);
+        bool first = true;
         while (next_comment_ < comments_.size()) {
             const auto& c = comments_[next_comment_];
             if (c.span.begin < end || line_of(c.span.begin) != end_line) break;
             // only when nothing but blanks (or a `;`) lies between the statement and the comment
             const auto between = file_.text().substr(end, c.span.begin - end);
             if (between.find_first_not_of(" \t;") != std::string::npos) break;
-            out_ += ' ' + c.text;
+            out_ += (first ? std::string(1, marker) : std::string(" ")) + c.text;
+            first = false;
             ++next_comment_;
             if (c.text.rfind("//", 0) == 0 || c.text.rfind('#', 0) == 0) break;
         }
@@ -123,16 +154,27 @@ private:
 
     /// Closes the block opened one level deeper with its END_ keyword.
     void end_line(const std::string& keyword, const SourceSpan& block) {
-        // the END_ keyword is the last word of the span (possibly followed by `;`)
-        const auto text = slice(block);
-        std::size_t e = text.size();
-        while (e > 0 && (text[e - 1] == ';' || std::isspace(static_cast<unsigned char>(text[e - 1])))) --e;
-        std::size_t b = e;
-        while (b > 0 && (std::isalnum(static_cast<unsigned char>(text[b - 1])) || text[b - 1] == '_')) --b;
-        const auto begin = block.begin + static_cast<std::uint32_t>(b);
+        // the END_ keyword is the last word starting with END_ outside comments (a block's span
+        // may run past comments that follow it)
+        const auto text = upper(slice(block));
+        const auto is_word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+        std::uint32_t begin = block.end, end = block.end;
+        for (std::size_t p = text.size(); p-- > 0;) {
+            if (text.compare(p, 4, "END_") != 0 || (p > 0 && is_word(text[p - 1]))) continue;
+            const auto at = block.begin + static_cast<std::uint32_t>(p);
+            const bool in_comment = std::any_of(comments_.begin(), comments_.end(), [&](const Comment& c) {
+                return c.span.begin <= at && at < c.span.end;
+            });
+            if (in_comment) continue;
+            std::size_t q = p;
+            while (q < text.size() && is_word(text[q])) ++q;
+            begin = at;
+            end = block.begin + static_cast<std::uint32_t>(q);
+            break;
+        }
         flush_comments(begin); // comments before the END_ keyword stay inside the block
         --depth_;
-        line(keyword, begin, block.end);
+        line(keyword, begin, end);
     }
 
     // --- values --------------------------------------------------------------------------------
@@ -145,7 +187,11 @@ private:
         return std::string(slice(a.span));
     }
 
-    [[nodiscard]] std::string point(const Point& p) const { return "(" + atom(p.x) + ", " + atom(p.y) + ")"; }
+    [[nodiscard]] std::string point(const Point& p) const {
+        std::string out = "(";
+        out.append(atom(p.x)).append(", ").append(atom(p.y)).append(")");
+        return out;
+    }
 
     [[nodiscard]] std::string points(const std::vector<Point>& ps) const {
         std::string out;
@@ -215,7 +261,7 @@ private:
             const auto& o = c.operands[i];
             for (std::uint32_t n = 0; n < o.negations; ++n) out += "NOT ";
             if (o.proposition) out += proposition(*o.proposition);
-            else if (!o.group.empty()) out += "(" + condition(o.group.front()) + ")";
+            else if (!o.group.empty()) out.append("(").append(condition(o.group.front())).append(")");
         }
         return out;
     }
@@ -237,11 +283,12 @@ private:
         const auto header_end = fb.name ? fb.name->span.end : fb.span.begin + 14;
         line(fb.name ? "FUNCTION_BLOCK " + fb.name->text : "FUNCTION_BLOCK", fb.span.begin, header_end, true);
         blank();
-        ++depth_;
+        // the blocks of a FUNCTION_BLOCK are not indented (the IEC examples, rules/*.fcl)
         for (const auto& item : fb.items) {
             std::visit([&](const auto& v) { block_item(v); }, item);
             blank();
         }
+        ++depth_; // end_line closes one level
         end_line("END_FUNCTION_BLOCK", fb.span);
     }
 

@@ -141,8 +141,8 @@ TEST(Fmt, Corpus) {
     if (fs::exists(corpus / "jfuzzylogic")) checked += check_dir(corpus / "jfuzzylogic", model::Dialect::jfuzzylogic, true, skipped);
     if (fs::exists(corpus / "fuzzylite")) checked += check_dir(corpus / "fuzzylite", model::Dialect::fuzzylite, true, skipped);
     EXPECT_GT(checked, 50u) << skipped << " files skipped (they do not load as written)";
-    RecordProperty("checked", static_cast<int>(checked));
-    RecordProperty("skipped", static_cast<int>(skipped));
+    RecordProperty("files_checked", static_cast<int>(checked));
+    RecordProperty("files_skipped", static_cast<int>(skipped));
 }
 
 TEST(Fmt, Golden) {
@@ -175,44 +175,44 @@ end_function_block
     const std::string expected = R"((* a messy file *)
 FUNCTION_BLOCK demo // the demo
 
-    VAR_INPUT
-        x : REAL;
-        y : REAL;
-    END_VAR
+VAR_INPUT
+    x : REAL;
+    y : REAL;
+END_VAR
 
-    VAR_OUTPUT
-        z : REAL;
-    END_VAR
+VAR_OUTPUT
+    z : REAL;
+END_VAR
 
-    FUZZIFY x
-        RANGE := (0 .. 10);
-        TERM low  := (0, 1) (5, 0); // low end
-        TERM high := TRIAN 2.50 5 10.0;
-        (* before end *)
-    END_FUZZIFY
+FUZZIFY x
+    RANGE := (0 .. 10);
+    TERM low  := (0, 1) (5, 0); // low end
+    TERM high := TRIAN 2.50 5 10.0;
+    (* before end *)
+END_FUZZIFY
 
-    FUZZIFY y
-        RANGE := (0 .. 1);
-        TERM a  := (0, 1) (1, 0);
-        TERM bb := (0, 0) (1, 1);
-    END_FUZZIFY
+FUZZIFY y
+    RANGE := (0 .. 1);
+    TERM a  := (0, 1) (1, 0);
+    TERM bb := (0, 0) (1, 1);
+END_FUZZIFY
 
-    DEFUZZIFY z
-        TERM s   := 1;
-        TERM big := 20;
-        METHOD : COG;
-        DEFAULT := 0;
-    END_DEFUZZIFY
+DEFUZZIFY z
+    TERM s   := 1;
+    TERM big := 20;
+    METHOD : COG;
+    DEFAULT := 0;
+END_DEFUZZIFY
 
-    RULEBLOCK r
-        AND : MIN;
-        RULE 1 : IF x IS very low AND (y IS a OR NOT y IS bb) THEN z IS s;
-        RULETABLE IF x AND y THEN z
-                    a    bb
-            low  :  s    -
-            high :  big  s
-        END_RULETABLE
-    END_RULEBLOCK
+RULEBLOCK r
+    AND : MIN;
+    RULE 1 : IF x IS very low AND (y IS a OR NOT y IS bb) THEN z IS s;
+    RULETABLE IF x AND y THEN z
+                a    bb
+        low  :  s    -
+        high :  big  s
+    END_RULETABLE
+END_RULEBLOCK
 
 END_FUNCTION_BLOCK
 )";
@@ -221,6 +221,23 @@ END_FUNCTION_BLOCK
     ASSERT_TRUE(got.has_value()) << errors;
     EXPECT_EQ(*got, expected);
     const auto again = format_text(*got, "formatted.fcl", errors);
+    ASSERT_TRUE(again.has_value()) << errors;
+    EXPECT_EQ(*again, *got);
+}
+
+TEST(Fmt, TrailingCommentsAlignedAndKeptInOrder) {
+    const std::string text = "(* head *)\n\nFUNCTION_BLOCK f\nVAR_INPUT x : REAL; (* a *)\n"
+                             "long_name : REAL;   // b\nEND_VAR\n(* between *)\nVAR_OUTPUT y : REAL; END_VAR\n"
+                             "END_FUNCTION_BLOCK (* tail *)\n// last\n";
+    const std::string expected = "(* head *)\n\nFUNCTION_BLOCK f\n\nVAR_INPUT\n"
+                                 "    x         : REAL; (* a *)\n    long_name : REAL; // b\nEND_VAR\n\n"
+                                 "(* between *)\nVAR_OUTPUT\n    y : REAL;\nEND_VAR\n\n"
+                                 "END_FUNCTION_BLOCK (* tail *)\n// last\n";
+    std::string errors;
+    const auto got = format_text(text, "t.fcl", errors);
+    ASSERT_TRUE(got.has_value()) << errors;
+    EXPECT_EQ(*got, expected);
+    const auto again = format_text(*got, "t2.fcl", errors);
     ASSERT_TRUE(again.has_value()) << errors;
     EXPECT_EQ(*again, *got);
 }
