@@ -33,11 +33,13 @@ std::string read(const fs::path& p) {
 }
 
 /// Parses and formats `text`; nullopt (with the diagnostics in `errors`) when it does not parse.
-std::optional<std::string> format_text(const std::string& text, const std::string& name, std::string& errors) {
+std::optional<std::string> format_text(const std::string& text, const std::string& name, std::string& errors,
+                                       std::size_t* comments = nullptr) {
     SourceManager sources;
     const auto& file = sources.add(name, text);
     DiagnosticBag bag;
     const auto doc = syntax::parse(file, bag);
+    if (doc && comments) *comments = doc->comments.size();
     if (!doc || bag.has_errors()) {
         std::ostringstream out;
         render_text(out, bag.diagnostics(), sources);
@@ -63,11 +65,13 @@ bool check_file(const fs::path& path, model::Dialect dialect) {
     DiagnosticBag bag;
     auto before = load_string(original, path.string(), sources, bag, options);
     std::string errors;
-    const auto formatted = format_text(original, path.string(), errors);
+    std::size_t comments_before = 0, comments_after = 0;
+    const auto formatted = format_text(original, path.string(), errors, &comments_before);
     if (!before) return false;
     EXPECT_TRUE(formatted.has_value()) << errors;
     if (!formatted) return true;
-    const auto twice = format_text(*formatted, path.string() + " (formatted)", errors);
+    const auto twice = format_text(*formatted, path.string() + " (formatted)", errors, &comments_after);
+    EXPECT_EQ(comments_before, comments_after) << "comments lost";
     EXPECT_TRUE(twice.has_value()) << "formatted text does not parse:\n" << errors << *formatted;
     if (twice) {
         EXPECT_EQ(*twice, *formatted) << "not idempotent";
