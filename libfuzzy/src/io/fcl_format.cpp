@@ -70,6 +70,9 @@ private:
             const auto nl = text.find('\n', start);
             lines.push_back(text.substr(start, nl - start));
             start = nl + 1;
+            // CRLF inside copied comments: the output uses LF only
+            while (!lines.back().empty() && (lines.back().back() == '\r' || lines.back().back() == ' '))
+                lines.back().pop_back();
         }
         for (std::size_t i = 0; i < lines.size();) {
             if (lines[i].find(marker) == std::string::npos) {
