@@ -1,1 +1,6 @@
 fuzzy_add_test(fmt_test SOURCES fmt_test.cpp)
+if(TARGET fuzzyc)
+  fuzzy_add_test(fmt_cli_test SOURCES fmt_cli_test.cpp)
+  target_compile_definitions(fmt_cli_test PRIVATE FUZZYC_PATH="$<TARGET_FILE:fuzzyc>")
+  add_dependencies(fmt_cli_test fuzzyc)
+endif()
