@@ -109,8 +109,9 @@ void setup_fmt_command(CLI::App& app, int& exit_code) {
                     "Exit status: 0 formatted (or written), 1 --check found unformatted files or a file has\n"
                     "parse errors, 2 usage error, 3 a file could not be read.");
     command->add_option("FILE", options->files, "FCL rule files")->required();
-    command->add_flag("--check", options->check, "do not write: print a diff and exit 1 when a file is not formatted");
-    command->add_flag("--write", options->write, "rewrite the files in place");
+    auto* check = command->add_flag("--check", options->check,
+                                     "do not write: print a diff and exit 1 when a file is not formatted");
+    command->add_flag("--write", options->write, "rewrite the files in place")->excludes(check);
     command->callback([options, &exit_code] { exit_code = run_fmt(*options); });
 }
 
