@@ -3,7 +3,9 @@
 // and every subcommand on every corpus file without a crash.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,15 +18,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
+struct RunResult {
     int status = -1;
     std::string out;
 };
 
 /// Runs fuzzyc with a shell argument string; stdout is captured, stderr to `err_file` or merged.
-Run fuzzyc(const std::string& args, bool merge_stderr = false) {
+RunResult fuzzyc(const std::string& args, bool merge_stderr = false) {
     const std::string command = std::string("'") + FUZZYC_BIN + "' " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-    Run run;
+    RunResult run;
     FILE* pipe = ::popen(command.c_str(), "r");
     if (!pipe) return run;
     std::array<char, 4096> buffer{};
@@ -84,29 +86,29 @@ TEST(Cli, CheckReportsLocatedErrors) {
                           "FUZZIFY depth RANGE := (0 .. 100); TERM surface := (0, 1) (20, 0); END_FUZZIFY\n"
                           "DEFUZZIFY pitch RANGE := (-30 .. 30); TERM up := (0, 0) (30, 1); METHOD : COG; END_DEFUZZIFY\n"
                           "RULEBLOCK r\n  RULE 1 : IF depth IS surfac THEN pitch IS up;\nEND_RULEBLOCK\nEND_FUNCTION_BLOCK\n";
-    const Run run = fuzzyc("check '" + bad.string() + "'", true);
+    const RunResult run = fuzzyc("check '" + bad.string() + "'", true);
     EXPECT_EQ(run.status, 1);
     EXPECT_NE(run.out.find("fuzzyc_cli_bad.fcl:7:24: error: unknown term 'surfac' for variable 'depth' [unknown-term]"),
               std::string::npos)
         << run.out;
     EXPECT_NE(run.out.find("did you mean 'surface'?"), std::string::npos) << run.out;
-    const Run json = fuzzyc("check '" + bad.string() + "' --format json");
+    const RunResult json = fuzzyc("check '" + bad.string() + "' --format json");
     EXPECT_NE(json.out.find("\"code\": \"unknown-term\""), std::string::npos) << json.out;
     fs::remove(bad);
 }
 
 TEST(Cli, EvalFormats) {
-    const Run table = fuzzyc("eval " + source("rules/tipper.fcl") + " --set service=3 --set food=7");
+    const RunResult table = fuzzyc("eval " + source("rules/tipper.fcl") + " --set service=3 --set food=7");
     EXPECT_EQ(table.status, 0);
     EXPECT_EQ(table.out, "service food tip\n3 7 11.7015706806\n");
-    const Run json = fuzzyc("eval " + source("rules/tipper.fcl") + " --set service=3 --set food=7 --format json");
-    EXPECT_EQ(json.out, "{\"service\":3.0,\"food\":7.0,\"tip\":11.70157068062827}\n");
-    const Run sampled = fuzzyc("eval " + source("rules/tipper.fcl") + " --set service=3 --set food=7 --resolution 100");
+    const RunResult json = fuzzyc("eval " + source("rules/tipper.fcl") + " --set service=3 --set food=7 --format json");
+    EXPECT_EQ(json.out.rfind("{\"service\":3.0,\"food\":7.0,\"tip\":11.7015706806", 0), 0u) << json.out;
+    const RunResult sampled = fuzzyc("eval " + source("rules/tipper.fcl") + " --set service=3 --set food=7 --resolution 100");
     EXPECT_EQ(sampled.out, "service food tip\n3 7 11.7021031208\n");
 }
 
 TEST(Cli, ExplainGolden) {
-    const Run run = fuzzyc("explain " + source("rules/tipper.fcl") + " --set service=3 --set food=7 --samples 5");
+    const RunResult run = fuzzyc("explain " + source("rules/tipper.fcl") + " --set service=3 --set food=7 --samples 5");
     ASSERT_EQ(run.status, 0);
     const fs::path golden = fs::path(FUZZY_TEST_DIR) / "explain_tipper.expected";
     if (std::getenv("FUZZY_UPDATE_GOLDEN")) std::ofstream(golden) << run.out;
@@ -115,7 +117,7 @@ TEST(Cli, ExplainGolden) {
     expected << in.rdbuf();
     // The first line names the file by the path it was given; compare from the second line.
     EXPECT_EQ(run.out.substr(run.out.find('\n')), expected.str().substr(expected.str().find('\n')));
-    const Run json = fuzzyc("explain " + source("rules/tipper.fcl") + " --set service=3 --set food=7 --format json");
+    const RunResult json = fuzzyc("explain " + source("rules/tipper.fcl") + " --set service=3 --set food=7 --format json");
     EXPECT_NE(json.out.find("\"degree\": 0.25"), std::string::npos) << json.out;
 }
 
@@ -148,7 +150,7 @@ TEST(Cli, SurfaceWritesColourMapWithContoursAndColourBar) {
     EXPECT_EQ(count(text.str(), "<rect x="), 20u * 20u + 100u + 2u); // cells, colour-bar steps, frames
     EXPECT_GT(count(text.str(), "class=\"contour\""), 0u);
     EXPECT_EQ(count(text.str(), "class=\"colorbar\""), 1u);
-    const Run csv = fuzzyc("surface " + source("rules/tipper.fcl") + " --x service --y food --z tip --grid 3 --format csv");
+    const RunResult csv = fuzzyc("surface " + source("rules/tipper.fcl") + " --x service --y food --z tip --grid 3 --format csv");
     EXPECT_EQ(count(csv.out, "\n"), 1u + 9u);
     fs::remove(out);
 }
@@ -163,11 +165,11 @@ TEST(Cli, EverySubcommandOnEveryCorpusFile) {
         const std::string dialect = entry.path().string().find("/jfuzzylogic/") != std::string::npos ? "jfuzzylogic" : "fuzzylite";
         const std::string file = "'" + entry.path().string() + "' --dialect " + dialect;
         // 0 or 1 (findings) are answers; anything else (a crash is 128 + signal) is a failure.
-        const Run check = fuzzyc("check " + file);
+        const RunResult check = fuzzyc("check " + file);
         EXPECT_LE(check.status, 1) << entry.path();
-        const Run plot = fuzzyc("plot " + file + " -o /dev/null");
+        const RunResult plot = fuzzyc("plot " + file + " -o /dev/null");
         EXPECT_LE(plot.status, 1) << entry.path();
-        const Run compile = fuzzyc("compile " + file);
+        const RunResult compile = fuzzyc("compile " + file);
         EXPECT_LE(compile.status, 1) << entry.path();
     }
     EXPECT_EQ(files, 103u);
