@@ -121,74 +121,12 @@ std::vector<std::string> snorm_names() { return names(snorms); }
 std::vector<std::string> defuzzifier_names() { return names(defuzzifiers); }
 std::vector<std::string> hedge_names() { return names(hedges); }
 
-std::string_view name_of(TNorm n) noexcept {
-    switch (n) {
-    case TNorm::minimum: return "MIN";
-    case TNorm::product: return "PROD";
-    case TNorm::bounded_difference: return "BDIF";
-    case TNorm::drastic_product: return "DPROD";
-    case TNorm::einstein_product: return "EPROD";
-    case TNorm::hamacher_product: return "HPROD";
-    case TNorm::nilpotent_minimum: return "NMIN";
-    }
-    return "?";
-}
-
-std::string_view name_of(SNorm n) noexcept {
-    switch (n) {
-    case SNorm::maximum: return "MAX";
-    case SNorm::algebraic_sum: return "ASUM";
-    case SNorm::bounded_sum: return "BSUM";
-    case SNorm::drastic_sum: return "DSUM";
-    case SNorm::einstein_sum: return "ESUM";
-    case SNorm::hamacher_sum: return "HSUM";
-    case SNorm::nilpotent_maximum: return "NMAX";
-    case SNorm::normalized_sum: return "NSUM";
-    case SNorm::unbounded_sum: return "SUM";
-    }
-    return "?";
-}
-
-std::string_view name_of(Defuzzifier d) noexcept {
-    switch (d) {
-    case Defuzzifier::centroid: return "COG";
-    case Defuzzifier::bisector: return "COA";
-    case Defuzzifier::mean_of_maximum: return "MM";
-    case Defuzzifier::smallest_of_maximum: return "LM";
-    case Defuzzifier::largest_of_maximum: return "RM";
-    case Defuzzifier::weighted_average: return "COGS";
-    case Defuzzifier::weighted_sum: return "COGSS";
-    }
-    return "?";
-}
-
-std::optional<SNorm> dual_of(TNorm n) noexcept {
-    switch (n) {
-    case TNorm::minimum: return SNorm::maximum;
-    case TNorm::product: return SNorm::algebraic_sum;
-    case TNorm::bounded_difference: return SNorm::bounded_sum;
-    case TNorm::drastic_product: return SNorm::drastic_sum;
-    case TNorm::einstein_product: return SNorm::einstein_sum;
-    case TNorm::hamacher_product: return SNorm::hamacher_sum;
-    case TNorm::nilpotent_minimum: return SNorm::nilpotent_maximum;
-    }
-    return std::nullopt;
-}
-
-std::optional<TNorm> dual_of(SNorm n) noexcept {
-    switch (n) {
-    case SNorm::maximum: return TNorm::minimum;
-    case SNorm::algebraic_sum: return TNorm::product;
-    case SNorm::bounded_sum: return TNorm::bounded_difference;
-    case SNorm::drastic_sum: return TNorm::drastic_product;
-    case SNorm::einstein_sum: return TNorm::einstein_product;
-    case SNorm::hamacher_sum: return TNorm::hamacher_product;
-    case SNorm::nilpotent_maximum: return TNorm::nilpotent_minimum;
-    case SNorm::normalized_sum:
-    case SNorm::unbounded_sum: return std::nullopt;
-    }
-    return std::nullopt;
-}
+// The canonical spellings and De Morgan pairs live with the model (model/operators.hpp).
+std::string_view name_of(TNorm n) noexcept { return model::keyword(n); }
+std::string_view name_of(SNorm n) noexcept { return model::keyword(n); }
+std::string_view name_of(Defuzzifier d) noexcept { return model::keyword(d); }
+std::optional<SNorm> dual_of(TNorm n) noexcept { return model::dual(n); }
+std::optional<TNorm> dual_of(SNorm n) noexcept { return model::dual(n); }
 
 std::optional<SNorm> jfl_pair(TNorm n) noexcept {
     if (n == TNorm::hamacher_product) return SNorm::einstein_sum;

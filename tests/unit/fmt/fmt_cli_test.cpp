@@ -2,6 +2,8 @@
 // `fuzzyc fmt` from the command line: stdout, --check (diff, exit 1), --write, errors.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -20,7 +22,8 @@ const char* const messy = "function_block f\nvar_input x:real; end_var\nvar_outp
                           "ruleblock r rule 1 : if x is a then y is b; end_ruleblock\nend_function_block\n";
 
 fs::path dir() {
-    const auto d = fs::temp_directory_path() / "fuzzy_fmt_cli";
+    // One folder per process: ctest runs the tests of this file in parallel processes.
+    const auto d = fs::temp_directory_path() / ("fuzzy_fmt_cli_" + std::to_string(::getpid()));
     fs::create_directories(d);
     return d;
 }
