@@ -13,6 +13,7 @@
 #include <string>
 #include <sys/wait.h>
 #include <vector>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -81,7 +82,7 @@ TEST(Cli, ExitCodes) {
 }
 
 TEST(Cli, CheckReportsLocatedErrors) {
-    const fs::path bad = fs::temp_directory_path() / "fuzzyc_cli_bad.fcl";
+    const fs::path bad = fs::temp_directory_path() / (std::to_string(::getpid()) + "_fuzzyc_cli_bad.fcl");
     std::ofstream(bad) << "FUNCTION_BLOCK t\nVAR_INPUT depth : REAL; END_VAR\nVAR_OUTPUT pitch : REAL; END_VAR\n"
                           "FUZZIFY depth RANGE := (0 .. 100); TERM surface := (0, 1) (20, 0); END_FUZZIFY\n"
                           "DEFUZZIFY pitch RANGE := (-30 .. 30); TERM up := (0, 0) (30, 1); METHOD : COG; END_DEFUZZIFY\n"
@@ -122,7 +123,7 @@ TEST(Cli, ExplainGolden) {
 }
 
 TEST(Cli, PlotWritesWellFormedSvg) {
-    const fs::path out = fs::temp_directory_path() / "fuzzyc_cli_plot.svg";
+    const fs::path out = fs::temp_directory_path() / (std::to_string(::getpid()) + "_fuzzyc_cli_plot.svg");
     ASSERT_EQ(fuzzyc("plot " + source("rules/auv/pitch.fcl") + " --set theta_e=4 --set q=-1 -o '" + out.string() + "'").status, 0);
     std::ifstream in(out);
     std::stringstream text;
@@ -137,7 +138,7 @@ TEST(Cli, PlotWritesWellFormedSvg) {
 }
 
 TEST(Cli, SurfaceWritesColourMapWithContoursAndColourBar) {
-    const fs::path out = fs::temp_directory_path() / "fuzzyc_cli_surface.svg";
+    const fs::path out = fs::temp_directory_path() / (std::to_string(::getpid()) + "_fuzzyc_cli_surface.svg");
     ASSERT_EQ(fuzzyc("surface " + source("rules/tipper.fcl") + " --x service --y food --z tip --grid 20 -o '" +
                      out.string() + "'")
                   .status,

@@ -14,6 +14,8 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <unistd.h>
+#include <string>
 
 namespace auv {
 namespace {
@@ -44,7 +46,7 @@ TEST(Bottom, VerticalCliffIsShallowAtTheWallAndSeenBetweenSamples) {
 }
 
 TEST(Bottom, CsvFile) {
-    const std::filesystem::path file = std::filesystem::temp_directory_path() / "auv_bottom_test.csv";
+    const std::filesystem::path file = std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_auv_bottom_test.csv");
     std::ofstream(file) << "# comment\ndistance_m,depth_m\n0,300\n100, 200\n";
     std::string error;
     const std::optional<Bottom> b = load_bottom_csv(file, error);

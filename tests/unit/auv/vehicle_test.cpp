@@ -12,6 +12,8 @@
 #include <numbers>
 #include <sstream>
 #include <vector>
+#include <unistd.h>
+#include <string>
 
 namespace auv {
 namespace {
@@ -297,7 +299,7 @@ TEST(Vehicle, HullOutline) {
 
 TEST(Vehicle, MissingKeyIsReportedNotThrown) {
     std::string error;
-    const std::filesystem::path bad = std::filesystem::temp_directory_path() / "auv_bad_vehicle.json";
+    const std::filesystem::path bad = std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_auv_bad_vehicle.json");
     std::ofstream(bad) << R"({"environment": {"rho_kg_m3": 1030}})";
     EXPECT_FALSE(load_vehicle_params(bad, error).has_value());
     EXPECT_NE(error.find("environment.g_m_s2"), std::string::npos) << error;

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
+#include <unistd.h>
+#include <string>
 
 namespace fs = std::filesystem;
 
@@ -44,7 +46,7 @@ MF2='fast':'trimf',[50 100 100]
 )";
 
 fs::path dir() {
-    const auto d = fs::temp_directory_path() / "fuzzy_io_convert_cli";
+    const auto d = fs::temp_directory_path() / (std::to_string(::getpid()) + "_fuzzy_io_convert_cli");
     fs::create_directories(d);
     return d;
 }

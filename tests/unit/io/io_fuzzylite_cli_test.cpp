@@ -16,6 +16,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
+#include <string>
 
 namespace fs = std::filesystem;
 using namespace fuzzy;
@@ -51,7 +53,7 @@ TEST(FuzzyliteCli, EveryFormatWeWriteEvaluatesLikeTheOriginal) {
     if (!have_fuzzylite()) GTEST_SKIP() << "the fuzzylite CLI is not installed (apt-get install fuzzylite)";
     const fs::path corpus = fs::path(FUZZY_SHARED_DIR) / "corpus" / "fuzzylite";
     if (!fs::exists(corpus)) GTEST_SKIP() << "no corpus at " << corpus;
-    const auto dir = fs::temp_directory_path() / "fuzzy_io_fuzzylite_cli";
+    const auto dir = fs::temp_directory_path() / (std::to_string(::getpid()) + "_fuzzy_io_fuzzylite_cli");
     fs::create_directories(dir);
     std::vector<fs::path> files;
     for (const auto& e : fs::recursive_directory_iterator(corpus))

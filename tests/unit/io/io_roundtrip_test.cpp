@@ -25,6 +25,8 @@
 #include <functional>
 #include <random>
 #include <sstream>
+#include <unistd.h>
+#include <string>
 
 namespace fs = std::filesystem;
 using namespace fuzzy;
@@ -274,7 +276,7 @@ TEST(FuzzyliteCli, CorpusWrittenForFuzzyliteEvaluatesTheSame) {
     if (!have_fuzzylite()) GTEST_SKIP() << "the fuzzylite CLI is not installed (apt-get install fuzzylite)";
     const auto files = corpus("fuzzylite");
     if (files.empty()) GTEST_SKIP() << "no corpus at " << FUZZY_SHARED_DIR;
-    const auto dir = fs::temp_directory_path() / "fuzzy_io_fuzzylite";
+    const auto dir = fs::temp_directory_path() / (std::to_string(::getpid()) + "_fuzzy_io_fuzzylite");
     fs::create_directories(dir);
     std::size_t agreed = 0;
     for (const auto& path : files) {

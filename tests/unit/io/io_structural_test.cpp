@@ -16,6 +16,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
+#include <string>
 
 namespace fs = std::filesystem;
 using namespace fuzzy;
@@ -547,7 +549,7 @@ TEST(LoadAny, FormatByExtension) {
 }
 
 TEST(LoadAny, ReadsByExtensionOrOverride) {
-    const auto dir = fs::temp_directory_path() / "fuzzy_io_test";
+    const auto dir = fs::temp_directory_path() / (std::to_string(::getpid()) + "_fuzzy_io_test");
     fs::create_directories(dir);
     const auto path = dir / "every.txt";
     std::ofstream(path) << every_mf_fis;
