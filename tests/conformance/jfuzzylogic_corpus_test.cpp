@@ -4,6 +4,7 @@
 #include <fuzzy/compile/compiled_engine.hpp>
 #include <fuzzy/diagnostic_render.hpp>
 #include <fuzzy/eval/evaluate.hpp>
+#include <fuzzy/eval/inspect.hpp>
 #include <fuzzy/load.hpp>
 
 #include <gtest/gtest.h>
@@ -78,14 +79,8 @@ TEST_P(JfuzzylogicCorpus, LoadsAndEvaluates) {
         std::size_t fired = 0;
         for (int row = 0; row < 50; ++row) {
             for (std::size_t i = 0; i < in.size(); ++i) {
-                const auto& var = engine.variable(engine.inputs[i]);
-                double lo = var.range_low, hi = var.range_high;
-                if (!std::isfinite(lo) || !std::isfinite(hi)) {
-                    lo = 0;
-                    hi = 1;
-                    // Without RANGE, sample the span of the variable's terms' parameters.
-                    (void)var;
-                }
+                // The RANGE, or without one the span of the variable's terms.
+                const auto [lo, hi] = display_range(engine.variable(engine.inputs[i]));
                 in[i] = std::uniform_real_distribution<double>(lo, hi)(random);
             }
             evaluate(compiled, in, out, ws);
