@@ -63,7 +63,8 @@ typedef enum fuzzy_dialect {
 } fuzzy_dialect;
 
 typedef struct fuzzy_load_options {
-    fuzzy_dialect dialect; /* FUZZY_DIALECT_IEC by default */
+    int dialect; /* a fuzzy_dialect value; FUZZY_DIALECT_IEC by default (an int, so any value a caller
+                    passes is defined to read: unknown values are FUZZY_ERROR_INVALID_ARGUMENT) */
     uint32_t resolution;   /* fuzzylite-compatible sampling of integral defuzzifiers; 0 = exact (default) */
     const char* block;     /* which FUNCTION_BLOCK to compile; NULL or "" = the first (default) */
     int lint;              /* non-zero: run the lint checks (default 1); warnings never stop loading */

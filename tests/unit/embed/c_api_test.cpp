@@ -138,7 +138,7 @@ TEST(CApi, MissingFileAndBadArguments) {
               FUZZY_ERROR_INVALID_ARGUMENT);
     fuzzy_load_options options;
     fuzzy_load_options_init(&options);
-    options.dialect = static_cast<fuzzy_dialect>(42);
+    options.dialect = 42;
     EXPECT_EQ(fuzzy_engine_load_file(tipper_path.c_str(), &options, &engine, message, sizeof message),
               FUZZY_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(engine, nullptr);
