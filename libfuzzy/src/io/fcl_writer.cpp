@@ -531,50 +531,6 @@ private:
         return std::to_string(i + 1);
     }
 
-    /// Rebuilds the antecedent with negations pushed onto propositions (fuzzylite has only the
-    /// `not` hedge). Returns false when a negated subtree needs a De Morgan pair the block lacks.
-    bool push_negations(const m::RuleBlock& b, const m::Rule& in, std::uint32_t i, bool negated,
-                        std::vector<m::ConditionNode>& out, std::string& why) const {
-        const auto& n = in.nodes[i];
-        switch (n.kind) {
-        case Kind::proposition: {
-            auto copy = n;
-            if (negated) {
-                if (!copy.hedges.empty() && copy.hedges.front() == m::Hedge::negation) copy.hedges.erase(copy.hedges.begin());
-                else copy.hedges.insert(copy.hedges.begin(), m::Hedge::negation);
-            }
-            out.push_back(std::move(copy));
-            return true;
-        }
-        case Kind::degree: why = "a bare variable as a degree"; return false;
-        case Kind::negation: return push_negations(b, in, n.a, !negated, out, why);
-        case Kind::conjunction:
-        case Kind::disjunction: {
-            auto kind = n.kind;
-            if (negated) {
-                const bool dual = kind == Kind::conjunction ? m::dual(b.conjunction) == b.disjunction
-                                                            : m::dual(b.disjunction) == b.conjunction;
-                if (!dual) {
-                    why = "NOT around AND/OR without a De Morgan pair of operators";
-                    return false;
-                }
-                kind = kind == Kind::conjunction ? Kind::disjunction : Kind::conjunction;
-            }
-            if (!push_negations(b, in, n.a, negated, out, why)) return false;
-            const auto a = static_cast<std::uint32_t>(out.size() - 1);
-            if (!push_negations(b, in, n.b, negated, out, why)) return false;
-            const auto bb = static_cast<std::uint32_t>(out.size() - 1);
-            auto copy = n;
-            copy.kind = kind;
-            copy.a = a;
-            copy.b = bb;
-            out.push_back(std::move(copy));
-            return true;
-        }
-        }
-        return false;
-    }
-
     /// Folds equal per-conclusion weights into the rule weight; false when they differ.
     bool fold_weights(m::Rule& r) const {
         if (r.consequents.empty()) return true;
@@ -621,12 +577,8 @@ private:
             if (!std::isfinite(r.weight)) refuse("a non-finite weight");
         }
         if (fl()) {
-            std::vector<m::ConditionNode> nodes;
             std::string why;
-            if (!r.nodes.empty() && !push_negations(b, r, static_cast<std::uint32_t>(r.nodes.size() - 1), false, nodes, why))
-                refuse(why);
-            else
-                r.nodes = std::move(nodes);
+            if (!detail::push_negations(b, r, why)) refuse(why);
             style.upper_keywords = false;
             style.not_as_hedge = true;
             style.consequent_and = true;

@@ -13,7 +13,6 @@ namespace fuzzy::io {
 
 namespace m = fuzzy::model;
 using detail::number;
-using Kind = m::ConditionNode::Kind;
 
 namespace {
 
@@ -149,45 +148,6 @@ private:
         }
     }
 
-    bool push(const m::RuleBlock& b, const m::Rule& in, std::uint32_t i, bool neg, std::vector<m::ConditionNode>& out,
-              std::string& why) const {
-        const auto& n = in.nodes[i];
-        switch (n.kind) {
-        case Kind::proposition: {
-            auto copy = n;
-            if (neg) {
-                if (!copy.hedges.empty() && copy.hedges.front() == m::Hedge::negation) copy.hedges.erase(copy.hedges.begin());
-                else copy.hedges.insert(copy.hedges.begin(), m::Hedge::negation);
-            }
-            out.push_back(std::move(copy));
-            return true;
-        }
-        case Kind::degree: why = "a bare variable as a degree"; return false;
-        case Kind::negation: return push(b, in, n.a, !neg, out, why);
-        default: {
-            auto kind = n.kind;
-            if (neg) {
-                const bool dual = kind == Kind::conjunction ? m::dual(b.conjunction) == b.disjunction
-                                                            : m::dual(b.disjunction) == b.conjunction;
-                if (!dual) {
-                    why = "NOT around AND/OR without a De Morgan pair of operators";
-                    return false;
-                }
-                kind = kind == Kind::conjunction ? Kind::disjunction : Kind::conjunction;
-            }
-            if (!push(b, in, n.a, neg, out, why)) return false;
-            const auto a = static_cast<std::uint32_t>(out.size() - 1);
-            if (!push(b, in, n.b, neg, out, why)) return false;
-            auto copy = n;
-            copy.kind = kind;
-            copy.a = a;
-            copy.b = static_cast<std::uint32_t>(out.size() - 1);
-            out.push_back(std::move(copy));
-            return true;
-        }
-        }
-    }
-
     bool prepare(const m::RuleBlock& b, m::Rule& r, std::string& why) const {
         if (r.weight_variable != m::VariableId::none) return why = "a variable as the rule weight", false;
         if (!r.consequents.empty()) {
@@ -198,11 +158,7 @@ private:
             r.weight *= w;
             for (auto& c : r.consequents) c.weight = 1.0;
         }
-        if (r.nodes.empty()) return true;
-        std::vector<m::ConditionNode> nodes;
-        if (!push(b, r, static_cast<std::uint32_t>(r.nodes.size() - 1), false, nodes, why)) return false;
-        r.nodes = std::move(nodes);
-        return true;
+        return detail::push_negations(b, r, why);
     }
 
     const m::Engine& e_;

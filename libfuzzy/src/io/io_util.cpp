@@ -844,4 +844,59 @@ std::optional<m::Expression> parse_expression(std::string_view text, const m::En
     return e;
 }
 
+namespace {
+
+bool push_node(const model::RuleBlock& b, const model::Rule& in, std::uint32_t i, bool negated,
+               std::vector<model::ConditionNode>& out, std::string& why) {
+    using Kind = model::ConditionNode::Kind;
+    const auto& n = in.nodes[i];
+    switch (n.kind) {
+    case Kind::proposition: {
+        auto copy = n;
+        if (negated) {
+            if (!copy.hedges.empty() && copy.hedges.front() == model::Hedge::negation) copy.hedges.erase(copy.hedges.begin());
+            else copy.hedges.insert(copy.hedges.begin(), model::Hedge::negation);
+        }
+        out.push_back(std::move(copy));
+        return true;
+    }
+    case Kind::degree: why = "a bare variable as a degree"; return false;
+    case Kind::negation: return push_node(b, in, n.a, !negated, out, why);
+    case Kind::conjunction:
+    case Kind::disjunction: {
+        auto kind = n.kind;
+        if (negated) {
+            const bool dual = kind == Kind::conjunction ? model::dual(b.conjunction) == b.disjunction
+                                                        : model::dual(b.disjunction) == b.conjunction;
+            if (!dual) {
+                why = "NOT around AND/OR without a De Morgan pair of operators";
+                return false;
+            }
+            kind = kind == Kind::conjunction ? Kind::disjunction : Kind::conjunction;
+        }
+        if (!push_node(b, in, n.a, negated, out, why)) return false;
+        const auto a = static_cast<std::uint32_t>(out.size() - 1);
+        if (!push_node(b, in, n.b, negated, out, why)) return false;
+        auto copy = n;
+        copy.kind = kind;
+        copy.a = a;
+        copy.b = static_cast<std::uint32_t>(out.size() - 1);
+        out.push_back(std::move(copy));
+        return true;
+    }
+    }
+    return false;
+}
+
+} // namespace
+
+bool push_negations(const model::RuleBlock& block, model::Rule& rule, std::string& why) {
+    if (rule.nodes.empty()) return true;
+    std::vector<model::ConditionNode> nodes;
+    nodes.reserve(rule.nodes.size());
+    if (!push_node(block, rule, static_cast<std::uint32_t>(rule.nodes.size() - 1), false, nodes, why)) return false;
+    rule.nodes = std::move(nodes);
+    return true;
+}
+
 } // namespace fuzzy::io::detail

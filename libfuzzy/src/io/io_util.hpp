@@ -68,6 +68,12 @@ struct RuleStyle {
 /// `IF ... THEN ... [WITH w]` (without RULE label or `;`).
 [[nodiscard]] std::string rule_text(const model::Engine& engine, const model::Rule& rule, const RuleStyle& style);
 
+/// Rebuilds the antecedent of `rule` with every NOT pushed onto its propositions (as a leading
+/// `not` hedge, two cancelling), by De Morgan with the block's AND/OR pair: what fuzzylite, which
+/// has only the `not` hedge, can express. False with `why` set when a negated AND/OR needs a
+/// De Morgan pair the block lacks, or the rule uses a bare variable as a degree.
+[[nodiscard]] bool push_negations(const model::RuleBlock& block, model::Rule& rule, std::string& why);
+
 /// Parses fuzzylite rule text (`if a is [hedges] t and (b is u or c is v) then x is y and z is w
 /// with 0.5`; keywords case-insensitive). `offset` is where `text` starts in `file`, to locate errors.
 [[nodiscard]] std::optional<model::Rule> parse_rule_text(std::string_view text, std::uint32_t offset,
