@@ -29,6 +29,7 @@ struct RunOptions {
     fs::path rules_dir;
     std::string controller;   ///< empty: the scenario's choice
     fs::path vehicle_file;
+    auv_sim::LiveOptions live;  ///< run only
 };
 
 struct SweepCliOptions {
@@ -82,7 +83,19 @@ int run_command(const RunOptions& o, const fs::path& executable) {
     const std::optional<auv_sim::Mission> mission = setup(o, executable);
     if (!mission) return 1;
     std::vector<std::string> errors;
-    std::unique_ptr<auv::DepthPitchController> controller = auv_sim::make_controller(*mission, errors);
+    if (o.live.watch && mission->controller != "fuzzy") {
+        std::fprintf(stderr, "auv-sim: note: --watch follows rule files; the %s controller has none\n", mission->controller.c_str());
+    } else if (o.live.watch && o.live.realtime_factor <= 0.0) {
+        std::fprintf(stderr, "auv-sim: note: without --realtime the run takes well under a second; "
+                             "try --realtime 10 to have time to edit\n");
+    }
+    if (o.live.watch && mission->controller == "fuzzy") {
+        std::fprintf(stderr, "auv-sim: watching the rule files (depth %s, avoidance %s, arbiter %s, pitch %s, heading %s)\n",
+                     mission->scenario.rules.depth.string().c_str(), mission->scenario.rules.avoidance.string().c_str(),
+                     mission->scenario.rules.arbiter.string().c_str(), mission->scenario.rules.pitch.string().c_str(),
+                     mission->scenario.rules.heading.string().c_str());
+    }
+    std::unique_ptr<auv::DepthPitchController> controller = auv_sim::make_controller(*mission, errors, o.live);
     if (!controller) {
         print_errors(errors);
         return 1;
@@ -228,6 +241,13 @@ int main(int argc, char** argv) {
     RunOptions run;
     CLI::App* run_cmd = app.add_subcommand("run", "fly one scenario and write log.csv, summary.json and three SVG pictures");
     add_common(*run_cmd, run);
+    run_cmd->add_flag("--watch", run.live.watch,
+                      "reload a rule file when it is saved, while the vehicle runs (a bad edit keeps the last good engine)");
+    run_cmd->add_option("--realtime", run.live.realtime_factor,
+                        "pace the run: simulated time runs FACTOR times faster than the wall clock (1: real time)")
+        ->check(CLI::PositiveNumber);
+    run_cmd->add_option("--status", run.live.status_every_s, "print a status line every SECONDS of simulated time (with --realtime: every 10 s of wall time)")
+        ->check(CLI::PositiveNumber);
     SweepCliOptions sweep;
     CLI::App* sweep_cmd = app.add_subcommand("sweep", "seeded Monte-Carlo variants (noise, dropouts, current) on all cores");
     add_common(*sweep_cmd, sweep.common);
@@ -236,6 +256,9 @@ int main(int argc, char** argv) {
     sweep_cmd->add_option("--jobs", sweep.jobs, "threads (default: all cores)")->check(CLI::Range(0, 256));
     CLI11_PARSE(app, argc, argv);
     const fs::path executable = argc > 0 ? fs::path(argv[0]) : fs::path();
-    if (run_cmd->parsed()) return run_command(run, executable);
+    if (run_cmd->parsed()) {
+        if (run.live.realtime_factor > 0.0 && run.live.status_every_s <= 0.0) run.live.status_every_s = 10.0 * run.live.realtime_factor; // a line every 10 s of wall time
+        return run_command(run, executable);
+    }
     return sweep_command(sweep, executable);
 }
