@@ -45,6 +45,7 @@ enum class Signal : std::uint8_t {
     theta_avoid,
     theta_d,
     theta_e,
+    theta_e_integral,
     psi_e,
     r,
     count
@@ -68,8 +69,10 @@ constexpr std::array<FuzzySignalInfo, static_cast<std::size_t>(Signal::count)> k
     {"q", "deg/s", "pitch rate (> 0 nose pitching up)", "depth, avoidance, pitch"},
     {"theta_depth", "deg", "the depth behaviour's desired pitch (depth.fcl's theta_d)", "arbiter"},
     {"theta_avoid", "deg", "the avoidance behaviour's desired pitch (avoidance.fcl's theta_d)", "arbiter"},
-    {"theta_d", "deg", "the final desired pitch (arbiter.fcl's theta_d)", "pitch"},
+    {"theta_d", "deg", "the final desired pitch: arbiter.fcl's theta_d through a 5 deg/s rate limit and a 1 s low-pass", "pitch"},
     {"theta_e", "deg", "theta - theta_d (> 0: nose above the desired pitch)", "pitch"},
+    {"theta_e_integral", "deg s",
+     "integral of theta_e, taken only while |theta_e| <= 5 deg, clamped to the variable's RANGE (anti-windup)", "pitch"},
     {"psi_e", "deg", "wrap(psi - psi_d) (> 0: nose to starboard of the desired heading)", "heading"},
     {"r", "deg/s", "yaw rate", "heading"},
 }};
@@ -117,7 +120,7 @@ struct Binding {
     std::size_t output = 0;
     std::uint64_t generation = 1;
     std::vector<double> in_values, out_values;
-    double integral_low = -std::numeric_limits<double>::infinity();
+    double integral_low = -std::numeric_limits<double>::infinity();  ///< RANGE of the integral input
     double integral_high = std::numeric_limits<double>::infinity();
     bool reads_integral = false;
 
@@ -143,7 +146,7 @@ std::unique_ptr<Binding> bind(std::shared_ptr<const fuzzy::CompiledEngine> engin
             return nullptr;
         }
         b->feeds.push_back(*found);
-        if (*found == Signal::depth_error_integral && i < model.inputs.size()) {
+        if ((*found == Signal::depth_error_integral || *found == Signal::theta_e_integral) && i < model.inputs.size()) {
             const fuzzy::model::Variable& v = model.variable(model.inputs[i]);
             b->integral_low = v.range_low;
             b->integral_high = v.range_high;
@@ -200,6 +203,9 @@ struct FuzzyController::Impl {
     double depth_rate = 0.0;
     double integral = 0.0;
     double last_weight_depth = 1.0;
+    double pitch_integral = 0.0;
+    double theta_d_slewed = 0.0;
+    double theta_d_ramp = 0.0;
     bool started = false;
     bool started_integral = false;
 
@@ -294,6 +300,8 @@ void FuzzyController::reset() {
     impl_->depth_rate = 0.0;
     impl_->integral = 0.0;
     impl_->last_weight_depth = 1.0;
+    impl_->pitch_integral = 0.0;
+    impl_->theta_d_slewed = 0.0;
     impl_->started = false;
     impl_->started_integral = false;
 }
@@ -314,6 +322,7 @@ std::vector<std::uint64_t> FuzzyController::generations() const {
 
 ControllerOutput FuzzyController::update(const ControllerInput& in) {
     Impl& s = *impl_;
+    const bool first = !s.started;
     for (Block& b : s.blocks) s.refresh(b, in.t_s);
     ControllerOutput out;
     const double max_range = s.options.altimeter_max_range_m;
@@ -379,8 +388,28 @@ ControllerOutput FuzzyController::update(const ControllerInput& in) {
     out.weight_avoid = w_sum > 0.0 ? w_avoid / w_sum : 0.0;
     s.last_weight_depth = out.weight_depth;
     if (!std::isfinite(theta_d)) theta_d = std::isfinite(theta_depth) ? theta_depth : 0.0;
+    // Reference prefilter: the pitch loop's desired pitch follows the arbiter's through a rate
+    // limit and a first-order low-pass, starting from the pitch the vehicle has.
+    const double slew = s.options.theta_d_rate_limit_deg_s * dt;
+    if (first) {
+        s.theta_d_slewed = get(Signal::theta);
+        s.theta_d_ramp = get(Signal::theta);
+    }
+    if (slew > 0.0) {
+        s.theta_d_ramp += std::clamp(theta_d - s.theta_d_ramp, -slew, slew);
+    } else {
+        s.theta_d_ramp = theta_d;
+    }
+    const double a_cmd = blend(s.options.theta_d_filter_s);
+    s.theta_d_slewed = a_cmd * s.theta_d_slewed + (1.0 - a_cmd) * s.theta_d_ramp;
+    theta_d = s.theta_d_slewed;
     set(Signal::theta_d, theta_d);
-    set(Signal::theta_e, get(Signal::theta) - theta_d);
+    const double theta_e = get(Signal::theta) - theta_d;
+    set(Signal::theta_e, theta_e);
+    const Binding& pitch_binding = *s.block(RuleFile::pitch).current;
+    if (std::abs(theta_e) <= s.options.pitch_integral_band_deg) s.pitch_integral += theta_e * dt;
+    if (pitch_binding.reads_integral) s.pitch_integral = std::clamp(s.pitch_integral, pitch_binding.integral_low, pitch_binding.integral_high);
+    set(Signal::theta_e_integral, s.pitch_integral);
 
     const double delta = s.block(RuleFile::pitch).run(sig);
     const double rudder = s.block(RuleFile::heading).run(sig);

@@ -30,6 +30,15 @@ struct FuzzyControllerOptions {
     /// exponential approach integrates to nothing (no windup), while a steady disturbance shows
     /// up in full. 0: the plain integral of depth_error.
     double integral_lead_s = 20.0;
+    /// theta_e_integral (the pitch file's) integrates only while |theta_e| is at most this, and is
+    /// clamped to the RANGE pitch.fcl gives it.
+    double pitch_integral_band_deg = 5.0;
+    /// Reference prefilter: the desired pitch fed to the pitch loop slews at most this fast (so the
+    /// 27 deg step at the start of a dive does not throw the pitch loop into overshoot; 0: no
+    /// limit) ...
+    double theta_d_rate_limit_deg_s = 5.0;
+    /// ... and then passes a first-order low-pass with this time constant (0: none).
+    double theta_d_filter_s = 1.0;
     double fin_max_rad = 0.2374;
     /// Follow edits of the rule files (fuzzy::ReloadingEngine): a new engine is taken at the next
     /// control period; a file that fails to load, or asks for a signal the controller does not

@@ -8,6 +8,7 @@
 #include <auv/scenario.hpp>
 #include <auv/simulator.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -63,7 +64,7 @@ struct Flown {
     SimulationResult result;
     Metrics metrics;
 };
-Flown fly_example(const std::string& name, const fs::path& depth_file) {
+Flown fly_example(const std::string& name, const fs::path& depth_file, const fs::path& pitch_file = {}) {
     std::vector<std::string> errors;
     std::optional<Scenario> scenario = load_scenario(fs::path(FUZZY_SOURCE_DIR) / "examples" / "auv" / (name + ".json"), errors);
     EXPECT_TRUE(scenario.has_value()) << joined(errors);
@@ -72,6 +73,7 @@ Flown fly_example(const std::string& name, const fs::path& depth_file) {
     apply_overrides(scenario->vehicle, vehicle);
     RulePaths rules = rules_in(rules_dir());
     rules.depth = depth_file;
+    if (!pitch_file.empty()) rules.pitch = pitch_file;
     FuzzyControllerOptions options;
     options.altimeter_max_range_m = scenario->simulation.sensors.altimeter_max_range_m;
     options.fin_max_rad = vehicle.fins.max_angle_rad;
@@ -135,9 +137,36 @@ TEST(FuzzySignals, ExampleScenariosMeetTheTargets) {
         EXPECT_GE(f.metrics.min_altitude_m, 3.0);
         EXPECT_LT(f.metrics.depth_rmse_clear_m, 0.5);
         EXPECT_LT(f.metrics.fin_saturated_fraction, 0.01);
+        EXPECT_LT(f.metrics.fin_reversals_per_min, 10.0); // no chattering
     }
     const Flown cliff = fly_example("vertical_cliff", rules_dir() / "depth.fcl");
     EXPECT_TRUE(cliff.metrics.collided);
+}
+
+double mean_dive_pitch_error_deg(const SimulationResult& r) {
+    double sum = 0.0;
+    int n = 0;
+    for (const LogRow& row : r.log) {
+        if (row.t_s < 60.0 || row.t_s > 200.0) continue; // the 27 deg dive, well before 250 m
+        sum += (row.theta_rad - row.theta_d_rad) / deg;
+        ++n;
+    }
+    return n > 0 ? sum / n : 0.0;
+}
+
+TEST(FuzzySignals, PitchTrimRemovesTheDivesPitchError) {
+    if (!have_engine()) GTEST_SKIP() << "libfuzzy cannot load rule files in this build";
+    // Table 1 alone needs a steady pitch error to hold the fin the dive needs (Munk moment).
+    const Flown table1 = fly_example("paper_fig9", rules_dir() / "depth.fcl", rules_dir() / "pitch_paper.fcl");
+    const Flown trimmed = fly_example("paper_fig9", rules_dir() / "depth.fcl", rules_dir() / "pitch.fcl");
+    EXPECT_GT(mean_dive_pitch_error_deg(table1.result), 2.0);
+    EXPECT_LT(std::abs(mean_dive_pitch_error_deg(trimmed.result)), 0.2);
+    // The start of the dive: the fin pushes the nose down and brakes, never swinging to nose up.
+    double min_fin = 0.0;
+    for (const LogRow& row : trimmed.result.log) {
+        if (row.t_s <= 30.0) min_fin = std::min(min_fin, row.delta_s_rad / deg);
+    }
+    EXPECT_GT(min_fin, -0.5);
 }
 
 /// Runs the controller and, before the control periods at the given times, does something
