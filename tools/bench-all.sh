@@ -15,7 +15,7 @@ row() {
   json=$("$fuzzyc" bench "$@" --seconds "$seconds" --vs-fuzzylite --format json)
   python3 -c 'import json,sys; j=json.loads(sys.argv[1]); print("| %s | %.0f | %.0f | %.1fx |" % (sys.argv[2], j["ns_per_eval"], j["fuzzylite"]["ns_per_eval"], j["speedup"]))' "$json" "$name"
 }
-row "AUV pitch (Table 1, 21 rules)" rules/auv/pitch.fcl
+row "AUV pitch (Table 1, 21 rules)" rules/auv/pitch_paper.fcl
 row "tipper (3 rules)" rules/tipper.fcl
 for f in $(cd "$corpus" && find . -name '*.fcl' | sort); do
   row "${f#./}" "$corpus/$f" --dialect fuzzylite

@@ -37,7 +37,7 @@ struct Case {
 
 std::vector<Case> cases() {
     std::vector<Case> list = {
-        {"pitch_table1", std::string(FUZZY_SOURCE_DIR) + "/rules/auv/pitch.fcl", model::Dialect::iec},
+        {"pitch_table1", std::string(FUZZY_SOURCE_DIR) + "/rules/auv/pitch_paper.fcl", model::Dialect::iec},
         {"tipper", std::string(FUZZY_SOURCE_DIR) + "/rules/tipper.fcl", model::Dialect::iec},
     };
     const fs::path corpus = fs::path(FUZZY_SHARED_DIR) / "corpus" / "fuzzylite";

@@ -124,7 +124,7 @@ TEST(Cli, ExplainGolden) {
 
 TEST(Cli, PlotWritesWellFormedSvg) {
     const fs::path out = fs::temp_directory_path() / (std::to_string(::getpid()) + "_fuzzyc_cli_plot.svg");
-    ASSERT_EQ(fuzzyc("plot " + source("rules/auv/pitch.fcl") + " --set theta_e=4 --set q=-1 -o '" + out.string() + "'").status, 0);
+    ASSERT_EQ(fuzzyc("plot " + source("rules/auv/pitch_paper.fcl") + " --set theta_e=4 --set q=-1 -o '" + out.string() + "'").status, 0);
     std::ifstream in(out);
     std::stringstream text;
     text << in.rdbuf();
