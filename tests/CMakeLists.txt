@@ -10,7 +10,7 @@ function(fuzzy_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE fuzzy::fuzzy GTest::gtest_main GTest::gmock fuzzy_warnings ${ARG_LIBS})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/libfuzzy/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/libfuzzy/src ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     FUZZY_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FUZZY_SHARED_DIR="${FUZZY_SHARED_DIR}"
     FUZZY_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <fuzzy/diagnostic_render.hpp>
 #include <fuzzy/eval/evaluate.hpp>
+#include <fuzzy/io/load_any.hpp>
 #include <fuzzy/reload.hpp>
 
 #include <algorithm>
@@ -142,7 +143,15 @@ struct ReloadingEngine::Impl {
     std::optional<CompiledEngine> compile_text(const std::string& text, std::string& message) const {
         SourceManager sources;
         DiagnosticBag diags;
-        auto compiled = load_string(text, path, sources, diags, options.load);
+        std::optional<CompiledEngine> compiled;
+        if (io::format_of_path(path) == io::Format::fcl) {
+            compiled = load_string(text, path, sources, diags, options.load);
+        } else if (auto library = io::load_any(sources.add(path, text), diags, io::Format::by_extension, options.load)) {
+            // JSON, FLL and FIS hold one engine
+            CompileOptions compile_options;
+            compile_options.resolution = options.load.resolution;
+            compiled = compile(library->engines.front(), compile_options);
+        }
         if (!diags.empty()) {
             std::ostringstream rendered;
             render_text(rendered, diags.diagnostics(), sources);

@@ -1,10 +1,17 @@
 // SPDX-License-Identifier: MIT
 // End-to-end tests of the fuzzyc binary: exit codes, the explain golden output, SVG structure,
 // and every subcommand on every corpus file without a crash.
+#include "support/corpus.hpp"
+
+#include <fuzzy/eval/inspect.hpp>
+#include <fuzzy/load.hpp>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +19,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <thread>
 #include <vector>
 #include <unistd.h>
 
@@ -69,6 +77,102 @@ std::size_t count(const std::string& text, const std::string& what) {
     return n;
 }
 
+/// A fuzzyc process that keeps running: stdin is a pipe the test writes to, stdout and stderr go to
+/// files the test polls.
+class Running {
+public:
+    Running(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) : out_(out), err_(err) {
+        std::signal(SIGPIPE, SIG_IGN); // a child that died must fail the test, not kill it
+        int in[2];
+        if (::pipe(in) != 0) return;
+        pid_ = ::fork();
+        if (pid_ == 0) {
+            ::dup2(in[0], 0);
+            ::close(in[0]);
+            ::close(in[1]);
+            std::FILE* o = std::freopen(out.c_str(), "w", stdout);
+            std::FILE* e = std::freopen(err.c_str(), "w", stderr);
+            if (!o || !e) ::_exit(127);
+            std::vector<char*> argv;
+            std::string bin = FUZZYC_BIN;
+            argv.push_back(bin.data());
+            std::vector<std::string> copy = args;
+            for (auto& a : copy) argv.push_back(a.data());
+            argv.push_back(nullptr);
+            ::execv(bin.c_str(), argv.data());
+            ::_exit(127);
+        }
+        ::close(in[0]);
+        stdin_ = in[1];
+    }
+    ~Running() {
+        close_stdin();
+        if (pid_ > 0 && !waited_) {
+            ::kill(pid_, SIGKILL);
+            ::waitpid(pid_, nullptr, 0);
+        }
+    }
+    void write(const std::string& text) const {
+        if (stdin_ < 0) return;
+        [[maybe_unused]] const auto written = ::write(stdin_, text.data(), text.size());
+    }
+    void close_stdin() {
+        if (stdin_ >= 0) ::close(stdin_);
+        stdin_ = -1;
+    }
+    void signal(int sig) const { ::kill(pid_, sig); }
+    /// Waits for the process to end; its exit status, or 128 + signal.
+    int wait() {
+        int status = 0;
+        ::waitpid(pid_, &status, 0);
+        waited_ = true;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
+    [[nodiscard]] std::string out() const { return read(out_); }
+    [[nodiscard]] std::string err() const { return read(err_); }
+
+private:
+    static std::string read(const fs::path& path) {
+        std::ifstream in(path, std::ios::binary);
+        std::stringstream text;
+        text << in.rdbuf();
+        return text.str();
+    }
+    fs::path out_, err_;
+    pid_t pid_ = -1;
+    int stdin_ = -1;
+    bool waited_ = false;
+};
+
+/// Polls `text()` until it contains `what` (a generous deadline, never a timing assertion).
+template <class Text>
+bool eventually_contains(Text&& text, const std::string& what) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (text().find(what) != std::string::npos) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return false;
+}
+
+/// A one-input engine whose output is the constant `value` (a weighted average of one singleton);
+/// `broken` leaves a TERM without its value.
+std::string constant_rules(int value, bool broken = false) {
+    return "FUNCTION_BLOCK watched\nVAR_INPUT x : REAL; END_VAR\nVAR_OUTPUT y : REAL; END_VAR\n"
+           "FUZZIFY x RANGE := (0 .. 10); TERM all := (0, 1) (10, 1); END_FUZZIFY\n"
+           "DEFUZZIFY y RANGE := (0 .. 10); TERM v := " +
+           (broken ? std::string() : std::to_string(value)) +
+           "; METHOD : COGS; DEFAULT := 0; END_DEFUZZIFY\n"
+           "RULEBLOCK r RULE 1 : IF x IS all THEN y IS v; END_RULEBLOCK\nEND_FUNCTION_BLOCK\n";
+}
+
+/// Replaces a file the way editors save: write a new file, then rename it over the old one.
+void save(const fs::path& path, const std::string& text) {
+    const fs::path temp = path.string() + ".new";
+    std::ofstream(temp, std::ios::binary) << text;
+    fs::rename(temp, path);
+}
+
 } // namespace
 
 TEST(Cli, ExitCodes) {
@@ -99,13 +203,25 @@ TEST(Cli, CheckReportsLocatedErrors) {
 }
 
 TEST(Cli, EvalFormats) {
+    // Numbers are data (issue 2): the shortest text that reads back to the same double, padded to at
+    // least 9 significant digits. The output's last digits belong to the engine, so it is compared
+    // by value; its text must carry every digit (it reads back to the double it printed).
     const RunResult table = fuzzyc("eval " + source("rules/tipper.fcl") + " --set service=3 --set food=7");
     EXPECT_EQ(table.status, 0);
-    EXPECT_EQ(table.out, "service food tip\n3 7 11.7015706806\n");
+    const std::string prefix = "service food tip\n3.00000000 7.00000000 ";
+    ASSERT_EQ(table.out.rfind(prefix, 0), 0u) << table.out;
+    const std::string tip = table.out.substr(prefix.size(), table.out.size() - prefix.size() - 1);
+    EXPECT_NEAR(std::stod(tip), 11.7015706806, 1e-9) << tip;
+    EXPECT_GE(tip.size(), 10u) << tip; // 9 digits and the point at least
+    const RunResult small = fuzzyc("eval " + source("rules/tipper.fcl") + " --set service=1e-5 --set food=100");
+    EXPECT_EQ(small.out.rfind("service food tip\n1.00000000e-05 100.000000 ", 0), 0u) << small.out;
+    const RunResult nan = fuzzyc("eval " + source("rules/tipper.fcl") + " --set service=nan --set food=1 --format csv");
+    EXPECT_EQ(nan.out.rfind("service,food,tip\nnan,1.00000000,", 0), 0u) << nan.out;
     const RunResult json = fuzzyc("eval " + source("rules/tipper.fcl") + " --set service=3 --set food=7 --format json");
     EXPECT_EQ(json.out.rfind("{\"service\":3.0,\"food\":7.0,\"tip\":11.7015706806", 0), 0u) << json.out;
     const RunResult sampled = fuzzyc("eval " + source("rules/tipper.fcl") + " --set service=3 --set food=7 --resolution 100");
-    EXPECT_EQ(sampled.out, "service food tip\n3 7 11.7021031208\n");
+    ASSERT_EQ(sampled.out.rfind(prefix, 0), 0u) << sampled.out;
+    EXPECT_NEAR(std::stod(sampled.out.substr(prefix.size())), 11.7021031208, 1e-9) << sampled.out;
 }
 
 TEST(Cli, ExplainGolden) {
@@ -157,21 +273,138 @@ TEST(Cli, SurfaceWritesColourMapWithContoursAndColourBar) {
 }
 
 TEST(Cli, EverySubcommandOnEveryCorpusFile) {
-    const fs::path corpus = fs::path(FUZZY_SHARED_DIR) / "corpus";
-    if (!fs::exists(corpus)) GTEST_SKIP() << "shared corpus not found at " << corpus;
-    std::size_t files = 0;
-    for (const auto& entry : fs::recursive_directory_iterator(corpus)) {
-        if (entry.path().extension() != ".fcl") continue;
-        ++files;
-        const std::string dialect = entry.path().string().find("/jfuzzylogic/") != std::string::npos ? "jfuzzylogic" : "fuzzylite";
-        const std::string file = "'" + entry.path().string() + "' --dialect " + dialect;
+    const auto files = fuzzy::test::corpus_files();
+    if (files.empty()) GTEST_SKIP() << "shared corpus not found at " << fuzzy::test::corpus_dir();
+    const fs::path table = fs::temp_directory_path() / (std::to_string(::getpid()) + "_fuzzyc_cli_corpus.txt");
+    std::size_t surfaces = 0, single_input = 0;
+    for (const fs::path& path : files) {
+        SCOPED_TRACE(path.string());
+        const std::string dialect = fuzzy::test::corpus_dialect(path);
+        const std::string file = "'" + path.string() + "' --dialect " + dialect;
         // 0 or 1 (findings) are answers; anything else (a crash is 128 + signal) is a failure.
         const RunResult check = fuzzyc("check " + file);
-        EXPECT_LE(check.status, 1) << entry.path();
+        EXPECT_LE(check.status, 1);
         const RunResult plot = fuzzyc("plot " + file + " -o /dev/null");
-        EXPECT_LE(plot.status, 1) << entry.path();
+        EXPECT_LE(plot.status, 1);
         const RunResult compile = fuzzyc("compile " + file);
-        EXPECT_LE(compile.status, 1) << entry.path();
+        EXPECT_LE(compile.status, 1);
+
+        // explain, surface and eval need values for the inputs: the middle of each input's range.
+        fuzzy::SourceManager sources;
+        fuzzy::DiagnosticBag bag;
+        fuzzy::LoadOptions options;
+        options.dialect = dialect == "jfuzzylogic" ? fuzzy::model::Dialect::jfuzzylogic : fuzzy::model::Dialect::fuzzylite;
+        options.lint = false;
+        const auto engine = fuzzy::load_file(path.string(), sources, bag, options);
+        if (!engine) {
+            // A file that cannot be evaluated gets a located error from each command, not a crash.
+            for (const char* command : {"eval ", "explain ", "surface "}) {
+                const RunResult run = fuzzyc(command + file + " --x a --y b --z c -o /dev/null", true);
+                EXPECT_EQ(run.status, 1) << command << run.out;
+                EXPECT_NE(run.out.find(": error: "), std::string::npos) << command << run.out;
+            }
+            continue;
+        }
+        const auto& model = engine->model();
+        std::string sets, header, low, mid;
+        for (std::size_t i = 0; i < engine->input_count(); ++i) {
+            const auto [lo, hi] = fuzzy::display_range(model.variable(model.inputs[i]));
+            sets += " --set " + engine->input_name(i) + "=" + std::to_string((lo + hi) / 2);
+            header += (i ? " " : "") + engine->input_name(i);
+            low += (i ? " " : "") + std::to_string(lo);
+            mid += (i ? " " : "") + std::to_string((lo + hi) / 2);
+        }
+        const RunResult eval = fuzzyc("eval " + file + sets);
+        EXPECT_EQ(eval.status, 0) << eval.out;
+        EXPECT_EQ(count(eval.out, "\n"), 2u) << eval.out; // header and one row
+        std::ofstream(table) << header << "\n" << low << "\n" << mid << "\n";
+        const RunResult rows = fuzzyc("eval " + file + " --data '" + table.string() + "' --format csv", true);
+        if (engine->input_count() > 0) {
+            EXPECT_EQ(rows.status, 0) << rows.out;
+            EXPECT_EQ(count(rows.out, "\n"), 3u) << rows.out;
+        } else {
+            // No input, so no column to name: the table is refused with its file named.
+            EXPECT_EQ(rows.status, 1) << rows.out;
+            EXPECT_NE(rows.out.find(": error: the table is empty"), std::string::npos) << rows.out;
+        }
+        const RunResult explain = fuzzyc("explain " + file + sets);
+        EXPECT_EQ(explain.status, 0) << explain.out;
+        EXPECT_NE(explain.out.find("\noutputs\n"), std::string::npos) << explain.out;
+        const RunResult json = fuzzyc("explain " + file + sets + " --format json");
+        EXPECT_EQ(json.status, 0) << json.out;
+        if (engine->input_count() >= 2 && engine->output_count() >= 1) {
+            ++surfaces;
+            const std::string axes = " --x " + engine->input_name(0) + " --y " + engine->input_name(1) + " --z " +
+                                     engine->output_name(0) + " --grid 4";
+            const RunResult csv = fuzzyc("surface " + file + axes + " --format csv");
+            EXPECT_EQ(csv.status, 0) << csv.out;
+            EXPECT_EQ(count(csv.out, "\n"), 1u + 16u) << csv.out;
+            const RunResult svg = fuzzyc("surface " + file + axes + " -o /dev/null");
+            EXPECT_EQ(svg.status, 0);
+        } else {
+            // One input, or no output: a usage error that says why, not a crash or an empty picture.
+            ++single_input;
+            const std::string x = engine->input_count() ? engine->input_name(0) : "x";
+            const std::string z = engine->output_count() ? engine->output_name(0) : "z";
+            const RunResult run = fuzzyc("surface " + file + " --x " + x + " --y " + x + " --z " + z + " -o /dev/null", true);
+            EXPECT_EQ(run.status, 2) << run.out;
+            const char* why = engine->input_count() < 2 ? "error: a surface needs two inputs, but "
+                                                        : "error: a surface draws an output, but ";
+            EXPECT_NE(run.out.find(why), std::string::npos) << run.out;
+        }
     }
-    EXPECT_EQ(files, 103u);
+    fs::remove(table);
+    EXPECT_EQ(files.size(), 103u);
+    EXPECT_GT(surfaces, 50u);
+    RecordProperty("single_input_files", static_cast<int>(single_input));
+}
+
+TEST(Cli, EvalWatchReloadsAndKeepsTheLastGoodRules) {
+    const fs::path dir = fs::temp_directory_path() / (std::to_string(::getpid()) + "_fuzzyc_watch");
+    fs::create_directories(dir);
+    const fs::path rules = dir / "watched.fcl";
+    std::ofstream(rules) << constant_rules(1);
+    Running run({"eval", rules.string(), "--watch", "--data", "-"}, dir / "out.txt", dir / "err.txt");
+    auto out = [&] { return run.out(); };
+    auto err = [&] { return run.err(); };
+    run.write("x\n5\n");
+    EXPECT_TRUE(eventually_contains(out, "x y\n5.00000000 1.00000000\n")) << run.out();
+
+    // A broken save: its diagnostics on stderr, and the rows still get the last good rules.
+    save(rules, constant_rules(2, true));
+    EXPECT_TRUE(eventually_contains(err, "still running the last good rules")) << run.err();
+    EXPECT_NE(run.err().find("watched.fcl:5:"), std::string::npos) << run.err(); // located on the bad TERM
+    EXPECT_NE(run.err().find(": error: "), std::string::npos) << run.err();
+    run.write("6\n");
+    EXPECT_TRUE(eventually_contains(out, "6.00000000 1.00000000\n")) << run.out();
+
+    // The fix: reloaded, and the next row gets the new rules.
+    save(rules, constant_rules(2));
+    EXPECT_TRUE(eventually_contains(err, "fuzzyc: reloaded '")) << run.err();
+    run.write("7\n");
+    EXPECT_TRUE(eventually_contains(out, "7.00000000 2.00000000\n")) << run.out();
+    run.close_stdin();
+    EXPECT_EQ(run.wait(), 0);
+    EXPECT_EQ(run.out(), "x y\n5.00000000 1.00000000\n6.00000000 1.00000000\n7.00000000 2.00000000\n");
+    fs::remove_all(dir);
+}
+
+TEST(Cli, EvalWatchReevaluatesTheSetValuesAfterEachReload) {
+    const fs::path dir = fs::temp_directory_path() / (std::to_string(::getpid()) + "_fuzzyc_watch_set");
+    fs::create_directories(dir);
+    const fs::path rules = dir / "watched.fcl";
+    std::ofstream(rules) << constant_rules(3);
+    Running run({"eval", rules.string(), "--watch", "--set", "x=4", "--format", "csv"}, dir / "out.txt", dir / "err.txt");
+    auto out = [&] { return run.out(); };
+    auto err = [&] { return run.err(); };
+    EXPECT_TRUE(eventually_contains(out, "x,y\n4.00000000,3.00000000\n")) << run.out();
+    save(rules, constant_rules(3, true));
+    EXPECT_TRUE(eventually_contains(err, "still running the last good rules")) << run.err();
+    save(rules, constant_rules(4));
+    EXPECT_TRUE(eventually_contains(out, "4.00000000,4.00000000\n")) << run.out();
+    run.signal(SIGTERM);
+    EXPECT_EQ(run.wait(), 0);
+    // one row at the start and one after the good reload; none for the broken save
+    EXPECT_EQ(run.out(), "x,y\n4.00000000,3.00000000\n4.00000000,4.00000000\n");
+    fs::remove_all(dir);
 }

@@ -2,6 +2,7 @@
 // Conformance against the fuzzylite example corpus: every .fcl parses, and evaluated on its .fld
 // inputs reproduces the .fld outputs — in fuzzylite-compatible sampling at the resolution the
 // .fll engine used (corpus/SOURCES.md), and for Takagi-Sugeno outputs in exact mode too.
+#include "support/corpus.hpp"
 #include <fuzzy/compile/compiled_engine.hpp>
 #include <fuzzy/diagnostic_render.hpp>
 #include <fuzzy/eval/evaluate.hpp>
@@ -22,7 +23,7 @@ using namespace fuzzy;
 
 namespace {
 
-fs::path corpus_dir() { return fs::path(FUZZY_SHARED_DIR) / "corpus" / "fuzzylite"; }
+fs::path corpus_dir() { return fuzzy::test::corpus_dir("fuzzylite"); }
 
 struct Dataset {
     std::vector<std::string> columns;
@@ -58,10 +59,7 @@ std::uint32_t resolution_for(const std::string& file, const std::string& output)
 
 std::vector<std::string> corpus_files() {
     std::vector<std::string> files;
-    if (!fs::exists(corpus_dir())) return files;
-    for (const auto& entry : fs::recursive_directory_iterator(corpus_dir()))
-        if (entry.path().extension() == ".fcl") files.push_back(fs::relative(entry.path(), corpus_dir()).string());
-    std::sort(files.begin(), files.end());
+    for (const auto& path : fuzzy::test::corpus_files("fuzzylite")) files.push_back(fs::relative(path, corpus_dir()).string());
     return files;
 }
 

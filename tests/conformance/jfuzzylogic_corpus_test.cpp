@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Conformance against the jFuzzyLogic corpus: every file parses, checks and evaluates in the
 // jfuzzylogic dialect, except files that really are broken, which get located diagnostics.
+#include "support/corpus.hpp"
 #include <fuzzy/compile/compiled_engine.hpp>
 #include <fuzzy/diagnostic_render.hpp>
 #include <fuzzy/eval/evaluate.hpp>
@@ -21,14 +22,11 @@ using namespace fuzzy;
 
 namespace {
 
-fs::path corpus_dir() { return fs::path(FUZZY_SHARED_DIR) / "corpus" / "jfuzzylogic"; }
+fs::path corpus_dir() { return fuzzy::test::corpus_dir("jfuzzylogic"); }
 
 std::vector<std::string> corpus_files() {
     std::vector<std::string> files;
-    if (!fs::exists(corpus_dir())) return files;
-    for (const auto& entry : fs::recursive_directory_iterator(corpus_dir()))
-        if (entry.path().extension() == ".fcl") files.push_back(fs::relative(entry.path(), corpus_dir()).string());
-    std::sort(files.begin(), files.end());
+    for (const auto& path : fuzzy::test::corpus_files("jfuzzylogic")) files.push_back(fs::relative(path, corpus_dir()).string());
     return files;
 }
 

@@ -112,4 +112,23 @@ std::string format_number(double value) {
     return fmt::format("{:.12g}", value);
 }
 
+std::string format_value(double value) {
+    if (std::isnan(value)) return "nan";
+    if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+    std::string shortest = fmt::format("{}", value);
+    // Significant digits of the shortest form: the mantissa's digits without its leading zeros.
+    std::size_t digits = 0;
+    bool leading = true;
+    for (char c : shortest) {
+        if (c == 'e' || c == 'E') break;
+        if (c < '0' || c > '9') continue;
+        if (leading && c == '0') continue;
+        leading = false;
+        ++digits;
+    }
+    // With 9 digits or fewer the value rounds to the same digits at 9, so padding loses nothing.
+    if (digits <= 9) return fmt::format("{:#.9g}", value);
+    return shortest;
+}
+
 } // namespace fuzzyc

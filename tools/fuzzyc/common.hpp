@@ -54,7 +54,13 @@ std::optional<fuzzy::CompiledEngine> load_engine(const std::string& path, const 
                                                  fuzzy::SourceManager& sources, int& exit_code,
                                                  bool quiet_warnings = true);
 
-/// Formats a number as fuzzyc prints values: up to 12 significant digits, `nan`, `inf`, `-inf`.
+/// Formats a number for people (explain, plot labels): up to 12 significant digits, trailing zeros
+/// dropped, `nan`, `inf`, `-inf`.
 [[nodiscard]] std::string format_number(double value);
+
+/// Formats a number as data (eval rows, surface CSV): the shortest text that reads back to the
+/// same double, padded with zeros to at least 9 significant digits (`3.00000000`,
+/// `11.701570680628272`, `1.00000000e-05`); `nan`, `inf`, `-inf`.
+[[nodiscard]] std::string format_value(double value);
 
 } // namespace fuzzyc

@@ -11,6 +11,9 @@ struct EvalOptions {
     std::vector<std::string> sets;   ///< NAME=VALUE
     InputOptions input;
     std::string format = "table";
+    /// Keep running: reload FILE when it changes (fuzzy::ReloadingEngine) and evaluate rows read
+    /// from stdin as they come, or re-evaluate the --set values / the --data file after every reload.
+    bool watch = false;
 };
 
 void setup_eval_command(CLI::App& app, int& exit_code);

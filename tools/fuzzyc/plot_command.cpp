@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <tuple>
 
 namespace fuzzyc {
 
@@ -163,11 +164,39 @@ int run_surface(const SurfaceOptions& options) {
     auto engine = load_engine(options.file, options.input, sources, exit_code);
     if (!engine) return exit_code;
     const auto& model = engine->model();
+    auto names = [](std::size_t n, auto&& name_of) {
+        std::string list;
+        for (std::size_t i = 0; i < n; ++i) list += fmt::format("{}'{}'", i ? ", " : "", name_of(i));
+        return list.empty() ? std::string("none") : list;
+    };
+    const std::string inputs_list = names(engine->input_count(), [&](std::size_t i) { return engine->input_name(i); });
+    const std::string outputs_list = names(engine->output_count(), [&](std::size_t o) { return engine->output_name(o); });
+    if (engine->input_count() < 2) {
+        std::cerr << fmt::format("fuzzyc: error: a surface needs two inputs, but '{}' has {} ({}); "
+                                 "use 'fuzzyc plot' to draw its terms\n",
+                                 model.name, engine->input_count(), inputs_list);
+        return exit_usage;
+    }
+    if (engine->output_count() == 0) {
+        std::cerr << fmt::format("fuzzyc: error: a surface draws an output, but '{}' has none\n", model.name);
+        return exit_usage;
+    }
     const auto xi = engine->find_input(options.x), yi = engine->find_input(options.y);
     const auto zo = engine->find_output(options.z);
-    if (!xi || !yi || !zo || *xi == *yi) {
-        std::cerr << fmt::format("fuzzyc: error: --x and --y must be two different inputs and --z an output of '{}'\n",
-                                 model.name);
+    for (const auto& [flag, name, found] : {std::tuple{"--x", options.x, xi.has_value()}, std::tuple{"--y", options.y, yi.has_value()}}) {
+        if (found) continue;
+        std::cerr << fmt::format("fuzzyc: error: {} '{}' is not an input of '{}' (its inputs: {})\n", flag, name,
+                                 model.name, inputs_list);
+        return exit_usage;
+    }
+    if (*xi == *yi) {
+        std::cerr << fmt::format("fuzzyc: error: --x and --y both name '{}'; a surface needs two different inputs\n",
+                                 options.x);
+        return exit_usage;
+    }
+    if (!zo) {
+        std::cerr << fmt::format("fuzzyc: error: --z '{}' is not an output of '{}' (its outputs: {})\n", options.z,
+                                 model.name, outputs_list);
         return exit_usage;
     }
     std::vector<bool> given;
@@ -197,7 +226,7 @@ int run_surface(const SurfaceOptions& options) {
             (*inputs)[*yi] = y;
             fuzzy::evaluate(*engine, *inputs, out, ws);
             map.z.push_back(out[*zo]);
-            csv += fmt::format("{},{},{}\n", format_number(x), format_number(y), format_number(out[*zo]));
+            csv += fmt::format("{},{},{}\n", format_value(x), format_value(y), format_value(out[*zo]));
         }
     }
     const std::string text = options.format == "csv" ? csv : svgplot::render_heatmap(map);

@@ -56,7 +56,8 @@ struct ReloadOptions {
     std::function<void(const ReloadEvent&)> on_reload;
 };
 
-/// Owns the current CompiledEngine of one rule file and replaces it when the file changes.
+/// Owns the current CompiledEngine of one rule file and replaces it when the file changes. The
+/// file may be in any format io::load_any reads, chosen by its extension (FCL when unknown).
 /// Detects a change by the file's identity (device, inode), size and modification time, and by
 /// its content; saves that write a new file and rename it over the old one are seen like in-place
 /// writes. Swaps are atomic: acquire() returns either the old or the new engine, never a mix.

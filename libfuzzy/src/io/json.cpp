@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <type_traits>
+#include <unordered_map>
 
 namespace fuzzy::io {
 
@@ -235,14 +236,119 @@ struct SchemaError {
     std::string message;
 };
 
+/// Where the values of a (valid) JSON text are: byte ranges by JSON pointer ("/variables/0/name"),
+/// down to `max_depth` levels, so that diagnostics about the model can name a line. nlohmann-json
+/// keeps no positions; this scans the text once more.
+class Locator {
+public:
+    explicit Locator(std::string_view text) : text_(text) {
+        if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;
+        skip_space();
+        value(std::string(), 0);
+    }
+
+    [[nodiscard]] SourceSpan span(FileId file, const std::string& pointer) const {
+        const auto it = at_.find(pointer);
+        if (it == at_.end() || file == FileId::none) return SourceSpan::file_only(file);
+        return {file, static_cast<std::uint32_t>(it->second.first), static_cast<std::uint32_t>(it->second.second)};
+    }
+
+private:
+    static constexpr int max_depth = 6;
+
+    void skip_space() {
+        while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t' || text_[pos_] == '\n' || text_[pos_] == '\r'))
+            ++pos_;
+    }
+    /// Skips a string starting at its opening quote; returns its raw content (keys have no escapes
+    /// in our schema; an escaped key is kept as written, which only loses its location).
+    std::string_view string() {
+        const std::size_t begin = ++pos_;
+        while (pos_ < text_.size() && text_[pos_] != '"') pos_ += text_[pos_] == '\\' ? 2 : 1;
+        const std::size_t end = std::min(pos_, text_.size());
+        ++pos_;
+        return text_.substr(begin, end - begin);
+    }
+    static bool ends_scalar(char c) noexcept {
+        return c == ',' || c == '}' || c == ']' || c == ' ' || c == '\n' || c == '\r' || c == '\t';
+    }
+    /// Skips any value without recording it (and without recursion: nesting may be deep).
+    void skip_value() {
+        if (pos_ >= text_.size()) return;
+        if (text_[pos_] == '"') {
+            (void)string();
+        } else if (text_[pos_] == '{' || text_[pos_] == '[') {
+            std::size_t depth = 0;
+            while (pos_ < text_.size()) {
+                const char c = text_[pos_];
+                if (c == '"') {
+                    (void)string();
+                    continue;
+                }
+                ++pos_;
+                if (c == '{' || c == '[') ++depth;
+                else if ((c == '}' || c == ']') && --depth == 0) return;
+            }
+        } else {
+            while (pos_ < text_.size() && !ends_scalar(text_[pos_])) ++pos_;
+        }
+    }
+    /// An object's span starts at its first key, so that a pretty-printed object's line says
+    /// something more than `{`.
+    void value(const std::string& pointer, int depth) {
+        std::size_t begin = pos_;
+        if (pos_ >= text_.size()) return;
+        if (depth > max_depth) {
+            skip_value();
+        } else if (text_[pos_] == '{') {
+            ++pos_;
+            skip_space();
+            if (pos_ < text_.size() && text_[pos_] == '"') begin = pos_;
+            for (;;) {
+                skip_space();
+                if (pos_ >= text_.size() || text_[pos_] == '}') break;
+                if (text_[pos_] != '"') return; // not valid JSON after all: stop locating
+                const std::string key(string());
+                skip_space();
+                if (pos_ < text_.size() && text_[pos_] == ':') ++pos_;
+                skip_space();
+                value(pointer + "/" + key, depth + 1);
+                skip_space();
+                if (pos_ < text_.size() && text_[pos_] == ',') ++pos_;
+            }
+            ++pos_;
+        } else if (text_[pos_] == '[') {
+            ++pos_;
+            for (std::size_t i = 0;; ++i) {
+                skip_space();
+                if (pos_ >= text_.size() || text_[pos_] == ']') break;
+                const std::size_t before = pos_;
+                value(pointer + "/" + std::to_string(i), depth + 1);
+                if (pos_ == before) return; // not valid JSON after all: stop locating
+                skip_space();
+                if (pos_ < text_.size() && text_[pos_] == ',') ++pos_;
+            }
+            ++pos_;
+        } else {
+            skip_value();
+        }
+        at_.emplace(pointer, std::pair{begin, std::min(pos_, text_.size())});
+    }
+
+    std::string_view text_;
+    std::size_t pos_ = 0;
+    std::unordered_map<std::string, std::pair<std::size_t, std::size_t>> at_;
+};
+
 class Reader {
 public:
-    explicit Reader(const json& root) : root_(root) {}
+    Reader(const json& root, const Locator& where, FileId file) : root_(root), where_(where), file_(file) {}
 
     m::Engine run() {
         const auto& j = object(root_, "");
         if (j.contains("format") && str(j, "format", "") != "fuzzyc-model")
             throw SchemaError{"/format", "expected \"fuzzyc-model\""};
+        e_.span = SourceSpan::file_only(file_);
         e_.name = opt_str(j, "name", "", "");
         e_.dialect = static_cast<m::Dialect>(pick(dialect_names, opt_str(j, "dialect", "", "iec"), "/dialect"));
         const auto mode = opt_str(j, "nsum_mode", "", "global");
@@ -255,6 +361,8 @@ public:
             const auto& vj = object(vars[i], p);
             m::Variable v;
             v.name = str(vj, "name", p);
+            v.span = v.block_span = at(p);
+            v.name_span = at(p + "/name");
             if (e_.find_variable(v.name)) throw SchemaError{p + "/name", fmt::format("duplicate variable '{}'", v.name)};
             const auto kind = str(vj, "kind", p);
             if (kind != "input" && kind != "output") throw SchemaError{p + "/kind", "expected \"input\" or \"output\""};
@@ -381,6 +489,8 @@ private:
                 const auto tp = fmt::format("{}/terms/{}", p, i);
                 // duplicate names are kept (fuzzylite allows them; rules name the first)
                 v.terms.push_back(term(object(terms[i], tp), tp));
+                // the name's line is the term's most telling place in a pretty-printed file
+                v.terms.back().span = v.terms.back().name_span = at(tp + "/name");
             }
         }
     }
@@ -519,6 +629,7 @@ private:
         const auto& bj = object(bj_, p);
         m::RuleBlock b;
         b.name = opt_str(bj, "name", p, "");
+        b.span = bj.contains("name") ? at(p + "/name") : at(p);
         b.conjunction = static_cast<m::TNorm>(pick(tnorm_names, opt_str(bj, "conjunction", p, "minimum"), p + "/conjunction"));
         b.disjunction = static_cast<m::SNorm>(pick(snorm_names, opt_str(bj, "disjunction", p, "maximum"), p + "/disjunction"));
         b.activation = static_cast<m::TNorm>(pick(tnorm_names, opt_str(bj, "activation", p, "minimum"), p + "/activation"));
@@ -530,6 +641,7 @@ private:
             const auto& rj = object(rules[i], rp);
             m::Rule r;
             r.label = opt_str(rj, "label", rp, "");
+            r.span = at(rp);
             if (rj.contains("if") && !rj.at("if").is_null()) condition(rj.at("if"), rp + "/if", r, 0);
             const auto& then = array(rj, "then", rp);
             for (std::size_t k = 0; k < then.size(); ++k) {
@@ -552,7 +664,11 @@ private:
         return b;
     }
 
+    [[nodiscard]] SourceSpan at(const std::string& pointer) const { return where_.span(file_, pointer); }
+
     const json& root_;
+    const Locator& where_;
+    FileId file_;
     m::Engine e_;
 };
 
@@ -569,7 +685,8 @@ std::optional<m::Engine> read(std::string_view text, FileId file, DiagnosticSink
         return std::nullopt;
     }
     try {
-        Reader r{root};
+        const Locator where{text};
+        Reader r{root, where, file};
         return r.run();
     } catch (const SchemaError& e) {
         sink.report(make_diagnostic(DiagId::syntax_error, SourceSpan::file_only(file),

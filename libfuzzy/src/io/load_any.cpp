@@ -3,6 +3,7 @@
 #include <fuzzy/io/fll.hpp>
 #include <fuzzy/io/json.hpp>
 #include <fuzzy/io/load_any.hpp>
+#include <fuzzy/semantic/check.hpp>
 
 #include "io/io_util.hpp"
 
@@ -50,6 +51,11 @@ std::optional<model::Library> load_any(const SourceFile& file, DiagnosticSink& s
     default: break;
     }
     if (!engine) return std::nullopt;
+    if (options.lint) {
+        semantic::CheckOptions lint_options;
+        lint_options.lint = true;
+        semantic::lint(*engine, sink, lint_options);
+    }
     if (options.resolution != 0)
         for (auto& v : engine->variables) v.resolution = options.resolution;
     model::Library library;

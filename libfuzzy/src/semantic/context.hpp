@@ -105,6 +105,9 @@ struct EngineState {
     };
     std::vector<BlockSettings> block_settings;
     bool hedge_extension_reported = false;
+    /// Built from a model read without a syntax tree (JSON, FLL, FIS): every output has its
+    /// defuzzification settings, and rule_blocks holds null pointers.
+    bool from_model = false;
 
     [[nodiscard]] const model::Variable* find(std::string_view name) const;
     [[nodiscard]] model::VariableId find_id(std::string_view name) const;

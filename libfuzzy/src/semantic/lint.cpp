@@ -101,7 +101,7 @@ private:
                                          fmt::format("input '{}' is not used by any rule", v.name)));
                 continue;
             }
-            if (!is_input && !info.assigned && info.defuzzify) {
+            if (!is_input && !info.assigned && (info.defuzzify != nullptr || st_.from_model)) {
                 cx_.lint(make_diagnostic(DiagId::unassigned_output, v.name_span,
                                          fmt::format("no rule assigns output '{}'", v.name)));
                 continue;
@@ -129,7 +129,7 @@ private:
                                 dual_of(block.conjunction)
                                     ? fmt::format(" (its dual is {})", name_of(*dual_of(block.conjunction)))
                                     : std::string()));
-                d.notes.push_back({given.and_span, "AND is set here"});
+                if (given.and_span != given.or_span) d.notes.push_back({given.and_span, "AND is set here"});
                 cx_.lint(std::move(d));
             }
             // ACCU given both in DEFUZZIFY and in a rule block that writes the output: the

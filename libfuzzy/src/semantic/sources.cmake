@@ -4,6 +4,7 @@ list(APPEND FUZZY_SOURCES
   src/semantic/context.cpp
   src/semantic/intervals.cpp
   src/semantic/lint.cpp
+  src/semantic/model_lint.cpp
   src/semantic/names.cpp
   src/semantic/rules.cpp
   src/semantic/terms.cpp)

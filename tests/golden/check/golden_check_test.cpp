@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
 // Golden diagnostics: every cases/NAME.fcl is parsed and checked, its diagnostics rendered as
 // `fuzzyc check` prints them, and compared with cases/NAME.expected. A line `dialect: D` in a
-// comment near the top selects the dialect (iec by default).
+// comment near the top selects the dialect (iec by default). Cases in the other formats
+// (NAME.fll, NAME.json, NAME.fis) are read by their reader and get the model-level lints; their
+// expected file is NAME.EXT.expected.
 //
 //   FUZZY_UPDATE_GOLDEN=1 ./golden_check_test    rewrites the .expected files (review the diff)
 
 #include <fuzzy/diagnostic_render.hpp>
+#include <fuzzy/io/load_any.hpp>
 #include <fuzzy/semantic/check.hpp>
 #include <fuzzy/syntax/parse.hpp>
 
@@ -44,7 +47,9 @@ std::string diagnose(const fs::path& path) {
     SourceManager sources;
     const SourceFile& file = sources.add(path.filename().string(), text);
     DiagnosticBag bag;
-    if (auto doc = syntax::parse(file, bag)) {
+    if (path.extension() != ".fcl") {
+        (void)io::load_any(file, bag); // by the extension, lints on
+    } else if (auto doc = syntax::parse(file, bag)) {
         semantic::CheckOptions options;
         options.dialect = dialect_of(text);
         (void)semantic::check(*doc, bag, options);
@@ -58,7 +63,8 @@ std::vector<fs::path> cases() {
     std::vector<fs::path> files;
     const fs::path dir = fs::path(FUZZY_TEST_DIR) / "cases";
     for (const auto& entry : fs::directory_iterator(dir))
-        if (entry.path().extension() == ".fcl") files.push_back(entry.path());
+        if (const auto ext = entry.path().extension(); ext == ".fcl" || ext == ".fll" || ext == ".json" || ext == ".fis")
+            files.push_back(entry.path());
     std::sort(files.begin(), files.end());
     return files;
 }
@@ -70,7 +76,8 @@ TEST(GoldenCheck, EveryCaseMatchesItsExpectedDiagnostics) {
     for (const fs::path& path : files) {
         const std::string actual = diagnose(path);
         fs::path expected_path = path;
-        expected_path.replace_extension(".expected");
+        if (path.extension() == ".fcl") expected_path.replace_extension(".expected");
+        else expected_path += ".expected";
         if (update) {
             std::ofstream(expected_path, std::ios::binary) << actual;
             continue;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `fuzzyc fmt`: the formatter is idempotent, its output parses, and it never changes what a file
 // computes (bit-identical outputs on random inputs), over our rules and the shared corpus.
+#include "support/corpus.hpp"
 #include <fuzzy/compile/compiled_engine.hpp>
 #include <fuzzy/diagnostic_render.hpp>
 #include <fuzzy/eval/evaluate.hpp>
@@ -112,16 +113,7 @@ bool check_file(const fs::path& path, model::Dialect dialect) {
 
 std::size_t check_dir(const fs::path& dir, model::Dialect dialect, bool recursive, std::size_t& skipped) {
     std::size_t checked = 0;
-    std::vector<fs::path> files;
-    if (recursive) {
-        for (const auto& e : fs::recursive_directory_iterator(dir))
-            if (e.is_regular_file() && e.path().extension() == ".fcl") files.push_back(e.path());
-    } else {
-        for (const auto& e : fs::directory_iterator(dir))
-            if (e.is_regular_file() && e.path().extension() == ".fcl") files.push_back(e.path());
-    }
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files) {
+    for (const auto& f : fuzzy::test::files_under(dir, recursive)) {
         if (check_file(f, dialect)) ++checked;
         else ++skipped;
     }

@@ -2,6 +2,7 @@
 // Round trips that evaluate: a model written to each format and read back computes the same
 // outputs; every corpus file converts; and, when Debian's `fuzzylite` CLI is installed, every
 // fuzzylite corpus file written with `--dialect fuzzylite` loads there and agrees with fuzzyc.
+#include "support/corpus.hpp"
 #include "sample_engines.hpp"
 
 #include <fuzzy/compile/compiled_engine.hpp>
@@ -220,15 +221,7 @@ Rows inputs_of(const model::Engine& e, const Dataset& data, std::size_t max_rows
     return rows;
 }
 
-std::vector<fs::path> corpus(const std::string& which) {
-    std::vector<fs::path> files;
-    const fs::path dir = fs::path(FUZZY_SHARED_DIR) / "corpus" / which;
-    if (!fs::exists(dir)) return files;
-    for (const auto& entry : fs::recursive_directory_iterator(dir))
-        if (entry.path().extension() == ".fcl") files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
-    return files;
-}
+std::vector<fs::path> corpus(const std::string& which) { return fuzzy::test::corpus_files(which); }
 
 TEST(RoundTrip, FuzzyliteCorpusThroughEveryFormat) {
     const auto files = corpus("fuzzylite");

@@ -2,6 +2,7 @@
 // Every rule file of the shared corpus checks without errors in its own dialect (warnings are
 // allowed: the lints are meant to find things in real files).
 
+#include "support/corpus.hpp"
 #include <fuzzy/diagnostic_render.hpp>
 #include <fuzzy/semantic/check.hpp>
 #include <fuzzy/syntax/parse.hpp>
@@ -19,14 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> corpus_files(const fs::path& root) {
-    std::vector<fs::path> files;
-    if (!fs::is_directory(root)) return files;
-    for (const auto& entry : fs::recursive_directory_iterator(root))
-        if (entry.is_regular_file() && entry.path().extension() == ".fcl") files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
-    return files;
-}
+using fuzzy::test::files_under;
 
 /// Files that really are broken, with the reason (their diagnostics are checked to be errors).
 const std::map<std::string, std::string>& known_broken(model::Dialect dialect) {
@@ -39,7 +33,7 @@ const std::map<std::string, std::string>& known_broken(model::Dialect dialect) {
 
 void expect_corpus_checks(const std::string& folder, model::Dialect dialect) {
     const fs::path root = fs::path(FUZZY_SHARED_DIR) / "corpus" / folder;
-    const std::vector<fs::path> files = corpus_files(root);
+    const std::vector<fs::path> files = files_under(root);
     if (files.empty()) GTEST_SKIP() << "corpus not found under " << root;
     std::size_t checked = 0;
     for (const fs::path& path : files) {

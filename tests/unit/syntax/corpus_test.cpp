@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Every rule file of the shared corpus (39 exported by fuzzylite, 64 from jFuzzyLogic) parses.
 
+#include "support/corpus.hpp"
 #include "parse_test_util.hpp"
 
 #include <filesystem>
@@ -14,15 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> corpus_files(const fs::path& root) {
-    std::vector<fs::path> files;
-    if (!fs::is_directory(root)) return files;
-    for (const auto& entry : fs::recursive_directory_iterator(root)) {
-        if (entry.is_regular_file() && entry.path().extension() == ".fcl") files.push_back(entry.path());
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
+using fuzzy::test::files_under;
 
 Parsed parse_path(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
@@ -51,7 +44,7 @@ const Lenient lenient_files[] = {
 
 void expect_corpus_parses(const std::string& dialect, std::size_t expected_count) {
     const fs::path root = fs::path(FUZZY_SHARED_DIR) / "corpus" / dialect;
-    const std::vector<fs::path> files = corpus_files(root);
+    const std::vector<fs::path> files = files_under(root);
     if (files.empty()) GTEST_SKIP() << "corpus not found under " << root;
     EXPECT_EQ(files.size(), expected_count);
     for (const fs::path& path : files) {
@@ -85,7 +78,7 @@ TEST(Corpus, FilesJFuzzyLogicOnlyRecovers) {
 /// Every corpus file, damaged in many small ways: the parser reports or accepts, never crashes.
 TEST(Corpus, DamagedFilesNeverCrash) {
     const fs::path root = fs::path(FUZZY_SHARED_DIR) / "corpus";
-    const std::vector<fs::path> files = corpus_files(root);
+    const std::vector<fs::path> files = files_under(root);
     if (files.empty()) GTEST_SKIP() << "corpus not found under " << root;
     std::uint32_t seed = 2026;
     const auto next = [&seed] {

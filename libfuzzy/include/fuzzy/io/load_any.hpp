@@ -24,9 +24,10 @@ enum class Format : std::uint8_t { by_extension, fcl, json, fll, fis };
 [[nodiscard]] Format format_of_path(std::string_view path) noexcept;
 
 /// Reads a rule file of any format into a checked model. FCL goes through load_model with
-/// `options` (its dialect, resolution and lint flags); JSON, FLL and FIS are read directly and
-/// hold one engine. A resolution in `options` overrides every output's. Diagnostics go to
-/// `sink` (file-unreadable when the file cannot be read); nullopt on any error.
+/// `options` (its dialect, resolution and lint flags); JSON, FLL and FIS are read directly, hold
+/// one engine, and get the model-level lint checks (semantic::lint) when `options.lint` is set.
+/// A resolution in `options` overrides every output's. Diagnostics go to `sink`
+/// (file-unreadable when the file cannot be read); nullopt on any error.
 [[nodiscard]] std::optional<model::Library> load_any(const std::string& path, SourceManager& sources,
                                                      DiagnosticSink& sink, Format format = Format::by_extension,
                                                      const LoadOptions& options = {});

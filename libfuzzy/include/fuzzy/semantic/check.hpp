@@ -30,4 +30,12 @@ struct CheckOptions {
                                                   DiagnosticSink& sink,
                                                   const CheckOptions& options = {});
 
+/// Runs the lint checks that are about a model (unused terms and inputs, unassigned outputs,
+/// coverage gaps, rules that never fire, duplicate and conflicting rules, terms outside their
+/// range, missing ranges, singletons under COG, non-dual AND/OR, names differing in case) on an
+/// engine read without a syntax tree — JSON, FLL, FIS. Warnings are located at the spans the
+/// reader recorded (invalid spans name only the file). Does nothing unless `options.lint`; the
+/// engine's own dialect applies.
+void lint(const model::Engine& engine, DiagnosticSink& sink, const CheckOptions& options = {});
+
 } // namespace fuzzy::semantic
