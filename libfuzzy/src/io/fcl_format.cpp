@@ -131,25 +131,36 @@ private:
 
     /// Emits one statement line that began at `begin` in the source; a comment that starts after
     /// `end` on the line where the statement ended is kept after it.
+    /// Comments inside the statement (between a term's points, in a rule's condition) stay on
+    /// its line, right after it, in their order.
     void line(const std::string& text, std::uint32_t begin, std::uint32_t end, bool top_level = false) {
         flush_comments(begin, top_level);
         out_ += indent() + text;
-        trailing(end);
+        bool first = true;
+        while (next_comment_ < comments_.size() && comments_[next_comment_].span.begin < end) {
+            const auto& c = comments_[next_comment_++];
+            if (text.find(c.text) != std::string::npos) continue; // copied with the text (an expression)
+            out_ += (first ? std::string(1, marker) : std::string(" ")) + c.text;
+            first = false;
+        }
+        trailing(end, first);
         out_ += '\n';
     }
 
-    void trailing(std::uint32_t end) {
+    void trailing(std::uint32_t end, bool first) {
         if (end == 0) return;
         const auto end_line = line_of(end - 1);
-        bool first = true;
+        std::uint32_t from = end;
         while (next_comment_ < comments_.size()) {
             const auto& c = comments_[next_comment_];
-            if (c.span.begin < end || line_of(c.span.begin) != end_line) break;
-            // only when nothing but blanks (or a `;`) lies between the statement and the comment
-            const auto between = file_.text().substr(end, c.span.begin - end);
+            if (c.span.begin < from || line_of(c.span.begin) != end_line) break;
+            // only when nothing but blanks (or a `;`) lies between the statement (or the comment
+            // before) and the comment
+            const auto between = file_.text().substr(from, c.span.begin - from);
             if (between.find_first_not_of(" \t;") != std::string::npos) break;
             out_ += (first ? std::string(1, marker) : std::string(" ")) + c.text;
             first = false;
+            from = c.span.end;
             ++next_comment_;
             if (c.text.rfind("//", 0) == 0 || c.text.rfind('#', 0) == 0) break;
         }

@@ -237,3 +237,30 @@ TEST(Fmt, TrailingCommentsAlignedAndKeptInOrder) {
     ASSERT_TRUE(again.has_value()) << errors;
     EXPECT_EQ(*again, *got);
 }
+
+TEST(Fmt, CommentsInsideAStatementStayOnItsLine) {
+    // Between a term's points, inside a rule's condition, between a VAR name and its type, and a
+    // line comment inside a statement spread over several lines: each stays on its statement's
+    // line, right after it, in order, before the statement's own trailing comment.
+    const std::string text = "FUNCTION_BLOCK f\nVAR_INPUT x (* metres *) : REAL; END_VAR\n"
+                             "VAR_OUTPUT y : REAL; END_VAR\n"
+                             "FUZZIFY x\n  TERM low := (0, 1) (* knee *) (5, 0); // low end\n"
+                             "  TERM high := (5, 0) // rises\n    (10, 1);\nEND_FUZZIFY\n"
+                             "DEFUZZIFY y TERM s := 1; METHOD : COGS; END_DEFUZZIFY\n"
+                             "RULEBLOCK r\n  RULE 1 : IF x IS low (* the only one *) THEN y IS s;\nEND_RULEBLOCK\n"
+                             "END_FUNCTION_BLOCK\n";
+    const std::string expected = "FUNCTION_BLOCK f\n\nVAR_INPUT\n    x : REAL; (* metres *)\nEND_VAR\n\n"
+                                 "VAR_OUTPUT\n    y : REAL;\nEND_VAR\n\n"
+                                 "FUZZIFY x\n    TERM low  := (0, 1) (5, 0);  (* knee *) // low end\n"
+                                 "    TERM high := (5, 0) (10, 1); // rises\nEND_FUZZIFY\n\n"
+                                 "DEFUZZIFY y\n    TERM s := 1;\n    METHOD : COGS;\nEND_DEFUZZIFY\n\n"
+                                 "RULEBLOCK r\n    RULE 1 : IF x IS low THEN y IS s; (* the only one *)\nEND_RULEBLOCK\n\n"
+                                 "END_FUNCTION_BLOCK\n";
+    std::string errors;
+    const auto got = format_text(text, "inner.fcl", errors);
+    ASSERT_TRUE(got.has_value()) << errors;
+    EXPECT_EQ(*got, expected);
+    const auto again = format_text(*got, "inner2.fcl", errors);
+    ASSERT_TRUE(again.has_value()) << errors;
+    EXPECT_EQ(*again, *got);
+}

@@ -3,7 +3,8 @@
 
 // `fuzzyc fmt`: canonical FCL layout of a parsed rule file. The formatter changes layout only —
 // numbers, shape keywords and expressions are copied from the source text — and keeps every
-// comment (before the statement that follows it, or after its statement on the same line).
+// comment (before the statement that follows it, or after its statement on the same line; a
+// comment inside a statement, e.g. between a term's points, goes right after it on its line).
 
 #include <fuzzy/source.hpp>
 #include <fuzzy/syntax/ast.hpp>
