@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "fmt_command.hpp"
 
+#include <fuzzy/io/fcl.hpp>
 #include <fuzzy/io/format.hpp>
 #include <fuzzy/syntax/parse.hpp>
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -100,25 +102,74 @@ std::string unified_diff(const std::string& before, const std::string& after, co
 
 void setup_fmt_command(CLI::App& app, int& exit_code) {
     auto options = std::make_shared<FmtOptions>();
-    auto* command = app.add_subcommand("fmt", "format FCL rule files in the canonical IEC layout");
+    auto* command = app.add_subcommand("fmt", "format rule files in the canonical IEC FCL layout (JSON, FLL, FIS to stdout as FCL)");
     command->footer("Example:\n  fuzzyc fmt rules/tipper.fcl            # formatted text to stdout\n"
                     "  fuzzyc fmt --check rules/*.fcl         # diff and exit 1 when not formatted\n"
                     "  fuzzyc fmt --write rules/auv/*.fcl     # rewrite in place\n\n"
                     "Layout only: keywords upper case, one statement per line, 4-space indentation,\n"
                     "aligned TERM names and rule tables; numbers, shapes and comments are kept as written.\n\n"
+                    "JSON, FLL and FIS files (by extension, or --from) are written to stdout as canonical FCL;\n"
+                    "--write and --check refuse them, since the result would change the file's format.\n\n"
                     "Exit status: 0 formatted (or written), 1 --check found unformatted files or a file has\n"
-                    "parse errors, 2 usage error, 3 a file could not be read.");
-    command->add_option("FILE", options->files, "FCL rule files")->required();
+                    "errors, 2 usage error (--write or --check on a non-FCL file), 3 a file could not be read.");
+    command->add_option("FILE", options->files, "rule files (FCL; JSON, FLL and FIS to stdout as FCL)")->required();
+    command->add_option("--from", options->from, "format of the files, overriding their extension (.fcl .json .fll .fis)")
+        ->check(CLI::IsMember({"fcl", "json", "fll", "fis"}));
     auto* check = command->add_flag("--check", options->check,
                                      "do not write: print a diff and exit 1 when a file is not formatted");
     command->add_flag("--write", options->write, "rewrite the files in place")->excludes(check);
     command->callback([options, &exit_code] { exit_code = run_fmt(*options); });
 }
 
+namespace {
+
+/// fmt of a JSON, FLL or FIS file: its model as canonical IEC FCL on stdout. Nothing is written
+/// in place, and there is no FCL layout to check.
+int format_model(const std::string& path, fuzzy::io::Format format, const FmtOptions& options,
+                 fuzzy::SourceManager& sources) {
+    const auto name = fuzzy::io::format_name(format);
+    std::string upper(name);
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    if (options.write || options.check) {
+        std::cerr << fmt::format("fuzzyc: error: '{}' is {}, not FCL: {} would {} (its canonical FCL goes to "
+                                 "stdout without {}: 'fuzzyc fmt {} > NAME.fcl')\n",
+                                 path, upper, options.write ? "--write" : "--check",
+                                 options.write ? "replace it with FCL" : "compare it with FCL",
+                                 options.write ? "--write" : "--check", path);
+        return exit_usage;
+    }
+    fuzzy::DiagnosticBag bag;
+    fuzzy::LoadOptions load;
+    load.lint = false;
+    const auto library = fuzzy::io::load_any(path, sources, bag, format, load);
+    if (!library) {
+        print_diagnostics(bag.diagnostics(), sources);
+        return has_io_error(bag.diagnostics()) ? exit_io : exit_findings;
+    }
+    fuzzy::DiagnosticBag out;
+    const std::string text = fuzzy::io::to_fcl(*library, fuzzy::io::FclWriteOptions{}, out);
+    print_diagnostics(out.diagnostics(), sources);
+    if (out.has_errors()) return exit_findings; // canonical FCL expresses every model; kept for safety
+    // The writer's FCL, laid out by the formatter: the same text `fmt` gives for that FCL file.
+    const fuzzy::SourceFile& written = sources.add(path + " (as FCL)", text);
+    fuzzy::DiagnosticBag reparse;
+    const auto document = fuzzy::syntax::parse(written, reparse);
+    std::cout << (document && !reparse.has_errors() ? fuzzy::io::format_fcl(*document, written) : text);
+    return exit_ok;
+}
+
+} // namespace
+
 int run_fmt(const FmtOptions& options) {
     fuzzy::SourceManager sources;
     int status = exit_ok;
     for (const auto& path : options.files) {
+        const auto format = options.from.empty() ? fuzzy::io::format_of_path(path)
+                                                 : fuzzy::io::parse_format(options.from).value_or(fuzzy::io::Format::fcl);
+        if (format != fuzzy::io::Format::fcl) {
+            status = std::max(status, format_model(path, format, options, sources));
+            continue;
+        }
         const fuzzy::SourceFile* file = sources.load(path);
         if (file == nullptr) {
             std::cerr << fmt::format("fuzzyc: error: cannot read '{}'\n", path);

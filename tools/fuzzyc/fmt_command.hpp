@@ -12,6 +12,7 @@ struct FmtOptions {
     std::vector<std::string> files;
     bool check = false; ///< print a diff and exit 1 when a file is not formatted
     bool write = false; ///< rewrite the files in place
+    std::string from;   ///< fcl, json, fll or fis; empty: by each file's extension
 };
 
 void setup_fmt_command(CLI::App& app, int& exit_code);

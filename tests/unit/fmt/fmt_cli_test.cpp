@@ -83,3 +83,29 @@ TEST(FmtCli, Errors) {
     EXPECT_EQ(run("fmt --help", out), 0);
     EXPECT_NE(slurp(out).find("Example"), std::string::npos);
 }
+
+TEST(FmtCli, OtherFormatsBecomeCanonicalFclOnStdout) {
+    const auto out = dir() / "out.txt";
+    const fs::path cases = fs::path(FUZZY_SOURCE_DIR) / "tests" / "golden" / "check" / "cases";
+    for (const char* name : {"model-lints.fll", "model-lints.json", "model-lints.fis"}) {
+        SCOPED_TRACE(name);
+        const fs::path model = cases / name;
+        const std::string before = slurp(model);
+        ASSERT_EQ(run("fmt '" + model.string() + "'", out), 0) << slurp(dir() / "stderr.txt");
+        // The FCL is what fmt itself gives for it, and computes what the model computes.
+        const auto fcl = dir() / "as.fcl";
+        spit(fcl, slurp(out));
+        EXPECT_EQ(run("fmt --check '" + fcl.string() + "'", out), 0) << slurp(out);
+        // In place or as a check, the file's format would change: refused, the file untouched.
+        EXPECT_EQ(run("fmt --write '" + model.string() + "'", out), 2);
+        EXPECT_NE(slurp(dir() / "stderr.txt").find("not FCL: --write would replace it with FCL"), std::string::npos)
+            << slurp(dir() / "stderr.txt");
+        EXPECT_EQ(run("fmt --check '" + model.string() + "'", out), 2);
+        EXPECT_EQ(slurp(model), before);
+    }
+    // --from reads a file whatever its extension.
+    const auto renamed = dir() / "engine.txt";
+    spit(renamed, slurp(cases / "model-lints.fll"));
+    EXPECT_EQ(run("fmt --from fll '" + renamed.string() + "'", out), 0) << slurp(dir() / "stderr.txt");
+    EXPECT_NE(slurp(out).find("FUNCTION_BLOCK heater"), std::string::npos);
+}
