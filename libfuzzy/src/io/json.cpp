@@ -684,12 +684,13 @@ std::optional<m::Engine> read(std::string_view text, FileId file, DiagnosticSink
         detail::report(sink, DiagId::syntax_error, file, at, at + 1, fmt::format("invalid JSON: {}", what));
         return std::nullopt;
     }
+    const Locator where{text};
     try {
-        const Locator where{text};
         Reader r{root, where, file};
         return r.run();
     } catch (const SchemaError& e) {
-        sink.report(make_diagnostic(DiagId::syntax_error, SourceSpan::file_only(file),
+        // located on the value the pointer names (or the object missing a member)
+        sink.report(make_diagnostic(DiagId::syntax_error, where.span(file, e.pointer == "/" ? std::string() : e.pointer),
                                     fmt::format("at {}: {}", e.pointer, e.message)));
     } catch (const json::exception& e) {
         sink.report(make_diagnostic(DiagId::syntax_error, SourceSpan::file_only(file),

@@ -120,6 +120,17 @@ std::size_t check_dir(const fs::path& dir, model::Dialect dialect, bool recursiv
     return checked;
 }
 
+/// `text` formats to `expected`, and `expected` formats to itself (idempotence).
+void expect_formatted(const std::string& text, const std::string& name, const std::string& expected) {
+    std::string errors;
+    const auto got = format_text(text, name, errors);
+    ASSERT_TRUE(got.has_value()) << errors;
+    EXPECT_EQ(*got, expected);
+    const auto again = format_text(*got, "formatted-" + name, errors);
+    ASSERT_TRUE(again.has_value()) << errors;
+    EXPECT_EQ(*again, *got);
+}
+
 } // namespace
 
 TEST(Fmt, OurRules) {
@@ -212,13 +223,7 @@ END_RULEBLOCK
 
 END_FUNCTION_BLOCK
 )";
-    std::string errors;
-    const auto got = format_text(messy, "messy.fcl", errors);
-    ASSERT_TRUE(got.has_value()) << errors;
-    EXPECT_EQ(*got, expected);
-    const auto again = format_text(*got, "formatted.fcl", errors);
-    ASSERT_TRUE(again.has_value()) << errors;
-    EXPECT_EQ(*again, *got);
+    expect_formatted(messy, "messy.fcl", expected);
 }
 
 TEST(Fmt, TrailingCommentsAlignedAndKeptInOrder) {
@@ -229,13 +234,7 @@ TEST(Fmt, TrailingCommentsAlignedAndKeptInOrder) {
                                  "    x         : REAL; (* a *)\n    long_name : REAL; // b\nEND_VAR\n\n"
                                  "(* between *)\nVAR_OUTPUT\n    y : REAL;\nEND_VAR\n\n"
                                  "END_FUNCTION_BLOCK (* tail *)\n// last\n";
-    std::string errors;
-    const auto got = format_text(text, "t.fcl", errors);
-    ASSERT_TRUE(got.has_value()) << errors;
-    EXPECT_EQ(*got, expected);
-    const auto again = format_text(*got, "t2.fcl", errors);
-    ASSERT_TRUE(again.has_value()) << errors;
-    EXPECT_EQ(*again, *got);
+    expect_formatted(text, "t.fcl", expected);
 }
 
 TEST(Fmt, CommentsInsideAStatementStayOnItsLine) {
@@ -256,11 +255,5 @@ TEST(Fmt, CommentsInsideAStatementStayOnItsLine) {
                                  "DEFUZZIFY y\n    TERM s := 1;\n    METHOD : COGS;\nEND_DEFUZZIFY\n\n"
                                  "RULEBLOCK r\n    RULE 1 : IF x IS low THEN y IS s; (* the only one *)\nEND_RULEBLOCK\n\n"
                                  "END_FUNCTION_BLOCK\n";
-    std::string errors;
-    const auto got = format_text(text, "inner.fcl", errors);
-    ASSERT_TRUE(got.has_value()) << errors;
-    EXPECT_EQ(*got, expected);
-    const auto again = format_text(*got, "inner2.fcl", errors);
-    ASSERT_TRUE(again.has_value()) << errors;
-    EXPECT_EQ(*again, *got);
+    expect_formatted(text, "inner.fcl", expected);
 }
