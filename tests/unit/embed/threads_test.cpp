@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Eight threads evaluating one CompiledEngine, each with its own Workspace, get the single-thread
 // results bit for bit, for every rule file in rules/ (stateless engines: NC outputs depend on order).
+#include "support/corpus.hpp"
+
 #include <fuzzy/fuzzy.hpp>
 
 #include <gtest/gtest.h>
@@ -19,15 +21,7 @@ using namespace fuzzy;
 
 namespace {
 
-std::vector<fs::path> rule_files() {
-    std::vector<fs::path> files;
-    const fs::path rules = fs::path(FUZZY_SOURCE_DIR) / "rules";
-    if (fs::exists(rules))
-        for (const auto& entry : fs::recursive_directory_iterator(rules))
-            if (entry.is_regular_file() && entry.path().extension() == ".fcl") files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
-    return files;
-}
+std::vector<fs::path> rule_files() { return fuzzy::test::files_under(fs::path(FUZZY_SOURCE_DIR) / "rules"); }
 
 // Inputs spread over each input's range, beyond it, and the special values.
 std::vector<std::vector<double>> input_rows(const CompiledEngine& engine, std::size_t count) {
