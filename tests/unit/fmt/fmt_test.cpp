@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `fuzzyc fmt`: the formatter is idempotent, its output parses, and it never changes what a file
 // computes (bit-identical outputs on random inputs), over our rules and the shared corpus.
+#include "support/corpus.hpp"
 #include <fuzzy/compile/compiled_engine.hpp>
 #include <fuzzy/diagnostic_render.hpp>
 #include <fuzzy/eval/evaluate.hpp>
@@ -112,20 +113,22 @@ bool check_file(const fs::path& path, model::Dialect dialect) {
 
 std::size_t check_dir(const fs::path& dir, model::Dialect dialect, bool recursive, std::size_t& skipped) {
     std::size_t checked = 0;
-    std::vector<fs::path> files;
-    if (recursive) {
-        for (const auto& e : fs::recursive_directory_iterator(dir))
-            if (e.is_regular_file() && e.path().extension() == ".fcl") files.push_back(e.path());
-    } else {
-        for (const auto& e : fs::directory_iterator(dir))
-            if (e.is_regular_file() && e.path().extension() == ".fcl") files.push_back(e.path());
-    }
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files) {
+    for (const auto& f : fuzzy::test::files_under(dir, recursive)) {
         if (check_file(f, dialect)) ++checked;
         else ++skipped;
     }
     return checked;
+}
+
+/// `text` formats to `expected`, and `expected` formats to itself (idempotence).
+void expect_formatted(const std::string& text, const std::string& name, const std::string& expected) {
+    std::string errors;
+    const auto got = format_text(text, name, errors);
+    ASSERT_TRUE(got.has_value()) << errors;
+    EXPECT_EQ(*got, expected);
+    const auto again = format_text(*got, "formatted-" + name, errors);
+    ASSERT_TRUE(again.has_value()) << errors;
+    EXPECT_EQ(*again, *got);
 }
 
 } // namespace
@@ -220,13 +223,7 @@ END_RULEBLOCK
 
 END_FUNCTION_BLOCK
 )";
-    std::string errors;
-    const auto got = format_text(messy, "messy.fcl", errors);
-    ASSERT_TRUE(got.has_value()) << errors;
-    EXPECT_EQ(*got, expected);
-    const auto again = format_text(*got, "formatted.fcl", errors);
-    ASSERT_TRUE(again.has_value()) << errors;
-    EXPECT_EQ(*again, *got);
+    expect_formatted(messy, "messy.fcl", expected);
 }
 
 TEST(Fmt, TrailingCommentsAlignedAndKeptInOrder) {
@@ -237,11 +234,26 @@ TEST(Fmt, TrailingCommentsAlignedAndKeptInOrder) {
                                  "    x         : REAL; (* a *)\n    long_name : REAL; // b\nEND_VAR\n\n"
                                  "(* between *)\nVAR_OUTPUT\n    y : REAL;\nEND_VAR\n\n"
                                  "END_FUNCTION_BLOCK (* tail *)\n// last\n";
-    std::string errors;
-    const auto got = format_text(text, "t.fcl", errors);
-    ASSERT_TRUE(got.has_value()) << errors;
-    EXPECT_EQ(*got, expected);
-    const auto again = format_text(*got, "t2.fcl", errors);
-    ASSERT_TRUE(again.has_value()) << errors;
-    EXPECT_EQ(*again, *got);
+    expect_formatted(text, "t.fcl", expected);
+}
+
+TEST(Fmt, CommentsInsideAStatementStayOnItsLine) {
+    // Between a term's points, inside a rule's condition, between a VAR name and its type, and a
+    // line comment inside a statement spread over several lines: each stays on its statement's
+    // line, right after it, in order, before the statement's own trailing comment.
+    const std::string text = "FUNCTION_BLOCK f\nVAR_INPUT x (* metres *) : REAL; END_VAR\n"
+                             "VAR_OUTPUT y : REAL; END_VAR\n"
+                             "FUZZIFY x\n  TERM low := (0, 1) (* knee *) (5, 0); // low end\n"
+                             "  TERM high := (5, 0) // rises\n    (10, 1);\nEND_FUZZIFY\n"
+                             "DEFUZZIFY y TERM s := 1; METHOD : COGS; END_DEFUZZIFY\n"
+                             "RULEBLOCK r\n  RULE 1 : IF x IS low (* the only one *) THEN y IS s;\nEND_RULEBLOCK\n"
+                             "END_FUNCTION_BLOCK\n";
+    const std::string expected = "FUNCTION_BLOCK f\n\nVAR_INPUT\n    x : REAL; (* metres *)\nEND_VAR\n\n"
+                                 "VAR_OUTPUT\n    y : REAL;\nEND_VAR\n\n"
+                                 "FUZZIFY x\n    TERM low  := (0, 1) (5, 0);  (* knee *) // low end\n"
+                                 "    TERM high := (5, 0) (10, 1); // rises\nEND_FUZZIFY\n\n"
+                                 "DEFUZZIFY y\n    TERM s := 1;\n    METHOD : COGS;\nEND_DEFUZZIFY\n\n"
+                                 "RULEBLOCK r\n    RULE 1 : IF x IS low THEN y IS s; (* the only one *)\nEND_RULEBLOCK\n\n"
+                                 "END_FUNCTION_BLOCK\n";
+    expect_formatted(text, "inner.fcl", expected);
 }
