@@ -3,6 +3,9 @@
 #include "eval/kernels.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <utility>
+#include <variant>
 #include <stdexcept>
 
 namespace fuzzy {
@@ -181,6 +184,7 @@ private:
             // The root must be the last node so evaluate() finds it at node_end − 1.
             if (!at.empty() && at.back() != r.node_end - 1)
                 throw std::logic_error("fuzzy::compile: rule root is not last");
+            flatten(r);
             r.weight = rule.weight;
             r.weight_variable = rule.weight_variable == model::VariableId::none ? no_index : index(rule.weight_variable);
             r.consequent_begin = u32(d.consequents.size());
@@ -221,6 +225,7 @@ private:
             const auto& var = engine_.variable(out.variable);
             if (!var.accumulation && out.activated_capacity == 0) out.accumulation = model::SNorm::maximum;
             out.scratch = eval::kernel_scratch_size(var.terms, out.activated_capacity, out.resolution);
+            lower_piecewise_linear(out);
             d.max_scratch = std::max(d.max_scratch, out.scratch);
         }
         d.activated_slots = slot;
@@ -229,6 +234,87 @@ private:
         std::sort(crisp_feedback_.begin(), crisp_feedback_.end());
         crisp_feedback_.erase(std::unique(crisp_feedback_.begin(), crisp_feedback_.end()), crisp_feedback_.end());
         for (const auto o : crisp_feedback_) d.outputs[o].fuzzify_after = true;
+    }
+
+    /// Recognises antecedents that are one membership, or memberships joined by one MIN, MAX or
+    /// (as a left-to-right chain) PROD operator, so evaluate() skips the node interpreter.
+    void flatten(detail::Rule& r) {
+        auto& d = *data_;
+        using Op = detail::Node::Op;
+        const std::size_t leaves_mark = d.rule_leaves.size();
+        const auto give_up = [&] { d.rule_leaves.resize(leaves_mark); };
+        r.leaf_begin = u32(leaves_mark);
+        Op op = Op::membership;
+        std::uint8_t code = 0;
+        bool left_chain = true;
+        std::uint32_t chain = r.node_begin;
+        for (std::uint32_t i = r.node_begin; i < r.node_end; ++i) {
+            const auto& n = d.nodes[i];
+            if (n.op == Op::membership) {
+                d.rule_leaves.push_back(n.a);
+                continue;
+            }
+            if (n.op != Op::t_norm && n.op != Op::s_norm) return give_up();
+            if (op == Op::membership) {
+                op = n.op;
+                code = n.code;
+            } else if (n.op != op || n.code != code) {
+                return give_up();
+            }
+            // A left chain: leaf, leaf, op(0, 1), leaf, op(previous op, leaf), ...
+            left_chain = left_chain && n.a == chain && n.b == i - 1 && i - 1 != chain &&
+                         d.nodes[i - 1].op == Op::membership;
+            chain = i;
+        }
+        const std::size_t count = d.rule_leaves.size() - leaves_mark;
+        using Form = detail::Rule::Form;
+        Form form = Form::nodes;
+        if (op == Op::membership) form = count == 1 ? Form::leaf : Form::nodes;
+        else if (op == Op::t_norm && code == static_cast<std::uint8_t>(model::TNorm::minimum)) form = Form::minimum;
+        else if (op == Op::s_norm && code == static_cast<std::uint8_t>(model::SNorm::maximum)) form = Form::maximum;
+        else if (op == Op::t_norm && code == static_cast<std::uint8_t>(model::TNorm::product) && left_chain)
+            form = Form::product;
+        if (form == Form::nodes) return give_up();
+        r.form = form;
+        r.leaf_end = u32(d.rule_leaves.size());
+    }
+
+    /// Precomputes the vertex lists of an output the piecewise-linear defuzzifier handles.
+    void lower_piecewise_linear(detail::Output& out) {
+        auto& d = *data_;
+        if (out.resolution != 0 || !model::is_integral(out.defuzzifier) ||
+            !eval::pl::applies(out.defuzzifier, out.activation, out.accumulation))
+            return;
+        const std::size_t mark = d.pl_vertices.size();
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges; // per term: begin, count
+        for (std::uint32_t slot = out.term_begin; slot < out.term_end; ++slot) {
+            const auto& term = d.terms[slot];
+            const auto& m = term.shape;
+            const std::size_t begin = d.pl_vertices.size();
+            ranges.emplace_back(u32(begin), 0u);
+            // No area: the general path skips them too.
+            if (std::holds_alternative<model::Singleton>(m) || std::holds_alternative<model::Singletons>(m) ||
+                std::holds_alternative<model::Linear>(m))
+                continue;
+            const std::size_t cap = eval::pl::vertex_capacity(m);
+            std::optional<std::size_t> count;
+            if (!term.bound && cap > 0) {
+                d.pl_vertices.resize(begin + cap);
+                count = eval::pl::build(m, term.height, out.low, out.high, d.pl_vertices.data() + begin);
+            }
+            if (!count) {
+                d.pl_vertices.resize(mark);
+                return;
+            }
+            d.pl_vertices.resize(begin + *count);
+            ranges.back().second = u32(*count);
+        }
+        for (std::uint32_t slot = out.term_begin; slot < out.term_end; ++slot) {
+            d.terms[slot].pl_begin = ranges[slot - out.term_begin].first;
+            d.terms[slot].pl_count = ranges[slot - out.term_begin].second;
+        }
+        out.piecewise_linear = true;
+        d.max_pl_terms = std::max<std::size_t>(d.max_pl_terms, out.term_end - out.term_begin);
     }
 
     const model::Engine& engine_;

@@ -7,6 +7,8 @@
 #include <fuzzy/compile/compiled_engine.hpp>
 #include <fuzzy/model/engine.hpp>
 
+#include "eval/defuzzify_pl.hpp"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -42,6 +44,17 @@ struct Consequent {
 };
 
 struct Rule {
+    /// How evaluate() computes the antecedent: through the nodes, or (flat forms, found at
+    /// compile time) straight from the memberships in rule_leaves[leaf_begin, leaf_end).
+    enum class Form : std::uint8_t {
+        nodes,
+        leaf,    ///< one membership
+        minimum, ///< MIN of the leaves (any tree of MIN: the order does not matter)
+        maximum, ///< MAX of the leaves
+        product, ///< ((l₀·l₁)·l₂)…, the order the nodes multiply in
+    };
+    Form form = Form::nodes;
+    std::uint32_t leaf_begin = 0, leaf_end = 0;
     std::uint32_t node_begin = 0, node_end = 0; ///< root = node_end − 1
     std::uint32_t consequent_begin = 0, consequent_end = 0;
     double weight = 1.0;
@@ -63,6 +76,9 @@ struct Term {
     double height = 1.0;
     bool bound = false; ///< has parameters bound to variables: use the workspace's copy
     std::uint32_t bound_index = no_index;
+    /// Output terms of a piecewise_linear output: height·μ on the range as vertices in
+    /// CompiledData::pl_vertices (count 0: the term is 0 on the range or has no area).
+    std::uint32_t pl_begin = 0, pl_count = 0;
 };
 
 struct Output {
@@ -79,6 +95,9 @@ struct Output {
     bool tsukamoto = false;     ///< weighted defuzzifier over monotonic terms
     bool merge_singletons = false; ///< jFuzzyLogic COGS: equal x merged by ACCU
     bool fuzzify_after = false; ///< later blocks read its crisp value through its terms
+    /// Exact, MAX of MIN/PROD-activated piecewise-linear terms, centroid or bisector: defuzzified
+    /// by eval::pl from the terms' precomputed vertices.
+    bool piecewise_linear = false;
     std::uint32_t term_begin = 0, term_end = 0;          ///< into CompiledData::terms
     std::uint32_t activated_begin = 0, activated_capacity = 0; ///< slots in the workspace
     std::size_t scratch = 0;    ///< doubles the defuzzifier needs
@@ -99,6 +118,7 @@ struct CompiledData {
     std::vector<std::uint32_t> bound_term_slot;    ///< bound term → its index in terms
 
     std::vector<Node> nodes;
+    std::vector<std::uint32_t> rule_leaves; ///< membership slots of flat rules
     std::vector<model::Hedge> hedges;
     std::vector<Consequent> consequents;
     std::vector<Rule> rules;
@@ -107,6 +127,8 @@ struct CompiledData {
     std::vector<std::uint32_t> unwritten_outputs; ///< outputs no rule writes: always their DEFAULT
 
     bool fuzzylite_thresholds = false; ///< drop activations ≤ 1e-6 like fuzzylite's Op::isGt
+    std::vector<eval::pl::Vertex> pl_vertices; ///< of the terms of piecewise_linear outputs
+    std::size_t max_pl_terms = 0;              ///< terms of the largest piecewise_linear output
     std::size_t max_scratch = 0;
     std::size_t activated_slots = 0;
 };

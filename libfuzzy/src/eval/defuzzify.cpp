@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "eval/defuzzify.hpp"
+#include "eval/defuzzify_pl.hpp"
 
 #include "eval/membership.hpp"
 #include "eval/norms.hpp"
@@ -904,6 +905,7 @@ double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     const double low = agg.low, high = agg.high;
     if (!std::isfinite(low) || !std::isfinite(high) || !(high > low)) return nan;
     if (scratch.size() < scratch_size(terms)) return nan;
+    if (const auto fast = pl::try_defuzzify(defuzzifier, terms, agg, report)) return *fast;
 
     const std::size_t n = terms.size();
     double* p = scratch.data();

@@ -35,6 +35,9 @@ struct Aggregation {
     std::uint32_t resolution = 0;
     /// The engine's variable values, read by Function shapes (fuzzylite Function terms).
     std::span<const double> variable_values = {};
+    /// false: always the general breakpoint sweep, never a specialised exact path (tests compare
+    /// the two).
+    bool fast_paths = true;
 };
 
 /// Optional diagnostics of an exact defuzzification.

@@ -4,6 +4,7 @@
 
 #include "compile/compiled_data.hpp"
 #include "eval/kernels.hpp"
+#include "eval/shapes.hpp"
 #include "eval/workspace_data.hpp"
 
 #include <algorithm>
@@ -39,8 +40,9 @@ void bind_parameters(const detail::CompiledData& d, detail::WorkspaceData& w) no
 
 void fuzzify(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t variable) noexcept {
     const double x = w.values[variable];
+    // shapes::evaluate is eval::membership inline: one switch per term, no call.
     for (std::uint32_t slot = d.term_base[variable]; slot < d.term_base[variable + 1]; ++slot)
-        w.memberships[slot] = d.terms[slot].height * eval::membership(shape_of(d, w, slot), x, w.values, {});
+        w.memberships[slot] = d.terms[slot].height * eval::shapes::evaluate(shape_of(d, w, slot), x, w.values, {});
 }
 
 double output_degree(const detail::CompiledData& d, const detail::WorkspaceData& w, std::uint32_t output,
@@ -55,6 +57,28 @@ double output_degree(const detail::CompiledData& d, const detail::WorkspaceData&
 }
 
 double run_rule(const detail::CompiledData& d, detail::WorkspaceData& w, const detail::Rule& rule) noexcept {
+    using Form = detail::Rule::Form;
+    if (rule.form != Form::nodes) {
+        // Flat forms: the same values the nodes give (NaN anywhere makes the degree NaN).
+        const std::uint32_t* leaf = d.rule_leaves.data() + rule.leaf_begin;
+        const std::uint32_t* const end = d.rule_leaves.data() + rule.leaf_end;
+        const double* m = w.memberships.data();
+        double v = m[*leaf++];
+        bool bad = std::isnan(v);
+        switch (rule.form) {
+        case Form::minimum:
+            for (; leaf != end; ++leaf) { const double x = m[*leaf]; bad |= std::isnan(x); v = x < v ? x : v; }
+            break;
+        case Form::maximum:
+            for (; leaf != end; ++leaf) { const double x = m[*leaf]; bad |= std::isnan(x); v = x > v ? x : v; }
+            break;
+        case Form::product:
+            for (; leaf != end; ++leaf) v *= m[*leaf];
+            break;
+        default: break;
+        }
+        return bad ? nan_value : v;
+    }
     using Op = detail::Node::Op;
     for (std::uint32_t i = rule.node_begin; i < rule.node_end; ++i) {
         const auto& n = d.nodes[i];
@@ -98,6 +122,23 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
                 const auto slot = out.activated_begin + i;
                 double& b = best[w.activated_term[slot]];
                 b = std::max(b, w.activated_degree[slot]);
+            }
+            if (out.piecewise_linear) {
+                auto* inputs = w.pl_inputs.data();
+                std::size_t m = 0;
+                bool any = false;
+                for (std::uint32_t t = 0; t < out.term_end - out.term_begin; ++t) {
+                    if (!(best[t] > 0.0)) continue;
+                    const auto& term = d.terms[out.term_begin + t];
+                    any = true;
+                    if (term.pl_count == 0) continue;
+                    inputs[m++] = {d.pl_vertices.data() + term.pl_begin, term.pl_count, 0, best[t]};
+                }
+                if (!any || m == 0) return nan_value;
+                bool overflow = false;
+                const double value = eval::pl::defuzzify(out.defuzzifier, std::span<eval::pl::Input>(inputs, m),
+                                                         out.activation, nullptr, &overflow);
+                if (!overflow) return value;
             }
             for (std::uint32_t t = 0; t < out.term_end - out.term_begin; ++t) {
                 if (best[t] < 0.0) continue;

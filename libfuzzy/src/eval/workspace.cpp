@@ -25,6 +25,7 @@ Workspace::Workspace(const CompiledEngine& engine) : data_(std::make_unique<deta
     w.weighted.resize(d.activated_slots);
     w.previous.assign(d.outputs.size(), nan);
     w.scratch.assign(d.max_scratch, 0.0);
+    w.pl_inputs.resize(d.max_pl_terms);
     for (const auto slot : d.bound_term_slot) w.bound_shapes.push_back(d.terms[slot].shape);
 }
 

@@ -4,6 +4,7 @@
 #include <fuzzy/eval/workspace.hpp>
 
 #include "eval/defuzzify.hpp"
+#include "eval/defuzzify_pl.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -24,6 +25,7 @@ struct WorkspaceData {
     std::vector<eval::Weighted> weighted;
     std::vector<double> previous;         ///< by output
     std::vector<double> scratch;
+    std::vector<eval::pl::Input> pl_inputs; ///< the active terms of a piecewise_linear output
     std::vector<model::Membership> bound_shapes; ///< copies of terms bound to variables
 };
 

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The exact defuzzifier specialised for the common Mamdani case: MAX accumulation, MIN or PROD
+// activation, every activated term piecewise linear, centroid or bisector. Each term is a list
+// of vertices over the output range (built once, at compile time for a compiled engine); the
+// evaluation sweeps the vertices of the active terms in increasing x, splits each elementary
+// interval at the clip crossings (MIN) and follows the upper envelope of the lines there, and
+// adds up the closed-form moments ∫μ and ∫xμ of the linear pieces. No sorting, no root finding,
+// no quadrature. The general breakpoint sweep in defuzzify.cpp computes the same numbers for
+// everything else (and for these cases too when asked: Aggregation::fast_paths = false).
+
+#include "eval/defuzzify.hpp"
+
+#include <fuzzy/model/membership.hpp>
+#include <fuzzy/model/operators.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+
+namespace fuzzy::eval::pl {
+
+/// A vertex of height·μ. Between consecutive vertices μ is linear; two vertices with the same x
+/// are a jump. A vertex list is 0 outside [first x, last x] and lies inside the output range.
+struct Vertex {
+    double x;
+    double y;
+};
+
+/// Vertices build() may write for this shape: its own plus the two range ends (0 when it is not
+/// piecewise linear).
+[[nodiscard]] std::size_t vertex_capacity(const model::Membership& m) noexcept;
+
+/// Writes height·μ on [low, high] as vertices into `out` (vertex_capacity(m) entries), trimmed
+/// to where it is not 0. Returns the count (0: the term is 0 on the range),
+/// or nullopt when the shape is not piecewise linear, its parameters are not finite or not in
+/// order, or the height is negative or not finite: such terms need the general path.
+[[nodiscard]] std::optional<std::size_t> build(const model::Membership& m, double height, double low, double high,
+                                               Vertex* out) noexcept;
+
+/// One active term for defuzzify(): its vertices and the degree it was activated with (> 0).
+/// `cursor` is working state of the sweep.
+struct Input {
+    const Vertex* vertices;
+    std::uint32_t count;
+    std::uint32_t cursor;
+    double degree;
+};
+
+/// Whether defuzzify() below handles this aggregation.
+[[nodiscard]] bool applies(model::Defuzzifier defuzzifier, model::TNorm activation, model::SNorm accumulation) noexcept;
+
+/// Centroid or bisector of μ(x) = MAX_i ACT(degreeᵢ, vᵢ(x)), ACT = MIN or PROD, from the terms'
+/// vertices, exactly (to rounding). NaN when the area is 0. `terms` is modified (cursors).
+/// Allocation-free; at most max_lines terms may be non-zero at any one x (more: NaN, and
+/// `overflow` set when given).
+[[nodiscard]] double defuzzify(model::Defuzzifier defuzzifier, std::span<Input> terms, model::TNorm activation,
+                               DefuzzifyReport* report = nullptr, bool* overflow = nullptr) noexcept;
+
+inline constexpr std::size_t max_lines = 64;
+
+/// The entry from eval::defuzzify(): the value when the fast path applies to these arguments
+/// (exact mode, fast_paths on, applies(), every active term buildable and few enough), else
+/// nullopt and the caller runs the general path. Builds the vertex lists on the stack.
+[[nodiscard]] std::optional<double> try_defuzzify(model::Defuzzifier defuzzifier, std::span<const Activated> terms,
+                                                  const Aggregation& aggregation, DefuzzifyReport* report) noexcept;
+
+} // namespace fuzzy::eval::pl

@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: MIT
+// The piecewise-linear exact defuzzifier against the general breakpoint sweep (forced with
+// Aggregation::fast_paths = false) on random configurations, and its vertex lists against the
+// membership formulas.
+#include "eval/defuzzify.hpp"
+#include "eval/defuzzify_pl.hpp"
+
+#include "eval/membership.hpp"
+#include "eval/norms.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace fuzzy::eval {
+namespace {
+
+using model::Defuzzifier;
+using model::SNorm;
+using model::TNorm;
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+double run(Defuzzifier d, const std::vector<Activated>& terms, Aggregation agg, bool fast) {
+    agg.fast_paths = fast;
+    std::vector<double> scratch(scratch_size(terms));
+    return defuzzify(d, terms, agg, scratch);
+}
+
+/// The aggregate as the general path defines it, for checking bisectors that land in a gap.
+double aggregate(const std::vector<Activated>& terms, const Aggregation& agg, double x) {
+    double g = 0.0;
+    for (const Activated& t : terms)
+        if (t.degree > 0.0) g = s_norm(agg.accumulation, g, t_norm(agg.activation, t.degree, t.height * membership(*t.shape, x)));
+    return g;
+}
+
+/// Random coordinates, often on a coarse grid so that vertices coincide (across terms, with
+/// each other and with the range ends).
+class Shapes {
+public:
+    Shapes(std::uint64_t seed, double low, double high) : random_(seed), low_(low), high_(high) {}
+
+    double coordinate() {
+        const double span = high_ - low_;
+        if (coin(0.4)) return low_ + span * std::round(uniform(-0.1, 1.1) * 8.0) / 8.0;
+        return uniform(low_ - 0.1 * span, high_ + 0.1 * span);
+    }
+
+    std::vector<double> sorted(std::size_t n) {
+        std::vector<double> v(n);
+        for (auto& x : v) x = coordinate();
+        std::sort(v.begin(), v.end());
+        return v;
+    }
+
+    model::Membership shape() {
+        switch (std::uniform_int_distribution<int>(0, 9)(random_)) {
+        case 0: case 1: case 2: {
+            auto v = sorted(3);
+            if (coin(0.1)) v[1] = v[0];             // vertical left edge
+            if (coin(0.1)) v[2] = v[1];             // vertical right edge
+            if (coin(0.05)) v[0] = v[1] = v[2];     // zero width
+            return model::Triangle{v[0], v[1], v[2]};
+        }
+        case 3: case 4: {
+            auto v = sorted(4);
+            if (coin(0.1)) v[1] = v[2];
+            return model::Trapezoid{v[0], v[1], v[2], v[3]};
+        }
+        case 5: {
+            auto v = sorted(2);
+            return model::Rectangle{v[0], v[1]};
+        }
+        case 6: {
+            auto v = sorted(2);
+            return coin(0.5) ? model::Ramp{v[0], v[1]} : model::Ramp{v[1], v[0]};
+        }
+        case 7: case 8: {
+            const std::size_t n = std::uniform_int_distribution<std::size_t>(1, 6)(random_);
+            model::Points p;
+            p.x = sorted(n);
+            for (std::size_t i = 0; i < n; ++i) p.y.push_back(coin(0.3) ? 0.0 : (coin(0.3) ? 1.0 : uniform(0.0, 1.0)));
+            if (n > 2 && coin(0.2)) p.x[1] = p.x[2]; // a jump
+            return p;
+        }
+        default: {
+            if (coin(0.5)) return model::Binary{coordinate(), coin(0.5) ? inf : -inf};
+            return model::Triangle{-inf, coordinate(), inf};
+        }
+        }
+    }
+
+    double degree() {
+        if (coin(0.15)) return 0.0;
+        if (coin(0.15)) return 1.0;
+        return uniform(0.0, 1.0);
+    }
+
+    double height() { return coin(0.8) ? 1.0 : uniform(0.0, 1.5); }
+    bool coin(double p) { return std::bernoulli_distribution(p)(random_); }
+    double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(random_); }
+    std::mt19937_64& random() { return random_; }
+
+private:
+    std::mt19937_64 random_;
+    double low_, high_;
+};
+
+TEST(PiecewiseLinearDefuzzifier, VerticesReproduceTheMembership) {
+    const double low = -3.0, high = 5.0;
+    Shapes gen(7, low, high);
+    for (int trial = 0; trial < 2000; ++trial) {
+        const model::Membership m = gen.shape();
+        const double h = gen.height();
+        std::vector<pl::Vertex> v(pl::vertex_capacity(m));
+        ASSERT_FALSE(v.empty());
+        const auto count = pl::build(m, h, low, high, v.data());
+        ASSERT_TRUE(count.has_value()) << trial;
+        v.resize(*count);
+        for (std::size_t i = 0; i + 1 < v.size(); ++i) ASSERT_LE(v[i].x, v[i + 1].x);
+        for (int s = 0; s < 50; ++s) {
+            const double x = gen.uniform(low, high);
+            // Away from the vertices, where the one-sided limits are the value.
+            bool near = false;
+            for (const auto& p : v) near = near || std::abs(p.x - x) < 1e-9;
+            if (near) continue;
+            double y = 0.0;
+            for (std::size_t i = 0; i + 1 < v.size(); ++i)
+                if (v[i].x < x && x < v[i + 1].x)
+                    y = v[i].y + (v[i + 1].y - v[i].y) * (x - v[i].x) / (v[i + 1].x - v[i].x);
+            EXPECT_NEAR(y, h * membership(m, x), 1e-12) << trial << " x=" << x;
+        }
+    }
+}
+
+TEST(PiecewiseLinearDefuzzifier, RejectsWhatItCannotRepresent) {
+    std::vector<pl::Vertex> v(16);
+    EXPECT_FALSE(pl::build(model::Gaussian{0.0, 1.0}, 1.0, 0.0, 1.0, v.data()));
+    EXPECT_FALSE(pl::build(model::Triangle{0.0, nan, 1.0}, 1.0, 0.0, 1.0, v.data()));
+    EXPECT_FALSE(pl::build(model::Triangle{0.5, 0.2, 1.0}, 1.0, 0.0, 1.0, v.data())); // out of order
+    EXPECT_FALSE(pl::build(model::Triangle{0.0, 0.5, 1.0}, -1.0, 0.0, 1.0, v.data())); // negative height
+    EXPECT_FALSE(pl::build(model::Points{{0.0, 1.0}, {0.0, -0.5}}, 1.0, 0.0, 1.0, v.data()));
+    EXPECT_FALSE(pl::build(model::Points{{1.0, 0.0}, {0.0, 1.0}}, 1.0, 0.0, 1.0, v.data()));
+    EXPECT_EQ(pl::build(model::Triangle{2.0, 3.0, 4.0}, 1.0, 0.0, 1.0, v.data()), std::optional<std::size_t>(0));
+    EXPECT_EQ(pl::build(model::Ramp{0.5, 0.5}, 1.0, 0.0, 1.0, v.data()), std::optional<std::size_t>(0));
+}
+
+struct Tally {
+    int compared = 0, fast = 0, both_nan = 0;
+};
+
+void compare_random(Defuzzifier defuzzifier, TNorm activation, std::uint64_t seed, Tally& tally) {
+    const double low = -2.0, high = 6.0;
+    Shapes gen(seed, low, high);
+    std::vector<model::Membership> shapes;
+    for (int trial = 0; trial < 3000; ++trial) {
+        const std::size_t n = std::uniform_int_distribution<std::size_t>(1, 7)(gen.random());
+        shapes.clear();
+        for (std::size_t i = 0; i < n; ++i) shapes.push_back(gen.shape());
+        std::vector<Activated> terms;
+        for (std::size_t i = 0; i < n; ++i) {
+            terms.push_back({&shapes[i], gen.height(), gen.degree()});
+            if (gen.coin(0.1)) terms.push_back({&shapes[i], terms.back().height, gen.degree()}); // same term twice
+        }
+        if (gen.coin(0.05))
+            for (auto& t : terms) t.degree = 0.0;
+        Aggregation agg;
+        agg.activation = activation;
+        agg.accumulation = SNorm::maximum;
+        agg.low = low;
+        agg.high = high;
+        const auto fast_value = pl::try_defuzzify(defuzzifier, terms, agg, nullptr);
+        ASSERT_TRUE(fast_value.has_value()) << "trial " << trial;
+        ++tally.fast;
+        const double fast = run(defuzzifier, terms, agg, true);
+        const double general = run(defuzzifier, terms, agg, false);
+        ASSERT_EQ(std::isnan(fast), std::isnan(*fast_value));
+        if (!std::isnan(fast)) {
+            ASSERT_EQ(fast, *fast_value);
+        }
+        ++tally.compared;
+        if (std::isnan(general) || std::isnan(fast)) {
+            EXPECT_EQ(std::isnan(general), std::isnan(fast)) << "trial " << trial << " fast " << fast << " general " << general;
+            tally.both_nan += std::isnan(general) && std::isnan(fast);
+            continue;
+        }
+        const double tol = 1e-12 * std::max(std::abs(low), std::abs(high));
+        if (std::abs(fast - general) <= tol) continue;
+        if (defuzzifier == Defuzzifier::bisector) {
+            // Any x in a gap where μ = 0 splits the area in half: both answers are right if μ
+            // vanishes between them.
+            bool gap = true;
+            const double a = std::min(fast, general), b = std::max(fast, general);
+            for (int s = 1; s < 64 && gap; ++s) gap = aggregate(terms, agg, a + (b - a) * s / 64.0) == 0.0;
+            if (gap) continue;
+        }
+        ADD_FAILURE() << "trial " << trial << ": fast " << fast << " general " << general << " diff " << fast - general;
+    }
+}
+
+TEST(PiecewiseLinearDefuzzifier, CentroidMinMatchesTheGeneralPath) {
+    Tally t;
+    compare_random(Defuzzifier::centroid, TNorm::minimum, 1, t);
+    EXPECT_GT(t.compared - t.both_nan, 2000);
+}
+
+TEST(PiecewiseLinearDefuzzifier, CentroidProductMatchesTheGeneralPath) {
+    Tally t;
+    compare_random(Defuzzifier::centroid, TNorm::product, 2, t);
+    EXPECT_GT(t.compared - t.both_nan, 2000);
+}
+
+TEST(PiecewiseLinearDefuzzifier, BisectorMinMatchesTheGeneralPath) {
+    Tally t;
+    compare_random(Defuzzifier::bisector, TNorm::minimum, 3, t);
+    EXPECT_GT(t.compared - t.both_nan, 2000);
+}
+
+TEST(PiecewiseLinearDefuzzifier, BisectorProductMatchesTheGeneralPath) {
+    Tally t;
+    compare_random(Defuzzifier::bisector, TNorm::product, 4, t);
+    EXPECT_GT(t.compared - t.both_nan, 2000);
+}
+
+TEST(PiecewiseLinearDefuzzifier, DegenerateCases) {
+    Aggregation agg;
+    agg.low = 0.0;
+    agg.high = 10.0;
+    const model::Membership spike = model::Triangle{5.0, 5.0, 5.0};
+    const model::Membership left = model::Triangle{0.0, 0.0, 4.0};    // apex on the range's end
+    const model::Membership right = model::Trapezoid{6.0, 10.0, 10.0, 12.0};
+    const model::Membership twin = model::Triangle{0.0, 0.0, 4.0};
+    // Zero width only: no area, NaN as before.
+    EXPECT_TRUE(std::isnan(run(Defuzzifier::centroid, {{&spike, 1.0, 1.0}}, agg, true)));
+    // Every degree 0: NaN.
+    EXPECT_TRUE(std::isnan(run(Defuzzifier::centroid, {{&left, 1.0, 0.0}, {&right, 1.0, 0.0}}, agg, true)));
+    EXPECT_TRUE(std::isnan(run(Defuzzifier::centroid, {}, agg, true)));
+    // Terms touching the range ends, equal vertices, the same term twice.
+    for (const TNorm act : {TNorm::minimum, TNorm::product}) {
+        agg.activation = act;
+        const std::vector<Activated> terms{{&left, 1.0, 0.7}, {&right, 1.0, 0.4}, {&twin, 1.0, 0.3}, {&spike, 1.0, 1.0}};
+        for (const Defuzzifier d : {Defuzzifier::centroid, Defuzzifier::bisector}) {
+            const double fast = run(d, terms, agg, true), general = run(d, terms, agg, false);
+            EXPECT_NEAR(fast, general, 1e-12 * 10.0);
+        }
+    }
+    // A closed form: one triangle 0-0-4 clipped at 1 (no clip) has its centroid at 4/3.
+    agg.activation = TNorm::minimum;
+    EXPECT_NEAR(run(Defuzzifier::centroid, {{&left, 1.0, 1.0}}, agg, true), 4.0 / 3.0, 1e-15);
+    // Not handled: the fast path declines and the general path answers.
+    agg.accumulation = SNorm::algebraic_sum;
+    EXPECT_FALSE(pl::try_defuzzify(Defuzzifier::centroid, std::vector<Activated>{{&left, 1.0, 1.0}}, agg, nullptr));
+    agg.accumulation = SNorm::maximum;
+    agg.resolution = 100;
+    EXPECT_FALSE(pl::try_defuzzify(Defuzzifier::centroid, std::vector<Activated>{{&left, 1.0, 1.0}}, agg, nullptr));
+    agg.resolution = 0;
+    EXPECT_FALSE(pl::try_defuzzify(Defuzzifier::mean_of_maximum, std::vector<Activated>{{&left, 1.0, 1.0}}, agg, nullptr));
+}
+
+} // namespace
+} // namespace fuzzy::eval
