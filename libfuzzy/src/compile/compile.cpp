@@ -208,9 +208,24 @@ private:
                 output.accumulation = var.accumulation.value_or(block.accumulation);
             }
             r.consequent_end = u32(d.consequents.size());
+            if (r.consequent_end == r.consequent_begin + 1 && r.weight == 1.0 && r.weight_variable == no_index) {
+                const auto& cc = d.consequents[r.consequent_begin];
+                r.simple = cc.hedge_begin == cc.hedge_end && cc.weight == 1.0 && cc.weight_variable == no_index;
+            }
             d.rules.push_back(r);
         }
         out.rule_end = u32(d.rules.size());
+        out.flat = std::all_of(d.rules.begin() + out.rule_begin, d.rules.end(), [](const detail::Rule& r) {
+            return r.simple && r.form != detail::Rule::Form::nodes;
+        });
+        out.flat_begin = u32(d.flat_rules.size());
+        if (out.flat) {
+            for (std::uint32_t i = out.rule_begin; i < out.rule_end; ++i) {
+                const auto& r = d.rules[i];
+                const auto& c = d.consequents[r.consequent_begin];
+                d.flat_rules.push_back({r.leaf_begin, r.leaf_end, c.output, c.term, 0, r.form});
+            }
+        }
         for (std::uint32_t o = 0; o < d.outputs.size(); ++o)
             if (last_writer_[o] == b) out.finished_outputs.push_back(o);
         d.blocks.push_back(std::move(out));
@@ -229,6 +244,7 @@ private:
             d.max_scratch = std::max(d.max_scratch, out.scratch);
         }
         d.activated_slots = slot;
+        for (auto& f : d.flat_rules) f.activated_begin = d.outputs[f.output].activated_begin;
         for (std::uint32_t o = 0; o < d.outputs.size(); ++o)
             if (last_writer_[o] == no_index) d.unwritten_outputs.push_back(o);
         std::sort(crisp_feedback_.begin(), crisp_feedback_.end());

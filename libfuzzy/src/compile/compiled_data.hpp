@@ -54,6 +54,9 @@ struct Rule {
         product, ///< ((l₀·l₁)·l₂)…, the order the nodes multiply in
     };
     Form form = Form::nodes;
+    /// One consequent, no hedges, every weight 1 (no weight variables): the consequent's degree
+    /// is the rule's.
+    bool simple = false;
     std::uint32_t leaf_begin = 0, leaf_end = 0;
     std::uint32_t node_begin = 0, node_end = 0; ///< root = node_end − 1
     std::uint32_t consequent_begin = 0, consequent_end = 0;
@@ -61,8 +64,19 @@ struct Rule {
     std::uint32_t weight_variable = no_index;
 };
 
+/// A simple rule with a flat antecedent, as the block's tight loop reads it.
+struct FlatRule {
+    std::uint32_t leaf_begin = 0, leaf_end = 0; ///< into CompiledData::rule_leaves
+    std::uint32_t output = 0, term = 0;
+    std::uint32_t activated_begin = 0;          ///< the output's first activated slot
+    Rule::Form form = Rule::Form::leaf;
+};
+
 struct Block {
     std::uint32_t rule_begin = 0, rule_end = 0;
+    /// Every rule is simple and flat: evaluate() runs flat_rules[flat_begin, flat_begin + size).
+    bool flat = false;
+    std::uint32_t flat_begin = 0;
     model::TNorm activation = model::TNorm::minimum;
     bool enabled = true;
     /// Outputs whose last writer is this block: defuzzified right after it, so later blocks
@@ -119,6 +133,7 @@ struct CompiledData {
 
     std::vector<Node> nodes;
     std::vector<std::uint32_t> rule_leaves; ///< membership slots of flat rules
+    std::vector<FlatRule> flat_rules;       ///< the rules of flat blocks, in order
     std::vector<model::Hedge> hedges;
     std::vector<Consequent> consequents;
     std::vector<Rule> rules;

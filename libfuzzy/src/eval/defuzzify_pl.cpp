@@ -89,7 +89,7 @@ struct Moments {
 /// steeper one that crosses it first, so each switch raises the slope and there are fewer
 /// switches than lines.
 template <class Piece>
-bool envelope(double x0, double x1, const Line* lines, std::size_t m, Piece& piece) noexcept {
+inline bool envelope(double x0, double x1, const Line* lines, std::size_t m, Piece& piece) noexcept {
     std::size_t c = 0;
     for (std::size_t j = 1; j < m; ++j) {
         const Line& l = lines[j];
@@ -169,7 +169,23 @@ bool sweep(std::span<Input> terms, TNorm act, Piece& piece, bool& overflow) noex
             deg[m] = t.degree;
             ++m;
         }
-        if (m > 0) {
+        if (m == 1) {
+            // One live term, the usual case between neighbouring terms' overlaps.
+            const double d = deg[0], u = raw[0].u, v = raw[0].v;
+            if (act == TNorm::product) {
+                if (!piece(a, d * u, b, d * v)) return false;
+            } else if ((u < d && v > d) || (u > d && v < d)) {
+                const double t = (d - u) / (v - u);
+                const double x = a + t * (b - a);
+                if (x > a && x < b) {
+                    if (!piece(a, std::min(d, u), x, d) || !piece(x, d, b, std::min(d, v))) return false;
+                } else if (!piece(a, std::min(d, u), b, std::min(d, v))) {
+                    return false;
+                }
+            } else if (!piece(a, std::min(d, u), b, std::min(d, v))) {
+                return false;
+            }
+        } else if (m > 1) {
             if (act == TNorm::product) {
                 for (std::size_t j = 0; j < m; ++j) lines[j] = {deg[j] * raw[j].u, deg[j] * raw[j].v};
                 if (!envelope(a, b, lines.data(), m, piece)) return false;

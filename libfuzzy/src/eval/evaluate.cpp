@@ -41,8 +41,13 @@ void bind_parameters(const detail::CompiledData& d, detail::WorkspaceData& w) no
 void fuzzify(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t variable) noexcept {
     const double x = w.values[variable];
     // shapes::evaluate is eval::membership inline: one switch per term, no call.
-    for (std::uint32_t slot = d.term_base[variable]; slot < d.term_base[variable + 1]; ++slot)
-        w.memberships[slot] = d.terms[slot].height * eval::shapes::evaluate(shape_of(d, w, slot), x, w.values, {});
+    bool bad = false;
+    for (std::uint32_t slot = d.term_base[variable]; slot < d.term_base[variable + 1]; ++slot) {
+        const double mu = d.terms[slot].height * eval::shapes::evaluate(shape_of(d, w, slot), x, w.values, {});
+        bad |= std::isnan(mu);
+        w.memberships[slot] = mu;
+    }
+    w.nan_membership |= bad;
 }
 
 double output_degree(const detail::CompiledData& d, const detail::WorkspaceData& w, std::uint32_t output,
@@ -64,20 +69,24 @@ double run_rule(const detail::CompiledData& d, detail::WorkspaceData& w, const d
         const std::uint32_t* const end = d.rule_leaves.data() + rule.leaf_end;
         const double* m = w.memberships.data();
         double v = m[*leaf++];
-        bool bad = std::isnan(v);
         switch (rule.form) {
         case Form::minimum:
-            for (; leaf != end; ++leaf) { const double x = m[*leaf]; bad |= std::isnan(x); v = x < v ? x : v; }
+            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x < v ? x : v; }
             break;
         case Form::maximum:
-            for (; leaf != end; ++leaf) { const double x = m[*leaf]; bad |= std::isnan(x); v = x > v ? x : v; }
+            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x > v ? x : v; }
             break;
         case Form::product:
             for (; leaf != end; ++leaf) v *= m[*leaf];
             break;
         default: break;
         }
-        return bad ? nan_value : v;
+        if (w.nan_membership) {
+            // Rare: a NaN input. MIN and MAX above may have dropped it; the nodes would not.
+            for (leaf = d.rule_leaves.data() + rule.leaf_begin; leaf != end; ++leaf)
+                if (std::isnan(m[*leaf])) return nan_value;
+        }
+        return v;
     }
     using Op = detail::Node::Op;
     for (std::uint32_t i = rule.node_begin; i < rule.node_end; ++i) {
@@ -103,6 +112,50 @@ double run_rule(const detail::CompiledData& d, detail::WorkspaceData& w, const d
         w.nodes[i] = v;
     }
     return w.nodes[rule.node_end - 1];
+}
+
+/// A block of simple flat rules (table-style rule bases): the same values as run_rule and the
+/// consequent loop, in one tight loop over flat arrays.
+void run_flat_block(const detail::CompiledData& d, detail::WorkspaceData& w, const detail::Block& block,
+                    double threshold) noexcept {
+    using Form = detail::Rule::Form;
+    const double* const m = w.memberships.data();
+    const std::uint32_t* const leaves = d.rule_leaves.data();
+    const detail::FlatRule* const rules = d.flat_rules.data() + block.flat_begin;
+    const std::uint32_t n = block.rule_end - block.rule_begin;
+    double* const degrees = w.rule_degrees.data() + block.rule_begin;
+    std::uint32_t* const count = w.activated_count.data();
+    std::uint32_t* const active_term = w.activated_term.data();
+    double* const active_degree = w.activated_degree.data();
+    const bool nan_check = w.nan_membership;
+    for (std::uint32_t k = 0; k < n; ++k) {
+        const detail::FlatRule& f = rules[k];
+        const std::uint32_t* leaf = leaves + f.leaf_begin;
+        const std::uint32_t* const end = leaves + f.leaf_end;
+        double v = m[*leaf++];
+        if (f.form == Form::minimum && leaf + 1 == end) {
+            // The common two-input table rule.
+            const double x = m[*leaf];
+            v = x < v ? x : v;
+        } else if (f.form == Form::minimum) {
+            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x < v ? x : v; }
+        } else if (f.form == Form::maximum) {
+            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x > v ? x : v; }
+        } else if (f.form == Form::product) {
+            for (; leaf != end; ++leaf) v *= m[*leaf];
+        }
+        if (nan_check) {
+            for (leaf = leaves + f.leaf_begin; leaf != end; ++leaf)
+                if (std::isnan(m[*leaf])) v = 0.0;
+        }
+        if (std::isnan(v)) v = 0.0;
+        degrees[k] = v;
+        // Written always, counted when it fires: no branch on the degree.
+        const std::uint32_t slot = f.activated_begin + count[f.output];
+        active_term[slot] = f.term;
+        active_degree[slot] = v;
+        count[f.output] += v > threshold ? 1u : 0u;
+    }
 }
 
 double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o) noexcept {
@@ -209,17 +262,33 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
     }
     for (const auto& out : d.outputs) w.values[model::index(out.variable)] = nan_value;
     if (!d.bound_term_slot.empty()) bind_parameters(d, w);
+    w.nan_membership = false;
     for (const auto v : d.fuzzified_variables) fuzzify(d, w, v);
     std::fill(w.activated_count.begin(), w.activated_count.end(), 0u);
 
     const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
     std::size_t rule_index = 0;
     for (const auto& block : d.blocks) {
+        if (block.flat && block.enabled) {
+            run_flat_block(d, w, block, threshold);
+            rule_index += block.rule_end - block.rule_begin;
+            for (const auto o : block.finished_outputs) finish_output(d, w, o);
+            continue;
+        }
         for (std::uint32_t r = block.rule_begin; r < block.rule_end; ++r, ++rule_index) {
             const auto& rule = d.rules[r];
             double degree = block.enabled ? run_rule(d, w, rule) : 0.0;
             if (std::isnan(degree)) degree = 0.0;
             w.rule_degrees[rule_index] = degree;
+            if (rule.simple) {
+                // Written always, counted when it fires: no branch on the degree.
+                const auto& cons = d.consequents[rule.consequent_begin];
+                const auto slot = d.outputs[cons.output].activated_begin + w.activated_count[cons.output];
+                w.activated_term[slot] = cons.term;
+                w.activated_degree[slot] = degree;
+                w.activated_count[cons.output] += degree > threshold ? 1u : 0u;
+                continue;
+            }
             double fired = degree * rule.weight;
             if (rule.weight_variable != no_index) fired *= std::clamp(w.values[rule.weight_variable], 0.0, 1.0);
             if (!(fired > threshold)) continue;

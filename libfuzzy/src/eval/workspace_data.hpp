@@ -15,6 +15,7 @@ struct WorkspaceData {
     const CompiledData* owner = nullptr;
     std::vector<double> values;           ///< by variable id
     std::vector<double> memberships;      ///< by term slot
+    bool nan_membership = false;          ///< some membership of this evaluation is NaN
     std::vector<double> nodes;            ///< by node index
     std::vector<double> rule_degrees;     ///< by rule index
     std::vector<double> activated_degree; ///< by activated slot
