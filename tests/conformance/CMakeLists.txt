@@ -1,3 +1,4 @@
 fuzzy_add_test(fuzzylite_corpus_test SOURCES fuzzylite_corpus_test.cpp)
 fuzzy_add_test(jfuzzylogic_corpus_test SOURCES jfuzzylogic_corpus_test.cpp)
 fuzzy_add_test(engine_test SOURCES engine_test.cpp)
+fuzzy_add_test(fast_paths_test SOURCES fast_paths_test.cpp)

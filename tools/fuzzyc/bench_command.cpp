@@ -72,7 +72,11 @@ Timing measure(std::size_t rows, double seconds, F&& once) {
     double elapsed = 0;
     std::size_t batch = std::max<std::size_t>(rows, 64);
     while (elapsed < seconds) {
-        for (std::size_t i = 0; i < batch; ++i) once(i % rows);
+        // A wrapping index, not i % rows: a 64-bit division per call would be measured too.
+        for (std::size_t i = 0, r = 0; i < batch; ++i) {
+            once(r);
+            if (++r == rows) r = 0;
+        }
         count += batch;
         elapsed = std::chrono::duration<double>(clock::now() - start).count();
     }

@@ -66,7 +66,23 @@ private:
             const auto& var = engine_.variables[v];
             d.term_base[v] = u32(d.terms.size());
             for (const auto& t : var.terms) {
-                detail::Term term{t.shape, t.height, !t.bindings.empty(), no_index};
+                detail::Term term;
+                term.shape = t.shape;
+                term.height = t.height;
+                term.bound = !t.bindings.empty();
+                if (!term.bound) {
+                    using Kind = detail::Term::Kind;
+                    if (const auto* tri = std::get_if<model::Triangle>(&t.shape)) {
+                        term.kind = Kind::triangle;
+                        term.p[0] = tri->a; term.p[1] = tri->b; term.p[2] = tri->c;
+                    } else if (const auto* trap = std::get_if<model::Trapezoid>(&t.shape)) {
+                        term.kind = Kind::trapezoid;
+                        term.p[0] = trap->a; term.p[1] = trap->b; term.p[2] = trap->c; term.p[3] = trap->d;
+                    } else if (const auto* c = std::get_if<model::Constant>(&t.shape)) {
+                        term.kind = Kind::constant;
+                        term.p[0] = c->value;
+                    }
+                }
                 if (term.bound) {
                     term.bound_index = u32(d.bound_term_slot.size());
                     d.bound_term_slot.push_back(u32(d.terms.size()));
@@ -81,6 +97,8 @@ private:
         d.term_base.push_back(u32(d.terms.size()));
         for (const auto id : engine_.inputs) {
             d.input_variables.push_back(index(id));
+            const auto& in = engine_.variable(id);
+            d.input_locks.push_back({in.range_low, in.range_high, in.lock_range});
             d.input_names.push_back(engine_.variable(id).name);
         }
         for (const auto id : engine_.outputs) {

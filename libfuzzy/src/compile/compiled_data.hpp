@@ -86,7 +86,11 @@ struct Block {
 
 /// A variable's term as the evaluator sees it.
 struct Term {
+    /// The shapes evaluate() reads from `p` instead of visiting `shape` (same formulas).
+    enum class Kind : std::uint8_t { other, triangle, trapezoid, constant };
     model::Membership shape;
+    Kind kind = Kind::other;
+    double p[4] = {0.0, 0.0, 0.0, 0.0};
     double height = 1.0;
     bool bound = false; ///< has parameters bound to variables: use the workspace's copy
     std::uint32_t bound_index = no_index;
@@ -121,6 +125,8 @@ struct CompiledData {
     model::Engine model;
     std::vector<std::string> input_names, output_names;
     std::vector<std::uint32_t> input_variables;   ///< input index → variable id
+    struct InputLock { double low = 0.0, high = 0.0; bool on = false; };
+    std::vector<InputLock> input_locks;           ///< input index → its LOCK-RANGE clamp
     std::vector<std::uint32_t> output_of_variable; ///< variable id → output index or no_index
 
     std::vector<Term> terms;                 ///< every variable's terms, variable by variable

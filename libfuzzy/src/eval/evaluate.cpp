@@ -8,6 +8,8 @@
 #include "eval/workspace_data.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -38,12 +40,44 @@ void bind_parameters(const detail::CompiledData& d, detail::WorkspaceData& w) no
     }
 }
 
+/// shapes::triangle's value computed without branching on x (random inputs mispredict every
+/// branch of the formula): both sides are computed and the right one selected. Same operations
+/// on the selected side, so the same bits.
+inline double select(bool condition, double if_true, double if_false) noexcept {
+    // Through the bits, so that the compiler does not turn it back into a branch.
+    const std::uint64_t mask = 0 - static_cast<std::uint64_t>(condition);
+    return std::bit_cast<double>((std::bit_cast<std::uint64_t>(if_true) & mask) |
+                                 (std::bit_cast<std::uint64_t>(if_false) & ~mask));
+}
+
+inline double triangle_select(double a, double b, double c, double x) noexcept {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const double left = select(a == -inf, 1.0, (x - a) / (b - a));
+    const double right = select(c == inf, 1.0, (c - x) / (c - b));
+    double v = select(x < b, left, right);
+    v = select(x == b, 1.0, v);
+    return select((x < a) | (x > c), 0.0, v);
+}
+
 void fuzzify(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t variable) noexcept {
     const double x = w.values[variable];
     // shapes::evaluate is eval::membership inline: one switch per term, no call.
     bool bad = false;
+    using Kind = detail::Term::Kind;
+    const bool x_nan = std::isnan(x);
     for (std::uint32_t slot = d.term_base[variable]; slot < d.term_base[variable + 1]; ++slot) {
-        const double mu = d.terms[slot].height * eval::shapes::evaluate(shape_of(d, w, slot), x, w.values, {});
+        const auto& term = d.terms[slot];
+        double shape_mu;
+        switch (term.kind) {
+        case Kind::triangle: shape_mu = x_nan ? nan_value : triangle_select(term.p[0], term.p[1], term.p[2], x); break;
+        case Kind::trapezoid:
+            shape_mu = x_nan ? nan_value
+                             : eval::shapes::trapezoid(model::Trapezoid{term.p[0], term.p[1], term.p[2], term.p[3]}, x);
+            break;
+        case Kind::constant: shape_mu = x_nan ? nan_value : term.p[0]; break;
+        default: shape_mu = eval::shapes::evaluate(shape_of(d, w, slot), x, w.values, {}); break;
+        }
+        const double mu = term.height * shape_mu;
         bad |= std::isnan(mu);
         w.memberships[slot] = mu;
     }
@@ -216,6 +250,33 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
         return eval::defuzzify(out.defuzzifier, std::span<const eval::Activated>(activated, n), aggregation,
                                std::span<double>(w.scratch.data(), w.scratch.size()));
     }
+    if (!out.tsukamoto && !out.merge_singletons &&
+        (out.defuzzifier == model::Defuzzifier::weighted_average || out.defuzzifier == model::Defuzzifier::weighted_sum)) {
+        // Takagi-Sugeno: eval::weighted's sums in its order, without the intermediate array.
+        double sum = 0.0, weights = 0.0;
+        bool any = false;
+        for (std::uint32_t i = 0; i < count; ++i) {
+            const auto slot = out.activated_begin + i;
+            const double degree = w.activated_degree[slot];
+            const auto term_slot = out.term_begin + w.activated_term[slot];
+            const auto& term = d.terms[term_slot];
+            if (term.kind == detail::Term::Kind::constant && std::isfinite(term.p[0])) {
+                // A zero degree adds exactly +0 to both sums when z is finite: no branch on it.
+                any |= degree != 0.0;
+                sum += degree * term.p[0];
+                weights += degree;
+                continue;
+            }
+            if (!(degree != 0.0)) continue;
+            const double z = eval::crisp_value(shape_of(d, w, term_slot), w.values);
+            any = true;
+            sum += degree * z;
+            weights += degree;
+        }
+        if (!any) return nan_value;
+        if (out.defuzzifier == model::Defuzzifier::weighted_sum) return sum;
+        return weights == 0.0 ? nan_value : sum / weights;
+    }
     auto* items = w.weighted.data() + out.activated_begin;
     for (std::uint32_t i = 0; i < count; ++i) {
         const auto slot = out.activated_begin + i;
@@ -256,15 +317,15 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
 
     for (std::size_t i = 0; i < d.input_variables.size(); ++i) {
         double x = inputs[i];
-        const auto& var = d.model.variables[d.input_variables[i]];
-        if (var.lock_range && !std::isnan(x)) x = std::clamp(x, var.range_low, var.range_high);
+        const auto& lock = d.input_locks[i];
+        if (lock.on && !std::isnan(x)) x = std::clamp(x, lock.low, lock.high);
         w.values[d.input_variables[i]] = x;
     }
     for (const auto& out : d.outputs) w.values[model::index(out.variable)] = nan_value;
     if (!d.bound_term_slot.empty()) bind_parameters(d, w);
     w.nan_membership = false;
     for (const auto v : d.fuzzified_variables) fuzzify(d, w, v);
-    std::fill(w.activated_count.begin(), w.activated_count.end(), 0u);
+    for (auto& c : w.activated_count) c = 0; // usually one or two outputs: no memset call
 
     const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
     std::size_t rule_index = 0;
