@@ -81,6 +81,8 @@ private:
                     } else if (const auto* c = std::get_if<model::Constant>(&t.shape)) {
                         term.kind = Kind::constant;
                         term.p[0] = c->value;
+                    } else if (std::holds_alternative<model::Points>(t.shape)) {
+                        term.kind = Kind::points;
                     }
                 }
                 if (term.bound) {

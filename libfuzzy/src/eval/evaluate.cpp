@@ -75,6 +75,9 @@ void fuzzify(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint3
                              : eval::shapes::trapezoid(model::Trapezoid{term.p[0], term.p[1], term.p[2], term.p[3]}, x);
             break;
         case Kind::constant: shape_mu = x_nan ? nan_value : term.p[0]; break;
+        case Kind::points:
+            shape_mu = x_nan ? nan_value : eval::shapes::points(*std::get_if<model::Points>(&term.shape), x);
+            break;
         default: shape_mu = eval::shapes::evaluate(shape_of(d, w, slot), x, w.values, {}); break;
         }
         const double mu = term.height * shape_mu;
