@@ -83,6 +83,8 @@ private:
                         term.p[0] = c->value;
                     } else if (std::holds_alternative<model::Points>(t.shape)) {
                         term.kind = Kind::points;
+                    } else if (std::holds_alternative<model::Linear>(t.shape)) {
+                        term.kind = Kind::linear;
                     }
                 }
                 if (term.bound) {

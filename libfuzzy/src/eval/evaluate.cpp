@@ -8,7 +8,6 @@
 #include "eval/workspace_data.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 #include <cassert>
 #include <cmath>
@@ -40,25 +39,6 @@ void bind_parameters(const detail::CompiledData& d, detail::WorkspaceData& w) no
     }
 }
 
-/// shapes::triangle's value computed without branching on x (random inputs mispredict every
-/// branch of the formula): both sides are computed and the right one selected. Same operations
-/// on the selected side, so the same bits.
-inline double select(bool condition, double if_true, double if_false) noexcept {
-    // Through the bits, so that the compiler does not turn it back into a branch.
-    const std::uint64_t mask = 0 - static_cast<std::uint64_t>(condition);
-    return std::bit_cast<double>((std::bit_cast<std::uint64_t>(if_true) & mask) |
-                                 (std::bit_cast<std::uint64_t>(if_false) & ~mask));
-}
-
-inline double triangle_select(double a, double b, double c, double x) noexcept {
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    const double left = select(a == -inf, 1.0, (x - a) / (b - a));
-    const double right = select(c == inf, 1.0, (c - x) / (c - b));
-    double v = select(x < b, left, right);
-    v = select(x == b, 1.0, v);
-    return select((x < a) | (x > c), 0.0, v);
-}
-
 void fuzzify(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t variable) noexcept {
     const double x = w.values[variable];
     // shapes::evaluate is eval::membership inline: one switch per term, no call.
@@ -69,7 +49,9 @@ void fuzzify(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint3
         const auto& term = d.terms[slot];
         double shape_mu;
         switch (term.kind) {
-        case Kind::triangle: shape_mu = x_nan ? nan_value : triangle_select(term.p[0], term.p[1], term.p[2], x); break;
+        case Kind::triangle:
+            shape_mu = x_nan ? nan_value : eval::shapes::triangle(model::Triangle{term.p[0], term.p[1], term.p[2]}, x);
+            break;
         case Kind::trapezoid:
             shape_mu = x_nan ? nan_value
                              : eval::shapes::trapezoid(model::Trapezoid{term.p[0], term.p[1], term.p[2], term.p[3]}, x);
@@ -271,7 +253,10 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
                 continue;
             }
             if (!(degree != 0.0)) continue;
-            const double z = eval::crisp_value(shape_of(d, w, term_slot), w.values);
+            // crisp_value without its dispatch for the usual Linear term (same formula).
+            const double z = term.kind == detail::Term::Kind::linear
+                                 ? eval::shapes::linear(*std::get_if<model::Linear>(&term.shape), w.values)
+                                 : eval::crisp_value(shape_of(d, w, term_slot), w.values);
             any = true;
             sum += degree * z;
             weights += degree;
