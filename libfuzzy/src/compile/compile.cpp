@@ -3,6 +3,9 @@
 #include "eval/kernels.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <utility>
+#include <variant>
 #include <stdexcept>
 
 namespace fuzzy {
@@ -63,7 +66,27 @@ private:
             const auto& var = engine_.variables[v];
             d.term_base[v] = u32(d.terms.size());
             for (const auto& t : var.terms) {
-                detail::Term term{t.shape, t.height, !t.bindings.empty(), no_index};
+                detail::Term term;
+                term.shape = t.shape;
+                term.height = t.height;
+                term.bound = !t.bindings.empty();
+                if (!term.bound) {
+                    using Kind = detail::Term::Kind;
+                    if (const auto* tri = std::get_if<model::Triangle>(&t.shape)) {
+                        term.kind = Kind::triangle;
+                        term.p[0] = tri->a; term.p[1] = tri->b; term.p[2] = tri->c;
+                    } else if (const auto* trap = std::get_if<model::Trapezoid>(&t.shape)) {
+                        term.kind = Kind::trapezoid;
+                        term.p[0] = trap->a; term.p[1] = trap->b; term.p[2] = trap->c; term.p[3] = trap->d;
+                    } else if (const auto* c = std::get_if<model::Constant>(&t.shape)) {
+                        term.kind = Kind::constant;
+                        term.p[0] = c->value;
+                    } else if (std::holds_alternative<model::Points>(t.shape)) {
+                        term.kind = Kind::points;
+                    } else if (std::holds_alternative<model::Linear>(t.shape)) {
+                        term.kind = Kind::linear;
+                    }
+                }
                 if (term.bound) {
                     term.bound_index = u32(d.bound_term_slot.size());
                     d.bound_term_slot.push_back(u32(d.terms.size()));
@@ -78,6 +101,8 @@ private:
         d.term_base.push_back(u32(d.terms.size()));
         for (const auto id : engine_.inputs) {
             d.input_variables.push_back(index(id));
+            const auto& in = engine_.variable(id);
+            d.input_locks.push_back({in.range_low, in.range_high, in.lock_range});
             d.input_names.push_back(engine_.variable(id).name);
         }
         for (const auto id : engine_.outputs) {
@@ -181,6 +206,7 @@ private:
             // The root must be the last node so evaluate() finds it at node_end − 1.
             if (!at.empty() && at.back() != r.node_end - 1)
                 throw std::logic_error("fuzzy::compile: rule root is not last");
+            flatten(r);
             r.weight = rule.weight;
             r.weight_variable = rule.weight_variable == model::VariableId::none ? no_index : index(rule.weight_variable);
             r.consequent_begin = u32(d.consequents.size());
@@ -204,9 +230,24 @@ private:
                 output.accumulation = var.accumulation.value_or(block.accumulation);
             }
             r.consequent_end = u32(d.consequents.size());
+            if (r.consequent_end == r.consequent_begin + 1 && r.weight == 1.0 && r.weight_variable == no_index) {
+                const auto& cc = d.consequents[r.consequent_begin];
+                r.simple = cc.hedge_begin == cc.hedge_end && cc.weight == 1.0 && cc.weight_variable == no_index;
+            }
             d.rules.push_back(r);
         }
         out.rule_end = u32(d.rules.size());
+        out.flat = std::all_of(d.rules.begin() + out.rule_begin, d.rules.end(), [](const detail::Rule& r) {
+            return r.simple && r.form != detail::Rule::Form::nodes;
+        });
+        out.flat_begin = u32(d.flat_rules.size());
+        if (out.flat) {
+            for (std::uint32_t i = out.rule_begin; i < out.rule_end; ++i) {
+                const auto& r = d.rules[i];
+                const auto& c = d.consequents[r.consequent_begin];
+                d.flat_rules.push_back({r.leaf_begin, r.leaf_end, c.output, c.term, 0, r.form});
+            }
+        }
         for (std::uint32_t o = 0; o < d.outputs.size(); ++o)
             if (last_writer_[o] == b) out.finished_outputs.push_back(o);
         d.blocks.push_back(std::move(out));
@@ -221,14 +262,97 @@ private:
             const auto& var = engine_.variable(out.variable);
             if (!var.accumulation && out.activated_capacity == 0) out.accumulation = model::SNorm::maximum;
             out.scratch = eval::kernel_scratch_size(var.terms, out.activated_capacity, out.resolution);
+            lower_piecewise_linear(out);
             d.max_scratch = std::max(d.max_scratch, out.scratch);
         }
         d.activated_slots = slot;
+        for (auto& f : d.flat_rules) f.activated_begin = d.outputs[f.output].activated_begin;
         for (std::uint32_t o = 0; o < d.outputs.size(); ++o)
             if (last_writer_[o] == no_index) d.unwritten_outputs.push_back(o);
         std::sort(crisp_feedback_.begin(), crisp_feedback_.end());
         crisp_feedback_.erase(std::unique(crisp_feedback_.begin(), crisp_feedback_.end()), crisp_feedback_.end());
         for (const auto o : crisp_feedback_) d.outputs[o].fuzzify_after = true;
+    }
+
+    /// Recognises antecedents that are one membership, or memberships joined by one MIN, MAX or
+    /// (as a left-to-right chain) PROD operator, so evaluate() skips the node interpreter.
+    void flatten(detail::Rule& r) {
+        auto& d = *data_;
+        using Op = detail::Node::Op;
+        const std::size_t leaves_mark = d.rule_leaves.size();
+        const auto give_up = [&] { d.rule_leaves.resize(leaves_mark); };
+        r.leaf_begin = u32(leaves_mark);
+        Op op = Op::membership;
+        std::uint8_t code = 0;
+        bool left_chain = true;
+        std::uint32_t chain = r.node_begin;
+        for (std::uint32_t i = r.node_begin; i < r.node_end; ++i) {
+            const auto& n = d.nodes[i];
+            if (n.op == Op::membership) {
+                d.rule_leaves.push_back(n.a);
+                continue;
+            }
+            if (n.op != Op::t_norm && n.op != Op::s_norm) return give_up();
+            if (op == Op::membership) {
+                op = n.op;
+                code = n.code;
+            } else if (n.op != op || n.code != code) {
+                return give_up();
+            }
+            // A left chain: leaf, leaf, op(0, 1), leaf, op(previous op, leaf), ...
+            left_chain = left_chain && n.a == chain && n.b == i - 1 && i - 1 != chain &&
+                         d.nodes[i - 1].op == Op::membership;
+            chain = i;
+        }
+        const std::size_t count = d.rule_leaves.size() - leaves_mark;
+        using Form = detail::Rule::Form;
+        Form form = Form::nodes;
+        if (op == Op::membership) form = count == 1 ? Form::leaf : Form::nodes;
+        else if (op == Op::t_norm && code == static_cast<std::uint8_t>(model::TNorm::minimum)) form = Form::minimum;
+        else if (op == Op::s_norm && code == static_cast<std::uint8_t>(model::SNorm::maximum)) form = Form::maximum;
+        else if (op == Op::t_norm && code == static_cast<std::uint8_t>(model::TNorm::product) && left_chain)
+            form = Form::product;
+        if (form == Form::nodes) return give_up();
+        r.form = form;
+        r.leaf_end = u32(d.rule_leaves.size());
+    }
+
+    /// Precomputes the vertex lists of an output the piecewise-linear defuzzifier handles.
+    void lower_piecewise_linear(detail::Output& out) {
+        auto& d = *data_;
+        if (out.resolution != 0 || !model::is_integral(out.defuzzifier) ||
+            !eval::pl::applies(out.defuzzifier, out.activation, out.accumulation))
+            return;
+        const std::size_t mark = d.pl_vertices.size();
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges; // per term: begin, count
+        for (std::uint32_t slot = out.term_begin; slot < out.term_end; ++slot) {
+            const auto& term = d.terms[slot];
+            const auto& m = term.shape;
+            const std::size_t begin = d.pl_vertices.size();
+            ranges.emplace_back(u32(begin), 0u);
+            // No area: the general path skips them too.
+            if (std::holds_alternative<model::Singleton>(m) || std::holds_alternative<model::Singletons>(m) ||
+                std::holds_alternative<model::Linear>(m))
+                continue;
+            const std::size_t cap = eval::pl::vertex_capacity(m);
+            std::optional<std::size_t> count;
+            if (!term.bound && cap > 0) {
+                d.pl_vertices.resize(begin + cap);
+                count = eval::pl::build(m, term.height, out.low, out.high, d.pl_vertices.data() + begin);
+            }
+            if (!count) {
+                d.pl_vertices.resize(mark);
+                return;
+            }
+            d.pl_vertices.resize(begin + *count);
+            ranges.back().second = u32(*count);
+        }
+        for (std::uint32_t slot = out.term_begin; slot < out.term_end; ++slot) {
+            d.terms[slot].pl_begin = ranges[slot - out.term_begin].first;
+            d.terms[slot].pl_count = ranges[slot - out.term_begin].second;
+        }
+        out.piecewise_linear = true;
+        d.max_pl_terms = std::max<std::size_t>(d.max_pl_terms, out.term_end - out.term_begin);
     }
 
     const model::Engine& engine_;

@@ -4,9 +4,11 @@
 
 #include "compile/compiled_data.hpp"
 #include "eval/kernels.hpp"
+#include "eval/shapes.hpp"
 #include "eval/workspace_data.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -39,8 +41,32 @@ void bind_parameters(const detail::CompiledData& d, detail::WorkspaceData& w) no
 
 void fuzzify(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t variable) noexcept {
     const double x = w.values[variable];
-    for (std::uint32_t slot = d.term_base[variable]; slot < d.term_base[variable + 1]; ++slot)
-        w.memberships[slot] = d.terms[slot].height * eval::membership(shape_of(d, w, slot), x, w.values, {});
+    // shapes::evaluate is eval::membership inline: one switch per term, no call.
+    bool bad = false;
+    using Kind = detail::Term::Kind;
+    const bool x_nan = std::isnan(x);
+    for (std::uint32_t slot = d.term_base[variable]; slot < d.term_base[variable + 1]; ++slot) {
+        const auto& term = d.terms[slot];
+        double shape_mu;
+        switch (term.kind) {
+        case Kind::triangle:
+            shape_mu = x_nan ? nan_value : eval::shapes::triangle(model::Triangle{term.p[0], term.p[1], term.p[2]}, x);
+            break;
+        case Kind::trapezoid:
+            shape_mu = x_nan ? nan_value
+                             : eval::shapes::trapezoid(model::Trapezoid{term.p[0], term.p[1], term.p[2], term.p[3]}, x);
+            break;
+        case Kind::constant: shape_mu = x_nan ? nan_value : term.p[0]; break;
+        case Kind::points:
+            shape_mu = x_nan ? nan_value : eval::shapes::points(*std::get_if<model::Points>(&term.shape), x);
+            break;
+        default: shape_mu = eval::shapes::evaluate(shape_of(d, w, slot), x, w.values, {}); break;
+        }
+        const double mu = term.height * shape_mu;
+        bad |= std::isnan(mu);
+        w.memberships[slot] = mu;
+    }
+    w.nan_membership |= bad;
 }
 
 double output_degree(const detail::CompiledData& d, const detail::WorkspaceData& w, std::uint32_t output,
@@ -55,6 +81,32 @@ double output_degree(const detail::CompiledData& d, const detail::WorkspaceData&
 }
 
 double run_rule(const detail::CompiledData& d, detail::WorkspaceData& w, const detail::Rule& rule) noexcept {
+    using Form = detail::Rule::Form;
+    if (rule.form != Form::nodes) {
+        // Flat forms: the same values the nodes give (NaN anywhere makes the degree NaN).
+        const std::uint32_t* leaf = d.rule_leaves.data() + rule.leaf_begin;
+        const std::uint32_t* const end = d.rule_leaves.data() + rule.leaf_end;
+        const double* m = w.memberships.data();
+        double v = m[*leaf++];
+        switch (rule.form) {
+        case Form::minimum:
+            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x < v ? x : v; }
+            break;
+        case Form::maximum:
+            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x > v ? x : v; }
+            break;
+        case Form::product:
+            for (; leaf != end; ++leaf) v *= m[*leaf];
+            break;
+        default: break;
+        }
+        if (w.nan_membership) {
+            // Rare: a NaN input. MIN and MAX above may have dropped it; the nodes would not.
+            for (leaf = d.rule_leaves.data() + rule.leaf_begin; leaf != end; ++leaf)
+                if (std::isnan(m[*leaf])) return nan_value;
+        }
+        return v;
+    }
     using Op = detail::Node::Op;
     for (std::uint32_t i = rule.node_begin; i < rule.node_end; ++i) {
         const auto& n = d.nodes[i];
@@ -81,6 +133,50 @@ double run_rule(const detail::CompiledData& d, detail::WorkspaceData& w, const d
     return w.nodes[rule.node_end - 1];
 }
 
+/// A block of simple flat rules (table-style rule bases): the same values as run_rule and the
+/// consequent loop, in one tight loop over flat arrays.
+void run_flat_block(const detail::CompiledData& d, detail::WorkspaceData& w, const detail::Block& block,
+                    double threshold) noexcept {
+    using Form = detail::Rule::Form;
+    const double* const m = w.memberships.data();
+    const std::uint32_t* const leaves = d.rule_leaves.data();
+    const detail::FlatRule* const rules = d.flat_rules.data() + block.flat_begin;
+    const std::uint32_t n = block.rule_end - block.rule_begin;
+    double* const degrees = w.rule_degrees.data() + block.rule_begin;
+    std::uint32_t* const count = w.activated_count.data();
+    std::uint32_t* const active_term = w.activated_term.data();
+    double* const active_degree = w.activated_degree.data();
+    const bool nan_check = w.nan_membership;
+    for (std::uint32_t k = 0; k < n; ++k) {
+        const detail::FlatRule& f = rules[k];
+        const std::uint32_t* leaf = leaves + f.leaf_begin;
+        const std::uint32_t* const end = leaves + f.leaf_end;
+        double v = m[*leaf++];
+        if (f.form == Form::minimum && leaf + 1 == end) {
+            // The common two-input table rule.
+            const double x = m[*leaf];
+            v = x < v ? x : v;
+        } else if (f.form == Form::minimum) {
+            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x < v ? x : v; }
+        } else if (f.form == Form::maximum) {
+            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x > v ? x : v; }
+        } else if (f.form == Form::product) {
+            for (; leaf != end; ++leaf) v *= m[*leaf];
+        }
+        if (nan_check) {
+            for (leaf = leaves + f.leaf_begin; leaf != end; ++leaf)
+                if (std::isnan(m[*leaf])) v = 0.0;
+        }
+        if (std::isnan(v)) v = 0.0;
+        degrees[k] = v;
+        // Written always, counted when it fires: no branch on the degree.
+        const std::uint32_t slot = f.activated_begin + count[f.output];
+        active_term[slot] = f.term;
+        active_degree[slot] = v;
+        count[f.output] += v > threshold ? 1u : 0u;
+    }
+}
+
 double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o) noexcept {
     const auto& out = d.outputs[o];
     const std::uint32_t count = w.activated_count[o];
@@ -98,6 +194,23 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
                 const auto slot = out.activated_begin + i;
                 double& b = best[w.activated_term[slot]];
                 b = std::max(b, w.activated_degree[slot]);
+            }
+            if (out.piecewise_linear) {
+                auto* inputs = w.pl_inputs.data();
+                std::size_t m = 0;
+                bool any = false;
+                for (std::uint32_t t = 0; t < out.term_end - out.term_begin; ++t) {
+                    if (!(best[t] > 0.0)) continue;
+                    const auto& term = d.terms[out.term_begin + t];
+                    any = true;
+                    if (term.pl_count == 0) continue;
+                    inputs[m++] = {d.pl_vertices.data() + term.pl_begin, term.pl_count, 0, best[t]};
+                }
+                if (!any || m == 0) return nan_value;
+                bool overflow = false;
+                const double value = eval::pl::defuzzify(out.defuzzifier, std::span<eval::pl::Input>(inputs, m),
+                                                         out.activation, nullptr, &overflow);
+                if (!overflow) return value;
             }
             for (std::uint32_t t = 0; t < out.term_end - out.term_begin; ++t) {
                 if (best[t] < 0.0) continue;
@@ -121,6 +234,36 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
         aggregation.variable_values = w.values;
         return eval::defuzzify(out.defuzzifier, std::span<const eval::Activated>(activated, n), aggregation,
                                std::span<double>(w.scratch.data(), w.scratch.size()));
+    }
+    if (!out.tsukamoto && !out.merge_singletons &&
+        (out.defuzzifier == model::Defuzzifier::weighted_average || out.defuzzifier == model::Defuzzifier::weighted_sum)) {
+        // Takagi-Sugeno: eval::weighted's sums in its order, without the intermediate array.
+        double sum = 0.0, weights = 0.0;
+        bool any = false;
+        for (std::uint32_t i = 0; i < count; ++i) {
+            const auto slot = out.activated_begin + i;
+            const double degree = w.activated_degree[slot];
+            const auto term_slot = out.term_begin + w.activated_term[slot];
+            const auto& term = d.terms[term_slot];
+            if (term.kind == detail::Term::Kind::constant && std::isfinite(term.p[0])) {
+                // A zero degree adds exactly +0 to both sums when z is finite: no branch on it.
+                any |= degree != 0.0;
+                sum += degree * term.p[0];
+                weights += degree;
+                continue;
+            }
+            if (!(degree != 0.0)) continue;
+            // crisp_value without its dispatch for the usual Linear term (same formula).
+            const double z = term.kind == detail::Term::Kind::linear
+                                 ? eval::shapes::linear(*std::get_if<model::Linear>(&term.shape), w.values)
+                                 : eval::crisp_value(shape_of(d, w, term_slot), w.values);
+            any = true;
+            sum += degree * z;
+            weights += degree;
+        }
+        if (!any) return nan_value;
+        if (out.defuzzifier == model::Defuzzifier::weighted_sum) return sum;
+        return weights == 0.0 ? nan_value : sum / weights;
     }
     auto* items = w.weighted.data() + out.activated_begin;
     for (std::uint32_t i = 0; i < count; ++i) {
@@ -162,23 +305,39 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
 
     for (std::size_t i = 0; i < d.input_variables.size(); ++i) {
         double x = inputs[i];
-        const auto& var = d.model.variables[d.input_variables[i]];
-        if (var.lock_range && !std::isnan(x)) x = std::clamp(x, var.range_low, var.range_high);
+        const auto& lock = d.input_locks[i];
+        if (lock.on && !std::isnan(x)) x = std::clamp(x, lock.low, lock.high);
         w.values[d.input_variables[i]] = x;
     }
     for (const auto& out : d.outputs) w.values[model::index(out.variable)] = nan_value;
     if (!d.bound_term_slot.empty()) bind_parameters(d, w);
+    w.nan_membership = false;
     for (const auto v : d.fuzzified_variables) fuzzify(d, w, v);
-    std::fill(w.activated_count.begin(), w.activated_count.end(), 0u);
+    for (auto& c : w.activated_count) c = 0; // usually one or two outputs: no memset call
 
     const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
     std::size_t rule_index = 0;
     for (const auto& block : d.blocks) {
+        if (block.flat && block.enabled) {
+            run_flat_block(d, w, block, threshold);
+            rule_index += block.rule_end - block.rule_begin;
+            for (const auto o : block.finished_outputs) finish_output(d, w, o);
+            continue;
+        }
         for (std::uint32_t r = block.rule_begin; r < block.rule_end; ++r, ++rule_index) {
             const auto& rule = d.rules[r];
             double degree = block.enabled ? run_rule(d, w, rule) : 0.0;
             if (std::isnan(degree)) degree = 0.0;
             w.rule_degrees[rule_index] = degree;
+            if (rule.simple) {
+                // Written always, counted when it fires: no branch on the degree.
+                const auto& cons = d.consequents[rule.consequent_begin];
+                const auto slot = d.outputs[cons.output].activated_begin + w.activated_count[cons.output];
+                w.activated_term[slot] = cons.term;
+                w.activated_degree[slot] = degree;
+                w.activated_count[cons.output] += degree > threshold ? 1u : 0u;
+                continue;
+            }
             double fired = degree * rule.weight;
             if (rule.weight_variable != no_index) fired *= std::clamp(w.values[rule.weight_variable], 0.0, 1.0);
             if (!(fired > threshold)) continue;

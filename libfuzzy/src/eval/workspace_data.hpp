@@ -4,6 +4,7 @@
 #include <fuzzy/eval/workspace.hpp>
 
 #include "eval/defuzzify.hpp"
+#include "eval/defuzzify_pl.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -14,6 +15,7 @@ struct WorkspaceData {
     const CompiledData* owner = nullptr;
     std::vector<double> values;           ///< by variable id
     std::vector<double> memberships;      ///< by term slot
+    bool nan_membership = false;          ///< some membership of this evaluation is NaN
     std::vector<double> nodes;            ///< by node index
     std::vector<double> rule_degrees;     ///< by rule index
     std::vector<double> activated_degree; ///< by activated slot
@@ -24,6 +26,7 @@ struct WorkspaceData {
     std::vector<eval::Weighted> weighted;
     std::vector<double> previous;         ///< by output
     std::vector<double> scratch;
+    std::vector<eval::pl::Input> pl_inputs; ///< the active terms of a piecewise_linear output
     std::vector<model::Membership> bound_shapes; ///< copies of terms bound to variables
 };
 
