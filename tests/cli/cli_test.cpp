@@ -185,6 +185,23 @@ TEST(Cli, ExitCodes) {
     EXPECT_EQ(fuzzyc("frobnicate").status, 2);
 }
 
+// The project's own rule files are what users copy first: formatted, and (but for the tipper's
+// deliberate coverage gap) free of lint warnings.
+TEST(Cli, ProjectRuleFilesAreFormattedAndLintClean) {
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(std::filesystem::path(FUZZY_SOURCE_DIR) / "rules"))
+        if (entry.path().extension() == ".fcl") files.push_back(entry.path());
+    ASSERT_GE(files.size(), 8u);
+    for (const auto& file : files) {
+        SCOPED_TRACE(file.string());
+        const RunResult fmt = fuzzyc("fmt --check '" + file.string() + "'");
+        EXPECT_EQ(fmt.status, 0) << fmt.out;
+        const std::string lint = file.filename() == "tipper.fcl" ? " -Wno-coverage-gap" : "";
+        const RunResult check = fuzzyc("check --werror '" + file.string() + "'" + lint, true);
+        EXPECT_EQ(check.status, 0) << check.out;
+    }
+}
+
 TEST(Cli, CheckReportsLocatedErrors) {
     const fs::path bad = fs::temp_directory_path() / (std::to_string(::getpid()) + "_fuzzyc_cli_bad.fcl");
     std::ofstream(bad) << "FUNCTION_BLOCK t\nVAR_INPUT depth : REAL; END_VAR\nVAR_OUTPUT pitch : REAL; END_VAR\n"
