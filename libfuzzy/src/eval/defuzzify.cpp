@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "eval/defuzzify.hpp"
 
+#include "eval/defuzzify_curved.hpp"
 #include "eval/membership.hpp"
 #include "eval/norms.hpp"
 #include "eval/quadrature.hpp"
@@ -904,6 +905,7 @@ double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     const double low = agg.low, high = agg.high;
     if (!std::isfinite(low) || !std::isfinite(high) || !(high > low)) return nan;
     if (scratch.size() < scratch_size(terms)) return nan;
+    if (double r = nan; detail::defuzzify_curved(defuzzifier, terms, agg, report, r)) return r;
 
     const std::size_t n = terms.size();
     double* p = scratch.data();

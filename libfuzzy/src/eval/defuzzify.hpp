@@ -35,6 +35,8 @@ struct Aggregation {
     std::uint32_t resolution = 0;
     /// The engine's variable values, read by Function shapes (fuzzylite Function terms).
     std::span<const double> variable_values = {};
+    /// false forces the general breakpoint method (tests compare the curved fast path with it).
+    bool curved_fast_path = true;
 };
 
 /// Optional diagnostics of an exact defuzzification.

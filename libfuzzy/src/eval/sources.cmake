@@ -2,4 +2,5 @@
 list(APPEND FUZZY_SOURCES
   src/eval/membership.cpp
   src/eval/defuzzify.cpp
+  src/eval/defuzzify_curved.cpp
   src/eval/model_functions.cpp)

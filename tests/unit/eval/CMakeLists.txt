@@ -1,6 +1,7 @@
 fuzzy_add_test(eval_membership_test SOURCES membership_test.cpp)
 fuzzy_add_test(eval_norms_test SOURCES norms_test.cpp)
 fuzzy_add_test(eval_defuzzify_test SOURCES defuzzify_test.cpp)
+fuzzy_add_test(eval_defuzzify_curved_test SOURCES defuzzify_curved_test.cpp)
 fuzzy_add_test(eval_fuzzylite_cli_test SOURCES fuzzylite_cli_test.cpp)
 
 # Optional: compare shapes and sampled defuzzifiers with the fuzzylite 6 library itself

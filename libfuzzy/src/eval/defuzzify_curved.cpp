@@ -1,0 +1,949 @@
+// SPDX-License-Identifier: MIT
+#include "eval/defuzzify_curved.hpp"
+
+#include "eval/quadrature.hpp"
+#include "eval/shapes.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <variant>
+
+// The upper envelope of MIN- or PROD-activated terms, piece by piece. Every term is monotonic
+// between its own kinks (modes, vertices, joins); under MIN the points where it crosses its
+// clip level are kinks too. Between consecutive kinks of all terms, each term is therefore a
+// constant or one monotonic formula, and the envelope switches between terms only where two of
+// them cross. Those crossings are found exactly (closed forms, or a bracketed root when at most
+// one crossing is possible), and each piece integrates its one term: in closed form for
+// constants, polynomials, Gaussians, Cosines and Spikes, by adaptive Gauss–Kronrod otherwise.
+// Where two terms could cross more than once and no closed form is known, the piece integrates
+// the envelope of its candidates adaptively, as the general method does.
+
+namespace fuzzy::eval::detail {
+namespace {
+
+using model::Defuzzifier;
+using model::SNorm;
+using model::TNorm;
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+constexpr std::size_t max_terms = 32;  // more activated terms: the general method
+constexpr std::size_t max_own = 20;    // own breakpoints of a term, with the range ends
+constexpr std::size_t max_breaks = max_terms * max_own;
+constexpr std::size_t max_pieces = 256;
+constexpr std::size_t max_cuts = 24;   // envelope switches inside one base interval
+
+enum class Kind : std::uint8_t {
+    polynomial, // straight segments, or the quadratics of Pi, S and Z shapes
+    gaussian, gauss2, gauss_product, bell, cosine, sigmoid, sigmoid_product, spike, concave,
+    sigmoid_difference, // not monotonic between its kinks: bounded only
+};
+
+struct Term {
+    const model::Membership* shape = nullptr;
+    Kind kind = Kind::polynomial;
+    double k = 1.0;     // the activated value is min(clip, k·μ(x))
+    double clip = inf;
+    // Own breakpoints px[0] = low < … < px[np − 1] = high, and on each own interval c the
+    // activated values just inside its ends.
+    std::array<double, max_own> px;
+    std::array<double, max_own> in_l;
+    std::array<double, max_own> in_r;
+    std::size_t np = 0;
+    std::size_t cursor = 0;
+    // On the current base interval: activated values just inside its ends.
+    double vl = 0.0, vr = 0.0;
+    bool constant = false;
+};
+
+[[nodiscard]] bool monotonic(Kind k) noexcept { return k != Kind::sigmoid_difference; }
+
+[[nodiscard]] double mu(const Term& t, double x) noexcept {
+    if (t.kind == Kind::gaussian) {
+        const auto& g = *std::get_if<model::Gaussian>(t.shape);
+        return shapes::gauss(x, g.mean, g.sd);
+    }
+    return shapes::evaluate(*t.shape, x, {}, {});
+}
+
+[[nodiscard]] double value(const Term& t, double x) noexcept { return std::min(t.clip, t.k * mu(t, x)); }
+
+/// A root of s on [a, b] given s(a)·s(b) < 0: Illinois steps (exact in one step when s is
+/// linear) inside a bracket that shrinks to rounding, with a bisection whenever a step fails to
+/// halve it. The tolerance is on x only: a crossing of two tails, where both values are tiny,
+/// is located as precisely as one at the top.
+template <class S>
+double find_root(S&& s, double a, double b, double fa, double fb) noexcept {
+    if (a > b) { std::swap(a, b); std::swap(fa, fb); }
+    int side = 0;
+    double last_width = b - a;
+    for (int it = 0; it < 200; ++it) {
+        const double width = b - a;
+        if (width <= 2e-16 * std::max(std::abs(a), std::abs(b)) || width < 1e-300) break;
+        double x = a - fa * width / (fb - fa);
+        const bool slow = it % 4 == 3 && width > 0.5 * last_width;
+        if (it % 4 == 3) last_width = width;
+        if (slow || !(x > a && x < b)) x = 0.5 * (a + b);
+        const double fx = s(x);
+        if (fx == 0.0) return x;
+        if ((fx > 0.0) == (fa > 0.0)) {
+            a = x; fa = fx;
+            if (side == +1) fb *= 0.5;
+            side = +1;
+        } else {
+            b = x; fb = fx;
+            if (side == -1) fa *= 0.5;
+            side = -1;
+        }
+    }
+    return 0.5 * (a + b);
+}
+
+/// Real roots of qa·t² + qb·t + qc in (lo, hi), appended to out (at most two).
+void quadratic_roots(double qa, double qb, double qc, double lo, double hi, double* out, std::size_t& n) noexcept {
+    const double scale = std::max({std::abs(qa), std::abs(qb), std::abs(qc)});
+    if (!(scale > 0.0) || !std::isfinite(scale)) return;
+    const auto put = [&](double t) { if (t > lo && t < hi) out[n++] = t; };
+    if (std::abs(qa) <= 1e-14 * scale) {
+        if (qb != 0.0) put(-qc / qb);
+        return;
+    }
+    const double disc = qb * qb - 4.0 * qa * qc;
+    if (disc < 0.0) return;
+    const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
+    if (q != 0.0) { put(q / qa); put(qc / q); }
+    else put(0.0);
+}
+
+/// The Gaussian that gives μ on the piece around x (GaussianProduct and Gauss2 are one-sided
+/// Gaussians, 1 between their means); false where μ is not a Gaussian there.
+bool gaussian_at(const Term& t, double x, double& mean, double& sd) noexcept {
+    switch (t.kind) {
+    case Kind::gaussian: {
+        const auto& g = *std::get_if<model::Gaussian>(t.shape);
+        mean = g.mean; sd = std::abs(g.sd);
+        return true;
+    }
+    case Kind::gauss2: {
+        const auto& g = *std::get_if<model::Gauss2>(t.shape);
+        if (x < g.mean_a) { mean = g.mean_a; sd = std::abs(g.sd_a); return true; }
+        if (x > g.mean_b) { mean = g.mean_b; sd = std::abs(g.sd_b); return true; }
+        return false;
+    }
+    case Kind::gauss_product: {
+        const auto& g = *std::get_if<model::GaussianProduct>(t.shape); // mean_a ≤ mean_b
+        if (x < g.mean_a) { mean = g.mean_a; sd = std::abs(g.sd_a); return true; }
+        if (x > g.mean_b) { mean = g.mean_b; sd = std::abs(g.sd_b); return true; }
+        return false;
+    }
+    default: return false;
+    }
+}
+
+/// Location and scale of shapes that are φ(|x − c|/w) for one φ per kind (Bell of one slope,
+/// Cosine, Spike), for the crossings of two of them with the same k.
+bool symmetric_form(const Term& t, double& c, double& w, double& param) noexcept {
+    switch (t.kind) {
+    case Kind::bell: {
+        const auto& b = *std::get_if<model::Bell>(t.shape);
+        c = b.center; w = std::abs(b.width); param = b.slope;
+        return true;
+    }
+    case Kind::cosine: {
+        const auto& s = *std::get_if<model::Cosine>(t.shape);
+        c = s.center; w = s.width; param = 0.0;
+        return true;
+    }
+    case Kind::spike: {
+        const auto& s = *std::get_if<model::Spike>(t.shape);
+        c = s.center; w = std::abs(s.width); param = 0.0;
+        return true;
+    }
+    default: return false;
+    }
+}
+
+/// x in [p, q] where k·μ(x) = level, on an own interval where the term is monotonic and
+/// (gp − level)·(gq − level) < 0 at the interior points p', q'. Closed form where μ inverts.
+double level_crossing(const Term& t, double level, double p, double q, double pp, double qq, double gp,
+                      double gq) noexcept {
+    const double l = level / t.k, mid = 0.5 * (p + q);
+    double x = nan;
+    switch (t.kind) {
+    case Kind::gaussian: {
+        const auto& g = *std::get_if<model::Gaussian>(t.shape);
+        const double d = std::abs(g.sd) * std::sqrt(-2.0 * std::log(l));
+        x = mid < g.mean ? g.mean - d : g.mean + d;
+        break;
+    }
+    case Kind::bell: {
+        const auto& b = *std::get_if<model::Bell>(t.shape);
+        const double d = std::abs(b.width) * std::pow(1.0 / l - 1.0, 0.5 / b.slope);
+        x = mid < b.center ? b.center - d : b.center + d;
+        break;
+    }
+    case Kind::sigmoid: {
+        const auto& s = *std::get_if<model::Sigmoid>(t.shape);
+        x = s.inflection - std::log(1.0 / l - 1.0) / s.slope;
+        break;
+    }
+    case Kind::cosine: {
+        const auto& c = *std::get_if<model::Cosine>(t.shape);
+        const double d = std::acos(std::clamp(2.0 * l - 1.0, -1.0, 1.0)) * c.width / (2.0 * std::numbers::pi);
+        x = mid < c.center ? c.center - d : c.center + d;
+        break;
+    }
+    case Kind::spike: {
+        const auto& s = *std::get_if<model::Spike>(t.shape);
+        const double d = std::abs(s.width) / 10.0 * std::log(1.0 / l);
+        x = mid < s.center ? s.center - d : s.center + d;
+        break;
+    }
+    default: break;
+    }
+    if (std::isfinite(x) && x >= p && x <= q) return x;
+    return find_root([&](double y) { return t.k * mu(t, y) - level; }, pp, qq, gp - level, gq - level);
+}
+
+/// The term's own kinks (any order, possibly outside the range): it is monotonic between them.
+std::size_t own_kinks(const Term& t, double* out) noexcept {
+    std::size_t n = 0;
+    const auto put = [&](double x) { if (std::isfinite(x) && n < max_own - 2) out[n++] = x; };
+    std::visit(
+        [&](const auto& s) {
+            using T = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<T, model::Triangle>) { put(s.a); put(s.b); put(s.c); }
+            else if constexpr (std::is_same_v<T, model::Trapezoid>) { put(s.a); put(s.b); put(s.c); put(s.d); }
+            else if constexpr (std::is_same_v<T, model::Rectangle> || std::is_same_v<T, model::Ramp>) {
+                put(s.start); put(s.end);
+            } else if constexpr (std::is_same_v<T, model::Points>) { for (double x : s.x) put(x); }
+            else if constexpr (std::is_same_v<T, model::Binary>) { put(s.start); }
+            else if constexpr (std::is_same_v<T, model::Gaussian>) { put(s.mean); }
+            else if constexpr (std::is_same_v<T, model::GaussianProduct> || std::is_same_v<T, model::Gauss2>) {
+                put(s.mean_a); put(s.mean_b);
+            } else if constexpr (std::is_same_v<T, model::Bell>) { put(s.center); }
+            else if constexpr (std::is_same_v<T, model::Cosine>) {
+                put(s.center - 0.5 * s.width); put(s.center); put(s.center + 0.5 * s.width);
+            } else if constexpr (std::is_same_v<T, model::SigmoidProduct>) {
+                // log s is concave, so a product of a rising and a falling sigmoid is unimodal,
+                // its mode the root of the decreasing r(1 − s₁) + f(1 − s₂).
+                if ((s.rising > 0.0) == (s.falling > 0.0)) return;
+                const auto g = [&](double x) {
+                    return s.rising * (1.0 - shapes::sigmoid(x, s.left, s.rising)) +
+                           s.falling * (1.0 - shapes::sigmoid(x, s.right, s.falling));
+                };
+                const double span = 50.0 / std::min(std::abs(s.rising), std::abs(s.falling));
+                const double lo = std::min(s.left, s.right) - span, hi = std::max(s.left, s.right) + span;
+                const double glo = g(lo), ghi = g(hi);
+                if (glo > 0.0 && ghi < 0.0) put(find_root(g, lo, hi, glo, ghi));
+            } else if constexpr (std::is_same_v<T, model::SigmoidDifference>) {
+                // not monotonic: the sigmoids' shoulders split it as in the general method
+                put(s.left); put(s.right);
+                for (double k : {3.0, 39.0}) {
+                    if (s.rising != 0.0) { put(s.left - k / std::abs(s.rising)); put(s.left + k / std::abs(s.rising)); }
+                    if (s.falling != 0.0) { put(s.right - k / std::abs(s.falling)); put(s.right + k / std::abs(s.falling)); }
+                }
+                if (s.rising != s.falling) put((s.rising * s.left - s.falling * s.right) / (s.rising - s.falling));
+            } else if constexpr (std::is_same_v<T, model::PiShape>) {
+                put(s.bottom_left); put(s.top_left); put(s.top_right); put(s.bottom_right);
+                put(0.5 * (s.bottom_left + s.top_left)); put(0.5 * (s.top_right + s.bottom_right));
+            } else if constexpr (std::is_same_v<T, model::SShape> || std::is_same_v<T, model::ZShape>) {
+                put(s.start); put(s.end); put(0.5 * (s.start + s.end));
+            } else if constexpr (std::is_same_v<T, model::Spike>) { put(s.center); }
+            else if constexpr (std::is_same_v<T, model::Concave>) { put(s.end); }
+        },
+        *t.shape);
+    return n;
+}
+
+/// The kind of a shape the fast path knows, with sane parameters; false otherwise.
+bool classify(const model::Membership& m, Kind& kind, bool& curved) noexcept {
+    const auto finite = [](auto... v) { return (std::isfinite(v) && ...); };
+    curved = true;
+    kind = Kind::polynomial;
+    return std::visit(
+        [&](const auto& s) -> bool {
+            using T = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<T, model::Triangle> || std::is_same_v<T, model::Trapezoid> ||
+                          std::is_same_v<T, model::Rectangle> || std::is_same_v<T, model::Ramp> ||
+                          std::is_same_v<T, model::Binary>) {
+                curved = false;
+                return true;
+            } else if constexpr (std::is_same_v<T, model::Points>) {
+                curved = false;
+                if (s.x.empty() || s.y.size() < s.x.size() || s.x.size() > max_own - 2) return false;
+                return std::is_sorted(s.x.begin(), s.x.end());
+            } else if constexpr (std::is_same_v<T, model::Gaussian>) {
+                kind = Kind::gaussian;
+                return finite(s.mean, s.sd) && s.sd != 0.0;
+            } else if constexpr (std::is_same_v<T, model::Gauss2>) {
+                kind = Kind::gauss2;
+                return finite(s.mean_a, s.sd_a, s.mean_b, s.sd_b) && s.sd_a != 0.0 && s.sd_b != 0.0;
+            } else if constexpr (std::is_same_v<T, model::GaussianProduct>) {
+                kind = Kind::gauss_product;
+                return finite(s.mean_a, s.sd_a, s.mean_b, s.sd_b) && s.sd_a != 0.0 && s.sd_b != 0.0 &&
+                       s.mean_a <= s.mean_b;
+            } else if constexpr (std::is_same_v<T, model::Bell>) {
+                kind = Kind::bell;
+                return finite(s.center, s.width, s.slope) && s.width != 0.0 && s.slope > 0.0;
+            } else if constexpr (std::is_same_v<T, model::Cosine>) {
+                kind = Kind::cosine;
+                return finite(s.center, s.width) && s.width > 0.0;
+            } else if constexpr (std::is_same_v<T, model::Sigmoid>) {
+                kind = Kind::sigmoid;
+                return finite(s.inflection, s.slope) && s.slope != 0.0;
+            } else if constexpr (std::is_same_v<T, model::SigmoidProduct>) {
+                kind = Kind::sigmoid_product;
+                return finite(s.left, s.rising, s.falling, s.right) && s.rising != 0.0 && s.falling != 0.0;
+            } else if constexpr (std::is_same_v<T, model::SigmoidDifference>) {
+                kind = Kind::sigmoid_difference;
+                return finite(s.left, s.rising, s.falling, s.right);
+            } else if constexpr (std::is_same_v<T, model::PiShape>) {
+                return finite(s.bottom_left, s.top_left, s.top_right, s.bottom_right) &&
+                       s.bottom_left < s.top_left && s.top_left <= s.top_right && s.top_right < s.bottom_right;
+            } else if constexpr (std::is_same_v<T, model::SShape> || std::is_same_v<T, model::ZShape>) {
+                return finite(s.start, s.end) && s.start < s.end;
+            } else if constexpr (std::is_same_v<T, model::Spike>) {
+                kind = Kind::spike;
+                return finite(s.center, s.width) && s.width != 0.0;
+            } else if constexpr (std::is_same_v<T, model::Concave>) {
+                kind = Kind::concave;
+                return finite(s.inflection, s.end) && s.inflection != s.end;
+            } else {
+                return false; // Singleton(s), Constant, Linear, Function: the general method
+            }
+        },
+        m);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Integration of one piece.
+
+struct Moments {
+    double area = 0.0;
+    double moment = 0.0;
+    double error = 0.0;
+    bool exact = true;
+};
+
+struct Quadrature {
+    double tol_density; // absolute tolerance per unit length for ∫μ
+    double moment_scale;
+
+    template <class F>
+    Moments gk15(const F& f, double a, double b) const noexcept {
+        const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+        double kf = 0.0, km = 0.0, gf = 0.0, gm = 0.0;
+        std::array<double, 15> fs{}, xs{};
+        for (std::size_t i = 0; i < 15; ++i) {
+            const std::size_t k = i < 8 ? i : 14 - i;
+            xs[i] = i < 7 ? c - h * quadrature::kronrod_x[k] : (i == 7 ? c : c + h * quadrature::kronrod_x[k]);
+            fs[i] = f(xs[i]);
+            const double w = quadrature::kronrod_w[k];
+            kf += w * fs[i];
+            km += w * fs[i] * xs[i];
+            if (k % 2 == 1 || k == 7) {
+                const double wg = quadrature::gauss7_w[k / 2];
+                gf += wg * fs[i];
+                gm += wg * fs[i] * xs[i];
+            }
+        }
+        // QUADPACK's error estimate, as in the general method
+        double asc_f = 0.0, asc_m = 0.0, abs_f = 0.0, abs_m = 0.0;
+        for (std::size_t i = 0; i < 15; ++i) {
+            const double w = quadrature::kronrod_w[i < 8 ? i : 14 - i];
+            asc_f += w * std::abs(fs[i] - 0.5 * kf);
+            asc_m += w * std::abs(fs[i] * xs[i] - 0.5 * km);
+            abs_f += w * std::abs(fs[i]);
+            abs_m += w * std::abs(fs[i] * xs[i]);
+        }
+        const auto estimate = [h](double k, double g, double asc, double abs_sum) {
+            double err = std::abs(k - g) * h;
+            const double resasc = asc * h;
+            if (resasc != 0.0 && err != 0.0) err = resasc * std::min(1.0, std::pow(200.0 * err / resasc, 1.5));
+            return std::max(err, 50.0 * std::numeric_limits<double>::epsilon() * abs_sum * h);
+        };
+        Moments r;
+        r.area = kf * h;
+        r.moment = km * h;
+        r.error = estimate(kf, gf, asc_f, abs_f) + estimate(km, gm, asc_m, abs_m) / moment_scale;
+        r.exact = false;
+        return r;
+    }
+
+    /// Globally adaptive Gauss–Kronrod (QUADPACK's QAG) on [a, b], bounded work.
+    template <class F>
+    Moments adaptive(const F& f, double a, double b) const noexcept {
+        struct Seg { double a, b; Moments m; };
+        constexpr std::size_t max_segments = 200;
+        std::array<Seg, max_segments> segs; // uninitialised: only the first n are read
+        std::size_t n = 0;
+        segs[n++] = {a, b, gk15(f, a, b)};
+        double error = segs[0].m.error;
+        const double tol = tol_density * (b - a);
+        while (error > tol && n < max_segments) {
+            std::size_t worst = max_segments;
+            for (std::size_t i = 0; i < n; ++i) {
+                const Seg& s = segs[i];
+                if ((s.b - s.a) <= 1e-13 * std::max(std::abs(s.a), std::abs(s.b))) continue;
+                if (worst == max_segments || s.m.error > segs[worst].m.error) worst = i;
+            }
+            if (worst == max_segments || !(segs[worst].m.error > 0.0)) break;
+            const Seg s = segs[worst];
+            const double mid = 0.5 * (s.a + s.b);
+            const Moments l = gk15(f, s.a, mid), r = gk15(f, mid, s.b);
+            error += l.error + r.error - s.m.error;
+            segs[worst] = {s.a, mid, l};
+            segs[n++] = {mid, s.b, r};
+        }
+        Moments total;
+        total.exact = false;
+        for (std::size_t i = 0; i < n; ++i) {
+            total.area += segs[i].m.area;
+            total.moment += segs[i].m.moment;
+            total.error += segs[i].m.error;
+        }
+        return total;
+    }
+
+    /// ∫ k·μ and ∫ x·k·μ of one unclipped monotonic term on [u, v].
+    Moments single(const Term& t, double u, double v) const noexcept {
+        Moments r;
+        const double mid = 0.5 * (u + v);
+        double mean = 0.0, sd = 0.0;
+        if (gaussian_at(t, mid, mean, sd)) {
+            // ∫ e^{−(x−m)²/2σ²} = σ√(π/2)·(erf(zᵥ) − erf(zᵤ)), taken as a difference of erfc on the
+            // piece's side of the mean (no cancellation in the tails);
+            // ∫ (x − m)·e^{…} = σ²·(μ(u) − μ(v)).
+            const double s2 = std::numbers::sqrt2 * sd;
+            const double zu = (u - mean) / s2, zv = (v - mean) / s2;
+            const double d = mid >= mean ? std::erfc(zu) - std::erfc(zv) : std::erfc(-zv) - std::erfc(-zu);
+            const double area = sd * std::sqrt(0.5 * std::numbers::pi) * d;
+            const double first = sd * sd * (std::exp(-zu * zu) - std::exp(-zv * zv));
+            r.area = t.k * area;
+            r.moment = t.k * (mean * area + first);
+            return r;
+        }
+        switch (t.kind) {
+        case Kind::polynomial: {
+            // at most quadratic: the 2-point Gauss rule is exact for ∫μ and ∫xμ
+            const double c = 0.5 * (u + v), h = 0.5 * (v - u), e = h / std::numbers::sqrt3;
+            const double x1 = c - e, x2 = c + e;
+            const double f1 = value(t, x1), f2 = value(t, x2);
+            r.area = h * (f1 + f2);
+            r.moment = h * (f1 * x1 + f2 * x2);
+            return r;
+        }
+        case Kind::cosine: {
+            // ½(1 + cos θ), θ = ω(x − c): ∫ = ½(Δx + Δ sin θ / ω); ∫x = ½(Δx²/2 + Δ[x sin θ/ω + cos θ/ω²])
+            const auto& s = *std::get_if<model::Cosine>(t.shape);
+            const double w = 2.0 * std::numbers::pi / s.width;
+            const double tu = w * (u - s.center), tv = w * (v - s.center);
+            const double su = std::sin(tu), sv = std::sin(tv), cu = std::cos(tu), cv = std::cos(tv);
+            r.area = 0.5 * t.k * ((v - u) + (sv - su) / w);
+            r.moment = 0.5 * t.k * (0.5 * (v - u) * (v + u) + (v * sv - u * su) / w + (cv - cu) / (w * w));
+            return r;
+        }
+        case Kind::spike: {
+            // e^{−a·s}, s = |x − c| (one side of c): ∫ = Δ(−e^{−as}/a); ∫ s e^{−as} = Δ(−(s/a + 1/a²)e^{−as})
+            const auto& s = *std::get_if<model::Spike>(t.shape);
+            const double a = 10.0 / std::abs(s.width);
+            const bool right = mid >= s.center;
+            const double s_near = right ? u - s.center : s.center - v; // the end nearer the centre
+            const double s_far = right ? v - s.center : s.center - u;
+            const double e_near = std::exp(-a * s_near), e_far = std::exp(-a * s_far);
+            const double area = (e_near - e_far) / a;
+            const double first = (s_near / a + 1.0 / (a * a)) * e_near - (s_far / a + 1.0 / (a * a)) * e_far;
+            r.area = t.k * area;
+            r.moment = t.k * (s.center * area + (right ? first : -first));
+            return r;
+        }
+        default: break;
+        }
+        // Bell, Sigmoid, SigmoidProduct, Concave: adaptive, started on the term's transition
+        // points (where μ is 0.99, 0.5 and 0.01) so that the steep parts get their own panels.
+        std::array<double, 8> cuts{};
+        std::size_t nc = 0;
+        const auto cut = [&](double x) { if (x > u && x < v && nc < cuts.size()) cuts[nc++] = x; };
+        if (t.kind == Kind::bell) {
+            const auto& b = *std::get_if<model::Bell>(t.shape);
+            for (double level : {0.99, 0.5, 0.01}) {
+                const double d = std::abs(b.width) * std::pow(1.0 / level - 1.0, 0.5 / b.slope);
+                cut(b.center - d);
+                cut(b.center + d);
+            }
+        } else if (t.kind == Kind::sigmoid) {
+            const auto& s = *std::get_if<model::Sigmoid>(t.shape);
+            const double d = std::log(99.0) / std::abs(s.slope);
+            cut(s.inflection - d); cut(s.inflection); cut(s.inflection + d);
+        } else if (t.kind == Kind::sigmoid_product) {
+            const auto& s = *std::get_if<model::SigmoidProduct>(t.shape);
+            const double dl = std::log(99.0) / std::abs(s.rising), dr = std::log(99.0) / std::abs(s.falling);
+            cut(s.left - dl); cut(s.left); cut(s.left + dl);
+            cut(s.right - dr); cut(s.right); cut(s.right + dr);
+        }
+        std::sort(cuts.begin(), cuts.begin() + static_cast<std::ptrdiff_t>(nc));
+        const auto f = [&t](double x) { return value(t, x); };
+        double a = u;
+        r.exact = false;
+        for (std::size_t i = 0; i <= nc; ++i) {
+            const double b = i < nc ? cuts[i] : v;
+            if (b > a) {
+                const Moments m = adaptive(f, a, b);
+                r.area += m.area;
+                r.moment += m.moment;
+                r.error += m.error;
+            }
+            a = b;
+        }
+        return r;
+    }
+};
+
+// ---------------------------------------------------------------------------------------------
+// The envelope sweep.
+
+struct Piece {
+    double u, v;
+    std::uint32_t mask;  // the candidate terms (one bit: a single-term piece)
+    std::int32_t single; // the one term, or −1: the envelope of mask, integrated adaptively
+    bool constant;       // the single term is constant on the piece, at value c
+    double c;
+    double area;
+};
+
+struct Engine {
+    std::array<Term, max_terms> terms;
+    std::size_t n = 0;
+    double low = 0.0, high = 1.0;
+    Quadrature quad{};
+    std::array<Piece, max_pieces> pieces;
+    std::size_t n_pieces = 0;
+    bool overflow = false;
+    Moments total{};
+
+    [[nodiscard]] double envelope(std::uint32_t mask, double x) const noexcept {
+        double g = 0.0;
+        for (std::size_t j = 0; j < n; ++j)
+            if (mask >> j & 1u) g = std::max(g, value(terms[j], x));
+        return g;
+    }
+
+    /// Moments of a piece on [u, v] ⊆ [piece.u, piece.v].
+    Moments integrate(const Piece& p, double u, double v) const noexcept {
+        if (p.single < 0) return quad.adaptive([&](double x) { return envelope(p.mask, x); }, u, v);
+        const Term& t = terms[static_cast<std::size_t>(p.single)];
+        if (p.constant) {
+            Moments m;
+            m.area = p.c * (v - u);
+            m.moment = p.c * (v - u) * 0.5 * (u + v);
+            return m;
+        }
+        return quad.single(t, u, v);
+    }
+
+    void add_piece(double u, double v, std::uint32_t mask, std::int32_t single, bool constant) noexcept {
+        if (!(v > u)) return;
+        if (n_pieces == max_pieces) { overflow = true; return; }
+        Piece& p = pieces[n_pieces++];
+        p = {u, v, mask, single, constant, single >= 0 ? terms[static_cast<std::size_t>(single)].vl : 0.0, 0.0};
+        const Moments m = integrate(p, u, v);
+        p.area = m.area;
+        total.area += m.area;
+        total.moment += m.moment;
+        total.error += m.error;
+        total.exact = total.exact && m.exact;
+    }
+
+    /// The terms' own breakpoints, with the clip crossings, and their values.
+    bool prepare(TNorm act) noexcept {
+        for (std::size_t j = 0; j < n; ++j) {
+            Term& t = terms[j];
+            std::array<double, max_own> raw{};
+            const std::size_t nk = own_kinks(t, raw.data());
+            std::array<double, max_own> xs{};
+            std::size_t m = 0;
+            xs[m++] = low;
+            for (std::size_t i = 0; i < nk; ++i)
+                if (raw[i] > low && raw[i] < high) xs[m++] = raw[i];
+            xs[m++] = high;
+            std::sort(xs.begin() + 1, xs.begin() + static_cast<std::ptrdiff_t>(m - 1));
+            m = static_cast<std::size_t>(std::unique(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(m)) - xs.begin());
+            t.np = 0;
+            for (std::size_t i = 0; i + 1 < m; ++i) {
+                const double p = xs[i], q = xs[i + 1];
+                const double d = 1e-12 * (q - p);
+                const double pp = p + d, qq = q - d;
+                const double gp = t.k * mu(t, pp), gq = t.k * mu(t, qq);
+                if (std::isnan(gp) || std::isnan(gq)) return false;
+                if (t.np + 2 >= max_own) return false;
+                t.px[t.np] = p;
+                const bool crosses = act == TNorm::minimum && monotonic(t.kind) &&
+                                     ((gp < t.clip && gq > t.clip) || (gp > t.clip && gq < t.clip));
+                if (crosses) {
+                    const double x = level_crossing(t, t.clip, p, q, pp, qq, gp, gq);
+                    if (x > p && x < q) {
+                        t.in_l[t.np] = std::min(t.clip, gp);
+                        t.in_r[t.np] = t.clip;
+                        ++t.np;
+                        t.px[t.np] = x;
+                        t.in_l[t.np] = t.clip;
+                        t.in_r[t.np] = std::min(t.clip, gq);
+                        ++t.np;
+                        continue;
+                    }
+                }
+                t.in_l[t.np] = std::min(t.clip, gp);
+                t.in_r[t.np] = std::min(t.clip, gq);
+                ++t.np;
+            }
+            t.px[t.np++] = high;
+            t.cursor = 0;
+        }
+        return true;
+    }
+
+    /// Candidate cut points of the envelope between terms i and j on (a, b); false when they
+    /// may cross more than once and no closed form finds the crossings.
+    bool crossings(const Term& ti, const Term& tj, double a, double b, double aa, double bb, double* out,
+                   std::size_t& nc) const noexcept {
+        const double dl = ti.vl - tj.vl, dr = ti.vr - tj.vr;
+        const int si = ti.constant ? 0 : (ti.vr > ti.vl ? 1 : -1);
+        const int sj = tj.constant ? 0 : (tj.vr > tj.vl ? 1 : -1);
+        if (si == 0 && sj == 0) return true;
+        if (nc + 2 > max_cuts) return false;
+        // Two Gaussians: ln kᵢ − (x − mᵢ)²/2σᵢ² = ln kⱼ − (x − mⱼ)²/2σⱼ², a quadratic in
+        // t = x − mᵢ (any directions).
+        const double mid = 0.5 * (a + b);
+        double mi = 0.0, sdi = 0.0, mj = 0.0, sdj = 0.0;
+        if (si != 0 && sj != 0 && gaussian_at(ti, mid, mi, sdi) && gaussian_at(tj, mid, mj, sdj)) {
+            const double ai = 0.5 / (sdi * sdi), aj = 0.5 / (sdj * sdj), dm = mj - mi;
+            const std::size_t before = nc;
+            quadratic_roots(aj - ai, -2.0 * aj * dm, aj * dm * dm + std::log(ti.k / tj.k), a - mi, b - mi, out, nc);
+            for (std::size_t i = before; i < nc; ++i) out[i] += mi;
+            return true;
+        }
+        if (si == 0 || sj == 0 || si != sj) {
+            // a constant and a monotonic term, or two of opposite directions: at most one crossing
+            if ((dl < 0.0 && dr > 0.0) || (dl > 0.0 && dr < 0.0)) {
+                double x;
+                if (si == 0) x = level_crossing(tj, ti.vl, a, b, aa, bb, tj.vl, tj.vr);
+                else if (sj == 0) x = level_crossing(ti, tj.vl, a, b, aa, bb, ti.vl, ti.vr);
+                else x = find_root([&](double y) { return value(ti, y) - value(tj, y); }, aa, bb, dl, dr);
+                if (x > a && x < b) out[nc++] = x;
+            }
+            return true;
+        }
+        // Two polynomials of degree ≤ 2: their difference interpolated at three points.
+        if (ti.kind == Kind::polynomial && tj.kind == Kind::polynomial) {
+            const double fm = value(ti, mid) - value(tj, mid);
+            // q(t) on t ∈ [−1, 1] through (−1, dl), (0, fm), (1, dr), t = (x − mid)/half
+            const double half = 0.5 * (bb - aa);
+            const double qa = 0.5 * (dl + dr) - fm, qb = 0.5 * (dr - dl), qc = fm;
+            const std::size_t before = nc;
+            quadratic_roots(qa, qb, qc, -1.0, 1.0, out, nc);
+            for (std::size_t i = before; i < nc; ++i) out[i] = mid + half * out[i];
+            return true;
+        }
+        // φ(|x − c|/w) shapes of one kind and one k: the crossings are where the scaled distances
+        // agree, (x − cᵢ)/wᵢ = ±(x − cⱼ)/wⱼ.
+        double ci = 0.0, wi = 0.0, pi = 0.0, cj = 0.0, wj = 0.0, pj = 0.0;
+        if (ti.kind == tj.kind && ti.k == tj.k && symmetric_form(ti, ci, wi, pi) && symmetric_form(tj, cj, wj, pj) &&
+            pi == pj) {
+            for (double sign : {1.0, -1.0}) {
+                const double den = wj - sign * wi;
+                if (den == 0.0) continue;
+                const double x = (ci * wj - sign * cj * wi) / den;
+                if (x > a && x < b) out[nc++] = x;
+            }
+            return true;
+        }
+        if (ti.kind == Kind::sigmoid && tj.kind == Kind::sigmoid && ti.k == tj.k) {
+            const auto& s = *std::get_if<model::Sigmoid>(ti.shape);
+            const auto& r = *std::get_if<model::Sigmoid>(tj.shape);
+            if (s.slope != r.slope) {
+                const double x = (s.slope * s.inflection - r.slope * r.inflection) / (s.slope - r.slope);
+                if (x > a && x < b) out[nc++] = x;
+            }
+            return true;
+        }
+        return false;
+    }
+
+    /// A base interval where two candidates may cross more than once (or one is not monotonic):
+    /// the leader is sampled on a grid, every change of leader between two samples is located
+    /// by a bracketed root, and between those roots the envelope of all candidates is integrated
+    /// adaptively. A double crossing the grid does not see stays inside a Gauss–Kronrod panel,
+    /// whose error estimate then forces subdivision, as in the general method.
+    /// Term i leads at xl and term j at xr: their crossing r is a cut. When a third candidate
+    /// beats both at r, it leads around r, and each side is resolved in turn.
+    void leader_change(std::size_t i, std::size_t j, double xl, double xr, const std::size_t* cand, std::size_t nc,
+                       double* cut, std::size_t& n_cut, std::size_t cap, int depth) const noexcept {
+        if (n_cut >= cap) return;
+        const Term& ti = terms[i];
+        const Term& tj = terms[j];
+        const auto diff = [&](double y) { return value(ti, y) - value(tj, y); };
+        const double fl = diff(xl), fr = diff(xr);
+        if (!(fl > 0.0 && fr < 0.0)) return;
+        const double r = find_root(diff, xl, xr, fl, fr);
+        const double at = std::max(value(ti, r), value(tj, r));
+        std::size_t m = max_terms;
+        double best = at;
+        for (std::size_t c = 0; c < nc; ++c) {
+            const double y = value(terms[cand[c]], r);
+            if (y > best) { best = y; m = cand[c]; }
+        }
+        if (m == max_terms || depth > 8) {
+            cut[n_cut++] = r;
+            return;
+        }
+        leader_change(i, m, xl, r, cand, nc, cut, n_cut, cap, depth + 1);
+        leader_change(m, j, r, xr, cand, nc, cut, n_cut, cap, depth + 1);
+    }
+
+    void uncertain_interval(double a, double b, const std::size_t* cand, std::size_t nc, std::uint32_t mask) noexcept {
+        constexpr std::size_t grid = 32;
+        std::array<double, 2 * max_cuts + 2> cut{};
+        std::size_t n_cut = 0;
+        std::array<double, max_terms> prev_y{};
+        std::size_t prev_lead = max_terms;
+        double prev_x = a;
+        for (std::size_t g = 0; g <= grid; ++g) {
+            const double x = g == 0 ? a + 1e-12 * (b - a)
+                                    : (g == grid ? b - 1e-12 * (b - a) : a + (b - a) * static_cast<double>(g) / grid);
+            std::size_t lead = cand[0];
+            double best = -inf;
+            for (std::size_t c = 0; c < nc; ++c) {
+                const Term& t = terms[cand[c]];
+                const double raw = t.k * mu(t, x);
+                const double y = std::min(t.clip, raw);
+                if (y > best) { best = y; lead = cand[c]; }
+                // a term that is not monotonic may cross its clip level anywhere: that is a kink
+                if (g > 0 && !monotonic(t.kind) && t.clip < inf && n_cut < cut.size()) {
+                    const double fl = prev_y[c] - t.clip, fr = raw - t.clip;
+                    if ((fl < 0.0 && fr > 0.0) || (fl > 0.0 && fr < 0.0))
+                        cut[n_cut++] = find_root([&](double z) { return t.k * mu(t, z) - t.clip; }, prev_x, x, fl, fr);
+                }
+                prev_y[c] = raw;
+            }
+            if (prev_lead != max_terms && lead != prev_lead)
+                leader_change(prev_lead, lead, prev_x, x, cand, nc, cut.data(), n_cut, cut.size(), 0);
+            prev_lead = lead;
+            prev_x = x;
+        }
+        std::sort(cut.begin(), cut.begin() + static_cast<std::ptrdiff_t>(n_cut));
+        double u = a;
+        for (std::size_t i = 0; i < n_cut; ++i) {
+            if (!(cut[i] > u && cut[i] < b)) continue;
+            add_piece(u, cut[i], mask, -1, false);
+            u = cut[i];
+        }
+        add_piece(u, b, mask, -1, false);
+    }
+
+    /// Sweeps the base intervals in increasing x and records the envelope's pieces.
+    void sweep(const double* breaks, std::size_t n_breaks) noexcept {
+        std::array<std::size_t, max_terms> cand{};
+        std::array<double, max_cuts + 2> cuts{};
+        for (std::size_t bi = 0; bi + 1 < n_breaks && !overflow; ++bi) {
+            const double a = breaks[bi], b = breaks[bi + 1];
+            if (!(b > a)) continue;
+            // coarse bounds from each term's own interval around [a, b]
+            double floor = 0.0;
+            for (std::size_t j = 0; j < n; ++j) {
+                Term& t = terms[j];
+                while (t.cursor + 2 < t.np && t.px[t.cursor + 1] <= a) ++t.cursor;
+                if (monotonic(t.kind)) floor = std::max(floor, std::min(t.in_l[t.cursor], t.in_r[t.cursor]));
+            }
+            const double margin = 1e-12 * floor;
+            std::size_t nk = 0;
+            for (std::size_t j = 0; j < n; ++j) {
+                const Term& t = terms[j];
+                const double ub = monotonic(t.kind) ? std::max(t.in_l[t.cursor], t.in_r[t.cursor]) : std::min(t.clip, t.k);
+                if (ub > 0.0 && ub >= floor - margin) cand[nk++] = j;
+            }
+            if (nk == 0) continue;
+            if (nk == 1) {
+                Term& t = terms[cand[0]];
+                if (monotonic(t.kind)) {
+                    t.constant = t.in_l[t.cursor] == t.in_r[t.cursor];
+                    t.vl = t.in_l[t.cursor];
+                    t.vr = t.in_r[t.cursor];
+                    add_piece(a, b, 1u << cand[0], static_cast<std::int32_t>(cand[0]), t.constant);
+                } else {
+                    add_piece(a, b, 1u << cand[0], -1, false);
+                }
+                continue;
+            }
+            // exact end values of the candidates; drop those that stay below another's minimum
+            const double d = 1e-12 * (b - a), aa = a + d, bb = b - d;
+            floor = 0.0;
+            for (std::size_t c = 0; c < nk; ++c) {
+                Term& t = terms[cand[c]];
+                if (!monotonic(t.kind)) continue;
+                t.vl = value(t, aa);
+                t.vr = value(t, bb);
+                t.constant = t.vl == t.vr;
+                floor = std::max(floor, std::min(t.vl, t.vr));
+            }
+            std::size_t nkept = 0;
+            std::uint32_t mask = 0;
+            for (std::size_t c = 0; c < nk; ++c) {
+                const Term& t = terms[cand[c]];
+                const double ub = monotonic(t.kind) ? std::max(t.vl, t.vr) : std::min(t.clip, t.k);
+                if (ub > 0.0 && ub >= floor - 1e-12 * floor) {
+                    cand[nkept++] = cand[c];
+                    mask |= 1u << cand[c];
+                }
+            }
+            if (nkept == 0) continue;
+            bool uncertain = false;
+            for (std::size_t c = 0; c < nkept; ++c) uncertain = uncertain || !monotonic(terms[cand[c]].kind);
+            if (nkept == 1 && !uncertain) {
+                const Term& t = terms[cand[0]];
+                add_piece(a, b, mask, static_cast<std::int32_t>(cand[0]), t.constant);
+                continue;
+            }
+            std::size_t nc = 0;
+            if (!uncertain) {
+                cuts[nc++] = a;
+                for (std::size_t i = 0; i < nkept && !uncertain; ++i)
+                    for (std::size_t j = i + 1; j < nkept && !uncertain; ++j)
+                        uncertain = !crossings(terms[cand[i]], terms[cand[j]], a, b, aa, bb, cuts.data(), nc);
+            }
+            if (uncertain) {
+                uncertain_interval(a, b, cand.data(), nkept, mask);
+                continue;
+            }
+            cuts[nc++] = b;
+            std::sort(cuts.begin(), cuts.begin() + static_cast<std::ptrdiff_t>(nc));
+            for (std::size_t i = 0; i + 1 < nc; ++i) {
+                const double u = cuts[i], v = cuts[i + 1];
+                if (!(v > u)) continue;
+                const double m = 0.5 * (u + v);
+                // the leader at the middle; where every value underflows there, the larger end
+                std::size_t best = cand[0];
+                double best_v = -inf, best_end = -inf;
+                for (std::size_t c = 0; c < nkept; ++c) {
+                    const Term& t = terms[cand[c]];
+                    const double y = value(t, m), end = std::max(t.vl, t.vr);
+                    if (y > best_v || (y == best_v && end > best_end)) { best_v = y; best_end = end; best = cand[c]; }
+                }
+                add_piece(u, v, mask, static_cast<std::int32_t>(best), terms[best].constant);
+            }
+        }
+    }
+};
+
+} // namespace
+
+bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms, const Aggregation& agg,
+                      DefuzzifyReport* report, double& result) noexcept {
+    if (!agg.curved_fast_path || agg.resolution != 0) return false;
+    if (defuzzifier != Defuzzifier::centroid && defuzzifier != Defuzzifier::bisector) return false;
+    if (agg.accumulation != SNorm::maximum) return false;
+    if (agg.activation != TNorm::minimum && agg.activation != TNorm::product) return false;
+    const double low = agg.low, high = agg.high;
+    if (!std::isfinite(low) || !std::isfinite(high) || !(high > low)) return false;
+
+    Engine e;
+    e.low = low;
+    e.high = high;
+    bool any_curved = false;
+    double peak = 0.0;
+    for (std::size_t i = 0; i < terms.size(); ++i) {
+        const Activated& a = terms[i];
+        if (!(a.degree > 0.0)) continue;
+        if (std::holds_alternative<model::Singleton>(*a.shape) || std::holds_alternative<model::Singletons>(*a.shape) ||
+            std::holds_alternative<model::Linear>(*a.shape))
+            continue; // measure zero, as in the general method
+        if (!(a.height > 0.0) || !std::isfinite(a.height) || !std::isfinite(a.degree)) return false;
+        // Under MAX a term activated twice counts once, with its larger degree.
+        bool dominated = false;
+        for (std::size_t j = 0; j < terms.size() && !dominated; ++j) {
+            const Activated& o = terms[j];
+            if (j == i || o.shape != a.shape || o.height != a.height) continue;
+            dominated = o.degree > a.degree || (o.degree == a.degree && j < i);
+        }
+        if (dominated) continue;
+        if (e.n == max_terms) return false;
+        Term& t = e.terms[e.n];
+        bool curved = false;
+        if (!classify(*a.shape, t.kind, curved)) return false;
+        any_curved = any_curved || curved;
+        t.shape = a.shape;
+        if (agg.activation == TNorm::minimum) {
+            t.k = a.height;
+            t.clip = a.degree;
+        } else {
+            t.k = a.height * a.degree;
+            t.clip = inf;
+        }
+        peak = std::max(peak, a.height * std::max(1.0, a.degree));
+        ++e.n;
+    }
+    if (!any_curved || e.n == 0) return false;
+    e.quad = {1e-10 * peak, std::max({std::abs(low), std::abs(high), 1.0})};
+    if (!e.prepare(agg.activation)) return false;
+
+    std::array<double, max_breaks> breaks; // uninitialised: only the first n_breaks are read
+    std::size_t n_breaks = 0;
+    for (std::size_t j = 0; j < e.n; ++j)
+        for (std::size_t i = 0; i < e.terms[j].np; ++i) breaks[n_breaks++] = e.terms[j].px[i];
+    std::sort(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(n_breaks));
+    n_breaks = static_cast<std::size_t>(std::unique(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(n_breaks)) -
+                                        breaks.begin());
+    e.sweep(breaks.data(), n_breaks);
+    if (e.overflow) return false;
+
+    if (report) {
+        report->area = e.total.area;
+        report->area_error = e.total.error;
+        report->pieces = static_cast<std::uint32_t>(e.n_pieces);
+        report->exact = e.total.exact;
+    }
+    if (!(e.total.area > 0.0) || !std::isfinite(e.total.area)) {
+        result = nan;
+        return true;
+    }
+    if (defuzzifier == Defuzzifier::centroid) {
+        result = e.total.moment / e.total.area;
+        return true;
+    }
+    // Bisector: the piece where the running area passes half, then Φ(x) = ∫ᵤˣ μ − target = 0
+    // by Newton's method, safeguarded by the piece.
+    const double half = 0.5 * e.total.area;
+    double cumulative = 0.0;
+    for (std::size_t i = 0; i < e.n_pieces; ++i) {
+        const Piece& p = e.pieces[i];
+        if (cumulative + p.area < half && i + 1 < e.n_pieces) { cumulative += p.area; continue; }
+        const double target = std::max(0.0, half - cumulative);
+        if (p.single >= 0 && p.constant) {
+            result = std::clamp(p.u + target / p.c, p.u, p.v);
+            return true;
+        }
+        double lo = p.u, hi = p.v;
+        double x = p.u + (p.v - p.u) * (p.area > 0.0 ? std::min(1.0, target / p.area) : 0.5);
+        for (int it = 0; it < 60; ++it) {
+            const double phi = e.integrate(p, p.u, x).area - target;
+            if (std::abs(phi) <= 1e-14 * e.total.area) break;
+            if (phi > 0.0) hi = x; else lo = x;
+            const double f = p.single >= 0 ? value(e.terms[static_cast<std::size_t>(p.single)], x) : e.envelope(p.mask, x);
+            double next = f > 0.0 ? x - phi / f : 0.5 * (lo + hi);
+            if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+            if (std::abs(next - x) <= 1e-15 * std::max(std::abs(x), 1.0)) { x = next; break; }
+            x = next;
+        }
+        result = x;
+        return true;
+    }
+    result = nan;
+    return true;
+}
+
+} // namespace fuzzy::eval::detail

@@ -1,0 +1,251 @@
+// SPDX-License-Identifier: MIT
+// The curved fast path (MAX accumulation, MIN/PROD activation) against the general breakpoint
+// method and against brute force.
+#include "eval/defuzzify.hpp"
+#include "eval/defuzzify_curved.hpp"
+
+#include "eval/membership.hpp"
+#include "eval/norms.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <vector>
+
+namespace fuzzy::eval {
+namespace {
+
+using model::Defuzzifier;
+using model::TNorm;
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+struct Case {
+    std::vector<model::Membership> shapes;
+    std::vector<Activated> terms;
+};
+
+double run(Defuzzifier d, const Case& c, Aggregation agg, bool fast, DefuzzifyReport* report = nullptr) {
+    agg.curved_fast_path = fast;
+    std::vector<double> scratch(scratch_size(c.terms));
+    return defuzzify(d, c.terms, agg, scratch, report);
+}
+
+/// A random mix on [low, high] = [−2, 14]: curved shapes of every kind the fast path knows,
+/// some narrow, some with tails (or their whole body) beyond the range, some triangles and
+/// trapezoids, some terms repeated or coinciding, some equal degrees.
+Case random_case(std::mt19937& rng, int flavour) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    Case c;
+    const int n = 1 + static_cast<int>(rng() % 6);
+    c.shapes.reserve(static_cast<std::size_t>(n) + 2);
+    for (int i = 0; i < n; ++i) {
+        const double m = -5.0 + 22.0 * u(rng);                            // may lie outside
+        const double s = (flavour == 1 ? 0.01 : 0.2) + 2.5 * u(rng);        // narrow for flavour 1
+        const int kind = flavour == 2 ? static_cast<int>(rng() % 2) : static_cast<int>(rng() % 16);
+        switch (kind) {
+        case 0: c.shapes.emplace_back(model::Gaussian{m, s}); break;
+        case 1: c.shapes.emplace_back(model::Bell{m, s, 0.5 + 8.0 * u(rng)}); break;
+        case 2: c.shapes.emplace_back(model::Sigmoid{m, (rng() % 2 ? 1.0 : -1.0) * (0.3 + 20.0 * u(rng))}); break;
+        case 3: c.shapes.emplace_back(model::Cosine{m, 0.5 + 5.0 * u(rng)}); break;
+        case 4: c.shapes.emplace_back(model::PiShape{m - 2 * s, m - s * u(rng), m + s * u(rng), m + 2 * s}); break;
+        case 5: c.shapes.emplace_back(model::SShape{m - s, m + s}); break;
+        case 6: c.shapes.emplace_back(model::ZShape{m - s, m + s}); break;
+        case 7: c.shapes.emplace_back(model::Spike{m, 0.5 + 8.0 * u(rng)}); break;
+        case 8: c.shapes.emplace_back(model::GaussianProduct{m, s, m + s * u(rng), 0.5 * s + 0.2}); break;
+        case 9: c.shapes.emplace_back(model::Gauss2{m, s, m + 2 * s * u(rng), 0.3 + s * u(rng)}); break;
+        case 10: c.shapes.emplace_back(model::SigmoidProduct{m - s, 1.0 + 10 * u(rng), -1.0 - 10 * u(rng), m + s}); break;
+        case 11: c.shapes.emplace_back(model::SigmoidDifference{m - s, 2.0 + 6 * u(rng), 2.0 + 6 * u(rng), m + s, rng() % 2 == 0}); break;
+        case 12: c.shapes.emplace_back(model::Concave{m, m + (rng() % 2 ? 1.0 : -1.0) * s}); break;
+        case 13: c.shapes.emplace_back(model::Trapezoid{m - 2 * s, m - s, m + s * u(rng), m + 2 * s}); break;
+        default: c.shapes.emplace_back(model::Triangle{m - s, m, m + 2 * s}); break;
+        }
+    }
+    if (rng() % 4 == 0) c.shapes.push_back(c.shapes.front()); // a coinciding copy
+    std::vector<double> degrees;
+    for (std::size_t i = 0; i < c.shapes.size(); ++i) {
+        double d = 0.05 + 0.95 * u(rng);
+        if (!degrees.empty() && rng() % 3 == 0) d = degrees.back(); // equal degrees
+        degrees.push_back(d);
+        c.terms.push_back({&c.shapes[i], rng() % 5 == 0 ? 0.5 + 0.5 * u(rng) : 1.0, d});
+    }
+    if (rng() % 5 == 0) c.terms.push_back(c.terms.front()); // one term activated by two rules
+    return c;
+}
+
+TEST(DefuzzifyCurved, AppliesToCurvedMaxEngines) {
+    const model::Membership g1 = model::Gaussian{3, 1}, g2 = model::Gaussian{6, 0.5};
+    const std::vector<Activated> terms{{&g1, 1, 0.7}, {&g2, 1, 0.4}};
+    Aggregation agg;
+    agg.low = 0;
+    agg.high = 10;
+    double r = 0;
+    EXPECT_TRUE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
+    agg.accumulation = model::SNorm::algebraic_sum;
+    EXPECT_FALSE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
+    agg.accumulation = model::SNorm::maximum;
+    agg.curved_fast_path = false;
+    EXPECT_FALSE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
+    agg.curved_fast_path = true;
+    agg.resolution = 100;
+    EXPECT_FALSE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
+    agg.resolution = 0;
+    EXPECT_FALSE(detail::defuzzify_curved(Defuzzifier::mean_of_maximum, terms, agg, nullptr, r));
+    // piecewise-linear only: not this path's
+    const model::Membership t = model::Triangle{0, 1, 2};
+    const std::vector<Activated> linear{{&t, 1, 0.5}};
+    EXPECT_FALSE(detail::defuzzify_curved(Defuzzifier::centroid, linear, agg, nullptr, r));
+}
+
+TEST(DefuzzifyCurved, ClosedFormGaussianIsExact) {
+    // One unclipped Gaussian well inside the range: centroid = mean, area = σ√(2π).
+    const model::Membership g = model::Gaussian{5, 0.7};
+    Case c;
+    c.terms = {{&g, 1, 1.0}};
+    Aggregation agg;
+    agg.low = -10;
+    agg.high = 20;
+    DefuzzifyReport report;
+    EXPECT_NEAR(run(Defuzzifier::centroid, c, agg, true, &report), 5.0, 1e-14);
+    EXPECT_NEAR(report.area, 0.7 * std::sqrt(2 * std::numbers::pi), 1e-14);
+    EXPECT_EQ(report.area_error, 0.0);
+    EXPECT_TRUE(report.exact);
+    EXPECT_NEAR(run(Defuzzifier::bisector, c, agg, true), 5.0, 1e-12);
+}
+
+TEST(DefuzzifyCurved, NothingActivatedIsNan) {
+    const model::Membership g = model::Gaussian{5, 0.7};
+    Case c;
+    c.terms = {{&g, 1, 0.0}, {&g, 1, nan}};
+    Aggregation agg;
+    agg.low = 0;
+    agg.high = 10;
+    EXPECT_TRUE(std::isnan(run(Defuzzifier::centroid, c, agg, true)));
+    EXPECT_TRUE(std::isnan(run(Defuzzifier::bisector, c, agg, true)));
+    // a term that underflows to 0 over the whole range
+    const model::Membership far = model::Gaussian{500, 0.1};
+    c.terms = {{&far, 1, 1.0}};
+    EXPECT_TRUE(std::isnan(run(Defuzzifier::centroid, c, agg, true)));
+}
+
+// Brute force: the midpoint rule on n cells in long double (the bisector within its cell with
+// μ taken constant there).
+struct Reference {
+    double centroid = nan, bisector = nan, area = 0.0;
+};
+
+Reference brute_force(const Case& c, const Aggregation& agg, std::size_t n) {
+    const long double dx = (static_cast<long double>(agg.high) - agg.low) / n;
+    std::vector<double> y(n);
+    long double area = 0, moment = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const long double x = agg.low + (i + 0.5L) * dx;
+        double g = 0.0;
+        for (const Activated& t : c.terms)
+            g = s_norm(agg.accumulation, g,
+                       t_norm(agg.activation, t.degree, t.height * membership(*t.shape, static_cast<double>(x))));
+        y[i] = g;
+        area += g;
+        moment += g * x;
+    }
+    Reference r;
+    r.area = static_cast<double>(area * dx);
+    if (!(area > 0)) return r;
+    r.centroid = static_cast<double>(moment / area);
+    long double run_sum = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (run_sum + y[i] >= area / 2) {
+            const long double t = y[i] > 0 ? (area / 2 - run_sum) / y[i] : 0.5L;
+            r.bisector = static_cast<double>(agg.low + (i + t) * dx);
+            break;
+        }
+        run_sum += y[i];
+    }
+    return r;
+}
+
+void compare_with_general(int flavour, unsigned seed, int cases) {
+    std::mt19937 rng(seed);
+    int taken = 0, arbitrated = 0;
+    for (int k = 0; k < cases; ++k) {
+        const Case c = random_case(rng, flavour);
+        for (TNorm act : {TNorm::minimum, TNorm::product}) {
+            Aggregation agg;
+            agg.activation = act;
+            agg.low = -2;
+            agg.high = 14;
+            const double range = agg.high - agg.low;
+            double r = 0;
+            taken += detail::defuzzify_curved(Defuzzifier::centroid, c.terms, agg, nullptr, r) ? 1 : 0;
+            DefuzzifyReport fast_report, general_report;
+            const double cog = run(Defuzzifier::centroid, c, agg, true, &fast_report);
+            const double cog_ref = run(Defuzzifier::centroid, c, agg, false, &general_report);
+            SCOPED_TRACE(::testing::Message() << "flavour " << flavour << " case " << k << " "
+                                              << model::keyword(act));
+            if (std::isnan(cog_ref)) {
+                EXPECT_TRUE(std::isnan(cog));
+                continue;
+            }
+            const double coa = run(Defuzzifier::bisector, c, agg, true);
+            const double coa_ref = run(Defuzzifier::bisector, c, agg, false);
+            const double tol = 1e-9 * range;
+            if (std::abs(cog - cog_ref) <= tol && std::abs(coa - coa_ref) <= tol) {
+                EXPECT_NEAR(fast_report.area, general_report.area, tol);
+            } else {
+                // They disagree: brute force decides, and the fast path must be the closer one
+                // (the general method misses an envelope switch now and then, see numerics.md).
+                ++arbitrated;
+                const Reference ref = brute_force(c, agg, 2'000'000);
+                EXPECT_NEAR(cog, ref.centroid, 1e-8 * range);
+                EXPECT_NEAR(coa, ref.bisector, 1e-8 * range);
+                EXPECT_LE(std::abs(cog - ref.centroid), std::abs(cog_ref - ref.centroid) + tol);
+                EXPECT_LE(std::abs(coa - ref.bisector), std::abs(coa_ref - ref.bisector) + tol);
+                EXPECT_NEAR(fast_report.area, ref.area, 1e-8 * range);
+            }
+            double peak = 0.0;
+            for (const auto& t : c.terms) peak = std::max(peak, t.height);
+            EXPECT_LE(fast_report.area_error, 1e-9 * range * peak);
+        }
+    }
+    // most random mixes are the fast path's (the rest have shapes it leaves to the general method)
+    EXPECT_GT(taken, cases);
+    // and the two methods agree to 1e-9 of the range on nearly all of them
+    EXPECT_LE(arbitrated, cases / 20);
+    std::printf("flavour %d: %d of %d cases on the fast path, %d settled by brute force\n", flavour, taken,
+                2 * cases, arbitrated);
+}
+
+TEST(DefuzzifyCurved, MatchesGeneralMethodOnRandomMixes) { compare_with_general(0, 4242u, 400); }
+TEST(DefuzzifyCurved, MatchesGeneralMethodOnNarrowShapes) { compare_with_general(1, 777u, 200); }
+TEST(DefuzzifyCurved, MatchesGeneralMethodOnGaussiansAndBells) { compare_with_general(2, 31u, 300); }
+
+TEST(DefuzzifyCurved, MatchesBruteForce) {
+    std::mt19937 rng(2026);
+    for (int k = 0; k < 6; ++k) {
+        const Case c = random_case(rng, k % 3);
+        for (TNorm act : {TNorm::minimum, TNorm::product}) {
+            Aggregation agg;
+            agg.activation = act;
+            agg.low = -2;
+            agg.high = 14;
+            const Reference ref = brute_force(c, agg, 1'000'000);
+            SCOPED_TRACE(::testing::Message() << "case " << k << " " << model::keyword(act));
+            DefuzzifyReport report;
+            const double cog = run(Defuzzifier::centroid, c, agg, true, &report);
+            if (std::isnan(ref.centroid)) {
+                EXPECT_TRUE(std::isnan(cog));
+                continue;
+            }
+            // the midpoint rule's own error is O(h²) on smooth pieces, O(h) at jumps
+            EXPECT_NEAR(cog, ref.centroid, 1e-7 * (agg.high - agg.low));
+            EXPECT_NEAR(report.area, ref.area, 1e-7 * (agg.high - agg.low));
+        }
+    }
+}
+
+} // namespace
+} // namespace fuzzy::eval
