@@ -120,9 +120,12 @@ void quadratic_roots(double qa, double qb, double qc, double lo, double hi, doub
     else put(0.0);
 }
 
-/// The Gaussian that gives μ on the piece around x (GaussianProduct and Gauss2 are one-sided
-/// Gaussians, 1 between their means); false where μ is not a Gaussian there.
-bool gaussian_at(const Term& t, double x, double& mean, double& sd) noexcept {
+/// The Gaussian scale·e^{−(x−mean)²/2sd²} that gives μ on the piece around x (GaussianProduct
+/// and Gauss2 are one-sided Gaussians, 1 between their means; where both factors of a
+/// GaussianProduct apply, mean_a > mean_b, their product is one Gaussian); false where μ is not
+/// a Gaussian there.
+bool gaussian_at(const Term& t, double x, double& mean, double& sd, double& scale) noexcept {
+    scale = 1.0;
     switch (t.kind) {
     case Kind::gaussian: {
         const auto& g = *std::get_if<model::Gaussian>(t.shape);
@@ -136,9 +139,17 @@ bool gaussian_at(const Term& t, double x, double& mean, double& sd) noexcept {
         return false;
     }
     case Kind::gauss_product: {
-        const auto& g = *std::get_if<model::GaussianProduct>(t.shape); // mean_a ≤ mean_b
-        if (x < g.mean_a) { mean = g.mean_a; sd = std::abs(g.sd_a); return true; }
-        if (x > g.mean_b) { mean = g.mean_b; sd = std::abs(g.sd_b); return true; }
+        const auto& g = *std::get_if<model::GaussianProduct>(t.shape);
+        const bool left = x < g.mean_a, right = x > g.mean_b;
+        if (left && right) {
+            const double va = g.sd_a * g.sd_a, vb = g.sd_b * g.sd_b, d = g.mean_a - g.mean_b;
+            mean = (g.mean_a * vb + g.mean_b * va) / (va + vb);
+            sd = std::sqrt(va * vb / (va + vb));
+            scale = std::exp(-d * d / (2.0 * (va + vb)));
+            return true;
+        }
+        if (left) { mean = g.mean_a; sd = std::abs(g.sd_a); return true; }
+        if (right) { mean = g.mean_b; sd = std::abs(g.sd_b); return true; }
         return false;
     }
     default: return false;
@@ -174,11 +185,18 @@ double level_crossing(const Term& t, double level, double p, double q, double pp
                       double gq) noexcept {
     const double l = level / t.k, mid = 0.5 * (p + q);
     double x = nan;
+    double mean = 0.0, sd = 0.0, scale = 1.0;
+    if (gaussian_at(t, mid, mean, sd, scale)) {
+        const double d = sd * std::sqrt(-2.0 * std::log(l / scale));
+        x = mid < mean ? mean - d : mean + d;
+        if (std::isfinite(x) && x >= p && x <= q) return x;
+    }
     switch (t.kind) {
-    case Kind::gaussian: {
-        const auto& g = *std::get_if<model::Gaussian>(t.shape);
-        const double d = std::abs(g.sd) * std::sqrt(-2.0 * std::log(l));
-        x = mid < g.mean ? g.mean - d : g.mean + d;
+    case Kind::concave: {
+        // rising: (e − i)/(2e − i − x) = l; falling: (i − e)/(i − 2e + x) = l
+        const auto& c = *std::get_if<model::Concave>(t.shape);
+        x = c.inflection <= c.end ? 2.0 * c.end - c.inflection - (c.end - c.inflection) / l
+                                  : (c.inflection - c.end) / l - c.inflection + 2.0 * c.end;
         break;
     }
     case Kind::bell: {
@@ -224,8 +242,13 @@ std::size_t own_kinks(const Term& t, double* out) noexcept {
             } else if constexpr (std::is_same_v<T, model::Points>) { for (double x : s.x) put(x); }
             else if constexpr (std::is_same_v<T, model::Binary>) { put(s.start); }
             else if constexpr (std::is_same_v<T, model::Gaussian>) { put(s.mean); }
-            else if constexpr (std::is_same_v<T, model::GaussianProduct> || std::is_same_v<T, model::Gauss2>) {
+            else if constexpr (std::is_same_v<T, model::Gauss2>) { put(s.mean_a); put(s.mean_b); }
+            else if constexpr (std::is_same_v<T, model::GaussianProduct>) {
                 put(s.mean_a); put(s.mean_b);
+                if (s.mean_a > s.mean_b) { // both factors apply between the means: the product's mode
+                    const double va = s.sd_a * s.sd_a, vb = s.sd_b * s.sd_b;
+                    put((s.mean_a * vb + s.mean_b * va) / (va + vb));
+                }
             } else if constexpr (std::is_same_v<T, model::Bell>) { put(s.center); }
             else if constexpr (std::is_same_v<T, model::Cosine>) {
                 put(s.center - 0.5 * s.width); put(s.center); put(s.center + 0.5 * s.width);
@@ -286,8 +309,7 @@ bool classify(const model::Membership& m, Kind& kind, bool& curved) noexcept {
                 return finite(s.mean_a, s.sd_a, s.mean_b, s.sd_b) && s.sd_a != 0.0 && s.sd_b != 0.0;
             } else if constexpr (std::is_same_v<T, model::GaussianProduct>) {
                 kind = Kind::gauss_product;
-                return finite(s.mean_a, s.sd_a, s.mean_b, s.sd_b) && s.sd_a != 0.0 && s.sd_b != 0.0 &&
-                       s.mean_a <= s.mean_b;
+                return finite(s.mean_a, s.sd_a, s.mean_b, s.sd_b) && s.sd_a != 0.0 && s.sd_b != 0.0;
             } else if constexpr (std::is_same_v<T, model::Bell>) {
                 kind = Kind::bell;
                 return finite(s.center, s.width, s.slope) && s.width != 0.0 && s.slope > 0.0;
@@ -415,8 +437,8 @@ struct Quadrature {
     Moments single(const Term& t, double u, double v) const noexcept {
         Moments r;
         const double mid = 0.5 * (u + v);
-        double mean = 0.0, sd = 0.0;
-        if (gaussian_at(t, mid, mean, sd)) {
+        double mean = 0.0, sd = 0.0, scale = 1.0;
+        if (gaussian_at(t, mid, mean, sd, scale)) {
             // ∫ e^{−(x−m)²/2σ²} = σ√(π/2)·(erf(zᵥ) − erf(zᵤ)), taken as a difference of erfc on the
             // piece's side of the mean (no cancellation in the tails);
             // ∫ (x − m)·e^{…} = σ²·(μ(u) − μ(v)).
@@ -425,8 +447,8 @@ struct Quadrature {
             const double d = mid >= mean ? std::erfc(zu) - std::erfc(zv) : std::erfc(-zv) - std::erfc(-zu);
             const double area = sd * std::sqrt(0.5 * std::numbers::pi) * d;
             const double first = sd * sd * (std::exp(-zu * zu) - std::exp(-zv * zv));
-            r.area = t.k * area;
-            r.moment = t.k * (mean * area + first);
+            r.area = t.k * scale * area;
+            r.moment = t.k * scale * (mean * area + first);
             return r;
         }
         switch (t.kind) {
@@ -620,11 +642,12 @@ struct Engine {
         // Two Gaussians: ln kᵢ − (x − mᵢ)²/2σᵢ² = ln kⱼ − (x − mⱼ)²/2σⱼ², a quadratic in
         // t = x − mᵢ (any directions).
         const double mid = 0.5 * (a + b);
-        double mi = 0.0, sdi = 0.0, mj = 0.0, sdj = 0.0;
-        if (si != 0 && sj != 0 && gaussian_at(ti, mid, mi, sdi) && gaussian_at(tj, mid, mj, sdj)) {
+        double mi = 0.0, sdi = 0.0, mj = 0.0, sdj = 0.0, gi = 1.0, gj = 1.0;
+        if (si != 0 && sj != 0 && gaussian_at(ti, mid, mi, sdi, gi) && gaussian_at(tj, mid, mj, sdj, gj)) {
             const double ai = 0.5 / (sdi * sdi), aj = 0.5 / (sdj * sdj), dm = mj - mi;
             const std::size_t before = nc;
-            quadratic_roots(aj - ai, -2.0 * aj * dm, aj * dm * dm + std::log(ti.k / tj.k), a - mi, b - mi, out, nc);
+            quadratic_roots(aj - ai, -2.0 * aj * dm, aj * dm * dm + std::log(ti.k * gi / (tj.k * gj)), a - mi, b - mi,
+                            out, nc);
             for (std::size_t i = before; i < nc; ++i) out[i] += mi;
             return true;
         }

@@ -46,7 +46,7 @@ Case random_case(std::mt19937& rng, int flavour) {
     for (int i = 0; i < n; ++i) {
         const double m = -5.0 + 22.0 * u(rng);                            // may lie outside
         const double s = (flavour == 1 ? 0.01 : 0.2) + 2.5 * u(rng);        // narrow for flavour 1
-        const int kind = flavour == 2 ? static_cast<int>(rng() % 2) : static_cast<int>(rng() % 16);
+        const int kind = flavour == 2 ? static_cast<int>(rng() % 2) : static_cast<int>(rng() % 17);
         switch (kind) {
         case 0: c.shapes.emplace_back(model::Gaussian{m, s}); break;
         case 1: c.shapes.emplace_back(model::Bell{m, s, 0.5 + 8.0 * u(rng)}); break;
@@ -62,6 +62,7 @@ Case random_case(std::mt19937& rng, int flavour) {
         case 11: c.shapes.emplace_back(model::SigmoidDifference{m - s, 2.0 + 6 * u(rng), 2.0 + 6 * u(rng), m + s, rng() % 2 == 0}); break;
         case 12: c.shapes.emplace_back(model::Concave{m, m + (rng() % 2 ? 1.0 : -1.0) * s}); break;
         case 13: c.shapes.emplace_back(model::Trapezoid{m - 2 * s, m - s, m + s * u(rng), m + 2 * s}); break;
+        case 14: c.shapes.emplace_back(model::GaussianProduct{m + s * u(rng), 0.3 + s * u(rng), m, s}); break; // reversed means
         default: c.shapes.emplace_back(model::Triangle{m - s, m, m + 2 * s}); break;
         }
     }
