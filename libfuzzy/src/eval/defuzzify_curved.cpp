@@ -47,6 +47,7 @@ enum class Kind : std::uint8_t {
 struct Term {
     const model::Membership* shape = nullptr;
     Kind kind = Kind::polynomial;
+    bool linear = false; // straight segments between its kinks
     double k = 1.0;     // the activated value is min(clip, k·μ(x))
     double clip = inf;
     // Own breakpoints px[0] = low < … < px[np − 1] = high, and on each own interval c the
@@ -78,7 +79,7 @@ struct Term {
 /// halve it. The tolerance is on x only: a crossing of two tails, where both values are tiny,
 /// is located as precisely as one at the top.
 template <class S>
-double find_root(S&& s, double a, double b, double fa, double fb) noexcept {
+double find_root(S&& s, double a, double b, double fa, double fb, double ftol = 0.0) noexcept {
     if (a > b) { std::swap(a, b); std::swap(fa, fb); }
     int side = 0;
     double last_width = b - a;
@@ -90,7 +91,7 @@ double find_root(S&& s, double a, double b, double fa, double fb) noexcept {
         if (it % 4 == 3) last_width = width;
         if (slow || !(x > a && x < b)) x = 0.5 * (a + b);
         const double fx = s(x);
-        if (fx == 0.0) return x;
+        if (std::abs(fx) <= ftol) return x;
         if ((fx > 0.0) == (fa > 0.0)) {
             a = x; fa = fx;
             if (side == +1) fb *= 0.5;
@@ -225,7 +226,12 @@ double level_crossing(const Term& t, double level, double p, double q, double pp
     default: break;
     }
     if (std::isfinite(x) && x >= p && x <= q) return x;
-    return find_root([&](double y) { return t.k * mu(t, y) - level; }, pp, qq, gp - level, gq - level);
+    if (t.linear && gq != gp) { // a straight segment: interpolation is exact
+        x = pp + (level - gp) * (qq - pp) / (gq - gp);
+        if (x >= p && x <= q) return x;
+    }
+    // the level itself sets the scale: |k·μ − level| ≤ 4 ulp of it is as close as rounding allows
+    return find_root([&](double y) { return t.k * mu(t, y) - level; }, pp, qq, gp - level, gq - level, 4e-16 * level);
 }
 
 /// The term's own kinks (any order, possibly outside the range): it is monotonic between them.
@@ -899,6 +905,7 @@ bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms,
         bool curved = false;
         if (!classify(*a.shape, t.kind, curved)) return false;
         any_curved = any_curved || curved;
+        t.linear = !curved;
         t.shape = a.shape;
         if (agg.activation == TNorm::minimum) {
             t.k = a.height;
