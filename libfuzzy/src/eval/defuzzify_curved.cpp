@@ -869,16 +869,207 @@ struct Engine {
     }
 };
 
+// ---------------------------------------------------------------------------------------------
+// Sums of Gaussians: ASUM and SUM in closed form.
+
+constexpr std::size_t max_sum_terms = 8; // ASUM expands into 2ⁿ − 1 products
+
+/// Gaussians (or constants) exp(λᵢ − αᵢ(x − mᵢ)²) on one interval; α = 0 for a clipped term.
+struct GaussSum {
+    std::array<double, max_terms> lambda{}, alpha{}, mean{};
+    std::size_t n = 0;
+    bool asum = true;
+
+    /// ∫ and ∫x of exp(Λ − A(x − M)²)·e^{shift} over [u, v] for one product.
+    static void product_moments(double e, double a, double m, double u, double v, double& area,
+                                double& moment) noexcept {
+        if (a == 0.0) {
+            const double c = std::exp(e);
+            area = c * (v - u);
+            moment = c * (v - u) * 0.5 * (u + v);
+            return;
+        }
+        const double r = std::sqrt(a), zu = r * (u - m), zv = r * (v - m);
+        double d;
+        if (zu >= 0.0) d = std::erfc(zu) - std::erfc(zv);
+        else if (zv <= 0.0) d = std::erfc(-zv) - std::erfc(-zu);
+        else d = std::erf(zv) - std::erf(zu);
+        const double c = std::exp(e);
+        area = c * 0.5 * std::sqrt(std::numbers::pi) / r * d;
+        moment = m * area + c * 0.5 / a * (std::exp(-zu * zu) - std::exp(-zv * zv));
+    }
+
+    /// ∫ and ∫x of the aggregate over [u, v]: Σ fᵢ, or 1 − Π(1 − fᵢ) = Σ_{S≠∅} (−1)^{|S|+1} Π_S fᵢ,
+    /// each product of Gaussians being one Gaussian.
+    void moments(double u, double v, double& area, double& moment) const noexcept {
+        area = 0.0;
+        moment = 0.0;
+        if (!asum) {
+            for (std::size_t i = 0; i < n; ++i) {
+                double ai = 0.0, mi = 0.0;
+                product_moments(lambda[i], alpha[i], mean[i], u, v, ai, mi);
+                area += ai;
+                moment += mi;
+            }
+            return;
+        }
+        const std::uint32_t subsets = 1u << n;
+        for (std::uint32_t s = 1; s < subsets; ++s) {
+            double l = 0.0, a = 0.0, b = 0.0;
+            int bits = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!(s >> i & 1u)) continue;
+                ++bits;
+                l += lambda[i];
+                a += alpha[i];
+                b += alpha[i] * mean[i];
+            }
+            const double m = a > 0.0 ? b / a : 0.0;
+            double e = l; // Λ − Σ αᵢ(mᵢ − M)², the product's exponent at its own mode
+            for (std::size_t i = 0; i < n; ++i)
+                if (s >> i & 1u) e -= alpha[i] * (mean[i] - m) * (mean[i] - m);
+            double pa = 0.0, pm = 0.0;
+            product_moments(e, a, m, u, v, pa, pm);
+            const double sign = bits % 2 == 1 ? 1.0 : -1.0;
+            area += sign * pa;
+            moment += sign * pm;
+        }
+    }
+
+    [[nodiscard]] double value(double x) const noexcept {
+        double g = asum ? 1.0 : 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const double f = std::exp(lambda[i] - alpha[i] * (x - mean[i]) * (x - mean[i]));
+            if (asum) g *= 1.0 - f;
+            else g += f;
+        }
+        return asum ? 1.0 - g : g;
+    }
+};
+
+/// ASUM or SUM (and IEC's global NSUM, which scales SUM by a constant) of MIN- or PROD-activated
+/// Gaussians: every base interval between the clip points is a sum of Gaussians in closed form.
+bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, const Aggregation& agg,
+                   DefuzzifyReport* report, double& result) noexcept {
+    const bool asum = agg.accumulation == SNorm::algebraic_sum;
+    const bool sum = agg.accumulation == SNorm::unbounded_sum ||
+                     (agg.accumulation == SNorm::normalized_sum && agg.nsum == model::NormalizedSumMode::global);
+    if (!asum && !sum) return false;
+    const double low = agg.low, high = agg.high;
+    struct G { double k, clip, mean, alpha, r; };
+    std::array<G, max_terms> g{};
+    std::size_t n = 0;
+    double peak = 0.0;
+    for (const Activated& a : terms) {
+        if (!(a.degree > 0.0)) continue;
+        if (std::holds_alternative<model::Singleton>(*a.shape) || std::holds_alternative<model::Singletons>(*a.shape) ||
+            std::holds_alternative<model::Linear>(*a.shape))
+            continue;
+        const auto* gs = std::get_if<model::Gaussian>(a.shape);
+        if (!gs || !std::isfinite(gs->mean) || !std::isfinite(gs->sd) || gs->sd == 0.0) return false;
+        if (!(a.height > 0.0) || !std::isfinite(a.height) || !std::isfinite(a.degree)) return false;
+        if (n == (asum ? max_sum_terms : max_terms)) return false;
+        G& t = g[n++];
+        t.mean = gs->mean;
+        t.alpha = 0.5 / (gs->sd * gs->sd);
+        if (agg.activation == TNorm::minimum) {
+            t.k = a.height;
+            t.clip = a.degree;
+        } else {
+            t.k = a.height * a.degree;
+            t.clip = inf;
+        }
+        // clipped on |x − m| < r, where k·e^{−α(x−m)²} > clip
+        t.r = t.clip < t.k ? std::sqrt(std::log(t.k / t.clip) / t.alpha) : 0.0;
+        peak = std::max(peak, a.height * std::max(1.0, a.degree));
+    }
+    if (n == 0) return false;
+    std::array<double, 2 * max_terms + 2> breaks{};
+    std::size_t nb = 0;
+    breaks[nb++] = low;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!(g[i].r > 0.0)) continue;
+        for (double x : {g[i].mean - g[i].r, g[i].mean + g[i].r})
+            if (x > low && x < high) breaks[nb++] = x;
+    }
+    breaks[nb++] = high;
+    std::sort(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(nb));
+    nb = static_cast<std::size_t>(std::unique(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(nb)) - breaks.begin());
+
+    const auto state = [&](double u, double v, GaussSum& out) {
+        const double mid = 0.5 * (u + v);
+        out.n = n;
+        out.asum = asum;
+        for (std::size_t i = 0; i < n; ++i) {
+            const bool clipped = std::abs(mid - g[i].mean) < g[i].r;
+            out.lambda[i] = std::log(clipped ? g[i].clip : g[i].k);
+            out.alpha[i] = clipped ? 0.0 : g[i].alpha;
+            out.mean[i] = g[i].mean;
+        }
+    };
+    std::array<double, 2 * max_terms + 2> piece_area{};
+    double area = 0.0, moment = 0.0;
+    GaussSum gs;
+    for (std::size_t i = 0; i + 1 < nb; ++i) {
+        state(breaks[i], breaks[i + 1], gs);
+        double pa = 0.0, pm = 0.0;
+        gs.moments(breaks[i], breaks[i + 1], pa, pm);
+        piece_area[i] = pa;
+        area += pa;
+        moment += pm;
+    }
+    if (report) {
+        report->area = area;
+        report->area_error = 0.0;
+        report->pieces = static_cast<std::uint32_t>(nb - 1);
+        report->exact = true;
+    }
+    (void)peak;
+    if (!(area > 0.0) || !std::isfinite(area)) {
+        result = nan;
+        return true;
+    }
+    if (defuzzifier == Defuzzifier::centroid) {
+        result = moment / area;
+        return true;
+    }
+    const double half = 0.5 * area;
+    double cumulative = 0.0;
+    for (std::size_t i = 0; i + 1 < nb; ++i) {
+        if (cumulative + piece_area[i] < half && i + 2 < nb) { cumulative += piece_area[i]; continue; }
+        const double u = breaks[i], v = breaks[i + 1], target = std::max(0.0, half - cumulative);
+        state(u, v, gs);
+        double lo = u, hi = v;
+        double x = u + (v - u) * (piece_area[i] > 0.0 ? std::min(1.0, target / piece_area[i]) : 0.5);
+        for (int it = 0; it < 60; ++it) {
+            double pa = 0.0, pm = 0.0;
+            gs.moments(u, x, pa, pm);
+            const double phi = pa - target;
+            if (std::abs(phi) <= 1e-14 * area) break;
+            if (phi > 0.0) hi = x; else lo = x;
+            const double f = gs.value(x);
+            double next = f > 0.0 ? x - phi / f : 0.5 * (lo + hi);
+            if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+            if (std::abs(next - x) <= 1e-15 * std::max(std::abs(x), 1.0)) { x = next; break; }
+            x = next;
+        }
+        result = x;
+        return true;
+    }
+    result = nan;
+    return true;
+}
+
 } // namespace
 
 bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms, const Aggregation& agg,
                       DefuzzifyReport* report, double& result) noexcept {
     if (!agg.curved_fast_path || agg.resolution != 0) return false;
     if (defuzzifier != Defuzzifier::centroid && defuzzifier != Defuzzifier::bisector) return false;
-    if (agg.accumulation != SNorm::maximum) return false;
     if (agg.activation != TNorm::minimum && agg.activation != TNorm::product) return false;
     const double low = agg.low, high = agg.high;
     if (!std::isfinite(low) || !std::isfinite(high) || !(high > low)) return false;
+    if (agg.accumulation != SNorm::maximum) return gaussian_sums(defuzzifier, terms, agg, report, result);
 
     Engine e;
     e.low = low;

@@ -86,8 +86,15 @@ TEST(DefuzzifyCurved, AppliesToCurvedMaxEngines) {
     agg.high = 10;
     double r = 0;
     EXPECT_TRUE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
+    // sums of Gaussians have their own closed form; other sums and other shapes do not
     agg.accumulation = model::SNorm::algebraic_sum;
+    EXPECT_TRUE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
+    agg.accumulation = model::SNorm::einstein_sum;
     EXPECT_FALSE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
+    agg.accumulation = model::SNorm::algebraic_sum;
+    const model::Membership bell = model::Bell{5, 1, 2};
+    const std::vector<Activated> with_bell{{&g1, 1, 0.7}, {&bell, 1, 0.4}};
+    EXPECT_FALSE(detail::defuzzify_curved(Defuzzifier::centroid, with_bell, agg, nullptr, r));
     agg.accumulation = model::SNorm::maximum;
     agg.curved_fast_path = false;
     EXPECT_FALSE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
@@ -223,6 +230,52 @@ void compare_with_general(int flavour, unsigned seed, int cases) {
 TEST(DefuzzifyCurved, MatchesGeneralMethodOnRandomMixes) { compare_with_general(0, 4242u, 400); }
 TEST(DefuzzifyCurved, MatchesGeneralMethodOnNarrowShapes) { compare_with_general(1, 777u, 200); }
 TEST(DefuzzifyCurved, MatchesGeneralMethodOnGaussiansAndBells) { compare_with_general(2, 31u, 300); }
+
+TEST(DefuzzifyCurved, GaussianSumsMatchGeneralMethodAndBruteForce) {
+    std::mt19937 rng(1213);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int checked = 0;
+    for (int k = 0; k < 150; ++k) {
+        Case c;
+        const int n = 1 + static_cast<int>(rng() % 5);
+        c.shapes.reserve(static_cast<std::size_t>(n));
+        for (int i = 0; i < n; ++i) c.shapes.emplace_back(model::Gaussian{-5.0 + 22.0 * u(rng), (k % 3 == 0 ? 0.02 : 0.3) + 2.5 * u(rng)});
+        for (const auto& s : c.shapes) c.terms.push_back({&s, rng() % 4 == 0 ? 0.5 + 0.5 * u(rng) : 1.0, 0.05 + 0.95 * u(rng)});
+        if (rng() % 4 == 0) c.terms.push_back(c.terms.front()); // counted twice under a sum
+        for (TNorm act : {TNorm::minimum, TNorm::product}) {
+            for (auto acc : {model::SNorm::algebraic_sum, model::SNorm::unbounded_sum, model::SNorm::normalized_sum}) {
+                Aggregation agg;
+                agg.activation = act;
+                agg.accumulation = acc;
+                agg.nsum = model::NormalizedSumMode::global;
+                agg.low = -2;
+                agg.high = 14;
+                const double range = agg.high - agg.low, tol = 1e-9 * range;
+                double r = 0;
+                EXPECT_TRUE(detail::defuzzify_curved(Defuzzifier::centroid, c.terms, agg, nullptr, r));
+                DefuzzifyReport report;
+                const double cog = run(Defuzzifier::centroid, c, agg, true, &report);
+                const double cog_ref = run(Defuzzifier::centroid, c, agg, false);
+                SCOPED_TRACE(::testing::Message() << "case " << k << " " << model::keyword(act) << "/"
+                                                  << model::keyword(acc));
+                if (std::isnan(cog_ref)) {
+                    EXPECT_TRUE(std::isnan(cog));
+                    continue;
+                }
+                EXPECT_NEAR(cog, cog_ref, tol);
+                EXPECT_NEAR(run(Defuzzifier::bisector, c, agg, true), run(Defuzzifier::bisector, c, agg, false), tol);
+                EXPECT_TRUE(report.exact);
+                if (k < 4 && acc != model::SNorm::normalized_sum) {
+                    const Reference ref = brute_force(c, agg, 1'000'000);
+                    EXPECT_NEAR(cog, ref.centroid, 1e-8 * range);
+                    EXPECT_NEAR(report.area, ref.area, 1e-8 * range);
+                }
+                ++checked;
+            }
+        }
+    }
+    EXPECT_GT(checked, 800);
+}
 
 TEST(DefuzzifyCurved, MatchesBruteForce) {
     std::mt19937 rng(2026);
