@@ -48,6 +48,7 @@ struct Term {
     const model::Membership* shape = nullptr;
     Kind kind = Kind::polynomial;
     bool linear = false; // straight segments between its kinks
+    unsigned bell_power = 0; // a Bell's 2·slope when that is an integer in [1, 64]
     double k = 1.0;     // the activated value is min(clip, k·μ(x))
     double clip = inf;
     // Own breakpoints px[0] = low < … < px[np − 1] = high, and on each own interval c the
@@ -64,10 +65,28 @@ struct Term {
 
 [[nodiscard]] bool monotonic(Kind k) noexcept { return k != Kind::sigmoid_difference; }
 
+/// tⁿ by squaring (n ≥ 1).
+[[nodiscard]] double integer_power(double t, unsigned n) noexcept {
+    double r = 1.0;
+    while (true) {
+        if (n & 1u) r *= t;
+        n >>= 1u;
+        if (n == 0) return r;
+        t *= t;
+    }
+}
+
 [[nodiscard]] double mu(const Term& t, double x) noexcept {
     if (t.kind == Kind::gaussian) {
         const auto& g = *std::get_if<model::Gaussian>(t.shape);
         return shapes::gauss(x, g.mean, g.sd);
+    }
+    if (t.bell_power != 0) {
+        // 1/(1 + |u|^{2s}) with 2s a small integer (MATLAB's usual slopes): squarings instead of
+        // pow, equal to it within a few ulps
+        const auto& b = *std::get_if<model::Bell>(t.shape);
+        if (std::isnan(x)) return x;
+        return 1.0 / (1.0 + integer_power(std::abs((x - b.center) / b.width), t.bell_power));
     }
     return shapes::evaluate(*t.shape, x, {}, {});
 }
@@ -329,8 +348,11 @@ bool classify(const model::Membership& m, Kind& kind, bool& curved) noexcept {
                 kind = Kind::sigmoid_product;
                 return finite(s.left, s.rising, s.falling, s.right) && s.rising != 0.0 && s.falling != 0.0;
             } else if constexpr (std::is_same_v<T, model::SigmoidDifference>) {
+                // Not monotonic between known points, and its clip crossings are not known in
+                // closed form: a grid missed a pair of them in testing, so the general method
+                // takes it (the envelope code for non-monotonic terms stays for future shapes).
                 kind = Kind::sigmoid_difference;
-                return finite(s.left, s.rising, s.falling, s.right);
+                return false;
             } else if constexpr (std::is_same_v<T, model::PiShape>) {
                 return finite(s.bottom_left, s.top_left, s.top_right, s.bottom_right) &&
                        s.bottom_left < s.top_left && s.top_left <= s.top_right && s.top_right < s.bottom_right;
@@ -393,7 +415,10 @@ struct Quadrature {
         const auto estimate = [h](double k, double g, double asc, double abs_sum) {
             double err = std::abs(k - g) * h;
             const double resasc = asc * h;
-            if (resasc != 0.0 && err != 0.0) err = resasc * std::min(1.0, std::pow(200.0 * err / resasc, 1.5));
+            if (resasc != 0.0 && err != 0.0) {
+                const double q = 200.0 * err / resasc;
+                err = resasc * std::min(1.0, q * std::sqrt(q)); // q^1.5
+            }
             return std::max(err, 50.0 * std::numeric_limits<double>::epsilon() * abs_sum * h);
         };
         Moments r;
@@ -575,8 +600,26 @@ struct Engine {
         return quad.single(t, u, v);
     }
 
+    /// Whether μ on a piece can reach the general method's tail cut: it counts a Gaussian,
+    /// GaussianProduct, Spike or Sigmoid below 1e-17 as 0, so an output whose every piece lies
+    /// below it is empty there, and is here too (NaN, then DEFAULT).
+    [[nodiscard]] bool reaches_cut(const Term& t, bool constant) const noexcept {
+        if (constant) return true; // clipped or on a plateau
+        const double m = std::max(t.vl, t.vr) / t.k;
+        const bool cut = t.kind == Kind::gaussian || t.kind == Kind::gauss_product || t.kind == Kind::spike ||
+                         t.kind == Kind::sigmoid;
+        return cut ? m >= 1e-17 : m > 0.0;
+    }
+    bool visible = false;
+
     void add_piece(double u, double v, std::uint32_t mask, std::int32_t single, bool constant) noexcept {
         if (!(v > u)) return;
+        if (single >= 0) {
+            visible = visible || reaches_cut(terms[static_cast<std::size_t>(single)], constant);
+        } else {
+            for (std::size_t j = 0; j < n; ++j)
+                if (mask >> j & 1u) visible = visible || !monotonic(terms[j].kind) || reaches_cut(terms[j], false);
+        }
         if (n_pieces == max_pieces) { overflow = true; return; }
         Piece& p = pieces[n_pieces++];
         p = {u, v, mask, single, constant, single >= 0 ? terms[static_cast<std::size_t>(single)].vl : 0.0, 0.0};
@@ -735,8 +778,43 @@ struct Engine {
         leader_change(m, j, r, xr, cand, nc, cut, n_cut, cap, depth + 1);
     }
 
+    /// The length over which a term's shape changes (a leader shorter than it is not missed by
+    /// a grid of half that spacing); infinite for straight and quadratic pieces.
+    [[nodiscard]] static double feature_scale(const Term& t) noexcept {
+        switch (t.kind) {
+        case Kind::gaussian: return std::abs(std::get_if<model::Gaussian>(t.shape)->sd);
+        case Kind::gauss2: {
+            const auto& g = *std::get_if<model::Gauss2>(t.shape);
+            return std::min(std::abs(g.sd_a), std::abs(g.sd_b));
+        }
+        case Kind::gauss_product: {
+            const auto& g = *std::get_if<model::GaussianProduct>(t.shape);
+            return std::min(std::abs(g.sd_a), std::abs(g.sd_b));
+        }
+        case Kind::bell: {
+            const auto& b = *std::get_if<model::Bell>(t.shape);
+            return std::abs(b.width) / std::max(1.0, b.slope);
+        }
+        case Kind::cosine: return 0.25 * std::get_if<model::Cosine>(t.shape)->width;
+        case Kind::sigmoid: return 1.0 / std::abs(std::get_if<model::Sigmoid>(t.shape)->slope);
+        case Kind::sigmoid_product: {
+            const auto& g = *std::get_if<model::SigmoidProduct>(t.shape);
+            return 1.0 / std::max(std::abs(g.rising), std::abs(g.falling));
+        }
+        case Kind::spike: return 0.1 * std::abs(std::get_if<model::Spike>(t.shape)->width);
+        case Kind::concave: {
+            const auto& c = *std::get_if<model::Concave>(t.shape);
+            return std::abs(c.end - c.inflection);
+        }
+        default: return inf;
+        }
+    }
+
     void uncertain_interval(double a, double b, const std::size_t* cand, std::size_t nc, std::uint32_t mask) noexcept {
-        constexpr std::size_t grid = 32;
+        double scale = inf;
+        for (std::size_t c = 0; c < nc; ++c) scale = std::min(scale, feature_scale(terms[cand[c]]));
+        const double cells = std::ceil(2.0 * (b - a) / scale);
+        const std::size_t grid = cells < 32.0 ? 32 : (cells > 512.0 ? 512 : static_cast<std::size_t>(cells));
         std::array<double, 2 * max_cuts + 2> cut{};
         std::size_t n_cut = 0;
         std::array<double, max_terms> prev_y{};
@@ -855,13 +933,18 @@ struct Engine {
                 const double u = cuts[i], v = cuts[i + 1];
                 if (!(v > u)) continue;
                 const double m = 0.5 * (u + v);
-                // the leader at the middle; where every value underflows there, the larger end
+                // The leader at the middle. No two candidates cross inside (u, v), so the leader
+                // is the same throughout; on a tie at the middle (a term saturated at another's
+                // constant, or values that underflow) the values just inside the ends decide.
+                const double du = 1e-12 * (v - u), uu = u + du, vv = v - du;
                 std::size_t best = cand[0];
-                double best_v = -inf, best_end = -inf;
+                double best_v = -inf, best_ends = -inf;
                 for (std::size_t c = 0; c < nkept; ++c) {
                     const Term& t = terms[cand[c]];
-                    const double y = value(t, m), end = std::max(t.vl, t.vr);
-                    if (y > best_v || (y == best_v && end > best_end)) { best_v = y; best_end = end; best = cand[c]; }
+                    const double y = value(t, m);
+                    if (y < best_v) continue;
+                    const double ends = value(t, uu) + value(t, vv);
+                    if (y > best_v || ends > best_ends) { best_v = y; best_ends = ends; best = cand[c]; }
                 }
                 add_piece(u, v, mask, static_cast<std::int32_t>(best), terms[best].constant);
             }
@@ -959,7 +1042,6 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
     struct G { double k, clip, mean, alpha, r; };
     std::array<G, max_terms> g{};
     std::size_t n = 0;
-    double peak = 0.0;
     for (const Activated& a : terms) {
         if (!(a.degree > 0.0)) continue;
         if (std::holds_alternative<model::Singleton>(*a.shape) || std::holds_alternative<model::Singletons>(*a.shape) ||
@@ -981,9 +1063,14 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
         }
         // clipped on |x − m| < r, where k·e^{−α(x−m)²} > clip
         t.r = t.clip < t.k ? std::sqrt(std::log(t.k / t.clip) / t.alpha) : 0.0;
-        peak = std::max(peak, a.height * std::max(1.0, a.degree));
     }
     if (n == 0) return false;
+    // the general method's tail cut: Gaussians below 1e-17 over the whole range count as 0
+    bool visible = false;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double d = g[i].mean < low ? low - g[i].mean : (g[i].mean > high ? g[i].mean - high : 0.0);
+        visible = visible || std::exp(-g[i].alpha * d * d) >= 1e-17;
+    }
     std::array<double, 2 * max_terms + 2> breaks{};
     std::size_t nb = 0;
     breaks[nb++] = low;
@@ -1024,8 +1111,7 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
         report->pieces = static_cast<std::uint32_t>(nb - 1);
         report->exact = true;
     }
-    (void)peak;
-    if (!(area > 0.0) || !std::isfinite(area)) {
+    if (!(area > 0.0) || !std::isfinite(area) || !visible) {
         result = nan;
         return true;
     }
@@ -1097,6 +1183,10 @@ bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms,
         if (!classify(*a.shape, t.kind, curved)) return false;
         any_curved = any_curved || curved;
         t.linear = !curved;
+        if (const auto* b = std::get_if<model::Bell>(a.shape)) {
+            const double p = 2.0 * b->slope;
+            if (p >= 1.0 && p <= 64.0 && p == std::floor(p)) t.bell_power = static_cast<unsigned>(p);
+        }
         t.shape = a.shape;
         if (agg.activation == TNorm::minimum) {
             t.k = a.height;
@@ -1128,7 +1218,7 @@ bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms,
         report->pieces = static_cast<std::uint32_t>(e.n_pieces);
         report->exact = e.total.exact;
     }
-    if (!(e.total.area > 0.0) || !std::isfinite(e.total.area)) {
+    if (!(e.total.area > 0.0) || !std::isfinite(e.total.area) || !e.visible) {
         result = nan;
         return true;
     }

@@ -49,7 +49,9 @@ Case random_case(std::mt19937& rng, int flavour) {
         const int kind = flavour == 2 ? static_cast<int>(rng() % 2) : static_cast<int>(rng() % 17);
         switch (kind) {
         case 0: c.shapes.emplace_back(model::Gaussian{m, s}); break;
-        case 1: c.shapes.emplace_back(model::Bell{m, s, 0.5 + 8.0 * u(rng)}); break;
+        case 1: // half-integer slopes take the squaring path
+            c.shapes.emplace_back(model::Bell{m, s, rng() % 2 ? 0.5 * static_cast<double>(1 + rng() % 16) : 0.5 + 8.0 * u(rng)});
+            break;
         case 2: c.shapes.emplace_back(model::Sigmoid{m, (rng() % 2 ? 1.0 : -1.0) * (0.3 + 20.0 * u(rng))}); break;
         case 3: c.shapes.emplace_back(model::Cosine{m, 0.5 + 5.0 * u(rng)}); break;
         case 4: c.shapes.emplace_back(model::PiShape{m - 2 * s, m - s * u(rng), m + s * u(rng), m + 2 * s}); break;
@@ -227,9 +229,9 @@ void compare_with_general(int flavour, unsigned seed, int cases) {
                 2 * cases, arbitrated);
 }
 
-TEST(DefuzzifyCurved, MatchesGeneralMethodOnRandomMixes) { compare_with_general(0, 4242u, 400); }
-TEST(DefuzzifyCurved, MatchesGeneralMethodOnNarrowShapes) { compare_with_general(1, 777u, 200); }
-TEST(DefuzzifyCurved, MatchesGeneralMethodOnGaussiansAndBells) { compare_with_general(2, 31u, 300); }
+TEST(DefuzzifyCurved, MatchesGeneralMethodOnRandomMixes) { compare_with_general(0, 99u, 1500); }
+TEST(DefuzzifyCurved, MatchesGeneralMethodOnNarrowShapes) { compare_with_general(1, 5u, 800); }
+TEST(DefuzzifyCurved, MatchesGeneralMethodOnGaussiansAndBells) { compare_with_general(2, 8u, 1500); }
 
 TEST(DefuzzifyCurved, GaussianSumsMatchGeneralMethodAndBruteForce) {
     std::mt19937 rng(1213);
