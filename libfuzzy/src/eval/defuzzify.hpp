@@ -46,7 +46,9 @@ struct DefuzzifyReport {
     double area_error = 0.0;
     double area = 0.0;         ///< ∫μ over [low, high] (not normalised by IEC NSUM)
     std::uint32_t pieces = 0;  ///< smooth pieces integrated
-    bool exact = true;         ///< every piece was integrated exactly (piecewise polynomial)
+    /// every piece was integrated exactly: piecewise polynomial, or closed-form Gaussian,
+    /// Cosine and Spike moments (docs/numerics.md); false once Gauss–Kronrod was needed
+    bool exact = true;
 };
 
 /// Defuzzifies μ(x) = ACCU_i ACT(degreeᵢ, heightᵢ·μᵢ(x)) on [low, high], accumulated from 0.
