@@ -290,13 +290,7 @@ std::size_t own_kinks(const Term& t, double* out) noexcept {
                 const double glo = g(lo), ghi = g(hi);
                 if (glo > 0.0 && ghi < 0.0) put(find_root(g, lo, hi, glo, ghi));
             } else if constexpr (std::is_same_v<T, model::SigmoidDifference>) {
-                // not monotonic: the sigmoids' shoulders split it as in the general method
-                put(s.left); put(s.right);
-                for (double k : {3.0, 39.0}) {
-                    if (s.rising != 0.0) { put(s.left - k / std::abs(s.rising)); put(s.left + k / std::abs(s.rising)); }
-                    if (s.falling != 0.0) { put(s.right - k / std::abs(s.falling)); put(s.right + k / std::abs(s.falling)); }
-                }
-                if (s.rising != s.falling) put((s.rising * s.left - s.falling * s.right) / (s.rising - s.falling));
+                // none: it is only ever pruned (bounded by min(d, k)), never integrated here
             } else if constexpr (std::is_same_v<T, model::PiShape>) {
                 put(s.bottom_left); put(s.top_left); put(s.top_right); put(s.bottom_right);
                 put(0.5 * (s.bottom_left + s.top_left)); put(0.5 * (s.top_right + s.bottom_right));
@@ -349,10 +343,11 @@ bool classify(const model::Membership& m, Kind& kind, bool& curved) noexcept {
                 return finite(s.left, s.rising, s.falling, s.right) && s.rising != 0.0 && s.falling != 0.0;
             } else if constexpr (std::is_same_v<T, model::SigmoidDifference>) {
                 // Not monotonic between known points, and its clip crossings are not known in
-                // closed form: a grid missed a pair of them in testing, so the general method
-                // takes it (the envelope code for non-monotonic terms stays for future shapes).
+                // closed form (a grid missed a pair of them in testing). It is accepted only to
+                // be pruned, bounded by min(d, k); where it may reach the envelope the sweep
+                // gives up and the general method takes the output.
                 kind = Kind::sigmoid_difference;
-                return false;
+                return finite(s.left, s.rising, s.falling, s.right);
             } else if constexpr (std::is_same_v<T, model::PiShape>) {
                 return finite(s.bottom_left, s.top_left, s.top_right, s.bottom_right) &&
                        s.bottom_left < s.top_left && s.top_left <= s.top_right && s.top_right < s.bottom_right;
@@ -883,7 +878,7 @@ struct Engine {
                     t.vr = t.in_r[t.cursor];
                     add_piece(a, b, 1u << cand[0], static_cast<std::int32_t>(cand[0]), t.constant);
                 } else {
-                    add_piece(a, b, 1u << cand[0], -1, false);
+                    overflow = true; // a SigmoidDifference that matters: the general method
                 }
                 continue;
             }
@@ -910,7 +905,12 @@ struct Engine {
             }
             if (nkept == 0) continue;
             bool uncertain = false;
-            for (std::size_t c = 0; c < nkept; ++c) uncertain = uncertain || !monotonic(terms[cand[c]].kind);
+            for (std::size_t c = 0; c < nkept; ++c) {
+                // A SigmoidDifference is only ever pruned here: where it may reach the envelope,
+                // its clip crossings are unknown, and the general method takes the output.
+                if (!monotonic(terms[cand[c]].kind)) { overflow = true; break; }
+            }
+            if (overflow) break;
             if (nkept == 1 && !uncertain) {
                 const Term& t = terms[cand[0]];
                 add_piece(a, b, mask, static_cast<std::int32_t>(cand[0]), t.constant);
