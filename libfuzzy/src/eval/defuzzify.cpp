@@ -2,6 +2,7 @@
 #include "eval/defuzzify.hpp"
 #include "eval/defuzzify_pl.hpp"
 
+#include "eval/defuzzify_curved.hpp"
 #include "eval/membership.hpp"
 #include "eval/norms.hpp"
 #include "eval/quadrature.hpp"
@@ -906,6 +907,7 @@ double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     if (!std::isfinite(low) || !std::isfinite(high) || !(high > low)) return nan;
     if (scratch.size() < scratch_size(terms)) return nan;
     if (const auto fast = pl::try_defuzzify(defuzzifier, terms, agg, report)) return *fast;
+    if (double r = nan; detail::defuzzify_curved(defuzzifier, terms, agg, report, r)) return r;
 
     const std::size_t n = terms.size();
     double* p = scratch.data();
