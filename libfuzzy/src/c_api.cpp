@@ -233,7 +233,9 @@ fuzzy_status fuzzy_evaluate(const fuzzy_engine* engine, const double* inputs, si
 
 const char* fuzzy_last_error(void) { return last_error.c_str(); }
 
-const char* fuzzy_status_string(fuzzy_status status) {
+const char* fuzzy_status_string(int status) {
+    // An int, not a fuzzy_status: C may pass any int, and in C++ an enum object holding a value
+    // outside its enumerators' range is undefined behaviour (UBSan's -fsanitize=enum caught it).
     switch (status) {
     case FUZZY_OK: return "ok";
     case FUZZY_ERROR_INVALID_ARGUMENT: return "invalid argument";

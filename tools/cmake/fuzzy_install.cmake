@@ -30,10 +30,29 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/fuzzyConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/fuzzyConfig.cmake ${PROJECT_BINARY_DIR}/fuzzyConfigVersion.cmake
         DESTINATION ${FUZZY_CMAKE_INSTALL_DIR} COMPONENT fuzzy_development)
 
-# pkg-config: a static libfuzzy needs fmt, the C++ runtime and threads when linked by a C program.
+# pkg-config: a static libfuzzy needs fmt, the C++ runtime and threads when linked by a C program
+# (`pkg-config --libs --static`). The C++ runtime is the one of the compiler that built libfuzzy
+# (libstdc++ for GCC, libc++ for clang -stdlib=libc++, ...): the libraries the C++ driver links
+# implicitly and the C driver does not. It stays in Libs.private, so a shared libfuzzy, or a C++
+# program linked by its own C++ driver, never sees it.
 if(FUZZY_STATIC)
   set(FUZZY_PC_REQUIRES_PRIVATE "fmt")
-  set(FUZZY_PC_LIBS_PRIVATE "-lstdc++ -lm ${CMAKE_THREAD_LIBS_INIT}")
+  set(fuzzy_cxx_runtime ${CMAKE_CXX_IMPLICIT_LINK_LIBRARIES})
+  if(fuzzy_cxx_runtime AND CMAKE_C_IMPLICIT_LINK_LIBRARIES)
+    list(REMOVE_ITEM fuzzy_cxx_runtime ${CMAKE_C_IMPLICIT_LINK_LIBRARIES})
+  endif()
+  list(APPEND fuzzy_cxx_runtime m) # libfuzzy's own use of libm
+  list(REMOVE_DUPLICATES fuzzy_cxx_runtime)
+  set(FUZZY_PC_LIBS_PRIVATE "")
+  foreach(lib IN LISTS fuzzy_cxx_runtime)
+    if(lib MATCHES "^-" OR IS_ABSOLUTE "${lib}")
+      string(APPEND FUZZY_PC_LIBS_PRIVATE " ${lib}")
+    else()
+      string(APPEND FUZZY_PC_LIBS_PRIVATE " -l${lib}")
+    endif()
+  endforeach()
+  string(APPEND FUZZY_PC_LIBS_PRIVATE " ${CMAKE_THREAD_LIBS_INIT}")
+  string(STRIP "${FUZZY_PC_LIBS_PRIVATE}" FUZZY_PC_LIBS_PRIVATE)
 else()
   set(FUZZY_PC_REQUIRES_PRIVATE "")
   set(FUZZY_PC_LIBS_PRIVATE "")

@@ -109,8 +109,9 @@ fuzzy_status fuzzy_evaluate(const fuzzy_engine* engine, const double* inputs, si
 
 /* The message of the calling thread's last failed call ("" when none); valid until its next call. */
 const char* fuzzy_last_error(void);
-/* A short English description of a status, e.g. "the rules have errors". */
-const char* fuzzy_status_string(fuzzy_status status);
+/* A short English description of a status, e.g. "the rules have errors"; "unknown status" for any
+   other value (an int, so any value a caller passes is defined to read, in C and in C++). */
+const char* fuzzy_status_string(int status);
 /* The library version, e.g. "0.1.0". */
 const char* fuzzy_version_string(void);
 

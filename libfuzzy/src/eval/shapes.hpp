@@ -27,11 +27,16 @@ inline double sigmoid(double x, double inflection, double slope) noexcept {
     return 1.0 / (1.0 + std::exp(t));
 }
 
-// exp(−(x − mean)² / (2 sd²)); a zero sd is an impulse at the mean.
+// exp(−(x − mean)² / (2 sd²)); a zero sd is an impulse at the mean. When d² and 2sd² both
+// underflow to 0 or both overflow to inf (a denormal or a huge sd), the quotient is NaN: then
+// (d / sd)² is computed instead, which is also what gives 1 at the mean for a denormal sd.
 inline double gauss(double x, double mean, double sd) noexcept {
     if (sd == 0.0) return x == mean ? 1.0 : 0.0;
     const double d = x - mean;
-    return std::exp(-(d * d) / (2.0 * sd * sd));
+    const double q = (d * d) / (2.0 * sd * sd);
+    if (!std::isnan(q)) return std::exp(-q);
+    const double z = d / sd;
+    return std::exp(-0.5 * z * z);
 }
 
 inline double triangle(const model::Triangle& t, double x) noexcept {
@@ -207,7 +212,9 @@ inline double evaluate(const model::Membership& m, double x, std::span<const dou
     }
     case 18: {
         // exp(−|10/w · (x − c)|)
+        // At the center it is 1 even when 10/w overflows to inf (a denormal width): inf · 0 is NaN.
         const auto& s = *std::get_if<model::Spike>(&m);
+        if (x == s.center) return 1.0;
         return std::exp(-std::abs(10.0 / s.width * (x - s.center)));
     }
     case 19: return binary(*std::get_if<model::Binary>(&m), x);

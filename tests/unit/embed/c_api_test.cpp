@@ -173,6 +173,7 @@ TEST(CApi, ResolutionOptionSelectsSampling) {
 TEST(CApi, StatusStringsAndVersion) {
     EXPECT_STREQ(fuzzy_status_string(FUZZY_OK), "ok");
     EXPECT_STREQ(fuzzy_status_string(FUZZY_ERROR_RULES), "the rules have errors");
-    EXPECT_STREQ(fuzzy_status_string(static_cast<fuzzy_status>(99)), "unknown status");
+    EXPECT_STREQ(fuzzy_status_string(99), "unknown status");
+    EXPECT_STREQ(fuzzy_status_string(-1), "unknown status");
     EXPECT_EQ(std::string(fuzzy_version_string()), std::string(fuzzy::version_string));
 }

@@ -1,1 +1,1 @@
-fuzzy_add_test(hardening_test SOURCES hardening_test.cpp)
+fuzzy_add_test(hardening_test SOURCES hardening_test.cpp special_values_test.cpp)
