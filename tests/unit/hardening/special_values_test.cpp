@@ -238,4 +238,8 @@ TEST(SpecialValues, DenormalsAreOrdinaryNumbers) {
             EXPECT_TRUE(m >= 0.0 && m <= 1.0) << name << " at " << x << " gives " << m;
         }
     EXPECT_EQ(mu(model::Gaussian{0, d}, 0.0), 1.0);
+    EXPECT_EQ(mu(model::Spike{0, d}, 0.0), 1.0);
+    // The other end: a huge spread, where (x − mean)² and 2sd² both overflow.
+    EXPECT_DOUBLE_EQ(mu(model::Gaussian{0, 1e200}, 1e200), std::exp(-0.5));
+    EXPECT_EQ(mu(model::Gaussian{0, 1e200}, 1e300), 0.0);
 }
