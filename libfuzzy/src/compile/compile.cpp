@@ -85,6 +85,9 @@ private:
                         term.kind = Kind::points;
                     } else if (std::holds_alternative<model::Linear>(t.shape)) {
                         term.kind = Kind::linear;
+                    } else if (const auto* s = std::get_if<model::Singleton>(&t.shape)) {
+                        term.kind = Kind::singleton;
+                        term.p[0] = s->x;
                     }
                 }
                 if (term.bound) {

@@ -87,7 +87,7 @@ struct Block {
 /// A variable's term as the evaluator sees it.
 struct Term {
     /// The shapes evaluate() reads from `p` instead of visiting `shape` (same formulas).
-    enum class Kind : std::uint8_t { other, triangle, trapezoid, constant, points, linear };
+    enum class Kind : std::uint8_t { other, triangle, trapezoid, constant, points, linear, singleton };
     model::Membership shape;
     Kind kind = Kind::other;
     double p[4] = {0.0, 0.0, 0.0, 0.0};

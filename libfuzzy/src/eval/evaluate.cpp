@@ -245,7 +245,9 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
             const double degree = w.activated_degree[slot];
             const auto term_slot = out.term_begin + w.activated_term[slot];
             const auto& term = d.terms[term_slot];
-            if (term.kind == detail::Term::Kind::constant && std::isfinite(term.p[0])) {
+            // A Constant or Singleton term's z is p[0] (eval::crisp_value returns the same number).
+            if ((term.kind == detail::Term::Kind::constant || term.kind == detail::Term::Kind::singleton) &&
+                std::isfinite(term.p[0])) {
                 // A zero degree adds exactly +0 to both sums when z is finite: no branch on it.
                 any |= degree != 0.0;
                 sum += degree * term.p[0];
@@ -313,7 +315,9 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
     if (!d.bound_term_slot.empty()) bind_parameters(d, w);
     w.nan_membership = false;
     for (const auto v : d.fuzzified_variables) fuzzify(d, w, v);
-    for (auto& c : w.activated_count) c = 0; // usually one or two outputs: no memset call
+    // Usually one output: a store, not a memset call (which the loop compiled to).
+    if (w.activated_count.size() == 1) w.activated_count[0] = 0;
+    else std::fill(w.activated_count.begin(), w.activated_count.end(), 0u);
 
     const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
     std::size_t rule_index = 0;
