@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The compiled engine's specialised paths (piecewise-linear defuzzifier from precomputed vertices,
-// flat rules, Takagi-Sugeno sums) against the general defuzzifier on the same activated terms,
+// The compiled engine's specialised paths (piecewise-linear defuzzifier from precomputed vertices
+// for centroid, bisector and the maxima; flat rules; Takagi-Sugeno sums) against the general defuzzifier on the same activated terms,
 // on the rule files of the repository and the piecewise-linear engines of the fuzzylite corpus.
 #include <fuzzy/compile/compiled_engine.hpp>
 #include <fuzzy/diagnostic_render.hpp>
@@ -43,6 +43,7 @@ std::vector<Case> cases() {
         {corpus + "mamdani/matlab/shower.fcl", model::Dialect::fuzzylite, true},
         {corpus + "mamdani/matlab/tank.fcl", model::Dialect::fuzzylite, true},
         {corpus + "mamdani/matlab/tank2.fcl", model::Dialect::fuzzylite, true},
+        {corpus + "mamdani/Laundry.fcl", model::Dialect::fuzzylite, true}, // mean of maximum
         {corpus + "hybrid/tipper.fcl", model::Dialect::fuzzylite, false},
         {corpus + "hybrid/ObstacleAvoidance.fcl", model::Dialect::fuzzylite, false},
     };

@@ -113,7 +113,8 @@ struct Output {
     bool tsukamoto = false;     ///< weighted defuzzifier over monotonic terms
     bool merge_singletons = false; ///< jFuzzyLogic COGS: equal x merged by ACCU
     bool fuzzify_after = false; ///< later blocks read its crisp value through its terms
-    /// Exact, MAX of MIN/PROD-activated piecewise-linear terms, centroid or bisector: defuzzified
+    /// Exact, MAX of MIN/PROD-activated piecewise-linear terms, centroid, bisector or one of the
+    /// maxima: defuzzified
     /// by eval::pl from the terms' precomputed vertices.
     bool piecewise_linear = false;
     std::uint32_t term_begin = 0, term_end = 0;          ///< into CompiledData::terms

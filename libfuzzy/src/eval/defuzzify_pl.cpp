@@ -224,6 +224,70 @@ bool sweep(std::span<Input> terms, TNorm act, Piece& piece, bool& overflow) noex
     }
 }
 
+/// The maximum of μ and where it is attained, from the pieces in increasing x, with the
+/// conventions of the general path's MaxTracker (defuzzify.cpp): a value attains the maximum
+/// within a relative 1e-12; the maximal set is taken up to measure zero (runs of positive
+/// width, > 1e-9 relative, win over isolated points); mean of maximum is the middle of the
+/// first maximal plateau. Each piece gives an event at both ends, and a gap where μ = 0 gives
+/// two events at 0, as the general sweep does.
+struct Maximum {
+    double best = -inf;
+    double smallest = nan, largest = nan, plateau_end = nan;
+    bool open = false;
+    double run_start = nan, run_end = nan;
+    double wide_smallest = nan, wide_first_end = nan, wide_largest = nan;
+    bool first_wide_open = false;
+
+    [[nodiscard]] double tolerance() const noexcept { return 1e-12 * std::max(std::abs(best), 1e-300); }
+
+    void extend_run(double x) noexcept {
+        run_end = x;
+        if (!(run_end - run_start > 1e-9 * std::max(1.0, std::abs(run_start)))) return;
+        if (std::isnan(wide_smallest)) {
+            wide_smallest = run_start;
+            first_wide_open = true;
+        }
+        if (first_wide_open) wide_first_end = run_end;
+        wide_largest = run_end;
+    }
+
+    void event(double x, double y) noexcept {
+        if (best == -inf || y > best + tolerance()) {
+            best = y;
+            smallest = largest = plateau_end = x;
+            open = true;
+            run_start = run_end = x;
+            wide_smallest = wide_first_end = wide_largest = nan;
+            first_wide_open = false;
+        } else if (y >= best - tolerance()) {
+            largest = x;
+            if (open) plateau_end = x;
+            if (std::isnan(run_start)) run_start = x;
+            extend_run(x);
+        } else {
+            open = false;
+            run_start = run_end = nan;
+            first_wide_open = false;
+        }
+    }
+
+    [[nodiscard]] double value(Defuzzifier d) const noexcept {
+        if (!(best > 0.0)) return nan;
+        switch (d) {
+        case Defuzzifier::smallest_of_maximum: return std::isnan(wide_smallest) ? smallest : wide_smallest;
+        case Defuzzifier::largest_of_maximum: return std::isnan(wide_largest) ? largest : wide_largest;
+        case Defuzzifier::mean_of_maximum:
+            return std::isnan(wide_smallest) ? 0.5 * (smallest + plateau_end) : 0.5 * (wide_smallest + wide_first_end);
+        default: return nan;
+        }
+    }
+};
+
+bool of_maximum(Defuzzifier d) noexcept {
+    return d == Defuzzifier::mean_of_maximum || d == Defuzzifier::smallest_of_maximum ||
+           d == Defuzzifier::largest_of_maximum;
+}
+
 } // namespace
 
 std::size_t vertex_capacity(const model::Membership& m) noexcept {
@@ -323,7 +387,7 @@ std::optional<std::size_t> build(const model::Membership& m, double height, doub
 
 bool applies(Defuzzifier defuzzifier, TNorm activation, SNorm accumulation) noexcept {
     return accumulation == SNorm::maximum && (activation == TNorm::minimum || activation == TNorm::product) &&
-           (defuzzifier == Defuzzifier::centroid || defuzzifier == Defuzzifier::bisector);
+           (defuzzifier == Defuzzifier::centroid || defuzzifier == Defuzzifier::bisector || of_maximum(defuzzifier));
 }
 
 double defuzzify(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activation, DefuzzifyReport* report,
@@ -340,6 +404,28 @@ double defuzzify(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activati
         return true;
     };
     if (terms.empty()) return nan;
+    if (of_maximum(defuzzifier)) {
+        Maximum max;
+        double end = nan;
+        std::uint32_t pieces = 0;
+        auto track = [&](double xa, double ya, double xb, double yb) {
+            if (!std::isnan(end) && xa > end) {
+                // μ = 0 between the previous piece and this one.
+                max.event(end, 0.0);
+                max.event(xa, 0.0);
+            }
+            max.event(xa, ya);
+            max.event(xb, yb);
+            end = xb;
+            ++pieces;
+            return true;
+        };
+        const bool done = sweep(terms, activation, track, over);
+        if (overflow) *overflow = over;
+        if (!done) return nan;
+        if (report) report->pieces = pieces;
+        return max.value(defuzzifier);
+    }
     const bool complete = sweep(terms, activation, add, over);
     if (overflow) *overflow = over;
     if (!complete) return nan;

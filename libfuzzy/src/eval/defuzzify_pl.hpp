@@ -2,13 +2,15 @@
 #pragma once
 
 // The exact defuzzifier specialised for the common Mamdani case: MAX accumulation, MIN or PROD
-// activation, every activated term piecewise linear, centroid or bisector. Each term is a list
-// of vertices over the output range (built once, at compile time for a compiled engine); the
-// evaluation sweeps the vertices of the active terms in increasing x, splits each elementary
-// interval at the clip crossings (MIN) and follows the upper envelope of the lines there, and
-// adds up the closed-form moments ∫μ and ∫xμ of the linear pieces. No sorting, no root finding,
-// no quadrature. The general breakpoint sweep in defuzzify.cpp computes the same numbers for
-// everything else (and for these cases too when asked: Aggregation::fast_paths = false).
+// activation, every activated term piecewise linear; centroid, bisector, or mean, smallest or
+// largest of maximum. Each term is a list of vertices over the output range (built once, at
+// compile time for a compiled engine); the evaluation sweeps the vertices of the active terms in
+// increasing x, splits each elementary interval at the clip crossings (MIN) and follows the upper
+// envelope of the lines there, and adds up the closed-form moments ∫μ and ∫xμ of the linear
+// pieces. No sorting, no root finding, no quadrature. For the maxima the same pieces feed the
+// general path's conventions for the maximal set (tolerance, first plateau, measure zero). The
+// general breakpoint sweep in defuzzify.cpp computes the same numbers for everything else (and
+// for these cases too when asked: Aggregation::fast_paths = false).
 
 #include "eval/defuzzify.hpp"
 
@@ -52,8 +54,9 @@ struct Input {
 /// Whether defuzzify() below handles this aggregation.
 [[nodiscard]] bool applies(model::Defuzzifier defuzzifier, model::TNorm activation, model::SNorm accumulation) noexcept;
 
-/// Centroid or bisector of μ(x) = MAX_i ACT(degreeᵢ, vᵢ(x)), ACT = MIN or PROD, from the terms'
-/// vertices, exactly (to rounding). NaN when the area is 0. `terms` is modified (cursors).
+/// Centroid, bisector, or mean / smallest / largest of maximum of μ(x) = MAX_i ACT(degreeᵢ, vᵢ(x)),
+/// ACT = MIN or PROD, from the terms' vertices, exactly (to rounding). NaN when the area (for
+/// the maxima: the maximum) is 0. `terms` is modified (cursors).
 /// Allocation-free; at most max_lines terms may be non-zero at any one x (more: NaN, and
 /// `overflow` set when given).
 [[nodiscard]] double defuzzify(model::Defuzzifier defuzzifier, std::span<Input> terms, model::TNorm activation,

@@ -228,6 +228,24 @@ TEST(PiecewiseLinearDefuzzifier, BisectorProductMatchesTheGeneralPath) {
     EXPECT_GT(t.compared - t.both_nan, 2000);
 }
 
+TEST(PiecewiseLinearDefuzzifier, MaximaMinMatchTheGeneralPath) {
+    std::uint64_t seed = 11;
+    for (const auto d : {Defuzzifier::mean_of_maximum, Defuzzifier::smallest_of_maximum, Defuzzifier::largest_of_maximum}) {
+        Tally t;
+        compare_random(d, TNorm::minimum, seed++, t);
+        EXPECT_GT(t.compared - t.both_nan, 2000);
+    }
+}
+
+TEST(PiecewiseLinearDefuzzifier, MaximaProductMatchTheGeneralPath) {
+    std::uint64_t seed = 21;
+    for (const auto d : {Defuzzifier::mean_of_maximum, Defuzzifier::smallest_of_maximum, Defuzzifier::largest_of_maximum}) {
+        Tally t;
+        compare_random(d, TNorm::product, seed++, t);
+        EXPECT_GT(t.compared - t.both_nan, 2000);
+    }
+}
+
 TEST(PiecewiseLinearDefuzzifier, DegenerateCases) {
     Aggregation agg;
     agg.low = 0.0;
@@ -260,7 +278,14 @@ TEST(PiecewiseLinearDefuzzifier, DegenerateCases) {
     agg.resolution = 100;
     EXPECT_FALSE(pl::try_defuzzify(Defuzzifier::centroid, std::vector<Activated>{{&left, 1.0, 1.0}}, agg, nullptr));
     agg.resolution = 0;
-    EXPECT_FALSE(pl::try_defuzzify(Defuzzifier::mean_of_maximum, std::vector<Activated>{{&left, 1.0, 1.0}}, agg, nullptr));
+    EXPECT_FALSE(pl::try_defuzzify(Defuzzifier::weighted_average, std::vector<Activated>{{&left, 1.0, 1.0}}, agg, nullptr));
+    // Mean of maximum of a trapezoid 1-2-3-4 clipped at 0.5: the middle of [1.5, 3.5].
+    const model::Membership trapezoid = model::Trapezoid{1.0, 2.0, 3.0, 4.0};
+    agg.low = 0.0;
+    agg.high = 5.0;
+    EXPECT_DOUBLE_EQ(*pl::try_defuzzify(Defuzzifier::mean_of_maximum, std::vector<Activated>{{&trapezoid, 1.0, 0.5}}, agg, nullptr), 2.5);
+    EXPECT_DOUBLE_EQ(*pl::try_defuzzify(Defuzzifier::smallest_of_maximum, std::vector<Activated>{{&trapezoid, 1.0, 0.5}}, agg, nullptr), 1.5);
+    EXPECT_DOUBLE_EQ(*pl::try_defuzzify(Defuzzifier::largest_of_maximum, std::vector<Activated>{{&trapezoid, 1.0, 0.5}}, agg, nullptr), 3.5);
 }
 
 } // namespace
