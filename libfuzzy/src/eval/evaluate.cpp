@@ -39,7 +39,7 @@ void bind_parameters(const detail::CompiledData& d, detail::WorkspaceData& w) no
     }
 }
 
-void fuzzify(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t variable) noexcept {
+[[gnu::always_inline]] inline void fuzzify(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t variable) noexcept {
     const double x = w.values[variable];
     // shapes::evaluate is eval::membership inline: one switch per term, no call.
     bool bad = false;
@@ -283,7 +283,7 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     return eval::weighted(out.defuzzifier, std::span<const eval::Weighted>(items, count), weighted_options);
 }
 
-void finish_output(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o) noexcept {
+[[gnu::always_inline]] inline void finish_output(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o) noexcept {
     const auto& out = d.outputs[o];
     double value = defuzzify_output(d, w, o);
     if (std::isnan(value)) {
