@@ -15,9 +15,7 @@ case "$kind" in
     build="${FUZZY_ASAN_BUILD:-build-asan}"
     # The brute-force comparisons of the exact defuzzifiers (millions of samples each) take over
     # 300 s under ASan and check arithmetic, not memory: the Release run (tools/test.sh) has them.
-    # AgreesWithFuzzylite/28: a LargestOfMaximum near-tie that clang decides unlike GCC, no
-    # sanitizer report (docs/reliability.md, finding 7); the Release run has it.
-    filter=(-E "${FUZZY_ASAN_EXCLUDE:-MatchesBruteForce|MaximaMatchDenseSampling|AgreesWithFuzzylite/28\$}")
+    filter=(-E "${FUZZY_ASAN_EXCLUDE:-MatchesBruteForce|MaximaMatchDenseSampling}")
     extra=(-DFUZZY_BUILD_FUZZERS=ON -DFUZZY_BUILD_AUV="${FUZZY_BUILD_AUV:-ON}")
     targets=()
     export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"

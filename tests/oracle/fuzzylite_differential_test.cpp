@@ -229,6 +229,31 @@ bool within_fuzzylite_band(const CompiledEngine& engine, const Workspace& ws, do
     return true;
 }
 
+/// True when fuzzylite's smallest/largest of maximum `theirs` is what its sampled search makes of
+/// our own aggregated set, and ours is the true end of the maximum. fuzzylite keeps a sample when
+/// it is within 1e-6 of the best so far *and moves the best to it*, so on a slow descent (less
+/// than 1e-6 per sample) its answer creeps away from the maximum, possibly to the range's end.
+/// Our compatible mode runs the same search: when it gives `theirs`, the disagreement is that
+/// creep. `mine` must still be a maximum: no sample above μ(mine), none equal beyond it.
+bool fuzzylite_creep(const CompiledEngine& sampled, const CompiledEngine& exact, const Workspace& wx,
+                     std::span<const double> in, double low, double high, std::uint32_t resolution, bool largest,
+                     double mine, double theirs) {
+    Workspace ws(sampled);
+    double out[1];
+    evaluate(sampled, in, out, ws);
+    if (!(std::abs(out[0] - theirs) <= 1e-9 * (high - low))) return false;
+    const double top = aggregated_membership(exact, wx, 0, mine);
+    const double dx = (high - low) / resolution;
+    for (std::uint32_t i = 0; i < resolution; ++i) {
+        const double x = low + (i + 0.5) * dx;
+        const double mu = aggregated_membership(exact, wx, 0, x);
+        if (mu > top + 1e-12) return false;
+        const bool beyond = largest ? x > mine + dx : x < mine - dx;
+        if (beyond && mu >= top - 1e-12) return false;
+    }
+    return true;
+}
+
 } // namespace
 
 class FuzzyliteDifferential : public ::testing::TestWithParam<int> {};
@@ -281,9 +306,12 @@ TEST_P(FuzzyliteDifferential, AgreesWithFuzzylite) {
         }
         if (fine.defuzzifier.find("Maximum") != std::string::npos && maxima_tie(exact, wx, 0, 10, 1e-5 * 10)) continue;
         if ((fine.defuzzifier == "SmallestOfMaximum" || fine.defuzzifier == "LargestOfMaximum") &&
-            within_fuzzylite_band(exact, wx, 0, 10, 100000, out[0], expected))
+            (within_fuzzylite_band(exact, wx, 0, 10, 100000, out[0], expected) ||
+             fuzzylite_creep(ours(fine, 100000), exact, wx, in, 0, 10, 100000,
+                             fine.defuzzifier == "LargestOfMaximum", out[0], expected)))
             continue;
-        EXPECT_NEAR(out[0], expected, 1e-5 * 10) << fine.fcl << "row " << r << " (" << fine.defuzzifier << ")";
+        EXPECT_NEAR(out[0], expected, 1e-5 * 10) << fine.fcl << "row " << r << " (" << fine.defuzzifier << "): a = "
+                                                 << fmt::format("{:.17g}, b = {:.17g}", in[0], in[1]);
     }
     fs::remove_all(dir);
 }
