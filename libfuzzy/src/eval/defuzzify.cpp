@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "eval/defuzzify.hpp"
 #include "eval/defuzzify_pl.hpp"
+#include "eval/max_tracker.hpp"
 
 #include "eval/defuzzify_curved.hpp"
 #include "eval/membership.hpp"
@@ -20,6 +21,7 @@ namespace {
 using model::Defuzzifier;
 using model::SNorm;
 using model::TNorm;
+using detail::MaxTracker;
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double inf = std::numeric_limits<double>::infinity();
@@ -27,8 +29,6 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double negligible = 1e-17;
 /// Gaussian tail cut: exp(−c²/2) = 1e-17.
 const double gauss_cut = std::sqrt(2.0 * std::log(1.0 / negligible));
-/// Relative tolerance deciding that a value attains the maximum.
-constexpr double max_tolerance = 1e-12;
 
 // ---------------------------------------------------------------------------------------------
 // Per-shape facts: breakpoints (kinks, tail cuts, helpful splits) and effective support.
@@ -523,62 +523,6 @@ struct Integrator {
     }
 };
 
-/// Tracks the maximum and its first plateau over a stream of (x, μ) events in increasing x,
-/// consecutive events being joined by pieces on which μ lies between them (linear) or was
-/// sampled for dips.
-struct MaxTracker {
-    double best = -inf;
-    double smallest = nan, largest = nan, plateau_end = nan;
-    bool open = false;
-    // The maximal set up to measure zero: runs of events at the maximum of positive width. An
-    // isolated point at the maximum (a Triangle's apex reaching the level of a later plateau)
-    // has measure zero; every sampled method, at any resolution, sees the plateau instead.
-    double run_start = nan, run_end = nan;
-    double wide_smallest = nan, wide_first_end = nan, wide_largest = nan;
-    bool first_wide_open = false;
-
-    [[nodiscard]] double tolerance() const noexcept {
-        return max_tolerance * std::max(std::abs(best), 1e-300);
-    }
-
-    void extend_run(double x) noexcept {
-        run_end = x;
-        if (!(run_end - run_start > 1e-9 * std::max(1.0, std::abs(run_start)))) return;
-        if (std::isnan(wide_smallest)) {
-            wide_smallest = run_start;
-            first_wide_open = true;
-        }
-        if (first_wide_open) wide_first_end = run_end;
-        wide_largest = run_end;
-    }
-
-    void event(double x, double y) noexcept {
-        if (std::isnan(y)) return;
-        if (best == -inf || y > best + tolerance()) {
-            best = y;
-            smallest = largest = plateau_end = x;
-            open = true;
-            run_start = run_end = x;
-            wide_smallest = wide_first_end = wide_largest = nan;
-            first_wide_open = false;
-        } else if (y >= best - tolerance()) {
-            largest = x;
-            if (open) plateau_end = x;
-            if (std::isnan(run_start)) run_start = x;
-            extend_run(x);
-        } else {
-            open = false;
-            run_start = run_end = nan;
-            first_wide_open = false;
-        }
-    }
-
-    [[nodiscard]] double smallest_of_maximum() const noexcept { return std::isnan(wide_smallest) ? smallest : wide_smallest; }
-    [[nodiscard]] double largest_of_maximum() const noexcept { return std::isnan(wide_largest) ? largest : wide_largest; }
-    [[nodiscard]] double mean_of_maximum() const noexcept {
-        return std::isnan(wide_smallest) ? 0.5 * (smallest + plateau_end) : 0.5 * (wide_smallest + wide_first_end);
-    }
-};
 
 /// Extracts (x, μ) events from a smooth piece for the MaxTracker.
 void max_events(const Workspace& ws, double a, double b, PieceKind kind, MaxTracker& tracker) noexcept {
@@ -1027,13 +971,7 @@ double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
         if (empty) { tracker.event(a, 0.0); tracker.event(b, 0.0); return; }
         max_events(ws, a, b, kind, tracker);
     });
-    if (!(tracker.best > 0.0)) return nan;
-    switch (defuzzifier) {
-    case Defuzzifier::smallest_of_maximum: return tracker.smallest_of_maximum();
-    case Defuzzifier::largest_of_maximum: return tracker.largest_of_maximum();
-    case Defuzzifier::mean_of_maximum: return tracker.mean_of_maximum();
-    default: return nan;
-    }
+    return tracker.value(defuzzifier);
 }
 
 double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, TNorm activation,

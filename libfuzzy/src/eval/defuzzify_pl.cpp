@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "eval/defuzzify_pl.hpp"
+#include "eval/max_tracker.hpp"
 
 #include <algorithm>
 #include <array>
@@ -224,64 +225,6 @@ bool sweep(std::span<Input> terms, TNorm act, Piece& piece, bool& overflow) noex
     }
 }
 
-/// The maximum of μ and where it is attained, from the pieces in increasing x, with the
-/// conventions of the general path's MaxTracker (defuzzify.cpp): a value attains the maximum
-/// within a relative 1e-12; the maximal set is taken up to measure zero (runs of positive
-/// width, > 1e-9 relative, win over isolated points); mean of maximum is the middle of the
-/// first maximal plateau. Each piece gives an event at both ends, and a gap where μ = 0 gives
-/// two events at 0, as the general sweep does.
-struct Maximum {
-    double best = -inf;
-    double smallest = nan, largest = nan, plateau_end = nan;
-    bool open = false;
-    double run_start = nan, run_end = nan;
-    double wide_smallest = nan, wide_first_end = nan, wide_largest = nan;
-    bool first_wide_open = false;
-
-    [[nodiscard]] double tolerance() const noexcept { return 1e-12 * std::max(std::abs(best), 1e-300); }
-
-    void extend_run(double x) noexcept {
-        run_end = x;
-        if (!(run_end - run_start > 1e-9 * std::max(1.0, std::abs(run_start)))) return;
-        if (std::isnan(wide_smallest)) {
-            wide_smallest = run_start;
-            first_wide_open = true;
-        }
-        if (first_wide_open) wide_first_end = run_end;
-        wide_largest = run_end;
-    }
-
-    void event(double x, double y) noexcept {
-        if (best == -inf || y > best + tolerance()) {
-            best = y;
-            smallest = largest = plateau_end = x;
-            open = true;
-            run_start = run_end = x;
-            wide_smallest = wide_first_end = wide_largest = nan;
-            first_wide_open = false;
-        } else if (y >= best - tolerance()) {
-            largest = x;
-            if (open) plateau_end = x;
-            if (std::isnan(run_start)) run_start = x;
-            extend_run(x);
-        } else {
-            open = false;
-            run_start = run_end = nan;
-            first_wide_open = false;
-        }
-    }
-
-    [[nodiscard]] double value(Defuzzifier d) const noexcept {
-        if (!(best > 0.0)) return nan;
-        switch (d) {
-        case Defuzzifier::smallest_of_maximum: return std::isnan(wide_smallest) ? smallest : wide_smallest;
-        case Defuzzifier::largest_of_maximum: return std::isnan(wide_largest) ? largest : wide_largest;
-        case Defuzzifier::mean_of_maximum:
-            return std::isnan(wide_smallest) ? 0.5 * (smallest + plateau_end) : 0.5 * (wide_smallest + wide_first_end);
-        default: return nan;
-        }
-    }
-};
 
 bool of_maximum(Defuzzifier d) noexcept {
     return d == Defuzzifier::mean_of_maximum || d == Defuzzifier::smallest_of_maximum ||
@@ -405,7 +348,7 @@ double defuzzify(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activati
     };
     if (terms.empty()) return nan;
     if (of_maximum(defuzzifier)) {
-        Maximum max;
+        detail::MaxTracker max;
         double end = nan;
         std::uint32_t pieces = 0;
         auto track = [&](double xa, double ya, double xb, double yb) {
