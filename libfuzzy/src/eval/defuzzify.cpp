@@ -408,48 +408,7 @@ struct Integrator {
     bool exact = true;
 
     Moments gk15(double a, double b) const noexcept {
-        const double c = 0.5 * (a + b), h = 0.5 * (b - a);
-        std::array<double, 15> fs{}, xs{};
-        xs[7] = c;
-        for (std::size_t i = 0; i < 7; ++i) {
-            const double dx = h * quadrature::kronrod_x[i];
-            xs[i] = c - dx;
-            xs[14 - i] = c + dx;
-        }
-        for (std::size_t i = 0; i < 15; ++i) fs[i] = ws->value(xs[i]);
-        const auto weight_k = [](std::size_t i) { return quadrature::kronrod_w[i < 8 ? i : 14 - i]; };
-        double kf = 0.0, km = 0.0, gf = 0.0, gm = 0.0;
-        for (std::size_t i = 0; i < 15; ++i) {
-            kf += weight_k(i) * fs[i];
-            km += weight_k(i) * fs[i] * xs[i];
-            const std::size_t k = i < 8 ? i : 14 - i;
-            if (k % 2 == 1 || k == 7) {
-                const double wg = quadrature::gauss7_w[k / 2];
-                gf += wg * fs[i];
-                gm += wg * fs[i] * xs[i];
-            }
-        }
-        // QUADPACK's estimate: |K15 − G7| scaled by the integrand's variation (resasc), which
-        // tracks the true error of K15 on smooth pieces far better than |K15 − G7| itself.
-        double asc_f = 0.0, asc_m = 0.0, abs_f = 0.0, abs_m = 0.0;
-        const double mf = 0.5 * kf, mm = 0.5 * km;
-        for (std::size_t i = 0; i < 15; ++i) {
-            asc_f += weight_k(i) * std::abs(fs[i] - mf);
-            asc_m += weight_k(i) * std::abs(fs[i] * xs[i] - mm);
-            abs_f += weight_k(i) * std::abs(fs[i]);
-            abs_m += weight_k(i) * std::abs(fs[i] * xs[i]);
-        }
-        const auto estimate = [h](double k, double g, double asc, double abs_sum) {
-            double err = std::abs(k - g) * h;
-            const double resasc = asc * h;
-            if (resasc != 0.0 && err != 0.0) err = resasc * std::min(1.0, std::pow(200.0 * err / resasc, 1.5));
-            return std::max(err, 50.0 * std::numeric_limits<double>::epsilon() * abs_sum * h);
-        };
-        Moments r;
-        r.area = kf * h;
-        r.moment = km * h;
-        r.error = estimate(kf, gf, asc_f, abs_f) + estimate(km, gm, asc_m, abs_m) / moment_scale;
-        return r;
+        return quadrature::gk15<Moments>([this](double x) { return ws->value(x); }, a, b, moment_scale);
     }
 
     /// Globally adaptive Gauss–Kronrod (QUADPACK's QAG strategy): the segment with the largest
@@ -460,35 +419,8 @@ struct Integrator {
     /// (A depth-first subdivision with a cap on its rules instead accepted every segment still
     /// waiting on its stack, however large its error: a wrong bisector on curved HSUM sets.)
     Moments adaptive(double a, double b) const noexcept {
-        struct Seg { double a, b; Moments m; };
-        constexpr std::size_t max_segments = 200; // at most 2·200 − 1 Kronrod rules
-        std::array<Seg, max_segments> segs;       // uninitialised: only the first n are read
-        std::size_t n = 0;
-        segs[n++] = {a, b, gk15(a, b)};
-        double error = segs[0].m.error;
-        const double tol = tol_density * (b - a);
-        while (error > tol && n < max_segments) {
-            std::size_t worst = max_segments;
-            for (std::size_t i = 0; i < n; ++i) {
-                const Seg& s = segs[i];
-                if ((s.b - s.a) <= 1e-13 * std::max(std::abs(s.a), std::abs(s.b))) continue;
-                if (worst == max_segments || s.m.error > segs[worst].m.error) worst = i;
-            }
-            if (worst == max_segments || !(segs[worst].m.error > 0.0)) break;
-            const Seg s = segs[worst];
-            const double mid = 0.5 * (s.a + s.b);
-            segs[worst] = {s.a, mid, gk15(s.a, mid)};
-            segs[n++] = {mid, s.b, gk15(mid, s.b)};
-            error = 0.0;
-            for (std::size_t i = 0; i < n; ++i) error += segs[i].m.error;
-        }
-        Moments total;
-        for (std::size_t i = 0; i < n; ++i) {
-            total.area += segs[i].m.area;
-            total.moment += segs[i].m.moment;
-            total.error += segs[i].m.error;
-        }
-        return total;
+        return quadrature::adaptive<Moments>([this](double u, double v) { return gk15(u, v); }, a, b,
+                                             tol_density * (b - a));
     }
 
     Moments gauss_legendre(double a, double b, std::size_t n) const noexcept {

@@ -382,44 +382,7 @@ struct Quadrature {
 
     template <class F>
     Moments gk15(const F& f, double a, double b) const noexcept {
-        const double c = 0.5 * (a + b), h = 0.5 * (b - a);
-        double kf = 0.0, km = 0.0, gf = 0.0, gm = 0.0;
-        std::array<double, 15> fs{}, xs{};
-        for (std::size_t i = 0; i < 15; ++i) {
-            const std::size_t k = i < 8 ? i : 14 - i;
-            xs[i] = i < 7 ? c - h * quadrature::kronrod_x[k] : (i == 7 ? c : c + h * quadrature::kronrod_x[k]);
-            fs[i] = f(xs[i]);
-            const double w = quadrature::kronrod_w[k];
-            kf += w * fs[i];
-            km += w * fs[i] * xs[i];
-            if (k % 2 == 1 || k == 7) {
-                const double wg = quadrature::gauss7_w[k / 2];
-                gf += wg * fs[i];
-                gm += wg * fs[i] * xs[i];
-            }
-        }
-        // QUADPACK's error estimate, as in the general method
-        double asc_f = 0.0, asc_m = 0.0, abs_f = 0.0, abs_m = 0.0;
-        for (std::size_t i = 0; i < 15; ++i) {
-            const double w = quadrature::kronrod_w[i < 8 ? i : 14 - i];
-            asc_f += w * std::abs(fs[i] - 0.5 * kf);
-            asc_m += w * std::abs(fs[i] * xs[i] - 0.5 * km);
-            abs_f += w * std::abs(fs[i]);
-            abs_m += w * std::abs(fs[i] * xs[i]);
-        }
-        const auto estimate = [h](double k, double g, double asc, double abs_sum) {
-            double err = std::abs(k - g) * h;
-            const double resasc = asc * h;
-            if (resasc != 0.0 && err != 0.0) {
-                const double q = 200.0 * err / resasc;
-                err = resasc * std::min(1.0, q * std::sqrt(q)); // q^1.5
-            }
-            return std::max(err, 50.0 * std::numeric_limits<double>::epsilon() * abs_sum * h);
-        };
-        Moments r;
-        r.area = kf * h;
-        r.moment = km * h;
-        r.error = estimate(kf, gf, asc_f, abs_f) + estimate(km, gm, asc_m, abs_m) / moment_scale;
+        Moments r = quadrature::gk15<Moments>(f, a, b, moment_scale);
         r.exact = false;
         return r;
     }
@@ -427,35 +390,9 @@ struct Quadrature {
     /// Globally adaptive Gauss–Kronrod (QUADPACK's QAG) on [a, b], bounded work.
     template <class F>
     Moments adaptive(const F& f, double a, double b) const noexcept {
-        struct Seg { double a, b; Moments m; };
-        constexpr std::size_t max_segments = 200;
-        std::array<Seg, max_segments> segs; // uninitialised: only the first n are read
-        std::size_t n = 0;
-        segs[n++] = {a, b, gk15(f, a, b)};
-        double error = segs[0].m.error;
-        const double tol = tol_density * (b - a);
-        while (error > tol && n < max_segments) {
-            std::size_t worst = max_segments;
-            for (std::size_t i = 0; i < n; ++i) {
-                const Seg& s = segs[i];
-                if ((s.b - s.a) <= 1e-13 * std::max(std::abs(s.a), std::abs(s.b))) continue;
-                if (worst == max_segments || s.m.error > segs[worst].m.error) worst = i;
-            }
-            if (worst == max_segments || !(segs[worst].m.error > 0.0)) break;
-            const Seg s = segs[worst];
-            const double mid = 0.5 * (s.a + s.b);
-            const Moments l = gk15(f, s.a, mid), r = gk15(f, mid, s.b);
-            error += l.error + r.error - s.m.error;
-            segs[worst] = {s.a, mid, l};
-            segs[n++] = {mid, s.b, r};
-        }
-        Moments total;
+        Moments total = quadrature::adaptive<Moments>([&](double u, double v) { return gk15(f, u, v); }, a, b,
+                                                      tol_density * (b - a));
         total.exact = false;
-        for (std::size_t i = 0; i < n; ++i) {
-            total.area += segs[i].m.area;
-            total.moment += segs[i].m.moment;
-            total.error += segs[i].m.error;
-        }
         return total;
     }
 

@@ -4,9 +4,11 @@
 // Quadrature rules on [a, b]: the Gauss–Kronrod 7/15 pair and Gauss–Legendre rules up to 32
 // points (nodes computed once, on first use, by Newton's method on Pₙ).
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <numbers>
 
 namespace fuzzy::eval::quadrature {
@@ -74,6 +76,97 @@ inline const LegendreTable& legendre() noexcept {
         return t;
     }();
     return table;
+}
+
+/// The 15-point Gauss–Kronrod rule for ∫f and ∫x·f on [a, b], with QUADPACK's error estimate:
+/// |K15 − G7| scaled by the integrand's variation (resasc), which tracks the true error of K15
+/// on smooth pieces far better than |K15 − G7| itself; the moment's estimate is divided by
+/// `moment_scale` so that the two add up in units of ∫f. Fills a default-constructible M with
+/// `area`, `moment` and `error`.
+template <class M, class F>
+M gk15(const F& f, double a, double b, double moment_scale) noexcept {
+    const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+    std::array<double, 15> fs{}, xs{};
+    xs[7] = c;
+    for (std::size_t i = 0; i < 7; ++i) {
+        const double dx = h * kronrod_x[i];
+        xs[i] = c - dx;
+        xs[14 - i] = c + dx;
+    }
+    for (std::size_t i = 0; i < 15; ++i) fs[i] = f(xs[i]);
+    const auto weight_k = [](std::size_t i) { return kronrod_w[i < 8 ? i : 14 - i]; };
+    double kf = 0.0, km = 0.0, gf = 0.0, gm = 0.0;
+    for (std::size_t i = 0; i < 15; ++i) {
+        kf += weight_k(i) * fs[i];
+        km += weight_k(i) * fs[i] * xs[i];
+        const std::size_t k = i < 8 ? i : 14 - i;
+        if (k % 2 == 1 || k == 7) {
+            const double wg = gauss7_w[k / 2];
+            gf += wg * fs[i];
+            gm += wg * fs[i] * xs[i];
+        }
+    }
+    double asc_f = 0.0, asc_m = 0.0, abs_f = 0.0, abs_m = 0.0;
+    const double mf = 0.5 * kf, mm = 0.5 * km;
+    for (std::size_t i = 0; i < 15; ++i) {
+        asc_f += weight_k(i) * std::abs(fs[i] - mf);
+        asc_m += weight_k(i) * std::abs(fs[i] * xs[i] - mm);
+        abs_f += weight_k(i) * std::abs(fs[i]);
+        abs_m += weight_k(i) * std::abs(fs[i] * xs[i]);
+    }
+    const auto estimate = [h](double k, double g, double asc, double abs_sum) {
+        double err = std::abs(k - g) * h;
+        const double resasc = asc * h;
+        if (resasc != 0.0 && err != 0.0) {
+            const double r = 200.0 * err / resasc;
+            err = resasc * std::min(1.0, r * std::sqrt(r)); // r^1.5
+        }
+        return std::max(err, 50.0 * std::numeric_limits<double>::epsilon() * abs_sum * h);
+    };
+    M result{};
+    result.area = kf * h;
+    result.moment = km * h;
+    result.error = estimate(kf, gf, asc_f, abs_f) + estimate(km, gm, asc_m, abs_m) / moment_scale;
+    return result;
+}
+
+/// Globally adaptive Gauss–Kronrod (QUADPACK's QAG strategy): the segment with the largest
+/// error estimate is bisected until the estimates sum to at most `tol`. `rule(a, b)` returns the
+/// segment's moments (a default-constructible M with `area`, `moment` and `error`). At most
+/// 200 segments (2·200 − 1 rules), so no integrand (a jump the breakpoints missed, a tolerance
+/// below rounding noise) makes evaluation take unbounded time; when the bound is reached the
+/// work has gone where the error was, and the remaining estimate is in the result's `error`.
+/// Segments shorter than 1e-13 relative are not split. noexcept and allocation-free.
+template <class M, class Rule>
+M adaptive(const Rule& rule, double a, double b, double tol) noexcept {
+    struct Seg { double a, b; M m; };
+    constexpr std::size_t max_segments = 200;
+    std::array<Seg, max_segments> segs; // uninitialised: only the first n are read
+    std::size_t n = 0;
+    segs[n++] = {a, b, rule(a, b)};
+    double error = segs[0].m.error;
+    while (error > tol && n < max_segments) {
+        std::size_t worst = max_segments;
+        for (std::size_t i = 0; i < n; ++i) {
+            const Seg& s = segs[i];
+            if ((s.b - s.a) <= 1e-13 * std::max(std::abs(s.a), std::abs(s.b))) continue;
+            if (worst == max_segments || s.m.error > segs[worst].m.error) worst = i;
+        }
+        if (worst == max_segments || !(segs[worst].m.error > 0.0)) break;
+        const Seg s = segs[worst];
+        const double mid = 0.5 * (s.a + s.b);
+        segs[worst] = {s.a, mid, rule(s.a, mid)};
+        segs[n++] = {mid, s.b, rule(mid, s.b)};
+        error = 0.0;
+        for (std::size_t i = 0; i < n; ++i) error += segs[i].m.error;
+    }
+    M total{};
+    for (std::size_t i = 0; i < n; ++i) {
+        total.area += segs[i].m.area;
+        total.moment += segs[i].m.moment;
+        total.error += segs[i].m.error;
+    }
+    return total;
 }
 
 } // namespace fuzzy::eval::quadrature
