@@ -38,6 +38,25 @@ constexpr std::size_t max_breaks = max_terms * max_own;
 constexpr std::size_t max_pieces = 256;
 constexpr std::size_t max_cuts = 24;   // envelope switches inside one base interval
 
+/// The x in [lo, hi] where area(x) = target, area increasing with derivative density(x) ≥ 0:
+/// Newton's method from x, kept inside a shrinking bracket (bisection when a step leaves it),
+/// until |area(x) − target| ≤ tolerance or the step is below rounding; at most 60 steps.
+template <class Area, class Density>
+double solve_area(const Area& area, const Density& density, double lo, double hi, double x, double target,
+                  double tolerance) noexcept {
+    for (int it = 0; it < 60; ++it) {
+        const double phi = area(x) - target;
+        if (std::abs(phi) <= tolerance) break;
+        if (phi > 0.0) hi = x; else lo = x;
+        const double f = density(x);
+        double next = f > 0.0 ? x - phi / f : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        if (std::abs(next - x) <= 1e-15 * std::max(std::abs(x), 1.0)) return next;
+        x = next;
+    }
+    return x;
+}
+
 enum class Kind : std::uint8_t {
     polynomial, // straight segments, or the quadratics of Pi, S and Z shapes
     gaussian, gauss2, gauss_product, bell, cosine, sigmoid, sigmoid_product, spike, concave,
@@ -1062,21 +1081,13 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
         if (cumulative + piece_area[i] < half && i + 2 < nb) { cumulative += piece_area[i]; continue; }
         const double u = breaks[i], v = breaks[i + 1], target = std::max(0.0, half - cumulative);
         state(u, v, gs);
-        double lo = u, hi = v;
-        double x = u + (v - u) * (piece_area[i] > 0.0 ? std::min(1.0, target / piece_area[i]) : 0.5);
-        for (int it = 0; it < 60; ++it) {
+        const double x0 = u + (v - u) * (piece_area[i] > 0.0 ? std::min(1.0, target / piece_area[i]) : 0.5);
+        const auto area_to = [&](double x) {
             double pa = 0.0, pm = 0.0;
             gs.moments(u, x, pa, pm);
-            const double phi = pa - target;
-            if (std::abs(phi) <= 1e-14 * area) break;
-            if (phi > 0.0) hi = x; else lo = x;
-            const double f = gs.value(x);
-            double next = f > 0.0 ? x - phi / f : 0.5 * (lo + hi);
-            if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-            if (std::abs(next - x) <= 1e-15 * std::max(std::abs(x), 1.0)) { x = next; break; }
-            x = next;
-        }
-        result = x;
+            return pa;
+        };
+        result = solve_area(area_to, [&](double x) { return gs.value(x); }, u, v, x0, target, 1e-14 * area);
         return true;
     }
     result = nan;
@@ -1175,19 +1186,12 @@ bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms,
             result = std::clamp(p.u + target / p.c, p.u, p.v);
             return true;
         }
-        double lo = p.u, hi = p.v;
-        double x = p.u + (p.v - p.u) * (p.area > 0.0 ? std::min(1.0, target / p.area) : 0.5);
-        for (int it = 0; it < 60; ++it) {
-            const double phi = e.integrate(p, p.u, x).area - target;
-            if (std::abs(phi) <= 1e-14 * e.total.area) break;
-            if (phi > 0.0) hi = x; else lo = x;
-            const double f = p.single >= 0 ? value(e.terms[static_cast<std::size_t>(p.single)], x) : e.envelope(p.mask, x);
-            double next = f > 0.0 ? x - phi / f : 0.5 * (lo + hi);
-            if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-            if (std::abs(next - x) <= 1e-15 * std::max(std::abs(x), 1.0)) { x = next; break; }
-            x = next;
-        }
-        result = x;
+        const double x0 = p.u + (p.v - p.u) * (p.area > 0.0 ? std::min(1.0, target / p.area) : 0.5);
+        const auto density = [&](double x) {
+            return p.single >= 0 ? value(e.terms[static_cast<std::size_t>(p.single)], x) : e.envelope(p.mask, x);
+        };
+        result = solve_area([&](double x) { return e.integrate(p, p.u, x).area; }, density, p.u, p.v, x0, target,
+                            1e-14 * e.total.area);
         return true;
     }
     result = nan;
