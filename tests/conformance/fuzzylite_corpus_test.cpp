@@ -25,26 +25,8 @@ namespace {
 
 fs::path corpus_dir() { return fuzzy::test::corpus_dir("fuzzylite"); }
 
-struct Dataset {
-    std::vector<std::string> columns;
-    std::vector<std::vector<double>> rows;
-};
-
-Dataset read_fld(const fs::path& path) {
-    Dataset data;
-    std::ifstream in(path);
-    std::string line;
-    std::getline(in, line);
-    std::istringstream header(line);
-    for (std::string name; header >> name;) data.columns.push_back(name);
-    while (std::getline(in, line)) {
-        std::istringstream fields(line);
-        std::vector<double> row;
-        for (std::string f; fields >> f;) row.push_back(std::strtod(f.c_str(), nullptr));
-        if (row.size() == data.columns.size()) data.rows.push_back(std::move(row));
-    }
-    return data;
-}
+using test::Dataset;
+using test::read_fld;
 
 /// The integral-defuzzifier resolution of the .fll engine each .fld came from (SOURCES.md):
 /// 200 unless listed; per output where the outputs differ.

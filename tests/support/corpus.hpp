@@ -5,7 +5,10 @@
 // files in the same order. FUZZY_SHARED_DIR is a compile definition of every test (tests/CMakeLists.txt).
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -43,6 +46,29 @@ inline std::vector<std::filesystem::path> corpus_files(const std::string& subtre
 /// The dialect a corpus file is written in: `jfuzzylogic` under jfuzzylogic/, else `fuzzylite`.
 inline std::string corpus_dialect(const std::filesystem::path& file) {
     return file.string().find("/jfuzzylogic/") != std::string::npos ? "jfuzzylogic" : "fuzzylite";
+}
+
+/// A fuzzylite `.fld` dataset: a header of variable names, then one row of numbers per line
+/// (rows whose field count differs from the header's are skipped).
+struct Dataset {
+    std::vector<std::string> columns;
+    std::vector<std::vector<double>> rows;
+};
+
+inline Dataset read_fld(const std::filesystem::path& path) {
+    Dataset data;
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    std::istringstream header(line);
+    for (std::string name; header >> name;) data.columns.push_back(name);
+    while (std::getline(in, line)) {
+        std::istringstream fields(line);
+        std::vector<double> row;
+        for (std::string f; fields >> f;) row.push_back(std::strtod(f.c_str(), nullptr));
+        if (row.size() == data.columns.size()) data.rows.push_back(std::move(row));
+    }
+    return data;
 }
 
 } // namespace fuzzy::test

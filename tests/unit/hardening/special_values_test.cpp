@@ -217,8 +217,9 @@ TEST(SpecialValues, DenormalsAreOrdinaryNumbers) {
         for (const double x : {denorm_min, -denorm_min, 1e-310}) {
             const double m = mu(shape, x), at_zero = mu(shape, 0.0);
             EXPECT_TRUE(m >= 0.0 && m <= 1.0) << name << " at " << x;
-            if (!std::holds_alternative<model::Singleton>(shape) && !std::holds_alternative<model::Singletons>(shape))
+            if (!std::holds_alternative<model::Singleton>(shape) && !std::holds_alternative<model::Singletons>(shape)) {
                 EXPECT_NEAR(m, at_zero, 1e-12) << name << " at " << x;
+            }
         }
     // Denormal parameters: widths and spreads of 1e-310.
     const double d = 1e-310;

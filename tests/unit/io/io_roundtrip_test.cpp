@@ -182,26 +182,8 @@ TEST(RoundTrip, OctaveDemosGiveTheSameOutputs) {
     }
 }
 
-struct Dataset {
-    std::vector<std::string> columns;
-    Rows rows;
-};
-
-Dataset read_fld(const fs::path& path) {
-    Dataset data;
-    std::ifstream in(path);
-    std::string line;
-    std::getline(in, line);
-    std::istringstream header(line);
-    for (std::string name; header >> name;) data.columns.push_back(name);
-    while (std::getline(in, line)) {
-        std::istringstream fields(line);
-        std::vector<double> row;
-        for (std::string f; fields >> f;) row.push_back(std::strtod(f.c_str(), nullptr));
-        if (row.size() == data.columns.size()) data.rows.push_back(std::move(row));
-    }
-    return data;
-}
+using test::Dataset;
+using test::read_fld;
 
 /// The dataset's input columns in the engine's input order (rows of the .fld).
 Rows inputs_of(const model::Engine& e, const Dataset& data, std::size_t max_rows) {
