@@ -19,7 +19,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -78,7 +80,7 @@ void bench_ours(benchmark::State& state, const Case& c, std::uint32_t resolution
     for (auto _ : state) {
         evaluate(engine, rows[r], out, ws);
         benchmark::DoNotOptimize(out.data());
-        r = (r + 1) % rows.size();
+        if (++r == rows.size()) r = 0; // not r % size: a 64-bit division per call would be timed too
     }
     state.SetItemsProcessed(state.iterations());
 }
@@ -102,7 +104,7 @@ void bench_fuzzylite(benchmark::State& state, const Case& c) {
         for (std::size_t i = 0; i < inputs.size(); ++i) inputs[i]->setValue(rows[r][i]);
         fl_engine->process();
         benchmark::DoNotOptimize(fl_engine.get());
-        r = (r + 1) % rows.size();
+        if (++r == rows.size()) r = 0; // not r % size: a 64-bit division per call would be timed too
     }
     state.SetItemsProcessed(state.iterations());
 }
@@ -162,7 +164,7 @@ int register_all() {
         benchmark::RegisterBenchmark(("exact/" + c.name).c_str(), [c](benchmark::State& s) { bench_ours(s, c, 0); });
         benchmark::RegisterBenchmark(("sampled100/" + c.name).c_str(), [c](benchmark::State& s) { bench_ours(s, c, 100); });
 #ifdef FUZZY_BENCH_WITH_FUZZYLITE
-        benchmark::RegisterBenchmark(("fuzzylite/" + c.name).c_str(), [c](benchmark::State& s) { bench_fuzzylite(s, c); });
+        benchmark::RegisterBenchmark(("peer_fuzzylite/" + c.name).c_str(), [c](benchmark::State& s) { bench_fuzzylite(s, c); });
 #endif
     }
 #ifdef FUZZY_BENCH_BATCH
@@ -178,6 +180,44 @@ int register_all() {
 
 const int registered = register_all();
 
+/// The console report, and after it the ratio of each engine's fuzzylite time to our exact and
+/// 100-sample times measured in this run (CPU time per iteration, so a loaded machine inflates
+/// both sides alike).
+class RatioReporter : public benchmark::ConsoleReporter {
+public:
+    void ReportRuns(const std::vector<Run>& runs) override {
+        for (const auto& run : runs)
+            if (!run.error_occurred && run.run_type == Run::RT_Iteration) cpu_[run.benchmark_name()] = run.GetAdjustedCPUTime();
+        ConsoleReporter::ReportRuns(runs);
+    }
+
+    void print_ratios() const {
+        bool header = false;
+        for (const auto& [name, theirs] : cpu_) {
+            if (name.rfind("peer_fuzzylite/", 0) != 0) continue;
+            const std::string engine = name.substr(std::string("peer_fuzzylite/").size());
+            const auto exact = cpu_.find("exact/" + engine), sampled = cpu_.find("sampled100/" + engine);
+            if (exact == cpu_.end()) continue;
+            if (!header) std::printf("\n%-50s %14s %18s\n", "engine", "exact speedup", "sampled100 speedup");
+            header = true;
+            std::printf("%-50s %13.1fx", engine.c_str(), theirs / exact->second);
+            if (sampled != cpu_.end()) std::printf(" %17.1fx", theirs / sampled->second);
+            std::printf("\n");
+        }
+    }
+
+private:
+    std::map<std::string, double> cpu_;
+};
+
 } // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    RatioReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    reporter.print_ratios();
+    benchmark::Shutdown();
+    return 0;
+}
