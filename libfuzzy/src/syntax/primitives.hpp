@@ -32,9 +32,28 @@ void store(Value&& value, Attribute& attribute) {
     }
 }
 
+/// What every primitive here declares to X3: its attribute (x3::unused_type for none).
+template <typename Derived, typename Attribute>
+struct primitive_parser : x3::parser<Derived> {
+    using attribute_type = Attribute;
+    static bool const has_attribute = !std::is_same_v<Attribute, x3::unused_type>;
+};
+
+inline std::string_view text_of(const char* first, const char* end) noexcept {
+    return {first, static_cast<std::size_t>(end - first)};
+}
+
 inline const char* scan_word(const char* it, const char* last) noexcept {
     while (it != last && is_word_char(*it)) ++it;
     return it;
+}
+
+/// Stores [first, end) as an Identifier with its span and moves `first` past it.
+template <typename It, typename Ctx, typename Attr>
+bool take_word(It& first, const It end, const Ctx& context, Attr& attr) {
+    store(Identifier{std::string(first, end), state_of(context).span(first, end)}, attr);
+    first = end;
+    return true;
 }
 
 /// The message text an expectation carries through x3::expectation_failure::which().
@@ -49,10 +68,7 @@ inline constexpr char field_separator = '\x1f';
 
 /// A case-insensitive keyword that ends at a word boundary. Its attribute is the keyword as
 /// written, with its span.
-struct keyword_parser : x3::parser<keyword_parser> {
-    using attribute_type = Identifier;
-    static bool const has_attribute = true;
-
+struct keyword_parser : primitive_parser<keyword_parser, Identifier> {
     std::array<std::string_view, 5> words{};
     template <typename... Words>
     constexpr explicit keyword_parser(Words... w) : words{std::string_view(w)...} {}
@@ -68,12 +84,10 @@ struct keyword_parser : x3::parser<keyword_parser> {
     bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr& attr) const {
         x3::skip_over(first, last, context);
         const It end = scan_word(first, last);
-        if (end == first || !matches(std::string_view(first, static_cast<std::size_t>(end - first)))) {
+        if (end == first || !matches(text_of(first, end))) {
             return false;
         }
-        store(Identifier{std::string(first, end), state_of(context).span(first, end)}, attr);
-        first = end;
-        return true;
+        return take_word(first, end, context, attr);
     }
 };
 
@@ -83,10 +97,7 @@ constexpr keyword_parser kw(Words... words) { return keyword_parser{words...}; }
 
 /// `RULE`, also glued to its number (`RULE1`, IEC Annex D): the attribute holds the glued number
 /// (empty text when there is none).
-struct rule_keyword_parser : x3::parser<rule_keyword_parser> {
-    using attribute_type = Identifier;
-    static bool const has_attribute = true;
-
+struct rule_keyword_parser : primitive_parser<rule_keyword_parser, Identifier> {
     template <typename It, typename Ctx, typename RCtx, typename Attr>
     bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr& attr) const {
         x3::skip_over(first, last, context);
@@ -105,74 +116,53 @@ struct rule_keyword_parser : x3::parser<rule_keyword_parser> {
 
 /// A name: `[A-Za-z_][A-Za-z0-9_]*`, not a reserved word. A dotted name (`color.brown`, a struct
 /// member in IEC Annex D) is accepted with a warning.
-struct name_parser : x3::parser<name_parser> {
-    using attribute_type = Identifier;
-    static bool const has_attribute = true;
-
+struct name_parser : primitive_parser<name_parser, Identifier> {
     template <typename It, typename Ctx, typename RCtx, typename Attr>
     bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr& attr) const {
         x3::skip_over(first, last, context);
         if (first == last || !is_word_start(*first)) return false;
         It end = scan_word(first, last);
-        if (is_reserved_word(std::string_view(first, static_cast<std::size_t>(end - first)))) return false;
+        if (is_reserved_word(text_of(first, end))) return false;
         bool dotted = false;
         while (end != last && *end == '.' && end + 1 != last && is_word_start(end[1])) {
             end = scan_word(end + 1, last);
             dotted = true;
         }
-        ParserState& state = state_of(context);
-        Identifier id{std::string(first, end), state.span(first, end)};
         if (dotted) {
-            state.report(DiagId::dotted_identifier, id.span,
-                         "dotted name '" + id.text + "' is an extension of IEC 61131-7 (a structure member)");
+            ParserState& state = state_of(context);
+            state.report(DiagId::dotted_identifier, state.span(first, end),
+                         "dotted name '" + std::string(first, end) + "' is an extension of IEC 61131-7 (a structure member)");
         }
-        store(std::move(id), attr);
-        first = end;
-        return true;
+        return take_word(first, end, context, attr);
     }
 };
 
 /// Any word, reserved or not (setting values such as `RANGE` in `LOCK : RANGE`, type names).
-struct word_parser : x3::parser<word_parser> {
-    using attribute_type = Identifier;
-    static bool const has_attribute = true;
-
+struct word_parser : primitive_parser<word_parser, Identifier> {
     template <typename It, typename Ctx, typename RCtx, typename Attr>
     bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr& attr) const {
         x3::skip_over(first, last, context);
         if (first == last || !is_word_start(*first)) return false;
-        const It end = scan_word(first, last);
-        store(Identifier{std::string(first, end), state_of(context).span(first, end)}, attr);
-        first = end;
-        return true;
+        return take_word(first, scan_word(first, last), context, attr);
     }
 };
 
 /// A rule or rule-table label: a name or a number (`RULE 1 :`, `RULE r1 :`, `RULE 1.5 :`).
-struct label_parser : x3::parser<label_parser> {
-    using attribute_type = Identifier;
-    static bool const has_attribute = true;
-
+struct label_parser : primitive_parser<label_parser, Identifier> {
     template <typename It, typename Ctx, typename RCtx, typename Attr>
     bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr& attr) const {
         x3::skip_over(first, last, context);
         It end = first;
         while (end != last && (is_word_char(*end) || (*end == '.' && end != first && end + 1 != last && is_word_char(end[1])))) ++end;
         if (end == first) return false;
-        const std::string_view text(first, static_cast<std::size_t>(end - first));
-        if (is_reserved_word(text)) return false;
-        store(Identifier{std::string(text), state_of(context).span(first, end)}, attr);
-        first = end;
-        return true;
+        if (is_reserved_word(text_of(first, end))) return false;
+        return take_word(first, end, context, attr);
     }
 };
 
 /// A number in IEC 61131-3 REAL form (digits may be grouped with `_`), also `.5`, `5.`, `nan`,
 /// `inf` and, when signed, a leading `+` or `-` glued to it. `0..10` reads as `0`, `..`, `10`.
-struct number_parser : x3::parser<number_parser> {
-    using attribute_type = Number;
-    static bool const has_attribute = true;
-
+struct number_parser : primitive_parser<number_parser, Number> {
     bool is_signed = true;
     constexpr explicit number_parser(bool signed_) : is_signed(signed_) {}
 
@@ -204,7 +194,7 @@ struct number_parser : x3::parser<number_parser> {
         double value = 0.0;
         if (p != last && is_word_start(*p)) {
             const It end = scan_word(p, last);
-            const std::string_view word(p, static_cast<std::size_t>(end - p));
+            const std::string_view word = text_of(p, end);
             if (iequals(word, "nan")) {
                 value = std::numeric_limits<double>::quiet_NaN();
             } else if (iequals(word, "inf") || iequals(word, "infinity")) {
@@ -259,10 +249,7 @@ struct number_parser : x3::parser<number_parser> {
 };
 
 /// `:=`, or `=` with a warning (jFuzzyLogic's own tests/junit_functions.fcl writes `DEFAULT = 0`).
-struct assign_parser : x3::parser<assign_parser> {
-    using attribute_type = x3::unused_type;
-    static bool const has_attribute = false;
-
+struct assign_parser : primitive_parser<assign_parser, x3::unused_type> {
     template <typename It, typename Ctx, typename RCtx, typename Attr>
     bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr&) const {
         x3::skip_over(first, last, context);
@@ -281,10 +268,7 @@ struct assign_parser : x3::parser<assign_parser> {
 };
 
 /// The span of a `-` cell in a rule table.
-struct dash_parser : x3::parser<dash_parser> {
-    using attribute_type = SourceSpan;
-    static bool const has_attribute = true;
-
+struct dash_parser : primitive_parser<dash_parser, SourceSpan> {
     template <typename It, typename Ctx, typename RCtx, typename Attr>
     bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr& attr) const {
         x3::skip_over(first, last, context);
@@ -298,10 +282,7 @@ struct dash_parser : x3::parser<dash_parser> {
 
 /// Succeeds, consuming nothing, where a statement may end without `;`: before a keyword that
 /// starts a statement or a block, or at the end of the file.
-struct boundary_parser : x3::parser<boundary_parser> {
-    using attribute_type = x3::unused_type;
-    static bool const has_attribute = false;
-
+struct boundary_parser : primitive_parser<boundary_parser, x3::unused_type> {
     template <typename It, typename Ctx, typename RCtx, typename Attr>
     bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr&) const {
         It p = first;
@@ -311,10 +292,7 @@ struct boundary_parser : x3::parser<boundary_parser> {
 };
 
 /// OPTION ... END_OPTION (or OPTIONS/END_OPTIONS): the body is kept as written.
-struct opaque_parser : x3::parser<opaque_parser> {
-    using attribute_type = std::string;
-    static bool const has_attribute = true;
-
+struct opaque_parser : primitive_parser<opaque_parser, std::string> {
     template <typename It, typename Ctx, typename RCtx, typename Attr>
     bool parse(It& first, const It& last, const Ctx& context, RCtx&, Attr& attr) const {
         ParserState& state = state_of(context);
@@ -322,7 +300,7 @@ struct opaque_parser : x3::parser<opaque_parser> {
         while (p != last) {
             if (is_word_start(*p) && (p == state.begin() || !is_word_char(p[-1]))) {
                 const It end = scan_word(p, last);
-                const std::string_view word(p, static_cast<std::size_t>(end - p));
+                const std::string_view word = text_of(p, end);
                 if (iequals(word, "END_OPTION") || iequals(word, "END_OPTIONS")) {
                     store(std::string(state.original(state.span(first, p))), attr);
                     first = end;
@@ -343,64 +321,136 @@ struct opaque_parser : x3::parser<opaque_parser> {
 // ---------------------------------------------------------------------------------------------
 // Directives
 
-/// `expect(p, what, noun)`: p must match here; otherwise the enclosing statement reports
-/// "expected WHAT ..." at the offending token and recovers (see the rule classes' on_error).
-template <typename Subject>
-struct expect_parser : x3::unary_parser<Subject, expect_parser<Subject>> {
-    using base_type = x3::unary_parser<Subject, expect_parser<Subject>>;
+/// An X3 directive: parses its subject the way `Action` says (see expect, soft, guarded, chain
+/// and spanned below; each is an action and a function that wraps a parser in it).
+template <typename Subject, typename Action>
+struct directive_parser : x3::unary_parser<Subject, directive_parser<Subject, Action>> {
+    using base_type = x3::unary_parser<Subject, directive_parser<Subject, Action>>;
     static bool const is_pass_through_unary = true;
 
-    const char* what;
-    const char* noun;
-    constexpr expect_parser(const Subject& subject, const char* what_, const char* noun_)
-        : base_type(subject), what(what_), noun(noun_) {}
+    [[no_unique_address]] Action action;
+    constexpr directive_parser(const Subject& subject, const Action& a) : base_type(subject), action(a) {}
 
     template <typename It, typename Ctx, typename RCtx, typename Attr>
     bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
-        if (this->subject.parse(first, last, context, rcontext, attr)) return true;
-        throw x3::expectation_failure<It>(first, std::string(what) + field_separator + noun);
+        return action.parse(this->subject, first, last, context, rcontext, attr);
     }
 };
 
+template <typename Action, typename P>
+constexpr auto directive(const P& p, const Action& action) {
+    using subject = std::decay_t<decltype(x3::as_parser(p))>;
+    return directive_parser<subject, Action>(x3::as_parser(p), action);
+}
+
+/// What a failed expectation does: end the statement (expect) or report and carry on (soft).
+enum class OnMismatch : std::uint8_t { fail_statement, carry_on };
+
+template <OnMismatch Mode>
+struct expectation_action {
+    const char* what;
+    const char* noun;
+
+    template <typename Subject, typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(const Subject& subject, It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
+        if (subject.parse(first, last, context, rcontext, attr)) return true;
+        std::string which = std::string(what) + field_separator + noun;
+        if constexpr (Mode == OnMismatch::fail_statement) {
+            throw x3::expectation_failure<It>(first, std::move(which));
+        } else {
+            state_of(context).report_expected(first, which);
+            return true;
+        }
+    }
+};
+
+/// `expect(p, what, noun)`: p must match here; otherwise the enclosing statement reports
+/// "expected WHAT ..." at the offending token and recovers (see the rule classes' on_error).
 template <typename P>
 constexpr auto expect(const P& p, const char* what, const char* noun = "") {
-    using subject = std::decay_t<decltype(x3::as_parser(p))>;
-    return expect_parser<subject>(x3::as_parser(p), what, noun);
+    return directive(p, expectation_action<OnMismatch::fail_statement>{what, noun});
 }
 
 /// `soft(p, what, noun)`: like expect, but reports and carries on without consuming anything
 /// (a missing block name does not hide the errors in the block's body).
-template <typename Subject>
-struct soft_parser : x3::unary_parser<Subject, soft_parser<Subject>> {
-    using base_type = x3::unary_parser<Subject, soft_parser<Subject>>;
-    static bool const is_pass_through_unary = true;
+template <typename P>
+constexpr auto soft(const P& p, const char* what, const char* noun = "") {
+    return directive(p, expectation_action<OnMismatch::carry_on>{what, noun});
+}
 
-    const char* what;
-    const char* noun;
-    constexpr soft_parser(const Subject& subject, const char* what_, const char* noun_)
-        : base_type(subject), what(what_), noun(noun_) {}
+/// Sets a counter of the ParserState for one scope and restores it on the way out, also when an
+/// expectation failure unwinds through.
+class ScopedCount {
+public:
+    ScopedCount(std::uint32_t& counter, std::uint32_t value) : counter_(counter), saved_(counter) {
+        counter_ = value;
+    }
+    ~ScopedCount() { counter_ = saved_; }
+    ScopedCount(const ScopedCount&) = delete;
+    ScopedCount& operator=(const ScopedCount&) = delete;
 
-    template <typename It, typename Ctx, typename RCtx, typename Attr>
-    bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
-        if (this->subject.parse(first, last, context, rcontext, attr)) return true;
+private:
+    std::uint32_t& counter_;
+    std::uint32_t saved_;
+};
+
+struct guarded_action {
+    template <typename Subject, typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(const Subject& subject, It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
         ParserState& state = state_of(context);
-        state.report_expected(first, std::string(what) + field_separator + noun);
+        if (state.depth >= state.options().max_nesting_depth) {
+            // report at the `(`, `-` or `^` that opened the level one too many
+            It at = first;
+            while (at != state.begin() && is_blank(at[-1])) --at;
+            if (at != state.begin()) --at;
+            throw x3::expectation_failure<It>(at, nesting_marker);
+        }
+        const ScopedCount level(state.depth, state.depth + 1);
+        return subject.parse(first, last, context, rcontext, attr);
+    }
+};
+
+struct chain_action {
+    template <typename Subject, typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(const Subject& subject, It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
+        const ScopedCount count(state_of(context).chain_operators, 0);
+        return subject.parse(first, last, context, rcontext, attr);
+    }
+};
+
+struct spanned_action {
+    template <typename Subject, typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(const Subject& subject, It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
+        x3::skip_over(first, last, context);
+        const It start = first;
+        if (!subject.parse(first, last, context, rcontext, attr)) return false;
+        rcontext.span = state_of(context).span(start, first);
         return true;
     }
 };
 
+/// Counts nesting (put it after the `(`, `-` or `^` that opens a level, so that merely trying an
+/// alternative does not count); beyond ParseOptions::max_nesting_depth the statement fails with
+/// nesting-too-deep instead of overflowing the stack.
 template <typename P>
-constexpr auto soft(const P& p, const char* what, const char* noun = "") {
-    using subject = std::decay_t<decltype(x3::as_parser(p))>;
-    return soft_parser<subject>(x3::as_parser(p), what, noun);
-}
+constexpr auto guarded(const P& p) { return directive(p, guarded_action{}); }
+
+/// Gives each operator chain of an expression its own operator count (restored on exit), so
+/// that `1+1+...` cannot build a tree deeper than ParserState::max_chain_operators.
+template <typename P>
+constexpr auto chain(const P& p) { return directive(p, chain_action{}); }
+
+/// Sets the enclosing rule's attribute `.span` to what its body matched (X3 gives on_success no
+/// attribute when the body has semantic actions, so spans are recorded here).
+template <typename P>
+constexpr auto spanned(const P& p) { return directive(p, spanned_action{}); }
+
+// ---------------------------------------------------------------------------------------------
+// Recovery
 
 /// Reports a missing end keyword (`expected 'END_FUZZIFY' to close the FUZZIFY block`) at the
 /// token found instead; consumes nothing.
-struct missing_parser : x3::parser<missing_parser> {
-    using attribute_type = x3::unused_type;
-    static bool const has_attribute = false;
-
+struct missing_parser : primitive_parser<missing_parser, x3::unused_type> {
     const char* message;
     constexpr explicit missing_parser(const char* m) : message(m) {}
 
@@ -442,10 +492,7 @@ enum class JunkLevel : std::uint8_t { statement, block, file };
 /// Reports one unexpected token and skips to where parsing can resume. Fails (so the enclosing
 /// loop ends) at the boundary of its level: a block keyword inside a block, a function block
 /// boundary inside a function block, the end of the file at top level.
-struct junk_parser : x3::parser<junk_parser> {
-    using attribute_type = x3::unused_type;
-    static bool const has_attribute = false;
-
+struct junk_parser : primitive_parser<junk_parser, x3::unused_type> {
     JunkLevel level;
     const char* where;
     constexpr junk_parser(JunkLevel l, const char* w) : level(l), where(w) {}
@@ -478,141 +525,30 @@ struct junk_parser : x3::parser<junk_parser> {
     }
 };
 
-/// Counts nesting (put it after the `(`, `-` or `^` that opens a level, so that merely trying an
-/// alternative does not count); beyond ParseOptions::max_nesting_depth the statement fails with
-/// nesting-too-deep instead of overflowing the stack.
-template <typename Subject>
-struct guarded_parser : x3::unary_parser<Subject, guarded_parser<Subject>> {
-    using base_type = x3::unary_parser<Subject, guarded_parser<Subject>>;
-    static bool const is_pass_through_unary = true;
-
-    constexpr explicit guarded_parser(const Subject& subject) : base_type(subject) {}
-
-    template <typename It, typename Ctx, typename RCtx, typename Attr>
-    bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
-        ParserState& state = state_of(context);
-        if (state.depth >= state.options().max_nesting_depth) {
-            // report at the `(`, `-` or `^` that opened the level one too many
-            It at = first;
-            while (at != state.begin() && is_blank(at[-1])) --at;
-            if (at != state.begin()) --at;
-            throw x3::expectation_failure<It>(at, nesting_marker);
-        }
-        struct Level {
-            ParserState& s;
-            explicit Level(ParserState& st) : s(st) { ++s.depth; }
-            ~Level() { --s.depth; }
-            Level(const Level&) = delete;
-            Level& operator=(const Level&) = delete;
-        } level(state);
-        return this->subject.parse(first, last, context, rcontext, attr);
-    }
-};
-
-template <typename P>
-constexpr auto guarded(const P& p) {
-    using subject = std::decay_t<decltype(x3::as_parser(p))>;
-    return guarded_parser<subject>(x3::as_parser(p));
-}
-
-/// Gives each operator chain of an expression its own operator count (restored on exit), so
-/// that `1+1+...` cannot build a tree deeper than ParserState::max_chain_operators.
-template <typename Subject>
-struct chain_parser : x3::unary_parser<Subject, chain_parser<Subject>> {
-    using base_type = x3::unary_parser<Subject, chain_parser<Subject>>;
-    static bool const is_pass_through_unary = true;
-
-    constexpr explicit chain_parser(const Subject& subject) : base_type(subject) {}
-
-    template <typename It, typename Ctx, typename RCtx, typename Attr>
-    bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
-        ParserState& state = state_of(context);
-        struct Saved {
-            ParserState& s;
-            std::uint32_t count;
-            explicit Saved(ParserState& st) : s(st), count(st.chain_operators) { s.chain_operators = 0; }
-            ~Saved() { s.chain_operators = count; }
-            Saved(const Saved&) = delete;
-            Saved& operator=(const Saved&) = delete;
-        } saved(state);
-        return this->subject.parse(first, last, context, rcontext, attr);
-    }
-};
-
-template <typename P>
-constexpr auto chain(const P& p) {
-    using subject = std::decay_t<decltype(x3::as_parser(p))>;
-    return chain_parser<subject>(x3::as_parser(p));
-}
-
-/// Sets the enclosing rule's attribute `.span` to what its body matched (X3 gives on_success no
-/// attribute when the body has semantic actions, so spans are recorded here).
-template <typename Subject>
-struct spanned_parser : x3::unary_parser<Subject, spanned_parser<Subject>> {
-    using base_type = x3::unary_parser<Subject, spanned_parser<Subject>>;
-    static bool const is_pass_through_unary = true;
-
-    constexpr explicit spanned_parser(const Subject& subject) : base_type(subject) {}
-
-    template <typename It, typename Ctx, typename RCtx, typename Attr>
-    bool parse(It& first, const It& last, const Ctx& context, RCtx& rcontext, Attr& attr) const {
-        x3::skip_over(first, last, context);
-        const It start = first;
-        if (!this->subject.parse(first, last, context, rcontext, attr)) return false;
-        rcontext.span = state_of(context).span(start, first);
-        return true;
-    }
-};
-
-template <typename P>
-constexpr auto spanned(const P& p) {
-    using subject = std::decay_t<decltype(x3::as_parser(p))>;
-    return spanned_parser<subject>(x3::as_parser(p));
-}
-
 // ---------------------------------------------------------------------------------------------
 // Rule classes
 
+/// A rule class that, on a syntax error its body lets escape, reports it and resumes where
+/// `Sync` says (or, when that would not move, where `Fallback` says after the offending token).
+template <auto Sync, auto Fallback>
+struct recovering_class {
+    template <typename It, typename Exception, typename Ctx>
+    x3::error_handler_result on_error(It& first, const It& last, const Exception& failure,
+                                      const Ctx& context) const {
+        ParserState& state = state_of(context);
+        state.report_expected(failure.where(), failure.which());
+        It resume = state.gave_up() ? last : (state.*Sync)(failure.where());
+        if (resume <= first) resume = (state.*Fallback)(state.begin() + state.token_at(first).end);
+        first = resume;
+        return x3::error_handler_result::accept;
+    }
+};
+
 /// A statement: on a syntax error, report it and resume at the next statement.
-struct statement_class {
-    template <typename It, typename Exception, typename Ctx>
-    x3::error_handler_result on_error(It& first, const It& last, const Exception& failure,
-                                      const Ctx& context) const {
-        ParserState& state = state_of(context);
-        state.report_expected(failure.where(), failure.which());
-        It resume = state.gave_up() ? last : state.statement_sync(failure.where());
-        if (resume <= first) resume = state.statement_sync(state.begin() + state.token_at(first).end);
-        first = resume;
-        return x3::error_handler_result::accept;
-    }
-};
-
+using statement_class = recovering_class<&ParserState::statement_sync, &ParserState::statement_sync>;
 /// A rule table: on a syntax error, skip the rest of the table (up to END_RULETABLE).
-struct table_class {
-    template <typename It, typename Exception, typename Ctx>
-    x3::error_handler_result on_error(It& first, const It& last, const Exception& failure,
-                                      const Ctx& context) const {
-        ParserState& state = state_of(context);
-        state.report_expected(failure.where(), failure.which());
-        It resume = state.gave_up() ? last : state.table_sync(failure.where());
-        if (resume <= first) resume = state.statement_sync(state.begin() + state.token_at(first).end);
-        first = resume;
-        return x3::error_handler_result::accept;
-    }
-};
-
+using table_class = recovering_class<&ParserState::table_sync, &ParserState::statement_sync>;
 /// A block: on an error that escapes its statements, resume at the next block.
-struct block_class {
-    template <typename It, typename Exception, typename Ctx>
-    x3::error_handler_result on_error(It& first, const It& last, const Exception& failure,
-                                      const Ctx& context) const {
-        ParserState& state = state_of(context);
-        state.report_expected(failure.where(), failure.which());
-        It resume = state.gave_up() ? last : state.block_sync(failure.where());
-        if (resume <= first) resume = state.block_sync(state.begin() + state.token_at(first).end);
-        first = resume;
-        return x3::error_handler_result::accept;
-    }
-};
+using block_class = recovering_class<&ParserState::block_sync, &ParserState::block_sync>;
 
 } // namespace fuzzy::syntax::parser
