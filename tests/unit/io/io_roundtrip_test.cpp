@@ -205,20 +205,27 @@ Rows inputs_of(const model::Engine& e, const Dataset& data, std::size_t max_rows
 
 std::vector<fs::path> corpus(const std::string& which) { return fuzzy::test::corpus_files(which); }
 
+/// A corpus file in its dialect, without lint (lint findings are the conformance tests' business).
+auto load_corpus_file(const fs::path& path, model::Dialect dialect, SourceManager& sources, DiagnosticBag& bag) {
+    LoadOptions options;
+    options.dialect = dialect;
+    options.lint = false;
+    return io::load_any(path.string(), sources, bag, io::Format::by_extension, options);
+}
+
+/// The dataset next to a corpus file (it may not exist).
+fs::path dataset_of(fs::path path) { return path.replace_extension(".fld"); }
+
 TEST(RoundTrip, FuzzyliteCorpusThroughEveryFormat) {
     const auto files = corpus("fuzzylite");
     if (files.empty()) GTEST_SKIP() << "no corpus at " << FUZZY_SHARED_DIR;
     for (const auto& path : files) {
         SourceManager sources;
         DiagnosticBag bag;
-        LoadOptions options;
-        options.dialect = model::Dialect::fuzzylite;
-        options.lint = false;
-        const auto lib = io::load_any(path.string(), sources, bag, io::Format::by_extension, options);
+        const auto lib = load_corpus_file(path, model::Dialect::fuzzylite, sources, bag);
         ASSERT_TRUE(lib.has_value()) << messages(bag, sources);
         const auto& e = lib->engines.front();
-        auto fld = path;
-        fld.replace_extension(".fld");
+        const auto fld = dataset_of(path);
         auto inputs = fs::exists(fld) ? inputs_of(e, read_fld(fld), 300) : Rows{};
         if (inputs.empty()) inputs = random_inputs(e, 200, 3);
         check_all_formats(e, inputs, path.filename().string());
@@ -232,10 +239,7 @@ TEST(RoundTrip, JfuzzylogicCorpusThroughEveryFormat) {
     for (const auto& path : files) {
         SourceManager sources;
         DiagnosticBag bag;
-        LoadOptions options;
-        options.dialect = model::Dialect::jfuzzylogic;
-        options.lint = false;
-        const auto lib = io::load_any(path.string(), sources, bag, io::Format::by_extension, options);
+        const auto lib = load_corpus_file(path, model::Dialect::jfuzzylogic, sources, bag);
         if (!lib) continue; // the corpus has deliberately broken files; the conformance test owns them
         ++loaded;
         for (const auto& e : lib->engines) check_all_formats(e, random_inputs(e, 100, 5), path.filename().string());
@@ -259,10 +263,7 @@ TEST(FuzzyliteCli, CorpusWrittenForFuzzyliteEvaluatesTheSame) {
         SCOPED_TRACE(path.string());
         SourceManager sources;
         DiagnosticBag bag;
-        LoadOptions options;
-        options.dialect = model::Dialect::fuzzylite;
-        options.lint = false;
-        const auto lib = io::load_any(path.string(), sources, bag, io::Format::by_extension, options);
+        const auto lib = load_corpus_file(path, model::Dialect::fuzzylite, sources, bag);
         ASSERT_TRUE(lib.has_value()) << messages(bag, sources);
         const auto& e = lib->engines.front();
         io::FclWriteOptions fcl;
@@ -273,8 +274,7 @@ TEST(FuzzyliteCli, CorpusWrittenForFuzzyliteEvaluatesTheSame) {
         const auto fcl_path = dir / (name + ".fcl");
         std::ofstream(fcl_path) << text;
         // the dataset's inputs (every row; fuzzylite reads a header of input names)
-        auto fld = path;
-        fld.replace_extension(".fld");
+        const auto fld = dataset_of(path);
         Rows inputs = fs::exists(fld) ? inputs_of(e, read_fld(fld), 1000) : random_inputs(e, 200, 9);
         ASSERT_FALSE(inputs.empty());
         const auto in_path = dir / (name + ".in.fld");

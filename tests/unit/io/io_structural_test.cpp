@@ -15,6 +15,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 #include <string>
@@ -38,6 +40,47 @@ std::string messages(const DiagnosticBag& bag) {
 }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+/// One expectation per part: each of `parts` is in `text`.
+void expect_contains(const std::string& text, std::initializer_list<const char*> parts) {
+    for (const char* part : parts) EXPECT_TRUE(contains(text, part)) << "no '" << part << "' in\n" << text;
+}
+
+struct XyEngine {
+    Builder b;
+    model::VariableId x;
+    model::VariableId y;
+};
+
+/// x (terms a, b) and y (term c) on [0, 1], and an empty block r, for the rule-writing tests.
+XyEngine xy_engine() {
+    Builder b;
+    const auto x = b.input("x", 0, 1);
+    const auto y = b.output("y", 0, 1);
+    b.term(x, "a", model::Triangle{0, 0, 1});
+    b.term(x, "b", model::Triangle{0, 1, 1});
+    b.term(y, "c", model::Triangle{0, 0.5, 1});
+    b.block("r");
+    return {std::move(b), x, y};
+}
+
+/// `IF input IS term THEN output IS t`, each variable on [0, 1] with just that term.
+model::Engine one_rule_engine(const std::string& input, const std::string& term, const std::string& output) {
+    Builder b;
+    const auto x = b.input(input, 0, 1);
+    const auto y = b.output(output, 0, 1);
+    b.term(x, term, model::Triangle{0, 0, 1});
+    b.term(y, "t", model::Triangle{0, 0.5, 1});
+    b.block("r");
+    b.rule(b.is(x, term), {b.then(y, "t")});
+    return b.e;
+}
+
+io::FclWriteOptions in_dialect(model::Dialect dialect) {
+    io::FclWriteOptions options;
+    options.dialect = dialect;
+    return options;
+}
 
 // ------------------------------------------------------------------------------------------ JSON
 
@@ -111,14 +154,16 @@ TEST(Fll, RoundTripOfAnFllEngineIsExact) {
 TEST(Fll, WritesFuzzyliteSpelling) {
     DiagnosticBag bag;
     const auto text = io::to_fll(test::fll_friendly(), bag);
-    EXPECT_TRUE(contains(text, "Engine: friendly\n"));
-    EXPECT_TRUE(contains(text, "  term: high Ramp 0 1 0.9\n")) << text;
-    EXPECT_TRUE(contains(text, "  term: lin Linear 2 -1 0.5\n"));
-    EXPECT_TRUE(contains(text, "  defuzzifier: Centroid 200\n"));
-    EXPECT_TRUE(contains(text, "  defuzzifier: WeightedAverage Automatic\n"));
-    EXPECT_TRUE(contains(text, "  conjunction: AlgebraicProduct\n"));
-    EXPECT_TRUE(contains(text, "  rule: if a is very low or (c is neg and a is pts) then out is small\n")) << text;
-    EXPECT_TRUE(contains(text, "  rule: if c is not somewhat pos then out is big and ts is lin with 0.5\n"));
+    expect_contains(text, {"Engine: friendly\n", "  term: high Ramp 0 1 0.9\n", "  term: lin Linear 2 -1 0.5\n",
+                           "  defuzzifier: Centroid 200\n", "  defuzzifier: WeightedAverage Automatic\n",
+                           "  conjunction: AlgebraicProduct\n",
+                           "  rule: if a is very low or (c is neg and a is pts) then out is small\n",
+                           "  rule: if c is not somewhat pos then out is big and ts is lin with 0.5\n"});
+}
+
+std::optional<model::Engine> fll_from_text(const std::string& name, const std::string& text, DiagnosticBag& bag) {
+    SourceManager sources;
+    return io::from_fll(sources.add(name, text), bag);
 }
 
 TEST(Fll, ReadsFuzzyliteOutput) {
@@ -133,9 +178,8 @@ TEST(Fll, ReadsFuzzyliteOutput) {
                              "  disjunction: AlgebraicSum\n  implication: Minimum\n  activation: General\n"
                              "  rule: if service is poor then mTip is cheap\n"
                              "  rule: if service is good then mTip is average with 0.5\n";
-    SourceManager sources;
     DiagnosticBag bag;
-    const auto e = io::from_fll(sources.add("tipper.fll", text), bag);
+    const auto e = fll_from_text("tipper.fll", text, bag);
     ASSERT_TRUE(e.has_value()) << messages(bag);
     EXPECT_EQ(e->name, "tipper");
     ASSERT_EQ(e->variables.size(), 2u);
@@ -149,10 +193,14 @@ TEST(Fll, ReadsFuzzyliteOutput) {
     EXPECT_EQ(e->blocks[0].rules[1].weight, 0.5);
 }
 
+/// Engine x: input a on [0, 1] with one term, output b with the term u, one rule.
+std::string fll_a_to_b(const std::string& term_of_a, const std::string& rule) {
+    return "Engine: x\nInputVariable: a\n  range: 0 1\n  term: " + term_of_a +
+           "\nOutputVariable: b\n  range: 0 1\n  term: u Triangle 0 0.5 1\nRuleBlock: r\n  rule: " + rule + "\n";
+}
+
 TEST(Fll, ErrorsAreLocated) {
-    const std::string text = "Engine: x\nInputVariable: a\n  range: 0 1\n  term: t Triangle 0 1\n"
-                             "OutputVariable: b\n  range: 0 1\n  term: u Triangle 0 0.5 1\n"
-                             "RuleBlock: r\n  rule: if a is tt then b is u\n";
+    const std::string text = fll_a_to_b("t Triangle 0 1", "if a is tt then b is u");
     SourceManager sources;
     const auto& file = sources.add("bad.fll", text);
     DiagnosticBag bag;
@@ -169,9 +217,7 @@ TEST(Fll, ErrorsAreLocated) {
 }
 
 TEST(Fll, UnknownTermInRuleSuggests) {
-    const std::string text = "Engine: x\nInputVariable: a\n  range: 0 1\n  term: low Triangle 0 0 1\n"
-                             "OutputVariable: b\n  range: 0 1\n  term: u Triangle 0 0.5 1\n"
-                             "RuleBlock: r\n  rule: if a is lwo then b is u\n";
+    const std::string text = fll_a_to_b("low Triangle 0 0 1", "if a is lwo then b is u");
     SourceManager sources;
     const auto& file = sources.add("bad.fll", text);
     DiagnosticBag bag;
@@ -188,9 +234,8 @@ TEST(Fll, FunctionTermsParseToATape) {
                              "OutputVariable: fx\n  range: -1 1\n  defuzzifier: WeightedAverage Automatic\n"
                              "  term: f Function sin(inputX)/inputX + 2^-1\n"
                              "RuleBlock:\n  rule: if inputX is near then fx is f\n";
-    SourceManager sources;
     DiagnosticBag bag;
-    const auto e = io::from_fll(sources.add("f.fll", text), bag);
+    const auto e = fll_from_text("f.fll", text, bag);
     ASSERT_TRUE(e.has_value()) << messages(bag);
     const auto& f = std::get<model::Function>(e->variables[1].terms[0].shape);
     EXPECT_EQ(f.expr.text, "sin(inputX)/inputX + 2^-1");
@@ -299,9 +344,7 @@ TEST(Fis, RoundTripIsExact) {
     const auto back = io::from_fis(sources.add("back.fis", text), bag);
     ASSERT_TRUE(back.has_value()) << messages(bag) << text;
     EXPECT_EQ(model_difference(*e, *back), "") << text;
-    EXPECT_TRUE(contains(text, "MF3='gauss':'gaussmf',[0.5 5]")) << text;
-    EXPECT_TRUE(contains(text, "MF5='bell':'gbellmf',[2 4 6]"));
-    EXPECT_TRUE(contains(text, "-3.20, 2.05 (0.5) : 1")) << text;
+    expect_contains(text, {"MF3='gauss':'gaussmf',[0.5 5]", "MF5='bell':'gbellmf',[2 4 6]", "-3.20, 2.05 (0.5) : 1"});
 }
 
 TEST(Fis, RefusesWhatMatlabCannotSay) {
@@ -367,82 +410,58 @@ TEST(FclIec, CanonicalText) {
     DiagnosticBag bag;
     const auto text = io::to_fcl(test::tipper(), {}, bag);
     EXPECT_TRUE(bag.empty()) << messages(bag);
-    EXPECT_TRUE(contains(text, "FUNCTION_BLOCK tipper\n\nVAR_INPUT\n    service : REAL;\n    food : REAL;\nEND_VAR\n"))
-        << text;
-    EXPECT_TRUE(contains(text, "FUZZIFY service\n    RANGE := (0 .. 10);\n    TERM poor      := Gaussian 0 1.5;\n"
-                               "    TERM good      := Gaussian 5 1.5;\n"));
-    EXPECT_TRUE(contains(text, "    METHOD : COG;\n    DEFAULT := 0;\n    RANGE := (0 .. 30);\nEND_DEFUZZIFY\n"));
-    EXPECT_TRUE(contains(text, "RULEBLOCK No1\n    AND : MIN;\n    OR : MAX;\n    ACT : MIN;\n    ACCU : MAX;\n"));
-    EXPECT_TRUE(contains(text, "    RULE 1 : IF service IS poor OR food IS rancid THEN tip IS cheap;\n"));
-    EXPECT_TRUE(contains(text, "    RULE 3 : IF service IS excellent OR food IS delicious THEN tip IS generous WITH 0.5;\n"));
-    EXPECT_TRUE(contains(text, "END_FUNCTION_BLOCK\n"));
+    expect_contains(text, {"FUNCTION_BLOCK tipper\n\nVAR_INPUT\n    service : REAL;\n    food : REAL;\nEND_VAR\n",
+                           "FUZZIFY service\n    RANGE := (0 .. 10);\n    TERM poor      := Gaussian 0 1.5;\n"
+                           "    TERM good      := Gaussian 5 1.5;\n",
+                           "    METHOD : COG;\n    DEFAULT := 0;\n    RANGE := (0 .. 30);\nEND_DEFUZZIFY\n",
+                           "RULEBLOCK No1\n    AND : MIN;\n    OR : MAX;\n    ACT : MIN;\n    ACCU : MAX;\n",
+                           "    RULE 1 : IF service IS poor OR food IS rancid THEN tip IS cheap;\n",
+                           "    RULE 3 : IF service IS excellent OR food IS delicious THEN tip IS generous WITH 0.5;\n",
+                           "END_FUNCTION_BLOCK\n"});
 }
 
 TEST(FclIec, ParenthesisesMixedAndOr) {
-    Builder b;
-    const auto x = b.input("x", 0, 1);
-    const auto y = b.output("y", 0, 1);
-    b.term(x, "a", model::Triangle{0, 0, 1});
-    b.term(x, "b", model::Triangle{0, 1, 1});
-    b.term(y, "c", model::Triangle{0, 0.5, 1});
-    b.block("r");
+    auto [b, x, y] = xy_engine();
     b.rule(Builder::both(Builder::either(b.is(x, "a"), b.is(x, "b")), b.is(x, "a")), {b.then(y, "c")});
     b.rule(Builder::either(Builder::both(b.is(x, "a"), b.is(x, "b")), b.is(x, "a")), {b.then(y, "c")});
     b.rule(Builder::both(b.is(x, "a"), Builder::both(b.is(x, "b"), b.is(x, "a"))), {b.then(y, "c")});
     b.rule(Builder::negate(b.is(x, "a", {model::Hedge::very})), {b.then(y, "c")});
     DiagnosticBag bag;
     const auto text = io::to_fcl(b.e, {}, bag);
-    EXPECT_TRUE(contains(text, "IF (x IS a OR x IS b) AND x IS a THEN")) << text;
-    EXPECT_TRUE(contains(text, "IF (x IS a AND x IS b) OR x IS a THEN"));
-    EXPECT_TRUE(contains(text, "IF x IS a AND (x IS b AND x IS a) THEN"));
-    EXPECT_TRUE(contains(text, "IF NOT (x IS very a) THEN"));
+    expect_contains(text, {"IF (x IS a OR x IS b) AND x IS a THEN", "IF (x IS a AND x IS b) OR x IS a THEN",
+                           "IF x IS a AND (x IS b AND x IS a) THEN", "IF NOT (x IS very a) THEN"});
 }
 
 TEST(FclIec, WritesEverythingTheModelHas) {
     DiagnosticBag bag;
     const auto text = io::to_fcl(test::everything(), {}, bag);
     EXPECT_EQ(bag.error_count(), 0u) << messages(bag);
-    EXPECT_TRUE(contains(text, "w : REAL := 0.25;")) << text;
-    EXPECT_TRUE(contains(text, "TERM pts   := (0, 0) (w, 1) (2, 0);")) << text;
-    EXPECT_TRUE(contains(text, "TERM tri   := Triangle 0 1 2 0.75;"));
-    EXPECT_TRUE(contains(text, "TERM dsig  := DSIGM 2 4 3 6;"));
-    EXPECT_TRUE(contains(text, "TERM g2    := GAUSS2 4 1 6 2;"));
-    EXPECT_TRUE(contains(text, "TERM s1  := SINGLETONS (1, 0.5) (2, 1);"));
-    EXPECT_TRUE(contains(text, "TERM fn  := FUNCTION sin(x) + w;"));
-    EXPECT_TRUE(contains(text, "ACCU : BSUM;")); // y's own accumulation differs from its block's NSUM
-    EXPECT_TRUE(contains(text, "DEFAULT := NC;"));
-    EXPECT_TRUE(contains(text, "LOCK : RANGE;"));
-    EXPECT_TRUE(contains(text, "THEN y IS mid WITH 0.5, z IS lin WITH 0.75;")) << text;
-    EXPECT_TRUE(contains(text, "IF x IS NOT any THEN y IS NOT s1 WITH w WITH w;"));
-    EXPECT_TRUE(contains(text, "ENABLED : FALSE;"));
+    expect_contains(text, {"w : REAL := 0.25;", "TERM pts   := (0, 0) (w, 1) (2, 0);",
+                           "TERM tri   := Triangle 0 1 2 0.75;", "TERM dsig  := DSIGM 2 4 3 6;",
+                           "TERM g2    := GAUSS2 4 1 6 2;", "TERM s1  := SINGLETONS (1, 0.5) (2, 1);",
+                           "TERM fn  := FUNCTION sin(x) + w;",
+                           "ACCU : BSUM;", // y's own accumulation differs from its block's NSUM
+                           "DEFAULT := NC;", "LOCK : RANGE;", "THEN y IS mid WITH 0.5, z IS lin WITH 0.75;",
+                           "IF x IS NOT any THEN y IS NOT s1 WITH w WITH w;", "ENABLED : FALSE;"});
 }
 
 TEST(FclFuzzylite, Spelling) {
-    io::FclWriteOptions options;
-    options.dialect = model::Dialect::fuzzylite;
+    auto options = in_dialect(model::Dialect::fuzzylite);
     options.indent = 2;
     DiagnosticBag bag;
     const auto text = io::to_fcl(test::tipper(), options, bag);
     EXPECT_TRUE(bag.empty()) << messages(bag);
-    EXPECT_TRUE(contains(text, "  service: REAL;\n")) << text;
-    EXPECT_TRUE(contains(text, "DEFUZZIFY tip\n  RANGE := (0 .. 30);\n")) << text;
-    EXPECT_TRUE(contains(text, "  METHOD : COG;\n  ACCU : MAX;\n  DEFAULT := 0;\n"));
-    EXPECT_TRUE(contains(text, "  RULE 1 : if service is poor or food is rancid then tip is cheap\n"));
-    EXPECT_TRUE(contains(text, "  RULE 3 : if service is excellent or food is delicious then tip is generous with 0.5\n"));
+    expect_contains(text, {"  service: REAL;\n", "DEFUZZIFY tip\n  RANGE := (0 .. 30);\n",
+                           "  METHOD : COG;\n  ACCU : MAX;\n  DEFAULT := 0;\n",
+                           "  RULE 1 : if service is poor or food is rancid then tip is cheap\n",
+                           "  RULE 3 : if service is excellent or food is delicious then tip is generous with 0.5\n"});
     EXPECT_FALSE(contains(text, "RULEBLOCK No1\n  AND : MIN;\n  OR : MAX;\n  ACT : MIN;\n  ACCU"));
 }
 
 TEST(FclFuzzylite, PushesNotThroughDeMorganPairs) {
-    Builder b;
-    const auto x = b.input("x", 0, 1);
-    const auto y = b.output("y", 0, 1);
-    b.term(x, "a", model::Triangle{0, 0, 1});
-    b.term(x, "b", model::Triangle{0, 1, 1});
-    b.term(y, "c", model::Triangle{0, 0.5, 1});
-    b.block("r");
+    auto [b, x, y] = xy_engine();
     b.rule(Builder::negate(Builder::either(b.is(x, "a"), b.is(x, "b", {model::Hedge::negation}))), {b.then(y, "c")});
-    io::FclWriteOptions options;
-    options.dialect = model::Dialect::fuzzylite;
+    const auto options = in_dialect(model::Dialect::fuzzylite);
     DiagnosticBag bag;
     auto text = io::to_fcl(b.e, options, bag);
     EXPECT_TRUE(bag.empty()) << messages(bag);
@@ -473,65 +492,41 @@ TEST(FclJfuzzylogic, Spelling) {
     blk.disjunction = model::SNorm::einstein_sum;
     b.rule(Builder::both(b.is(x, "bell"), b.is(x, "wave", {model::Hedge::negation})), {b.then(y, "tri", 0.5)});
     b.rule(Builder::negate(Builder::either(b.is(x, "g"), b.is(x, "up"))), {b.then(y, "trap")});
-    io::FclWriteOptions options;
-    options.dialect = model::Dialect::jfuzzylogic;
+    const auto options = in_dialect(model::Dialect::jfuzzylogic);
     DiagnosticBag bag;
     const auto text = io::to_fcl(b.e, options, bag);
     EXPECT_TRUE(bag.empty()) << messages(bag);
-    EXPECT_TRUE(contains(text, "    x : REAL;\n    RANGE := (0 .. 10);\n")) << text;
-    EXPECT_FALSE(contains(text, "FUZZIFY x\n    RANGE"));
-    EXPECT_TRUE(contains(text, "TERM bell := GBELL 2 3 5;"));
-    EXPECT_TRUE(contains(text, "TERM wave := COSINE 2 5;"));
-    EXPECT_TRUE(contains(text, "TERM sig  := SIGM 2 5;"));
-    EXPECT_TRUE(contains(text, "TERM dsig := DSIGM 2 4 3 6;"));
-    EXPECT_TRUE(contains(text, "TERM g    := GAUSS 5 1;"));
-    EXPECT_TRUE(contains(text, "TERM up   := (2, 0) (4, 1);"));
-    EXPECT_TRUE(contains(text, "TERM tri  := TRIAN 0 5 10;"));
-    EXPECT_TRUE(contains(text, "AND : HAMACHER;\n    OR : EINSTEIN;\n    ACT : MIN;\n    ACCU : PROBOR;\n"));
-    EXPECT_TRUE(contains(text, "RULE 1 : IF x IS bell AND x IS NOT wave THEN y IS tri WITH 0.5;"));
-    EXPECT_TRUE(contains(text, "RULE 2 : IF NOT (x IS g OR x IS up) THEN y IS trap;"));
-    EXPECT_TRUE(contains(text, "METHOD : COG;\n    RANGE := (0 .. 10);\nEND_DEFUZZIFY"));
+    EXPECT_FALSE(contains(text, "FUZZIFY x\n    RANGE")) << text;
+    expect_contains(text, {"    x : REAL;\n    RANGE := (0 .. 10);\n", "TERM bell := GBELL 2 3 5;",
+                           "TERM wave := COSINE 2 5;", "TERM sig  := SIGM 2 5;", "TERM dsig := DSIGM 2 4 3 6;",
+                           "TERM g    := GAUSS 5 1;", "TERM up   := (2, 0) (4, 1);", "TERM tri  := TRIAN 0 5 10;",
+                           "AND : HAMACHER;\n    OR : EINSTEIN;\n    ACT : MIN;\n    ACCU : PROBOR;\n",
+                           "RULE 1 : IF x IS bell AND x IS NOT wave THEN y IS tri WITH 0.5;",
+                           "RULE 2 : IF NOT (x IS g OR x IS up) THEN y IS trap;",
+                           "METHOD : COG;\n    RANGE := (0 .. 10);\nEND_DEFUZZIFY"});
 }
 
 TEST(FclJfuzzylogic, RefusesWhatItCannotSay) {
-    io::FclWriteOptions options;
-    options.dialect = model::Dialect::jfuzzylogic;
+    const auto options = in_dialect(model::Dialect::jfuzzylogic);
     DiagnosticBag bag;
     const auto text = io::to_fcl(test::everything(), options, bag);
     const auto all = messages(bag);
-    EXPECT_TRUE(contains(all, "jFuzzyLogic cannot express the spike term 'spike' of 'x'")) << all;
-    EXPECT_TRUE(contains(all, "jFuzzyLogic terms have no height ('tri' of 'x')"));
-    EXPECT_TRUE(contains(all, "cannot express rule 1"));
-    EXPECT_TRUE(contains(all, "cannot lock the range"));
+    expect_contains(all, {"jFuzzyLogic cannot express the spike term 'spike' of 'x'",
+                          "jFuzzyLogic terms have no height ('tri' of 'x')", "cannot express rule 1",
+                          "cannot lock the range"});
     EXPECT_FALSE(contains(text, "IS very")) << text;
     EXPECT_FALSE(contains(text, "Spike"));
 }
 
 TEST(FclJfuzzylogic, ReservedAndInvalidNames) {
-    Builder b;
-    const auto x = b.input("RANGE", 0, 1);
-    const auto y = b.output("y", 0, 1);
-    b.term(x, "min", model::Triangle{0, 0, 1});
-    b.term(y, "t", model::Triangle{0, 0.5, 1});
-    b.block("r");
-    b.rule(b.is(x, "min"), {b.then(y, "t")});
-    io::FclWriteOptions options;
-    options.dialect = model::Dialect::jfuzzylogic;
     DiagnosticBag bag;
-    (void)io::to_fcl(b.e, options, bag);
+    (void)io::to_fcl(one_rule_engine("RANGE", "min", "y"), in_dialect(model::Dialect::jfuzzylogic), bag);
     EXPECT_EQ(count(bag, DiagId::not_expressible), 2u) << messages(bag);
 }
 
 TEST(Fcl, RenamesNamesThatAreNotIdentifiers) {
-    Builder b;
-    const auto x = b.input("Food-Quality", 0, 1);
-    const auto y = b.output("Tip", 0, 1);
-    b.term(x, "Very-Bad", model::Triangle{0, 0, 1});
-    b.term(y, "t", model::Triangle{0, 0.5, 1});
-    b.block("r");
-    b.rule(b.is(x, "Very-Bad"), {b.then(y, "t")});
     DiagnosticBag bag;
-    const auto text = io::to_fcl(b.e, {}, bag);
+    const auto text = io::to_fcl(one_rule_engine("Food-Quality", "Very-Bad", "Tip"), {}, bag);
     EXPECT_EQ(count(bag, DiagId::lossy_conversion), 2u) << messages(bag);
     EXPECT_TRUE(contains(text, "IF Food_Quality IS Very_Bad THEN Tip IS t;")) << text;
 }
