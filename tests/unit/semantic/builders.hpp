@@ -34,35 +34,39 @@ public:
         return a;
     }
 
-    syntax::TermDecl shape(const std::string& name, const std::string& kind, const std::vector<double>& params) {
+    /// A TERM named `name` with the body `make_body()` builds after the name (so the spans keep
+    /// increasing in source order).
+    template <class MakeBody>
+    syntax::TermDecl term(const std::string& name, MakeBody&& make_body) {
         syntax::TermDecl t;
         t.name = id(name);
-        syntax::ShapeBody body;
-        body.kind = id(kind);
-        for (double p : params) body.params.push_back(atom(p));
-        t.body = std::move(body);
+        t.body = make_body();
         t.span = t.name.span.merge(span());
         return t;
+    }
+    syntax::TermDecl shape(const std::string& name, const std::string& kind, const std::vector<double>& params) {
+        return term(name, [&] {
+            syntax::ShapeBody body;
+            body.kind = id(kind);
+            for (double p : params) body.params.push_back(atom(p));
+            return body;
+        });
     }
     syntax::TermDecl shape_atoms(const std::string& name, const std::string& kind, std::vector<syntax::Atom> params) {
-        syntax::TermDecl t;
-        t.name = id(name);
-        syntax::ShapeBody body;
-        body.kind = id(kind);
-        body.params = std::move(params);
-        t.body = std::move(body);
-        t.span = t.name.span.merge(span());
-        return t;
+        return term(name, [&] {
+            syntax::ShapeBody body;
+            body.kind = id(kind);
+            body.params = std::move(params);
+            return body;
+        });
     }
     syntax::TermDecl singletons(const std::string& name, const std::vector<std::pair<double, double>>& pts) {
-        syntax::TermDecl t;
-        t.name = id(name);
-        syntax::ShapeBody body;
-        body.kind = id("SINGLETONS");
-        for (auto [x, y] : pts) body.points.push_back(point(x, y));
-        t.body = std::move(body);
-        t.span = t.name.span.merge(span());
-        return t;
+        return term(name, [&] {
+            syntax::ShapeBody body;
+            body.kind = id("SINGLETONS");
+            for (auto [x, y] : pts) body.points.push_back(point(x, y));
+            return body;
+        });
     }
     syntax::Point point(double x, double y) {
         syntax::Point p;
@@ -72,27 +76,17 @@ public:
         return p;
     }
     syntax::TermDecl points(const std::string& name, const std::vector<std::pair<double, double>>& pts) {
-        syntax::TermDecl t;
-        t.name = id(name);
-        syntax::PointsBody body;
-        for (auto [x, y] : pts) body.points.push_back(point(x, y));
-        t.body = std::move(body);
-        t.span = t.name.span.merge(span());
-        return t;
+        return term(name, [&] {
+            syntax::PointsBody body;
+            for (auto [x, y] : pts) body.points.push_back(point(x, y));
+            return body;
+        });
     }
     syntax::TermDecl singleton(const std::string& name, double x) {
-        syntax::TermDecl t;
-        t.name = id(name);
-        t.body = syntax::SingletonBody{atom(x)};
-        t.span = t.name.span.merge(span());
-        return t;
+        return term(name, [&] { return syntax::SingletonBody{atom(x)}; });
     }
     syntax::TermDecl expression(const std::string& name, syntax::Expr e) {
-        syntax::TermDecl t;
-        t.name = id(name);
-        t.body = syntax::ExpressionBody{std::move(e)};
-        t.span = t.name.span.merge(span());
-        return t;
+        return term(name, [&] { return syntax::ExpressionBody{std::move(e)}; });
     }
     syntax::Expr enumber(double v) {
         syntax::Expr e;
@@ -167,14 +161,15 @@ public:
     syntax::VarBlock outputs(const std::vector<std::string>& names) { return vars(syntax::VarSection::output, names); }
 
     syntax::FuzzifyBlock fuzzify(const std::string& var, std::vector<syntax::FuzzifyItem> items) {
-        syntax::FuzzifyBlock b;
-        b.variable = id(var);
-        b.items = std::move(items);
-        b.span = b.variable.span.merge(span());
-        return b;
+        return variable_block<syntax::FuzzifyBlock>(var, std::move(items));
     }
     syntax::DefuzzifyBlock defuzzify(const std::string& var, std::vector<syntax::DefuzzifyItem> items) {
-        syntax::DefuzzifyBlock b;
+        return variable_block<syntax::DefuzzifyBlock>(var, std::move(items));
+    }
+    /// A FUZZIFY or DEFUZZIFY block (its name's span comes after its items').
+    template <class Block, class Items>
+    Block variable_block(const std::string& var, Items items) {
+        Block b;
         b.variable = id(var);
         b.items = std::move(items);
         b.span = b.variable.span.merge(span());

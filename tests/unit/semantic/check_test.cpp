@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "builders.hpp"
+#include "checked.hpp"
 
 #include <fuzzy/semantic/check.hpp>
 
@@ -8,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <iterator>
 
 namespace fuzzy {
 namespace {
@@ -17,33 +20,11 @@ using test::Builder;
 using test::OR;
 using Kind = model::ConditionNode::Kind;
 
-struct Result {
-    std::optional<model::Library> library;
-    DiagnosticBag bag;
-
-    [[nodiscard]] std::size_t count(DiagId id) const {
-        return static_cast<std::size_t>(std::count_if(bag.diagnostics().begin(), bag.diagnostics().end(),
-                                                      [id](const Diagnostic& d) { return d.id == id; }));
-    }
-    [[nodiscard]] const Diagnostic* first(DiagId id) const {
-        for (const auto& d : bag.diagnostics())
-            if (d.id == id) return &d;
-        return nullptr;
-    }
-    [[nodiscard]] const model::Engine& engine() const { return library->engines.at(0); }
-    [[nodiscard]] std::string dump() const {
-        std::string out;
-        for (const auto& d : bag.diagnostics()) out += std::string(diag_name(d.id)) + ": " + d.message + "\n";
-        return out;
-    }
-};
+using Result = test::Checked;
 
 Result run(const syntax::Document& doc, model::Dialect dialect = model::Dialect::iec, bool lint = true) {
     Result r;
-    semantic::CheckOptions options;
-    options.dialect = dialect;
-    options.lint = lint;
-    r.library = semantic::check(doc, r.bag, options);
+    test::check_into(r, doc, dialect, lint);
     return r;
 }
 
@@ -84,13 +65,21 @@ struct Tipper {
         all.push_back(b.block("No1", std::move(block_items)));
         return b.document(std::move(all));
     }
+
+    /// All the rules after the block settings (KEYWORD, VALUE), in this order; the settings are
+    /// built after the rules, the last one first.
+    syntax::Document with_settings(std::initializer_list<std::pair<const char*, const char*>> settings) {
+        auto rules = all_rules();
+        for (auto it = std::rbegin(settings); it != std::rend(settings); ++it) {
+            rules.insert(rules.begin(), b.setting(it->first, it->second));
+        }
+        return doc(std::move(rules));
+    }
 };
 
 TEST(Check, TipperBuildsTheModel) {
     Tipper t;
-    auto rules = t.all_rules();
-    rules.insert(rules.begin(), t.b.setting("AND", "MIN"));
-    const auto r = run(t.doc(rules));
+    const auto r = run(t.with_settings({{"AND", "MIN"}}));
     ASSERT_TRUE(r.library) << r.dump();
     EXPECT_EQ(r.bag.error_count(), 0u);
     EXPECT_EQ(r.bag.warning_count(), 0u) << r.dump();
@@ -181,9 +170,7 @@ TEST(Check, NegationsAndHedges) {
 
 TEST(Check, IecPairsAMissingOperatorWithItsDual) {
     Tipper t;
-    auto rules = t.all_rules();
-    rules.insert(rules.begin(), t.b.setting("AND", "PROD"));
-    const auto r = run(t.doc(std::move(rules)));
+    const auto r = run(t.with_settings({{"AND", "PROD"}}));
     ASSERT_TRUE(r.library) << r.dump();
     EXPECT_EQ(r.engine().blocks[0].conjunction, model::TNorm::product);
     EXPECT_EQ(r.engine().blocks[0].disjunction, model::SNorm::algebraic_sum);
@@ -192,10 +179,7 @@ TEST(Check, IecPairsAMissingOperatorWithItsDual) {
 
 TEST(Check, NonDualPairIsAllowedButLinted) {
     Tipper t;
-    auto rules = t.all_rules();
-    rules.insert(rules.begin(), t.b.setting("OR", "BSUM"));
-    rules.insert(rules.begin(), t.b.setting("AND", "MIN"));
-    const auto r = run(t.doc(std::move(rules)));
+    const auto r = run(t.with_settings({{"AND", "MIN"}, {"OR", "BSUM"}}));
     ASSERT_TRUE(r.library) << r.dump();
     EXPECT_EQ(r.engine().blocks[0].conjunction, model::TNorm::minimum);
     EXPECT_EQ(r.engine().blocks[0].disjunction, model::SNorm::bounded_sum);
@@ -204,10 +188,7 @@ TEST(Check, NonDualPairIsAllowedButLinted) {
 
 TEST(Check, JFuzzyLogicDeMorganLastLineWins) {
     Tipper t;
-    auto rules = t.all_rules();
-    rules.insert(rules.begin(), t.b.setting("OR", "ASUM"));
-    rules.insert(rules.begin(), t.b.setting("AND", "MIN"));
-    const auto r = run(t.doc(std::move(rules)), model::Dialect::jfuzzylogic);
+    const auto r = run(t.with_settings({{"AND", "MIN"}, {"OR", "ASUM"}}), model::Dialect::jfuzzylogic);
     ASSERT_TRUE(r.library) << r.dump();
     const auto& block = r.engine().blocks[0];
     EXPECT_EQ(block.conjunction, model::TNorm::product);
@@ -218,9 +199,7 @@ TEST(Check, JFuzzyLogicDeMorganLastLineWins) {
 
 TEST(Check, JFuzzyLogicHamacherPairsWithEinstein) {
     Tipper t;
-    auto rules = t.all_rules();
-    rules.insert(rules.begin(), t.b.setting("AND", "HAMACHER"));
-    const auto r = run(t.doc(std::move(rules)), model::Dialect::jfuzzylogic);
+    const auto r = run(t.with_settings({{"AND", "HAMACHER"}}), model::Dialect::jfuzzylogic);
     ASSERT_TRUE(r.library) << r.dump();
     EXPECT_EQ(r.engine().blocks[0].conjunction, model::TNorm::hamacher_product);
     EXPECT_EQ(r.engine().blocks[0].disjunction, model::SNorm::einstein_sum);
@@ -228,12 +207,9 @@ TEST(Check, JFuzzyLogicHamacherPairsWithEinstein) {
 
 TEST(Check, ClassNamesAndAliasesOfNorms) {
     Tipper t;
-    auto rules = t.all_rules();
-    rules.insert(rules.begin(), t.b.setting("ACCU", "NormalizedSum"));
-    rules.insert(rules.begin(), t.b.setting("ACT", "AlgebraicProduct"));
-    rules.insert(rules.begin(), t.b.setting("OR", "probor"));
-    rules.insert(rules.begin(), t.b.setting("AND", "prod"));
-    const auto r = run(t.doc(std::move(rules)), model::Dialect::fuzzylite);
+    const auto r = run(t.with_settings({{"AND", "prod"}, {"OR", "probor"}, {"ACT", "AlgebraicProduct"},
+                                        {"ACCU", "NormalizedSum"}}),
+                       model::Dialect::fuzzylite);
     ASSERT_TRUE(r.library) << r.dump();
     const auto& block = r.engine().blocks[0];
     EXPECT_EQ(block.conjunction, model::TNorm::product);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // check() on FCL text, through the parser.
 
+#include "checked.hpp"
+
 #include <fuzzy/semantic/check.hpp>
 #include <fuzzy/syntax/parse.hpp>
 
@@ -14,19 +16,8 @@ namespace {
 
 using Kind = model::ConditionNode::Kind;
 
-struct Checked {
+struct Checked : test::Checked {
     SourceManager sources;
-    DiagnosticBag bag;
-    std::optional<model::Library> library;
-    [[nodiscard]] std::size_t count(DiagId id) const {
-        return static_cast<std::size_t>(std::count_if(bag.diagnostics().begin(), bag.diagnostics().end(),
-                                                      [id](const Diagnostic& d) { return d.id == id; }));
-    }
-    [[nodiscard]] std::string dump() const {
-        std::string out;
-        for (const auto& d : bag.diagnostics()) out += std::string(diag_name(d.id)) + ": " + d.message + "\n";
-        return out;
-    }
 };
 
 std::unique_ptr<Checked> check_text(const std::string& text, model::Dialect dialect = model::Dialect::iec) {
@@ -34,9 +25,7 @@ std::unique_ptr<Checked> check_text(const std::string& text, model::Dialect dial
     const SourceFile& file = c->sources.add("test.fcl", text);
     auto doc = syntax::parse(file, c->bag);
     if (!doc) return c;
-    semantic::CheckOptions options;
-    options.dialect = dialect;
-    c->library = semantic::check(*doc, c->bag, options);
+    test::check_into(*c, *doc, dialect);
     return c;
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "builders.hpp"
+#include "checked.hpp"
 
 #include <fuzzy/semantic/check.hpp>
 
@@ -15,27 +16,11 @@ using test::AND;
 using test::Builder;
 using test::OR;
 
-struct Lints {
-    DiagnosticBag bag;
-    std::optional<model::Library> library;
-    [[nodiscard]] std::vector<const Diagnostic*> all(DiagId id) const {
-        std::vector<const Diagnostic*> out;
-        for (const auto& d : bag.diagnostics())
-            if (d.id == id) out.push_back(&d);
-        return out;
-    }
-    [[nodiscard]] std::string dump() const {
-        std::string out;
-        for (const auto& d : bag.diagnostics()) out += std::string(diag_name(d.id)) + ": " + d.message + "\n";
-        return out;
-    }
-};
+using Lints = test::Checked;
 
 Lints lint(const syntax::Document& doc, model::Dialect dialect = model::Dialect::iec) {
     Lints l;
-    semantic::CheckOptions options;
-    options.dialect = dialect;
-    l.library = semantic::check(doc, l.bag, options);
+    test::check_into(l, doc, dialect);
     return l;
 }
 
