@@ -351,20 +351,17 @@ private:
         line(text + ";", d.span.begin, d.span.end);
     }
 
-    void block_item(const FuzzifyBlock& b) {
-        line("FUZZIFY " + b.variable.text, b.span.begin, b.variable.span.end);
-        ++depth_;
-        const auto width = term_width(b.items);
-        for (const auto& i : b.items) std::visit([&](const auto& v) { item(v, width); }, i);
-        end_line("END_FUZZIFY", b.span);
-    }
+    void block_item(const FuzzifyBlock& b) { variable_block(b, "FUZZIFY"); }
+    void block_item(const DefuzzifyBlock& b) { variable_block(b, "DEFUZZIFY"); }
 
-    void block_item(const DefuzzifyBlock& b) {
-        line("DEFUZZIFY " + b.variable.text, b.span.begin, b.variable.span.end);
+    /// FUZZIFY or DEFUZZIFY: the keyword and variable, the items, the end keyword.
+    template <class Block>
+    void variable_block(const Block& b, const std::string& keyword) {
+        line(keyword + " " + b.variable.text, b.span.begin, b.variable.span.end);
         ++depth_;
         const auto width = term_width(b.items);
         for (const auto& i : b.items) std::visit([&](const auto& v) { item(v, width); }, i);
-        end_line("END_DEFUZZIFY", b.span);
+        end_line("END_" + keyword, b.span);
     }
 
     void rule_item(const Setting& s) { line(setting(s), s.span.begin, s.span.end); }

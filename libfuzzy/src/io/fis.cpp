@@ -526,26 +526,19 @@ private:
         m::RuleBlock block;
         block.name = "rules";
         block.span = sys->entries.empty() ? span(sys->begin, sys->end) : span(sys->begin, sys->entries.back().end);
-        auto tnorm = [&](std::string_view key, m::TNorm& out) {
+        // a t-norm or s-norm setting, looked up in `names`
+        auto norm = [&](std::string_view key, const auto& names, auto& out) {
             const auto* en = entry(*sys, key);
             if (!en) return;
             const auto s = string_value(*en);
             if (!s) return;
-            if (const auto n = norm_of(fis_tnorms, *s)) out = static_cast<m::TNorm>(*n);
+            if (const auto n = norm_of(names, *s)) out = static_cast<std::remove_reference_t<decltype(out)>>(*n);
             else error(DiagId::unknown_operator, en->value_begin, en->end, fmt::format("unknown {} '{}'", key, *s));
         };
-        auto snorm = [&](std::string_view key, m::SNorm& out) {
-            const auto* en = entry(*sys, key);
-            if (!en) return;
-            const auto s = string_value(*en);
-            if (!s) return;
-            if (const auto n = norm_of(fis_snorms, *s)) out = static_cast<m::SNorm>(*n);
-            else error(DiagId::unknown_operator, en->value_begin, en->end, fmt::format("unknown {} '{}'", key, *s));
-        };
-        tnorm("AndMethod", block.conjunction);
-        snorm("OrMethod", block.disjunction);
-        tnorm("ImpMethod", block.activation);
-        snorm("AggMethod", block.accumulation);
+        norm("AndMethod", fis_tnorms, block.conjunction);
+        norm("OrMethod", fis_snorms, block.disjunction);
+        norm("ImpMethod", fis_tnorms, block.activation);
+        norm("AggMethod", fis_snorms, block.accumulation);
         m::Defuzzifier defuzz = sugeno ? m::Defuzzifier::weighted_average : m::Defuzzifier::centroid;
         if (const auto* en = entry(*sys, "DefuzzMethod")) {
             if (const auto s = string_value(*en)) {

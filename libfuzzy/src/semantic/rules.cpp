@@ -262,6 +262,16 @@ struct RuleBuilder {
     }
 };
 
+/// How messages name a kind of norm: "unknown t-norm 'x'", "'x' is an s-norm; AND takes a t-norm
+/// such as MIN or PROD".
+struct NormWords {
+    std::string_view kind;
+    std::string_view other;
+    std::string_view wanted;
+};
+constexpr NormWords tnorm_words{"t-norm", "an s-norm", "a t-norm such as MIN or PROD"};
+constexpr NormWords snorm_words{"s-norm", "a t-norm", "an s-norm such as MAX or ASUM"};
+
 struct BlockBuilder {
     Context& cx;
     EngineState& st;
@@ -273,31 +283,27 @@ struct BlockBuilder {
         if (s.values.empty()) return;
         const syntax::Identifier& value = s.values.front();
         const bool none = iequals(value.text, "NONE");
-        auto tnorm = [&](std::string_view what) -> std::optional<model::TNorm> {
-            if (auto n = tnorm_from_name(value.text)) return n;
+        // The value as a norm of one kind (`from_name`): a norm of the other kind, or no norm at
+        // all, is reported (NONE is neither, and not an error).
+        auto norm = [&](std::string_view what, auto from_name, auto other_from_name, const NormWords& words,
+                        std::vector<std::string> (*names)()) -> decltype(from_name(value.text)) {
+            if (auto n = from_name(value.text)) return n;
             if (none) return std::nullopt;
-            if (snorm_from_name(value.text)) {
+            if (other_from_name(value.text)) {
                 cx.error(DiagId::unknown_operator, value.span,
-                         fmt::format("'{}' is an s-norm; {} takes a t-norm such as MIN or PROD", value.text, what));
+                         fmt::format("'{}' is {}; {} takes {}", value.text, words.other, what, words.wanted));
                 return std::nullopt;
             }
             cx.unknown_name(DiagId::unknown_operator, value.span,
-                            fmt::format("unknown t-norm '{}' for {}", value.text, what), value.text, tnorm_names(),
+                            fmt::format("unknown {} '{}' for {}", words.kind, value.text, what), value.text, names(),
                             [](const std::string&) { return SourceSpan{}; });
             return std::nullopt;
         };
-        auto snorm = [&](std::string_view what) -> std::optional<model::SNorm> {
-            if (auto n = snorm_from_name(value.text)) return n;
-            if (none) return std::nullopt;
-            if (tnorm_from_name(value.text)) {
-                cx.error(DiagId::unknown_operator, value.span,
-                         fmt::format("'{}' is a t-norm; {} takes an s-norm such as MAX or ASUM", value.text, what));
-                return std::nullopt;
-            }
-            cx.unknown_name(DiagId::unknown_operator, value.span,
-                            fmt::format("unknown s-norm '{}' for {}", value.text, what), value.text, snorm_names(),
-                            [](const std::string&) { return SourceSpan{}; });
-            return std::nullopt;
+        auto tnorm = [&](std::string_view what) {
+            return norm(what, tnorm_from_name, snorm_from_name, tnorm_words, tnorm_names);
+        };
+        auto snorm = [&](std::string_view what) {
+            return norm(what, snorm_from_name, tnorm_from_name, snorm_words, snorm_names);
         };
         const bool jfl = cx.dialect() == model::Dialect::jfuzzylogic;
         auto duplicate = [&](bool already, SourceSpan previous) {
