@@ -23,8 +23,8 @@
 namespace fuzzyc {
 
 void setup_bench_command(CLI::App& app, int& exit_code) {
-    auto options = std::make_shared<BenchOptions>();
-    auto* command = app.add_subcommand("bench", "measure evaluations per second of the compiled engine");
+    const auto [command, options] =
+        add_command<BenchOptions>(app, exit_code, "bench", run_bench, "measure evaluations per second of the compiled engine");
     command->footer("Example:\n  fuzzyc bench rules/auv/pitch.fcl --seconds 2 --format json\n"
                     "  fuzzyc bench SimpleDimmer.fcl --data SimpleDimmer.fld --dialect fuzzylite --vs-fuzzylite\n\n"
                     "Inputs are the table's rows, or random values in each input's range. With\n"
@@ -38,7 +38,6 @@ void setup_bench_command(CLI::App& app, int& exit_code) {
     command->add_option("--format", options->format, "text or json")->check(CLI::IsMember({"text", "json"}));
     command->add_option("--seed", options->seed, "seed of the random inputs");
     command->add_flag("--vs-fuzzylite", options->vs_fuzzylite, "also run fuzzylite on the same file and inputs");
-    command->callback([options, &exit_code] { exit_code = run_bench(*options); });
 }
 
 std::string machine_name() {

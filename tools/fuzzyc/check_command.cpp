@@ -11,8 +11,8 @@
 namespace fuzzyc {
 
 void setup_check_command(CLI::App& app, int& exit_code) {
-    auto options = std::make_shared<CheckOptions>();
-    auto* command = app.add_subcommand("check", "parse and check rule files; report errors and lint warnings");
+    const auto [command, options] =
+        add_command<CheckOptions>(app, exit_code, "check", run_check, "parse and check rule files; report errors and lint warnings");
     command->footer("Example:\n  fuzzyc check rules/tipper.fcl -Wno-unused-term --werror\n\n"
                     "Exit status: 0 no errors (warnings allowed), 1 errors (or warnings with --werror),\n"
                     "2 usage error, 3 a file could not be read.");
@@ -21,7 +21,6 @@ void setup_check_command(CLI::App& app, int& exit_code) {
     add_warning_options(*command, options->warnings);
     command->add_option("--format", options->format, "text (GCC style, to stderr) or json (to stdout)")
         ->check(CLI::IsMember({"text", "json"}));
-    command->callback([options, &exit_code] { exit_code = run_check(*options); });
 }
 
 int run_check(const CheckOptions& options) {

@@ -9,14 +9,28 @@
 
 #include <CLI/CLI.hpp>
 
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fuzzyc {
 
 /// Exit codes shared by every subcommand.
 enum ExitCode : int { exit_ok = 0, exit_findings = 1, exit_usage = 2, exit_io = 3 };
+
+/// Adds the subcommand `name`. Its options live in the returned shared Options, which CLI11 fills
+/// in; when the subcommand is chosen, `run(options)` becomes the exit code.
+template <class Options>
+std::pair<CLI::App*, std::shared_ptr<Options>> add_command(CLI::App& app, int& exit_code, const std::string& name,
+                                                            int (*run)(const Options&),
+                                                            const std::string& description) {
+    auto options = std::make_shared<Options>();
+    CLI::App* command = app.add_subcommand(name, description);
+    command->callback([options, run, &exit_code] { exit_code = run(*options); });
+    return {command, std::move(options)};
+}
 
 /// Options every subcommand that reads a rule file shares.
 struct InputOptions {

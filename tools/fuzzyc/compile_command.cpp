@@ -16,8 +16,8 @@
 namespace fuzzyc {
 
 void setup_compile_command(CLI::App& app, int& exit_code) {
-    auto options = std::make_shared<CompileCommandOptions>();
-    auto* command = app.add_subcommand("compile", "compile a rule file and report its compiled form");
+    const auto [command, options] =
+        add_command<CompileCommandOptions>(app, exit_code, "compile", run_compile, "compile a rule file and report its compiled form");
     command->footer("Example:\n  fuzzyc compile rules/auv/pitch.fcl --table 129\n\n"
                     "With --table N, the engine is also tabulated on an N-point grid per input and evaluated by\n"
                     "multilinear interpolation: the report gives the table's memory, its maximum interpolation\n"
@@ -27,7 +27,6 @@ void setup_compile_command(CLI::App& app, int& exit_code) {
     add_input_options(*command, options->input);
     command->add_option("--table", options->table, "tabulate on N points per input")->check(CLI::Range(2u, 100000u));
     command->add_option("--format", options->format, "text or json")->check(CLI::IsMember({"text", "json"}));
-    command->callback([options, &exit_code] { exit_code = run_compile(*options); });
 }
 
 namespace {

@@ -16,8 +16,8 @@
 namespace fuzzyc {
 
 void setup_convert_command(CLI::App& app, int& exit_code) {
-    auto options = std::make_shared<ConvertOptions>();
-    auto* command = app.add_subcommand("convert", "convert a rule file between FCL dialects, JSON, FLL and FIS");
+    const auto [command, options] =
+        add_command<ConvertOptions>(app, exit_code, "convert", run_convert, "convert a rule file between FCL dialects, JSON, FLL and FIS");
     command->footer(
         "Examples:\n"
         "  fuzzyc convert rules/tipper.fcl --to fcl --dialect fuzzylite -o tipper.fuzzylite.fcl\n"
@@ -44,7 +44,6 @@ void setup_convert_command(CLI::App& app, int& exit_code) {
         ->capture_default_str();
     command->add_option("--block", options->input.block,
                         "the FUNCTION_BLOCK to convert (default: every block for FCL, the first otherwise)");
-    command->callback([options, &exit_code] { exit_code = run_convert(*options); });
 }
 
 int run_convert(const ConvertOptions& options) {

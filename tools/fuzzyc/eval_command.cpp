@@ -22,8 +22,8 @@
 namespace fuzzyc {
 
 void setup_eval_command(CLI::App& app, int& exit_code) {
-    auto options = std::make_shared<EvalOptions>();
-    auto* command = app.add_subcommand("eval", "evaluate a rule file on given inputs or on a table of inputs");
+    const auto [command, options] =
+        add_command<EvalOptions>(app, exit_code, "eval", run_eval, "evaluate a rule file on given inputs or on a table of inputs");
     command->footer("Examples:\n"
                     "  fuzzyc eval rules/tipper.fcl --set service=3 --set food=7\n"
                     "  fuzzyc eval SimpleDimmer.fcl --data SimpleDimmer.fld --dialect fuzzylite --resolution 200\n"
@@ -44,7 +44,6 @@ void setup_eval_command(CLI::App& app, int& exit_code) {
     command->add_flag("--watch", options->watch,
                       "keep running: reload FILE when it changes; evaluate stdin rows as they come, or the --set "
                       "values (or --data file) again after each reload");
-    command->callback([options, &exit_code] { exit_code = run_eval(*options); });
 }
 
 namespace {

@@ -15,8 +15,8 @@
 namespace fuzzyc {
 
 void setup_explain_command(CLI::App& app, int& exit_code) {
-    auto options = std::make_shared<ExplainOptions>();
-    auto* command = app.add_subcommand("explain", "show why the outputs are what they are for given inputs");
+    const auto [command, options] =
+        add_command<ExplainOptions>(app, exit_code, "explain", run_explain, "show why the outputs are what they are for given inputs");
     command->footer("Example:\n  fuzzyc explain rules/tipper.fcl --set service=3 --set food=7\n\n"
                     "Prints each input's membership in each term, each rule's firing degree with its source\n"
                     "line, the activated terms and the aggregated set of each output, and its value.\n"
@@ -27,7 +27,6 @@ void setup_explain_command(CLI::App& app, int& exit_code) {
     command->add_option("--format", options->format, "text or json")->check(CLI::IsMember({"text", "json"}));
     command->add_option("--samples", options->samples, "points of each aggregated set to show")
         ->check(CLI::Range(2, 100000));
-    command->callback([options, &exit_code] { exit_code = run_explain(*options); });
 }
 
 std::optional<std::vector<double>> parse_assignments(const fuzzy::CompiledEngine& engine,

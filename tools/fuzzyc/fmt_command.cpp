@@ -101,8 +101,8 @@ std::string unified_diff(const std::string& before, const std::string& after, co
 }
 
 void setup_fmt_command(CLI::App& app, int& exit_code) {
-    auto options = std::make_shared<FmtOptions>();
-    auto* command = app.add_subcommand("fmt", "format rule files in the canonical IEC FCL layout (JSON, FLL, FIS to stdout as FCL)");
+    const auto [command, options] =
+        add_command<FmtOptions>(app, exit_code, "fmt", run_fmt, "format rule files in the canonical IEC FCL layout (JSON, FLL, FIS to stdout as FCL)");
     command->footer("Example:\n  fuzzyc fmt rules/tipper.fcl            # formatted text to stdout\n"
                     "  fuzzyc fmt --check rules/*.fcl         # diff and exit 1 when not formatted\n"
                     "  fuzzyc fmt --write rules/auv/*.fcl     # rewrite in place\n\n"
@@ -118,7 +118,6 @@ void setup_fmt_command(CLI::App& app, int& exit_code) {
     auto* check = command->add_flag("--check", options->check,
                                      "do not write: print a diff and exit 1 when a file is not formatted");
     command->add_flag("--write", options->write, "rewrite the files in place")->excludes(check);
-    command->callback([options, &exit_code] { exit_code = run_fmt(*options); });
 }
 
 namespace {

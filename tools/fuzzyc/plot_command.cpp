@@ -32,8 +32,8 @@ bool write_output(const std::string& path, const std::string& text) {
 }
 
 void setup_plot_command(CLI::App& app, int& exit_code) {
-    auto options = std::make_shared<PlotOptions>();
-    auto* command = app.add_subcommand("plot", "draw the terms of the variables as SVG");
+    const auto [command, options] =
+        add_command<PlotOptions>(app, exit_code, "plot", run_plot, "draw the terms of the variables as SVG");
     command->footer("Examples:\n  fuzzyc plot rules/tipper.fcl -o tipper.svg\n"
                     "  fuzzyc plot rules/tipper.fcl --var tip --set service=3 --set food=7 -o tip.svg\n\n"
                     "With --set (every input), inputs are marked at their value and outputs show the\n"
@@ -45,12 +45,11 @@ void setup_plot_command(CLI::App& app, int& exit_code) {
     add_input_options(*command, options->input);
     command->add_option("-o,--output", options->out, "the SVG file to write (- for stdout)")->required();
     command->add_option("--samples", options->samples, "points per curve")->check(CLI::Range(10, 100000));
-    command->callback([options, &exit_code] { exit_code = run_plot(*options); });
 }
 
 void setup_surface_command(CLI::App& app, int& exit_code) {
-    auto options = std::make_shared<SurfaceOptions>();
-    auto* command = app.add_subcommand("surface", "the control surface of one output over two inputs");
+    const auto [command, options] =
+        add_command<SurfaceOptions>(app, exit_code, "surface", run_surface, "the control surface of one output over two inputs");
     command->footer("Example:\n  fuzzyc surface rules/tipper.fcl --x service --y food --z tip --grid 60 -o surface.svg\n\n"
                     "Other inputs take their --set value (default: the middle of their range).\n"
                     "Exit status: 0 ok, 1 errors in the rule file, 2 usage error, 3 I/O error.");
@@ -63,7 +62,6 @@ void setup_surface_command(CLI::App& app, int& exit_code) {
     command->add_option("--grid", options->grid, "grid points per axis")->check(CLI::Range(2, 2000));
     command->add_option("--format", options->format, "svg, or csv for the grid values")->check(CLI::IsMember({"svg", "csv"}));
     command->add_option("-o,--output", options->out, "file to write (- for stdout)");
-    command->callback([options, &exit_code] { exit_code = run_surface(*options); });
 }
 
 namespace {
