@@ -7,6 +7,8 @@
 //
 //   FUZZY_UPDATE_GOLDEN=1 ./golden_check_test    rewrites the .expected files (review the diff)
 
+#include "support/files.hpp"
+
 #include <fuzzy/diagnostic_render.hpp>
 #include <fuzzy/io/load_any.hpp>
 #include <fuzzy/semantic/check.hpp>
@@ -25,12 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using ::fuzzy::test::read_file;
 
 model::Dialect dialect_of(const std::string& text) {
     const auto at = text.find("dialect:");
@@ -43,7 +40,7 @@ model::Dialect dialect_of(const std::string& text) {
 
 /// What `fuzzyc check` would print for the file.
 std::string diagnose(const fs::path& path) {
-    const std::string text = read(path);
+    const std::string text = read_file(path);
     SourceManager sources;
     const SourceFile& file = sources.add(path.filename().string(), text);
     DiagnosticBag bag;
@@ -83,7 +80,7 @@ TEST(GoldenCheck, EveryCaseMatchesItsExpectedDiagnostics) {
             continue;
         }
         ASSERT_TRUE(fs::exists(expected_path)) << expected_path << " is missing; run with FUZZY_UPDATE_GOLDEN=1";
-        EXPECT_EQ(actual, read(expected_path)) << "for " << path.filename();
+        EXPECT_EQ(actual, read_file(expected_path)) << "for " << path.filename();
     }
 }
 

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `fuzzyc fmt` from the command line: stdout, --check (diff, exit 1), --write, errors.
+#include "support/files.hpp"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -35,12 +37,7 @@ int run(const std::string& args, const fs::path& out) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using ::fuzzy::test::read_file;
 
 void spit(const fs::path& p, const std::string& text) {
     std::ofstream out(p, std::ios::binary | std::ios::trunc);
@@ -55,12 +52,12 @@ TEST(FmtCli, CheckWriteAndStdout) {
     spit(file, messy);
 
     ASSERT_EQ(run("fmt '" + file.string() + "'", out), 0);
-    const std::string formatted = slurp(out);
+    const std::string formatted = read_file(out);
     EXPECT_NE(formatted.find("RULE 1 : IF x IS a THEN y IS b;"), std::string::npos) << formatted;
-    EXPECT_EQ(slurp(file), messy) << "without --write the file is untouched";
+    EXPECT_EQ(read_file(file), messy) << "without --write the file is untouched";
 
     EXPECT_EQ(run("fmt --check '" + file.string() + "'", out), 1);
-    const std::string diff = slurp(out);
+    const std::string diff = read_file(out);
     EXPECT_NE(diff.find("--- " + file.string() + "\n"), std::string::npos) << diff;
     EXPECT_NE(diff.find("+++ " + file.string() + " (formatted)\n"), std::string::npos) << diff;
     EXPECT_NE(diff.find("\n@@ -1,"), std::string::npos) << diff;
@@ -68,9 +65,9 @@ TEST(FmtCli, CheckWriteAndStdout) {
     EXPECT_NE(diff.find("\n+FUNCTION_BLOCK f\n"), std::string::npos) << diff;
 
     ASSERT_EQ(run("fmt --write '" + file.string() + "'", out), 0);
-    EXPECT_EQ(slurp(file), formatted);
+    EXPECT_EQ(read_file(file), formatted);
     EXPECT_EQ(run("fmt --check '" + file.string() + "'", out), 0);
-    EXPECT_EQ(slurp(out), "");
+    EXPECT_EQ(read_file(out), "");
 }
 
 TEST(FmtCli, Errors) {
@@ -79,9 +76,9 @@ TEST(FmtCli, Errors) {
     const auto bad = dir() / "bad.fcl";
     spit(bad, "FUNCTION_BLOCK f\nFUZZIFY x TERM a := (0,1; END_FUZZIFY\nEND_FUNCTION_BLOCK\n");
     EXPECT_EQ(run("fmt '" + bad.string() + "'", out), 1);
-    EXPECT_NE(slurp(dir() / "stderr.txt").find("error"), std::string::npos);
+    EXPECT_NE(read_file(dir() / "stderr.txt").find("error"), std::string::npos);
     EXPECT_EQ(run("fmt --help", out), 0);
-    EXPECT_NE(slurp(out).find("Example"), std::string::npos);
+    EXPECT_NE(read_file(out).find("Example"), std::string::npos);
 }
 
 TEST(FmtCli, OtherFormatsBecomeCanonicalFclOnStdout) {
@@ -90,22 +87,22 @@ TEST(FmtCli, OtherFormatsBecomeCanonicalFclOnStdout) {
     for (const char* name : {"model-lints.fll", "model-lints.json", "model-lints.fis"}) {
         SCOPED_TRACE(name);
         const fs::path model = cases / name;
-        const std::string before = slurp(model);
-        ASSERT_EQ(run("fmt '" + model.string() + "'", out), 0) << slurp(dir() / "stderr.txt");
+        const std::string before = read_file(model);
+        ASSERT_EQ(run("fmt '" + model.string() + "'", out), 0) << read_file(dir() / "stderr.txt");
         // The FCL is what fmt itself gives for it, and computes what the model computes.
         const auto fcl = dir() / "as.fcl";
-        spit(fcl, slurp(out));
-        EXPECT_EQ(run("fmt --check '" + fcl.string() + "'", out), 0) << slurp(out);
+        spit(fcl, read_file(out));
+        EXPECT_EQ(run("fmt --check '" + fcl.string() + "'", out), 0) << read_file(out);
         // In place or as a check, the file's format would change: refused, the file untouched.
         EXPECT_EQ(run("fmt --write '" + model.string() + "'", out), 2);
-        EXPECT_NE(slurp(dir() / "stderr.txt").find("not FCL: --write would replace it with FCL"), std::string::npos)
-            << slurp(dir() / "stderr.txt");
+        EXPECT_NE(read_file(dir() / "stderr.txt").find("not FCL: --write would replace it with FCL"), std::string::npos)
+            << read_file(dir() / "stderr.txt");
         EXPECT_EQ(run("fmt --check '" + model.string() + "'", out), 2);
-        EXPECT_EQ(slurp(model), before);
+        EXPECT_EQ(read_file(model), before);
     }
     // --from reads a file whatever its extension.
     const auto renamed = dir() / "engine.txt";
-    spit(renamed, slurp(cases / "model-lints.fll"));
-    EXPECT_EQ(run("fmt --from fll '" + renamed.string() + "'", out), 0) << slurp(dir() / "stderr.txt");
-    EXPECT_NE(slurp(out).find("FUNCTION_BLOCK heater"), std::string::npos);
+    spit(renamed, read_file(cases / "model-lints.fll"));
+    EXPECT_EQ(run("fmt --from fll '" + renamed.string() + "'", out), 0) << read_file(dir() / "stderr.txt");
+    EXPECT_NE(read_file(out).find("FUNCTION_BLOCK heater"), std::string::npos);
 }

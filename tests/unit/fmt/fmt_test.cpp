@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `fuzzyc fmt`: the formatter is idempotent, its output parses, and it never changes what a file
 // computes (bit-identical outputs on random inputs), over our rules and the shared corpus.
+#include "support/files.hpp"
 #include "support/corpus.hpp"
 #include <fuzzy/compile/compiled_engine.hpp>
 #include <fuzzy/diagnostic_render.hpp>
@@ -26,12 +27,7 @@ using namespace fuzzy;
 
 namespace {
 
-std::string read(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using ::fuzzy::test::read_file;
 
 /// Parses and formats `text`; nullopt (with the diagnostics in `errors`) when it does not parse.
 std::optional<std::string> format_text(const std::string& text, const std::string& name, std::string& errors,
@@ -58,7 +54,7 @@ bool same_bits(double a, double b) {
 /// Checks one file; returns false when the original itself does not load (not a formatter matter).
 bool check_file(const fs::path& path, model::Dialect dialect) {
     SCOPED_TRACE(path.string());
-    const std::string original = read(path);
+    const std::string original = read_file(path);
     LoadOptions options;
     options.dialect = dialect;
     options.lint = false;

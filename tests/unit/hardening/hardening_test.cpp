@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Hostile input: every fuzzer crasher kept in tests/fuzz/regressions/, and evaluation with NaN, ±inf,
 // values far outside RANGE and denormals, whose results are defined (docs/reliability.md).
+#include "support/files.hpp"
+
 #include <fuzzy/fuzzy.hpp>
 
 #include <gtest/gtest.h>
@@ -18,12 +20,7 @@ using namespace fuzzy;
 
 namespace {
 
-std::string read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using ::fuzzy::test::read_file;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 const double nan_value = std::numeric_limits<double>::quiet_NaN();
@@ -62,7 +59,7 @@ TEST(Hardening, FuzzerRegressionsNeverCrash) {
     if (fs::exists(dir))
         for (const auto& entry : fs::directory_iterator(dir))
             if (entry.is_regular_file() && entry.path().filename().string()[0] != '.') {
-                load_and_poke(read_text(entry.path()), entry.path().filename().string());
+                load_and_poke(read_file(entry.path()), entry.path().filename().string());
                 ++count;
             }
     SUCCEED() << count << " regression inputs";

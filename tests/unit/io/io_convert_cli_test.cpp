@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `fuzzyc convert` end to end: formats, exit codes, and nothing written on refusal.
+#include "support/files.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -58,12 +60,7 @@ int run(const std::string& args) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using ::fuzzy::test::read_file;
 
 fs::path tiny() {
     const auto p = dir() / "tiny.fis";
@@ -77,22 +74,22 @@ TEST(ConvertCli, EveryTargetFromFis) {
         const auto out = dir() / ("tiny.out." + to);
         fs::remove(out);
         EXPECT_EQ(run("convert '" + in.string() + "' --to " + to + " -o '" + out.string() + "'"), 0)
-            << slurp(dir() / "stderr.txt");
+            << read_file(dir() / "stderr.txt");
         EXPECT_TRUE(fs::exists(out)) << to;
     }
-    EXPECT_NE(slurp(dir() / "tiny.out.fcl").find("RULE 2 : IF temp IS very hot THEN fan IS fast WITH 0.5;"),
+    EXPECT_NE(read_file(dir() / "tiny.out.fcl").find("RULE 2 : IF temp IS very hot THEN fan IS fast WITH 0.5;"),
               std::string::npos)
-        << slurp(dir() / "tiny.out.fcl");
+        << read_file(dir() / "tiny.out.fcl");
     // and back from JSON to FIS gives the same file as FIS to FIS
     const auto again = dir() / "again.fis";
     EXPECT_EQ(run("convert '" + (dir() / "tiny.out.json").string() + "' --to fis -o '" + again.string() + "'"), 0);
-    EXPECT_EQ(slurp(again), slurp(dir() / "tiny.out.fis"));
+    EXPECT_EQ(read_file(again), read_file(dir() / "tiny.out.fis"));
 }
 
 TEST(ConvertCli, FromOverridesTheExtension) {
     const auto in = dir() / "tiny.txt";
     std::ofstream(in) << tiny_fis;
-    EXPECT_EQ(run("convert '" + in.string() + "' --from fis --to json"), 0) << slurp(dir() / "stderr.txt");
+    EXPECT_EQ(run("convert '" + in.string() + "' --from fis --to json"), 0) << read_file(dir() / "stderr.txt");
 }
 
 TEST(ConvertCli, RefusalWritesNothingAndExits1) {
@@ -101,7 +98,7 @@ TEST(ConvertCli, RefusalWritesNothingAndExits1) {
     // jFuzzyLogic has no 'very' hedge
     EXPECT_EQ(run("convert '" + tiny().string() + "' --to fcl --dialect jfuzzylogic -o '" + out.string() + "'"), 1);
     EXPECT_FALSE(fs::exists(out));
-    const auto err = slurp(dir() / "stderr.txt");
+    const auto err = read_file(dir() / "stderr.txt");
     EXPECT_NE(err.find("[not-expressible]"), std::string::npos) << err;
     EXPECT_NE(err.find("tiny.fis:"), std::string::npos) << err; // located in the input
 }

@@ -4,6 +4,8 @@
 // fuzzyc, written again in each format, and evaluated by `fuzzylite` on the file's .fld inputs;
 // the outputs must be identical to fuzzylite's on the original. Needs no parser or evaluator
 // of ours. Skipped when the CLI (Debian package `fuzzylite`) or the corpus is absent.
+#include "support/files.hpp"
+
 #include <fuzzy/io/fcl.hpp>
 #include <fuzzy/io/fis.hpp>
 #include <fuzzy/io/fll.hpp>
@@ -26,12 +28,7 @@ namespace {
 
 bool have_fuzzylite() { return std::system("command -v fuzzylite > /dev/null 2>&1") == 0; }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using ::fuzzy::test::read_file;
 
 /// Runs the fuzzylite CLI; returns its FLD output ("" when it failed).
 std::string run_fuzzylite(const fs::path& engine, const std::string& format, const fs::path& data,
@@ -40,7 +37,7 @@ std::string run_fuzzylite(const fs::path& engine, const std::string& format, con
     const auto command = "fuzzylite -i '" + engine.string() + "' -if " + format + " -o '" + out.string() +
                          "' -of fld -d '" + data.string() + "' -decimals 9 > /dev/null 2>&1";
     if (std::system(command.c_str()) != 0 || !fs::exists(out)) return {};
-    return slurp(out);
+    return read_file(out);
 }
 
 std::string messages(const DiagnosticBag& bag) {
@@ -76,7 +73,7 @@ TEST(FuzzyliteCli, EveryFormatWeWriteEvaluatesLikeTheOriginal) {
                   0);
         SourceManager sources;
         DiagnosticBag bag;
-        const auto engine = io::from_fll(sources.add(fll_in.string(), slurp(fll_in)), bag);
+        const auto engine = io::from_fll(sources.add(fll_in.string(), read_file(fll_in)), bag);
         ASSERT_TRUE(engine.has_value()) << messages(bag);
 
         auto check = [&](const std::string& what, const std::string& text, const std::string& format) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Hot reload: atomic swaps under concurrent evaluation, broken then fixed edits, rename-style saves,
 // interface changes. No timed assertions: waits are bounded poll loops on a condition.
+#include "support/files.hpp"
+
 #include <fuzzy/fuzzy.hpp>
 
 #include <gtest/gtest.h>
@@ -26,14 +28,9 @@ using namespace std::chrono_literals;
 
 namespace {
 
-std::string read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using ::fuzzy::test::read_file;
 
-const std::string tipper = read_text(fs::path(FUZZY_SOURCE_DIR) / "rules" / "tipper.fcl");
+const std::string tipper = read_file(fs::path(FUZZY_SOURCE_DIR) / "rules" / "tipper.fcl");
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
     const auto at = text.find(from);

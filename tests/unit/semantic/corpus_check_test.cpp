@@ -3,6 +3,7 @@
 // allowed: the lints are meant to find things in real files).
 
 #include "support/corpus.hpp"
+#include "support/files.hpp"
 #include <fuzzy/diagnostic_render.hpp>
 #include <fuzzy/semantic/check.hpp>
 #include <fuzzy/syntax/parse.hpp>
@@ -37,11 +38,8 @@ void expect_corpus_checks(const std::string& folder, model::Dialect dialect) {
     if (files.empty()) GTEST_SKIP() << "corpus not found under " << root;
     std::size_t checked = 0;
     for (const fs::path& path : files) {
-        std::ifstream in(path, std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
         SourceManager sources;
-        const SourceFile& file = sources.add(path.string(), text.str());
+        const SourceFile& file = sources.add(path.string(), test::read_file(path));
         DiagnosticBag bag;
         auto doc = syntax::parse(file, bag);
         if (!doc) continue; // the parser's own corpus test reports these

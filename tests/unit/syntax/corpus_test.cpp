@@ -2,6 +2,7 @@
 // Every rule file of the shared corpus (39 exported by fuzzylite, 64 from jFuzzyLogic) parses.
 
 #include "support/corpus.hpp"
+#include "support/files.hpp"
 #include "parse_test_util.hpp"
 
 #include <filesystem>
@@ -16,13 +17,11 @@ namespace {
 namespace fs = std::filesystem;
 
 using fuzzy::test::files_under;
+using fuzzy::test::read_file;
 
 Parsed parse_path(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
     Parsed p;
-    p.file = &p.sources->add(path.string(), text.str());
+    p.file = &p.sources->add(path.string(), read_file(path));
     p.document = parse(*p.file, p.diagnostics);
     return p;
 }
@@ -88,10 +87,7 @@ TEST(Corpus, DamagedFilesNeverCrash) {
     const std::string alphabet = "();:=.,-|*/(*)\n\"#%0123456789eE";
     std::size_t parsed = 0;
     for (const fs::path& path : files) {
-        std::ifstream in(path, std::ios::binary);
-        std::ostringstream buffer;
-        buffer << in.rdbuf();
-        const std::string original = buffer.str();
+        const std::string original = read_file(path);
         if (original.empty()) continue;
         for (int round = 0; round < 12; ++round) {
             std::string text = original;

@@ -2,6 +2,7 @@
 // Golden tests: the rendered diagnostics of each tests/golden/parse/NAME.fcl equal NAME.expected.
 // FUZZY_UPDATE_GOLDEN=1 rewrites the .expected files instead (review the diff).
 
+#include "support/files.hpp"
 #include "parse_test_util.hpp"
 
 #include <fuzzy/diagnostic_render.hpp>
@@ -16,12 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using ::fuzzy::test::read_file;
 
 TEST(GoldenParse, DiagnosticsMatch) {
     const fs::path dir = fs::path(FUZZY_SOURCE_DIR) / "tests" / "golden" / "parse";
@@ -31,7 +27,7 @@ TEST(GoldenParse, DiagnosticsMatch) {
     for (const auto& entry : fs::directory_iterator(dir)) {
         if (entry.path().extension() != ".fcl") continue;
         SourceManager sources;
-        const SourceFile& file = sources.add(entry.path().filename().string(), read(entry.path()));
+        const SourceFile& file = sources.add(entry.path().filename().string(), read_file(entry.path()));
         DiagnosticBag bag;
         (void)parse(file, bag);
         std::ostringstream rendered;
@@ -43,7 +39,7 @@ TEST(GoldenParse, DiagnosticsMatch) {
         if (update) {
             std::ofstream(expected, std::ios::binary) << rendered.str();
         } else {
-            EXPECT_EQ(rendered.str(), read(expected)) << entry.path();
+            EXPECT_EQ(rendered.str(), read_file(expected)) << entry.path();
         }
         ++checked;
     }

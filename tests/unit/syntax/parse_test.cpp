@@ -2,6 +2,7 @@
 // What the parser accepts: every construct and dialect quirk, and the spans it records.
 
 #include "parse_test_util.hpp"
+#include "support/files.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -68,10 +69,7 @@ Parsed parse_rules(const std::string& rules) {
 const Rule& rule_at(const Parsed& p, std::size_t index = 0) { return as<Rule>(rule_block(p).items.at(index)); }
 
 std::string read_input(const std::string& name) {
-    std::ifstream in(std::filesystem::path(FUZZY_TEST_DIR) / "inputs" / name, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    return fuzzy::test::read_file(std::filesystem::path(FUZZY_TEST_DIR) / "inputs" / name);
 }
 
 // ---------------------------------------------------------------------------------------------
