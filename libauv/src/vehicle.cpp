@@ -42,16 +42,9 @@ public:
     Reader(const json& root, std::string& error) : root_(root), error_(error) {}
 
     double number(std::initializer_list<const char*> path) {
-        const json* node = &root_;
         std::string name;
-        for (const char* key : path) {
-            name += name.empty() ? key : fmt::format(".{}", key);
-            if (!node->is_object() || !node->contains(key)) {
-                fail(fmt::format("missing key '{}'", name));
-                return 0.0;
-            }
-            node = &(*node)[key];
-        }
+        const json* node = find(path, name);
+        if (!node) return 0.0;
         if (!node->is_number()) {
             fail(fmt::format("key '{}' is not a number", name));
             return 0.0;
@@ -60,16 +53,9 @@ public:
     }
 
     Vector3d vector3(std::initializer_list<const char*> path) {
-        const json* node = &root_;
         std::string name;
-        for (const char* key : path) {
-            name += name.empty() ? key : fmt::format(".{}", key);
-            if (!node->is_object() || !node->contains(key)) {
-                fail(fmt::format("missing key '{}'", name));
-                return Vector3d::Zero();
-            }
-            node = &(*node)[key];
-        }
+        const json* node = find(path, name);
+        if (!node) return Vector3d::Zero();
         if (!node->is_array() || node->size() != 3 || !(*node)[0].is_number() || !(*node)[1].is_number() ||
             !(*node)[2].is_number()) {
             fail(fmt::format("key '{}' is not an array of 3 numbers", name));
@@ -81,6 +67,20 @@ public:
     [[nodiscard]] bool ok() const { return error_.empty(); }
 
 private:
+    /// The node at `path` (its dotted name in `name`); null, with the first missing key recorded,
+    /// when there is none.
+    const json* find(std::initializer_list<const char*> path, std::string& name) {
+        const json* node = &root_;
+        for (const char* key : path) {
+            name += name.empty() ? key : fmt::format(".{}", key);
+            if (!node->is_object() || !node->contains(key)) {
+                fail(fmt::format("missing key '{}'", name));
+                return nullptr;
+            }
+            node = &(*node)[key];
+        }
+        return node;
+    }
     void fail(std::string message) {
         if (error_.empty()) error_ = std::move(message);
     }

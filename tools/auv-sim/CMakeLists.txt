@@ -1,6 +1,6 @@
 if(TARGET auv)
   add_executable(auv-sim main.cpp mission.cpp output.cpp svg.cpp)
-  target_link_libraries(auv-sim PRIVATE auv fuzzy::fuzzy CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt fuzzy_warnings)
+  target_link_libraries(auv-sim PRIVATE auv fuzzy::fuzzy svgplot CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt fuzzy_warnings)
   target_compile_definitions(auv-sim PRIVATE AUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   find_package(Threads REQUIRED)
   target_link_libraries(auv-sim PRIVATE Threads::Threads)

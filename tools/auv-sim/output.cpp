@@ -30,6 +30,14 @@ std::vector<double> column(const auv::SimulationResult& r, F f) {
     return out;
 }
 
+svg::Panel panel(std::string title, std::string x_label, std::string y_label) {
+    svg::Panel p;
+    p.title = std::move(title);
+    p.x_label = std::move(x_label);
+    p.y_label = std::move(y_label);
+    return p;
+}
+
 } // namespace
 
 bool write_text(const std::filesystem::path& file, const std::string& text, std::string& error) {
@@ -101,10 +109,7 @@ bool write_plots(const std::filesystem::path& dir, const Mission& mission, const
 
     // trajectory.svg: the paper's Fig. 9, depth increasing downwards.
     {
-        svg::Panel p;
-        p.title = "Vehicle path over the bottom" + title_suffix;
-        p.x_label = "horizontal distance x (m)";
-        p.y_label = "depth (m)";
+        svg::Panel p = panel("Vehicle path over the bottom" + title_suffix, "horizontal distance x (m)", "depth (m)");
         p.y_down = true;
         double x_end = x.empty() ? 1.0 : std::max(x.back(), x.front() + 1.0);
         if (r.collision && !x.empty()) x_end += 0.1 * (x_end - x.front()); // show what was hit
@@ -146,18 +151,12 @@ bool write_plots(const std::filesystem::path& dir, const Mission& mission, const
 
     // pitch_fin.svg: pitch and desired pitch, stern plane with its limits.
     {
-        svg::Panel pitch;
-        pitch.title = "Pitch and desired pitch" + title_suffix;
-        pitch.x_label = "time (s)";
-        pitch.y_label = "angle (deg)";
+        svg::Panel pitch = panel("Pitch and desired pitch" + title_suffix, "time (s)", "angle (deg)");
         pitch.series = {
             svg::line("theta (pitch)", t, column(r, [](const auv::LogRow& row) { return row.theta_rad * to_deg; }), "#0b4f9c", 1.8),
             svg::line("theta_d (final)", t, column(r, [](const auv::LogRow& row) { return row.theta_d_rad * to_deg; }), "#e67e22", 1.4, "6 3"),
         };
-        svg::Panel fin;
-        fin.title = "Stern-plane angle (delta_s < 0 pitches nose up)";
-        fin.x_label = "time (s)";
-        fin.y_label = "delta_s (deg)";
+        svg::Panel fin = panel("Stern-plane angle (delta_s < 0 pitches nose up)", "time (s)", "delta_s (deg)");
         const double lim = mission.vehicle.fins.max_angle_rad * to_deg;
         fin.series = {
             svg::line("commanded", t, column(r, [](const auv::LogRow& row) { return row.delta_s_cmd_rad * to_deg; }), "#95a5a6", 1.0),
@@ -170,28 +169,19 @@ bool write_plots(const std::filesystem::path& dir, const Mission& mission, const
 
     // arbiter.svg: behaviour outputs and arbiter weights, with the altitude for context.
     {
-        svg::Panel behaviours;
-        behaviours.title = "Behaviours' desired pitch" + title_suffix;
-        behaviours.x_label = "time (s)";
-        behaviours.y_label = "theta_d (deg)";
+        svg::Panel behaviours = panel("Behaviours' desired pitch" + title_suffix, "time (s)", "theta_d (deg)");
         behaviours.series = {
             svg::line("depth behaviour", t, column(r, [](const auv::LogRow& row) { return row.theta_d_depth_rad * to_deg; }), "#2980b9", 1.4),
             svg::line("avoidance behaviour", t, column(r, [](const auv::LogRow& row) { return row.theta_d_avoid_rad * to_deg; }), "#c0392b", 1.4),
             svg::line("arbitrated", t, column(r, [](const auv::LogRow& row) { return row.theta_d_rad * to_deg; }), "#111111", 1.2, "5 3"),
         };
-        svg::Panel weights;
-        weights.title = "Arbiter weights";
-        weights.x_label = "time (s)";
-        weights.y_label = "weight";
+        svg::Panel weights = panel("Arbiter weights", "time (s)", "weight");
         weights.y_range = std::make_pair(-0.05, 1.1);
         weights.series = {
             svg::line("depth", t, column(r, [](const auv::LogRow& row) { return row.weight_depth; }), "#2980b9", 1.6),
             svg::line("avoidance", t, column(r, [](const auv::LogRow& row) { return row.weight_avoid; }), "#c0392b", 1.6, "6 3"),
         };
-        svg::Panel altitude;
-        altitude.title = "Altitude above the bottom";
-        altitude.x_label = "time (s)";
-        altitude.y_label = "altitude (m)";
+        svg::Panel altitude = panel("Altitude above the bottom", "time (s)", "altitude (m)");
         altitude.series = {
             svg::line("measured (altimeter)", t, column(r, [](const auv::LogRow& row) { return row.altitude_measured_m; }), "#8e44ad", 1.0),
             svg::line("true (CB)", t, column(r, [](const auv::LogRow& row) { return row.altitude_true_m; }), "#111111", 1.4),

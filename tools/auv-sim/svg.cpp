@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "svg.hpp"
 
+#include "svgplot.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,19 +13,7 @@ namespace auv_sim::svg {
 
 namespace {
 
-std::string escape(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += c;
-        }
-    }
-    return out;
-}
+using svgplot::escape;
 
 std::string format_tick(double v, double step) {
     const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
