@@ -137,18 +137,23 @@ std::string path_of(const Frame& f, const std::vector<double>& xs, const std::ve
     return d;
 }
 
+/// The XML declaration, the <svg> element and a white background.
+std::string document_start(int width, int height) {
+    return fmt::format(R"(<?xml version="1.0" encoding="UTF-8"?>)"
+                       "\n"
+                       R"(<svg xmlns="http://www.w3.org/2000/svg" width="{0}" height="{1}" viewBox="0 0 {0} {1}" font-family="DejaVu Sans, Arial, sans-serif">)"
+                       "\n"
+                       R"(<rect width="100%" height="100%" fill="white"/>)"
+                       "\n",
+                       width, height);
+}
+
 } // namespace
 
 std::string render(const std::vector<Panel>& panels, int width, int panel_height) {
     const double margin_left = 70, margin_right = 170, margin_top = 34, margin_bottom = 48;
     const int height = static_cast<int>(panels.size()) * panel_height;
-    std::string svg = fmt::format(R"(<?xml version="1.0" encoding="UTF-8"?>)"
-                                  "\n"
-                                  R"(<svg xmlns="http://www.w3.org/2000/svg" width="{0}" height="{1}" viewBox="0 0 {0} {1}" font-family="DejaVu Sans, Arial, sans-serif">)"
-                                  "\n"
-                                  R"(<rect width="100%" height="100%" fill="white"/>)"
-                                  "\n",
-                                  width, height);
+    std::string svg = document_start(width, height);
     for (std::size_t p = 0; p < panels.size(); ++p) {
         const Panel& panel = panels[p];
         std::vector<double> all_x, all_y{0.0};
@@ -248,13 +253,7 @@ std::string ramp(double t) {
 std::string render_heatmap(const Heatmap& map, int width, int height) {
     const double left = 70, right = 120, top = 40, bottom = 52;
     const std::size_t nx = map.x.size(), ny = map.y.size();
-    std::string svg = fmt::format(R"(<?xml version="1.0" encoding="UTF-8"?>)"
-                                  "\n"
-                                  R"(<svg xmlns="http://www.w3.org/2000/svg" width="{0}" height="{1}" viewBox="0 0 {0} {1}" font-family="DejaVu Sans, Arial, sans-serif">)"
-                                  "\n"
-                                  R"(<rect width="100%" height="100%" fill="white"/>)"
-                                  "\n",
-                                  width, height);
+    std::string svg = document_start(width, height);
     if (nx < 2 || ny < 2 || map.z.size() != nx * ny) return svg + "</svg>\n";
     auto [z0, z1] = extent(map.z);
     widen(z0, z1);
