@@ -65,12 +65,17 @@ std::vector<std::vector<double>> random_inputs(const CompiledEngine& engine, std
     return data;
 }
 
-void bench_ours(benchmark::State& state, const Case& c, std::uint32_t resolution) {
+/// The case's file in its dialect, without lint, at `resolution` (0: the file's own).
+CompiledEngine load_case(const Case& c, std::uint32_t resolution = 0) {
     LoadOptions options;
     options.dialect = c.dialect;
     options.resolution = resolution;
     options.lint = false;
-    const CompiledEngine engine = load_or_throw(c.path, options);
+    return load_or_throw(c.path, options);
+}
+
+void bench_ours(benchmark::State& state, const Case& c, std::uint32_t resolution) {
+    const CompiledEngine engine = load_case(c, resolution);
     const auto rows = random_inputs(engine, 256);
     Workspace ws(engine);
     std::vector<double> out(engine.output_count());
@@ -87,10 +92,7 @@ void bench_ours(benchmark::State& state, const Case& c, std::uint32_t resolution
 /// fuzzylite on the same engine: our model written as FLL (fuzzylite's own format), its default
 /// resolution (100 samples) for integral defuzzifiers.
 void bench_fuzzylite(benchmark::State& state, const Case& c) {
-    LoadOptions options;
-    options.dialect = c.dialect;
-    options.lint = false;
-    const CompiledEngine engine = load_or_throw(c.path, options);
+    const CompiledEngine engine = load_case(c);
     DiagnosticBag diags;
     const std::string fll = io::to_fll(engine.model(), diags);
     std::unique_ptr<fl::Engine> fl_engine(fl::FllImporter().fromString(fll));
@@ -110,10 +112,7 @@ void bench_fuzzylite(benchmark::State& state, const Case& c) {
 
 #ifdef FUZZY_BENCH_BATCH
 void bench_batch(benchmark::State& state, const Case& c) {
-    LoadOptions options;
-    options.dialect = c.dialect;
-    options.lint = false;
-    const CompiledEngine engine = load_or_throw(c.path, options);
+    const CompiledEngine engine = load_case(c);
     const auto rows = random_inputs(engine, 4096);
     RowMatrix in(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(engine.input_count())), out;
     for (std::size_t r = 0; r < rows.size(); ++r)

@@ -20,6 +20,7 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <utility>
 
 namespace fs = std::filesystem;
 using namespace fuzzy;
@@ -175,33 +176,26 @@ bool maxima_tie(const CompiledEngine& engine, const Workspace& ws, double lo, do
     std::vector<double> mu(n + 1);
     double top = 0;
     for (int i = 0; i <= n; ++i) top = std::max(top, mu[i] = aggregated_membership(engine, ws, 0, lo + (hi - lo) * i / n));
-    int regions = 0;
-    bool inside = false;
-    double widest = 0, start = 0;
-    for (int i = 0; i <= n; ++i) {
-        const double x = lo + (hi - lo) * i / n;
-        const bool near_top = mu[i] >= top - 1e-6;
-        if (near_top && !inside) {
-            ++regions;
-            start = x;
+    // the runs of samples within `gap` of the top: how many, and the widest
+    const auto top_regions = [&](double gap) {
+        int regions = 0;
+        bool inside = false;
+        double widest = 0, start = 0;
+        for (int i = 0; i <= n; ++i) {
+            const double x = lo + (hi - lo) * i / n;
+            const bool near_top = mu[i] >= top - gap;
+            if (near_top && !inside) {
+                ++regions;
+                start = x;
+            }
+            if (near_top) widest = std::max(widest, x - start);
+            inside = near_top;
         }
-        if (near_top) widest = std::max(widest, x - start);
-        inside = near_top;
-    }
+        return std::pair{regions, widest};
+    };
+    const auto [regions, widest] = top_regions(1e-6);
     // A plateau reached exactly (min activation clips) is fine: its ends are sharp.
-    int exact_regions = 0;
-    double exact_width = 0;
-    inside = false;
-    for (int i = 0; i <= n; ++i) {
-        const double x = lo + (hi - lo) * i / n;
-        const bool at_top = mu[i] >= top - 1e-12;
-        if (at_top && !inside) {
-            ++exact_regions;
-            start = x;
-        }
-        if (at_top) exact_width = std::max(exact_width, x - start);
-        inside = at_top;
-    }
+    const auto [exact_regions, exact_width] = top_regions(1e-12);
     return regions > 1 || exact_regions > 1 || widest - exact_width > tolerance;
 }
 
