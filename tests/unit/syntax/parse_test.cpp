@@ -28,33 +28,22 @@ const FunctionBlock& only_block(const Parsed& p) {
     return p.document->function_blocks.front();
 }
 
-const FuzzifyBlock& fuzzify(const Parsed& p, std::size_t index = 0) {
+/// The `index`-th block of type Block in the only function block (a failure, and an empty block,
+/// when there is none).
+template <class Block>
+const Block& nth_block(const Parsed& p, std::size_t index, const char* name) {
     std::size_t seen = 0;
     for (const BlockItem& item : only_block(p).items) {
-        if (const auto* b = std::get_if<FuzzifyBlock>(&item); b && seen++ == index) return *b;
+        if (const auto* b = std::get_if<Block>(&item); b && seen++ == index) return *b;
     }
-    ADD_FAILURE() << "no FUZZIFY block " << index;
-    static const FuzzifyBlock none;
+    ADD_FAILURE() << "no " << name << " " << index;
+    static const Block none;
     return none;
 }
 
-const DefuzzifyBlock& defuzzify(const Parsed& p) {
-    for (const BlockItem& item : only_block(p).items) {
-        if (const auto* b = std::get_if<DefuzzifyBlock>(&item)) return *b;
-    }
-    ADD_FAILURE() << "no DEFUZZIFY block";
-    static const DefuzzifyBlock none;
-    return none;
-}
-
-const RuleBlock& rule_block(const Parsed& p) {
-    for (const BlockItem& item : only_block(p).items) {
-        if (const auto* b = std::get_if<RuleBlock>(&item)) return *b;
-    }
-    ADD_FAILURE() << "no RULEBLOCK";
-    static const RuleBlock none;
-    return none;
-}
+const FuzzifyBlock& fuzzify(const Parsed& p, std::size_t index = 0) { return nth_block<FuzzifyBlock>(p, index, "FUZZIFY block"); }
+const DefuzzifyBlock& defuzzify(const Parsed& p) { return nth_block<DefuzzifyBlock>(p, 0, "DEFUZZIFY block"); }
+const RuleBlock& rule_block(const Parsed& p) { return nth_block<RuleBlock>(p, 0, "RULEBLOCK"); }
 
 const TermDecl& term(const Parsed& p, std::size_t index = 0) { return as<TermDecl>(fuzzify(p).items.at(index)); }
 
