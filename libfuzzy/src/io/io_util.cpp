@@ -241,87 +241,66 @@ ShapeResult shape_from_fuzzylite(std::string_view name, const std::vector<double
 
 namespace {
 
-/// How fuzzylite (its class name) and FCL (the IEC keyword) spell each operator.
-template <class Enum>
-struct Spelling {
-    Enum value;
-    std::string_view fuzzylite;
-    std::string_view fcl;
-};
-
-constexpr std::array<Spelling<m::TNorm>, 7> tnorm_spellings{{
-    {m::TNorm::minimum, "Minimum", "MIN"},
-    {m::TNorm::product, "AlgebraicProduct", "PROD"},
-    {m::TNorm::bounded_difference, "BoundedDifference", "BDIF"},
-    {m::TNorm::drastic_product, "DrasticProduct", "DPROD"},
-    {m::TNorm::einstein_product, "EinsteinProduct", "EPROD"},
-    {m::TNorm::hamacher_product, "HamacherProduct", "HPROD"},
-    {m::TNorm::nilpotent_minimum, "NilpotentMinimum", "NMIN"},
+/// fuzzylite's class name of each operator.
+constexpr std::array<std::pair<m::TNorm, std::string_view>, 7> fl_tnorms{{
+    {m::TNorm::minimum, "Minimum"},
+    {m::TNorm::product, "AlgebraicProduct"},
+    {m::TNorm::bounded_difference, "BoundedDifference"},
+    {m::TNorm::drastic_product, "DrasticProduct"},
+    {m::TNorm::einstein_product, "EinsteinProduct"},
+    {m::TNorm::hamacher_product, "HamacherProduct"},
+    {m::TNorm::nilpotent_minimum, "NilpotentMinimum"},
 }};
-constexpr std::array<Spelling<m::SNorm>, 9> snorm_spellings{{
-    {m::SNorm::maximum, "Maximum", "MAX"},
-    {m::SNorm::algebraic_sum, "AlgebraicSum", "ASUM"},
-    {m::SNorm::bounded_sum, "BoundedSum", "BSUM"},
-    {m::SNorm::drastic_sum, "DrasticSum", "DSUM"},
-    {m::SNorm::einstein_sum, "EinsteinSum", "ESUM"},
-    {m::SNorm::hamacher_sum, "HamacherSum", "HSUM"},
-    {m::SNorm::nilpotent_maximum, "NilpotentMaximum", "NMAX"},
-    {m::SNorm::normalized_sum, "NormalizedSum", "NSUM"},
-    {m::SNorm::unbounded_sum, "UnboundedSum", "SUM"},
+constexpr std::array<std::pair<m::SNorm, std::string_view>, 9> fl_snorms{{
+    {m::SNorm::maximum, "Maximum"},
+    {m::SNorm::algebraic_sum, "AlgebraicSum"},
+    {m::SNorm::bounded_sum, "BoundedSum"},
+    {m::SNorm::drastic_sum, "DrasticSum"},
+    {m::SNorm::einstein_sum, "EinsteinSum"},
+    {m::SNorm::hamacher_sum, "HamacherSum"},
+    {m::SNorm::nilpotent_maximum, "NilpotentMaximum"},
+    {m::SNorm::normalized_sum, "NormalizedSum"},
+    {m::SNorm::unbounded_sum, "UnboundedSum"},
 }};
-constexpr std::array<Spelling<m::Defuzzifier>, 7> defuzzifier_spellings{{
-    {m::Defuzzifier::centroid, "Centroid", "COG"},
-    {m::Defuzzifier::bisector, "Bisector", "COA"},
-    {m::Defuzzifier::mean_of_maximum, "MeanOfMaximum", "MM"},
-    {m::Defuzzifier::smallest_of_maximum, "SmallestOfMaximum", "LM"},
-    {m::Defuzzifier::largest_of_maximum, "LargestOfMaximum", "RM"},
-    {m::Defuzzifier::weighted_average, "WeightedAverage", "COGS"},
-    {m::Defuzzifier::weighted_sum, "WeightedSum", "COGSS"},
+constexpr std::array<std::pair<m::Defuzzifier, std::string_view>, 7> fl_defuzzifiers{{
+    {m::Defuzzifier::centroid, "Centroid"},
+    {m::Defuzzifier::bisector, "Bisector"},
+    {m::Defuzzifier::mean_of_maximum, "MeanOfMaximum"},
+    {m::Defuzzifier::smallest_of_maximum, "SmallestOfMaximum"},
+    {m::Defuzzifier::largest_of_maximum, "LargestOfMaximum"},
+    {m::Defuzzifier::weighted_average, "WeightedAverage"},
+    {m::Defuzzifier::weighted_sum, "WeightedSum"},
 }};
 
 template <class Table, class Key>
-std::string_view lookup(const Table& table, Key key, std::string_view Spelling<Key>::*dialect) {
-    for (const auto& row : table)
-        if (row.value == key) return row.*dialect;
+std::string_view lookup(const Table& table, Key key) {
+    for (const auto& [k, v] : table)
+        if (k == key) return v;
     return {};
 }
 
 template <class Table>
-auto from_fuzzylite(const Table& table, std::string_view name) -> std::optional<decltype(table[0].value)> {
-    for (const auto& row : table)
-        if (row.fuzzylite == name) return row.value;
+auto reverse(const Table& table, std::string_view name) -> std::optional<typename Table::value_type::first_type> {
+    for (const auto& [k, v] : table)
+        if (v == name) return k;
     return std::nullopt;
 }
 
 } // namespace
 
-std::string_view fuzzylite_tnorm(m::TNorm n) noexcept { return lookup(tnorm_spellings, n, &Spelling<m::TNorm>::fuzzylite); }
-std::string_view fuzzylite_snorm(m::SNorm n) noexcept { return lookup(snorm_spellings, n, &Spelling<m::SNorm>::fuzzylite); }
-std::string_view fuzzylite_defuzzifier(m::Defuzzifier d) noexcept {
-    return lookup(defuzzifier_spellings, d, &Spelling<m::Defuzzifier>::fuzzylite);
-}
-std::optional<m::TNorm> tnorm_from_fuzzylite(std::string_view name) noexcept { return from_fuzzylite(tnorm_spellings, name); }
-std::optional<m::SNorm> snorm_from_fuzzylite(std::string_view name) noexcept { return from_fuzzylite(snorm_spellings, name); }
+std::string_view fuzzylite_tnorm(m::TNorm n) noexcept { return lookup(fl_tnorms, n); }
+std::string_view fuzzylite_snorm(m::SNorm n) noexcept { return lookup(fl_snorms, n); }
+std::string_view fuzzylite_defuzzifier(m::Defuzzifier d) noexcept { return lookup(fl_defuzzifiers, d); }
+std::optional<m::TNorm> tnorm_from_fuzzylite(std::string_view name) noexcept { return reverse(fl_tnorms, name); }
+std::optional<m::SNorm> snorm_from_fuzzylite(std::string_view name) noexcept { return reverse(fl_snorms, name); }
 std::optional<m::Defuzzifier> defuzzifier_from_fuzzylite(std::string_view name) noexcept {
-    return from_fuzzylite(defuzzifier_spellings, name);
+    return reverse(fl_defuzzifiers, name);
 }
-std::string_view fcl_tnorm(m::TNorm n) noexcept { return lookup(tnorm_spellings, n, &Spelling<m::TNorm>::fcl); }
-std::string_view fcl_snorm(m::SNorm n) noexcept { return lookup(snorm_spellings, n, &Spelling<m::SNorm>::fcl); }
-std::string_view fcl_defuzzifier(m::Defuzzifier d) noexcept {
-    return lookup(defuzzifier_spellings, d, &Spelling<m::Defuzzifier>::fcl);
-}
-
-std::string_view hedge_word(m::Hedge h) noexcept {
-    switch (h) {
-    case m::Hedge::negation: return "not";
-    case m::Hedge::very: return "very";
-    case m::Hedge::somewhat: return "somewhat";
-    case m::Hedge::extremely: return "extremely";
-    case m::Hedge::seldom: return "seldom";
-    case m::Hedge::any: return "any";
-    }
-    return "";
-}
+// the FCL keywords are the model's own (model::keyword)
+std::string_view fcl_tnorm(m::TNorm n) noexcept { return m::keyword(n); }
+std::string_view fcl_snorm(m::SNorm n) noexcept { return m::keyword(n); }
+std::string_view fcl_defuzzifier(m::Defuzzifier d) noexcept { return m::keyword(d); }
+std::string_view hedge_word(m::Hedge h) noexcept { return m::keyword(h); }
 
 // ---------------------------------------------------------------------------------------------
 // rule text

@@ -350,15 +350,22 @@ struct TermBuilder {
         term.height = h;
     }
 
-    void points(const syntax::PointsBody& body) {
-        check_limit(body.points.size(), decl.span);
+    /// The x and y of (x, y) points (a points body, or SINGLETONS), checked by pairs().
+    template <class Shape>
+    Shape from_points(const std::vector<syntax::Point>& points, bool ascending) {
+        check_limit(points.size(), decl.span);
         std::vector<const syntax::Atom*> xs, ys;
-        for (const auto& p : body.points) {
+        for (const auto& p : points) {
             xs.push_back(&p.x);
             ys.push_back(&p.y);
         }
-        model::Points pts;
-        pairs(xs, ys, pts.x, pts.y, true);
+        Shape shape;
+        pairs(xs, ys, shape.x, shape.y, ascending);
+        return shape;
+    }
+
+    void points(const syntax::PointsBody& body) {
+        model::Points pts = from_points<model::Points>(body.points, true);
         if (body.points.empty()) {
             cx.error(DiagId::wrong_parameter_count, decl.span, fmt::format("term '{}' has no points", decl.name.text));
             ok = false;
@@ -396,15 +403,7 @@ struct TermBuilder {
                 wrong_count(kind, body.params.size(), "(x, y) points, not plain numbers", body.params.front().span);
                 return;
             }
-            check_limit(body.points.size(), decl.span);
-            std::vector<const syntax::Atom*> xs, ys;
-            for (const auto& p : body.points) {
-                xs.push_back(&p.x);
-                ys.push_back(&p.y);
-            }
-            model::Singletons s;
-            pairs(xs, ys, s.x, s.y, false);
-            term.shape = std::move(s);
+            term.shape = from_points<model::Singletons>(body.points, false);
             return;
         }
         if (!body.points.empty()) {
