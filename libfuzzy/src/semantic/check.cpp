@@ -236,16 +236,26 @@ private:
         return true;
     }
 
+    /// TERM and RANGE, which FUZZIFY and DEFUZZIFY blocks share; false for any other item.
+    template <class Item>
+    bool term_or_range(model::VariableId id, const Item& item) {
+        if (const auto* t = std::get_if<syntax::TermDecl>(&item)) {
+            add_term(id, *t);
+        } else if (const auto* r = std::get_if<syntax::RangeDecl>(&item)) {
+            apply_range(id, *r, true);
+        } else {
+            return false;
+        }
+        return true;
+    }
+
     void fuzzify(const syntax::FuzzifyBlock& block) {
         const model::VariableId id = block_variable(block.variable, block.span, false);
         if (id == model::VariableId::none) return;
         st_.info[index(id)].fuzzify = &block;
         for (const auto& item : block.items) {
-            if (const auto* t = std::get_if<syntax::TermDecl>(&item)) {
-                add_term(id, *t);
-            } else if (const auto* r = std::get_if<syntax::RangeDecl>(&item)) {
-                apply_range(id, *r, true);
-            } else if (const auto* s = std::get_if<syntax::Setting>(&item)) {
+            if (term_or_range(id, item)) continue;
+            if (const auto* s = std::get_if<syntax::Setting>(&item)) {
                 model::Variable& v = st_.engine.variable(id);
                 if (enabled_setting(v, *s) || lock_setting(v, *s, false)) continue;
                 cx_.warning(DiagId::misplaced_setting, s->keyword.span,
@@ -261,11 +271,8 @@ private:
         info.defuzzify = &block;
         bool default_given = false;
         for (const auto& item : block.items) {
-            if (const auto* t = std::get_if<syntax::TermDecl>(&item)) {
-                add_term(id, *t);
-            } else if (const auto* r = std::get_if<syntax::RangeDecl>(&item)) {
-                apply_range(id, *r, true);
-            } else if (const auto* d = std::get_if<syntax::DefaultDecl>(&item)) {
+            if (term_or_range(id, item)) continue;
+            if (const auto* d = std::get_if<syntax::DefaultDecl>(&item)) {
                 model::Variable& v = st_.engine.variable(id);
                 if (default_given)
                     cx_.warning(DiagId::duplicate_setting, d->span,
