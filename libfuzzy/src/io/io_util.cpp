@@ -241,6 +241,7 @@ ShapeResult shape_from_fuzzylite(std::string_view name, const std::vector<double
 
 namespace {
 
+/// fuzzylite's class name of each operator.
 constexpr std::array<std::pair<m::TNorm, std::string_view>, 7> fl_tnorms{{
     {m::TNorm::minimum, "Minimum"},
     {m::TNorm::product, "AlgebraicProduct"},
@@ -270,35 +271,6 @@ constexpr std::array<std::pair<m::Defuzzifier, std::string_view>, 7> fl_defuzzif
     {m::Defuzzifier::weighted_average, "WeightedAverage"},
     {m::Defuzzifier::weighted_sum, "WeightedSum"},
 }};
-constexpr std::array<std::pair<m::TNorm, std::string_view>, 7> fcl_tnorms{{
-    {m::TNorm::minimum, "MIN"},
-    {m::TNorm::product, "PROD"},
-    {m::TNorm::bounded_difference, "BDIF"},
-    {m::TNorm::drastic_product, "DPROD"},
-    {m::TNorm::einstein_product, "EPROD"},
-    {m::TNorm::hamacher_product, "HPROD"},
-    {m::TNorm::nilpotent_minimum, "NMIN"},
-}};
-constexpr std::array<std::pair<m::SNorm, std::string_view>, 9> fcl_snorms{{
-    {m::SNorm::maximum, "MAX"},
-    {m::SNorm::algebraic_sum, "ASUM"},
-    {m::SNorm::bounded_sum, "BSUM"},
-    {m::SNorm::drastic_sum, "DSUM"},
-    {m::SNorm::einstein_sum, "ESUM"},
-    {m::SNorm::hamacher_sum, "HSUM"},
-    {m::SNorm::nilpotent_maximum, "NMAX"},
-    {m::SNorm::normalized_sum, "NSUM"},
-    {m::SNorm::unbounded_sum, "SUM"},
-}};
-constexpr std::array<std::pair<m::Defuzzifier, std::string_view>, 7> fcl_defuzzifiers{{
-    {m::Defuzzifier::centroid, "COG"},
-    {m::Defuzzifier::bisector, "COA"},
-    {m::Defuzzifier::mean_of_maximum, "MM"},
-    {m::Defuzzifier::smallest_of_maximum, "LM"},
-    {m::Defuzzifier::largest_of_maximum, "RM"},
-    {m::Defuzzifier::weighted_average, "COGS"},
-    {m::Defuzzifier::weighted_sum, "COGSS"},
-}};
 
 template <class Table, class Key>
 std::string_view lookup(const Table& table, Key key) {
@@ -324,21 +296,11 @@ std::optional<m::SNorm> snorm_from_fuzzylite(std::string_view name) noexcept { r
 std::optional<m::Defuzzifier> defuzzifier_from_fuzzylite(std::string_view name) noexcept {
     return reverse(fl_defuzzifiers, name);
 }
-std::string_view fcl_tnorm(m::TNorm n) noexcept { return lookup(fcl_tnorms, n); }
-std::string_view fcl_snorm(m::SNorm n) noexcept { return lookup(fcl_snorms, n); }
-std::string_view fcl_defuzzifier(m::Defuzzifier d) noexcept { return lookup(fcl_defuzzifiers, d); }
-
-std::string_view hedge_word(m::Hedge h) noexcept {
-    switch (h) {
-    case m::Hedge::negation: return "not";
-    case m::Hedge::very: return "very";
-    case m::Hedge::somewhat: return "somewhat";
-    case m::Hedge::extremely: return "extremely";
-    case m::Hedge::seldom: return "seldom";
-    case m::Hedge::any: return "any";
-    }
-    return "";
-}
+// the FCL keywords are the model's own (model::keyword)
+std::string_view fcl_tnorm(m::TNorm n) noexcept { return m::keyword(n); }
+std::string_view fcl_snorm(m::SNorm n) noexcept { return m::keyword(n); }
+std::string_view fcl_defuzzifier(m::Defuzzifier d) noexcept { return m::keyword(d); }
+std::string_view hedge_word(m::Hedge h) noexcept { return m::keyword(h); }
 
 // ---------------------------------------------------------------------------------------------
 // rule text
