@@ -22,6 +22,12 @@
 // Where two terms could cross more than once and no closed form is known, the piece integrates
 // the envelope of its candidates adaptively, as the general method does.
 
+#ifdef FUZZY_CURVED_STATS
+#define CURVED_STAT(x) (++curved_stats.x)
+#else
+#define CURVED_STAT(x) ((void)0)
+#endif
+
 namespace fuzzy::eval::detail {
 namespace {
 
@@ -60,7 +66,7 @@ double solve_area(const Area& area, const Density& density, double lo, double hi
 enum class Kind : std::uint8_t {
     polynomial, // straight segments, or the quadratics of Pi, S and Z shapes
     gaussian, gauss2, gauss_product, bell, cosine, sigmoid, sigmoid_product, spike, concave,
-    sigmoid_difference, // not monotonic between its kinks: bounded only
+    sigmoid_difference,
 };
 
 struct Term {
@@ -81,8 +87,6 @@ struct Term {
     double vl = 0.0, vr = 0.0;
     bool constant = false;
 };
-
-[[nodiscard]] bool monotonic(Kind k) noexcept { return k != Kind::sigmoid_difference; }
 
 /// tⁿ by squaring (n ≥ 1).
 [[nodiscard]] double integer_power(double t, unsigned n) noexcept {
@@ -272,8 +276,48 @@ double level_crossing(const Term& t, double level, double p, double q, double pp
     return find_root([&](double y) { return t.k * mu(t, y) - level; }, pp, qq, gp - level, gq - level, 4e-16 * level);
 }
 
-/// The term's own kinks (any order, possibly outside the range): it is monotonic between them.
-std::size_t own_kinks(const Term& t, double* out) noexcept {
+/// ln cosh z without overflow: |z| + ln(1 + e^{−2|z|}) − ln 2.
+[[nodiscard]] double log_cosh(double z) noexcept {
+    const double a = std::abs(z);
+    return a + std::log1p(std::exp(-2.0 * a)) - std::numbers::ln2;
+}
+
+/// The points of [lo, hi] between which the SigmoidDifference |s₁ − s₂| (or max(0, s₁ − s₂)) is
+/// monotonic: where s₁ = s₂, and the extrema of g = s₁ − s₂. With sᵢ' = rᵢ/(4 cosh² Aᵢ),
+/// Aᵢ = rᵢ(x − cᵢ)/2, g' = 0 is Ψ(x) = 2(ln cosh A₂ − ln cosh A₁) − ln(r₂/r₁) = 0 (for slopes of
+/// one sign; otherwise g is monotonic). Ψ' = r₂ tanh A₂ − r₁ tanh A₁ has at most one zero:
+/// multiplied out it is a sum of four exponentials in x whose coefficients change sign once
+/// (Laguerre's rule of signs). So Ψ has at most two zeros, one on each side of that point, and
+/// each is bracketed.
+std::size_t sigmoid_difference_kinks(const model::SigmoidDifference& s, double lo, double hi, double* out) noexcept {
+    std::size_t n = 0;
+    const double r1 = s.rising, r2 = s.falling;
+    if (r1 != r2) out[n++] = (r1 * s.left - r2 * s.right) / (r1 - r2); // equal arguments: s₁ = s₂
+    if (r1 == 0.0 || r2 == 0.0 || (r1 > 0.0) != (r2 > 0.0)) return n;
+    const double shift = std::log(r2 / r1);
+    const auto psi = [&](double x) {
+        return 2.0 * (log_cosh(0.5 * r2 * (x - s.right)) - log_cosh(0.5 * r1 * (x - s.left))) - shift;
+    };
+    const auto dpsi = [&](double x) {
+        return r2 * std::tanh(0.5 * r2 * (x - s.right)) - r1 * std::tanh(0.5 * r1 * (x - s.left));
+    };
+    std::array<double, 3> ends{lo, hi, hi};
+    std::size_t ne = 2;
+    const double dl = dpsi(lo), dh = dpsi(hi);
+    if ((dl < 0.0 && dh > 0.0) || (dl > 0.0 && dh < 0.0)) {
+        ends[1] = find_root(dpsi, lo, hi, dl, dh);
+        ne = 3;
+    }
+    for (std::size_t i = 0; i + 1 < ne; ++i) {
+        const double p = ends[i], q = ends[i + 1];
+        const double fp = psi(p), fq = psi(q);
+        if ((fp < 0.0 && fq > 0.0) || (fp > 0.0 && fq < 0.0)) out[n++] = find_root(psi, p, q, fp, fq);
+    }
+    return n;
+}
+
+/// The term's own kinks (any order, possibly outside [low, high]): it is monotonic between them.
+std::size_t own_kinks(const Term& t, double low, double high, double* out) noexcept {
     std::size_t n = 0;
     const auto put = [&](double x) { if (std::isfinite(x) && n < max_own - 2) out[n++] = x; };
     std::visit(
@@ -309,7 +353,9 @@ std::size_t own_kinks(const Term& t, double* out) noexcept {
                 const double glo = g(lo), ghi = g(hi);
                 if (glo > 0.0 && ghi < 0.0) put(find_root(g, lo, hi, glo, ghi));
             } else if constexpr (std::is_same_v<T, model::SigmoidDifference>) {
-                // none: it is only ever pruned (bounded by min(d, k)), never integrated here
+                std::array<double, 3> xs{};
+                const std::size_t m = sigmoid_difference_kinks(s, low, high, xs.data());
+                for (std::size_t i = 0; i < m; ++i) put(xs[i]);
             } else if constexpr (std::is_same_v<T, model::PiShape>) {
                 put(s.bottom_left); put(s.top_left); put(s.top_right); put(s.bottom_right);
                 put(0.5 * (s.bottom_left + s.top_left)); put(0.5 * (s.top_right + s.bottom_right));
@@ -361,11 +407,7 @@ bool classify(const model::Membership& m, Kind& kind, bool& curved) noexcept {
                 kind = Kind::sigmoid_product;
                 return finite(s.left, s.rising, s.falling, s.right) && s.rising != 0.0 && s.falling != 0.0;
             } else if constexpr (std::is_same_v<T, model::SigmoidDifference>) {
-                // Not monotonic between known points, and its clip crossings are not known in
-                // closed form (a grid missed a pair of them in testing). It is accepted only to
-                // be pruned, bounded by min(d, k); where it may reach the envelope the sweep
-                // gives up and the general method takes the output.
-                kind = Kind::sigmoid_difference;
+                kind = Kind::sigmoid_difference; // monotonic between sigmoid_difference_kinks
                 return finite(s.left, s.rising, s.falling, s.right);
             } else if constexpr (std::is_same_v<T, model::PiShape>) {
                 return finite(s.bottom_left, s.top_left, s.top_right, s.bottom_right) &&
@@ -388,6 +430,37 @@ bool classify(const model::Membership& m, Kind& kind, bool& curved) noexcept {
 // ---------------------------------------------------------------------------------------------
 // Integration of one piece.
 
+/// ln(1 + eᵗ) without overflow or cancellation.
+[[nodiscard]] double softplus(double t) noexcept { return std::max(t, 0.0) + std::log1p(std::exp(-std::abs(t))); }
+
+/// Li₂(−eᵗ), the dilogarithm (d/dt Li₂(−eᵗ) = −ln(1 + eᵗ)). For t > 0 by the inversion
+/// Li₂(−eᵗ) = −π²/6 − t²/2 − Li₂(−e⁻ᵗ); for t ≤ 0 by the Bernoulli series in w = −ln(1 + eᵗ) ∈
+/// [−ln 2, 0), Li₂ = w − w²/4 + Σ B₂ₖ w²ᵏ⁺¹/(2k + 1)!, whose terms fall like (w/2π)²ᵏ.
+[[nodiscard]] double dilog_neg_exp(double t) noexcept {
+    static constexpr std::array<double, 10> c{
+        0.027777777777777776,   -0.0002777777777777778, 4.72411186696901e-06,   -9.185773074661964e-08,
+        1.8978869988971e-09,    -4.0647616451442256e-11, 8.921691020456452e-13, -1.9939295860721074e-14,
+        4.518980029619918e-16, -1.0356517612181247e-17};
+    const bool invert = t > 0.0;
+    const double w = -std::log1p(std::exp(invert ? -t : t));
+    const double w2 = w * w;
+    double series = 0.0;
+    for (std::size_t k = c.size(); k-- > 0;) series = series * w2 + c[k];
+    const double li = w - 0.25 * w2 + w * w2 * series;
+    return invert ? -std::numbers::pi * std::numbers::pi / 6.0 - 0.5 * t * t - li : li;
+}
+
+/// ∫ and ∫x of the sigmoid 1/(1 + e^{−k(x − c)}) over [u, v]: with t = k(x − c), ∫ = [ln(1 + eᵗ)]/k
+/// and ∫(x − c) = [t ln(1 + eᵗ) + Li₂(−eᵗ)]/k².
+void sigmoid_moments(double c, double k, double u, double v, double& area, double& moment) noexcept {
+    const double tu = k * (u - c), tv = k * (v - c);
+    const double su = softplus(tu), sv = softplus(tv);
+    area = (sv - su) / k;
+    const double first = ((tv * sv + dilog_neg_exp(tv)) - (tu * su + dilog_neg_exp(tu))) / (k * k);
+    moment = c * area + first;
+}
+
+
 struct Moments {
     double area = 0.0;
     double moment = 0.0;
@@ -401,6 +474,7 @@ struct Quadrature {
 
     template <class F>
     Moments gk15(const F& f, double a, double b) const noexcept {
+        CURVED_STAT(gk);
         Moments r = quadrature::gk15<Moments>(f, a, b, moment_scale);
         r.exact = false;
         return r;
@@ -467,10 +541,53 @@ struct Quadrature {
             r.moment = t.k * (s.center * area + (right ? first : -first));
             return r;
         }
+        case Kind::sigmoid: {
+            const auto& s = *std::get_if<model::Sigmoid>(t.shape);
+            double area = 0.0, moment = 0.0;
+            if (s.slope * (mid - s.inflection) > 0.0) {
+                // near 1: ∫(1 − s̄), s̄ = 1 − s being the sigmoid of slope −k, without cancellation
+                sigmoid_moments(s.inflection, -s.slope, u, v, area, moment);
+                area = (v - u) - area;
+                moment = 0.5 * (v - u) * (v + u) - moment;
+            } else {
+                sigmoid_moments(s.inflection, s.slope, u, v, area, moment);
+            }
+            r.area = t.k * area;
+            r.moment = t.k * moment;
+            return r;
+        }
+        case Kind::sigmoid_difference: {
+            // s₁ − s₂ keeps its sign on the piece (where they are equal is a kink); with both
+            // near 1, s₁ − s₂ = s̄₂ − s̄₁ avoids the cancellation
+            const auto& s = *std::get_if<model::SigmoidDifference>(t.shape);
+            const double g = shapes::sigmoid(mid, s.left, s.rising) - shapes::sigmoid(mid, s.right, s.falling);
+            const bool upper = s.rising * (mid - s.left) > 0.0 && s.falling * (mid - s.right) > 0.0;
+            const double sign = (g >= 0.0 ? 1.0 : -1.0) * (upper ? -1.0 : 1.0);
+            double a1 = 0.0, m1 = 0.0, a2 = 0.0, m2 = 0.0;
+            if (s.rising == 0.0) { a1 = 0.5 * (v - u); m1 = 0.25 * (v - u) * (v + u); }
+            else sigmoid_moments(s.left, upper ? -s.rising : s.rising, u, v, a1, m1);
+            if (s.falling == 0.0) { a2 = 0.5 * (v - u); m2 = 0.25 * (v - u) * (v + u); }
+            else sigmoid_moments(s.right, upper ? -s.falling : s.falling, u, v, a2, m2);
+            r.area = t.k * sign * (a1 - a2);
+            r.moment = t.k * sign * (m1 - m2);
+            return r;
+        }
+        case Kind::concave: {
+            // C/(a − x) rising (x < end), C/(x − a) falling (x > end), a = 2·end − inflection:
+            // ∫ = C·ln, and ∫(x − a)μ = ∓C·(v − u)
+            const auto& s = *std::get_if<model::Concave>(t.shape);
+            const double a = 2.0 * s.end - s.inflection;
+            const bool rising = s.inflection <= s.end;
+            const double c = std::abs(s.end - s.inflection);
+            const double area = rising ? c * std::log1p((v - u) / (a - v)) : c * std::log1p((v - u) / (u - a));
+            r.area = t.k * area;
+            r.moment = t.k * (a * area + (rising ? -c : c) * (v - u));
+            return r;
+        }
         default: break;
         }
-        // Bell, Sigmoid, SigmoidProduct, Concave: adaptive, started on the term's transition
-        // points (where μ is 0.99, 0.5 and 0.01) so that the steep parts get their own panels.
+        // Bell, SigmoidProduct: adaptive, started on the term's transition points (where a Bell
+        // or a factor sigmoid is 0.99, 0.5 and 0.01) so that the steep parts get their own panels.
         std::array<double, 8> cuts{};
         std::size_t nc = 0;
         const auto cut = [&](double x) { if (x > u && x < v && nc < cuts.size()) cuts[nc++] = x; };
@@ -481,10 +598,6 @@ struct Quadrature {
                 cut(b.center - d);
                 cut(b.center + d);
             }
-        } else if (t.kind == Kind::sigmoid) {
-            const auto& s = *std::get_if<model::Sigmoid>(t.shape);
-            const double d = std::log(99.0) / std::abs(s.slope);
-            cut(s.inflection - d); cut(s.inflection); cut(s.inflection + d);
         } else if (t.kind == Kind::sigmoid_product) {
             const auto& s = *std::get_if<model::SigmoidProduct>(t.shape);
             const double dl = std::log(99.0) / std::abs(s.rising), dr = std::log(99.0) / std::abs(s.falling);
@@ -569,9 +682,10 @@ struct Engine {
             visible = visible || reaches_cut(terms[static_cast<std::size_t>(single)], constant);
         } else {
             for (std::size_t j = 0; j < n; ++j)
-                if (mask >> j & 1u) visible = visible || !monotonic(terms[j].kind) || reaches_cut(terms[j], false);
+                if (mask >> j & 1u) visible = visible || reaches_cut(terms[j], false);
         }
         if (n_pieces == max_pieces) { overflow = true; return; }
+        CURVED_STAT(pieces);
         Piece& p = pieces[n_pieces++];
         p = {u, v, mask, single, constant, single >= 0 ? terms[static_cast<std::size_t>(single)].vl : 0.0, 0.0};
         const Moments m = integrate(p, u, v);
@@ -587,7 +701,7 @@ struct Engine {
         for (std::size_t j = 0; j < n; ++j) {
             Term& t = terms[j];
             std::array<double, max_own> raw{};
-            const std::size_t nk = own_kinks(t, raw.data());
+            const std::size_t nk = own_kinks(t, low, high, raw.data());
             std::array<double, max_own> xs{};
             std::size_t m = 0;
             xs[m++] = low;
@@ -605,7 +719,7 @@ struct Engine {
                 if (std::isnan(gp) || std::isnan(gq)) return false;
                 if (t.np + 2 >= max_own) return false;
                 t.px[t.np] = p;
-                const bool crosses = act == TNorm::minimum && monotonic(t.kind) &&
+                const bool crosses = act == TNorm::minimum &&
                                      ((gp < t.clip && gq > t.clip) || (gp > t.clip && gq < t.clip));
                 if (crosses) {
                     const double x = level_crossing(t, t.clip, p, q, pp, qq, gp, gq);
@@ -752,6 +866,10 @@ struct Engine {
             const auto& g = *std::get_if<model::SigmoidProduct>(t.shape);
             return 1.0 / std::max(std::abs(g.rising), std::abs(g.falling));
         }
+        case Kind::sigmoid_difference: {
+            const auto& g = *std::get_if<model::SigmoidDifference>(t.shape);
+            return 1.0 / std::max(std::abs(g.rising), std::abs(g.falling));
+        }
         case Kind::spike: return 0.1 * std::abs(std::get_if<model::Spike>(t.shape)->width);
         case Kind::concave: {
             const auto& c = *std::get_if<model::Concave>(t.shape);
@@ -764,11 +882,14 @@ struct Engine {
     void uncertain_interval(double a, double b, const std::size_t* cand, std::size_t nc, std::uint32_t mask) noexcept {
         double scale = inf;
         for (std::size_t c = 0; c < nc; ++c) scale = std::min(scale, feature_scale(terms[cand[c]]));
+        CURVED_STAT(uncertain);
+#ifdef FUZZY_CURVED_STATS
+        for (std::size_t c = 0; c < nc; ++c) for (std::size_t d = c + 1; d < nc; ++d) ++curved_stats.pairs[(int)terms[cand[c]].kind][(int)terms[cand[d]].kind];
+#endif
         const double cells = std::ceil(2.0 * (b - a) / scale);
         const std::size_t grid = cells < 32.0 ? 32 : (cells > 512.0 ? 512 : static_cast<std::size_t>(cells));
         std::array<double, 2 * max_cuts + 2> cut{};
         std::size_t n_cut = 0;
-        std::array<double, max_terms> prev_y{};
         std::size_t prev_lead = max_terms;
         double prev_x = a;
         for (std::size_t g = 0; g <= grid; ++g) {
@@ -777,17 +898,8 @@ struct Engine {
             std::size_t lead = cand[0];
             double best = -inf;
             for (std::size_t c = 0; c < nc; ++c) {
-                const Term& t = terms[cand[c]];
-                const double raw = t.k * mu(t, x);
-                const double y = std::min(t.clip, raw);
+                const double y = value(terms[cand[c]], x);
                 if (y > best) { best = y; lead = cand[c]; }
-                // a term that is not monotonic may cross its clip level anywhere: that is a kink
-                if (g > 0 && !monotonic(t.kind) && t.clip < inf && n_cut < cut.size()) {
-                    const double fl = prev_y[c] - t.clip, fr = raw - t.clip;
-                    if ((fl < 0.0 && fr > 0.0) || (fl > 0.0 && fr < 0.0))
-                        cut[n_cut++] = find_root([&](double z) { return t.k * mu(t, z) - t.clip; }, prev_x, x, fl, fr);
-                }
-                prev_y[c] = raw;
             }
             if (prev_lead != max_terms && lead != prev_lead)
                 leader_change(prev_lead, lead, prev_x, x, cand, nc, cut.data(), n_cut, cut.size(), 0);
@@ -816,26 +928,22 @@ struct Engine {
             for (std::size_t j = 0; j < n; ++j) {
                 Term& t = terms[j];
                 while (t.cursor + 2 < t.np && t.px[t.cursor + 1] <= a) ++t.cursor;
-                if (monotonic(t.kind)) floor = std::max(floor, std::min(t.in_l[t.cursor], t.in_r[t.cursor]));
+                floor = std::max(floor, std::min(t.in_l[t.cursor], t.in_r[t.cursor]));
             }
             const double margin = 1e-12 * floor;
             std::size_t nk = 0;
             for (std::size_t j = 0; j < n; ++j) {
                 const Term& t = terms[j];
-                const double ub = monotonic(t.kind) ? std::max(t.in_l[t.cursor], t.in_r[t.cursor]) : std::min(t.clip, t.k);
+                const double ub = std::max(t.in_l[t.cursor], t.in_r[t.cursor]);
                 if (ub > 0.0 && ub >= floor - margin) cand[nk++] = j;
             }
             if (nk == 0) continue;
             if (nk == 1) {
                 Term& t = terms[cand[0]];
-                if (monotonic(t.kind)) {
-                    t.constant = t.in_l[t.cursor] == t.in_r[t.cursor];
-                    t.vl = t.in_l[t.cursor];
-                    t.vr = t.in_r[t.cursor];
-                    add_piece(a, b, 1u << cand[0], static_cast<std::int32_t>(cand[0]), t.constant);
-                } else {
-                    overflow = true; // a SigmoidDifference that matters: the general method
-                }
+                t.constant = t.in_l[t.cursor] == t.in_r[t.cursor];
+                t.vl = t.in_l[t.cursor];
+                t.vr = t.in_r[t.cursor];
+                add_piece(a, b, 1u << cand[0], static_cast<std::int32_t>(cand[0]), t.constant);
                 continue;
             }
             // exact end values of the candidates; drop those that stay below another's minimum
@@ -843,7 +951,6 @@ struct Engine {
             floor = 0.0;
             for (std::size_t c = 0; c < nk; ++c) {
                 Term& t = terms[cand[c]];
-                if (!monotonic(t.kind)) continue;
                 t.vl = value(t, aa);
                 t.vr = value(t, bb);
                 t.constant = t.vl == t.vr;
@@ -853,32 +960,24 @@ struct Engine {
             std::uint32_t mask = 0;
             for (std::size_t c = 0; c < nk; ++c) {
                 const Term& t = terms[cand[c]];
-                const double ub = monotonic(t.kind) ? std::max(t.vl, t.vr) : std::min(t.clip, t.k);
+                const double ub = std::max(t.vl, t.vr);
                 if (ub > 0.0 && ub >= floor - 1e-12 * floor) {
                     cand[nkept++] = cand[c];
                     mask |= 1u << cand[c];
                 }
             }
             if (nkept == 0) continue;
-            bool uncertain = false;
-            for (std::size_t c = 0; c < nkept; ++c) {
-                // A SigmoidDifference is only ever pruned here: where it may reach the envelope,
-                // its clip crossings are unknown, and the general method takes the output.
-                if (!monotonic(terms[cand[c]].kind)) { overflow = true; break; }
-            }
-            if (overflow) break;
-            if (nkept == 1 && !uncertain) {
+            if (nkept == 1) {
                 const Term& t = terms[cand[0]];
                 add_piece(a, b, mask, static_cast<std::int32_t>(cand[0]), t.constant);
                 continue;
             }
             std::size_t nc = 0;
-            if (!uncertain) {
-                cuts[nc++] = a;
-                for (std::size_t i = 0; i < nkept && !uncertain; ++i)
-                    for (std::size_t j = i + 1; j < nkept && !uncertain; ++j)
-                        uncertain = !crossings(terms[cand[i]], terms[cand[j]], a, b, aa, bb, cuts.data(), nc);
-            }
+            bool uncertain = false;
+            cuts[nc++] = a;
+            for (std::size_t i = 0; i < nkept && !uncertain; ++i)
+                for (std::size_t j = i + 1; j < nkept && !uncertain; ++j)
+                    uncertain = !crossings(terms[cand[i]], terms[cand[j]], a, b, aa, bb, cuts.data(), nc);
             if (uncertain) {
                 uncertain_interval(a, b, cand.data(), nkept, mask);
                 continue;
