@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "eval/defuzzify_curved.hpp"
 
+#include "eval/norms.hpp"
 #include "eval/quadrature.hpp"
 #include "eval/shapes.hpp"
 
@@ -480,6 +481,21 @@ struct Quadrature {
         return r;
     }
 
+    /// Globally adaptive Gauss–Legendre 20/14 on [a, b], for analytic integrands.
+    template <class F>
+    Moments adaptive_pair(const F& f, double a, double b) const noexcept {
+        Moments total = quadrature::adaptive<Moments>(
+            [&](double u, double v) {
+                CURVED_STAT(gk);
+                Moments r = quadrature::gauss_pair<Moments>(f, u, v, moment_scale);
+                r.exact = false;
+                return r;
+            },
+            a, b, tol_density * (b - a));
+        total.exact = false;
+        return total;
+    }
+
     /// Globally adaptive Gauss–Kronrod (QUADPACK's QAG) on [a, b], bounded work.
     template <class F>
     Moments adaptive(const F& f, double a, double b) const noexcept {
@@ -902,18 +918,35 @@ struct Engine {
                 if (y > best) { best = y; lead = cand[c]; }
             }
             if (prev_lead != max_terms && lead != prev_lead)
-                leader_change(prev_lead, lead, prev_x, x, cand, nc, cut.data(), n_cut, cut.size(), 0);
+                leader_change(prev_lead, lead, prev_x, x, cand, nc, cut.data(), n_cut, cut.size() - 2, 0);
             prev_lead = lead;
             prev_x = x;
         }
+        if (n_cut >= cut.size() - 2) { overflow = true; return; } // changes may be lost: the general method
+        cut[n_cut++] = a;
+        cut[n_cut++] = b;
         std::sort(cut.begin(), cut.begin() + static_cast<std::ptrdiff_t>(n_cut));
-        double u = a;
-        for (std::size_t i = 0; i < n_cut; ++i) {
-            if (!(cut[i] > u && cut[i] < b)) continue;
-            add_piece(u, cut[i], mask, -1, false);
-            u = cut[i];
+        for (std::size_t i = 0; i + 1 < n_cut; ++i)
+            if (cut[i] >= a && cut[i + 1] <= b) add_leader_piece(cut[i], cut[i + 1], cand, nc, mask);
+    }
+
+    /// [u, v] where no two candidates cross: the one piece of the term that leads at the middle.
+    /// On a tie there (a term saturated at another's constant, or values that underflow) the
+    /// values just inside the ends decide.
+    void add_leader_piece(double u, double v, const std::size_t* cand, std::size_t nc, std::uint32_t mask) noexcept {
+        if (!(v > u)) return;
+        const double m = 0.5 * (u + v);
+        const double du = 1e-12 * (v - u), uu = u + du, vv = v - du;
+        std::size_t best = cand[0];
+        double best_v = -inf, best_ends = -inf;
+        for (std::size_t c = 0; c < nc; ++c) {
+            const Term& t = terms[cand[c]];
+            const double y = value(t, m);
+            if (y < best_v) continue;
+            const double ends = value(t, uu) + value(t, vv);
+            if (y > best_v || ends > best_ends) { best_v = y; best_ends = ends; best = cand[c]; }
         }
-        add_piece(u, b, mask, -1, false);
+        add_piece(u, v, mask, static_cast<std::int32_t>(best), terms[best].constant);
     }
 
     /// Sweeps the base intervals in increasing x and records the envelope's pieces.
@@ -984,25 +1017,7 @@ struct Engine {
             }
             cuts[nc++] = b;
             std::sort(cuts.begin(), cuts.begin() + static_cast<std::ptrdiff_t>(nc));
-            for (std::size_t i = 0; i + 1 < nc; ++i) {
-                const double u = cuts[i], v = cuts[i + 1];
-                if (!(v > u)) continue;
-                const double m = 0.5 * (u + v);
-                // The leader at the middle. No two candidates cross inside (u, v), so the leader
-                // is the same throughout; on a tie at the middle (a term saturated at another's
-                // constant, or values that underflow) the values just inside the ends decide.
-                const double du = 1e-12 * (v - u), uu = u + du, vv = v - du;
-                std::size_t best = cand[0];
-                double best_v = -inf, best_ends = -inf;
-                for (std::size_t c = 0; c < nkept; ++c) {
-                    const Term& t = terms[cand[c]];
-                    const double y = value(t, m);
-                    if (y < best_v) continue;
-                    const double ends = value(t, uu) + value(t, vv);
-                    if (y > best_v || ends > best_ends) { best_v = y; best_ends = ends; best = cand[c]; }
-                }
-                add_piece(u, v, mask, static_cast<std::int32_t>(best), terms[best].constant);
-            }
+            for (std::size_t i = 0; i + 1 < nc; ++i) add_leader_piece(cuts[i], cuts[i + 1], cand.data(), nkept, mask);
         }
     }
 };
@@ -1193,16 +1208,145 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
     return true;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Smooth sums: ESUM, or ASUM/SUM of other shapes than Gaussians, under MIN, PROD, EPROD or HPROD.
+
+/// ASUM, SUM, global NSUM or ESUM of MIN-, PROD-, EPROD- or HPROD-activated terms of the shapes
+/// classify() knows. Between the terms' own breakpoints (with the clip crossings under MIN) every
+/// term is smooth, and so are these norms, so the aggregate is too: each base interval is one
+/// adaptive Gauss–Kronrod integration of the whole aggregate, evaluated without the general
+/// method's per-point dispatch, and each shape once however many rules activate it.
+bool smooth_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, const Aggregation& agg,
+                 DefuzzifyReport* report, double& result) noexcept {
+    const TNorm act = agg.activation;
+    SNorm acc = agg.accumulation;
+    if (acc == SNorm::normalized_sum && agg.nsum == model::NormalizedSumMode::global) acc = SNorm::unbounded_sum;
+    if (acc != SNorm::algebraic_sum && acc != SNorm::unbounded_sum && acc != SNorm::einstein_sum) return false;
+    if (act != TNorm::minimum && act != TNorm::product && act != TNorm::einstein_product &&
+        act != TNorm::hamacher_product)
+        return false;
+    const bool min_prod = act == TNorm::minimum || act == TNorm::product;
+    Engine e;
+    e.low = agg.low;
+    e.high = agg.high;
+    std::array<double, max_terms> degree{};
+    std::array<std::size_t, max_terms> same{}; // the first term with this shape and height
+    bool any_curved = false;
+    double peak = 0.0;
+    for (const Activated& a : terms) {
+        if (!(a.degree > 0.0)) continue;
+        if (std::holds_alternative<model::Singleton>(*a.shape) || std::holds_alternative<model::Singletons>(*a.shape) ||
+            std::holds_alternative<model::Linear>(*a.shape))
+            continue;
+        if (!(a.height > 0.0) || !std::isfinite(a.height) || !std::isfinite(a.degree)) return false;
+        if (e.n == max_terms) return false;
+        Term& t = e.terms[e.n];
+        bool curved = false;
+        if (!classify(*a.shape, t.kind, curved)) return false;
+        any_curved = any_curved || curved;
+        t.linear = !curved;
+        if (const auto* b = std::get_if<model::Bell>(a.shape)) {
+            const double p = 2.0 * b->slope;
+            if (p >= 1.0 && p <= 64.0 && p == std::floor(p)) t.bell_power = static_cast<unsigned>(p);
+        }
+        t.shape = a.shape;
+        t.k = act == TNorm::product ? a.height * a.degree : a.height;
+        t.clip = act == TNorm::minimum ? a.degree : inf;
+        degree[e.n] = a.degree;
+        same[e.n] = e.n;
+        for (std::size_t j = 0; j < e.n; ++j)
+            if (e.terms[j].shape == a.shape && e.terms[j].k == t.k && same[j] == j) { same[e.n] = j; break; }
+        peak = std::max(peak, a.height * std::max(1.0, a.degree));
+        ++e.n;
+    }
+    // piecewise-polynomial sums under MIN or PROD are the general method's (exact Gauss rules)
+    if (e.n == 0 || (!any_curved && min_prod && acc != SNorm::einstein_sum)) return false;
+    if (!e.prepare(act)) return false;
+
+    const auto aggregate = [&](double x) {
+        std::array<double, max_terms> m; // uninitialised: entry j is written before it is read
+        double g = 0.0;
+        for (std::size_t j = 0; j < e.n; ++j) {
+            const Term& t = e.terms[j];
+            m[j] = same[j] == j ? t.k * mu(t, x) : m[same[j]];
+            const double f = act == TNorm::minimum ? std::min(t.clip, m[j])
+                           : act == TNorm::product ? m[j] : t_norm(act, degree[j], m[j]);
+            g = acc == SNorm::einstein_sum ? (g + f) / (1.0 + g * f)
+              : acc == SNorm::algebraic_sum ? g + f - g * f : g + f;
+        }
+        return g;
+    };
+    // the general method's tail cut: an output whose every term stays below 1e-17 is empty
+    bool visible = false;
+    for (std::size_t j = 0; j < e.n && !visible; ++j) {
+        const Term& t = e.terms[j];
+        const bool cut = t.kind == Kind::gaussian || t.kind == Kind::gauss_product || t.kind == Kind::spike ||
+                         t.kind == Kind::sigmoid;
+        for (std::size_t i = 0; i + 1 < t.np && !visible; ++i) {
+            const double m = std::max(t.in_l[i], t.in_r[i]) / t.k;
+            visible = cut ? m >= 1e-17 : m > 0.0;
+        }
+    }
+
+    std::array<double, max_breaks> breaks; // uninitialised: only the first n_breaks are read
+    std::size_t n_breaks = 0;
+    for (std::size_t j = 0; j < e.n; ++j)
+        for (std::size_t i = 0; i < e.terms[j].np; ++i) breaks[n_breaks++] = e.terms[j].px[i];
+    std::sort(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(n_breaks));
+    n_breaks = static_cast<std::size_t>(std::unique(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(n_breaks)) -
+                                        breaks.begin());
+    const Quadrature quad{1e-10 * peak, std::max({std::abs(agg.low), std::abs(agg.high), 1.0})};
+    std::array<double, max_breaks> piece_area; // uninitialised: only the first n_breaks − 1 are read
+    Moments total;
+    for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
+        const Moments m = quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1]);
+        piece_area[i] = m.area;
+        total.area += m.area;
+        total.moment += m.moment;
+        total.error += m.error;
+    }
+    if (report) {
+        report->area = total.area;
+        report->area_error = total.error;
+        report->pieces = static_cast<std::uint32_t>(n_breaks - 1);
+        report->exact = false;
+    }
+    if (!(total.area > 0.0) || !std::isfinite(total.area) || !visible) {
+        result = nan;
+        return true;
+    }
+    if (defuzzifier == Defuzzifier::centroid) {
+        result = total.moment / total.area;
+        return true;
+    }
+    const double half = 0.5 * total.area;
+    double cumulative = 0.0;
+    for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
+        if (cumulative + piece_area[i] < half && i + 2 < n_breaks) { cumulative += piece_area[i]; continue; }
+        const double u = breaks[i], v = breaks[i + 1], target = std::max(0.0, half - cumulative);
+        const double x0 = u + (v - u) * (piece_area[i] > 0.0 ? std::min(1.0, target / piece_area[i]) : 0.5);
+        result = solve_area([&](double x) { return quad.adaptive_pair(aggregate, u, x).area; }, aggregate, u, v, x0, target,
+                            1e-14 * total.area);
+        return true;
+    }
+    result = nan;
+    return true;
+}
+
 } // namespace
 
 bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms, const Aggregation& agg,
                       DefuzzifyReport* report, double& result) noexcept {
     if (!agg.fast_paths || !agg.curved_fast_path || agg.resolution != 0) return false;
     if (defuzzifier != Defuzzifier::centroid && defuzzifier != Defuzzifier::bisector) return false;
-    if (agg.activation != TNorm::minimum && agg.activation != TNorm::product) return false;
     const double low = agg.low, high = agg.high;
     if (!std::isfinite(low) || !std::isfinite(high) || !(high > low)) return false;
-    if (agg.accumulation != SNorm::maximum) return gaussian_sums(defuzzifier, terms, agg, report, result);
+    const bool min_prod = agg.activation == TNorm::minimum || agg.activation == TNorm::product;
+    if (agg.accumulation != SNorm::maximum) {
+        if (min_prod && gaussian_sums(defuzzifier, terms, agg, report, result)) return true;
+        return smooth_sums(defuzzifier, terms, agg, report, result);
+    }
+    if (!min_prod) return false;
 
     Engine e;
     e.low = low;

@@ -130,6 +130,37 @@ M gk15(const F& f, double a, double b, double moment_scale) noexcept {
     return result;
 }
 
+/// The 20-point Gauss–Legendre rule for ∫f and ∫x·f on [a, b], with the difference from the
+/// 14-point rule as its error estimate (34 evaluations). For analytic integrands it reaches in one
+/// panel what gk15() needs several bisections for: the estimate bounds the 14-point rule's error,
+/// and the 20-point rule's is smaller still. Fills M like gk15().
+template <class M, class F>
+M gauss_pair(const F& f, double a, double b, double moment_scale) noexcept {
+    constexpr std::size_t hi = 20, lo = 14;
+    const auto& t = legendre();
+    const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+    double ah = 0.0, mh = 0.0, al = 0.0, ml = 0.0, abs_sum = 0.0;
+    for (std::size_t i = 0; i < hi; ++i) {
+        const double x = c + h * t.nodes[hi][i];
+        const double y = f(x);
+        ah += t.weights[hi][i] * y;
+        mh += t.weights[hi][i] * y * x;
+        abs_sum += t.weights[hi][i] * std::abs(y);
+    }
+    for (std::size_t i = 0; i < lo; ++i) {
+        const double x = c + h * t.nodes[lo][i];
+        const double y = f(x);
+        al += t.weights[lo][i] * y;
+        ml += t.weights[lo][i] * y * x;
+    }
+    M result{};
+    result.area = ah * h;
+    result.moment = mh * h;
+    result.error = std::max((std::abs(ah - al) + std::abs(mh - ml) / moment_scale) * h,
+                            50.0 * std::numeric_limits<double>::epsilon() * abs_sum * h);
+    return result;
+}
+
 /// Globally adaptive Gauss–Kronrod (QUADPACK's QAG strategy): the segment with the largest
 /// error estimate is bisected until the estimates sum to at most `tol`. `rule(a, b)` returns the
 /// segment's moments (a default-constructible M with `area`, `moment` and `error`). At most

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -88,15 +89,30 @@ TEST(DefuzzifyCurved, AppliesToCurvedMaxEngines) {
     agg.high = 10;
     double r = 0;
     EXPECT_TRUE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
-    // sums of Gaussians have their own closed form; other sums and other shapes do not
+    // sums of Gaussians have their own closed form; other smooth sums (ESUM, ASUM of other
+    // shapes, EPROD and HPROD activation) are integrated piece by piece; BSUM, HSUM and the
+    // other activations are not this path's
     agg.accumulation = model::SNorm::algebraic_sum;
     EXPECT_TRUE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
     agg.accumulation = model::SNorm::einstein_sum;
+    EXPECT_TRUE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
+    agg.activation = TNorm::einstein_product;
+    EXPECT_TRUE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
+    agg.activation = TNorm::bounded_difference;
+    EXPECT_FALSE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
+    agg.activation = TNorm::minimum;
+    agg.accumulation = model::SNorm::hamacher_sum;
+    EXPECT_FALSE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
+    agg.accumulation = model::SNorm::bounded_sum;
     EXPECT_FALSE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
     agg.accumulation = model::SNorm::algebraic_sum;
     const model::Membership bell = model::Bell{5, 1, 2};
     const std::vector<Activated> with_bell{{&g1, 1, 0.7}, {&bell, 1, 0.4}};
-    EXPECT_FALSE(detail::defuzzify_curved(Defuzzifier::centroid, with_bell, agg, nullptr, r));
+    EXPECT_TRUE(detail::defuzzify_curved(Defuzzifier::centroid, with_bell, agg, nullptr, r));
+    // piecewise-linear sums under MIN are exact Gauss rules in the general method
+    const model::Membership tri = model::Triangle{0, 1, 2};
+    const std::vector<Activated> straight{{&tri, 1, 0.5}};
+    EXPECT_FALSE(detail::defuzzify_curved(Defuzzifier::centroid, straight, agg, nullptr, r));
     agg.accumulation = model::SNorm::maximum;
     agg.curved_fast_path = false;
     EXPECT_FALSE(detail::defuzzify_curved(Defuzzifier::centroid, terms, agg, nullptr, r));
@@ -148,7 +164,10 @@ struct Reference {
     double centroid = nan, bisector = nan, area = 0.0;
 };
 
-Reference brute_force(const Case& c, const Aggregation& agg, std::size_t n) {
+Reference brute_force(const Case& c, const Aggregation& agg_in, std::size_t n) {
+    Aggregation agg = agg_in;
+    if (agg.accumulation == model::SNorm::normalized_sum && agg.nsum == model::NormalizedSumMode::global)
+        agg.accumulation = model::SNorm::unbounded_sum; // a constant factor, which cancels
     const long double dx = (static_cast<long double>(agg.high) - agg.low) / n;
     std::vector<double> y(n);
     long double area = 0, moment = 0;
@@ -210,6 +229,16 @@ void compare_with_general(int flavour, unsigned seed, int cases) {
                 // (the general method misses an envelope switch now and then, see numerics.md).
                 ++arbitrated;
                 const Reference ref = brute_force(c, agg, 2'000'000);
+                if (std::getenv("DUMP") && std::abs(cog - ref.centroid) > 1e-8 * range) {
+                    for (const auto& t : c.terms) {
+                        std::printf("term h=%.17g d=%.17g idx=%zu:", t.height, t.degree, t.shape->index());
+                        std::visit([](const auto& sh) {
+                            const double* p = reinterpret_cast<const double*>(&sh);
+                            for (std::size_t i = 0; i < sizeof(sh) / sizeof(double); ++i) std::printf(" %.17g", p[i]);
+                        }, *t.shape);
+                        std::printf("\n");
+                    }
+                }
                 EXPECT_NEAR(cog, ref.centroid, 1e-8 * range);
                 EXPECT_NEAR(coa, ref.bisector, 1e-8 * range);
                 EXPECT_LE(std::abs(cog - ref.centroid), std::abs(cog_ref - ref.centroid) + tol);
@@ -277,6 +306,164 @@ TEST(DefuzzifyCurved, GaussianSumsMatchGeneralMethodAndBruteForce) {
         }
     }
     EXPECT_GT(checked, 800);
+}
+
+/// A SigmoidDifference with random, sometimes tiny or large, slopes of either sign.
+model::Membership random_sigmoid_difference(std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const auto slope = [&] {
+        const double magnitude = rng() % 6 == 0 ? (rng() % 2 ? 1e-3 : 1e3) * (0.5 + u(rng)) : 0.3 + 25.0 * u(rng);
+        return rng() % 4 == 0 ? -magnitude : magnitude;
+    };
+    const double a = -4.0 + 20.0 * u(rng), w = 0.05 + 4.0 * u(rng);
+    return model::SigmoidDifference{a, slope(), slope(), a + (rng() % 5 == 0 ? -w : w), rng() % 2 == 0};
+}
+
+/// random_case's mix with a SigmoidDifference inserted at a random position (or replacing every
+/// term), degrees of 1 and 1e-300 among the random ones.
+Case with_sigmoid_difference(std::mt19937& rng, int flavour) {
+    const Case base = random_case(rng, flavour);
+    Case c;
+    c.shapes = base.shapes;
+    const std::size_t at = rng() % (c.shapes.size() + 1);
+    c.shapes.insert(c.shapes.begin() + static_cast<std::ptrdiff_t>(at), random_sigmoid_difference(rng));
+    if (rng() % 6 == 0)
+        for (auto& shape : c.shapes) shape = random_sigmoid_difference(rng);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (const auto& shape : c.shapes) {
+        const unsigned pick = rng() % 8;
+        const double d = pick == 0 ? 1.0 : (pick == 1 ? 1e-300 : 0.05 + 0.95 * u(rng));
+        c.terms.push_back({&shape, rng() % 5 == 0 ? 0.5 + 0.5 * u(rng) : 1.0, d});
+    }
+    if (rng() % 5 == 0) c.terms.push_back(c.terms.front()); // one term activated by two rules
+    return c;
+}
+
+/// The fast path against the general method on `cases` random mixes under every activation and
+/// accumulation given; where they differ by more than 1e-9 of the range, a 2·10⁶-cell brute force
+/// decides, and the fast path must be within 1e-8 of the range of it and not the farther one.
+/// Returns how many runs the fast path took.
+int compare_mixes(unsigned seed, int cases, std::initializer_list<TNorm> activations,
+                  std::initializer_list<model::SNorm> accumulations, Case (*make)(std::mt19937&, int)) {
+    std::mt19937 rng(seed);
+    int taken = 0, arbitrated = 0, runs = 0;
+    for (int k = 0; k < cases; ++k) {
+        const Case c = make(rng, k % 3);
+        for (TNorm act : activations) {
+            for (model::SNorm acc : accumulations) {
+                Aggregation agg;
+                agg.activation = act;
+                agg.accumulation = acc;
+                agg.nsum = model::NormalizedSumMode::global;
+                agg.low = -2;
+                agg.high = 14;
+                const double range = agg.high - agg.low, tol = 1e-9 * range;
+                double r = 0;
+                ++runs;
+                taken += detail::defuzzify_curved(Defuzzifier::centroid, c.terms, agg, nullptr, r) ? 1 : 0;
+                SCOPED_TRACE(::testing::Message() << "seed " << seed << " case " << k << " " << model::keyword(act)
+                                                  << "/" << model::keyword(acc));
+                DefuzzifyReport fast_report, general_report;
+                const double cog = run(Defuzzifier::centroid, c, agg, true, &fast_report);
+                const double cog_ref = run(Defuzzifier::centroid, c, agg, false, &general_report);
+                const double coa = run(Defuzzifier::bisector, c, agg, true);
+                const double coa_ref = run(Defuzzifier::bisector, c, agg, false);
+                if (std::isnan(cog_ref) || std::isnan(cog)) {
+                    // both empty, or the area underflows: then the brute force must see nothing either
+                    if (std::isnan(cog_ref) != std::isnan(cog)) {
+                        const Reference ref = brute_force(c, agg, 2'000'000);
+                        EXPECT_LE(ref.area, 1e-280) << "fast " << cog << " general " << cog_ref;
+                    }
+                    continue;
+                }
+                double peak = 0.0;
+                for (const auto& t : c.terms) peak = std::max(peak, t.height);
+                EXPECT_LE(fast_report.area_error, 1e-9 * range * peak);
+                if (std::abs(cog - cog_ref) <= tol && std::abs(coa - coa_ref) <= tol) continue;
+                ++arbitrated;
+                const Reference ref = brute_force(c, agg, 2'000'000);
+                if (std::getenv("DUMP") && std::abs(cog - ref.centroid) > 1e-8 * range) {
+                    for (const auto& t : c.terms) {
+                        std::printf("term h=%.17g d=%.17g idx=%zu:", t.height, t.degree, t.shape->index());
+                        std::visit([](const auto& sh) {
+                            const double* p = reinterpret_cast<const double*>(&sh);
+                            for (std::size_t i = 0; i < sizeof(sh) / sizeof(double); ++i) std::printf(" %.17g", p[i]);
+                        }, *t.shape);
+                        std::printf("\n");
+                    }
+                }
+                EXPECT_NEAR(cog, ref.centroid, 1e-8 * range);
+                EXPECT_NEAR(coa, ref.bisector, 1e-8 * range);
+                EXPECT_LE(std::abs(cog - ref.centroid), std::abs(cog_ref - ref.centroid) + tol);
+                EXPECT_LE(std::abs(coa - ref.bisector), std::abs(coa_ref - ref.bisector) + tol);
+            }
+        }
+    }
+    EXPECT_LE(arbitrated, runs / 20);
+    std::printf("seed %u: %d of %d runs on the fast path, %d settled by brute force\n", seed, taken, runs, arbitrated);
+    return taken;
+}
+
+TEST(DefuzzifyCurved, SigmoidDifferenceInEveryPosition) {
+    const int runs = 2 * 700;
+    const int taken = compare_mixes(31u, 700, {TNorm::minimum, TNorm::product}, {model::SNorm::maximum},
+                                    with_sigmoid_difference);
+    EXPECT_GT(taken, runs * 9 / 10);
+}
+
+TEST(DefuzzifyCurved, SigmoidDifferenceExtremaAreKinks) {
+    // s₁ − s₂ with slopes 10 and 30 (AllTerms): one hump, and clip levels on both sides of it
+    const model::Membership p = model::SigmoidDifference{4.75, 10.0, 30.0, 5.25, false};
+    for (double d : {1.0, 0.9, 0.5, 0.1, 1e-3, 1e-300}) {
+        Case c;
+        c.terms = {{&p, 1.0, d}};
+        Aggregation agg;
+        agg.low = 0;
+        agg.high = 6.5;
+        const Reference ref = brute_force(c, agg, 2'000'000);
+        SCOPED_TRACE(::testing::Message() << "degree " << d);
+        double r = 0;
+        EXPECT_TRUE(detail::defuzzify_curved(Defuzzifier::centroid, c.terms, agg, nullptr, r));
+        DefuzzifyReport report;
+        EXPECT_NEAR(run(Defuzzifier::centroid, c, agg, true, &report), ref.centroid, 1e-9 * 6.5);
+        EXPECT_NEAR(run(Defuzzifier::bisector, c, agg, true), ref.bisector, 1e-9 * 6.5);
+        EXPECT_NEAR(report.area, ref.area, 1e-9 * 6.5 * d);
+        EXPECT_TRUE(report.exact); // clipped constants and sigmoid moments in closed form
+    }
+}
+
+TEST(DefuzzifyCurved, SmoothSumsMatchGeneralMethod) {
+    using model::SNorm;
+    const std::initializer_list<TNorm> acts{TNorm::minimum, TNorm::product, TNorm::einstein_product,
+                                            TNorm::hamacher_product};
+    const std::initializer_list<SNorm> accs{SNorm::einstein_sum, SNorm::algebraic_sum, SNorm::unbounded_sum,
+                                            SNorm::normalized_sum};
+    const int taken = compare_mixes(77u, 120, acts, accs, random_case);
+    EXPECT_GT(taken, 120 * 16 * 9 / 10);
+    compare_mixes(78u, 60, acts, accs, with_sigmoid_difference);
+}
+
+TEST(DefuzzifyCurved, SmoothSumsMatchBruteForce) {
+    // investment_portfolio (fuzzylite corpus): EPROD activation, ESUM accumulation, Gaussians
+    const model::Membership g15 = model::Gaussian{15, 10}, g50 = model::Gaussian{50, 10}, g85 = model::Gaussian{85, 10};
+    for (double d : {1.0, 0.6, 1e-300}) {
+        Case c;
+        c.terms = {{&g85, 1, d}, {&g15, 1, 0.3}, {&g50, 1, 0.5 * d}, {&g50, 1, 0.2}};
+        for (TNorm act : {TNorm::einstein_product, TNorm::hamacher_product}) {
+            Aggregation agg;
+            agg.activation = act;
+            agg.accumulation = model::SNorm::einstein_sum;
+            agg.low = 0;
+            agg.high = 100;
+            const Reference ref = brute_force(c, agg, 2'000'000);
+            SCOPED_TRACE(::testing::Message() << "degree " << d << " " << model::keyword(act));
+            DefuzzifyReport report;
+            EXPECT_NEAR(run(Defuzzifier::centroid, c, agg, true, &report), ref.centroid, 1e-9 * 100);
+            EXPECT_NEAR(run(Defuzzifier::bisector, c, agg, true), ref.bisector, 1e-9 * 100);
+            EXPECT_NEAR(report.area, ref.area, 1e-9 * 100);
+            EXPECT_FALSE(report.exact);
+        }
+    }
 }
 
 TEST(DefuzzifyCurved, MatchesBruteForce) {
