@@ -235,7 +235,20 @@ double level_crossing(const Term& t, double level, double p, double q, double pp
         x = mid < mean ? mean - d : mean + d;
         if (std::isfinite(x) && x >= p && x <= q) return x;
     }
+    // the quadratic halves of S, Z and Pi shapes: 2t² = l or 1 − 2t² = l
+    const auto s_part = [l](double a, double b) {
+        return l <= 0.5 ? a + (b - a) * std::sqrt(0.5 * l) : b - (b - a) * std::sqrt(0.5 * (1.0 - l));
+    };
+    const auto z_part = [l](double c, double d) {
+        return l >= 0.5 ? c + (d - c) * std::sqrt(0.5 * (1.0 - l)) : d - (d - c) * std::sqrt(0.5 * l);
+    };
     switch (t.kind) {
+    case Kind::polynomial:
+        if (const auto* s = std::get_if<model::SShape>(t.shape)) x = s_part(s->start, s->end);
+        else if (const auto* z = std::get_if<model::ZShape>(t.shape)) x = z_part(z->start, z->end);
+        else if (const auto* pi = std::get_if<model::PiShape>(t.shape))
+            x = mid < pi->top_left ? s_part(pi->bottom_left, pi->top_left) : z_part(pi->top_right, pi->bottom_right);
+        break;
     case Kind::concave: {
         // rising: (e − i)/(2e − i − x) = l; falling: (i − e)/(i − 2e + x) = l
         const auto& c = *std::get_if<model::Concave>(t.shape);
@@ -575,8 +588,10 @@ struct Quadrature {
         case Kind::sigmoid_difference: {
             // s₁ − s₂ keeps its sign on the piece (where they are equal is a kink); with both
             // near 1, s₁ − s₂ = s̄₂ − s̄₁ avoids the cancellation
+            // (the sign of s₁ − s₂ is that of the difference of the logistic's arguments, which
+            // does not round to 0 where both sigmoids round to 1)
             const auto& s = *std::get_if<model::SigmoidDifference>(t.shape);
-            const double g = shapes::sigmoid(mid, s.left, s.rising) - shapes::sigmoid(mid, s.right, s.falling);
+            const double g = s.rising * (mid - s.left) - s.falling * (mid - s.right);
             const bool upper = s.rising * (mid - s.left) > 0.0 && s.falling * (mid - s.right) > 0.0;
             const double sign = (g >= 0.0 ? 1.0 : -1.0) * (upper ? -1.0 : 1.0);
             double a1 = 0.0, m1 = 0.0, a2 = 0.0, m2 = 0.0;
@@ -1333,21 +1348,19 @@ bool smooth_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     return true;
 }
 
-} // namespace
+/// The largest value ACT(degree, height·μ(x)) can take (μ ≤ 1, but Points may go higher).
+[[nodiscard]] double activated_bound(const Activated& a, TNorm act) noexcept {
+    double top = 1.0;
+    if (const auto* p = std::get_if<model::Points>(a.shape))
+        for (double y : p->y) top = std::max(top, y);
+    return act == TNorm::minimum ? std::min(a.degree, a.height * top) : a.degree * a.height * top;
+}
 
-bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms, const Aggregation& agg,
-                      DefuzzifyReport* report, double& result) noexcept {
-    if (!agg.fast_paths || !agg.curved_fast_path || agg.resolution != 0) return false;
-    if (defuzzifier != Defuzzifier::centroid && defuzzifier != Defuzzifier::bisector) return false;
+/// The envelope method (MAX accumulation, MIN or PROD activation), leaving out the terms whose
+/// activated_bound() is at most `drop_below`; `dropped` is the largest bound left out.
+bool envelope_method(Defuzzifier defuzzifier, std::span<const Activated> terms, const Aggregation& agg,
+                     double drop_below, DefuzzifyReport* report, double& result, double& dropped) noexcept {
     const double low = agg.low, high = agg.high;
-    if (!std::isfinite(low) || !std::isfinite(high) || !(high > low)) return false;
-    const bool min_prod = agg.activation == TNorm::minimum || agg.activation == TNorm::product;
-    if (agg.accumulation != SNorm::maximum) {
-        if (min_prod && gaussian_sums(defuzzifier, terms, agg, report, result)) return true;
-        return smooth_sums(defuzzifier, terms, agg, report, result);
-    }
-    if (!min_prod) return false;
-
     Engine e;
     e.low = low;
     e.high = high;
@@ -1368,6 +1381,10 @@ bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms,
             dominated = o.degree > a.degree || (o.degree == a.degree && j < i);
         }
         if (dominated) continue;
+        if (const double bound = activated_bound(a, agg.activation); bound <= drop_below) {
+            dropped = std::max(dropped, bound);
+            continue;
+        }
         if (e.n == max_terms) return false;
         Term& t = e.terms[e.n];
         bool curved = false;
@@ -1440,5 +1457,42 @@ bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms,
     result = nan;
     return true;
 }
+
+} // namespace
+
+bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms, const Aggregation& agg,
+                      DefuzzifyReport* report, double& result) noexcept {
+    if (!agg.fast_paths || !agg.curved_fast_path || agg.resolution != 0) return false;
+    if (defuzzifier != Defuzzifier::centroid && defuzzifier != Defuzzifier::bisector) return false;
+    const double low = agg.low, high = agg.high;
+    if (!std::isfinite(low) || !std::isfinite(high) || !(high > low)) return false;
+    const bool min_prod = agg.activation == TNorm::minimum || agg.activation == TNorm::product;
+    if (agg.accumulation != SNorm::maximum) {
+        if (min_prod && gaussian_sums(defuzzifier, terms, agg, report, result)) return true;
+        return smooth_sums(defuzzifier, terms, agg, report, result);
+    }
+    if (!min_prod) return false;
+
+    // A term whose activated value never exceeds B raises μ by at most B anywhere, so leaving
+    // out every term below B moves the centroid by at most B·L²/A (L the range, A the area
+    // without them). Terms below 1e-13 of the largest bound are left out when, afterwards,
+    // B·L ≤ 1e-12·A: the centroid then moves by at most 1e-12·L. Otherwise they are put back.
+    if (defuzzifier == Defuzzifier::centroid) {
+        double largest = 0.0;
+        for (const Activated& a : terms)
+            if (a.degree > 0.0 && a.height > 0.0) largest = std::max(largest, activated_bound(a, agg.activation));
+        double dropped = 0.0;
+        DefuzzifyReport partial;
+        const bool applies = envelope_method(defuzzifier, terms, agg, 1e-13 * largest, &partial, result, dropped);
+        if (dropped == 0.0 && !applies) return false;
+        if (applies && (dropped == 0.0 || (std::isfinite(result) && dropped * (high - low) <= 1e-12 * partial.area))) {
+            if (report) *report = partial;
+            return true;
+        }
+    }
+    double dropped = 0.0;
+    return envelope_method(defuzzifier, terms, agg, 0.0, report, result, dropped);
+}
+
 
 } // namespace fuzzy::eval::detail
