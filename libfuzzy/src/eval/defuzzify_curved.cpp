@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 #include <variant>
 
 // The upper envelope of MIN- or PROD-activated terms, piece by piece. Every term is monotonic
@@ -1226,11 +1227,101 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
 // ---------------------------------------------------------------------------------------------
 // Smooth sums: ESUM, or ASUM/SUM of other shapes than Gaussians, under MIN, PROD, EPROD or HPROD.
 
+/// The activated terms of a smooth sum: the distinct shapes, and per copy its shape, degree and clip.
+struct SumTerms {
+    struct Shape {
+        const Term* term = nullptr;
+        bool gaussian = false;
+        double mean = 0.0, alpha = 0.0; // k·e^{−α(x − mean)²}
+    };
+    std::array<Shape, max_terms> shapes;
+    std::array<std::size_t, max_terms> shape_of{};
+    std::array<double, max_terms> degree{}, clip{};
+    std::size_t n = 0, n_shapes = 0;
+
+    /// ACCU_j ACT(dⱼ, kⱼ·μⱼ(x)) folded from 0 (kⱼ includes the degree under PROD, the clip is the
+    /// degree under MIN).
+    template <TNorm Act, SNorm Acc>
+    [[nodiscard]] double value(double x) const noexcept {
+        std::array<double, max_terms> m; // uninitialised: only the first n_shapes are read
+        for (std::size_t i = 0; i < n_shapes; ++i) {
+            const Shape& s = shapes[i];
+            if (s.gaussian) {
+                const double d = x - s.mean;
+                m[i] = s.term->k * std::exp(-s.alpha * d * d);
+            } else {
+                m[i] = s.term->k * mu(*s.term, x);
+            }
+        }
+        double g = 0.0;
+        for (std::size_t j = 0; j < n; ++j) {
+            const double v = m[shape_of[j]];
+            double f;
+            if constexpr (Act == TNorm::minimum) f = std::min(clip[j], v);
+            else if constexpr (Act == TNorm::product) f = v;
+            else f = t_norm(Act, degree[j], v);
+            if constexpr (Acc == SNorm::einstein_sum) g = (g + f) / (1.0 + g * f);
+            else if constexpr (Acc == SNorm::algebraic_sum) g = g + f - g * f;
+            else g = g + f;
+        }
+        return g;
+    }
+};
+
+/// Integrates a smooth sum over the terms' own pieces and finishes the centroid or bisector.
+template <class Aggregate>
+bool integrate_sums(const Aggregate& aggregate, const Engine& e, double peak, bool visible, const Aggregation& agg,
+                    Defuzzifier defuzzifier, DefuzzifyReport* report, double& result) noexcept {
+    std::array<double, max_breaks> breaks; // uninitialised: only the first n_breaks are read
+    std::size_t n_breaks = 0;
+    for (std::size_t j = 0; j < e.n; ++j)
+        for (std::size_t i = 0; i < e.terms[j].np; ++i) breaks[n_breaks++] = e.terms[j].px[i];
+    std::sort(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(n_breaks));
+    n_breaks = static_cast<std::size_t>(std::unique(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(n_breaks)) -
+                                        breaks.begin());
+    const Quadrature quad{1e-10 * peak, std::max({std::abs(agg.low), std::abs(agg.high), 1.0})};
+    std::array<double, max_breaks> piece_area; // uninitialised: only the first n_breaks − 1 are read
+    Moments total;
+    for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
+        const Moments m = quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1]);
+        piece_area[i] = m.area;
+        total.area += m.area;
+        total.moment += m.moment;
+        total.error += m.error;
+    }
+    if (report) {
+        report->area = total.area;
+        report->area_error = total.error;
+        report->pieces = static_cast<std::uint32_t>(n_breaks - 1);
+        report->exact = false;
+    }
+    if (!(total.area > 0.0) || !std::isfinite(total.area) || !visible) {
+        result = nan;
+        return true;
+    }
+    if (defuzzifier == Defuzzifier::centroid) {
+        result = total.moment / total.area;
+        return true;
+    }
+    const double half = 0.5 * total.area;
+    double cumulative = 0.0;
+    for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
+        if (cumulative + piece_area[i] < half && i + 2 < n_breaks) { cumulative += piece_area[i]; continue; }
+        const double u = breaks[i], v = breaks[i + 1], target = std::max(0.0, half - cumulative);
+        const double x0 = u + (v - u) * (piece_area[i] > 0.0 ? std::min(1.0, target / piece_area[i]) : 0.5);
+        result = solve_area([&](double x) { return quad.adaptive_pair(aggregate, u, x).area; }, aggregate, u, v, x0, target,
+                            1e-14 * total.area);
+        return true;
+    }
+    result = nan;
+    return true;
+}
+
 /// ASUM, SUM, global NSUM or ESUM of MIN-, PROD-, EPROD- or HPROD-activated terms of the shapes
 /// classify() knows. Between the terms' own breakpoints (with the clip crossings under MIN) every
 /// term is smooth, and so are these norms, so the aggregate is too: each base interval is one
-/// adaptive Gauss–Kronrod integration of the whole aggregate, evaluated without the general
-/// method's per-point dispatch, and each shape once however many rules activate it.
+/// adaptive Gauss–Legendre 20/14 integration of the whole aggregate, evaluated without the
+/// general method's per-point dispatch, and each shape once however many rules activate it.
 bool smooth_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, const Aggregation& agg,
                  DefuzzifyReport* report, double& result) noexcept {
     const TNorm act = agg.activation;
@@ -1278,19 +1369,6 @@ bool smooth_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     if (e.n == 0 || (!any_curved && min_prod && acc != SNorm::einstein_sum)) return false;
     if (!e.prepare(act)) return false;
 
-    const auto aggregate = [&](double x) {
-        std::array<double, max_terms> m; // uninitialised: entry j is written before it is read
-        double g = 0.0;
-        for (std::size_t j = 0; j < e.n; ++j) {
-            const Term& t = e.terms[j];
-            m[j] = same[j] == j ? t.k * mu(t, x) : m[same[j]];
-            const double f = act == TNorm::minimum ? std::min(t.clip, m[j])
-                           : act == TNorm::product ? m[j] : t_norm(act, degree[j], m[j]);
-            g = acc == SNorm::einstein_sum ? (g + f) / (1.0 + g * f)
-              : acc == SNorm::algebraic_sum ? g + f - g * f : g + f;
-        }
-        return g;
-    };
     // the general method's tail cut: an output whose every term stays below 1e-17 is empty
     bool visible = false;
     for (std::size_t j = 0; j < e.n && !visible; ++j) {
@@ -1303,49 +1381,43 @@ bool smooth_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
         }
     }
 
-    std::array<double, max_breaks> breaks; // uninitialised: only the first n_breaks are read
-    std::size_t n_breaks = 0;
-    for (std::size_t j = 0; j < e.n; ++j)
-        for (std::size_t i = 0; i < e.terms[j].np; ++i) breaks[n_breaks++] = e.terms[j].px[i];
-    std::sort(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(n_breaks));
-    n_breaks = static_cast<std::size_t>(std::unique(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(n_breaks)) -
-                                        breaks.begin());
-    const Quadrature quad{1e-10 * peak, std::max({std::abs(agg.low), std::abs(agg.high), 1.0})};
-    std::array<double, max_breaks> piece_area; // uninitialised: only the first n_breaks − 1 are read
-    Moments total;
-    for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
-        const Moments m = quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1]);
-        piece_area[i] = m.area;
-        total.area += m.area;
-        total.moment += m.moment;
-        total.error += m.error;
+    // Each shape is evaluated once per point however many rules activate it (Gaussians inline),
+    // then the copies are folded with ACT and ACCU fixed at compile time.
+    SumTerms sums;
+    for (std::size_t j = 0; j < e.n; ++j) {
+        const Term& t = e.terms[j];
+        if (same[j] == j) {
+            SumTerms::Shape& sh = sums.shapes[sums.n_shapes];
+            sh.term = &t;
+            if (const auto* g = t.kind == Kind::gaussian ? std::get_if<model::Gaussian>(t.shape) : nullptr) {
+                sh.gaussian = true;
+                sh.mean = g->mean;
+                sh.alpha = 0.5 / (g->sd * g->sd);
+            }
+            sums.shape_of[j] = sums.n_shapes++;
+        } else {
+            sums.shape_of[j] = sums.shape_of[same[j]];
+        }
+        sums.degree[j] = degree[j];
+        sums.clip[j] = t.clip;
     }
-    if (report) {
-        report->area = total.area;
-        report->area_error = total.error;
-        report->pieces = static_cast<std::uint32_t>(n_breaks - 1);
-        report->exact = false;
+    sums.n = e.n;
+    const auto run = [&](auto act_c, auto acc_c) {
+        return integrate_sums([&](double x) { return sums.value<decltype(act_c)::value, decltype(acc_c)::value>(x); },
+                              e, peak, visible, agg, defuzzifier, report, result);
+    };
+    using AC = std::integral_constant<SNorm, SNorm::algebraic_sum>;
+    using UC = std::integral_constant<SNorm, SNorm::unbounded_sum>;
+    using EC = std::integral_constant<SNorm, SNorm::einstein_sum>;
+    const auto by_acc = [&](auto act_c) {
+        return acc == SNorm::algebraic_sum ? run(act_c, AC{}) : acc == SNorm::unbounded_sum ? run(act_c, UC{}) : run(act_c, EC{});
+    };
+    switch (act) {
+    case TNorm::minimum: return by_acc(std::integral_constant<TNorm, TNorm::minimum>{});
+    case TNorm::product: return by_acc(std::integral_constant<TNorm, TNorm::product>{});
+    case TNorm::einstein_product: return by_acc(std::integral_constant<TNorm, TNorm::einstein_product>{});
+    default: return by_acc(std::integral_constant<TNorm, TNorm::hamacher_product>{});
     }
-    if (!(total.area > 0.0) || !std::isfinite(total.area) || !visible) {
-        result = nan;
-        return true;
-    }
-    if (defuzzifier == Defuzzifier::centroid) {
-        result = total.moment / total.area;
-        return true;
-    }
-    const double half = 0.5 * total.area;
-    double cumulative = 0.0;
-    for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
-        if (cumulative + piece_area[i] < half && i + 2 < n_breaks) { cumulative += piece_area[i]; continue; }
-        const double u = breaks[i], v = breaks[i + 1], target = std::max(0.0, half - cumulative);
-        const double x0 = u + (v - u) * (piece_area[i] > 0.0 ? std::min(1.0, target / piece_area[i]) : 0.5);
-        result = solve_area([&](double x) { return quad.adaptive_pair(aggregate, u, x).area; }, aggregate, u, v, x0, target,
-                            1e-14 * total.area);
-        return true;
-    }
-    result = nan;
-    return true;
 }
 
 /// The largest value ACT(degree, height·μ(x)) can take (μ ≤ 1, but Points may go higher).
@@ -1475,17 +1547,17 @@ bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms,
 
     // A term whose activated value never exceeds B raises μ by at most B anywhere, so leaving
     // out every term below B moves the centroid by at most B·L²/A (L the range, A the area
-    // without them). Terms below 1e-13 of the largest bound are left out when, afterwards,
-    // B·L ≤ 1e-12·A: the centroid then moves by at most 1e-12·L. Otherwise they are put back.
+    // without them). Terms below 1e-15 of the largest bound are left out when, afterwards,
+    // B·L ≤ 1e-11·A: the centroid then moves by at most 1e-11·L. Otherwise they are put back.
     if (defuzzifier == Defuzzifier::centroid) {
         double largest = 0.0;
         for (const Activated& a : terms)
             if (a.degree > 0.0 && a.height > 0.0) largest = std::max(largest, activated_bound(a, agg.activation));
         double dropped = 0.0;
         DefuzzifyReport partial;
-        const bool applies = envelope_method(defuzzifier, terms, agg, 1e-13 * largest, &partial, result, dropped);
+        const bool applies = envelope_method(defuzzifier, terms, agg, 1e-15 * largest, &partial, result, dropped);
         if (dropped == 0.0 && !applies) return false;
-        if (applies && (dropped == 0.0 || (std::isfinite(result) && dropped * (high - low) <= 1e-12 * partial.area))) {
+        if (applies && (dropped == 0.0 || (std::isfinite(result) && dropped * (high - low) <= 1e-11 * partial.area))) {
             if (report) *report = partial;
             return true;
         }
