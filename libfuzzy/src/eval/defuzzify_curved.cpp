@@ -1253,18 +1253,34 @@ struct SumTerms {
                 m[i] = s.term->k * mu(*s.term, x);
             }
         }
-        double g = 0.0;
+        // The fold runs on g = p/q and f = a/b, with one division at the end instead of two per
+        // term: ESUM (g + f)/(1 + gf) = (pb + aq)/(qb + pa), ASUM g + f − gf = (pb + a(q − p))/qb,
+        // SUM (pb + aq)/qb; EPROD dv/(1 + (1 − d)(1 − v)) has b ∈ [1, 2], so q ≥ 1 and grows by at
+        // most 3 per term: no overflow or underflow for 32 terms.
+        double p = 0.0, q = 1.0;
         for (std::size_t j = 0; j < n; ++j) {
             const double v = m[shape_of[j]];
-            double f;
-            if constexpr (Act == TNorm::minimum) f = std::min(clip[j], v);
-            else if constexpr (Act == TNorm::product) f = v;
-            else f = t_norm(Act, degree[j], v);
-            if constexpr (Acc == SNorm::einstein_sum) g = (g + f) / (1.0 + g * f);
-            else if constexpr (Acc == SNorm::algebraic_sum) g = g + f - g * f;
-            else g = g + f;
+            double a = v, b = 1.0;
+            if constexpr (Act == TNorm::minimum) a = std::min(clip[j], v);
+            else if constexpr (Act == TNorm::einstein_product) {
+                a = degree[j] * v;
+                b = 1.0 + (1.0 - degree[j]) * (1.0 - v);
+            } else if constexpr (Act == TNorm::hamacher_product) {
+                a = t_norm(Act, degree[j], v);
+            }
+            if constexpr (Acc == SNorm::einstein_sum) {
+                const double np = p * b + a * q;
+                q = q * b + p * a;
+                p = np;
+            } else if constexpr (Acc == SNorm::algebraic_sum) {
+                p = p * b + a * (q - p);
+                q *= b;
+            } else {
+                p = p * b + a * q;
+                q *= b;
+            }
         }
-        return g;
+        return p / q;
     }
 };
 
