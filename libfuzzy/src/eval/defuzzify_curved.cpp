@@ -90,6 +90,14 @@ struct Term {
     bool constant = false;
 };
 
+/// Shapes whose logarithm is concave between their kinks: straight segments and the quadratics
+/// of Pi, S and Z shapes, Gaussians and their products, sigmoids and their products, Spike and
+/// Cosine. (Concave, a hyperbola, is log-convex; Bell and SigmoidDifference are neither.)
+[[nodiscard]] bool log_concave(Kind k) noexcept {
+    return k == Kind::polynomial || k == Kind::gaussian || k == Kind::gauss2 || k == Kind::gauss_product ||
+           k == Kind::sigmoid || k == Kind::sigmoid_product || k == Kind::spike || k == Kind::cosine;
+}
+
 /// tⁿ by squaring (n ≥ 1).
 [[nodiscard]] double integer_power(double t, unsigned n) noexcept {
     double r = 1.0;
@@ -837,6 +845,53 @@ struct Engine {
             const auto& r = *std::get_if<model::Sigmoid>(tj.shape);
             if (s.slope != r.slope) {
                 const double x = (s.slope * s.inflection - r.slope * r.inflection) / (s.slope - r.slope);
+                if (x > a && x < b) out[nc++] = x;
+            }
+            return true;
+        }
+        if (ti.kind == Kind::concave && tj.kind == Kind::concave) {
+            // kᵢCᵢ/|aᵢ − x| = kⱼCⱼ/|aⱼ − x| on one side of both poles: a linear equation
+            const auto& s = *std::get_if<model::Concave>(ti.shape);
+            const auto& r = *std::get_if<model::Concave>(tj.shape);
+            const double ci = ti.k * std::abs(s.end - s.inflection), cj = tj.k * std::abs(r.end - r.inflection);
+            const double ai = 2.0 * s.end - s.inflection, aj = 2.0 * r.end - r.inflection;
+            if (ci != cj) {
+                const double x = (ci * aj - cj * ai) / (ci - cj);
+                if (x > a && x < b) out[nc++] = x;
+            }
+            return true;
+        }
+        // A log-concave term and a Concave (a hyperbola, log-convex): ln fᵢ − ln fⱼ is concave, so
+        // they cross at most twice, once on each side of the maximum of fᵢ/fⱼ.
+        const bool concave_j = tj.kind == Kind::concave && log_concave(ti.kind);
+        const bool concave_i = ti.kind == Kind::concave && log_concave(tj.kind);
+        if (concave_i || concave_j) {
+            const Term& f = concave_j ? ti : tj;
+            const Term& g = concave_j ? tj : ti;
+            const auto diff = [&](double y) { return value(f, y) - value(g, y); };
+            const double el = concave_j ? dl : -dl, er = concave_j ? dr : -dr; // f − g at aa, bb
+            if ((el < 0.0 && er > 0.0) || (el > 0.0 && er < 0.0)) {
+                const double x = find_root(diff, aa, bb, el, er);
+                if (x > a && x < b) out[nc++] = x;
+                return true;
+            }
+            if (el >= 0.0 && er >= 0.0) return true; // a concave function above 0 at both ends
+            // f/g is unimodal: golden-section search for a point where f > g
+            const double r = 0.5 * (std::sqrt(5.0) - 1.0);
+            double lo = aa, hi = bb;
+            double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
+            const auto ratio = [&](double y) { return value(f, y) / value(g, y); };
+            double y1 = ratio(x1), y2 = ratio(x2);
+            for (int it = 0; it < 80 && y1 <= 1.0 && y2 <= 1.0 && (hi - lo) > 1e-13 * (bb - aa); ++it) {
+                if (y1 < y2) { lo = x1; x1 = x2; y1 = y2; x2 = lo + r * (hi - lo); y2 = ratio(x2); }
+                else { hi = x2; x2 = x1; y2 = y1; x1 = hi - r * (hi - lo); y1 = ratio(x1); }
+            }
+            if (!(std::isfinite(y1) && std::isfinite(y2))) return false;
+            if (y1 <= 1.0 && y2 <= 1.0) return true; // f stays below g
+            const double top = y1 > 1.0 ? x1 : x2;
+            const double ft = diff(top);
+            for (const auto& [p, fp] : {std::pair{aa, el}, std::pair{bb, er}}) {
+                const double x = find_root(diff, p, top, fp, ft);
                 if (x > a && x < b) out[nc++] = x;
             }
             return true;
