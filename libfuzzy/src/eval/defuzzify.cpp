@@ -348,6 +348,24 @@ struct Workspace {
         }
     }
 
+    /// Under MAX, writes to `out` (which may be `active` itself: the order is kept) the active
+    /// terms that can reach the envelope on an interval whose activated values just inside the
+    /// ends are in f_l and f_r, and returns how many. Every term is monotonic there (its mode is
+    /// a breakpoint), so a term whose larger end value is below another's smaller end value never
+    /// reaches the envelope.
+    [[nodiscard]] std::size_t reaching_envelope(double* out) const noexcept {
+        double floor = -inf;
+        for (std::size_t j = 0; j < n_active; ++j)
+            if (monotonic_on_pieces(*term(j).shape)) floor = std::max(floor, std::min(f_l[j], f_r[j]));
+        const double margin = 1e-12 * std::abs(floor);
+        std::size_t n_kept = 0;
+        for (std::size_t j = 0; j < n_active; ++j) {
+            const bool below = monotonic_on_pieces(*term(j).shape) && std::max(f_l[j], f_r[j]) < floor - margin;
+            if (!below) out[n_kept++] = active[j];
+        }
+        return n_kept;
+    }
+
     /// One switch value (index k of the layout above) at x: an activation switch needs its own
     /// term only, an accumulation switch the fold up to its term.
     [[nodiscard]] double switch_value(std::size_t k, double x) const noexcept {
@@ -557,22 +575,12 @@ struct Sweep {
     }
 
     /// Under MAX, drops (in place, keeping the order) the active terms that stay below the
-    /// envelope on (a, b): each term is monotonic there, so its values at the ends bound it.
+    /// envelope on (a, b).
     void prune_below_envelope(double a, double b) noexcept {
         const double len = b - a;
         ws.switches(a + len * 1e-12, ws.sig_l, ws.f_l);
         ws.switches(b - len * 1e-12, ws.sig_r, ws.f_r);
-        double floor = -inf;
-        for (std::size_t j = 0; j < ws.n_active; ++j)
-            if (monotonic_on_pieces(*ws.term(j).shape)) floor = std::max(floor, std::min(ws.f_l[j], ws.f_r[j]));
-        const double margin = 1e-12 * std::abs(floor);
-        std::size_t n_kept = 0;
-        for (std::size_t j = 0; j < ws.n_active; ++j) {
-            const bool below = monotonic_on_pieces(*ws.term(j).shape) &&
-                               std::max(ws.f_l[j], ws.f_r[j]) < floor - margin;
-            if (!below) ws.active[n_kept++] = ws.active[j];
-        }
-        ws.n_active = n_kept;
+        ws.n_active = ws.reaching_envelope(ws.active);
     }
 
     /// Calls piece(a, b, kind) for every smooth piece of the aggregate, in increasing x.
@@ -623,23 +631,12 @@ struct Sweep {
             }
             if (split) continue;
             if (ws.acc == SNorm::maximum && ws.n_active > 1 && len > 0.0) {
-                // Every term is monotonic on a piece (its mode is a breakpoint), so a term whose
-                // larger end value is below some other term's smaller end value never reaches
-                // the envelope there: integrate without it.
+                // integrate without the terms that cannot reach the envelope on this piece
                 if (!evaluated) {
                     ws.switches(s.a + len * 1e-12, ws.sig_l, ws.f_l);
                     ws.switches(s.b - len * 1e-12, ws.sig_r, ws.f_r);
                 }
-                double floor = -inf;
-                for (std::size_t j = 0; j < ws.n_active; ++j)
-                    if (monotonic_on_pieces(*ws.term(j).shape)) floor = std::max(floor, std::min(ws.f_l[j], ws.f_r[j]));
-                const double margin = 1e-12 * std::abs(floor);
-                std::size_t n_kept = 0;
-                for (std::size_t j = 0; j < ws.n_active; ++j) {
-                    const bool below = monotonic_on_pieces(*ws.term(j).shape) &&
-                                       std::max(ws.f_l[j], ws.f_r[j]) < floor - margin;
-                    if (!below) ws.kept[n_kept++] = ws.active[j];
-                }
+                const std::size_t n_kept = ws.reaching_envelope(ws.kept);
                 double* const saved = ws.active;
                 const std::size_t saved_n = ws.n_active;
                 ws.active = ws.kept;

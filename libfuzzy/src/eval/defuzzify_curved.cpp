@@ -24,12 +24,6 @@
 // Where two terms could cross more than once and no closed form is known, the piece integrates
 // the envelope of its candidates adaptively, as the general method does.
 
-#ifdef FUZZY_CURVED_STATS
-#define CURVED_STAT(x) (++curved_stats.x)
-#else
-#define CURVED_STAT(x) ((void)0)
-#endif
-
 namespace fuzzy::eval::detail {
 namespace {
 
@@ -497,7 +491,6 @@ struct Quadrature {
 
     template <class F>
     Moments gk15(const F& f, double a, double b) const noexcept {
-        CURVED_STAT(gk);
         Moments r = quadrature::gk15<Moments>(f, a, b, moment_scale);
         r.exact = false;
         return r;
@@ -508,7 +501,6 @@ struct Quadrature {
     Moments adaptive_pair(const F& f, double a, double b) const noexcept {
         Moments total = quadrature::adaptive<Moments>(
             [&](double u, double v) {
-                CURVED_STAT(gk);
                 Moments r = quadrature::gauss_pair<Moments>(f, u, v, moment_scale);
                 r.exact = false;
                 return r;
@@ -667,9 +659,8 @@ struct Quadrature {
 
 struct Piece {
     double u, v;
-    std::uint32_t mask;  // the candidate terms (one bit: a single-term piece)
-    std::int32_t single; // the one term, or −1: the envelope of mask, integrated adaptively
-    bool constant;       // the single term is constant on the piece, at value c
+    std::size_t term;    // the one term that forms the envelope on the piece
+    bool constant;       // the term is constant on the piece, at value c
     double c;
     double area;
 };
@@ -684,17 +675,9 @@ struct Engine {
     bool overflow = false;
     Moments total{};
 
-    [[nodiscard]] double envelope(std::uint32_t mask, double x) const noexcept {
-        double g = 0.0;
-        for (std::size_t j = 0; j < n; ++j)
-            if (mask >> j & 1u) g = std::max(g, value(terms[j], x));
-        return g;
-    }
-
     /// Moments of a piece on [u, v] ⊆ [piece.u, piece.v].
     Moments integrate(const Piece& p, double u, double v) const noexcept {
-        if (p.single < 0) return quad.adaptive([&](double x) { return envelope(p.mask, x); }, u, v);
-        const Term& t = terms[static_cast<std::size_t>(p.single)];
+        const Term& t = terms[p.term];
         if (p.constant) {
             Moments m;
             m.area = p.c * (v - u);
@@ -716,18 +699,12 @@ struct Engine {
     }
     bool visible = false;
 
-    void add_piece(double u, double v, std::uint32_t mask, std::int32_t single, bool constant) noexcept {
+    void add_piece(double u, double v, std::size_t term, bool constant) noexcept {
         if (!(v > u)) return;
-        if (single >= 0) {
-            visible = visible || reaches_cut(terms[static_cast<std::size_t>(single)], constant);
-        } else {
-            for (std::size_t j = 0; j < n; ++j)
-                if (mask >> j & 1u) visible = visible || reaches_cut(terms[j], false);
-        }
+        visible = visible || reaches_cut(terms[term], constant);
         if (n_pieces == max_pieces) { overflow = true; return; }
-        CURVED_STAT(pieces);
         Piece& p = pieces[n_pieces++];
-        p = {u, v, mask, single, constant, single >= 0 ? terms[static_cast<std::size_t>(single)].vl : 0.0, 0.0};
+        p = {u, v, term, constant, terms[term].vl, 0.0};
         const Moments m = integrate(p, u, v);
         p.area = m.area;
         total.area += m.area;
@@ -966,13 +943,9 @@ struct Engine {
         }
     }
 
-    void uncertain_interval(double a, double b, const std::size_t* cand, std::size_t nc, std::uint32_t mask) noexcept {
+    void uncertain_interval(double a, double b, const std::size_t* cand, std::size_t nc) noexcept {
         double scale = inf;
         for (std::size_t c = 0; c < nc; ++c) scale = std::min(scale, feature_scale(terms[cand[c]]));
-        CURVED_STAT(uncertain);
-#ifdef FUZZY_CURVED_STATS
-        for (std::size_t c = 0; c < nc; ++c) for (std::size_t d = c + 1; d < nc; ++d) ++curved_stats.pairs[(int)terms[cand[c]].kind][(int)terms[cand[d]].kind];
-#endif
         const double cells = std::ceil(2.0 * (b - a) / scale);
         const std::size_t grid = cells < 32.0 ? 32 : (cells > 512.0 ? 512 : static_cast<std::size_t>(cells));
         std::array<double, 2 * max_cuts + 2> cut{};
@@ -998,13 +971,13 @@ struct Engine {
         cut[n_cut++] = b;
         std::sort(cut.begin(), cut.begin() + static_cast<std::ptrdiff_t>(n_cut));
         for (std::size_t i = 0; i + 1 < n_cut; ++i)
-            if (cut[i] >= a && cut[i + 1] <= b) add_leader_piece(cut[i], cut[i + 1], cand, nc, mask);
+            if (cut[i] >= a && cut[i + 1] <= b) add_leader_piece(cut[i], cut[i + 1], cand, nc);
     }
 
     /// [u, v] where no two candidates cross: the one piece of the term that leads at the middle.
     /// On a tie there (a term saturated at another's constant, or values that underflow) the
     /// values just inside the ends decide.
-    void add_leader_piece(double u, double v, const std::size_t* cand, std::size_t nc, std::uint32_t mask) noexcept {
+    void add_leader_piece(double u, double v, const std::size_t* cand, std::size_t nc) noexcept {
         if (!(v > u)) return;
         const double m = 0.5 * (u + v);
         const double du = 1e-12 * (v - u), uu = u + du, vv = v - du;
@@ -1017,7 +990,7 @@ struct Engine {
             const double ends = value(t, uu) + value(t, vv);
             if (y > best_v || ends > best_ends) { best_v = y; best_ends = ends; best = cand[c]; }
         }
-        add_piece(u, v, mask, static_cast<std::int32_t>(best), terms[best].constant);
+        add_piece(u, v, best, terms[best].constant);
     }
 
     /// Sweeps the base intervals in increasing x and records the envelope's pieces.
@@ -1047,7 +1020,7 @@ struct Engine {
                 t.constant = t.in_l[t.cursor] == t.in_r[t.cursor];
                 t.vl = t.in_l[t.cursor];
                 t.vr = t.in_r[t.cursor];
-                add_piece(a, b, 1u << cand[0], static_cast<std::int32_t>(cand[0]), t.constant);
+                add_piece(a, b, cand[0], t.constant);
                 continue;
             }
             // exact end values of the candidates; drop those that stay below another's minimum
@@ -1061,19 +1034,15 @@ struct Engine {
                 floor = std::max(floor, std::min(t.vl, t.vr));
             }
             std::size_t nkept = 0;
-            std::uint32_t mask = 0;
             for (std::size_t c = 0; c < nk; ++c) {
                 const Term& t = terms[cand[c]];
                 const double ub = std::max(t.vl, t.vr);
-                if (ub > 0.0 && ub >= floor - 1e-12 * floor) {
-                    cand[nkept++] = cand[c];
-                    mask |= 1u << cand[c];
-                }
+                if (ub > 0.0 && ub >= floor - 1e-12 * floor) cand[nkept++] = cand[c];
             }
             if (nkept == 0) continue;
             if (nkept == 1) {
                 const Term& t = terms[cand[0]];
-                add_piece(a, b, mask, static_cast<std::int32_t>(cand[0]), t.constant);
+                add_piece(a, b, cand[0], t.constant);
                 continue;
             }
             std::size_t nc = 0;
@@ -1083,12 +1052,12 @@ struct Engine {
                 for (std::size_t j = i + 1; j < nkept && !uncertain; ++j)
                     uncertain = !crossings(terms[cand[i]], terms[cand[j]], a, b, aa, bb, cuts.data(), nc);
             if (uncertain) {
-                uncertain_interval(a, b, cand.data(), nkept, mask);
+                uncertain_interval(a, b, cand.data(), nkept);
                 continue;
             }
             cuts[nc++] = b;
             std::sort(cuts.begin(), cuts.begin() + static_cast<std::ptrdiff_t>(nc));
-            for (std::size_t i = 0; i + 1 < nc; ++i) add_leader_piece(cuts[i], cuts[i + 1], cand.data(), nkept, mask);
+            for (std::size_t i = 0; i + 1 < nc; ++i) add_leader_piece(cuts[i], cuts[i + 1], cand.data(), nkept);
         }
     }
 };
@@ -1585,14 +1554,12 @@ bool envelope_method(Defuzzifier defuzzifier, std::span<const Activated> terms, 
         const Piece& p = e.pieces[i];
         if (cumulative + p.area < half && i + 1 < e.n_pieces) { cumulative += p.area; continue; }
         const double target = std::max(0.0, half - cumulative);
-        if (p.single >= 0 && p.constant) {
+        if (p.constant) {
             result = std::clamp(p.u + target / p.c, p.u, p.v);
             return true;
         }
         const double x0 = p.u + (p.v - p.u) * (p.area > 0.0 ? std::min(1.0, target / p.area) : 0.5);
-        const auto density = [&](double x) {
-            return p.single >= 0 ? value(e.terms[static_cast<std::size_t>(p.single)], x) : e.envelope(p.mask, x);
-        };
+        const auto density = [&](double x) { return value(e.terms[p.term], x); };
         result = solve_area([&](double x) { return e.integrate(p, p.u, x).area; }, density, p.u, p.v, x0, target,
                             1e-14 * e.total.area);
         return true;
