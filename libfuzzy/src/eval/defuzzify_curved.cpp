@@ -1106,24 +1106,38 @@ struct GaussSum {
             }
             return;
         }
-        const std::uint32_t subsets = 1u << n;
+        // The clipped terms are constants cᵢ = e^{λᵢ}: with C = Π(1 − cᵢ) over them,
+        // 1 − Π(1 − fᵢ) = (1 − C) + C·(1 − Π(1 − fⱼ)) over the Gaussians only, so only those are
+        // expanded (1 − C = −expm1(Σ ln(1 − cᵢ)), accurate for tiny cᵢ too).
+        std::array<std::size_t, max_terms> gauss{};
+        std::size_t ng = 0;
+        double log_c = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (alpha[i] == 0.0) log_c += std::log1p(-std::exp(lambda[i]));
+            else gauss[ng++] = i;
+        }
+        const double c = std::exp(log_c), rest = -std::expm1(log_c);
+        area = rest * (v - u);
+        moment = rest * (v - u) * 0.5 * (u + v);
+        const std::uint32_t subsets = 1u << ng;
         for (std::uint32_t s = 1; s < subsets; ++s) {
             double l = 0.0, a = 0.0, b = 0.0;
             int bits = 0;
-            for (std::size_t i = 0; i < n; ++i) {
-                if (!(s >> i & 1u)) continue;
+            for (std::size_t k = 0; k < ng; ++k) {
+                if (!(s >> k & 1u)) continue;
+                const std::size_t i = gauss[k];
                 ++bits;
                 l += lambda[i];
                 a += alpha[i];
                 b += alpha[i] * mean[i];
             }
-            const double m = a > 0.0 ? b / a : 0.0;
+            const double m = b / a;
             double e = l; // Λ − Σ αᵢ(mᵢ − M)², the product's exponent at its own mode
-            for (std::size_t i = 0; i < n; ++i)
-                if (s >> i & 1u) e -= alpha[i] * (mean[i] - m) * (mean[i] - m);
+            for (std::size_t k = 0; k < ng; ++k)
+                if (s >> k & 1u) e -= alpha[gauss[k]] * (mean[gauss[k]] - m) * (mean[gauss[k]] - m);
             double pa = 0.0, pm = 0.0;
             product_moments(e, a, m, u, v, pa, pm);
-            const double sign = bits % 2 == 1 ? 1.0 : -1.0;
+            const double sign = bits % 2 == 1 ? c : -c;
             area += sign * pa;
             moment += sign * pm;
         }
