@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -229,16 +228,6 @@ void compare_with_general(int flavour, unsigned seed, int cases) {
                 // (the general method misses an envelope switch now and then, see numerics.md).
                 ++arbitrated;
                 const Reference ref = brute_force(c, agg, 2'000'000);
-                if (std::getenv("DUMP") && std::abs(cog - ref.centroid) > 1e-8 * range) {
-                    for (const auto& t : c.terms) {
-                        std::printf("term h=%.17g d=%.17g idx=%zu:", t.height, t.degree, t.shape->index());
-                        std::visit([](const auto& sh) {
-                            const double* p = reinterpret_cast<const double*>(&sh);
-                            for (std::size_t i = 0; i < sizeof(sh) / sizeof(double); ++i) std::printf(" %.17g", p[i]);
-                        }, *t.shape);
-                        std::printf("\n");
-                    }
-                }
                 EXPECT_NEAR(cog, ref.centroid, 1e-8 * range);
                 EXPECT_NEAR(coa, ref.bisector, 1e-8 * range);
                 EXPECT_LE(std::abs(cog - ref.centroid), std::abs(cog_ref - ref.centroid) + tol);
