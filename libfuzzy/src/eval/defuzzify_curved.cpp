@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "eval/defuzzify_curved.hpp"
 
+#include "eval/norms.hpp"
 #include "eval/quadrature.hpp"
 #include "eval/shapes.hpp"
 
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 #include <variant>
 
 // The upper envelope of MIN- or PROD-activated terms, piece by piece. Every term is monotonic
@@ -60,7 +62,7 @@ double solve_area(const Area& area, const Density& density, double lo, double hi
 enum class Kind : std::uint8_t {
     polynomial, // straight segments, or the quadratics of Pi, S and Z shapes
     gaussian, gauss2, gauss_product, bell, cosine, sigmoid, sigmoid_product, spike, concave,
-    sigmoid_difference, // not monotonic between its kinks: bounded only
+    sigmoid_difference,
 };
 
 struct Term {
@@ -82,7 +84,13 @@ struct Term {
     bool constant = false;
 };
 
-[[nodiscard]] bool monotonic(Kind k) noexcept { return k != Kind::sigmoid_difference; }
+/// Shapes whose logarithm is concave between their kinks: straight segments and the quadratics
+/// of Pi, S and Z shapes, Gaussians and their products, sigmoids and their products, Spike and
+/// Cosine. (Concave, a hyperbola, is log-convex; Bell and SigmoidDifference are neither.)
+[[nodiscard]] bool log_concave(Kind k) noexcept {
+    return k == Kind::polynomial || k == Kind::gaussian || k == Kind::gauss2 || k == Kind::gauss_product ||
+           k == Kind::sigmoid || k == Kind::sigmoid_product || k == Kind::spike || k == Kind::cosine;
+}
 
 /// tⁿ by squaring (n ≥ 1).
 [[nodiscard]] double integer_power(double t, unsigned n) noexcept {
@@ -230,7 +238,20 @@ double level_crossing(const Term& t, double level, double p, double q, double pp
         x = mid < mean ? mean - d : mean + d;
         if (std::isfinite(x) && x >= p && x <= q) return x;
     }
+    // the quadratic halves of S, Z and Pi shapes: 2t² = l or 1 − 2t² = l
+    const auto s_part = [l](double a, double b) {
+        return l <= 0.5 ? a + (b - a) * std::sqrt(0.5 * l) : b - (b - a) * std::sqrt(0.5 * (1.0 - l));
+    };
+    const auto z_part = [l](double c, double d) {
+        return l >= 0.5 ? c + (d - c) * std::sqrt(0.5 * (1.0 - l)) : d - (d - c) * std::sqrt(0.5 * l);
+    };
     switch (t.kind) {
+    case Kind::polynomial:
+        if (const auto* s = std::get_if<model::SShape>(t.shape)) x = s_part(s->start, s->end);
+        else if (const auto* z = std::get_if<model::ZShape>(t.shape)) x = z_part(z->start, z->end);
+        else if (const auto* pi = std::get_if<model::PiShape>(t.shape))
+            x = mid < pi->top_left ? s_part(pi->bottom_left, pi->top_left) : z_part(pi->top_right, pi->bottom_right);
+        break;
     case Kind::concave: {
         // rising: (e − i)/(2e − i − x) = l; falling: (i − e)/(i − 2e + x) = l
         const auto& c = *std::get_if<model::Concave>(t.shape);
@@ -272,8 +293,48 @@ double level_crossing(const Term& t, double level, double p, double q, double pp
     return find_root([&](double y) { return t.k * mu(t, y) - level; }, pp, qq, gp - level, gq - level, 4e-16 * level);
 }
 
-/// The term's own kinks (any order, possibly outside the range): it is monotonic between them.
-std::size_t own_kinks(const Term& t, double* out) noexcept {
+/// ln cosh z without overflow: |z| + ln(1 + e^{−2|z|}) − ln 2.
+[[nodiscard]] double log_cosh(double z) noexcept {
+    const double a = std::abs(z);
+    return a + std::log1p(std::exp(-2.0 * a)) - std::numbers::ln2;
+}
+
+/// The points of [lo, hi] between which the SigmoidDifference |s₁ − s₂| (or max(0, s₁ − s₂)) is
+/// monotonic: where s₁ = s₂, and the extrema of g = s₁ − s₂. With sᵢ' = rᵢ/(4 cosh² Aᵢ),
+/// Aᵢ = rᵢ(x − cᵢ)/2, g' = 0 is Ψ(x) = 2(ln cosh A₂ − ln cosh A₁) − ln(r₂/r₁) = 0 (for slopes of
+/// one sign; otherwise g is monotonic). Ψ' = r₂ tanh A₂ − r₁ tanh A₁ has at most one zero:
+/// multiplied out it is a sum of four exponentials in x whose coefficients change sign once
+/// (Laguerre's rule of signs). So Ψ has at most two zeros, one on each side of that point, and
+/// each is bracketed.
+std::size_t sigmoid_difference_kinks(const model::SigmoidDifference& s, double lo, double hi, double* out) noexcept {
+    std::size_t n = 0;
+    const double r1 = s.rising, r2 = s.falling;
+    if (r1 != r2) out[n++] = (r1 * s.left - r2 * s.right) / (r1 - r2); // equal arguments: s₁ = s₂
+    if (r1 == 0.0 || r2 == 0.0 || (r1 > 0.0) != (r2 > 0.0)) return n;
+    const double shift = std::log(r2 / r1);
+    const auto psi = [&](double x) {
+        return 2.0 * (log_cosh(0.5 * r2 * (x - s.right)) - log_cosh(0.5 * r1 * (x - s.left))) - shift;
+    };
+    const auto dpsi = [&](double x) {
+        return r2 * std::tanh(0.5 * r2 * (x - s.right)) - r1 * std::tanh(0.5 * r1 * (x - s.left));
+    };
+    std::array<double, 3> ends{lo, hi, hi};
+    std::size_t ne = 2;
+    const double dl = dpsi(lo), dh = dpsi(hi);
+    if ((dl < 0.0 && dh > 0.0) || (dl > 0.0 && dh < 0.0)) {
+        ends[1] = find_root(dpsi, lo, hi, dl, dh);
+        ne = 3;
+    }
+    for (std::size_t i = 0; i + 1 < ne; ++i) {
+        const double p = ends[i], q = ends[i + 1];
+        const double fp = psi(p), fq = psi(q);
+        if ((fp < 0.0 && fq > 0.0) || (fp > 0.0 && fq < 0.0)) out[n++] = find_root(psi, p, q, fp, fq);
+    }
+    return n;
+}
+
+/// The term's own kinks (any order, possibly outside [low, high]): it is monotonic between them.
+std::size_t own_kinks(const Term& t, double low, double high, double* out) noexcept {
     std::size_t n = 0;
     const auto put = [&](double x) { if (std::isfinite(x) && n < max_own - 2) out[n++] = x; };
     std::visit(
@@ -309,7 +370,9 @@ std::size_t own_kinks(const Term& t, double* out) noexcept {
                 const double glo = g(lo), ghi = g(hi);
                 if (glo > 0.0 && ghi < 0.0) put(find_root(g, lo, hi, glo, ghi));
             } else if constexpr (std::is_same_v<T, model::SigmoidDifference>) {
-                // none: it is only ever pruned (bounded by min(d, k)), never integrated here
+                std::array<double, 3> xs{};
+                const std::size_t m = sigmoid_difference_kinks(s, low, high, xs.data());
+                for (std::size_t i = 0; i < m; ++i) put(xs[i]);
             } else if constexpr (std::is_same_v<T, model::PiShape>) {
                 put(s.bottom_left); put(s.top_left); put(s.top_right); put(s.bottom_right);
                 put(0.5 * (s.bottom_left + s.top_left)); put(0.5 * (s.top_right + s.bottom_right));
@@ -361,11 +424,7 @@ bool classify(const model::Membership& m, Kind& kind, bool& curved) noexcept {
                 kind = Kind::sigmoid_product;
                 return finite(s.left, s.rising, s.falling, s.right) && s.rising != 0.0 && s.falling != 0.0;
             } else if constexpr (std::is_same_v<T, model::SigmoidDifference>) {
-                // Not monotonic between known points, and its clip crossings are not known in
-                // closed form (a grid missed a pair of them in testing). It is accepted only to
-                // be pruned, bounded by min(d, k); where it may reach the envelope the sweep
-                // gives up and the general method takes the output.
-                kind = Kind::sigmoid_difference;
+                kind = Kind::sigmoid_difference; // monotonic between sigmoid_difference_kinks
                 return finite(s.left, s.rising, s.falling, s.right);
             } else if constexpr (std::is_same_v<T, model::PiShape>) {
                 return finite(s.bottom_left, s.top_left, s.top_right, s.bottom_right) &&
@@ -388,6 +447,37 @@ bool classify(const model::Membership& m, Kind& kind, bool& curved) noexcept {
 // ---------------------------------------------------------------------------------------------
 // Integration of one piece.
 
+/// ln(1 + eᵗ) without overflow or cancellation.
+[[nodiscard]] double softplus(double t) noexcept { return std::max(t, 0.0) + std::log1p(std::exp(-std::abs(t))); }
+
+/// Li₂(−eᵗ), the dilogarithm (d/dt Li₂(−eᵗ) = −ln(1 + eᵗ)). For t > 0 by the inversion
+/// Li₂(−eᵗ) = −π²/6 − t²/2 − Li₂(−e⁻ᵗ); for t ≤ 0 by the Bernoulli series in w = −ln(1 + eᵗ) ∈
+/// [−ln 2, 0), Li₂ = w − w²/4 + Σ B₂ₖ w²ᵏ⁺¹/(2k + 1)!, whose terms fall like (w/2π)²ᵏ.
+[[nodiscard]] double dilog_neg_exp(double t) noexcept {
+    static constexpr std::array<double, 10> c{
+        0.027777777777777776,   -0.0002777777777777778, 4.72411186696901e-06,   -9.185773074661964e-08,
+        1.8978869988971e-09,    -4.0647616451442256e-11, 8.921691020456452e-13, -1.9939295860721074e-14,
+        4.518980029619918e-16, -1.0356517612181247e-17};
+    const bool invert = t > 0.0;
+    const double w = -std::log1p(std::exp(invert ? -t : t));
+    const double w2 = w * w;
+    double series = 0.0;
+    for (std::size_t k = c.size(); k-- > 0;) series = series * w2 + c[k];
+    const double li = w - 0.25 * w2 + w * w2 * series;
+    return invert ? -std::numbers::pi * std::numbers::pi / 6.0 - 0.5 * t * t - li : li;
+}
+
+/// ∫ and ∫x of the sigmoid 1/(1 + e^{−k(x − c)}) over [u, v]: with t = k(x − c), ∫ = [ln(1 + eᵗ)]/k
+/// and ∫(x − c) = [t ln(1 + eᵗ) + Li₂(−eᵗ)]/k².
+void sigmoid_moments(double c, double k, double u, double v, double& area, double& moment) noexcept {
+    const double tu = k * (u - c), tv = k * (v - c);
+    const double su = softplus(tu), sv = softplus(tv);
+    area = (sv - su) / k;
+    const double first = ((tv * sv + dilog_neg_exp(tv)) - (tu * su + dilog_neg_exp(tu))) / (k * k);
+    moment = c * area + first;
+}
+
+
 struct Moments {
     double area = 0.0;
     double moment = 0.0;
@@ -404,6 +494,20 @@ struct Quadrature {
         Moments r = quadrature::gk15<Moments>(f, a, b, moment_scale);
         r.exact = false;
         return r;
+    }
+
+    /// Globally adaptive Gauss–Legendre 20/14 on [a, b], for analytic integrands.
+    template <class F>
+    Moments adaptive_pair(const F& f, double a, double b) const noexcept {
+        Moments total = quadrature::adaptive<Moments>(
+            [&](double u, double v) {
+                Moments r = quadrature::gauss_pair<Moments>(f, u, v, moment_scale);
+                r.exact = false;
+                return r;
+            },
+            a, b, tol_density * (b - a));
+        total.exact = false;
+        return total;
     }
 
     /// Globally adaptive Gauss–Kronrod (QUADPACK's QAG) on [a, b], bounded work.
@@ -467,10 +571,55 @@ struct Quadrature {
             r.moment = t.k * (s.center * area + (right ? first : -first));
             return r;
         }
+        case Kind::sigmoid: {
+            const auto& s = *std::get_if<model::Sigmoid>(t.shape);
+            double area = 0.0, moment = 0.0;
+            if (s.slope * (mid - s.inflection) > 0.0) {
+                // near 1: ∫(1 − s̄), s̄ = 1 − s being the sigmoid of slope −k, without cancellation
+                sigmoid_moments(s.inflection, -s.slope, u, v, area, moment);
+                area = (v - u) - area;
+                moment = 0.5 * (v - u) * (v + u) - moment;
+            } else {
+                sigmoid_moments(s.inflection, s.slope, u, v, area, moment);
+            }
+            r.area = t.k * area;
+            r.moment = t.k * moment;
+            return r;
+        }
+        case Kind::sigmoid_difference: {
+            // s₁ − s₂ keeps its sign on the piece (where they are equal is a kink); with both
+            // near 1, s₁ − s₂ = s̄₂ − s̄₁ avoids the cancellation
+            // (the sign of s₁ − s₂ is that of the difference of the logistic's arguments, which
+            // does not round to 0 where both sigmoids round to 1)
+            const auto& s = *std::get_if<model::SigmoidDifference>(t.shape);
+            const double g = s.rising * (mid - s.left) - s.falling * (mid - s.right);
+            const bool upper = s.rising * (mid - s.left) > 0.0 && s.falling * (mid - s.right) > 0.0;
+            const double sign = (g >= 0.0 ? 1.0 : -1.0) * (upper ? -1.0 : 1.0);
+            double a1 = 0.0, m1 = 0.0, a2 = 0.0, m2 = 0.0;
+            if (s.rising == 0.0) { a1 = 0.5 * (v - u); m1 = 0.25 * (v - u) * (v + u); }
+            else sigmoid_moments(s.left, upper ? -s.rising : s.rising, u, v, a1, m1);
+            if (s.falling == 0.0) { a2 = 0.5 * (v - u); m2 = 0.25 * (v - u) * (v + u); }
+            else sigmoid_moments(s.right, upper ? -s.falling : s.falling, u, v, a2, m2);
+            r.area = t.k * sign * (a1 - a2);
+            r.moment = t.k * sign * (m1 - m2);
+            return r;
+        }
+        case Kind::concave: {
+            // C/(a − x) rising (x < end), C/(x − a) falling (x > end), a = 2·end − inflection:
+            // ∫ = C·ln, and ∫(x − a)μ = ∓C·(v − u)
+            const auto& s = *std::get_if<model::Concave>(t.shape);
+            const double a = 2.0 * s.end - s.inflection;
+            const bool rising = s.inflection <= s.end;
+            const double c = std::abs(s.end - s.inflection);
+            const double area = rising ? c * std::log1p((v - u) / (a - v)) : c * std::log1p((v - u) / (u - a));
+            r.area = t.k * area;
+            r.moment = t.k * (a * area + (rising ? -c : c) * (v - u));
+            return r;
+        }
         default: break;
         }
-        // Bell, Sigmoid, SigmoidProduct, Concave: adaptive, started on the term's transition
-        // points (where μ is 0.99, 0.5 and 0.01) so that the steep parts get their own panels.
+        // Bell, SigmoidProduct: adaptive, started on the term's transition points (where a Bell
+        // or a factor sigmoid is 0.99, 0.5 and 0.01) so that the steep parts get their own panels.
         std::array<double, 8> cuts{};
         std::size_t nc = 0;
         const auto cut = [&](double x) { if (x > u && x < v && nc < cuts.size()) cuts[nc++] = x; };
@@ -481,10 +630,6 @@ struct Quadrature {
                 cut(b.center - d);
                 cut(b.center + d);
             }
-        } else if (t.kind == Kind::sigmoid) {
-            const auto& s = *std::get_if<model::Sigmoid>(t.shape);
-            const double d = std::log(99.0) / std::abs(s.slope);
-            cut(s.inflection - d); cut(s.inflection); cut(s.inflection + d);
         } else if (t.kind == Kind::sigmoid_product) {
             const auto& s = *std::get_if<model::SigmoidProduct>(t.shape);
             const double dl = std::log(99.0) / std::abs(s.rising), dr = std::log(99.0) / std::abs(s.falling);
@@ -514,9 +659,8 @@ struct Quadrature {
 
 struct Piece {
     double u, v;
-    std::uint32_t mask;  // the candidate terms (one bit: a single-term piece)
-    std::int32_t single; // the one term, or −1: the envelope of mask, integrated adaptively
-    bool constant;       // the single term is constant on the piece, at value c
+    std::size_t term;    // the one term that forms the envelope on the piece
+    bool constant;       // the term is constant on the piece, at value c
     double c;
     double area;
 };
@@ -531,17 +675,9 @@ struct Engine {
     bool overflow = false;
     Moments total{};
 
-    [[nodiscard]] double envelope(std::uint32_t mask, double x) const noexcept {
-        double g = 0.0;
-        for (std::size_t j = 0; j < n; ++j)
-            if (mask >> j & 1u) g = std::max(g, value(terms[j], x));
-        return g;
-    }
-
     /// Moments of a piece on [u, v] ⊆ [piece.u, piece.v].
     Moments integrate(const Piece& p, double u, double v) const noexcept {
-        if (p.single < 0) return quad.adaptive([&](double x) { return envelope(p.mask, x); }, u, v);
-        const Term& t = terms[static_cast<std::size_t>(p.single)];
+        const Term& t = terms[p.term];
         if (p.constant) {
             Moments m;
             m.area = p.c * (v - u);
@@ -563,17 +699,12 @@ struct Engine {
     }
     bool visible = false;
 
-    void add_piece(double u, double v, std::uint32_t mask, std::int32_t single, bool constant) noexcept {
+    void add_piece(double u, double v, std::size_t term, bool constant) noexcept {
         if (!(v > u)) return;
-        if (single >= 0) {
-            visible = visible || reaches_cut(terms[static_cast<std::size_t>(single)], constant);
-        } else {
-            for (std::size_t j = 0; j < n; ++j)
-                if (mask >> j & 1u) visible = visible || !monotonic(terms[j].kind) || reaches_cut(terms[j], false);
-        }
+        visible = visible || reaches_cut(terms[term], constant);
         if (n_pieces == max_pieces) { overflow = true; return; }
         Piece& p = pieces[n_pieces++];
-        p = {u, v, mask, single, constant, single >= 0 ? terms[static_cast<std::size_t>(single)].vl : 0.0, 0.0};
+        p = {u, v, term, constant, terms[term].vl, 0.0};
         const Moments m = integrate(p, u, v);
         p.area = m.area;
         total.area += m.area;
@@ -587,7 +718,7 @@ struct Engine {
         for (std::size_t j = 0; j < n; ++j) {
             Term& t = terms[j];
             std::array<double, max_own> raw{};
-            const std::size_t nk = own_kinks(t, raw.data());
+            const std::size_t nk = own_kinks(t, low, high, raw.data());
             std::array<double, max_own> xs{};
             std::size_t m = 0;
             xs[m++] = low;
@@ -605,7 +736,7 @@ struct Engine {
                 if (std::isnan(gp) || std::isnan(gq)) return false;
                 if (t.np + 2 >= max_own) return false;
                 t.px[t.np] = p;
-                const bool crosses = act == TNorm::minimum && monotonic(t.kind) &&
+                const bool crosses = act == TNorm::minimum &&
                                      ((gp < t.clip && gq > t.clip) || (gp > t.clip && gq < t.clip));
                 if (crosses) {
                     const double x = level_crossing(t, t.clip, p, q, pp, qq, gp, gq);
@@ -695,6 +826,53 @@ struct Engine {
             }
             return true;
         }
+        if (ti.kind == Kind::concave && tj.kind == Kind::concave) {
+            // kᵢCᵢ/|aᵢ − x| = kⱼCⱼ/|aⱼ − x| on one side of both poles: a linear equation
+            const auto& s = *std::get_if<model::Concave>(ti.shape);
+            const auto& r = *std::get_if<model::Concave>(tj.shape);
+            const double ci = ti.k * std::abs(s.end - s.inflection), cj = tj.k * std::abs(r.end - r.inflection);
+            const double ai = 2.0 * s.end - s.inflection, aj = 2.0 * r.end - r.inflection;
+            if (ci != cj) {
+                const double x = (ci * aj - cj * ai) / (ci - cj);
+                if (x > a && x < b) out[nc++] = x;
+            }
+            return true;
+        }
+        // A log-concave term and a Concave (a hyperbola, log-convex): ln fᵢ − ln fⱼ is concave, so
+        // they cross at most twice, once on each side of the maximum of fᵢ/fⱼ.
+        const bool concave_j = tj.kind == Kind::concave && log_concave(ti.kind);
+        const bool concave_i = ti.kind == Kind::concave && log_concave(tj.kind);
+        if (concave_i || concave_j) {
+            const Term& f = concave_j ? ti : tj;
+            const Term& g = concave_j ? tj : ti;
+            const auto diff = [&](double y) { return value(f, y) - value(g, y); };
+            const double el = concave_j ? dl : -dl, er = concave_j ? dr : -dr; // f − g at aa, bb
+            if ((el < 0.0 && er > 0.0) || (el > 0.0 && er < 0.0)) {
+                const double x = find_root(diff, aa, bb, el, er);
+                if (x > a && x < b) out[nc++] = x;
+                return true;
+            }
+            if (el >= 0.0 && er >= 0.0) return true; // a concave function above 0 at both ends
+            // f/g is unimodal: golden-section search for a point where f > g
+            const double r = 0.5 * (std::sqrt(5.0) - 1.0);
+            double lo = aa, hi = bb;
+            double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
+            const auto ratio = [&](double y) { return value(f, y) / value(g, y); };
+            double y1 = ratio(x1), y2 = ratio(x2);
+            for (int it = 0; it < 80 && y1 <= 1.0 && y2 <= 1.0 && (hi - lo) > 1e-13 * (bb - aa); ++it) {
+                if (y1 < y2) { lo = x1; x1 = x2; y1 = y2; x2 = lo + r * (hi - lo); y2 = ratio(x2); }
+                else { hi = x2; x2 = x1; y2 = y1; x1 = hi - r * (hi - lo); y1 = ratio(x1); }
+            }
+            if (!(std::isfinite(y1) && std::isfinite(y2))) return false;
+            if (y1 <= 1.0 && y2 <= 1.0) return true; // f stays below g
+            const double top = y1 > 1.0 ? x1 : x2;
+            const double ft = diff(top);
+            for (const auto& [p, fp] : {std::pair{aa, el}, std::pair{bb, er}}) {
+                const double x = find_root(diff, p, top, fp, ft);
+                if (x > a && x < b) out[nc++] = x;
+            }
+            return true;
+        }
         return false;
     }
 
@@ -752,6 +930,10 @@ struct Engine {
             const auto& g = *std::get_if<model::SigmoidProduct>(t.shape);
             return 1.0 / std::max(std::abs(g.rising), std::abs(g.falling));
         }
+        case Kind::sigmoid_difference: {
+            const auto& g = *std::get_if<model::SigmoidDifference>(t.shape);
+            return 1.0 / std::max(std::abs(g.rising), std::abs(g.falling));
+        }
         case Kind::spike: return 0.1 * std::abs(std::get_if<model::Spike>(t.shape)->width);
         case Kind::concave: {
             const auto& c = *std::get_if<model::Concave>(t.shape);
@@ -761,14 +943,13 @@ struct Engine {
         }
     }
 
-    void uncertain_interval(double a, double b, const std::size_t* cand, std::size_t nc, std::uint32_t mask) noexcept {
+    void uncertain_interval(double a, double b, const std::size_t* cand, std::size_t nc) noexcept {
         double scale = inf;
         for (std::size_t c = 0; c < nc; ++c) scale = std::min(scale, feature_scale(terms[cand[c]]));
         const double cells = std::ceil(2.0 * (b - a) / scale);
         const std::size_t grid = cells < 32.0 ? 32 : (cells > 512.0 ? 512 : static_cast<std::size_t>(cells));
         std::array<double, 2 * max_cuts + 2> cut{};
         std::size_t n_cut = 0;
-        std::array<double, max_terms> prev_y{};
         std::size_t prev_lead = max_terms;
         double prev_x = a;
         for (std::size_t g = 0; g <= grid; ++g) {
@@ -777,31 +958,39 @@ struct Engine {
             std::size_t lead = cand[0];
             double best = -inf;
             for (std::size_t c = 0; c < nc; ++c) {
-                const Term& t = terms[cand[c]];
-                const double raw = t.k * mu(t, x);
-                const double y = std::min(t.clip, raw);
+                const double y = value(terms[cand[c]], x);
                 if (y > best) { best = y; lead = cand[c]; }
-                // a term that is not monotonic may cross its clip level anywhere: that is a kink
-                if (g > 0 && !monotonic(t.kind) && t.clip < inf && n_cut < cut.size()) {
-                    const double fl = prev_y[c] - t.clip, fr = raw - t.clip;
-                    if ((fl < 0.0 && fr > 0.0) || (fl > 0.0 && fr < 0.0))
-                        cut[n_cut++] = find_root([&](double z) { return t.k * mu(t, z) - t.clip; }, prev_x, x, fl, fr);
-                }
-                prev_y[c] = raw;
             }
             if (prev_lead != max_terms && lead != prev_lead)
-                leader_change(prev_lead, lead, prev_x, x, cand, nc, cut.data(), n_cut, cut.size(), 0);
+                leader_change(prev_lead, lead, prev_x, x, cand, nc, cut.data(), n_cut, cut.size() - 2, 0);
             prev_lead = lead;
             prev_x = x;
         }
+        if (n_cut >= cut.size() - 2) { overflow = true; return; } // changes may be lost: the general method
+        cut[n_cut++] = a;
+        cut[n_cut++] = b;
         std::sort(cut.begin(), cut.begin() + static_cast<std::ptrdiff_t>(n_cut));
-        double u = a;
-        for (std::size_t i = 0; i < n_cut; ++i) {
-            if (!(cut[i] > u && cut[i] < b)) continue;
-            add_piece(u, cut[i], mask, -1, false);
-            u = cut[i];
+        for (std::size_t i = 0; i + 1 < n_cut; ++i)
+            if (cut[i] >= a && cut[i + 1] <= b) add_leader_piece(cut[i], cut[i + 1], cand, nc);
+    }
+
+    /// [u, v] where no two candidates cross: the one piece of the term that leads at the middle.
+    /// On a tie there (a term saturated at another's constant, or values that underflow) the
+    /// values just inside the ends decide.
+    void add_leader_piece(double u, double v, const std::size_t* cand, std::size_t nc) noexcept {
+        if (!(v > u)) return;
+        const double m = 0.5 * (u + v);
+        const double du = 1e-12 * (v - u), uu = u + du, vv = v - du;
+        std::size_t best = cand[0];
+        double best_v = -inf, best_ends = -inf;
+        for (std::size_t c = 0; c < nc; ++c) {
+            const Term& t = terms[cand[c]];
+            const double y = value(t, m);
+            if (y < best_v) continue;
+            const double ends = value(t, uu) + value(t, vv);
+            if (y > best_v || ends > best_ends) { best_v = y; best_ends = ends; best = cand[c]; }
         }
-        add_piece(u, b, mask, -1, false);
+        add_piece(u, v, best, terms[best].constant);
     }
 
     /// Sweeps the base intervals in increasing x and records the envelope's pieces.
@@ -816,26 +1005,22 @@ struct Engine {
             for (std::size_t j = 0; j < n; ++j) {
                 Term& t = terms[j];
                 while (t.cursor + 2 < t.np && t.px[t.cursor + 1] <= a) ++t.cursor;
-                if (monotonic(t.kind)) floor = std::max(floor, std::min(t.in_l[t.cursor], t.in_r[t.cursor]));
+                floor = std::max(floor, std::min(t.in_l[t.cursor], t.in_r[t.cursor]));
             }
             const double margin = 1e-12 * floor;
             std::size_t nk = 0;
             for (std::size_t j = 0; j < n; ++j) {
                 const Term& t = terms[j];
-                const double ub = monotonic(t.kind) ? std::max(t.in_l[t.cursor], t.in_r[t.cursor]) : std::min(t.clip, t.k);
+                const double ub = std::max(t.in_l[t.cursor], t.in_r[t.cursor]);
                 if (ub > 0.0 && ub >= floor - margin) cand[nk++] = j;
             }
             if (nk == 0) continue;
             if (nk == 1) {
                 Term& t = terms[cand[0]];
-                if (monotonic(t.kind)) {
-                    t.constant = t.in_l[t.cursor] == t.in_r[t.cursor];
-                    t.vl = t.in_l[t.cursor];
-                    t.vr = t.in_r[t.cursor];
-                    add_piece(a, b, 1u << cand[0], static_cast<std::int32_t>(cand[0]), t.constant);
-                } else {
-                    overflow = true; // a SigmoidDifference that matters: the general method
-                }
+                t.constant = t.in_l[t.cursor] == t.in_r[t.cursor];
+                t.vl = t.in_l[t.cursor];
+                t.vr = t.in_r[t.cursor];
+                add_piece(a, b, cand[0], t.constant);
                 continue;
             }
             // exact end values of the candidates; drop those that stay below another's minimum
@@ -843,67 +1028,36 @@ struct Engine {
             floor = 0.0;
             for (std::size_t c = 0; c < nk; ++c) {
                 Term& t = terms[cand[c]];
-                if (!monotonic(t.kind)) continue;
                 t.vl = value(t, aa);
                 t.vr = value(t, bb);
                 t.constant = t.vl == t.vr;
                 floor = std::max(floor, std::min(t.vl, t.vr));
             }
             std::size_t nkept = 0;
-            std::uint32_t mask = 0;
             for (std::size_t c = 0; c < nk; ++c) {
                 const Term& t = terms[cand[c]];
-                const double ub = monotonic(t.kind) ? std::max(t.vl, t.vr) : std::min(t.clip, t.k);
-                if (ub > 0.0 && ub >= floor - 1e-12 * floor) {
-                    cand[nkept++] = cand[c];
-                    mask |= 1u << cand[c];
-                }
+                const double ub = std::max(t.vl, t.vr);
+                if (ub > 0.0 && ub >= floor - 1e-12 * floor) cand[nkept++] = cand[c];
             }
             if (nkept == 0) continue;
-            bool uncertain = false;
-            for (std::size_t c = 0; c < nkept; ++c) {
-                // A SigmoidDifference is only ever pruned here: where it may reach the envelope,
-                // its clip crossings are unknown, and the general method takes the output.
-                if (!monotonic(terms[cand[c]].kind)) { overflow = true; break; }
-            }
-            if (overflow) break;
-            if (nkept == 1 && !uncertain) {
+            if (nkept == 1) {
                 const Term& t = terms[cand[0]];
-                add_piece(a, b, mask, static_cast<std::int32_t>(cand[0]), t.constant);
+                add_piece(a, b, cand[0], t.constant);
                 continue;
             }
             std::size_t nc = 0;
-            if (!uncertain) {
-                cuts[nc++] = a;
-                for (std::size_t i = 0; i < nkept && !uncertain; ++i)
-                    for (std::size_t j = i + 1; j < nkept && !uncertain; ++j)
-                        uncertain = !crossings(terms[cand[i]], terms[cand[j]], a, b, aa, bb, cuts.data(), nc);
-            }
+            bool uncertain = false;
+            cuts[nc++] = a;
+            for (std::size_t i = 0; i < nkept && !uncertain; ++i)
+                for (std::size_t j = i + 1; j < nkept && !uncertain; ++j)
+                    uncertain = !crossings(terms[cand[i]], terms[cand[j]], a, b, aa, bb, cuts.data(), nc);
             if (uncertain) {
-                uncertain_interval(a, b, cand.data(), nkept, mask);
+                uncertain_interval(a, b, cand.data(), nkept);
                 continue;
             }
             cuts[nc++] = b;
             std::sort(cuts.begin(), cuts.begin() + static_cast<std::ptrdiff_t>(nc));
-            for (std::size_t i = 0; i + 1 < nc; ++i) {
-                const double u = cuts[i], v = cuts[i + 1];
-                if (!(v > u)) continue;
-                const double m = 0.5 * (u + v);
-                // The leader at the middle. No two candidates cross inside (u, v), so the leader
-                // is the same throughout; on a tie at the middle (a term saturated at another's
-                // constant, or values that underflow) the values just inside the ends decide.
-                const double du = 1e-12 * (v - u), uu = u + du, vv = v - du;
-                std::size_t best = cand[0];
-                double best_v = -inf, best_ends = -inf;
-                for (std::size_t c = 0; c < nkept; ++c) {
-                    const Term& t = terms[cand[c]];
-                    const double y = value(t, m);
-                    if (y < best_v) continue;
-                    const double ends = value(t, uu) + value(t, vv);
-                    if (y > best_v || ends > best_ends) { best_v = y; best_ends = ends; best = cand[c]; }
-                }
-                add_piece(u, v, mask, static_cast<std::int32_t>(best), terms[best].constant);
-            }
+            for (std::size_t i = 0; i + 1 < nc; ++i) add_leader_piece(cuts[i], cuts[i + 1], cand.data(), nkept);
         }
     }
 };
@@ -952,24 +1106,38 @@ struct GaussSum {
             }
             return;
         }
-        const std::uint32_t subsets = 1u << n;
+        // The clipped terms are constants cᵢ = e^{λᵢ}: with C = Π(1 − cᵢ) over them,
+        // 1 − Π(1 − fᵢ) = (1 − C) + C·(1 − Π(1 − fⱼ)) over the Gaussians only, so only those are
+        // expanded (1 − C = −expm1(Σ ln(1 − cᵢ)), accurate for tiny cᵢ too).
+        std::array<std::size_t, max_terms> gauss{};
+        std::size_t ng = 0;
+        double log_c = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (alpha[i] == 0.0) log_c += std::log1p(-std::exp(lambda[i]));
+            else gauss[ng++] = i;
+        }
+        const double c = std::exp(log_c), rest = -std::expm1(log_c);
+        area = rest * (v - u);
+        moment = rest * (v - u) * 0.5 * (u + v);
+        const std::uint32_t subsets = 1u << ng;
         for (std::uint32_t s = 1; s < subsets; ++s) {
             double l = 0.0, a = 0.0, b = 0.0;
             int bits = 0;
-            for (std::size_t i = 0; i < n; ++i) {
-                if (!(s >> i & 1u)) continue;
+            for (std::size_t k = 0; k < ng; ++k) {
+                if (!(s >> k & 1u)) continue;
+                const std::size_t i = gauss[k];
                 ++bits;
                 l += lambda[i];
                 a += alpha[i];
                 b += alpha[i] * mean[i];
             }
-            const double m = a > 0.0 ? b / a : 0.0;
+            const double m = b / a;
             double e = l; // Λ − Σ αᵢ(mᵢ − M)², the product's exponent at its own mode
-            for (std::size_t i = 0; i < n; ++i)
-                if (s >> i & 1u) e -= alpha[i] * (mean[i] - m) * (mean[i] - m);
+            for (std::size_t k = 0; k < ng; ++k)
+                if (s >> k & 1u) e -= alpha[gauss[k]] * (mean[gauss[k]] - m) * (mean[gauss[k]] - m);
             double pa = 0.0, pm = 0.0;
             product_moments(e, a, m, u, v, pa, pm);
-            const double sign = bits % 2 == 1 ? 1.0 : -1.0;
+            const double sign = bits % 2 == 1 ? c : -c;
             area += sign * pa;
             moment += sign * pm;
         }
@@ -1094,17 +1262,231 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
     return true;
 }
 
-} // namespace
+// ---------------------------------------------------------------------------------------------
+// Smooth sums: ESUM, or ASUM/SUM of other shapes than Gaussians, under MIN, PROD, EPROD or HPROD.
 
-bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms, const Aggregation& agg,
-                      DefuzzifyReport* report, double& result) noexcept {
-    if (!agg.fast_paths || !agg.curved_fast_path || agg.resolution != 0) return false;
-    if (defuzzifier != Defuzzifier::centroid && defuzzifier != Defuzzifier::bisector) return false;
-    if (agg.activation != TNorm::minimum && agg.activation != TNorm::product) return false;
+/// The activated terms of a smooth sum: the distinct shapes, and per copy its shape, degree and clip.
+struct SumTerms {
+    struct Shape {
+        const Term* term = nullptr;
+        bool gaussian = false;
+        double mean = 0.0, alpha = 0.0; // k·e^{−α(x − mean)²}
+    };
+    std::array<Shape, max_terms> shapes;
+    std::array<std::size_t, max_terms> shape_of{};
+    std::array<double, max_terms> degree{}, clip{};
+    std::size_t n = 0, n_shapes = 0;
+
+    /// ACCU_j ACT(dⱼ, kⱼ·μⱼ(x)) folded from 0 (kⱼ includes the degree under PROD, the clip is the
+    /// degree under MIN).
+    template <TNorm Act, SNorm Acc>
+    [[nodiscard]] double value(double x) const noexcept {
+        std::array<double, max_terms> m; // uninitialised: only the first n_shapes are read
+        for (std::size_t i = 0; i < n_shapes; ++i) {
+            const Shape& s = shapes[i];
+            if (s.gaussian) {
+                const double d = x - s.mean;
+                m[i] = s.term->k * std::exp(-s.alpha * d * d);
+            } else {
+                m[i] = s.term->k * mu(*s.term, x);
+            }
+        }
+        // The fold runs on g = p/q and f = a/b, with one division at the end instead of two per
+        // term: ESUM (g + f)/(1 + gf) = (pb + aq)/(qb + pa), ASUM g + f − gf = (pb + a(q − p))/qb,
+        // SUM (pb + aq)/qb; EPROD dv/(1 + (1 − d)(1 − v)) has b ∈ [1, 2], so q ≥ 1 and grows by at
+        // most 3 per term: no overflow or underflow for 32 terms.
+        double p = 0.0, q = 1.0;
+        for (std::size_t j = 0; j < n; ++j) {
+            const double v = m[shape_of[j]];
+            double a = v, b = 1.0;
+            if constexpr (Act == TNorm::minimum) a = std::min(clip[j], v);
+            else if constexpr (Act == TNorm::einstein_product) {
+                a = degree[j] * v;
+                b = 1.0 + (1.0 - degree[j]) * (1.0 - v);
+            } else if constexpr (Act == TNorm::hamacher_product) {
+                a = t_norm(Act, degree[j], v);
+            }
+            if constexpr (Acc == SNorm::einstein_sum) {
+                const double np = p * b + a * q;
+                q = q * b + p * a;
+                p = np;
+            } else if constexpr (Acc == SNorm::algebraic_sum) {
+                p = p * b + a * (q - p);
+                q *= b;
+            } else {
+                p = p * b + a * q;
+                q *= b;
+            }
+        }
+        return p / q;
+    }
+};
+
+/// Integrates a smooth sum over the terms' own pieces and finishes the centroid or bisector.
+template <class Aggregate>
+bool integrate_sums(const Aggregate& aggregate, const Engine& e, double peak, bool visible, const Aggregation& agg,
+                    Defuzzifier defuzzifier, DefuzzifyReport* report, double& result) noexcept {
+    std::array<double, max_breaks> breaks; // uninitialised: only the first n_breaks are read
+    std::size_t n_breaks = 0;
+    for (std::size_t j = 0; j < e.n; ++j)
+        for (std::size_t i = 0; i < e.terms[j].np; ++i) breaks[n_breaks++] = e.terms[j].px[i];
+    std::sort(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(n_breaks));
+    n_breaks = static_cast<std::size_t>(std::unique(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(n_breaks)) -
+                                        breaks.begin());
+    const Quadrature quad{1e-10 * peak, std::max({std::abs(agg.low), std::abs(agg.high), 1.0})};
+    std::array<double, max_breaks> piece_area; // uninitialised: only the first n_breaks − 1 are read
+    Moments total;
+    for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
+        const Moments m = quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1]);
+        piece_area[i] = m.area;
+        total.area += m.area;
+        total.moment += m.moment;
+        total.error += m.error;
+    }
+    if (report) {
+        report->area = total.area;
+        report->area_error = total.error;
+        report->pieces = static_cast<std::uint32_t>(n_breaks - 1);
+        report->exact = false;
+    }
+    if (!(total.area > 0.0) || !std::isfinite(total.area) || !visible) {
+        result = nan;
+        return true;
+    }
+    if (defuzzifier == Defuzzifier::centroid) {
+        result = total.moment / total.area;
+        return true;
+    }
+    const double half = 0.5 * total.area;
+    double cumulative = 0.0;
+    for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
+        if (cumulative + piece_area[i] < half && i + 2 < n_breaks) { cumulative += piece_area[i]; continue; }
+        const double u = breaks[i], v = breaks[i + 1], target = std::max(0.0, half - cumulative);
+        const double x0 = u + (v - u) * (piece_area[i] > 0.0 ? std::min(1.0, target / piece_area[i]) : 0.5);
+        result = solve_area([&](double x) { return quad.adaptive_pair(aggregate, u, x).area; }, aggregate, u, v, x0, target,
+                            1e-14 * total.area);
+        return true;
+    }
+    result = nan;
+    return true;
+}
+
+/// ASUM, SUM, global NSUM or ESUM of MIN-, PROD-, EPROD- or HPROD-activated terms of the shapes
+/// classify() knows. Between the terms' own breakpoints (with the clip crossings under MIN) every
+/// term is smooth, and so are these norms, so the aggregate is too: each base interval is one
+/// adaptive Gauss–Legendre 20/14 integration of the whole aggregate, evaluated without the
+/// general method's per-point dispatch, and each shape once however many rules activate it.
+bool smooth_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, const Aggregation& agg,
+                 DefuzzifyReport* report, double& result) noexcept {
+    const TNorm act = agg.activation;
+    SNorm acc = agg.accumulation;
+    if (acc == SNorm::normalized_sum && agg.nsum == model::NormalizedSumMode::global) acc = SNorm::unbounded_sum;
+    if (acc != SNorm::algebraic_sum && acc != SNorm::unbounded_sum && acc != SNorm::einstein_sum) return false;
+    if (act != TNorm::minimum && act != TNorm::product && act != TNorm::einstein_product &&
+        act != TNorm::hamacher_product)
+        return false;
+    const bool min_prod = act == TNorm::minimum || act == TNorm::product;
+    Engine e;
+    e.low = agg.low;
+    e.high = agg.high;
+    std::array<double, max_terms> degree{};
+    std::array<std::size_t, max_terms> same{}; // the first term with this shape and height
+    bool any_curved = false;
+    double peak = 0.0;
+    for (const Activated& a : terms) {
+        if (!(a.degree > 0.0)) continue;
+        if (std::holds_alternative<model::Singleton>(*a.shape) || std::holds_alternative<model::Singletons>(*a.shape) ||
+            std::holds_alternative<model::Linear>(*a.shape))
+            continue;
+        if (!(a.height > 0.0) || !std::isfinite(a.height) || !std::isfinite(a.degree)) return false;
+        if (e.n == max_terms) return false;
+        Term& t = e.terms[e.n];
+        bool curved = false;
+        if (!classify(*a.shape, t.kind, curved)) return false;
+        any_curved = any_curved || curved;
+        t.linear = !curved;
+        if (const auto* b = std::get_if<model::Bell>(a.shape)) {
+            const double p = 2.0 * b->slope;
+            if (p >= 1.0 && p <= 64.0 && p == std::floor(p)) t.bell_power = static_cast<unsigned>(p);
+        }
+        t.shape = a.shape;
+        t.k = act == TNorm::product ? a.height * a.degree : a.height;
+        t.clip = act == TNorm::minimum ? a.degree : inf;
+        degree[e.n] = a.degree;
+        same[e.n] = e.n;
+        for (std::size_t j = 0; j < e.n; ++j)
+            if (e.terms[j].shape == a.shape && e.terms[j].k == t.k && same[j] == j) { same[e.n] = j; break; }
+        peak = std::max(peak, a.height * std::max(1.0, a.degree));
+        ++e.n;
+    }
+    // piecewise-polynomial sums under MIN or PROD are the general method's (exact Gauss rules)
+    if (e.n == 0 || (!any_curved && min_prod && acc != SNorm::einstein_sum)) return false;
+    if (!e.prepare(act)) return false;
+
+    // the general method's tail cut: an output whose every term stays below 1e-17 is empty
+    bool visible = false;
+    for (std::size_t j = 0; j < e.n && !visible; ++j) {
+        const Term& t = e.terms[j];
+        const bool cut = t.kind == Kind::gaussian || t.kind == Kind::gauss_product || t.kind == Kind::spike ||
+                         t.kind == Kind::sigmoid;
+        for (std::size_t i = 0; i + 1 < t.np && !visible; ++i) {
+            const double m = std::max(t.in_l[i], t.in_r[i]) / t.k;
+            visible = cut ? m >= 1e-17 : m > 0.0;
+        }
+    }
+
+    // Each shape is evaluated once per point however many rules activate it (Gaussians inline),
+    // then the copies are folded with ACT and ACCU fixed at compile time.
+    SumTerms sums;
+    for (std::size_t j = 0; j < e.n; ++j) {
+        const Term& t = e.terms[j];
+        if (same[j] == j) {
+            SumTerms::Shape& sh = sums.shapes[sums.n_shapes];
+            sh.term = &t;
+            if (const auto* g = t.kind == Kind::gaussian ? std::get_if<model::Gaussian>(t.shape) : nullptr) {
+                sh.gaussian = true;
+                sh.mean = g->mean;
+                sh.alpha = 0.5 / (g->sd * g->sd);
+            }
+            sums.shape_of[j] = sums.n_shapes++;
+        } else {
+            sums.shape_of[j] = sums.shape_of[same[j]];
+        }
+        sums.degree[j] = degree[j];
+        sums.clip[j] = t.clip;
+    }
+    sums.n = e.n;
+    const auto run = [&](auto act_c, auto acc_c) {
+        return integrate_sums([&](double x) { return sums.value<decltype(act_c)::value, decltype(acc_c)::value>(x); },
+                              e, peak, visible, agg, defuzzifier, report, result);
+    };
+    using AC = std::integral_constant<SNorm, SNorm::algebraic_sum>;
+    using UC = std::integral_constant<SNorm, SNorm::unbounded_sum>;
+    using EC = std::integral_constant<SNorm, SNorm::einstein_sum>;
+    const auto by_acc = [&](auto act_c) {
+        return acc == SNorm::algebraic_sum ? run(act_c, AC{}) : acc == SNorm::unbounded_sum ? run(act_c, UC{}) : run(act_c, EC{});
+    };
+    switch (act) {
+    case TNorm::minimum: return by_acc(std::integral_constant<TNorm, TNorm::minimum>{});
+    case TNorm::product: return by_acc(std::integral_constant<TNorm, TNorm::product>{});
+    case TNorm::einstein_product: return by_acc(std::integral_constant<TNorm, TNorm::einstein_product>{});
+    default: return by_acc(std::integral_constant<TNorm, TNorm::hamacher_product>{});
+    }
+}
+
+/// The largest value ACT(degree, height·μ(x)) can take (μ ≤ 1, but Points may go higher).
+[[nodiscard]] double activated_bound(const Activated& a, TNorm act) noexcept {
+    double top = 1.0;
+    if (const auto* p = std::get_if<model::Points>(a.shape))
+        for (double y : p->y) top = std::max(top, y);
+    return act == TNorm::minimum ? std::min(a.degree, a.height * top) : a.degree * a.height * top;
+}
+
+/// The envelope method (MAX accumulation, MIN or PROD activation), leaving out the terms whose
+/// activated_bound() is at most `drop_below`; `dropped` is the largest bound left out.
+bool envelope_method(Defuzzifier defuzzifier, std::span<const Activated> terms, const Aggregation& agg,
+                     double drop_below, DefuzzifyReport* report, double& result, double& dropped) noexcept {
     const double low = agg.low, high = agg.high;
-    if (!std::isfinite(low) || !std::isfinite(high) || !(high > low)) return false;
-    if (agg.accumulation != SNorm::maximum) return gaussian_sums(defuzzifier, terms, agg, report, result);
-
     Engine e;
     e.low = low;
     e.high = high;
@@ -1125,6 +1507,10 @@ bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms,
             dominated = o.degree > a.degree || (o.degree == a.degree && j < i);
         }
         if (dominated) continue;
+        if (const double bound = activated_bound(a, agg.activation); bound <= drop_below) {
+            dropped = std::max(dropped, bound);
+            continue;
+        }
         if (e.n == max_terms) return false;
         Term& t = e.terms[e.n];
         bool curved = false;
@@ -1182,14 +1568,12 @@ bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms,
         const Piece& p = e.pieces[i];
         if (cumulative + p.area < half && i + 1 < e.n_pieces) { cumulative += p.area; continue; }
         const double target = std::max(0.0, half - cumulative);
-        if (p.single >= 0 && p.constant) {
+        if (p.constant) {
             result = std::clamp(p.u + target / p.c, p.u, p.v);
             return true;
         }
         const double x0 = p.u + (p.v - p.u) * (p.area > 0.0 ? std::min(1.0, target / p.area) : 0.5);
-        const auto density = [&](double x) {
-            return p.single >= 0 ? value(e.terms[static_cast<std::size_t>(p.single)], x) : e.envelope(p.mask, x);
-        };
+        const auto density = [&](double x) { return value(e.terms[p.term], x); };
         result = solve_area([&](double x) { return e.integrate(p, p.u, x).area; }, density, p.u, p.v, x0, target,
                             1e-14 * e.total.area);
         return true;
@@ -1197,5 +1581,42 @@ bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms,
     result = nan;
     return true;
 }
+
+} // namespace
+
+bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms, const Aggregation& agg,
+                      DefuzzifyReport* report, double& result) noexcept {
+    if (!agg.fast_paths || !agg.curved_fast_path || agg.resolution != 0) return false;
+    if (defuzzifier != Defuzzifier::centroid && defuzzifier != Defuzzifier::bisector) return false;
+    const double low = agg.low, high = agg.high;
+    if (!std::isfinite(low) || !std::isfinite(high) || !(high > low)) return false;
+    const bool min_prod = agg.activation == TNorm::minimum || agg.activation == TNorm::product;
+    if (agg.accumulation != SNorm::maximum) {
+        if (min_prod && gaussian_sums(defuzzifier, terms, agg, report, result)) return true;
+        return smooth_sums(defuzzifier, terms, agg, report, result);
+    }
+    if (!min_prod) return false;
+
+    // A term whose activated value never exceeds B raises μ by at most B anywhere, so leaving
+    // out every term below B moves the centroid by at most B·L²/A (L the range, A the area
+    // without them). Terms below 1e-15 of the largest bound are left out when, afterwards,
+    // B·L ≤ 1e-11·A: the centroid then moves by at most 1e-11·L. Otherwise they are put back.
+    if (defuzzifier == Defuzzifier::centroid) {
+        double largest = 0.0;
+        for (const Activated& a : terms)
+            if (a.degree > 0.0 && a.height > 0.0) largest = std::max(largest, activated_bound(a, agg.activation));
+        double dropped = 0.0;
+        DefuzzifyReport partial;
+        const bool applies = envelope_method(defuzzifier, terms, agg, 1e-15 * largest, &partial, result, dropped);
+        if (dropped == 0.0 && !applies) return false;
+        if (applies && (dropped == 0.0 || (std::isfinite(result) && dropped * (high - low) <= 1e-11 * partial.area))) {
+            if (report) *report = partial;
+            return true;
+        }
+    }
+    double dropped = 0.0;
+    return envelope_method(defuzzifier, terms, agg, 0.0, report, result, dropped);
+}
+
 
 } // namespace fuzzy::eval::detail
