@@ -226,6 +226,181 @@ bool sweep(std::span<Input> terms, TNorm act, Piece& piece, bool& overflow) noex
 }
 
 
+/// Twice ∫μ and six times ∫xμ of linear pieces (the factors 1/2 and 1/6 are applied once, at
+/// the end): for μ linear on [xa, xb], h = xb − xa,
+///   2∫μ = h(ya + yb),  6∫xμ = h(xa(2ya + yb) + xb(ya + 2yb)) = h((xa + xb)(ya + yb) + xa·ya + xb·yb).
+struct Sums {
+    double area2 = 0.0;
+    double moment6 = 0.0;
+
+    void piece(double xa, double ya, double xb, double yb) noexcept {
+        const double h = xb - xa, sy = ya + yb;
+        area2 += h * sy;
+        moment6 += h * ((xa + xb) * sy + xa * ya + xb * yb);
+    }
+    void flat(double xa, double xb, double y) noexcept {
+        const double hy = (xb - xa) * y;
+        area2 += 2.0 * hy;
+        moment6 += 3.0 * hy * (xa + xb);
+    }
+    /// min(d, μ) for μ linear from (xa, ya) to (xb, yb).
+    void clipped(double xa, double ya, double xb, double yb, double d) noexcept {
+        if (ya <= d && yb <= d) {
+            piece(xa, ya, xb, yb);
+        } else if (ya >= d && yb >= d) {
+            flat(xa, xb, d);
+        } else {
+            // One crossing, strictly inside: ya ≠ yb. A vertical piece (xa = xb) gives x = xa.
+            const double x = std::clamp(xa + (d - ya) * ((xb - xa) / (yb - ya)), xa, xb);
+            if (ya < d) {
+                piece(xa, ya, x, d);
+                flat(x, xb, d);
+            } else {
+                flat(xa, x, d);
+                piece(x, d, xb, yb);
+            }
+        }
+    }
+};
+
+/// A run of terms (in the order of their first vertex) whose supports overlap, joined by
+/// overlaps of positive width; supports of different clusters are disjoint or touch.
+struct Cluster {
+    std::uint32_t begin, end;
+    double area2;
+};
+
+/// Sums of ACT(d, v) over one term's support.
+void term_sums(const Input& t, TNorm act, Sums& s) noexcept {
+    const Vertex* v = t.vertices;
+    const std::uint32_t n = t.count;
+    if (act == TNorm::product) {
+        Sums raw;
+        for (std::uint32_t k = 0; k + 1 < n; ++k)
+            if (v[k + 1].x > v[k].x) raw.piece(v[k].x, v[k].y, v[k + 1].x, v[k + 1].y);
+        s.area2 += t.degree * raw.area2;
+        s.moment6 += t.degree * raw.moment6;
+        return;
+    }
+    const double d = t.degree;
+    for (std::uint32_t k = 0; k + 1 < n; ++k)
+        if (v[k + 1].x > v[k].x) s.clipped(v[k].x, v[k].y, v[k + 1].x, v[k + 1].y, d);
+}
+
+/// min(cap, line 1, line 2) on [x0, x1], the lines given by their end values.
+void lower_sums(double x0, double x1, double u1, double v1, double u2, double v2, double cap, Sums& s) noexcept {
+    const double du = u1 - u2, dv = v1 - v2;
+    if (du <= 0.0 && dv <= 0.0) {
+        s.clipped(x0, u1, x1, v1, cap);
+    } else if (du >= 0.0 && dv >= 0.0) {
+        s.clipped(x0, u2, x1, v2, cap);
+    } else {
+        // The lines cross strictly inside.
+        const double t = du / (du - dv);
+        const double xc = std::clamp(x0 + t * (x1 - x0), x0, x1);
+        const double yc = u1 + t * (v1 - u1);
+        if (du < 0.0) {
+            s.clipped(x0, u1, xc, yc, cap);
+            s.clipped(xc, yc, x1, v2, cap);
+        } else {
+            s.clipped(x0, u2, xc, yc, cap);
+            s.clipped(xc, yc, x1, v1, cap);
+        }
+    }
+}
+
+/// Index of the segment of a vertex list that holds (x, x + ε): v[k].x ≤ x < v[k + 1].x.
+/// x must lie before the last vertex.
+std::uint32_t segment_at(const Vertex* v, double x) noexcept {
+    std::uint32_t k = 0;
+    while (v[k + 1].x <= x) ++k;
+    return k;
+}
+
+/// The value at x of the segment p–q (p.x ≤ x ≤ q.x, p.x < q.x), exact at its ends.
+double on_segment(const Vertex& p, const Vertex& q, double x) noexcept {
+    if (x == p.x) return p.y;
+    if (x == q.x) return q.y;
+    return lerp(p.x, p.y, q.x, q.y, x);
+}
+
+/// Sums of min(ACT(dₐ, vₐ), ACT(d_b, v_b)) over [s, e], inside both supports (s < e).
+void overlap_sums(const Input& a, const Input& b, double s, double e, TNorm act, Sums& out) noexcept {
+    const Vertex* va = a.vertices;
+    const Vertex* vb = b.vertices;
+    std::uint32_t ka = segment_at(va, s), kb = segment_at(vb, s);
+    const bool product = act == TNorm::product;
+    // Under MIN, min(min(dₐ, vₐ), min(d_b, v_b)) = min(min(dₐ, d_b), vₐ, v_b).
+    const double cap = product ? inf : std::min(a.degree, b.degree);
+    const double fa = product ? a.degree : 1.0, fb = product ? b.degree : 1.0;
+    double x = s;
+    for (;;) {
+        const Vertex& pa = va[ka];
+        const Vertex& qa = va[ka + 1];
+        const Vertex& pb = vb[kb];
+        const Vertex& qb = vb[kb + 1];
+        const double xe = std::min({qa.x, qb.x, e});
+        lower_sums(x, xe, fa * on_segment(pa, qa, x), fa * on_segment(pa, qa, xe), fb * on_segment(pb, qb, x),
+                   fb * on_segment(pb, qb, xe), cap, out);
+        if (!(xe < e)) return;
+        x = xe;
+        while (va[ka + 1].x <= x) ++ka;
+        while (vb[kb + 1].x <= x) ++kb;
+    }
+}
+
+/// ∫μ and ∫xμ (as Sums) when no three supports overlap (the usual fuzzy partition): then
+/// μ = MAX(f, g) = f + g − MIN(f, g) wherever two terms are non-zero, so
+///   ∫μ = Σᵢ ∫ACT(dᵢ, vᵢ) − Σ over overlapping pairs ∫ MIN(ACT(dᵢ, vᵢ), ACT(dⱼ, vⱼ)),
+/// each term in closed form over its own vertices and each overlap over the merged vertices of
+/// its two terms. Sorts `terms` by their first vertex. Returns false (and the caller runs the
+/// sweep) when three supports overlap somewhere or there are more than max_lines terms.
+/// `clusters` (max_lines entries, may be null) receives the runs of overlapping terms.
+bool partition_sums(std::span<Input> terms, TNorm act, Sums& total, Cluster* clusters,
+                    std::size_t& n_clusters) noexcept {
+    const std::size_t n = terms.size();
+    if (n > max_lines) return false;
+    for (std::size_t i = 1; i < n; ++i) {
+        if (!(terms[i].vertices[0].x < terms[i - 1].vertices[0].x)) continue;
+        const Input t = terms[i];
+        std::size_t j = i;
+        for (; j > 0 && t.vertices[0].x < terms[j - 1].vertices[0].x; --j) terms[j] = terms[j - 1];
+        terms[j] = t;
+    }
+    // The largest and second largest support ends so far, and the term with the largest.
+    double end1 = -inf, end2 = -inf;
+    std::size_t i1 = 0;
+    Sums sums, over;
+    n_clusters = 0;
+    double cluster_start = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const Input& t = terms[k];
+        const double s = t.vertices[0].x, e = t.vertices[t.count - 1].x;
+        if (!(e > s)) continue; // zero width, no area
+        if (s < end2) return false;
+        if (s < end1) {
+            overlap_sums(terms[i1], t, s, std::min(e, end1), act, over);
+        } else if (clusters) {
+            if (n_clusters > 0) clusters[n_clusters - 1].area2 = (sums.area2 - over.area2) - cluster_start;
+            cluster_start = sums.area2 - over.area2;
+            clusters[n_clusters++] = {static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k), 0.0};
+        }
+        if (clusters) clusters[n_clusters - 1].end = static_cast<std::uint32_t>(k + 1);
+        term_sums(t, act, sums);
+        if (e > end1) {
+            end2 = end1;
+            end1 = e;
+            i1 = k;
+        } else if (e > end2) {
+            end2 = e;
+        }
+    }
+    if (clusters && n_clusters > 0) clusters[n_clusters - 1].area2 = (sums.area2 - over.area2) - cluster_start;
+    total.area2 = sums.area2 - over.area2;
+    total.moment6 = sums.moment6 - over.moment6;
+    return true;
+}
+
 bool of_maximum(Defuzzifier d) noexcept {
     return d == Defuzzifier::mean_of_maximum || d == Defuzzifier::smallest_of_maximum ||
            d == Defuzzifier::largest_of_maximum;
@@ -369,21 +544,43 @@ double defuzzify(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activati
         if (report) report->pieces = pieces;
         return max.value(defuzzifier);
     }
-    const bool complete = sweep(terms, activation, add, over);
-    if (overflow) *overflow = over;
-    if (!complete) return nan;
-    if (report) {
-        report->area = total.area;
-        report->pieces = total.pieces;
+    std::array<Cluster, max_lines> clusters;
+    std::size_t n_clusters = 0;
+    Sums sums;
+    const bool bisector = defuzzifier == Defuzzifier::bisector;
+    if (!partition_sums(terms, activation, sums, bisector ? clusters.data() : nullptr, n_clusters)) {
+        // Three supports overlap somewhere: the sweep.
+        const bool complete = sweep(terms, activation, add, over);
+        if (overflow) *overflow = over;
+        if (!complete) return nan;
+        if (report) {
+            report->area = total.area;
+            report->pieces = total.pieces;
+        }
+        if (!(total.area > 0.0)) return nan;
+        if (defuzzifier == Defuzzifier::centroid) return total.moment / total.area;
+        if (!bisector) return nan;
+        n_clusters = 1;
+        clusters[0] = {0, static_cast<std::uint32_t>(terms.size()), 2.0 * total.area};
+    } else {
+        if (overflow) *overflow = false;
+        total.area = 0.5 * sums.area2;
+        if (report) {
+            report->area = total.area;
+            report->pieces = static_cast<std::uint32_t>(terms.size());
+        }
+        if (!(total.area > 0.0)) return nan;
+        if (defuzzifier == Defuzzifier::centroid) return sums.moment6 / (3.0 * sums.area2);
+        if (!bisector) return nan;
     }
-    if (!(total.area > 0.0)) return nan;
-    if (defuzzifier == Defuzzifier::centroid) return total.moment / total.area;
-    if (defuzzifier != Defuzzifier::bisector) return nan;
 
-    // Bisector: the piece holding half the area, then μ(xa + s) = ya + βs with
+    // Bisector: the cluster holding half the area, its piece holding half, then μ(xa + s) = ya + βs with
     // ∫₀ˢ = ya·s + βs²/2 = target.
     const double half = 0.5 * total.area;
     double cumulative = 0.0, result = nan;
+    std::size_t c = 0;
+    while (c + 1 < n_clusters && cumulative + 0.5 * clusters[c].area2 < half) cumulative += 0.5 * clusters[c++].area2;
+    const std::span<Input> cluster = terms.subspan(clusters[c].begin, clusters[c].end - clusters[c].begin);
     auto find = [&](double xa, double ya, double xb, double yb) {
         const double h = xb - xa;
         const double area = 0.5 * h * (ya + yb);
@@ -399,12 +596,12 @@ double defuzzify(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activati
         result = std::clamp(result, xa, xb);
         return false;
     };
-    (void)sweep(terms, activation, find, over);
+    (void)sweep(cluster, activation, find, over);
     if (std::isnan(result)) {
-        // Rounding left the running sum a hair below half: the bisector is the end of the last piece.
+        // Rounding left the running sum a hair below half: the bisector is the end of the cluster's last piece.
         double last = nan;
         auto end = [&](double, double, double xb, double) { last = xb; return true; };
-        (void)sweep(terms, activation, end, over);
+        (void)sweep(cluster, activation, end, over);
         result = last;
     }
     return result;
