@@ -349,6 +349,78 @@ void overlap_sums(const Input& a, const Input& b, double s, double e, TNorm act,
     }
 }
 
+/// A term whose vertex list is a trapezoid: 0 at a, rising to h at b, h on [b, c], falling to 0
+/// at d (a = b or c = d: a vertical edge; b = c: a triangle). The usual output term.
+struct Tent {
+    double a, b, c, d, h;
+};
+
+/// Whether the vertex list is a Tent (2 to 4 vertices; lists are 0 outside their first and last
+/// vertex, so a first or last value > 0 is a vertical edge there).
+[[gnu::always_inline]] inline bool tent_of(const Input& t, Tent& out) noexcept {
+    const Vertex* v = t.vertices;
+    if (t.count == 3) {
+        // The common case first: a triangle, or a trapezoid with a vertical edge at the range's end.
+        if (v[0].y == 0.0 && v[2].y == 0.0) out = {v[0].x, v[1].x, v[1].x, v[2].x, v[1].y};
+        else if (v[2].y == 0.0 && v[0].y == v[1].y) out = {v[0].x, v[0].x, v[1].x, v[2].x, v[0].y};
+        else if (v[0].y == 0.0 && v[1].y == v[2].y) out = {v[0].x, v[1].x, v[2].x, v[2].x, v[1].y};
+        else return false;
+    } else if (t.count == 2) {
+        if (v[1].y == 0.0) out = {v[0].x, v[0].x, v[0].x, v[1].x, v[0].y};
+        else if (v[0].y == 0.0) out = {v[0].x, v[1].x, v[1].x, v[1].x, v[1].y};
+        else if (v[0].y == v[1].y) out = {v[0].x, v[0].x, v[1].x, v[1].x, v[0].y};
+        else return false;
+    } else if (t.count == 4 && v[0].y == 0.0 && v[3].y == 0.0 && v[1].y == v[2].y) {
+        out = {v[0].x, v[1].x, v[2].x, v[3].x, v[1].y};
+    } else {
+        return false;
+    }
+    return out.h > 0.0;
+}
+
+/// Sums of min(q·h, T(x)) for the trapezoid T with feet a and a + w, sides of widths α (rising)
+/// and β (falling), height h, cut at the fraction q ∈ (0, 1] of its height. With u = y/h the
+/// cut region is the strips a + αu ≤ x ≤ a + w − βu for 0 ≤ u ≤ q, so
+///   ∫μ  = h·q·(w − q(α + β)/2),
+///   ∫xμ = a∫μ + (h/2)·q·(w² − wβq + (β² − α²)q²/3);
+/// q = 1 is the whole trapezoid. No difference of nearly equal areas: exact for tiny q too.
+[[gnu::always_inline]] inline void trapezoid_sums(double a, double w, double alpha, double beta, double h, double q, Sums& s) noexcept {
+    const double hq = h * q;
+    const double area2 = hq * ((w + w) - q * (alpha + beta));
+    s.area2 += area2;
+    s.moment6 += 3.0 * a * area2 + hq * (3.0 * w * (w - beta * q) + (beta - alpha) * (beta + alpha) * (q * q));
+}
+
+/// ACT(degree, T) of a Tent.
+[[gnu::always_inline]] inline void tent_sums(const Tent& t, double degree, TNorm act, Sums& s) noexcept {
+    const double w = t.d - t.a, alpha = t.b - t.a, beta = t.d - t.c;
+    if (act == TNorm::product) trapezoid_sums(t.a, w, alpha, beta, degree * t.h, 1.0, s);
+    else trapezoid_sums(t.a, w, alpha, beta, t.h, std::min(1.0, degree / t.h), s);
+}
+
+/// The overlap of two Tents of a fuzzy partition: the earlier one (i) only falls and the later
+/// one (j) only rises on it (cᵢ ≤ aⱼ < dᵢ ≤ bⱼ). There MIN(fᵢ, fⱼ) is a triangle on [aⱼ, dᵢ]
+/// whose apex is where the two lines cross; under MIN it is cut at min(dᵢ, dⱼ) as well. Returns
+/// false when the two are not placed so.
+[[gnu::always_inline]] inline bool tent_overlap(const Tent& i, double di, const Tent& j, double dj, TNorm act, Sums& s) noexcept {
+    if (!(i.c <= j.a && i.d <= j.b)) return false;
+    const double w = i.d - j.a;
+    // The falling line of i at aⱼ and the rising line of j at dᵢ (each exact when on a vertex).
+    double p = i.h * ((i.d - j.a) / (i.d - i.c));
+    double q = j.h * ((i.d - j.a) / (j.b - j.a));
+    if (act == TNorm::product) {
+        p *= di;
+        q *= dj;
+    }
+    const double t = p / (p + q);
+    const double alpha = t * w;
+    const double apex = p * (1.0 - t);
+    if (!(apex > 0.0)) return true;
+    const double cut = act == TNorm::product ? 1.0 : std::min(1.0, std::min(di, dj) / apex);
+    trapezoid_sums(j.a, w, alpha, w - alpha, apex, cut, s);
+    return true;
+}
+
 /// ∫μ and ∫xμ (as Sums) when no three supports overlap (the usual fuzzy partition): then
 /// μ = MAX(f, g) = f + g − MIN(f, g) wherever two terms are non-zero, so
 ///   ∫μ = Σᵢ ∫ACT(dᵢ, vᵢ) − Σ over overlapping pairs ∫ MIN(ACT(dᵢ, vᵢ), ACT(dⱼ, vⱼ)),
@@ -356,7 +428,8 @@ void overlap_sums(const Input& a, const Input& b, double s, double e, TNorm act,
 /// its two terms. Sorts `terms` by their first vertex. Returns false (and the caller runs the
 /// sweep) when three supports overlap somewhere or there are more than max_lines terms.
 /// `clusters` (max_lines entries, may be null) receives the runs of overlapping terms.
-bool partition_sums(std::span<Input> terms, TNorm act, Sums& total, Cluster* clusters,
+template <bool with_clusters>
+[[gnu::always_inline]] inline bool partition_sums(std::span<Input> terms, TNorm act, Sums& total, Cluster* clusters,
                     std::size_t& n_clusters) noexcept {
     const std::size_t n = terms.size();
     if (n > max_lines) return false;
@@ -370,6 +443,8 @@ bool partition_sums(std::span<Input> terms, TNorm act, Sums& total, Cluster* clu
     // The largest and second largest support ends so far, and the term with the largest.
     double end1 = -inf, end2 = -inf;
     std::size_t i1 = 0;
+    Tent tent1{}; // of terms[i1] when is_tent1
+    bool is_tent1 = false;
     Sums sums, over;
     n_clusters = 0;
     double cluster_start = 0.0;
@@ -378,24 +453,30 @@ bool partition_sums(std::span<Input> terms, TNorm act, Sums& total, Cluster* clu
         const double s = t.vertices[0].x, e = t.vertices[t.count - 1].x;
         if (!(e > s)) continue; // zero width, no area
         if (s < end2) return false;
+        Tent tent{};
+        const bool is_tent = tent_of(t, tent);
         if (s < end1) {
-            overlap_sums(terms[i1], t, s, std::min(e, end1), act, over);
-        } else if (clusters) {
+            if (!(is_tent && is_tent1 && tent_overlap(tent1, terms[i1].degree, tent, t.degree, act, over)))
+                overlap_sums(terms[i1], t, s, std::min(e, end1), act, over);
+        } else if (with_clusters) {
             if (n_clusters > 0) clusters[n_clusters - 1].area2 = (sums.area2 - over.area2) - cluster_start;
             cluster_start = sums.area2 - over.area2;
             clusters[n_clusters++] = {static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k), 0.0};
         }
-        if (clusters) clusters[n_clusters - 1].end = static_cast<std::uint32_t>(k + 1);
-        term_sums(t, act, sums);
+        if (with_clusters) clusters[n_clusters - 1].end = static_cast<std::uint32_t>(k + 1);
+        if (is_tent) tent_sums(tent, t.degree, act, sums);
+        else term_sums(t, act, sums);
         if (e > end1) {
             end2 = end1;
             end1 = e;
             i1 = k;
+            tent1 = tent;
+            is_tent1 = is_tent;
         } else if (e > end2) {
             end2 = e;
         }
     }
-    if (clusters && n_clusters > 0) clusters[n_clusters - 1].area2 = (sums.area2 - over.area2) - cluster_start;
+    if (with_clusters && n_clusters > 0) clusters[n_clusters - 1].area2 = (sums.area2 - over.area2) - cluster_start;
     total.area2 = sums.area2 - over.area2;
     total.moment6 = sums.moment6 - over.moment6;
     return true;
@@ -508,9 +589,10 @@ bool applies(Defuzzifier defuzzifier, TNorm activation, SNorm accumulation) noex
            (defuzzifier == Defuzzifier::centroid || defuzzifier == Defuzzifier::bisector || of_maximum(defuzzifier));
 }
 
-double defuzzify(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activation, DefuzzifyReport* report,
-                 bool* overflow) noexcept {
-    if (report) *report = {};
+namespace {
+
+[[gnu::noinline]] double defuzzify_swept(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activation, DefuzzifyReport* report,
+                       bool* overflow) noexcept {
     bool over = false;
     Moments total;
     auto add = [&](double xa, double ya, double xb, double yb) {
@@ -548,7 +630,8 @@ double defuzzify(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activati
     std::size_t n_clusters = 0;
     Sums sums;
     const bool bisector = defuzzifier == Defuzzifier::bisector;
-    if (!partition_sums(terms, activation, sums, bisector ? clusters.data() : nullptr, n_clusters)) {
+    if (!(bisector ? partition_sums<true>(terms, activation, sums, clusters.data(), n_clusters)
+                   : partition_sums<false>(terms, activation, sums, nullptr, n_clusters))) {
         // Three supports overlap somewhere: the sweep.
         const bool complete = sweep(terms, activation, add, over);
         if (overflow) *overflow = over;
@@ -605,6 +688,27 @@ double defuzzify(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activati
         result = last;
     }
     return result;
+}
+
+} // namespace
+
+double defuzzify(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activation, DefuzzifyReport* report,
+                 bool* overflow) noexcept {
+    if (report) *report = {};
+    if (defuzzifier == Defuzzifier::centroid && !terms.empty()) {
+        // The common case, kept short.
+        Sums sums;
+        std::size_t n_clusters = 0;
+        if (partition_sums<false>(terms, activation, sums, nullptr, n_clusters)) {
+            if (overflow) *overflow = false;
+            if (report) {
+                report->area = 0.5 * sums.area2;
+                report->pieces = static_cast<std::uint32_t>(terms.size());
+            }
+            return sums.area2 > 0.0 ? sums.moment6 / (3.0 * sums.area2) : nan;
+        }
+    }
+    return defuzzify_swept(defuzzifier, terms, activation, report, overflow);
 }
 
 std::optional<double> try_defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms,
