@@ -176,13 +176,12 @@ bool sweep(std::span<Input> terms, TNorm act, Piece& piece, bool& overflow) noex
             if (act == TNorm::product) {
                 if (!piece(a, d * u, b, d * v)) return false;
             } else if ((u < d && v > d) || (u > d && v < d)) {
+                // A crossing that rounds onto an end (a degree of 1e-300 on a rising side) leaves
+                // one piece, flat at d where the line is above it.
                 const double t = (d - u) / (v - u);
-                const double x = a + t * (b - a);
-                if (x > a && x < b) {
-                    if (!piece(a, std::min(d, u), x, d) || !piece(x, d, b, std::min(d, v))) return false;
-                } else if (!piece(a, std::min(d, u), b, std::min(d, v))) {
-                    return false;
-                }
+                const double x = std::clamp(a + t * (b - a), a, b);
+                if (x > a && !piece(a, std::min(d, u), x, d)) return false;
+                if (x < b && !piece(x, d, b, std::min(d, v))) return false;
             } else if (!piece(a, std::min(d, u), b, std::min(d, v))) {
                 return false;
             }
@@ -671,10 +670,17 @@ namespace {
             cumulative += area;
             return true;
         }
-        const double target = half - cumulative;
-        const double beta = (yb - ya) / h;
-        const double disc = std::max(0.0, ya * ya + 2.0 * beta * target);
-        const double den = ya + std::sqrt(disc);
+        // In units of the piece's larger end value, so that ya² cannot underflow (degrees of 1e-300).
+        const double scale = std::max(ya, yb);
+        if (!(scale > 0.0)) {
+            result = xa;
+            return false;
+        }
+        const double target = (half - cumulative) / scale;
+        const double y0 = ya / scale;
+        const double beta = (yb / scale - y0) / h;
+        const double disc = std::max(0.0, y0 * y0 + 2.0 * beta * target);
+        const double den = y0 + std::sqrt(disc);
         result = den > 0.0 ? xa + 2.0 * target / den : xa;
         result = std::clamp(result, xa, xb);
         return false;

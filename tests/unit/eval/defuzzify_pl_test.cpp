@@ -15,6 +15,8 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 namespace fuzzy::eval {
@@ -152,7 +154,7 @@ TEST(PiecewiseLinearDefuzzifier, RejectsWhatItCannotRepresent) {
 }
 
 struct Tally {
-    int compared = 0, fast = 0, both_nan = 0;
+    int compared = 0, fast = 0, both_nan = 0, general_off = 0;
 };
 
 void compare_random(Defuzzifier defuzzifier, TNorm activation, std::uint64_t seed, Tally& tally) {
@@ -244,6 +246,218 @@ TEST(PiecewiseLinearDefuzzifier, MaximaProductMatchTheGeneralPath) {
         compare_random(d, TNorm::product, seed++, t);
         EXPECT_GT(t.compared - t.both_nan, 2000);
     }
+}
+
+/// Random fuzzy partitions, the case the closed forms of eval::pl are for: breakpoints
+/// z₀ ≤ z₁ ≤ …, term i a trapezoid on z₂ᵢ … z₂ᵢ₊₃ (a triangle when its two middle points
+/// coincide), so that neighbours share vertices and each overlap is one falling and one rising
+/// side. Shoulders, terms cut by the range, vertical edges, gaps and touching supports; with some
+/// probability a term is displaced (overlaps that are not aligned, three overlapping supports),
+/// replaced by Points, or listed twice. Degrees include 1, equal neighbours and tiny values.
+struct Partition {
+    std::vector<model::Membership> shapes;
+    std::vector<Activated> terms;
+};
+
+Partition random_partition(Shapes& gen, double low, double high, bool tiny_degrees) {
+    Partition p;
+    const std::size_t n = std::uniform_int_distribution<std::size_t>(1, 7)(gen.random());
+    std::vector<double> z(2 * n + 2);
+    const double span = high - low;
+    for (auto& x : z) {
+        x = gen.coin(0.5) ? low + span * std::round(gen.uniform(-0.15, 1.15) * 12.0) / 12.0
+                          : gen.uniform(low - 0.15 * span, high + 0.15 * span);
+    }
+    std::sort(z.begin(), z.end());
+    for (std::size_t i = 0; i < n; ++i) {
+        double a = z[2 * i], b = z[2 * i + 1], c = z[2 * i + 2], d = z[2 * i + 3];
+        if (gen.coin(0.5)) b = c = gen.coin(0.5) ? b : c;             // a triangle
+        if (gen.coin(0.08)) a = b;                                    // vertical edges
+        if (gen.coin(0.08)) d = c;
+        if (i == 0 && gen.coin(0.3)) a = b = std::min(b, low - 1.0);  // a shoulder
+        if (i + 1 == n && gen.coin(0.3)) c = d = std::max(c, high + 1.0);
+        if (gen.coin(0.1)) {
+            // Displaced: the overlaps with its neighbours are no longer aligned.
+            const double shift = gen.uniform(-0.3, 0.3) * (d - a + 0.5);
+            a += shift, b += shift, c += shift, d += shift;
+        }
+        if (gen.coin(0.05)) {
+            // Gap or touch: shrink the support to its core's side.
+            a = b;
+        }
+        if (gen.coin(0.1)) {
+            model::Points pts;
+            pts.x = {a, b, c, d};
+            pts.y = {0.0, 1.0, 1.0, 0.0};
+            if (gen.coin(0.5)) {
+                pts.x.insert(pts.x.begin() + 2, 0.5 * (b + c));
+                pts.y.insert(pts.y.begin() + 2, gen.uniform(0.2, 1.0));
+            }
+            p.shapes.push_back(pts);
+        } else if (gen.coin(0.05) && a < d) {
+            p.shapes.push_back(model::Rectangle{b, c});
+        } else {
+            p.shapes.push_back(model::Trapezoid{a, b, c, d});
+        }
+    }
+    p.shapes.reserve(p.shapes.size());
+    auto degree = [&](double previous) {
+        const double r = gen.uniform(0.0, 1.0);
+        if (r < 0.1) return 1.0;
+        if (r < 0.2) return previous > 0.0 ? previous : 0.5;
+        if (r < 0.25) return tiny_degrees ? 1e-300 : 0.05;
+        if (r < 0.3) return tiny_degrees ? 1e-12 : 0.05;
+        if (r < 0.4) return 0.0;
+        return gen.uniform(0.0, 1.0);
+    };
+    double previous = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double h = gen.coin(0.85) ? 1.0 : gen.uniform(0.1, 1.5);
+        previous = degree(previous);
+        p.terms.push_back({&p.shapes[i], h, previous});
+        if (gen.coin(0.05)) p.terms.push_back({&p.shapes[i], h, degree(previous)}); // the same term twice
+    }
+    std::shuffle(p.terms.begin(), p.terms.end(), gen.random());
+    return p;
+}
+
+std::string describe(const std::vector<Activated>& terms) {
+    std::string out;
+    for (const Activated& t : terms) {
+        out += "\n  h=" + std::to_string(t.height) + " d=" + std::to_string(t.degree) + ":";
+        std::visit([&](const auto& m) {
+            using M = std::decay_t<decltype(m)>;
+            if constexpr (std::is_same_v<M, model::Trapezoid>)
+                out += " trapezoid " + std::to_string(m.a) + " " + std::to_string(m.b) + " " + std::to_string(m.c) + " " + std::to_string(m.d);
+            else if constexpr (std::is_same_v<M, model::Rectangle>)
+                out += " rectangle " + std::to_string(m.start) + " " + std::to_string(m.end);
+            else if constexpr (std::is_same_v<M, model::Points>)
+                for (std::size_t i = 0; i < m.x.size(); ++i) out += " (" + std::to_string(m.x[i]) + ", " + std::to_string(m.y[i]) + ")";
+            else
+                out += " other";
+        }, *t.shape);
+    }
+    return out;
+}
+
+void compare_partitions(Defuzzifier defuzzifier, TNorm activation, std::uint64_t seed, Tally& tally) {
+    Shapes gen(seed, 0.0, 1.0);
+    for (int trial = 0; trial < 3000; ++trial) {
+        const double low = gen.uniform(-10.0, 5.0), high = low + gen.uniform(0.5, 20.0);
+        // Not for the maxima: there the general path misplaces the maximal plateau when a degree
+        // of 1e-3 or less clips a side (it takes one-sided values 1e-12 of a piece inside its
+        // ends); the piecewise-linear path is right there, see TinyDegrees.
+        const Partition p = random_partition(gen, low, high,
+                                             defuzzifier == Defuzzifier::centroid || defuzzifier == Defuzzifier::bisector);
+        Aggregation agg;
+        agg.activation = activation;
+        agg.accumulation = SNorm::maximum;
+        agg.low = low;
+        agg.high = high;
+        DefuzzifyReport report;
+        const auto fast = pl::try_defuzzify(defuzzifier, p.terms, agg, &report);
+        ASSERT_TRUE(fast.has_value()) << "trial " << trial;
+        bool tiny = false;
+        for (const Activated& t : p.terms) tiny = tiny || (t.degree > 0.0 && t.degree < 1e-200);
+        if (tiny && defuzzifier == Defuzzifier::bisector) {
+            // The general path's bisector squares the end value of a piece, which underflows at
+            // 1e-300: check against a midpoint sum instead.
+            ++tally.compared;
+            const int cells = 200000;
+            const double h = (high - low) / cells;
+            std::vector<double> cumulative(cells + 1, 0.0);
+            for (int c = 0; c < cells; ++c) cumulative[c + 1] = cumulative[c] + aggregate(p.terms, agg, low + (c + 0.5) * h);
+            if (!(cumulative[cells] > 0.0)) {
+                EXPECT_TRUE(std::isnan(*fast)) << "trial " << trial;
+                continue;
+            }
+            // The running area at the fast path's answer is half the total, to the O(h) of the sum at jumps.
+            const double cell = std::clamp((*fast - low) / h, 0.0, static_cast<double>(cells));
+            const auto k = std::min(static_cast<std::size_t>(cell), static_cast<std::size_t>(cells - 1));
+            const double running = cumulative[k] + (cell - static_cast<double>(k)) * (cumulative[k + 1] - cumulative[k]);
+            EXPECT_NEAR(running / cumulative[cells], 0.5, 1e-3) << "trial " << trial << ": fast " << *fast << describe(p.terms);
+            continue;
+        }
+        const bool maxima = defuzzifier != Defuzzifier::centroid && defuzzifier != Defuzzifier::bisector;
+        const double general = run(defuzzifier, p.terms, agg, false);
+        ++tally.compared;
+        if (std::isnan(general) || std::isnan(*fast)) {
+            EXPECT_EQ(std::isnan(general), std::isnan(*fast)) << "trial " << trial << " fast " << *fast << " general " << general;
+            tally.both_nan += std::isnan(general) && std::isnan(*fast);
+            continue;
+        }
+        const double tol = 1e-12 * std::max({std::abs(low), std::abs(high), high - low});
+        if (defuzzifier == Defuzzifier::centroid || defuzzifier == Defuzzifier::bisector) {
+            // The area the report gives is the general path's, to rounding.
+            DefuzzifyReport general_report;
+            agg.fast_paths = false;
+            std::vector<double> scratch(scratch_size(p.terms));
+            (void)defuzzify(defuzzifier, p.terms, agg, scratch, &general_report);
+            EXPECT_NEAR(report.area, general_report.area, 1e-12 * std::max(1.0, general_report.area) * (high - low))
+                << "trial " << trial;
+        }
+        if (std::abs(*fast - general) <= tol) continue;
+        if (maxima) {
+            const double at_fast = aggregate(p.terms, agg, *fast), at_general = aggregate(p.terms, agg, general);
+            // A maximum on a vertical sliver one rounding wide (a vertex a hair inside the
+            // range's end), which the general path's inner points step over.
+            if (at_fast > at_general * (1.0 + 1e-9)) continue;
+            // Both on the maximal plateau, the general path at the wrong end of it: it misplaces
+            // plateaus that begin with a jump or end where a small degree clips a side
+            // (trapezoid -1.785, -1.785, -1.785, -1.773 at degree 0.05: the MOM is -1.7793, it
+            // says -1.7737). Rare; counted.
+            if (std::abs(at_fast - at_general) <= 1e-9 * at_fast) {
+                ++tally.general_off;
+                continue;
+            }
+        }
+        if (defuzzifier == Defuzzifier::bisector) {
+            bool gap = true;
+            const double a = std::min(*fast, general), b = std::max(*fast, general);
+            for (int s = 1; s < 64 && gap; ++s) gap = aggregate(p.terms, agg, a + (b - a) * s / 64.0) == 0.0;
+            if (gap) continue;
+        }
+        ADD_FAILURE() << "defuzzifier " << static_cast<int>(defuzzifier) << " act " << static_cast<int>(activation) << " trial " << trial << " [" << low << ", " << high << "]: fast " << *fast << " general " << general
+                      << " diff " << *fast - general << describe(p.terms);
+    }
+}
+
+TEST(PiecewiseLinearDefuzzifier, PartitionsMatchTheGeneralPath) {
+    std::uint64_t seed = 101;
+    for (const auto d : {Defuzzifier::centroid, Defuzzifier::bisector, Defuzzifier::mean_of_maximum,
+                         Defuzzifier::smallest_of_maximum, Defuzzifier::largest_of_maximum}) {
+        for (const auto act : {TNorm::minimum, TNorm::product}) {
+            Tally t;
+            compare_partitions(d, act, seed++, t);
+            EXPECT_GT(t.compared - t.both_nan, 2000) << static_cast<int>(d) << " " << static_cast<int>(act);
+            EXPECT_LT(t.general_off, 10) << static_cast<int>(d) << " " << static_cast<int>(act);
+        }
+    }
+}
+
+TEST(PiecewiseLinearDefuzzifier, TinyDegrees) {
+    // min(d, μ) with d = 1e-300 is d wherever μ ≥ d: on a trapezoid 0-2-3-4 seen on [1, 10],
+    // the flat strip [1, 4), to within 1e-300 of its ends.
+    Aggregation agg;
+    agg.low = 1.0;
+    agg.high = 10.0;
+    const model::Membership trapezoid = model::Trapezoid{0.0, 2.0, 3.0, 4.0};
+    const std::vector<Activated> terms{{&trapezoid, 1.0, 1e-300}};
+    EXPECT_NEAR(run(Defuzzifier::centroid, terms, agg, true), 2.5, 1e-12);
+    EXPECT_NEAR(run(Defuzzifier::bisector, terms, agg, true), 2.5, 1e-12);
+    EXPECT_NEAR(run(Defuzzifier::smallest_of_maximum, terms, agg, true), 1.0, 1e-12);
+    EXPECT_NEAR(run(Defuzzifier::largest_of_maximum, terms, agg, true), 4.0, 1e-12);
+    EXPECT_NEAR(run(Defuzzifier::mean_of_maximum, terms, agg, true), 2.5, 1e-12);
+    // Under PROD the shape is kept: the bisector of the trapezoid on [1, 4] (area 2.25) is 2.375.
+    agg.activation = TNorm::product;
+    EXPECT_NEAR(run(Defuzzifier::bisector, terms, agg, true), 2.375, 1e-12);
+    EXPECT_NEAR(run(Defuzzifier::centroid, terms, agg, true), run(Defuzzifier::centroid, {{&trapezoid, 1.0, 1.0}}, agg, true), 1e-12);
+    // A plateau that begins with a jump: clipped at 0.05, 0-0-0-1 is 0.05 on [0, 0.95].
+    agg.activation = TNorm::minimum;
+    agg.low = -1.0;
+    const model::Membership edge = model::Trapezoid{0.0, 0.0, 0.0, 1.0};
+    EXPECT_NEAR(run(Defuzzifier::mean_of_maximum, {{&edge, 1.0, 0.05}}, agg, true), 0.475, 1e-12);
+    EXPECT_NEAR(run(Defuzzifier::largest_of_maximum, {{&edge, 1.0, 0.05}}, agg, true), 0.95, 1e-12);
 }
 
 TEST(PiecewiseLinearDefuzzifier, DegenerateCases) {
