@@ -604,6 +604,50 @@ namespace {
     };
     if (terms.empty()) return nan;
     if (of_maximum(defuzzifier)) {
+        if (terms.size() <= max_lines) {
+            // Only the terms that reach the maximum matter: one whose own maximum is below the
+            // aggregate's by more than the tracker's tolerance (1e-12 relative) never brings an
+            // event into it, with or without its pieces. Zero-width terms are not seen at all.
+            std::array<double, max_lines> top;
+            double best = 0.0;
+            for (std::size_t k = 0; k < terms.size(); ++k) {
+                const Vertex* v = terms[k].vertices;
+                const std::uint32_t n = terms[k].count;
+                // The largest one-sided limit: a vertex counts at the end of a segment that is not vertical.
+                double peak = 0.0;
+                for (std::uint32_t i = 0; i < n; ++i)
+                    if ((i > 0 && v[i - 1].x < v[i].x) || (i + 1 < n && v[i + 1].x > v[i].x)) peak = std::max(peak, v[i].y);
+                const double d = terms[k].degree;
+                top[k] = activation == TNorm::product ? d * peak : std::min(d, peak);
+                best = std::max(best, top[k]);
+            }
+            std::size_t kept = 0;
+            for (std::size_t k = 0; k < terms.size(); ++k) {
+                if (!(top[k] >= best * (1.0 - 1e-9))) continue;
+                std::swap(terms[kept], terms[k]);
+                ++kept;
+            }
+            terms = terms.first(kept);
+            Tent t{};
+            if (kept == 1 && best > 0.0 && tent_of(terms[0], t)) {
+                // One term holds the maximum: its plateau, cut at the degree under MIN.
+                double l = t.b, r = t.c;
+                if (activation == TNorm::minimum && terms[0].degree < t.h) {
+                    const double q = terms[0].degree / t.h;
+                    l = t.a + (t.b - t.a) * q;
+                    r = t.d - (t.d - t.c) * q;
+                }
+                if (overflow) *overflow = false;
+                if (report) report->pieces = 1;
+                if (defuzzifier == Defuzzifier::smallest_of_maximum) return l;
+                if (defuzzifier == Defuzzifier::largest_of_maximum) return r;
+                return 0.5 * (l + r);
+            }
+            if (kept == 0) {
+                if (overflow) *overflow = false;
+                return nan;
+            }
+        }
         detail::MaxTracker max;
         double end = nan;
         std::uint32_t pieces = 0;

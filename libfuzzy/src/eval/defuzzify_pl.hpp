@@ -4,13 +4,16 @@
 // The exact defuzzifier specialised for the common Mamdani case: MAX accumulation, MIN or PROD
 // activation, every activated term piecewise linear; centroid, bisector, or mean, smallest or
 // largest of maximum. Each term is a list of vertices over the output range (built once, at
-// compile time for a compiled engine); the evaluation sweeps the vertices of the active terms in
-// increasing x, splits each elementary interval at the clip crossings (MIN) and follows the upper
-// envelope of the lines there, and adds up the closed-form moments ∫μ and ∫xμ of the linear
-// pieces. No sorting, no root finding, no quadrature. For the maxima the same pieces feed the
-// general path's conventions for the maximal set (tolerance, first plateau, measure zero). The
-// general breakpoint sweep in defuzzify.cpp computes the same numbers for everything else (and
-// for these cases too when asked: Aggregation::fast_paths = false).
+// compile time for a compiled engine). When no three active supports overlap (a fuzzy
+// partition), ∫μ and ∫xμ are the terms' moments minus their pairwise overlaps', each in closed
+// form (a trapezoid or triangle cut at its degree; the triangle where two neighbours overlap).
+// Otherwise the evaluation sweeps the vertices of the active terms in increasing x, splits each
+// elementary interval at the clip crossings (MIN), follows the upper envelope of the lines
+// there, and adds up the closed-form moments of the linear pieces. No root finding, no
+// quadrature. For the maxima the same pieces feed the general path's conventions for the
+// maximal set (tolerance, first plateau, measure zero), after dropping the terms that cannot
+// reach the maximum. The general breakpoint sweep in defuzzify.cpp computes the same numbers for
+// everything else (and for these cases too when asked: Aggregation::fast_paths = false).
 
 #include "eval/defuzzify.hpp"
 
@@ -56,7 +59,8 @@ struct Input {
 
 /// Centroid, bisector, or mean / smallest / largest of maximum of μ(x) = MAX_i ACT(degreeᵢ, vᵢ(x)),
 /// ACT = MIN or PROD, from the terms' vertices, exactly (to rounding). NaN when the area (for
-/// the maxima: the maximum) is 0. `terms` is modified (cursors).
+/// the maxima: the maximum) is 0. `terms` is modified: reordered (sorted by first vertex; for
+/// the maxima, the terms that reach the maximum first) and its cursors used.
 /// Allocation-free; at most max_lines terms may be non-zero at any one x (more: NaN, and
 /// `overflow` set when given).
 [[nodiscard]] double defuzzify(model::Defuzzifier defuzzifier, std::span<Input> terms, model::TNorm activation,
