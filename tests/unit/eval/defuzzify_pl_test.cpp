@@ -460,6 +460,44 @@ TEST(PiecewiseLinearDefuzzifier, TinyDegrees) {
     EXPECT_NEAR(run(Defuzzifier::largest_of_maximum, {{&edge, 1.0, 0.05}}, agg, true), 0.95, 1e-12);
 }
 
+TEST(PiecewiseLinearDefuzzifier, MaximaOfTheTermsThatReachIt) {
+    Aggregation agg;
+    agg.low = 0.0;
+    agg.high = 10.0;
+    // A vertical spike to 1 at x = 1 has measure zero: the maximum is 0.7, on the trapezoid.
+    model::Points spike;
+    spike.x = {0.0, 1.0, 1.0, 1.0, 2.0};
+    spike.y = {0.0, 0.5, 1.0, 0.5, 0.0};
+    const model::Membership spiked = spike;
+    const model::Membership plateau = model::Trapezoid{4.0, 5.0, 6.0, 7.0};
+    const model::Membership low = model::Triangle{6.0, 8.0, 9.0};
+    const model::Membership twin = model::Trapezoid{8.0, 8.5, 9.5, 10.0};
+    for (const TNorm act : {TNorm::minimum, TNorm::product}) {
+        agg.activation = act;
+        const std::vector<std::vector<Activated>> cases{
+            // One term holds the maximum, the others are below it.
+            {{&spiked, 1.0, 1.0}, {&plateau, 1.0, 0.7}, {&low, 1.0, 0.3}},
+            // Two terms at the same level: the first plateau, the smallest and the largest x.
+            {{&plateau, 1.0, 0.7}, {&twin, 1.0, 0.7}, {&low, 1.0, 0.2}},
+            // The maximum on the lower term's apex (PROD: 0.9 · 1 against 0.7 · 1).
+            {{&plateau, 1.0, 0.7}, {&low, 1.0, 0.9}},
+            // Degree above the height: the whole plateau.
+            {{&plateau, 0.6, 0.9}, {&low, 1.0, 0.1}},
+        };
+        for (std::size_t c = 0; c < cases.size(); ++c) {
+            for (const auto d : {Defuzzifier::mean_of_maximum, Defuzzifier::smallest_of_maximum, Defuzzifier::largest_of_maximum}) {
+                const double fast = run(d, cases[c], agg, true), general = run(d, cases[c], agg, false);
+                EXPECT_NEAR(fast, general, 1e-12 * 10.0) << "case " << c << " defuzzifier " << static_cast<int>(d);
+            }
+        }
+    }
+    agg.activation = TNorm::minimum;
+    const std::vector<Activated> one{{&spiked, 1.0, 1.0}, {&plateau, 1.0, 0.7}, {&low, 1.0, 0.3}};
+    EXPECT_DOUBLE_EQ(run(Defuzzifier::smallest_of_maximum, one, agg, true), 4.7);
+    EXPECT_DOUBLE_EQ(run(Defuzzifier::largest_of_maximum, one, agg, true), 6.3);
+    EXPECT_DOUBLE_EQ(run(Defuzzifier::mean_of_maximum, one, agg, true), 5.5);
+}
+
 TEST(PiecewiseLinearDefuzzifier, DegenerateCases) {
     Aggregation agg;
     agg.low = 0.0;
