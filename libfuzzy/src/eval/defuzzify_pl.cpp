@@ -643,10 +643,6 @@ namespace {
                 if (defuzzifier == Defuzzifier::largest_of_maximum) return r;
                 return 0.5 * (l + r);
             }
-            if (kept == 0) {
-                if (overflow) *overflow = false;
-                return nan;
-            }
         }
         detail::MaxTracker max;
         double end = nan;
