@@ -348,28 +348,21 @@ void overlap_sums(const Input& a, const Input& b, double s, double e, TNorm act,
     }
 }
 
-/// A term whose vertex list is a trapezoid: 0 at a, rising to h at b, h on [b, c], falling to 0
-/// at d (a = b or c = d: a vertical edge; b = c: a triangle). The usual output term.
-struct Tent {
-    double a, b, c, d, h;
-};
-
 /// Whether the vertex list is a Tent (2 to 4 vertices; lists are 0 outside their first and last
 /// vertex, so a first or last value > 0 is a vertical edge there).
-[[gnu::always_inline]] inline bool tent_of(const Input& t, Tent& out) noexcept {
-    const Vertex* v = t.vertices;
-    if (t.count == 3) {
+[[gnu::always_inline]] inline bool tent_of(const Vertex* v, std::uint32_t count, Tent& out) noexcept {
+    if (count == 3) {
         // The common case first: a triangle, or a trapezoid with a vertical edge at the range's end.
         if (v[0].y == 0.0 && v[2].y == 0.0) out = {v[0].x, v[1].x, v[1].x, v[2].x, v[1].y};
         else if (v[2].y == 0.0 && v[0].y == v[1].y) out = {v[0].x, v[0].x, v[1].x, v[2].x, v[0].y};
         else if (v[0].y == 0.0 && v[1].y == v[2].y) out = {v[0].x, v[1].x, v[2].x, v[2].x, v[1].y};
         else return false;
-    } else if (t.count == 2) {
+    } else if (count == 2) {
         if (v[1].y == 0.0) out = {v[0].x, v[0].x, v[0].x, v[1].x, v[0].y};
         else if (v[0].y == 0.0) out = {v[0].x, v[1].x, v[1].x, v[1].x, v[1].y};
         else if (v[0].y == v[1].y) out = {v[0].x, v[0].x, v[1].x, v[1].x, v[0].y};
         else return false;
-    } else if (t.count == 4 && v[0].y == 0.0 && v[3].y == 0.0 && v[1].y == v[2].y) {
+    } else if (count == 4 && v[0].y == 0.0 && v[3].y == 0.0 && v[1].y == v[2].y) {
         out = {v[0].x, v[1].x, v[2].x, v[3].x, v[1].y};
     } else {
         return false;
@@ -388,6 +381,18 @@ struct Tent {
     const double area2 = hq * ((w + w) - q * (alpha + beta));
     s.area2 += area2;
     s.moment6 += 3.0 * a * area2 + hq * (3.0 * w * (w - beta * q) + (beta - alpha) * (beta + alpha) * (q * q));
+}
+
+/// ACT(degree, T) of a Tent from its Form.
+[[gnu::always_inline]] inline void form_sums(const Form& f, double degree, TNorm act, Sums& s) noexcept {
+    if (act == TNorm::product) {
+        s.area2 += degree * (f.area1 + f.area2);
+        s.moment6 += degree * (f.moment1 + (f.moment2 + f.moment3));
+        return;
+    }
+    const double q = std::min(1.0, degree * f.inv_h);
+    s.area2 += q * (f.area1 + q * f.area2);
+    s.moment6 += q * (f.moment1 + q * (f.moment2 + q * f.moment3));
 }
 
 /// ACT(degree, T) of a Tent.
@@ -452,8 +457,9 @@ template <bool with_clusters>
         const double s = t.vertices[0].x, e = t.vertices[t.count - 1].x;
         if (!(e > s)) continue; // zero width, no area
         if (s < end2) return false;
+        const Form* form = t.form;
         Tent tent{};
-        const bool is_tent = tent_of(t, tent);
+        const bool is_tent = form ? (tent = form->tent).h > 0.0 : tent_of(t.vertices, t.count, tent);
         if (s < end1) {
             if (!(is_tent && is_tent1 && tent_overlap(tent1, terms[i1].degree, tent, t.degree, act, over)))
                 overlap_sums(terms[i1], t, s, std::min(e, end1), act, over);
@@ -463,7 +469,8 @@ template <bool with_clusters>
             clusters[n_clusters++] = {static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k), 0.0};
         }
         if (with_clusters) clusters[n_clusters - 1].end = static_cast<std::uint32_t>(k + 1);
-        if (is_tent) tent_sums(tent, t.degree, act, sums);
+        if (form && is_tent) form_sums(*form, t.degree, act, sums);
+        else if (is_tent) tent_sums(tent, t.degree, act, sums);
         else term_sums(t, act, sums);
         if (e > end1) {
             end2 = end1;
@@ -583,6 +590,22 @@ std::optional<std::size_t> build(const model::Membership& m, double height, doub
     return clip(r, height, low, high, out);
 }
 
+Form form_of(const Vertex* vertices, std::uint32_t count) noexcept {
+    Form f{};
+    Tent t{};
+    if (!tent_of(vertices, count, t)) return f;
+    // trapezoid_sums() as polynomials in q.
+    const double w = t.d - t.a, alpha = t.b - t.a, beta = t.d - t.c;
+    f.tent = t;
+    f.inv_h = 1.0 / t.h;
+    f.area1 = 2.0 * t.h * w;
+    f.area2 = -t.h * (alpha + beta);
+    f.moment1 = 3.0 * t.a * f.area1 + 3.0 * t.h * w * w;
+    f.moment2 = 3.0 * t.a * f.area2 - 3.0 * t.h * w * beta;
+    f.moment3 = t.h * (beta - alpha) * (beta + alpha);
+    return f;
+}
+
 bool applies(Defuzzifier defuzzifier, TNorm activation, SNorm accumulation) noexcept {
     return accumulation == SNorm::maximum && (activation == TNorm::minimum || activation == TNorm::product) &&
            (defuzzifier == Defuzzifier::centroid || defuzzifier == Defuzzifier::bisector || of_maximum(defuzzifier));
@@ -629,7 +652,7 @@ namespace {
             }
             terms = terms.first(kept);
             Tent t{};
-            if (kept == 1 && best > 0.0 && tent_of(terms[0], t)) {
+            if (kept == 1 && best > 0.0 && tent_of(terms[0].vertices, terms[0].count, t)) {
                 // One term holds the maximum: its plateau, cut at the degree under MIN.
                 double l = t.b, r = t.c;
                 if (activation == TNorm::minimum && terms[0].degree < t.h) {

@@ -45,6 +45,26 @@ struct Vertex {
 [[nodiscard]] std::optional<std::size_t> build(const model::Membership& m, double height, double low, double high,
                                                Vertex* out) noexcept;
 
+/// A vertex list that is a trapezoid: 0 at a, rising to h at b, h on [b, c], falling to 0 at d
+/// (a = b or c = d: a vertical edge; b = c: a triangle). The usual output term.
+struct Tent {
+    double a, b, c, d, h;
+};
+
+/// What defuzzify() otherwise works out from a term's vertices on every call, computed once by
+/// form_of(). For a Tent, with q the fraction of its height that is kept (q = min(1, degree/h)
+/// under MIN; 1 under PROD, where the sums are multiplied by the degree):
+///   2∫μ = q(area1 + q·area2),  6∫xμ = q(moment1 + q(moment2 + q·moment3)).
+struct Form {
+    Tent tent; ///< tent.h = 0: not a Tent, defuzzify() uses the vertices
+    double inv_h;
+    double area1, area2, moment1, moment2, moment3;
+};
+
+/// The Form of a vertex list written by build(). Meant for compile time: keep one per term next
+/// to its vertices and pass it in Input::form.
+[[nodiscard]] Form form_of(const Vertex* vertices, std::uint32_t count) noexcept;
+
 /// One active term for defuzzify(): its vertices and the degree it was activated with (> 0).
 /// `cursor` is working state of the sweep.
 struct Input {
@@ -52,6 +72,9 @@ struct Input {
     std::uint32_t count;
     std::uint32_t cursor;
     double degree;
+    /// Optional: form_of(vertices, count), kept with the vertices. Null: defuzzify() recognises
+    /// the shape on each call (the same numbers, to rounding).
+    const Form* form = nullptr;
 };
 
 /// Whether defuzzify() below handles this aggregation.

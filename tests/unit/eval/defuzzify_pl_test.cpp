@@ -435,6 +435,56 @@ TEST(PiecewiseLinearDefuzzifier, PartitionsMatchTheGeneralPath) {
     }
 }
 
+TEST(PiecewiseLinearDefuzzifier, FormsGiveTheSameNumbers) {
+    // Input::form (form_of() of the vertices, kept at compile time) against recognising the
+    // shape on each call, on random partitions.
+    Shapes gen(77, 0.0, 1.0);
+    int with_tent = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+        const double low = gen.uniform(-10.0, 5.0), high = low + gen.uniform(0.5, 20.0);
+        const Partition p = random_partition(gen, low, high, true);
+        std::vector<std::vector<pl::Vertex>> vertices; // each list's buffer stays put when this grows
+        std::vector<pl::Form> forms;
+        forms.reserve(p.terms.size());
+        std::vector<pl::Input> plain, formed;
+        for (const Activated& t : p.terms) {
+            if (!(t.degree > 0.0)) continue;
+            std::vector<pl::Vertex> v(pl::vertex_capacity(*t.shape));
+            const auto count = pl::build(*t.shape, t.height, low, high, v.data());
+            ASSERT_TRUE(count.has_value());
+            if (*count == 0) continue;
+            v.resize(*count);
+            vertices.push_back(std::move(v));
+            const auto& kept = vertices.back();
+            const auto n = static_cast<std::uint32_t>(kept.size());
+            forms.push_back(pl::form_of(kept.data(), n));
+            with_tent += forms.back().tent.h > 0.0;
+            plain.push_back({kept.data(), n, 0, t.degree});
+            formed.push_back({kept.data(), n, 0, t.degree, &forms.back()});
+        }
+        if (plain.empty()) continue;
+        for (const auto d : {Defuzzifier::centroid, Defuzzifier::bisector, Defuzzifier::mean_of_maximum}) {
+            for (const auto act : {TNorm::minimum, TNorm::product}) {
+                auto a = plain, b = formed;
+                const double x = pl::defuzzify(d, a, act), y = pl::defuzzify(d, b, act);
+                ASSERT_EQ(std::isnan(x), std::isnan(y)) << "trial " << trial;
+                if (!std::isnan(x)) {
+                    EXPECT_NEAR(x, y, 1e-12 * std::max({std::abs(low), std::abs(high), high - low})) << "trial " << trial;
+                }
+            }
+        }
+    }
+    EXPECT_GT(with_tent, 3000);
+    // Not a trapezoid: no Tent.
+    const std::vector<pl::Vertex> wave{{0.0, 0.0}, {1.0, 1.0}, {2.0, 0.5}, {3.0, 1.0}, {4.0, 0.0}};
+    EXPECT_EQ(pl::form_of(wave.data(), 5).tent.h, 0.0);
+    const std::vector<pl::Vertex> triangle{{0.0, 0.0}, {1.0, 2.0}, {4.0, 0.0}};
+    const pl::Form f = pl::form_of(triangle.data(), 3);
+    EXPECT_EQ(f.tent.h, 2.0);
+    EXPECT_DOUBLE_EQ(0.5 * (f.area1 + f.area2), 4.0);                          // ∫ = 2·4/2
+    EXPECT_DOUBLE_EQ((f.moment1 + f.moment2 + f.moment3) / 6.0, 4.0 * 5.0 / 3.0); // centroid (0+1+4)/3
+}
+
 TEST(PiecewiseLinearDefuzzifier, TinyDegrees) {
     // min(d, μ) with d = 1e-300 is d wherever μ ≥ d: on a trapezoid 0-2-3-4 seen on [1, 10],
     // the flat strip [1, 4), to within 1e-300 of its ends.
