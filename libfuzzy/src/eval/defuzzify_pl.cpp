@@ -764,6 +764,22 @@ namespace {
 double defuzzify(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activation, DefuzzifyReport* report,
                  bool* overflow) noexcept {
     if (report) *report = {};
+    if (defuzzifier == Defuzzifier::centroid && terms.size() == 1) {
+        // One active term, most calls on a fuzzy partition (70 % on the AUV pitch controller).
+        const Input& only = terms[0];
+        Tent t{};
+        if (only.form ? (t = only.form->tent).h > 0.0 : tent_of(only.vertices, only.count, t)) {
+            Sums sums;
+            if (only.form) form_sums(*only.form, only.degree, activation, sums);
+            else tent_sums(t, only.degree, activation, sums);
+            if (overflow) *overflow = false;
+            if (report) {
+                report->area = 0.5 * sums.area2;
+                report->pieces = 1;
+            }
+            return sums.area2 > 0.0 ? sums.moment6 / (3.0 * sums.area2) : nan;
+        }
+    }
     if (defuzzifier == Defuzzifier::centroid && !terms.empty()) {
         // The common case, kept short.
         Sums sums;
