@@ -269,21 +269,23 @@ struct Cluster {
     double area2;
 };
 
-/// Sums of ACT(d, v) over one term's support.
-void term_sums(const Input& t, TNorm act, Sums& s) noexcept {
+/// Sums of ACT(d, v) over one term's support. (Returned, not accumulated into a reference, so
+/// that the caller's running sums stay in registers.)
+Sums term_sums(const Input& t, TNorm act) noexcept {
     const Vertex* v = t.vertices;
     const std::uint32_t n = t.count;
+    Sums s;
     if (act == TNorm::product) {
-        Sums raw;
         for (std::uint32_t k = 0; k + 1 < n; ++k)
-            if (v[k + 1].x > v[k].x) raw.piece(v[k].x, v[k].y, v[k + 1].x, v[k + 1].y);
-        s.area2 += t.degree * raw.area2;
-        s.moment6 += t.degree * raw.moment6;
-        return;
+            if (v[k + 1].x > v[k].x) s.piece(v[k].x, v[k].y, v[k + 1].x, v[k + 1].y);
+        s.area2 *= t.degree;
+        s.moment6 *= t.degree;
+        return s;
     }
     const double d = t.degree;
     for (std::uint32_t k = 0; k + 1 < n; ++k)
         if (v[k + 1].x > v[k].x) s.clipped(v[k].x, v[k].y, v[k + 1].x, v[k + 1].y, d);
+    return s;
 }
 
 /// min(cap, line 1, line 2) on [x0, x1], the lines given by their end values.
@@ -324,7 +326,8 @@ double on_segment(const Vertex& p, const Vertex& q, double x) noexcept {
 }
 
 /// Sums of min(ACT(dₐ, vₐ), ACT(d_b, v_b)) over [s, e], inside both supports (s < e).
-void overlap_sums(const Input& a, const Input& b, double s, double e, TNorm act, Sums& out) noexcept {
+Sums overlap_sums(const Input& a, const Input& b, double s, double e, TNorm act) noexcept {
+    Sums out;
     const Vertex* va = a.vertices;
     const Vertex* vb = b.vertices;
     std::uint32_t ka = segment_at(va, s), kb = segment_at(vb, s);
@@ -341,7 +344,7 @@ void overlap_sums(const Input& a, const Input& b, double s, double e, TNorm act,
         const double xe = std::min({qa.x, qb.x, e});
         lower_sums(x, xe, fa * on_segment(pa, qa, x), fa * on_segment(pa, qa, xe), fb * on_segment(pb, qb, x),
                    fb * on_segment(pb, qb, xe), cap, out);
-        if (!(xe < e)) return;
+        if (!(xe < e)) return out;
         x = xe;
         while (va[ka + 1].x <= x) ++ka;
         while (vb[kb + 1].x <= x) ++kb;
@@ -461,8 +464,11 @@ template <bool with_clusters>
         Tent tent{};
         const bool is_tent = form ? (tent = form->tent).h > 0.0 : tent_of(t.vertices, t.count, tent);
         if (s < end1) {
-            if (!(is_tent && is_tent1 && tent_overlap(tent1, terms[i1].degree, tent, t.degree, act, over)))
-                overlap_sums(terms[i1], t, s, std::min(e, end1), act, over);
+            if (!(is_tent && is_tent1 && tent_overlap(tent1, terms[i1].degree, tent, t.degree, act, over))) {
+                const Sums o = overlap_sums(terms[i1], t, s, std::min(e, end1), act);
+                over.area2 += o.area2;
+                over.moment6 += o.moment6;
+            }
         } else if (with_clusters) {
             if (n_clusters > 0) clusters[n_clusters - 1].area2 = (sums.area2 - over.area2) - cluster_start;
             cluster_start = sums.area2 - over.area2;
@@ -471,7 +477,11 @@ template <bool with_clusters>
         if (with_clusters) clusters[n_clusters - 1].end = static_cast<std::uint32_t>(k + 1);
         if (form && is_tent) form_sums(*form, t.degree, act, sums);
         else if (is_tent) tent_sums(tent, t.degree, act, sums);
-        else term_sums(t, act, sums);
+        else {
+            const Sums o = term_sums(t, act);
+            sums.area2 += o.area2;
+            sums.moment6 += o.moment6;
+        }
         if (e > end1) {
             end2 = end1;
             end1 = e;
