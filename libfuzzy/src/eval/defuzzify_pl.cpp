@@ -176,13 +176,12 @@ bool sweep(std::span<Input> terms, TNorm act, Piece& piece, bool& overflow) noex
             if (act == TNorm::product) {
                 if (!piece(a, d * u, b, d * v)) return false;
             } else if ((u < d && v > d) || (u > d && v < d)) {
+                // A crossing that rounds onto an end (a degree of 1e-300 on a rising side) leaves
+                // one piece, flat at d where the line is above it.
                 const double t = (d - u) / (v - u);
-                const double x = a + t * (b - a);
-                if (x > a && x < b) {
-                    if (!piece(a, std::min(d, u), x, d) || !piece(x, d, b, std::min(d, v))) return false;
-                } else if (!piece(a, std::min(d, u), b, std::min(d, v))) {
-                    return false;
-                }
+                const double x = std::clamp(a + t * (b - a), a, b);
+                if (x > a && !piece(a, std::min(d, u), x, d)) return false;
+                if (x < b && !piece(x, d, b, std::min(d, v))) return false;
             } else if (!piece(a, std::min(d, u), b, std::min(d, v))) {
                 return false;
             }
@@ -225,6 +224,279 @@ bool sweep(std::span<Input> terms, TNorm act, Piece& piece, bool& overflow) noex
     }
 }
 
+
+/// Twice ∫μ and six times ∫xμ of linear pieces (the factors 1/2 and 1/6 are applied once, at
+/// the end): for μ linear on [xa, xb], h = xb − xa,
+///   2∫μ = h(ya + yb),  6∫xμ = h(xa(2ya + yb) + xb(ya + 2yb)) = h((xa + xb)(ya + yb) + xa·ya + xb·yb).
+struct Sums {
+    double area2 = 0.0;
+    double moment6 = 0.0;
+
+    void piece(double xa, double ya, double xb, double yb) noexcept {
+        const double h = xb - xa, sy = ya + yb;
+        area2 += h * sy;
+        moment6 += h * ((xa + xb) * sy + xa * ya + xb * yb);
+    }
+    void flat(double xa, double xb, double y) noexcept {
+        const double hy = (xb - xa) * y;
+        area2 += 2.0 * hy;
+        moment6 += 3.0 * hy * (xa + xb);
+    }
+    /// min(d, μ) for μ linear from (xa, ya) to (xb, yb).
+    void clipped(double xa, double ya, double xb, double yb, double d) noexcept {
+        if (ya <= d && yb <= d) {
+            piece(xa, ya, xb, yb);
+        } else if (ya >= d && yb >= d) {
+            flat(xa, xb, d);
+        } else {
+            // One crossing, strictly inside: ya ≠ yb. A vertical piece (xa = xb) gives x = xa.
+            const double x = std::clamp(xa + (d - ya) * ((xb - xa) / (yb - ya)), xa, xb);
+            if (ya < d) {
+                piece(xa, ya, x, d);
+                flat(x, xb, d);
+            } else {
+                flat(xa, x, d);
+                piece(x, d, xb, yb);
+            }
+        }
+    }
+};
+
+/// A run of terms (in the order of their first vertex) whose supports overlap, joined by
+/// overlaps of positive width; supports of different clusters are disjoint or touch.
+struct Cluster {
+    std::uint32_t begin, end;
+    double area2;
+};
+
+/// Sums of ACT(d, v) over one term's support. (Returned, not accumulated into a reference, so
+/// that the caller's running sums stay in registers.)
+Sums term_sums(const Input& t, TNorm act) noexcept {
+    const Vertex* v = t.vertices;
+    const std::uint32_t n = t.count;
+    Sums s;
+    if (act == TNorm::product) {
+        for (std::uint32_t k = 0; k + 1 < n; ++k)
+            if (v[k + 1].x > v[k].x) s.piece(v[k].x, v[k].y, v[k + 1].x, v[k + 1].y);
+        s.area2 *= t.degree;
+        s.moment6 *= t.degree;
+        return s;
+    }
+    const double d = t.degree;
+    for (std::uint32_t k = 0; k + 1 < n; ++k)
+        if (v[k + 1].x > v[k].x) s.clipped(v[k].x, v[k].y, v[k + 1].x, v[k + 1].y, d);
+    return s;
+}
+
+/// min(cap, line 1, line 2) on [x0, x1], the lines given by their end values.
+void lower_sums(double x0, double x1, double u1, double v1, double u2, double v2, double cap, Sums& s) noexcept {
+    const double du = u1 - u2, dv = v1 - v2;
+    if (du <= 0.0 && dv <= 0.0) {
+        s.clipped(x0, u1, x1, v1, cap);
+    } else if (du >= 0.0 && dv >= 0.0) {
+        s.clipped(x0, u2, x1, v2, cap);
+    } else {
+        // The lines cross strictly inside.
+        const double t = du / (du - dv);
+        const double xc = std::clamp(x0 + t * (x1 - x0), x0, x1);
+        const double yc = u1 + t * (v1 - u1);
+        if (du < 0.0) {
+            s.clipped(x0, u1, xc, yc, cap);
+            s.clipped(xc, yc, x1, v2, cap);
+        } else {
+            s.clipped(x0, u2, xc, yc, cap);
+            s.clipped(xc, yc, x1, v1, cap);
+        }
+    }
+}
+
+/// Index of the segment of a vertex list that holds (x, x + ε): v[k].x ≤ x < v[k + 1].x.
+/// x must lie before the last vertex.
+std::uint32_t segment_at(const Vertex* v, double x) noexcept {
+    std::uint32_t k = 0;
+    while (v[k + 1].x <= x) ++k;
+    return k;
+}
+
+/// The value at x of the segment p–q (p.x ≤ x ≤ q.x, p.x < q.x), exact at its ends.
+double on_segment(const Vertex& p, const Vertex& q, double x) noexcept {
+    if (x == p.x) return p.y;
+    if (x == q.x) return q.y;
+    return lerp(p.x, p.y, q.x, q.y, x);
+}
+
+/// Sums of min(ACT(dₐ, vₐ), ACT(d_b, v_b)) over [s, e], inside both supports (s < e).
+Sums overlap_sums(const Input& a, const Input& b, double s, double e, TNorm act) noexcept {
+    Sums out;
+    const Vertex* va = a.vertices;
+    const Vertex* vb = b.vertices;
+    std::uint32_t ka = segment_at(va, s), kb = segment_at(vb, s);
+    const bool product = act == TNorm::product;
+    // Under MIN, min(min(dₐ, vₐ), min(d_b, v_b)) = min(min(dₐ, d_b), vₐ, v_b).
+    const double cap = product ? inf : std::min(a.degree, b.degree);
+    const double fa = product ? a.degree : 1.0, fb = product ? b.degree : 1.0;
+    double x = s;
+    for (;;) {
+        const Vertex& pa = va[ka];
+        const Vertex& qa = va[ka + 1];
+        const Vertex& pb = vb[kb];
+        const Vertex& qb = vb[kb + 1];
+        const double xe = std::min({qa.x, qb.x, e});
+        lower_sums(x, xe, fa * on_segment(pa, qa, x), fa * on_segment(pa, qa, xe), fb * on_segment(pb, qb, x),
+                   fb * on_segment(pb, qb, xe), cap, out);
+        if (!(xe < e)) return out;
+        x = xe;
+        while (va[ka + 1].x <= x) ++ka;
+        while (vb[kb + 1].x <= x) ++kb;
+    }
+}
+
+/// Whether the vertex list is a Tent (2 to 4 vertices; lists are 0 outside their first and last
+/// vertex, so a first or last value > 0 is a vertical edge there).
+[[gnu::always_inline]] inline bool tent_of(const Vertex* v, std::uint32_t count, Tent& out) noexcept {
+    if (count == 3) {
+        // The common case first: a triangle, or a trapezoid with a vertical edge at the range's end.
+        if (v[0].y == 0.0 && v[2].y == 0.0) out = {v[0].x, v[1].x, v[1].x, v[2].x, v[1].y};
+        else if (v[2].y == 0.0 && v[0].y == v[1].y) out = {v[0].x, v[0].x, v[1].x, v[2].x, v[0].y};
+        else if (v[0].y == 0.0 && v[1].y == v[2].y) out = {v[0].x, v[1].x, v[2].x, v[2].x, v[1].y};
+        else return false;
+    } else if (count == 2) {
+        if (v[1].y == 0.0) out = {v[0].x, v[0].x, v[0].x, v[1].x, v[0].y};
+        else if (v[0].y == 0.0) out = {v[0].x, v[1].x, v[1].x, v[1].x, v[1].y};
+        else if (v[0].y == v[1].y) out = {v[0].x, v[0].x, v[1].x, v[1].x, v[0].y};
+        else return false;
+    } else if (count == 4 && v[0].y == 0.0 && v[3].y == 0.0 && v[1].y == v[2].y) {
+        out = {v[0].x, v[1].x, v[2].x, v[3].x, v[1].y};
+    } else {
+        return false;
+    }
+    return out.h > 0.0;
+}
+
+/// Sums of min(q·h, T(x)) for the trapezoid T with feet a and a + w, sides of widths α (rising)
+/// and β (falling), height h, cut at the fraction q ∈ (0, 1] of its height. With u = y/h the
+/// cut region is the strips a + αu ≤ x ≤ a + w − βu for 0 ≤ u ≤ q, so
+///   ∫μ  = h·q·(w − q(α + β)/2),
+///   ∫xμ = a∫μ + (h/2)·q·(w² − wβq + (β² − α²)q²/3);
+/// q = 1 is the whole trapezoid. No difference of nearly equal areas: exact for tiny q too.
+[[gnu::always_inline]] inline void trapezoid_sums(double a, double w, double alpha, double beta, double h, double q, Sums& s) noexcept {
+    const double hq = h * q;
+    const double area2 = hq * ((w + w) - q * (alpha + beta));
+    s.area2 += area2;
+    s.moment6 += 3.0 * a * area2 + hq * (3.0 * w * (w - beta * q) + (beta - alpha) * (beta + alpha) * (q * q));
+}
+
+/// ACT(degree, T) of a Tent from its Form.
+[[gnu::always_inline]] inline void form_sums(const Form& f, double degree, TNorm act, Sums& s) noexcept {
+    if (act == TNorm::product) {
+        s.area2 += degree * (f.area1 + f.area2);
+        s.moment6 += degree * (f.moment1 + (f.moment2 + f.moment3));
+        return;
+    }
+    const double q = std::min(1.0, degree * f.inv_h);
+    s.area2 += q * (f.area1 + q * f.area2);
+    s.moment6 += q * (f.moment1 + q * (f.moment2 + q * f.moment3));
+}
+
+/// ACT(degree, T) of a Tent.
+[[gnu::always_inline]] inline void tent_sums(const Tent& t, double degree, TNorm act, Sums& s) noexcept {
+    const double w = t.d - t.a, alpha = t.b - t.a, beta = t.d - t.c;
+    if (act == TNorm::product) trapezoid_sums(t.a, w, alpha, beta, degree * t.h, 1.0, s);
+    else trapezoid_sums(t.a, w, alpha, beta, t.h, std::min(1.0, degree / t.h), s);
+}
+
+/// The overlap of two Tents of a fuzzy partition: the earlier one (i) only falls and the later
+/// one (j) only rises on it (cᵢ ≤ aⱼ < dᵢ ≤ bⱼ). There MIN(fᵢ, fⱼ) is a triangle on [aⱼ, dᵢ]
+/// whose apex is where the two lines cross; under MIN it is cut at min(dᵢ, dⱼ) as well. Returns
+/// false when the two are not placed so.
+[[gnu::always_inline]] inline bool tent_overlap(const Tent& i, double di, const Tent& j, double dj, TNorm act, Sums& s) noexcept {
+    if (!(i.c <= j.a && i.d <= j.b)) return false;
+    const double w = i.d - j.a;
+    // The falling line of i at aⱼ and the rising line of j at dᵢ (each exact when on a vertex).
+    double p = i.h * ((i.d - j.a) / (i.d - i.c));
+    double q = j.h * ((i.d - j.a) / (j.b - j.a));
+    if (act == TNorm::product) {
+        p *= di;
+        q *= dj;
+    }
+    const double t = p / (p + q);
+    const double alpha = t * w;
+    const double apex = p * (1.0 - t);
+    if (!(apex > 0.0)) return true;
+    const double cut = act == TNorm::product ? 1.0 : std::min(1.0, std::min(di, dj) / apex);
+    trapezoid_sums(j.a, w, alpha, w - alpha, apex, cut, s);
+    return true;
+}
+
+/// ∫μ and ∫xμ (as Sums) when no three supports overlap (the usual fuzzy partition): then
+/// μ = MAX(f, g) = f + g − MIN(f, g) wherever two terms are non-zero, so
+///   ∫μ = Σᵢ ∫ACT(dᵢ, vᵢ) − Σ over overlapping pairs ∫ MIN(ACT(dᵢ, vᵢ), ACT(dⱼ, vⱼ)),
+/// each term in closed form over its own vertices and each overlap over the merged vertices of
+/// its two terms. Sorts `terms` by their first vertex. Returns false (and the caller runs the
+/// sweep) when three supports overlap somewhere or there are more than max_lines terms.
+/// `clusters` (max_lines entries, may be null) receives the runs of overlapping terms.
+template <bool with_clusters>
+[[gnu::always_inline]] inline bool partition_sums(std::span<Input> terms, TNorm act, Sums& total, Cluster* clusters,
+                    std::size_t& n_clusters) noexcept {
+    const std::size_t n = terms.size();
+    if (n > max_lines) return false;
+    for (std::size_t i = 1; i < n; ++i) {
+        if (!(terms[i].vertices[0].x < terms[i - 1].vertices[0].x)) continue;
+        const Input t = terms[i];
+        std::size_t j = i;
+        for (; j > 0 && t.vertices[0].x < terms[j - 1].vertices[0].x; --j) terms[j] = terms[j - 1];
+        terms[j] = t;
+    }
+    // The largest and second largest support ends so far, and the term with the largest.
+    double end1 = -inf, end2 = -inf;
+    std::size_t i1 = 0;
+    Tent tent1{}; // of terms[i1] when is_tent1
+    bool is_tent1 = false;
+    Sums sums, over;
+    n_clusters = 0;
+    double cluster_start = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const Input& t = terms[k];
+        const double s = t.vertices[0].x, e = t.vertices[t.count - 1].x;
+        if (!(e > s)) continue; // zero width, no area
+        if (s < end2) return false;
+        const Form* form = t.form;
+        Tent tent{};
+        const bool is_tent = form ? (tent = form->tent).h > 0.0 : tent_of(t.vertices, t.count, tent);
+        if (s < end1) {
+            if (!(is_tent && is_tent1 && tent_overlap(tent1, terms[i1].degree, tent, t.degree, act, over))) {
+                const Sums o = overlap_sums(terms[i1], t, s, std::min(e, end1), act);
+                over.area2 += o.area2;
+                over.moment6 += o.moment6;
+            }
+        } else if (with_clusters) {
+            if (n_clusters > 0) clusters[n_clusters - 1].area2 = (sums.area2 - over.area2) - cluster_start;
+            cluster_start = sums.area2 - over.area2;
+            clusters[n_clusters++] = {static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k), 0.0};
+        }
+        if (with_clusters) clusters[n_clusters - 1].end = static_cast<std::uint32_t>(k + 1);
+        if (form && is_tent) form_sums(*form, t.degree, act, sums);
+        else if (is_tent) tent_sums(tent, t.degree, act, sums);
+        else {
+            const Sums o = term_sums(t, act);
+            sums.area2 += o.area2;
+            sums.moment6 += o.moment6;
+        }
+        if (e > end1) {
+            end2 = end1;
+            end1 = e;
+            i1 = k;
+            tent1 = tent;
+            is_tent1 = is_tent;
+        } else if (e > end2) {
+            end2 = e;
+        }
+    }
+    if (with_clusters && n_clusters > 0) clusters[n_clusters - 1].area2 = (sums.area2 - over.area2) - cluster_start;
+    total.area2 = sums.area2 - over.area2;
+    total.moment6 = sums.moment6 - over.moment6;
+    return true;
+}
 
 bool of_maximum(Defuzzifier d) noexcept {
     return d == Defuzzifier::mean_of_maximum || d == Defuzzifier::smallest_of_maximum ||
@@ -328,14 +600,31 @@ std::optional<std::size_t> build(const model::Membership& m, double height, doub
     return clip(r, height, low, high, out);
 }
 
+Form form_of(const Vertex* vertices, std::uint32_t count) noexcept {
+    Form f{};
+    Tent t{};
+    if (!tent_of(vertices, count, t)) return f;
+    // trapezoid_sums() as polynomials in q.
+    const double w = t.d - t.a, alpha = t.b - t.a, beta = t.d - t.c;
+    f.tent = t;
+    f.inv_h = 1.0 / t.h;
+    f.area1 = 2.0 * t.h * w;
+    f.area2 = -t.h * (alpha + beta);
+    f.moment1 = 3.0 * t.a * f.area1 + 3.0 * t.h * w * w;
+    f.moment2 = 3.0 * t.a * f.area2 - 3.0 * t.h * w * beta;
+    f.moment3 = t.h * (beta - alpha) * (beta + alpha);
+    return f;
+}
+
 bool applies(Defuzzifier defuzzifier, TNorm activation, SNorm accumulation) noexcept {
     return accumulation == SNorm::maximum && (activation == TNorm::minimum || activation == TNorm::product) &&
            (defuzzifier == Defuzzifier::centroid || defuzzifier == Defuzzifier::bisector || of_maximum(defuzzifier));
 }
 
-double defuzzify(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activation, DefuzzifyReport* report,
-                 bool* overflow) noexcept {
-    if (report) *report = {};
+namespace {
+
+[[gnu::noinline]] double defuzzify_swept(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activation, DefuzzifyReport* report,
+                       bool* overflow) noexcept {
     bool over = false;
     Moments total;
     auto add = [&](double xa, double ya, double xb, double yb) {
@@ -348,6 +637,46 @@ double defuzzify(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activati
     };
     if (terms.empty()) return nan;
     if (of_maximum(defuzzifier)) {
+        if (terms.size() <= max_lines) {
+            // Only the terms that reach the maximum matter: one whose own maximum is below the
+            // aggregate's by more than the tracker's tolerance (1e-12 relative) never brings an
+            // event into it, with or without its pieces. Zero-width terms are not seen at all.
+            std::array<double, max_lines> top;
+            double best = 0.0;
+            for (std::size_t k = 0; k < terms.size(); ++k) {
+                const Vertex* v = terms[k].vertices;
+                const std::uint32_t n = terms[k].count;
+                // The largest one-sided limit: a vertex counts at the end of a segment that is not vertical.
+                double peak = 0.0;
+                for (std::uint32_t i = 0; i < n; ++i)
+                    if ((i > 0 && v[i - 1].x < v[i].x) || (i + 1 < n && v[i + 1].x > v[i].x)) peak = std::max(peak, v[i].y);
+                const double d = terms[k].degree;
+                top[k] = activation == TNorm::product ? d * peak : std::min(d, peak);
+                best = std::max(best, top[k]);
+            }
+            std::size_t kept = 0;
+            for (std::size_t k = 0; k < terms.size(); ++k) {
+                if (!(top[k] >= best * (1.0 - 1e-9))) continue;
+                std::swap(terms[kept], terms[k]);
+                ++kept;
+            }
+            terms = terms.first(kept);
+            Tent t{};
+            if (kept == 1 && best > 0.0 && tent_of(terms[0].vertices, terms[0].count, t)) {
+                // One term holds the maximum: its plateau, cut at the degree under MIN.
+                double l = t.b, r = t.c;
+                if (activation == TNorm::minimum && terms[0].degree < t.h) {
+                    const double q = terms[0].degree / t.h;
+                    l = t.a + (t.b - t.a) * q;
+                    r = t.d - (t.d - t.c) * q;
+                }
+                if (overflow) *overflow = false;
+                if (report) report->pieces = 1;
+                if (defuzzifier == Defuzzifier::smallest_of_maximum) return l;
+                if (defuzzifier == Defuzzifier::largest_of_maximum) return r;
+                return 0.5 * (l + r);
+            }
+        }
         detail::MaxTracker max;
         double end = nan;
         std::uint32_t pieces = 0;
@@ -369,21 +698,44 @@ double defuzzify(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activati
         if (report) report->pieces = pieces;
         return max.value(defuzzifier);
     }
-    const bool complete = sweep(terms, activation, add, over);
-    if (overflow) *overflow = over;
-    if (!complete) return nan;
-    if (report) {
-        report->area = total.area;
-        report->pieces = total.pieces;
+    std::array<Cluster, max_lines> clusters;
+    std::size_t n_clusters = 0;
+    Sums sums;
+    const bool bisector = defuzzifier == Defuzzifier::bisector;
+    if (!(bisector ? partition_sums<true>(terms, activation, sums, clusters.data(), n_clusters)
+                   : partition_sums<false>(terms, activation, sums, nullptr, n_clusters))) {
+        // Three supports overlap somewhere: the sweep.
+        const bool complete = sweep(terms, activation, add, over);
+        if (overflow) *overflow = over;
+        if (!complete) return nan;
+        if (report) {
+            report->area = total.area;
+            report->pieces = total.pieces;
+        }
+        if (!(total.area > 0.0)) return nan;
+        if (defuzzifier == Defuzzifier::centroid) return total.moment / total.area;
+        if (!bisector) return nan;
+        n_clusters = 1;
+        clusters[0] = {0, static_cast<std::uint32_t>(terms.size()), 2.0 * total.area};
+    } else {
+        if (overflow) *overflow = false;
+        total.area = 0.5 * sums.area2;
+        if (report) {
+            report->area = total.area;
+            report->pieces = static_cast<std::uint32_t>(terms.size());
+        }
+        if (!(total.area > 0.0)) return nan;
+        if (defuzzifier == Defuzzifier::centroid) return sums.moment6 / (3.0 * sums.area2);
+        if (!bisector) return nan;
     }
-    if (!(total.area > 0.0)) return nan;
-    if (defuzzifier == Defuzzifier::centroid) return total.moment / total.area;
-    if (defuzzifier != Defuzzifier::bisector) return nan;
 
-    // Bisector: the piece holding half the area, then μ(xa + s) = ya + βs with
+    // Bisector: the cluster holding half the area, its piece holding half, then μ(xa + s) = ya + βs with
     // ∫₀ˢ = ya·s + βs²/2 = target.
     const double half = 0.5 * total.area;
     double cumulative = 0.0, result = nan;
+    std::size_t c = 0;
+    while (c + 1 < n_clusters && cumulative + 0.5 * clusters[c].area2 < half) cumulative += 0.5 * clusters[c++].area2;
+    const std::span<Input> cluster = terms.subspan(clusters[c].begin, clusters[c].end - clusters[c].begin);
     auto find = [&](double xa, double ya, double xb, double yb) {
         const double h = xb - xa;
         const double area = 0.5 * h * (ya + yb);
@@ -391,23 +743,67 @@ double defuzzify(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activati
             cumulative += area;
             return true;
         }
-        const double target = half - cumulative;
-        const double beta = (yb - ya) / h;
-        const double disc = std::max(0.0, ya * ya + 2.0 * beta * target);
-        const double den = ya + std::sqrt(disc);
+        // In units of the piece's larger end value, so that ya² cannot underflow (degrees of 1e-300).
+        const double scale = std::max(ya, yb);
+        if (!(scale > 0.0)) {
+            result = xa;
+            return false;
+        }
+        const double target = (half - cumulative) / scale;
+        const double y0 = ya / scale;
+        const double beta = (yb / scale - y0) / h;
+        const double disc = std::max(0.0, y0 * y0 + 2.0 * beta * target);
+        const double den = y0 + std::sqrt(disc);
         result = den > 0.0 ? xa + 2.0 * target / den : xa;
         result = std::clamp(result, xa, xb);
         return false;
     };
-    (void)sweep(terms, activation, find, over);
+    (void)sweep(cluster, activation, find, over);
     if (std::isnan(result)) {
-        // Rounding left the running sum a hair below half: the bisector is the end of the last piece.
+        // Rounding left the running sum a hair below half: the bisector is the end of the cluster's last piece.
         double last = nan;
         auto end = [&](double, double, double xb, double) { last = xb; return true; };
-        (void)sweep(terms, activation, end, over);
+        (void)sweep(cluster, activation, end, over);
         result = last;
     }
     return result;
+}
+
+} // namespace
+
+double defuzzify(Defuzzifier defuzzifier, std::span<Input> terms, TNorm activation, DefuzzifyReport* report,
+                 bool* overflow) noexcept {
+    if (report) *report = {};
+    if (defuzzifier == Defuzzifier::centroid && terms.size() == 1) {
+        // One active term, most calls on a fuzzy partition (70 % on the AUV pitch controller).
+        const Input& only = terms[0];
+        Tent t{};
+        if (only.form ? (t = only.form->tent).h > 0.0 : tent_of(only.vertices, only.count, t)) {
+            Sums sums;
+            if (only.form) form_sums(*only.form, only.degree, activation, sums);
+            else tent_sums(t, only.degree, activation, sums);
+            if (overflow) *overflow = false;
+            if (report) {
+                report->area = 0.5 * sums.area2;
+                report->pieces = 1;
+            }
+            return sums.area2 > 0.0 ? sums.moment6 / (3.0 * sums.area2) : nan;
+        }
+    }
+    if (defuzzifier == Defuzzifier::centroid && !terms.empty()) {
+        // The common case, kept short.
+        Sums sums;
+        std::size_t n_clusters = 0;
+        if (partition_sums<false>(terms, activation, sums, nullptr, n_clusters)) {
+            if (overflow) *overflow = false;
+            if (report) {
+                report->area = 0.5 * sums.area2;
+                report->pieces = static_cast<std::uint32_t>(terms.size());
+            }
+            return sums.area2 > 0.0 ? sums.moment6 / (3.0 * sums.area2) : nan;
+        }
+    }
+    return defuzzify_swept(defuzzifier, terms, activation, report, overflow);
 }
 
 std::optional<double> try_defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms,
