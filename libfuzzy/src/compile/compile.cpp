@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "compile/compiled_data.hpp"
 #include "eval/kernels.hpp"
+#include "eval/shapes.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <variant>
@@ -54,6 +57,7 @@ public:
         find_last_writers();
         for (std::size_t b = 0; b < engine_.blocks.size(); ++b) lower_block(b);
         size_outputs();
+        if (options_.sparse_evaluation) lower_sparse();
         return data_;
     }
 
@@ -275,6 +279,242 @@ private:
         std::sort(crisp_feedback_.begin(), crisp_feedback_.end());
         crisp_feedback_.erase(std::unique(crisp_feedback_.begin(), crisp_feedback_.end()), crisp_feedback_.end());
         for (const auto o : crisp_feedback_) d.outputs[o].fuzzify_after = true;
+    }
+
+    /// Where a term can be non-zero: closed-at-the-left pieces [lo, hi] of the line (hi_closed:
+    /// the term may be non-zero at hi itself), a superset of its support. Empty optional: the term
+    /// may be negative or is not a function of x alone, so the sparse evaluator does not apply.
+    struct Piece {
+        double lo, hi;
+        bool hi_closed;
+    };
+
+    static std::optional<std::vector<Piece>> support(const detail::Term& term) {
+        constexpr double inf = std::numeric_limits<double>::infinity();
+        if (term.bound || !std::isfinite(term.height) || term.height < 0.0) return std::nullopt;
+        const auto& m = term.shape;
+        // μ at x exactly as evaluate() computes it, to learn whether an end is in the support.
+        const auto at = [&](double x) { return term.height * eval::shapes::evaluate(m, x, {}, {}); };
+        const auto piece = [&](double lo, double hi) {
+            return Piece{lo, hi, !std::isfinite(hi) || !(at(hi) == 0.0)};
+        };
+        const std::vector<Piece> everywhere{{-inf, inf, true}};
+        if (const auto* t = std::get_if<model::Triangle>(&m)) return std::vector<Piece>{piece(t->a, t->c)};
+        if (const auto* t = std::get_if<model::Trapezoid>(&m)) return std::vector<Piece>{piece(t->a, t->d)};
+        if (const auto* r = std::get_if<model::Rectangle>(&m)) return std::vector<Piece>{piece(r->start, r->end)};
+        if (const auto* r = std::get_if<model::Ramp>(&m)) {
+            if (r->start == r->end) return std::vector<Piece>{};
+            if (r->start < r->end) return std::vector<Piece>{piece(r->start, inf)};
+            if (r->start > r->end) return std::vector<Piece>{piece(-inf, r->start)};
+            return everywhere;
+        }
+        if (const auto* p = std::get_if<model::Points>(&m)) {
+            const std::size_t n = std::min(p->x.size(), p->y.size());
+            if (n == 0) return everywhere; // NaN: evaluate() takes the general path
+            for (std::size_t i = 0; i < n; ++i) {
+                if (std::isnan(p->x[i]) || !std::isfinite(p->y[i]) || p->y[i] < 0.0) return std::nullopt;
+                if (i > 0 && !(p->x[i - 1] <= p->x[i])) return std::nullopt;
+            }
+            // Flat beyond the end points, linear between them.
+            std::vector<Piece> pieces;
+            if (p->y[0] != 0.0) pieces.push_back(piece(-inf, p->x[0]));
+            for (std::size_t i = 1; i < n; ++i)
+                if (p->y[i - 1] != 0.0 || p->y[i] != 0.0) pieces.push_back(piece(p->x[i - 1], p->x[i]));
+            if (p->y[n - 1] != 0.0) pieces.push_back(piece(p->x[n - 1], inf));
+            return pieces;
+        }
+        if (const auto* s = std::get_if<model::Singleton>(&m)) return std::vector<Piece>{piece(s->x, s->x)};
+        if (const auto* c = std::get_if<model::Cosine>(&m))
+            return std::vector<Piece>{piece(c->center - 0.5 * c->width, c->center + 0.5 * c->width)};
+        if (const auto* s = std::get_if<model::SShape>(&m)) return std::vector<Piece>{piece(s->start, inf)};
+        if (const auto* z = std::get_if<model::ZShape>(&m)) return std::vector<Piece>{piece(-inf, std::max(z->start, z->end))};
+        if (const auto* p = std::get_if<model::PiShape>(&m))
+            return std::vector<Piece>{piece(p->bottom_left, std::max(p->top_right, p->bottom_right))};
+        if (const auto* b = std::get_if<model::Binary>(&m)) {
+            if (b->direction > b->start) return std::vector<Piece>{piece(b->start, inf)};
+            if (b->direction < b->start) return std::vector<Piece>{piece(-inf, b->start)};
+            if (b->direction == b->start) return std::vector<Piece>{};
+            return everywhere;
+        }
+        if (const auto* c = std::get_if<model::Constant>(&m)) {
+            if (!(c->value >= 0.0)) return std::nullopt;
+            return c->value == 0.0 ? std::vector<Piece>{} : everywhere;
+        }
+        if (const auto* c = std::get_if<model::Concave>(&m)) {
+            // Non-negative for finite parameters (numerator and denominator share their sign).
+            if (!std::isfinite(c->inflection) || !std::isfinite(c->end)) return std::nullopt;
+            return everywhere;
+        }
+        // Gaussians, Bell, the sigmoids, Spike, Singletons: non-negative, zero nowhere in general.
+        if (std::holds_alternative<model::Gaussian>(m) || std::holds_alternative<model::GaussianProduct>(m) ||
+            std::holds_alternative<model::Gauss2>(m) || std::holds_alternative<model::Bell>(m) ||
+            std::holds_alternative<model::Sigmoid>(m) || std::holds_alternative<model::SigmoidDifference>(m) ||
+            std::holds_alternative<model::SigmoidProduct>(m) || std::holds_alternative<model::Spike>(m) ||
+            std::holds_alternative<model::Singletons>(m))
+            return everywhere;
+        return std::nullopt; // Linear, Function
+    }
+
+    /// Decides whether the sparse evaluator applies and builds its tables.
+    void lower_sparse() {
+        auto& d = *data_;
+        using Form = detail::Rule::Form;
+        if (d.blocks.size() != 1 || !d.blocks[0].enabled || !d.bound_term_slot.empty()) return;
+        for (std::uint32_t r = d.blocks[0].rule_begin; r < d.blocks[0].rule_end; ++r) {
+            // Every conclusion then receives the antecedent's degree as it is.
+            const auto& rule = d.rules[r];
+            if (rule.form == Form::nodes || rule.weight != 1.0 || rule.weight_variable != no_index) return;
+            for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
+                const auto& cons = d.consequents[c];
+                if (cons.hedge_begin != cons.hedge_end || cons.weight != 1.0 || cons.weight_variable != no_index) return;
+            }
+        }
+        // Outputs: MAX-accumulated integral, or Takagi-Sugeno over Constant, Singleton and Linear
+        // terms of the inputs (z then does not depend on other outputs).
+        std::vector<detail::SparseOutput> outputs;
+        std::vector<bool> is_input(engine_.variables.size(), false);
+        for (const auto v : d.input_variables) is_input[v] = true;
+        for (const auto& out : d.outputs) {
+            if (out.fuzzify_after) return;
+            detail::SparseOutput so;
+            if (model::is_integral(out.defuzzifier)) {
+                if (out.accumulation != model::SNorm::maximum) return;
+            } else if (!out.tsukamoto && !out.merge_singletons &&
+                       (out.defuzzifier == model::Defuzzifier::weighted_average ||
+                        out.defuzzifier == model::Defuzzifier::weighted_sum)) {
+                so.kind = out.defuzzifier == model::Defuzzifier::weighted_sum ? detail::SparseOutput::Kind::weighted_sum
+                                                                             : detail::SparseOutput::Kind::weighted_average;
+                for (std::uint32_t slot = out.term_begin; slot < out.term_end; ++slot) {
+                    const auto& term = d.terms[slot];
+                    using Kind = detail::Term::Kind;
+                    if (term.kind == Kind::constant || term.kind == Kind::singleton) continue;
+                    if (term.kind != Kind::linear) return;
+                    for (const auto v : std::get_if<model::Linear>(&term.shape)->inputs)
+                        if (index(v) >= is_input.size() || !is_input[index(v)]) return;
+                }
+            } else {
+                return;
+            }
+            outputs.push_back(so);
+        }
+        // Inputs: every term non-negative with a known support.
+        std::vector<detail::SparseVariable> variables;
+        std::vector<double> breaks;
+        std::vector<std::uint32_t> intervals, candidates;
+        std::vector<std::uint32_t> variable_of_slot(d.terms.size(), no_index);
+        for (const auto v : d.fuzzified_variables) {
+            detail::SparseVariable sv;
+            sv.variable = v;
+            sv.slot_begin = d.term_base[v];
+            sv.slot_end = d.term_base[v + 1];
+            std::vector<std::vector<Piece>> pieces;
+            std::vector<double> ends;
+            for (std::uint32_t slot = sv.slot_begin; slot < sv.slot_end; ++slot) {
+                auto p = support(d.terms[slot]);
+                if (!p) return;
+                for (const auto& piece : *p) {
+                    if (std::isnan(piece.lo) || std::isnan(piece.hi)) {
+                        *p = {{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), true}};
+                        break;
+                    }
+                }
+                for (const auto& piece : *p) {
+                    if (std::isfinite(piece.lo)) ends.push_back(piece.lo);
+                    if (std::isfinite(piece.hi)) ends.push_back(piece.hi);
+                }
+                pieces.push_back(std::move(*p));
+                variable_of_slot[slot] = u32(variables.size());
+            }
+            std::sort(ends.begin(), ends.end());
+            ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+            sv.break_begin = u32(breaks.size());
+            sv.break_count = u32(ends.size());
+            breaks.insert(breaks.end(), ends.begin(), ends.end());
+            sv.interval_begin = u32(intervals.size());
+            constexpr double inf = std::numeric_limits<double>::infinity();
+            const std::size_t k_count = ends.size() + 1;
+            for (std::size_t k = 0; k < k_count; ++k) {
+                // Interval k is [a, b), the last one [a, +∞].
+                const double a = k == 0 ? -inf : ends[k - 1];
+                const double b = k + 1 == k_count ? inf : ends[k];
+                intervals.push_back(u32(candidates.size()));
+                for (std::uint32_t slot = sv.slot_begin; slot < sv.slot_end; ++slot) {
+                    const bool hit = std::any_of(pieces[slot - sv.slot_begin].begin(), pieces[slot - sv.slot_begin].end(),
+                                                 [&](const Piece& p) {
+                        return (p.lo < b && p.hi > a) || (p.hi_closed && p.lo <= a && p.hi == a) ||
+                               (k + 1 == k_count && p.hi == inf);
+                    });
+                    if (hit) candidates.push_back(slot);
+                }
+            }
+            intervals.push_back(u32(candidates.size()));
+            variables.push_back(sv);
+        }
+        // Rules: group the conjunctive ones by their most selective leaf.
+        const auto& block = d.blocks[0];
+        std::vector<std::vector<detail::SparseRule>> groups(d.terms.size());
+        std::vector<detail::SparseRule> always;
+        std::vector<bool> pivot_variable(variables.size(), false);
+        for (std::uint32_t r = block.rule_begin; r < block.rule_end; ++r) {
+            const auto& rule = d.rules[r];
+            detail::SparseRule sr;
+            sr.leaf_begin = rule.leaf_begin;
+            sr.leaf_end = rule.leaf_end;
+            sr.rule = r;
+            sr.form = rule.form;
+            sr.consequent_begin = u32(d.sparse_consequents.size());
+            for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
+                const auto& cons = d.consequents[c];
+                detail::SparseConsequent sc;
+                sc.output = cons.output;
+                sc.term_slot = d.outputs[cons.output].term_begin + cons.term;
+                if (outputs[cons.output].kind != detail::SparseOutput::Kind::maximum) {
+                    const auto& term = d.terms[sc.term_slot];
+                    if (term.kind == detail::Term::Kind::linear) {
+                        sc.z_kind = detail::SparseConsequent::Z::linear;
+                    } else {
+                        sc.z_kind = detail::SparseConsequent::Z::constant;
+                        sc.z = term.p[0];
+                    }
+                }
+                d.sparse_consequents.push_back(sc);
+            }
+            sr.consequent_end = u32(d.sparse_consequents.size());
+            std::uint32_t pivot = no_index;
+            if (rule.form == Form::leaf || rule.form == Form::minimum || rule.form == Form::product) {
+                // Rank: a variable cut into intervals first, then the one with more terms.
+                const auto rank = [&](std::uint32_t slot) {
+                    const auto& sv = variables[variable_of_slot[slot]];
+                    return std::pair{sv.break_count > 0, sv.slot_end - sv.slot_begin};
+                };
+                for (std::uint32_t l = rule.leaf_begin; l < rule.leaf_end; ++l) {
+                    const auto slot = d.rule_leaves[l];
+                    if (variable_of_slot[slot] == no_index) { pivot = no_index; break; }
+                    if (pivot == no_index || rank(slot) > rank(pivot)) pivot = slot;
+                }
+            }
+            if (pivot == no_index) {
+                always.push_back(sr);
+            } else {
+                groups[pivot].push_back(sr);
+                pivot_variable[variable_of_slot[pivot]] = true;
+            }
+        }
+        d.pivot_begin.clear();
+        for (std::size_t slot = 0; slot < d.terms.size(); ++slot) {
+            d.pivot_begin.push_back(u32(d.sparse_rules.size()));
+            d.sparse_rules.insert(d.sparse_rules.end(), groups[slot].begin(), groups[slot].end());
+        }
+        d.pivot_begin.push_back(u32(d.sparse_rules.size()));
+        d.sparse_rules.insert(d.sparse_rules.end(), always.begin(), always.end());
+        for (std::uint32_t i = 0; i < variables.size(); ++i)
+            if (pivot_variable[i]) d.pivot_variables.push_back(i);
+        d.sparse_variables = std::move(variables);
+        d.sparse_breaks = std::move(breaks);
+        d.sparse_intervals = std::move(intervals);
+        d.sparse_candidates = std::move(candidates);
+        d.sparse_outputs = std::move(outputs);
+        d.sparse = true;
     }
 
     /// Recognises antecedents that are one membership, or memberships joined by one MIN, MAX or

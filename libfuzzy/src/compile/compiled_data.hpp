@@ -122,6 +122,41 @@ struct Output {
     std::size_t scratch = 0;    ///< doubles the defuzzifier needs
 };
 
+/// An input variable of a sparse engine: where its terms can be non-zero. The sorted unique finite
+/// ends of its terms' supports X₀ < … < X_{K−1} cut the line into the K + 1 intervals
+/// (−∞, X₀), [X₀, X₁), …, [X_{K−1}, +∞]; interval k lists (CSR) the slots of the terms that can
+/// be non-zero on it, a superset of those that are. A variable of curved terms has K = 0 and
+/// lists every term.
+struct SparseVariable {
+    std::uint32_t variable = 0;
+    std::uint32_t slot_begin = 0, slot_end = 0;
+    std::uint32_t break_begin = 0, break_count = 0; ///< into CompiledData::sparse_breaks
+    std::uint32_t interval_begin = 0;              ///< into sparse_intervals: break_count + 2 offsets
+};
+
+/// A consequent of a sparse engine's rule: where the rule's degree goes.
+struct SparseConsequent {
+    std::uint32_t output = 0;
+    std::uint32_t term_slot = 0; ///< the term's slot in terms
+    /// Takagi-Sugeno outputs: z is `z` (Constant, Singleton) or the Linear term's value.
+    enum class Z : std::uint8_t { none, constant, linear };
+    Z z_kind = Z::none;
+    double z = 0.0;
+};
+
+/// A rule of a sparse engine: a flat antecedent and consequents without hedges or weights.
+struct SparseRule {
+    std::uint32_t leaf_begin = 0, leaf_end = 0; ///< into CompiledData::rule_leaves
+    std::uint32_t rule = 0;                     ///< index into the rule degrees
+    std::uint32_t consequent_begin = 0, consequent_end = 0; ///< into CompiledData::sparse_consequents
+    Rule::Form form = Rule::Form::leaf;
+};
+
+struct SparseOutput {
+    enum class Kind : std::uint8_t { maximum, weighted_average, weighted_sum };
+    Kind kind = Kind::maximum;
+};
+
 struct CompiledData {
     model::Engine model;
     std::vector<std::string> input_names, output_names;
@@ -153,6 +188,25 @@ struct CompiledData {
     std::size_t max_pl_terms = 0;              ///< terms of the largest piecewise_linear output
     std::size_t max_scratch = 0;
     std::size_t activated_slots = 0;
+
+    /// The sparse evaluator (CompileOptions::sparse_evaluation): one block of flat rules without
+    /// hedges or weights in their conclusions, every input term
+    /// non-negative with known support, every output MAX-accumulated integral or Takagi-Sugeno
+    /// (Constant, Singleton or Linear of the inputs). evaluate() then computes only the
+    /// memberships that can be non-zero and runs only the rules whose pivot leaf is non-zero.
+    bool sparse = false;
+    std::vector<SparseVariable> sparse_variables; ///< the inputs, in fuzzified_variables order
+    std::vector<double> sparse_breaks;
+    std::vector<std::uint32_t> sparse_intervals;  ///< per variable break_count + 2 offsets into sparse_candidates
+    std::vector<std::uint32_t> sparse_candidates; ///< term slots
+    /// Rules grouped by pivot: a MIN, PROD or single-leaf rule is 0 when its pivot leaf is 0, so
+    /// it runs only when memberships[slot] ≠ 0; its group is sparse_rules[pivot_begin[slot],
+    /// pivot_begin[slot + 1]). The rules after pivot_begin.back() (MAX antecedents) always run.
+    std::vector<SparseRule> sparse_rules;
+    std::vector<SparseConsequent> sparse_consequents;
+    std::vector<std::uint32_t> pivot_begin;        ///< by term slot, size terms + 1
+    std::vector<std::uint32_t> pivot_variables;    ///< indices into sparse_variables that hold pivots
+    std::vector<SparseOutput> sparse_outputs;      ///< by output
 };
 
 } // namespace fuzzy::detail

@@ -39,30 +39,36 @@ void bind_parameters(const detail::CompiledData& d, detail::WorkspaceData& w) no
     }
 }
 
+/// height·μ(x) of one term, as every path of evaluate() computes it (shapes::evaluate is
+/// eval::membership inline: one switch per term, no call).
+[[gnu::always_inline]] inline double slot_membership(const detail::CompiledData& d, const detail::WorkspaceData& w,
+                                                     std::uint32_t slot, double x, bool x_nan) noexcept {
+    using Kind = detail::Term::Kind;
+    const auto& term = d.terms[slot];
+    double shape_mu;
+    switch (term.kind) {
+    case Kind::triangle:
+        shape_mu = x_nan ? nan_value : eval::shapes::triangle(model::Triangle{term.p[0], term.p[1], term.p[2]}, x);
+        break;
+    case Kind::trapezoid:
+        shape_mu = x_nan ? nan_value
+                         : eval::shapes::trapezoid(model::Trapezoid{term.p[0], term.p[1], term.p[2], term.p[3]}, x);
+        break;
+    case Kind::constant: shape_mu = x_nan ? nan_value : term.p[0]; break;
+    case Kind::points:
+        shape_mu = x_nan ? nan_value : eval::shapes::points(*std::get_if<model::Points>(&term.shape), x);
+        break;
+    default: shape_mu = eval::shapes::evaluate(shape_of(d, w, slot), x, w.values, {}); break;
+    }
+    return term.height * shape_mu;
+}
+
 [[gnu::always_inline]] inline void fuzzify(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t variable) noexcept {
     const double x = w.values[variable];
-    // shapes::evaluate is eval::membership inline: one switch per term, no call.
     bool bad = false;
-    using Kind = detail::Term::Kind;
     const bool x_nan = std::isnan(x);
     for (std::uint32_t slot = d.term_base[variable]; slot < d.term_base[variable + 1]; ++slot) {
-        const auto& term = d.terms[slot];
-        double shape_mu;
-        switch (term.kind) {
-        case Kind::triangle:
-            shape_mu = x_nan ? nan_value : eval::shapes::triangle(model::Triangle{term.p[0], term.p[1], term.p[2]}, x);
-            break;
-        case Kind::trapezoid:
-            shape_mu = x_nan ? nan_value
-                             : eval::shapes::trapezoid(model::Trapezoid{term.p[0], term.p[1], term.p[2], term.p[3]}, x);
-            break;
-        case Kind::constant: shape_mu = x_nan ? nan_value : term.p[0]; break;
-        case Kind::points:
-            shape_mu = x_nan ? nan_value : eval::shapes::points(*std::get_if<model::Points>(&term.shape), x);
-            break;
-        default: shape_mu = eval::shapes::evaluate(shape_of(d, w, slot), x, w.values, {}); break;
-        }
-        const double mu = term.height * shape_mu;
+        const double mu = slot_membership(d, w, slot, x, x_nan);
         bad |= std::isnan(mu);
         w.memberships[slot] = mu;
     }
@@ -177,17 +183,60 @@ void run_flat_block(const detail::CompiledData& d, detail::WorkspaceData& w, con
     }
 }
 
+/// eval::defuzzify over the first n entries of the output's activated array.
+double defuzzify_activated(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o, std::uint32_t n) noexcept {
+    const auto& out = d.outputs[o];
+    eval::Aggregation aggregation;
+    aggregation.activation = out.activation;
+    aggregation.accumulation = out.accumulation;
+    aggregation.nsum = d.model.nsum_mode;
+    aggregation.low = out.low;
+    aggregation.high = out.high;
+    aggregation.resolution = out.resolution;
+    aggregation.variable_values = w.values;
+    return eval::defuzzify(out.defuzzifier, std::span<const eval::Activated>(w.activated.data() + out.activated_begin, n),
+                           aggregation, std::span<double>(w.scratch.data(), w.scratch.size()));
+}
+
+/// A MAX-accumulated output from the largest degree of each of its terms (best[t] < 0: not
+/// activated). MAX is idempotent: copies of one term activated by several rules aggregate to that
+/// term activated once at the largest degree (ACT is monotonic in the degree), so the defuzzifier
+/// sees each term at most once.
+double defuzzify_best(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o, const double* best) noexcept {
+    const auto& out = d.outputs[o];
+    if (out.piecewise_linear) {
+        auto* inputs = w.pl_inputs.data();
+        std::size_t m = 0;
+        bool any = false;
+        for (std::uint32_t t = 0; t < out.term_end - out.term_begin; ++t) {
+            if (!(best[t] > 0.0)) continue;
+            const auto& term = d.terms[out.term_begin + t];
+            any = true;
+            if (term.pl_count == 0) continue;
+            inputs[m++] = {d.pl_vertices.data() + term.pl_begin, term.pl_count, 0, best[t]};
+        }
+        if (!any || m == 0) return nan_value;
+        bool overflow = false;
+        const double value = eval::pl::defuzzify(out.defuzzifier, std::span<eval::pl::Input>(inputs, m),
+                                                 out.activation, nullptr, &overflow);
+        if (!overflow) return value;
+    }
+    auto* activated = w.activated.data() + out.activated_begin;
+    std::uint32_t n = 0;
+    for (std::uint32_t t = 0; t < out.term_end - out.term_begin; ++t) {
+        if (best[t] < 0.0) continue;
+        const auto term_slot = out.term_begin + t;
+        activated[n++] = {&shape_of(d, w, term_slot), d.terms[term_slot].height, best[t]};
+    }
+    return defuzzify_activated(d, w, o, n);
+}
+
 double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o) noexcept {
     const auto& out = d.outputs[o];
     const std::uint32_t count = w.activated_count[o];
     if (count == 0 || !out.enabled) return nan_value;
     if (model::is_integral(out.defuzzifier)) {
-        auto* activated = w.activated.data() + out.activated_begin;
-        std::uint32_t n = 0;
         if (out.accumulation == model::SNorm::maximum) {
-            // MAX is idempotent: copies of one term activated by several rules aggregate to that term
-            // activated once at the largest degree (ACT is monotonic in the degree), so the
-            // defuzzifier sees each term at most once.
             double* best = w.term_degree.data() + out.term_begin;
             std::fill(best, best + (out.term_end - out.term_begin), -1.0);
             for (std::uint32_t i = 0; i < count; ++i) {
@@ -195,45 +244,15 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
                 double& b = best[w.activated_term[slot]];
                 b = std::max(b, w.activated_degree[slot]);
             }
-            if (out.piecewise_linear) {
-                auto* inputs = w.pl_inputs.data();
-                std::size_t m = 0;
-                bool any = false;
-                for (std::uint32_t t = 0; t < out.term_end - out.term_begin; ++t) {
-                    if (!(best[t] > 0.0)) continue;
-                    const auto& term = d.terms[out.term_begin + t];
-                    any = true;
-                    if (term.pl_count == 0) continue;
-                    inputs[m++] = {d.pl_vertices.data() + term.pl_begin, term.pl_count, 0, best[t]};
-                }
-                if (!any || m == 0) return nan_value;
-                bool overflow = false;
-                const double value = eval::pl::defuzzify(out.defuzzifier, std::span<eval::pl::Input>(inputs, m),
-                                                         out.activation, nullptr, &overflow);
-                if (!overflow) return value;
-            }
-            for (std::uint32_t t = 0; t < out.term_end - out.term_begin; ++t) {
-                if (best[t] < 0.0) continue;
-                const auto term_slot = out.term_begin + t;
-                activated[n++] = {&shape_of(d, w, term_slot), d.terms[term_slot].height, best[t]};
-            }
-        } else {
-            for (std::uint32_t i = 0; i < count; ++i) {
-                const auto slot = out.activated_begin + i;
-                const auto term_slot = out.term_begin + w.activated_term[slot];
-                activated[n++] = {&shape_of(d, w, term_slot), d.terms[term_slot].height, w.activated_degree[slot]};
-            }
+            return defuzzify_best(d, w, o, best);
         }
-        eval::Aggregation aggregation;
-        aggregation.activation = out.activation;
-        aggregation.accumulation = out.accumulation;
-        aggregation.nsum = d.model.nsum_mode;
-        aggregation.low = out.low;
-        aggregation.high = out.high;
-        aggregation.resolution = out.resolution;
-        aggregation.variable_values = w.values;
-        return eval::defuzzify(out.defuzzifier, std::span<const eval::Activated>(activated, n), aggregation,
-                               std::span<double>(w.scratch.data(), w.scratch.size()));
+        auto* activated = w.activated.data() + out.activated_begin;
+        for (std::uint32_t i = 0; i < count; ++i) {
+            const auto slot = out.activated_begin + i;
+            const auto term_slot = out.term_begin + w.activated_term[slot];
+            activated[i] = {&shape_of(d, w, term_slot), d.terms[term_slot].height, w.activated_degree[slot]};
+        }
+        return defuzzify_activated(d, w, o, count);
     }
     if (!out.tsukamoto && !out.merge_singletons &&
         (out.defuzzifier == model::Defuzzifier::weighted_average || out.defuzzifier == model::Defuzzifier::weighted_sum)) {
@@ -296,6 +315,156 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     if (out.fuzzify_after) fuzzify(d, w, v);
 }
 
+/// The interval of x among the sorted breaks: the number of breaks ≤ x.
+[[gnu::always_inline]] inline std::uint32_t locate(const double* breaks, std::uint32_t count, double x) noexcept {
+    if (count <= 16) {
+        std::uint32_t k = 0;
+        for (std::uint32_t j = 0; j < count; ++j) k += x >= breaks[j] ? 1u : 0u;
+        return k;
+    }
+    return static_cast<std::uint32_t>(std::upper_bound(breaks, breaks + count, x) - breaks);
+}
+
+/// The sparse evaluator (CompiledData::sparse): memberships only for the terms that can be non-zero
+/// at x, rules only where their pivot leaf is non-zero, the degrees accumulated straight into each
+/// output's per-term maximum or Takagi-Sugeno sums. Every observable value is what the general path
+/// gives (memberships and rule degrees of skipped terms and rules are 0, as they are there; the
+/// activated list is recovered from the rule degrees, see inspect.cpp); Takagi-Sugeno sums are
+/// added in pivot order instead of rule order. Returns false, before writing any output, when a
+/// membership is NaN (a NaN input, or a shape that is NaN at x): the general path then runs.
+bool evaluate_sparse(const detail::CompiledData& d, detail::WorkspaceData& w, std::span<const double> inputs,
+                     std::span<double> outputs) noexcept {
+    const std::size_t input_count = d.input_variables.size();
+    double* const values = w.values.data();
+    for (std::size_t i = 0; i < input_count; ++i) {
+        double x = inputs[i];
+        if (std::isnan(x)) return false;
+        const auto& lock = d.input_locks[i];
+        if (lock.on) x = std::clamp(x, lock.low, lock.high);
+        values[d.input_variables[i]] = x;
+    }
+    double* const m = w.memberships.data();
+    const bool clean = w.sparse_clean;
+    const std::uint32_t* const candidates = d.sparse_candidates.data();
+    const std::size_t variable_count = d.sparse_variables.size();
+    for (std::size_t i = 0; i < variable_count; ++i) {
+        const auto& sv = d.sparse_variables[i];
+        const double x = values[sv.variable];
+        const std::uint32_t k = locate(d.sparse_breaks.data() + sv.break_begin, sv.break_count, x);
+        const std::uint32_t* const offsets = d.sparse_intervals.data() + sv.interval_begin;
+        if (!clean) {
+            std::fill(m + sv.slot_begin, m + sv.slot_end, 0.0);
+        } else if (const std::uint32_t previous = w.sparse_interval[i]; previous != k) {
+            for (std::uint32_t c = offsets[previous]; c < offsets[previous + 1]; ++c) m[candidates[c]] = 0.0;
+        }
+        bool bad = false;
+        for (std::uint32_t c = offsets[k]; c < offsets[k + 1]; ++c) {
+            const std::uint32_t slot = candidates[c];
+            const double mu = slot_membership(d, w, slot, x, false);
+            bad |= std::isnan(mu);
+            m[slot] = mu;
+        }
+        w.sparse_interval[i] = k;
+        if (bad) {
+            w.sparse_clean = false;
+            return false;
+        }
+    }
+
+    double* const degrees = w.rule_degrees.data();
+    std::uint32_t* const written = w.sparse_written.data();
+    if (!clean) {
+        std::fill(w.rule_degrees.begin(), w.rule_degrees.end(), 0.0);
+    } else {
+        for (std::uint32_t j = 0; j < w.sparse_written_count; ++j) degrees[written[j]] = 0.0;
+    }
+    std::uint32_t written_count = 0;
+    const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
+    const std::uint32_t* const leaves = d.rule_leaves.data();
+    double* const best = w.sparse_best.data();
+    double* const sums = w.sparse_sum.data();
+    double* const weights = w.sparse_weights.data();
+    std::uint32_t* const fired = w.sparse_fired.data();
+    const detail::SparseConsequent* const consequents = d.sparse_consequents.data();
+    using Form = detail::Rule::Form;
+    const auto run = [&](const detail::SparseRule& r) {
+        const std::uint32_t* leaf = leaves + r.leaf_begin;
+        const std::uint32_t* const end = leaves + r.leaf_end;
+        double v = m[*leaf++];
+        // No NaN can be here: the same values as run_flat_block.
+        if (r.form == Form::minimum) {
+            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x < v ? x : v; }
+        } else if (r.form == Form::product) {
+            for (; leaf != end; ++leaf) v *= m[*leaf];
+        } else if (r.form == Form::maximum) {
+            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x > v ? x : v; }
+        }
+        degrees[r.rule] = v;
+        written[written_count++] = r.rule;
+        if (!(v > threshold)) return;
+        for (std::uint32_t c = r.consequent_begin; c < r.consequent_end; ++c) {
+            const detail::SparseConsequent& sc = consequents[c];
+            ++fired[sc.output];
+            if (sc.z_kind == detail::SparseConsequent::Z::none) {
+                double& b = best[sc.term_slot];
+                b = v > b ? v : b;
+                continue;
+            }
+            const double z = sc.z_kind == detail::SparseConsequent::Z::constant
+                                 ? sc.z
+                                 : eval::shapes::linear(*std::get_if<model::Linear>(&d.terms[sc.term_slot].shape), w.values);
+            sums[sc.output] += v * z;
+            weights[sc.output] += v;
+        }
+    };
+    const detail::SparseRule* const rules = d.sparse_rules.data();
+    const std::uint32_t* const pivot_begin = d.pivot_begin.data();
+    for (const std::uint32_t p : d.pivot_variables) {
+        const std::uint32_t* const offsets = d.sparse_intervals.data() + d.sparse_variables[p].interval_begin;
+        const std::uint32_t k = w.sparse_interval[p];
+        for (std::uint32_t c = offsets[k]; c < offsets[k + 1]; ++c) {
+            const std::uint32_t slot = candidates[c];
+            if (m[slot] == 0.0) continue;
+            for (std::uint32_t r = pivot_begin[slot]; r < pivot_begin[slot + 1]; ++r) run(rules[r]);
+        }
+    }
+    for (std::uint32_t r = pivot_begin[d.terms.size()]; r < d.sparse_rules.size(); ++r) run(rules[r]);
+    w.sparse_written_count = written_count;
+
+    const std::size_t output_count = d.outputs.size();
+    for (std::uint32_t o = 0; o < output_count; ++o) {
+        const auto& out = d.outputs[o];
+        double value = nan_value;
+        if (d.sparse_outputs[o].kind == detail::SparseOutput::Kind::maximum) {
+            if (fired[o] != 0) {
+                double* const b = best + out.term_begin;
+                if (out.enabled) value = defuzzify_best(d, w, o, b);
+                std::fill(b, b + (out.term_end - out.term_begin), -1.0);
+            }
+        } else {
+            if (fired[o] != 0 && out.enabled) {
+                value = d.sparse_outputs[o].kind == detail::SparseOutput::Kind::weighted_sum
+                            ? sums[o]
+                            : (weights[o] == 0.0 ? nan_value : sums[o] / weights[o]);
+            }
+            sums[o] = 0.0;
+            weights[o] = 0.0;
+        }
+        fired[o] = 0;
+        if (std::isnan(value)) {
+            const double previous = w.previous[o];
+            value = (out.no_change && !std::isnan(previous)) ? previous : out.default_value;
+        }
+        if (out.lock_range && !std::isnan(value)) value = std::clamp(value, out.low, out.high);
+        values[model::index(out.variable)] = value;
+        outputs[o] = value;
+        w.previous[o] = value;
+    }
+    w.sparse_clean = true;
+    w.sparse_last = true;
+    return true;
+}
+
 } // namespace
 
 void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std::span<double> outputs,
@@ -304,6 +473,11 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
     auto& w = workspace.data();
     assert(w.owner == &d);
     assert(inputs.size() == d.input_variables.size() && outputs.size() == d.outputs.size());
+    if (d.sparse) {
+        if (evaluate_sparse(d, w, inputs, outputs)) return;
+        w.sparse_clean = false;
+        w.sparse_last = false;
+    }
 
     for (std::size_t i = 0; i < d.input_variables.size(); ++i) {
         double x = inputs[i];

@@ -16,12 +16,23 @@ double term_membership(const model::Term& term, double x) noexcept {
     return term.height * eval::membership(term.shape, x);
 }
 
-std::vector<ActivatedTerm> activated_terms(const CompiledEngine& engine, const Workspace& workspace,
-                                           std::size_t output) {
-    const auto& d = engine.data();
-    const auto& w = workspace.data();
+namespace {
+
+/// The output's activated terms of the last evaluation, in rule order. The sparse evaluator keeps
+/// no activated array: its rules are flat with plain conclusions, so the list is the conclusions of the rules that fired.
+std::vector<ActivatedTerm> activated_list(const detail::CompiledData& d, const detail::WorkspaceData& w, std::size_t output) {
     std::vector<ActivatedTerm> result;
-    if (output >= d.outputs.size()) return result;
+    if (w.sparse_last) {
+        const double threshold = d.fuzzylite_thresholds ? 1e-6 : 0.0;
+        for (std::uint32_t r = 0; r < d.rules.size(); ++r) {
+            const double degree = w.rule_degrees[r];
+            if (!(degree > threshold)) continue;
+            for (std::uint32_t c = d.rules[r].consequent_begin; c < d.rules[r].consequent_end; ++c)
+                if (d.consequents[c].output == output)
+                    result.push_back({static_cast<model::TermId>(d.consequents[c].term), degree});
+        }
+        return result;
+    }
     const auto& out = d.outputs[output];
     for (std::uint32_t i = 0; i < w.activated_count[output]; ++i) {
         const auto slot = out.activated_begin + i;
@@ -30,24 +41,30 @@ std::vector<ActivatedTerm> activated_terms(const CompiledEngine& engine, const W
     return result;
 }
 
-namespace {
-
 double pointwise(const detail::CompiledData& d, const detail::WorkspaceData& w, std::size_t output, double x) {
     const auto& out = d.outputs[output];
     double mu = 0.0;
-    for (std::uint32_t i = 0; i < w.activated_count[output]; ++i) {
-        const auto slot = out.activated_begin + i;
-        const auto term_slot = out.term_begin + w.activated_term[slot];
+    bool first = true;
+    for (const auto& a : activated_list(d, w, output)) {
+        const auto term_slot = out.term_begin + model::index(a.term);
         const auto& term = d.terms[term_slot];
         const auto& shape = term.bound ? w.bound_shapes[term.bound_index] : term.shape;
         const double m = term.height * eval::membership(shape, x);
-        const double activated = eval::t_norm(out.activation, w.activated_degree[slot], m);
-        mu = i == 0 ? eval::s_norm(out.accumulation, 0.0, activated) : eval::s_norm(out.accumulation, mu, activated);
+        const double activated = eval::t_norm(out.activation, a.degree, m);
+        mu = first ? eval::s_norm(out.accumulation, 0.0, activated) : eval::s_norm(out.accumulation, mu, activated);
+        first = false;
     }
     return mu;
 }
 
 } // namespace
+
+std::vector<ActivatedTerm> activated_terms(const CompiledEngine& engine, const Workspace& workspace,
+                                           std::size_t output) {
+    const auto& d = engine.data();
+    if (output >= d.outputs.size()) return {};
+    return activated_list(d, workspace.data(), output);
+}
 
 double aggregated_membership(const CompiledEngine& engine, const Workspace& workspace, std::size_t output, double x) {
     const auto& d = engine.data();
@@ -56,13 +73,13 @@ double aggregated_membership(const CompiledEngine& engine, const Workspace& work
     const auto& out = d.outputs[output];
     if (out.accumulation == model::SNorm::normalized_sum && d.model.nsum_mode == model::NormalizedSumMode::global) {
         // IEC NSUM: the plain sum normalised by max(1, its maximum over the range).
+        const auto activated = activated_list(d, w, output);
         auto sum = [&](double at) {
             double s = 0.0;
-            for (std::uint32_t i = 0; i < w.activated_count[output]; ++i) {
-                const auto slot = out.activated_begin + i;
-                const auto& term = d.terms[out.term_begin + w.activated_term[slot]];
+            for (const auto& a : activated) {
+                const auto& term = d.terms[out.term_begin + model::index(a.term)];
                 const auto& shape = term.bound ? w.bound_shapes[term.bound_index] : term.shape;
-                s += eval::t_norm(out.activation, w.activated_degree[slot], term.height * eval::membership(shape, at));
+                s += eval::t_norm(out.activation, a.degree, term.height * eval::membership(shape, at));
             }
             return s;
         };

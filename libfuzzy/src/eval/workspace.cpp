@@ -27,6 +27,14 @@ Workspace::Workspace(const CompiledEngine& engine) : data_(std::make_unique<deta
     w.scratch.assign(d.max_scratch, 0.0);
     w.pl_inputs.resize(d.max_pl_terms);
     for (const auto slot : d.bound_term_slot) w.bound_shapes.push_back(d.terms[slot].shape);
+    if (d.sparse) {
+        w.sparse_interval.assign(d.sparse_variables.size(), 0);
+        w.sparse_written.assign(d.rules.size(), 0);
+        w.sparse_best.assign(d.terms.size(), -1.0);
+        w.sparse_sum.assign(d.outputs.size(), 0.0);
+        w.sparse_weights.assign(d.outputs.size(), 0.0);
+        w.sparse_fired.assign(d.outputs.size(), 0);
+    }
 }
 
 Workspace::Workspace(Workspace&&) noexcept = default;

@@ -28,6 +28,18 @@ struct WorkspaceData {
     std::vector<double> scratch;
     std::vector<eval::pl::Input> pl_inputs; ///< the active terms of a piecewise_linear output
     std::vector<model::Membership> bound_shapes; ///< copies of terms bound to variables
+
+    // The sparse evaluator (CompiledData::sparse). Between its evaluations only the memberships
+    // of the previous interval and the degrees of the rules it ran are non-zero; after an
+    // evaluation on the general path everything is rewritten once.
+    bool sparse_last = false;  ///< the last evaluation took the sparse path (the activated arrays are stale)
+    bool sparse_clean = false; ///< memberships and rule degrees are as the sparse path left them
+    std::vector<std::uint32_t> sparse_interval;  ///< by sparse variable: its interval last time
+    std::vector<std::uint32_t> sparse_written;   ///< rules whose degrees the last evaluation wrote
+    std::uint32_t sparse_written_count = 0;
+    std::vector<double> sparse_best;             ///< by term slot: largest degree, −1 when none
+    std::vector<double> sparse_sum, sparse_weights; ///< by output: Takagi-Sugeno Σ degree·z, Σ degree
+    std::vector<std::uint32_t> sparse_fired;     ///< by output: rules fired
 };
 
 } // namespace fuzzy::detail

@@ -17,6 +17,11 @@ struct CompileOptions {
     /// fuzzylite-compatible midpoint sampling for every integral defuzzifier; 0 keeps each
     /// output's own setting (exact unless its METHOD gives a resolution).
     std::uint32_t resolution = 0;
+    /// Let evaluate() skip the terms and rules that are zero on engines whose shape allows it
+    /// (one flat rule block, Mamdani MAX or Takagi-Sugeno outputs; docs/architecture.md). Off:
+    /// every evaluation takes the general path. Mamdani outputs are bit-identical either way;
+    /// Takagi-Sugeno sums are added in another order (equal to rounding).
+    bool sparse_evaluation = true;
 };
 
 namespace detail {
