@@ -363,7 +363,9 @@ private:
         for (std::uint32_t r = d.blocks[0].rule_begin; r < d.blocks[0].rule_end; ++r) {
             // Every conclusion then receives the antecedent's degree as it is.
             const auto& rule = d.rules[r];
-            if (rule.form == Form::nodes || rule.weight != 1.0 || rule.weight_variable != no_index) return;
+            if (rule.form == Form::nodes || rule.weight != 1.0 || rule.weight_variable != no_index ||
+                rule.consequent_begin == rule.consequent_end)
+                return;
             for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
                 const auto& cons = d.consequents[c];
                 if (cons.hedge_begin != cons.hedge_end || cons.weight != 1.0 || cons.weight_variable != no_index) return;
@@ -477,7 +479,12 @@ private:
                         sc.z = term.p[0];
                     }
                 }
-                d.sparse_consequents.push_back(sc);
+                if (c == rule.consequent_begin) {
+                    sr.first = sc;
+                    sr.consequent_begin = u32(d.sparse_consequents.size());
+                } else {
+                    d.sparse_consequents.push_back(sc);
+                }
             }
             sr.consequent_end = u32(d.sparse_consequents.size());
             std::uint32_t pivot = no_index;
@@ -507,6 +514,8 @@ private:
         }
         d.pivot_begin.push_back(u32(d.sparse_rules.size()));
         d.sparse_rules.insert(d.sparse_rules.end(), always.begin(), always.end());
+        d.sparse_always_begin = d.pivot_begin.back();
+        d.sparse_rule_count = u32(d.sparse_rules.size());
         for (std::uint32_t i = 0; i < variables.size(); ++i)
             if (pivot_variable[i]) d.pivot_variables.push_back(i);
         d.sparse_variables = std::move(variables);

@@ -148,7 +148,9 @@ struct SparseConsequent {
 struct SparseRule {
     std::uint32_t leaf_begin = 0, leaf_end = 0; ///< into CompiledData::rule_leaves
     std::uint32_t rule = 0;                     ///< index into the rule degrees
-    std::uint32_t consequent_begin = 0, consequent_end = 0; ///< into CompiledData::sparse_consequents
+    SparseConsequent first;                     ///< the first conclusion
+    /// The others, into CompiledData::sparse_consequents.
+    std::uint32_t consequent_begin = 0, consequent_end = 0;
     Rule::Form form = Rule::Form::leaf;
 };
 
@@ -205,6 +207,7 @@ struct CompiledData {
     std::vector<SparseRule> sparse_rules;
     std::vector<SparseConsequent> sparse_consequents;
     std::vector<std::uint32_t> pivot_begin;        ///< by term slot, size terms + 1
+    std::uint32_t sparse_always_begin = 0, sparse_rule_count = 0; ///< pivot_begin.back(), sparse_rules.size()
     std::vector<std::uint32_t> pivot_variables;    ///< indices into sparse_variables that hold pivots
     std::vector<SparseOutput> sparse_outputs;      ///< by output
 };

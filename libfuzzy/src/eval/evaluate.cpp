@@ -332,7 +332,7 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
 /// activated list is recovered from the rule degrees, see inspect.cpp); Takagi-Sugeno sums are
 /// added in pivot order instead of rule order. Returns false, before writing any output, when a
 /// membership is NaN (a NaN input, or a shape that is NaN at x): the general path then runs.
-bool evaluate_sparse(const detail::CompiledData& d, detail::WorkspaceData& w, std::span<const double> inputs,
+[[gnu::noinline]] bool evaluate_sparse(const detail::CompiledData& d, detail::WorkspaceData& w, std::span<const double> inputs,
                      std::span<double> outputs) noexcept {
     const std::size_t input_count = d.input_variables.size();
     double* const values = w.values.data();
@@ -376,7 +376,8 @@ bool evaluate_sparse(const detail::CompiledData& d, detail::WorkspaceData& w, st
     if (!clean) {
         std::fill(w.rule_degrees.begin(), w.rule_degrees.end(), 0.0);
     } else {
-        for (std::uint32_t j = 0; j < w.sparse_written_count; ++j) degrees[written[j]] = 0.0;
+        const std::uint32_t n = w.sparse_written_count;
+        for (std::uint32_t j = 0; j < n; ++j) degrees[written[j]] = 0.0;
     }
     std::uint32_t written_count = 0;
     const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
@@ -386,49 +387,63 @@ bool evaluate_sparse(const detail::CompiledData& d, detail::WorkspaceData& w, st
     double* const weights = w.sparse_weights.data();
     std::uint32_t* const fired = w.sparse_fired.data();
     const detail::SparseConsequent* const consequents = d.sparse_consequents.data();
+    const detail::Term* const terms = d.terms.data();
     using Form = detail::Rule::Form;
+    // Everything read from the tables goes through locals first: the stores into the workspace
+    // could alias them as far as the compiler knows, and it would reload them on every iteration.
     const auto run = [&](const detail::SparseRule& r) {
         const std::uint32_t* leaf = leaves + r.leaf_begin;
         const std::uint32_t* const end = leaves + r.leaf_end;
+        const Form form = r.form;
+        const std::uint32_t rule = r.rule, c_begin = r.consequent_begin, c_end = r.consequent_end;
         double v = m[*leaf++];
         // No NaN can be here: the same values as run_flat_block.
-        if (r.form == Form::minimum) {
+        if (form == Form::minimum) {
             for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x < v ? x : v; }
-        } else if (r.form == Form::product) {
+        } else if (form == Form::product) {
             for (; leaf != end; ++leaf) v *= m[*leaf];
-        } else if (r.form == Form::maximum) {
+        } else if (form == Form::maximum) {
             for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x > v ? x : v; }
         }
-        degrees[r.rule] = v;
-        written[written_count++] = r.rule;
+        degrees[rule] = v;
+        written[written_count++] = rule;
         if (!(v > threshold)) return;
-        for (std::uint32_t c = r.consequent_begin; c < r.consequent_end; ++c) {
-            const detail::SparseConsequent& sc = consequents[c];
-            ++fired[sc.output];
-            if (sc.z_kind == detail::SparseConsequent::Z::none) {
-                double& b = best[sc.term_slot];
+        const auto accumulate = [&](std::uint32_t o, std::uint32_t slot, detail::SparseConsequent::Z z_kind, double z) {
+            ++fired[o];
+            if (z_kind == detail::SparseConsequent::Z::none) {
+                double& b = best[slot];
                 b = v > b ? v : b;
-                continue;
+                return;
             }
-            const double z = sc.z_kind == detail::SparseConsequent::Z::constant
-                                 ? sc.z
-                                 : eval::shapes::linear(*std::get_if<model::Linear>(&d.terms[sc.term_slot].shape), w.values);
-            sums[sc.output] += v * z;
-            weights[sc.output] += v;
+            if (z_kind == detail::SparseConsequent::Z::linear)
+                z = eval::shapes::linear(*std::get_if<model::Linear>(&terms[slot].shape), w.values);
+            sums[o] += v * z;
+            weights[o] += v;
+        };
+        // The first conclusion is stored in the rule itself (most rules have one).
+        accumulate(r.first.output, r.first.term_slot, r.first.z_kind, r.first.z);
+        for (std::uint32_t c = c_begin; c < c_end; ++c) {
+            const detail::SparseConsequent& sc = consequents[c];
+            accumulate(sc.output, sc.term_slot, sc.z_kind, sc.z);
         }
     };
     const detail::SparseRule* const rules = d.sparse_rules.data();
     const std::uint32_t* const pivot_begin = d.pivot_begin.data();
+    const std::uint32_t* const intervals = d.sparse_intervals.data();
+    const detail::SparseVariable* const variables = d.sparse_variables.data();
     for (const std::uint32_t p : d.pivot_variables) {
-        const std::uint32_t* const offsets = d.sparse_intervals.data() + d.sparse_variables[p].interval_begin;
+        const std::uint32_t* const offsets = intervals + variables[p].interval_begin;
         const std::uint32_t k = w.sparse_interval[p];
-        for (std::uint32_t c = offsets[k]; c < offsets[k + 1]; ++c) {
+        const std::uint32_t c_end = offsets[k + 1];
+        for (std::uint32_t c = offsets[k]; c < c_end; ++c) {
             const std::uint32_t slot = candidates[c];
             if (m[slot] == 0.0) continue;
-            for (std::uint32_t r = pivot_begin[slot]; r < pivot_begin[slot + 1]; ++r) run(rules[r]);
+            const std::uint32_t r_end = pivot_begin[slot + 1];
+            for (std::uint32_t r = pivot_begin[slot]; r < r_end; ++r) run(rules[r]);
         }
     }
-    for (std::uint32_t r = pivot_begin[d.terms.size()]; r < d.sparse_rules.size(); ++r) run(rules[r]);
+    const std::uint32_t always_end = d.sparse_rule_count;
+    for (std::uint32_t r = d.sparse_always_begin; r < always_end; ++r) run(rules[r]);
     w.sparse_written_count = written_count;
 
     const std::size_t output_count = d.outputs.size();
