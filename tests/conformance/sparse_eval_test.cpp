@@ -125,9 +125,10 @@ TEST(SparseEvaluation, MatchesTheGeneralPath) {
     ASSERT_GT(engines.size(), 100u);
     std::size_t sparse_engines = 0;
     for (const auto& [name, model] : engines) {
-        CompileOptions off;
-        off.sparse_evaluation = false;
-        const CompiledEngine fast = compile(model), slow = compile(model, off);
+        CompileOptions off, on;
+        off.sparse_evaluation = CompileOptions::Sparse::never;
+        on.sparse_evaluation = CompileOptions::Sparse::always;
+        const CompiledEngine fast = compile(model, on), slow = compile(model, off);
         ASSERT_FALSE(slow.data().sparse) << name;
         if (!fast.data().sparse) continue;
         ++sparse_engines;
@@ -197,7 +198,7 @@ TEST(SparseEvaluation, MatchesTheGeneralPath) {
             (void)d;
         }
     }
-    EXPECT_GT(sparse_engines, 20u);
+    EXPECT_GT(sparse_engines, 40u);
 }
 
 } // namespace
@@ -207,56 +208,21 @@ namespace {
 TEST(SparseEvaluation, WhichEnginesTakeThePath) {
     if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
     // Single-block engines of flat rules whose input terms have known supports and whose outputs
-    // are MAX-accumulated or Takagi-Sugeno. The others (several blocks, hedges, rules that read
-    // outputs, SUM accumulation, Tsukamoto, Function terms) take the general path.
+    // are MAX-accumulated or Takagi-Sugeno, with enough rules that skipping pays (automatic). The
+    // others (small rule bases, several blocks, hedges, rules that read outputs, SUM
+    // accumulation, Tsukamoto, Function terms) take the general path.
     const std::set<std::string> expected{
         "fuzzylite/mamdani/AllTerms.fcl",
-        "fuzzylite/mamdani/ObstacleAvoidance.fcl",
-        "fuzzylite/mamdani/SimpleDimmer.fcl",
-        "fuzzylite/mamdani/matlab/mam21.fcl",
-        "fuzzylite/mamdani/matlab/mam22.fcl",
         "fuzzylite/mamdani/matlab/shower.fcl",
-        "fuzzylite/mamdani/matlab/tank.fcl",
-        "fuzzylite/mamdani/matlab/tank2.fcl",
-        "fuzzylite/mamdani/matlab/tipper.fcl",
-        "fuzzylite/mamdani/matlab/tipper1.fcl",
-        "fuzzylite/takagi-sugeno/ObstacleAvoidance.fcl",
-        "fuzzylite/takagi-sugeno/SimpleDimmer.fcl",
-        "fuzzylite/takagi-sugeno/matlab/fpeaks.fcl",
-        "fuzzylite/takagi-sugeno/matlab/invkine1.fcl",
-        "fuzzylite/takagi-sugeno/matlab/invkine2.fcl",
-        "fuzzylite/takagi-sugeno/matlab/juggler.fcl",
-        "fuzzylite/takagi-sugeno/matlab/membrn1.fcl",
-        "fuzzylite/takagi-sugeno/matlab/membrn2.fcl",
-        "fuzzylite/takagi-sugeno/matlab/slbb.fcl",
-        "fuzzylite/takagi-sugeno/matlab/slcp.fcl",
-        "fuzzylite/takagi-sugeno/matlab/slcp1.fcl",
         "fuzzylite/takagi-sugeno/matlab/slcpp1.fcl",
-        "fuzzylite/takagi-sugeno/matlab/sltbu_fl.fcl",
-        "fuzzylite/takagi-sugeno/matlab/sugeno1.fcl",
-        "fuzzylite/takagi-sugeno/matlab/tanksg.fcl",
-        "fuzzylite/takagi-sugeno/matlab/tippersg.fcl",
         "fuzzylite/takagi-sugeno/octave/cubic_approximator.fcl",
         "fuzzylite/takagi-sugeno/octave/heart_disease_risk.fcl",
-        "fuzzylite/takagi-sugeno/octave/linear_tip_calculator.fcl",
-        "jfuzzylogic/fcl/QoS/LarsenQoSFewRules.fcl",
-        "jfuzzylogic/fcl/QoS/MamdaniQoSFewRules.fcl",
-        "jfuzzylogic/fcl/ip.fcl",
         "jfuzzylogic/fcl/qurat.fcl",
-        "jfuzzylogic/fcl/s2.fcl",
-        "jfuzzylogic/fcl/tipper.fcl",
-        "jfuzzylogic/fcl/z.fcl",
-        "jfuzzylogic/html/fcl/tipper.fcl",
-        "jfuzzylogic/src/net/sourceforge/jFuzzyLogic/demo/dynamics/tipper.fcl",
         "jfuzzylogic/tests/junit_shashankrao.fcl",
-        "jfuzzylogic/tests/junit_tipper.fcl",
-        "jfuzzylogic/tests/tipper.fcl",
-        "rules/auv/arbiter.fcl",
         "rules/auv/avoidance.fcl",
         "rules/auv/depth_paper.fcl",
         "rules/auv/heading.fcl",
         "rules/auv/pitch_paper.fcl",
-        "rules/tipper.fcl",
     };
     std::set<std::string> sparse;
     for (const auto& [name, model] : load_all())

@@ -57,7 +57,7 @@ public:
         find_last_writers();
         for (std::size_t b = 0; b < engine_.blocks.size(); ++b) lower_block(b);
         size_outputs();
-        if (options_.sparse_evaluation) lower_sparse();
+        if (options_.sparse_evaluation != CompileOptions::Sparse::never) lower_sparse();
         return data_;
     }
 
@@ -505,6 +505,39 @@ private:
             } else {
                 groups[pivot].push_back(sr);
                 pivot_variable[variable_of_slot[pivot]] = true;
+            }
+        }
+        // automatic: only when the rules expected to be skipped (the input uniform over each
+        // variable's range) are worth the bookkeeping; on small rule bases the general path is faster.
+        if (options_.sparse_evaluation == CompileOptions::Sparse::automatic) {
+            double expected = static_cast<double>(always.size());
+            for (std::uint32_t i = 0; i < variables.size(); ++i) {
+                if (!pivot_variable[i]) continue;
+                const auto& sv = variables[i];
+                const auto& var = engine_.variables[sv.variable];
+                const double* b = breaks.data() + sv.break_begin;
+                const double lo = var.range_low, hi = var.range_high;
+                const bool finite = std::isfinite(lo) && std::isfinite(hi) && hi > lo;
+                double sum = 0.0, total = 0.0;
+                for (std::uint32_t k = 0; k <= sv.break_count; ++k) {
+                    double weight = 1.0;
+                    if (finite) {
+                        const double a = k == 0 ? lo : std::max(lo, b[k - 1]);
+                        const double e = k == sv.break_count ? hi : std::min(hi, b[k]);
+                        weight = std::max(0.0, e - a);
+                    }
+                    std::size_t n = 0;
+                    for (std::uint32_t c = intervals[sv.interval_begin + k]; c < intervals[sv.interval_begin + k + 1]; ++c)
+                        n += groups[candidates[c]].size();
+                    sum += weight * static_cast<double>(n);
+                    total += weight;
+                }
+                if (total > 0.0) expected += sum / total;
+            }
+            constexpr double min_saving = 3.0; // rules; measured on the corpus (docs/performance.md)
+            if (static_cast<double>(block.rule_end - block.rule_begin) - expected < min_saving) {
+                d.sparse_consequents.clear();
+                return;
             }
         }
         d.pivot_begin.clear();

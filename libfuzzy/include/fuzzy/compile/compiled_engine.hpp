@@ -17,11 +17,13 @@ struct CompileOptions {
     /// fuzzylite-compatible midpoint sampling for every integral defuzzifier; 0 keeps each
     /// output's own setting (exact unless its METHOD gives a resolution).
     std::uint32_t resolution = 0;
-    /// Let evaluate() skip the terms and rules that are zero on engines whose shape allows it
-    /// (one flat rule block, Mamdani MAX or Takagi-Sugeno outputs; docs/architecture.md). Off:
-    /// every evaluation takes the general path. Mamdani outputs are bit-identical either way;
-    /// Takagi-Sugeno sums are added in another order (equal to rounding).
-    bool sparse_evaluation = true;
+    /// Whether evaluate() may skip the terms and rules that are zero, on engines whose shape allows
+    /// it (one block of flat rules, Mamdani MAX or Takagi-Sugeno outputs; docs/architecture.md).
+    /// automatic: when the rule base is large enough for the skipping to pay for its bookkeeping.
+    /// Mamdani outputs are bit-identical either way; Takagi-Sugeno sums are added in another order
+    /// (equal to rounding).
+    enum class Sparse : std::uint8_t { automatic, never, always };
+    Sparse sparse_evaluation = Sparse::automatic;
 };
 
 namespace detail {
