@@ -5,6 +5,8 @@
 #include <fuzzy/eval/evaluate.hpp>
 #include <fuzzy/load.hpp>
 
+#include "compile/compiled_data.hpp"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -13,7 +15,9 @@
 #include <cstdlib>
 #include <new>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 using namespace fuzzy;
 
@@ -122,6 +126,26 @@ TEST(Engine, EvaluateAllocatesNothing) {
         in[0] = i % 11;
         in[1] = (i * 7) % 11;
         evaluate(engine, in, out, ws);
+    }
+    EXPECT_EQ(allocations.load() - before, 0);
+}
+
+TEST(Engine, SparseEvaluateAllocatesNothing) {
+    // The sparse evaluator (docs/architecture.md), with now and then a NaN input that sends an
+    // evaluation to the general path and back.
+    SourceManager sources;
+    DiagnosticBag diags;
+    auto engine = load_file(std::string(FUZZY_SOURCE_DIR) + "/rules/auv/pitch_paper.fcl", sources, diags);
+    ASSERT_TRUE(engine.has_value());
+    ASSERT_TRUE(engine->data().sparse);
+    Workspace ws(*engine);
+    std::vector<double> in{1, 2}, out(1);
+    evaluate(*engine, in, out, ws);
+    const long before = allocations.load();
+    for (int i = 0; i < 1000; ++i) {
+        in[0] = (i % 91) - 45.0;
+        in[1] = i % 100 == 0 ? std::nan("") : ((i * 7) % 61) - 30.0;
+        evaluate(*engine, in, out, ws);
     }
     EXPECT_EQ(allocations.load() - before, 0);
 }

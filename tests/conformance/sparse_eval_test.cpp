@@ -31,6 +31,7 @@
 using namespace fuzzy;
 namespace fs = std::filesystem;
 
+
 namespace {
 
 struct File {
