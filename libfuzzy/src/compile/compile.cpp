@@ -635,6 +635,7 @@ private:
         for (std::uint32_t slot = out.term_begin; slot < out.term_end; ++slot) {
             d.terms[slot].pl_begin = ranges[slot - out.term_begin].first;
             d.terms[slot].pl_count = ranges[slot - out.term_begin].second;
+            d.terms[slot].pl_form = eval::pl::form_of(d.pl_vertices.data() + d.terms[slot].pl_begin, d.terms[slot].pl_count);
         }
         out.piecewise_linear = true;
         d.max_pl_terms = std::max<std::size_t>(d.max_pl_terms, out.term_end - out.term_begin);

@@ -97,6 +97,9 @@ struct Term {
     /// Output terms of a piecewise_linear output: height·μ on the range as vertices in
     /// CompiledData::pl_vertices (count 0: the term is 0 on the range or has no area).
     std::uint32_t pl_begin = 0, pl_count = 0;
+    /// eval::pl::form_of of those vertices: what the defuzzifier would otherwise recognise on
+    /// every call (a trapezoid's closed-form coefficients).
+    eval::pl::Form pl_form{};
 };
 
 struct Output {

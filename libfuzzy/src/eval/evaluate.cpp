@@ -213,7 +213,7 @@ double defuzzify_best(const detail::CompiledData& d, detail::WorkspaceData& w, s
             const auto& term = d.terms[out.term_begin + t];
             any = true;
             if (term.pl_count == 0) continue;
-            inputs[m++] = {d.pl_vertices.data() + term.pl_begin, term.pl_count, 0, best[t]};
+            inputs[m++] = {d.pl_vertices.data() + term.pl_begin, term.pl_count, 0, best[t], &term.pl_form};
         }
         if (!any || m == 0) return nan_value;
         bool overflow = false;
