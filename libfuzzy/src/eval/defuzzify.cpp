@@ -474,16 +474,28 @@ struct Integrator {
 };
 
 
-/// Extracts (x, μ) events from a smooth piece for the MaxTracker.
-void max_events(const Workspace& ws, double a, double b, PieceKind kind, MaxTracker& tracker) noexcept {
+/// Extracts (x, μ) events from a smooth piece for the MaxTracker. x_scale is max(|low|, |high|,
+/// high − low), the scale of the rounding of a piece's ends.
+void max_events(const Workspace& ws, double a, double b, PieceKind kind, double x_scale, MaxTracker& tracker) noexcept {
     const double da = (b - a) * 1e-13;
     if (kind == PieceKind::linear) {
         // μ is linear on (a, b): its one-sided end values by extrapolation from two inner points.
         const double t1 = a + 0.25 * (b - a), t2 = b - 0.25 * (b - a);
         const double f1 = ws.value(t1), f2 = ws.value(t2);
         const double slope = (f2 - f1) / (t2 - t1);
-        tracker.event(a, f1 + slope * (a - t1));
-        tracker.event(b, f2 + slope * (b - t2));
+        // An end that is a switch root (a clip, an envelope crossing) is placed only to rounding
+        // (find_root stops at 1e-15 relative in x, or at 4e-16 of the switch's range), and a
+        // steep line moves by |slope|·δx there: a side falling from a clip at 0.05, extrapolated
+        // to the clip, rose above it by more than the tracker's 1e-12 and the maximum started at
+        // the plateau's end. So a value within that rounding of μ(end) is μ(end), where the
+        // aggregate is continuous; a jump at a vertex is larger and keeps its one-sided value.
+        const double slack = std::abs(slope) * 8e-15 * x_scale + 1e-14 * std::max(std::abs(f1), std::abs(f2));
+        const auto end_value = [&](double x, double extrapolated) {
+            const double at = ws.value(x);
+            return std::abs(at - extrapolated) <= slack ? at : extrapolated;
+        };
+        tracker.event(a, end_value(a, f1 + slope * (a - t1)));
+        tracker.event(b, end_value(b, f2 + slope * (b - t2)));
         return;
     }
     // Sample; every interior local maximum is refined by golden section. All samples become
@@ -817,7 +829,11 @@ double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
         ws.hi[i] = s.hi;
         if (terms[i].degree > 0.0 && !zero_measure(*terms[i].shape)) {
             any = true;
-            height = std::max(height, std::abs(terms[i].height) * std::max(1.0, terms[i].degree));
+            // A bound on the activated term, the scale of the quadrature tolerance: |h|·max(1, d),
+            // and d·max(1, |h|) since T(d, v) ≤ min(d, v) for every T-norm. With the first alone,
+            // the tolerance at a degree of 1e-10 was that of degree 1 (the centroid moved 2.5e-10).
+            const double h = std::abs(terms[i].height), d = terms[i].degree;
+            height = std::max(height, std::min(h * std::max(1.0, d), d * std::max(1.0, h)));
         }
     }
     if (!any) return nan;
@@ -865,14 +881,19 @@ double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
             const double target = half - cumulative;
             done = true;
             if (kind == PieceKind::linear) {
-                // μ(a + t) = α + β t; ∫₀ᵗ = α t + β t²/2 = target.
+                // μ(a + t) = α + β t; ∫₀ᵗ = α t + β t²/2 = target, solved in units of the
+                // piece's larger end value s (α/s, β/s, target/s), so that α² cannot underflow:
+                // a degree of 1e-300 under PROD gives the bisector of degree 1.
                 const double t1 = a + 0.25 * (b - a), t2 = b - 0.25 * (b - a);
                 const double f1 = ws.value(t1), f2 = ws.value(t2);
                 const double beta = (f2 - f1) / (t2 - t1);
                 const double alpha = f1 + beta * (a - t1);
-                const double disc = std::max(0.0, alpha * alpha + 2.0 * beta * target);
-                const double den = alpha + std::sqrt(disc);
-                result = den > 0.0 ? a + 2.0 * target / den : a;
+                double scale = std::max({std::abs(alpha), std::abs(alpha + beta * (b - a)), std::abs(f1), std::abs(f2)});
+                if (!(scale > 0.0) || !std::isfinite(scale)) scale = 1.0;
+                const double alpha_s = alpha / scale, beta_s = beta / scale, target_s = target / scale;
+                const double disc = std::max(0.0, alpha_s * alpha_s + 2.0 * beta_s * target_s);
+                const double den = alpha_s + std::sqrt(disc);
+                result = den > 0.0 ? a + 2.0 * target_s / den : a;
                 result = std::clamp(result, a, b);
                 return;
             }
@@ -896,9 +917,10 @@ double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     }
 
     MaxTracker tracker;
+    const double x_scale = std::max({std::abs(low), std::abs(high), high - low});
     sweep.run([&](double a, double b, PieceKind kind, bool empty) {
         if (empty) { tracker.event(a, 0.0); tracker.event(b, 0.0); return; }
-        max_events(ws, a, b, kind, tracker);
+        max_events(ws, a, b, kind, x_scale, tracker);
     });
     return tracker.value(defuzzifier);
 }

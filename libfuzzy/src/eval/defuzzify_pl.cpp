@@ -194,10 +194,13 @@ bool sweep(std::span<Input> terms, TNorm act, Piece& piece, bool& overflow) noex
                 // clipped line is linear.
                 std::size_t n_cuts = 0;
                 cuts[n_cuts++] = 0.0;
+                std::array<double, max_lines> own_cut; // where line j crosses its degree, or NaN
                 for (std::size_t j = 0; j < m; ++j) {
                     const double d = deg[j], u = raw[j].u, v = raw[j].v;
+                    own_cut[j] = std::numeric_limits<double>::quiet_NaN();
                     if ((u < d && v > d) || (u > d && v < d)) {
                         const double t = (d - u) / (v - u);
+                        own_cut[j] = t;
                         if (t > 0.0 && t < 1.0) cuts[n_cuts++] = t;
                     }
                 }
@@ -211,10 +214,14 @@ bool sweep(std::span<Input> terms, TNorm act, Piece& piece, bool& overflow) noex
                     const double xb = c + 2 == n_cuts ? b : a + t1 * w;
                     if (!(xb > xa)) continue;
                     for (std::size_t j = 0; j < m; ++j) {
-                        const double u = raw[j].u, s = raw[j].v - raw[j].u;
-                        const double ya = c == 0 ? u : u + s * t0;
-                        const double yb = c + 2 == n_cuts ? raw[j].v : u + s * t1;
-                        lines[j] = {std::min(deg[j], ya), std::min(deg[j], yb)};
+                        const double u = raw[j].u, s = raw[j].v - raw[j].u, d = deg[j], tj = own_cut[j];
+                        // Near its own cut a line is d + s·(t − tⱼ), exactly d at the cut: u + s·t
+                        // would cancel there, and with d = 1e-12 a clipped side came out 1e-4
+                        // relative below d, which ended the maximal plateau at the wrong vertex.
+                        const auto at = [&](double t) { return std::isnan(tj) ? u + s * t : d + s * (t - tj); };
+                        const double ya = c == 0 ? u : at(t0);
+                        const double yb = c + 2 == n_cuts ? raw[j].v : at(t1);
+                        lines[j] = {std::min(d, ya), std::min(d, yb)};
                     }
                     if (!envelope(xa, xb, lines.data(), m, piece)) return false;
                 }

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <string>
@@ -154,7 +155,7 @@ TEST(PiecewiseLinearDefuzzifier, RejectsWhatItCannotRepresent) {
 }
 
 struct Tally {
-    int compared = 0, fast = 0, both_nan = 0, general_off = 0;
+    int compared = 0, fast = 0, both_nan = 0;
 };
 
 void compare_random(Defuzzifier defuzzifier, TNorm activation, std::uint64_t seed, Tally& tally) {
@@ -259,7 +260,7 @@ struct Partition {
     std::vector<Activated> terms;
 };
 
-Partition random_partition(Shapes& gen, double low, double high, bool tiny_degrees) {
+Partition random_partition(Shapes& gen, double low, double high) {
     Partition p;
     const std::size_t n = std::uniform_int_distribution<std::size_t>(1, 7)(gen.random());
     std::vector<double> z(2 * n + 2);
@@ -305,9 +306,10 @@ Partition random_partition(Shapes& gen, double low, double high, bool tiny_degre
         const double r = gen.uniform(0.0, 1.0);
         if (r < 0.1) return 1.0;
         if (r < 0.2) return previous > 0.0 ? previous : 0.5;
-        if (r < 0.25) return tiny_degrees ? 1e-300 : 0.05;
-        if (r < 0.3) return tiny_degrees ? 1e-12 : 0.05;
-        if (r < 0.4) return 0.0;
+        if (r < 0.25) return 1e-300;
+        if (r < 0.3) return 1e-12;
+        if (r < 0.35) return std::pow(10.0, -gen.uniform(2.0, 6.0)); // clips a side near its foot
+        if (r < 0.45) return 0.0;
         return gen.uniform(0.0, 1.0);
     };
     double previous = 0.0;
@@ -321,18 +323,25 @@ Partition random_partition(Shapes& gen, double low, double high, bool tiny_degre
     return p;
 }
 
+/// A coordinate in full precision, so that a failing case can be replayed.
+std::string exact(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", x);
+    return buf;
+}
+
 std::string describe(const std::vector<Activated>& terms) {
     std::string out;
     for (const Activated& t : terms) {
-        out += "\n  h=" + std::to_string(t.height) + " d=" + std::to_string(t.degree) + ":";
+        out += "\n  h=" + exact(t.height) + " d=" + exact(t.degree) + ":";
         std::visit([&](const auto& m) {
             using M = std::decay_t<decltype(m)>;
             if constexpr (std::is_same_v<M, model::Trapezoid>)
-                out += " trapezoid " + std::to_string(m.a) + " " + std::to_string(m.b) + " " + std::to_string(m.c) + " " + std::to_string(m.d);
+                out += " trapezoid " + exact(m.a) + " " + exact(m.b) + " " + exact(m.c) + " " + exact(m.d);
             else if constexpr (std::is_same_v<M, model::Rectangle>)
-                out += " rectangle " + std::to_string(m.start) + " " + std::to_string(m.end);
+                out += " rectangle " + exact(m.start) + " " + exact(m.end);
             else if constexpr (std::is_same_v<M, model::Points>)
-                for (std::size_t i = 0; i < m.x.size(); ++i) out += " (" + std::to_string(m.x[i]) + ", " + std::to_string(m.y[i]) + ")";
+                for (std::size_t i = 0; i < m.x.size(); ++i) out += " (" + exact(m.x[i]) + ", " + exact(m.y[i]) + ")";
             else
                 out += " other";
         }, *t.shape);
@@ -344,11 +353,10 @@ void compare_partitions(Defuzzifier defuzzifier, TNorm activation, std::uint64_t
     Shapes gen(seed, 0.0, 1.0);
     for (int trial = 0; trial < 3000; ++trial) {
         const double low = gen.uniform(-10.0, 5.0), high = low + gen.uniform(0.5, 20.0);
-        // Not for the maxima: there the general path misplaces the maximal plateau when a degree
-        // of 1e-3 or less clips a side (it takes one-sided values 1e-12 of a piece inside its
-        // ends); the piecewise-linear path is right there, see TinyDegrees.
-        const Partition p = random_partition(gen, low, high,
-                                             defuzzifier == Defuzzifier::centroid || defuzzifier == Defuzzifier::bisector);
+        // Degrees of 1e-12 and 1e-300 for every defuzzifier: the general path solves the bisector
+        // in units of the piece's end value, and takes the end values of a piece at a clip to
+        // the rounding of the clip's position.
+        const Partition p = random_partition(gen, low, high);
         Aggregation agg;
         agg.activation = activation;
         agg.accumulation = SNorm::maximum;
@@ -357,27 +365,6 @@ void compare_partitions(Defuzzifier defuzzifier, TNorm activation, std::uint64_t
         DefuzzifyReport report;
         const auto fast = pl::try_defuzzify(defuzzifier, p.terms, agg, &report);
         ASSERT_TRUE(fast.has_value()) << "trial " << trial;
-        bool tiny = false;
-        for (const Activated& t : p.terms) tiny = tiny || (t.degree > 0.0 && t.degree < 1e-200);
-        if (tiny && defuzzifier == Defuzzifier::bisector) {
-            // The general path's bisector squares the end value of a piece, which underflows at
-            // 1e-300: check against a midpoint sum instead.
-            ++tally.compared;
-            const int cells = 200000;
-            const double h = (high - low) / cells;
-            std::vector<double> cumulative(cells + 1, 0.0);
-            for (int c = 0; c < cells; ++c) cumulative[c + 1] = cumulative[c] + aggregate(p.terms, agg, low + (c + 0.5) * h);
-            if (!(cumulative[cells] > 0.0)) {
-                EXPECT_TRUE(std::isnan(*fast)) << "trial " << trial;
-                continue;
-            }
-            // The running area at the fast path's answer is half the total, to the O(h) of the sum at jumps.
-            const double cell = std::clamp((*fast - low) / h, 0.0, static_cast<double>(cells));
-            const auto k = std::min(static_cast<std::size_t>(cell), static_cast<std::size_t>(cells - 1));
-            const double running = cumulative[k] + (cell - static_cast<double>(k)) * (cumulative[k + 1] - cumulative[k]);
-            EXPECT_NEAR(running / cumulative[cells], 0.5, 1e-3) << "trial " << trial << ": fast " << *fast << describe(p.terms);
-            continue;
-        }
         const bool maxima = defuzzifier != Defuzzifier::centroid && defuzzifier != Defuzzifier::bisector;
         const double general = run(defuzzifier, p.terms, agg, false);
         ++tally.compared;
@@ -402,14 +389,6 @@ void compare_partitions(Defuzzifier defuzzifier, TNorm activation, std::uint64_t
             // A maximum on a vertical sliver one rounding wide (a vertex a hair inside the
             // range's end), which the general path's inner points step over.
             if (at_fast > at_general * (1.0 + 1e-9)) continue;
-            // Both on the maximal plateau, the general path at the wrong end of it: it misplaces
-            // plateaus that begin with a jump or end where a small degree clips a side
-            // (trapezoid -1.785, -1.785, -1.785, -1.773 at degree 0.05: the MOM is -1.7793, it
-            // says -1.7737). Rare; counted.
-            if (std::abs(at_fast - at_general) <= 1e-9 * at_fast) {
-                ++tally.general_off;
-                continue;
-            }
         }
         if (defuzzifier == Defuzzifier::bisector) {
             bool gap = true;
@@ -430,7 +409,6 @@ TEST(PiecewiseLinearDefuzzifier, PartitionsMatchTheGeneralPath) {
             Tally t;
             compare_partitions(d, act, seed++, t);
             EXPECT_GT(t.compared - t.both_nan, 2000) << static_cast<int>(d) << " " << static_cast<int>(act);
-            EXPECT_LT(t.general_off, 10) << static_cast<int>(d) << " " << static_cast<int>(act);
         }
     }
 }
@@ -442,7 +420,7 @@ TEST(PiecewiseLinearDefuzzifier, FormsGiveTheSameNumbers) {
     int with_tent = 0;
     for (int trial = 0; trial < 3000; ++trial) {
         const double low = gen.uniform(-10.0, 5.0), high = low + gen.uniform(0.5, 20.0);
-        const Partition p = random_partition(gen, low, high, true);
+        const Partition p = random_partition(gen, low, high);
         std::vector<std::vector<pl::Vertex>> vertices; // each list's buffer stays put when this grows
         std::vector<pl::Form> forms;
         forms.reserve(p.terms.size());

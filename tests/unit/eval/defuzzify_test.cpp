@@ -382,6 +382,153 @@ TEST(Defuzzify, MaximaMatchDenseSampling) {
 
 // ---------------------------------------------------------------------------------------------
 
+// ---------------------------------------------------------------------------------------------
+// Scale and clip regressions of the general path (Aggregation::fast_paths = false), which the
+// piecewise-linear fast path exposed.
+
+double general(Defuzzifier d, const std::vector<Activated>& terms, Aggregation agg) {
+    agg.fast_paths = false;
+    return run(d, terms, agg);
+}
+
+TEST(Defuzzify, BisectorDoesNotDependOnACommonScale) {
+    // μ = d·trapezoid under PROD: the bisector of trapezoid 0-2-3-4 on [1, 4] (area 2.25) is
+    // 2.375 for every d > 0. It squared the piece's end value, which underflows at 1e-300 (2.75).
+    Aggregation agg;
+    agg.activation = TNorm::product;
+    agg.low = 1.0;
+    agg.high = 10.0;
+    const model::Membership trapezoid = model::Trapezoid{0.0, 2.0, 3.0, 4.0};
+    for (const double d : {1.0, 0.5, 1e-10, 1e-100, 1e-200, 1e-300, 2.5e-308}) {
+        EXPECT_NEAR(general(Defuzzifier::bisector, {{&trapezoid, 1.0, d}}, agg), 2.375, 1e-12) << d;
+        EXPECT_NEAR(general(Defuzzifier::centroid, {{&trapezoid, 1.0, d}}, agg),
+                    general(Defuzzifier::centroid, {{&trapezoid, 1.0, 1.0}}, agg), 1e-12) << d;
+    }
+    // Random piecewise-linear terms, one alone or several with degrees s·rᵢ (MAX of sᵢ-scaled
+    // terms is s times the MAX): the bisector and centroid at s are those at s = 1.
+    std::mt19937_64 random(4242);
+    const auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(random); };
+    for (int trial = 0; trial < 400; ++trial) {
+        const double low = uniform(-10.0, 5.0), high = low + uniform(0.5, 20.0);
+        agg.low = low;
+        agg.high = high;
+        const std::size_t n = trial % 2 == 0 ? 1 : 1 + trial % 5;
+        std::vector<model::Membership> shapes;
+        for (std::size_t i = 0; i < n; ++i) {
+            std::vector<double> v(4);
+            for (double& x : v) x = uniform(low - 0.1 * (high - low), high + 0.1 * (high - low));
+            std::sort(v.begin(), v.end());
+            if (trial % 7 == 0) v[1] = v[0]; // a vertical edge
+            if (i % 3 == 0) shapes.push_back(model::Triangle{v[0], v[1], v[3]});
+            else if (i % 3 == 1) shapes.push_back(model::Trapezoid{v[0], v[1], v[2], v[3]});
+            else {
+                model::Points pts;
+                pts.x = v;
+                pts.y = {0.0, uniform(0.2, 1.0), uniform(0.2, 1.0), 0.0};
+                shapes.push_back(pts);
+            }
+        }
+        std::vector<double> r(n);
+        for (double& x : r) x = uniform(0.1, 1.0);
+        const auto scaled = [&](double s) {
+            std::vector<Activated> terms;
+            for (std::size_t i = 0; i < n; ++i) terms.push_back({&shapes[i], 1.0, s * r[i]});
+            return terms;
+        };
+        const double tol = 1e-11 * std::max({std::abs(low), std::abs(high), high - low});
+        const double b1 = general(Defuzzifier::bisector, scaled(1.0), agg);
+        const double c1 = general(Defuzzifier::centroid, scaled(1.0), agg);
+        for (int k = 1; k <= 300; k += 23) {
+            const double s = std::pow(10.0, -k);
+            if (std::isnan(b1)) {
+                EXPECT_TRUE(std::isnan(general(Defuzzifier::bisector, scaled(s), agg))) << trial;
+                continue;
+            }
+            EXPECT_NEAR(general(Defuzzifier::bisector, scaled(s), agg), b1, tol) << "trial " << trial << " s " << s;
+            EXPECT_NEAR(general(Defuzzifier::centroid, scaled(s), agg), c1, tol) << "trial " << trial << " s " << s;
+        }
+    }
+}
+
+TEST(Defuzzify, CurvedBisectorDoesNotDependOnACommonScale) {
+    // Curved terms under PROD and MAX: the envelope method (defuzzify_curved.cpp, a Newton solve
+    // to a tolerance relative to the area) and the general path, whose Gauss–Kronrod tolerance
+    // is relative to a bound on the activated terms (it was relative to 1 below degree 1: the
+    // centroid moved by 2.5e-10 from degree 1 to 1e-10).
+    Aggregation agg;
+    agg.activation = TNorm::product;
+    agg.low = -4.0;
+    agg.high = 6.0;
+    const model::Membership g = model::Gaussian{0.5, 0.8};
+    const model::Membership c = model::Cosine{3.0, 2.5};
+    const model::Membership b = model::Bell{3.0, 1.5, 2.0};
+    const model::Membership t = model::Triangle{1.0, 2.0, 5.5};
+    for (const model::Membership* second : {&c, &b}) {
+        const auto scaled = [&](double s) {
+            return std::vector<Activated>{{&g, 1.0, s}, {second, 1.0, 0.6 * s}, {&t, 1.0, 0.8 * s}};
+        };
+        for (const bool fast : {true, false}) {
+            agg.fast_paths = fast;
+            const double b1 = run(Defuzzifier::bisector, scaled(1.0), agg), c1 = run(Defuzzifier::centroid, scaled(1.0), agg);
+            ASSERT_FALSE(std::isnan(b1));
+            for (const double s : {1e-10, 1e-100, 1e-200, 1e-300}) {
+                EXPECT_NEAR(run(Defuzzifier::bisector, scaled(s), agg), b1, 1e-12) << s << " fast " << fast;
+                EXPECT_NEAR(run(Defuzzifier::centroid, scaled(s), agg), c1, 1e-12) << s << " fast " << fast;
+            }
+        }
+    }
+}
+
+TEST(Defuzzify, MaximaOfAClippedSide) {
+    // 1 at -1.785005 (a jump), falling to 0 at -1.773065, clipped at 0.05: the plateau is
+    // [-1.785005, x*], x* = -1.773065 - 0.05·0.01194. The root x* is known to rounding only, and
+    // the falling side, 83.75 steep, extrapolated to it rose above the clip by more than 1e-12
+    // relative: the maximum started at x* (MOM -1.773662).
+    Aggregation agg;
+    agg.low = -2.94;
+    agg.high = -1.11;
+    const model::Membership edge = model::Trapezoid{-1.785005, -1.785005, -1.785005, -1.773065};
+    const std::vector<Activated> terms{{&edge, 1.0, 0.05}};
+    const double x_star = -1.773065 - 0.05 * (-1.773065 + 1.785005);
+    EXPECT_NEAR(general(Defuzzifier::smallest_of_maximum, terms, agg), -1.785005, 1e-12);
+    EXPECT_NEAR(general(Defuzzifier::largest_of_maximum, terms, agg), x_star, 1e-12);
+    EXPECT_NEAR(general(Defuzzifier::mean_of_maximum, terms, agg), 0.5 * (-1.785005 + x_star), 1e-12);
+    EXPECT_NEAR(run(Defuzzifier::mean_of_maximum, terms, agg), 0.5 * (-1.785005 + x_star), 1e-12);
+
+    // Random trapezoids, plateaus that begin or end with a jump or on a side, clipped by MIN
+    // degrees from 0.3 down to 1e-9: the maximal set is [a + d(b − a), dd − d(dd − c)] within the
+    // range, for the general path and the fast one alike.
+    std::mt19937_64 random(977);
+    const auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(random); };
+    for (int trial = 0; trial < 3000; ++trial) {
+        const double low = uniform(-10.0, 5.0), high = low + uniform(0.5, 20.0);
+        agg.low = low;
+        agg.high = high;
+        std::vector<double> v(4);
+        for (double& x : v) x = uniform(low, high);
+        std::sort(v.begin(), v.end());
+        switch (trial % 4) {
+        case 0: v[1] = v[0]; break;               // starts with a jump
+        case 1: v[2] = v[3]; break;               // ends with a jump
+        case 2: v[1] = v[0]; v[2] = v[1]; break;  // a jump, then a falling side only
+        default: break;
+        }
+        const double d = std::pow(10.0, -uniform(0.5, 9.0));
+        const model::Membership shape = model::Trapezoid{v[0], v[1], v[2], v[3]};
+        const std::vector<Activated> one{{&shape, 1.0, d}};
+        const double lo = std::max(low, v[0] + d * (v[1] - v[0]));
+        const double hi = std::min(high, v[3] - d * (v[3] - v[2]));
+        const double tol = 1e-12 * std::max({std::abs(low), std::abs(high), high - low});
+        for (const bool fast : {false, true}) {
+            Aggregation a = agg;
+            a.fast_paths = fast;
+            EXPECT_NEAR(run(Defuzzifier::smallest_of_maximum, one, a), lo, tol) << "trial " << trial << " fast " << fast;
+            EXPECT_NEAR(run(Defuzzifier::largest_of_maximum, one, a), hi, tol) << "trial " << trial << " fast " << fast;
+            EXPECT_NEAR(run(Defuzzifier::mean_of_maximum, one, a), 0.5 * (lo + hi), tol) << "trial " << trial << " fast " << fast;
+        }
+    }
+}
+
 TEST(Scratch, DefuzzifyStaysInsideScratchSize) {
     std::mt19937 rng(5);
     for (int k = 0; k < 30; ++k) {
