@@ -150,6 +150,26 @@ TEST(Engine, SparseEvaluateAllocatesNothing) {
     EXPECT_EQ(allocations.load() - before, 0);
 }
 
+TEST(Engine, SmallTakagiSugenoEvaluateAllocatesNothing) {
+    // The small Takagi-Sugeno evaluator (docs/architecture.md), with now and then a NaN input that
+    // sends an evaluation to the general path and back.
+    SourceManager sources;
+    DiagnosticBag diags;
+    auto engine = load_file(std::string(FUZZY_SOURCE_DIR) + "/rules/auv/arbiter.fcl", sources, diags);
+    ASSERT_TRUE(engine.has_value());
+    ASSERT_TRUE(engine->data().small_ts);
+    Workspace ws(*engine);
+    std::vector<double> in(engine->input_count(), 0.5), out(engine->output_count());
+    evaluate(*engine, in, out, ws);
+    const long before = allocations.load();
+    for (int i = 0; i < 1000; ++i) {
+        for (std::size_t k = 0; k < in.size(); ++k) in[k] = ((i * (3 + 2 * static_cast<int>(k))) % 23) / 11.0 - 0.5;
+        if (i % 100 == 0) in[0] = std::nan("");
+        evaluate(*engine, in, out, ws);
+    }
+    EXPECT_EQ(allocations.load() - before, 0);
+}
+
 TEST(Engine, ThreadsShareOneEngine) {
     const auto engine = load(tipper);
     std::vector<double> expected(121);

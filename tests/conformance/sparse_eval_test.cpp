@@ -233,3 +233,119 @@ TEST(SparseEvaluation, WhichEnginesTakeThePath) {
 }
 
 } // namespace
+
+namespace {
+
+// The small Takagi-Sugeno evaluator (CompileOptions::small_takagi_sugeno) against the general
+// path: outputs, memberships, rule degrees and activated terms bit-identical.
+TEST(SmallTakagiSugeno, MatchesTheGeneralPath) {
+    if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
+    const auto engines = load_all();
+    std::size_t small_engines = 0;
+    for (const auto& [name, model] : engines) {
+        CompileOptions off;
+        off.small_takagi_sugeno = false;
+        const CompiledEngine fast = compile(model), slow = compile(model, off);
+        ASSERT_FALSE(slow.data().small_ts) << name;
+        if (!fast.data().small_ts) continue;
+        ASSERT_FALSE(fast.data().sparse) << name;
+        ++small_engines;
+        Workspace ws_fast(fast), ws_slow(slow);
+        std::vector<std::vector<double>> specials;
+        for (const auto id : model.inputs) specials.push_back(special_values(model, model.variable(id)));
+        std::mt19937_64 random(11);
+        std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
+        int mismatches = 0;
+        for (int trial = 0; trial < 2500 && mismatches < 5; ++trial) {
+            for (std::size_t i = 0; i < in.size(); ++i) {
+                const auto& var = model.variable(model.inputs[i]);
+                const double lo = std::isfinite(var.range_low) ? var.range_low : -10.0;
+                const double hi = std::isfinite(var.range_high) ? var.range_high : 10.0;
+                const double span = std::max(hi - lo, 1e-9);
+                const int pick = static_cast<int>(random() % 100);
+                if (pick < 45) in[i] = std::uniform_real_distribution<double>(lo, hi)(random);
+                else if (pick < 55) in[i] = std::uniform_real_distribution<double>(lo - span, hi + span)(random);
+                else if (pick < 93) in[i] = specials[i][random() % specials[i].size()];
+                else if (pick < 95) in[i] = std::numeric_limits<double>::infinity();
+                else if (pick < 97) in[i] = -std::numeric_limits<double>::infinity();
+                else if (pick < 98) in[i] = std::numeric_limits<double>::quiet_NaN();
+                else in[i] = std::round(std::uniform_real_distribution<double>(lo, hi)(random));
+            }
+            evaluate(fast, in, out_fast, ws_fast);
+            evaluate(slow, in, out_slow, ws_slow);
+            std::ostringstream where;
+            where << name << " trial " << trial << " inputs";
+            for (const double x : in) where << ' ' << x;
+            const std::string at = where.str();
+            for (std::size_t o = 0; o < out_fast.size(); ++o) {
+                const bool ok = same_bits(out_fast[o], out_slow[o]);
+                if (!ok) ++mismatches;
+                EXPECT_TRUE(ok) << at << ": output " << o << " small " << out_fast[o] << " general " << out_slow[o];
+                const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
+                EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
+                for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
+                    EXPECT_EQ(af[k].term, as[k].term) << at;
+                    EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
+                }
+                const auto& var = model.variable(model.outputs[o]);
+                const double lo = std::isfinite(var.range_low) ? var.range_low : -1.0;
+                const double hi = std::isfinite(var.range_high) ? var.range_high : 1.0;
+                for (const double x : {lo, 0.5 * (lo + hi), hi}) {
+                    const double a = aggregated_membership(fast, ws_fast, o, x);
+                    const double b = aggregated_membership(slow, ws_slow, o, x);
+                    EXPECT_TRUE(same_bits(a, b)) << at << ": aggregated membership at " << x;
+                }
+            }
+            const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
+            ASSERT_EQ(rf.size(), rs.size());
+            for (std::size_t r = 0; r < rf.size(); ++r) {
+                if (!same_bits(rf[r], rs[r])) ++mismatches;
+                EXPECT_TRUE(same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
+            }
+            for (const auto id : model.inputs) {
+                const auto& var = model.variable(id);
+                for (std::size_t t = 0; t < var.terms.size(); ++t) {
+                    const auto tid = static_cast<model::TermId>(t);
+                    const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
+                    if (!same_bits(a, b)) ++mismatches;
+                    EXPECT_TRUE(same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name << ' '
+                                                 << a << " vs " << b;
+                }
+            }
+        }
+    }
+    EXPECT_GT(small_engines, 10u);
+}
+
+TEST(SmallTakagiSugeno, WhichEnginesTakeThePath) {
+    if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
+    // One block of flat rules and one weighted output over Constant, Singleton or Linear terms,
+    // on engines the sparse evaluator does not take. The others (several outputs or blocks,
+    // hedges, weights, rules that read outputs, Tsukamoto, Function terms) take the general path.
+    const std::set<std::string> expected{
+        "fuzzylite/takagi-sugeno/ObstacleAvoidance.fcl",
+        "fuzzylite/takagi-sugeno/SimpleDimmer.fcl",
+        "fuzzylite/takagi-sugeno/matlab/fpeaks.fcl",
+        "fuzzylite/takagi-sugeno/matlab/invkine1.fcl",
+        "fuzzylite/takagi-sugeno/matlab/invkine2.fcl",
+        "fuzzylite/takagi-sugeno/matlab/juggler.fcl",
+        "fuzzylite/takagi-sugeno/matlab/membrn1.fcl",
+        "fuzzylite/takagi-sugeno/matlab/membrn2.fcl",
+        "fuzzylite/takagi-sugeno/matlab/slbb.fcl",
+        "fuzzylite/takagi-sugeno/matlab/slcp.fcl",
+        "fuzzylite/takagi-sugeno/matlab/slcp1.fcl",
+        "fuzzylite/takagi-sugeno/matlab/sltbu_fl.fcl",
+        "fuzzylite/takagi-sugeno/matlab/sugeno1.fcl",
+        "fuzzylite/takagi-sugeno/matlab/tanksg.fcl",
+        "fuzzylite/takagi-sugeno/matlab/tippersg.fcl",
+        "fuzzylite/takagi-sugeno/octave/linear_tip_calculator.fcl",
+        "rules/auv/arbiter.fcl",
+    };
+    std::set<std::string> small;
+    for (const auto& [name, model] : load_all())
+        if (compile(model).data().small_ts) small.insert(name);
+    for (const auto& name : expected) EXPECT_TRUE(small.count(name)) << name << " no longer takes the small Takagi-Sugeno path";
+    for (const auto& name : small) EXPECT_TRUE(expected.count(name)) << name << " now takes the small Takagi-Sugeno path: add it here";
+}
+
+} // namespace

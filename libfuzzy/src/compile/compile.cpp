@@ -58,6 +58,7 @@ public:
         for (std::size_t b = 0; b < engine_.blocks.size(); ++b) lower_block(b);
         size_outputs();
         if (options_.sparse_evaluation != CompileOptions::Sparse::never) lower_sparse();
+        if (options_.small_takagi_sugeno && !d.sparse) lower_small_ts();
         return data_;
     }
 
@@ -557,6 +558,41 @@ private:
         d.sparse_candidates = std::move(candidates);
         d.sparse_outputs = std::move(outputs);
         d.sparse = true;
+    }
+
+    /// Decides whether the small Takagi-Sugeno evaluator applies and builds its rule table.
+    void lower_small_ts() {
+        auto& d = *data_;
+        if (d.blocks.size() != 1 || d.outputs.size() != 1 || !d.bound_term_slot.empty()) return;
+        const auto& block = d.blocks[0];
+        if (!block.enabled || !block.flat || block.rule_begin != 0 || block.rule_end != d.rules.size()) return;
+        if (block.finished_outputs.size() != 1 || !d.unwritten_outputs.empty()) return;
+        const auto& out = d.outputs[0];
+        if (!out.enabled || out.tsukamoto || out.merge_singletons || out.fuzzify_after) return;
+        if (out.defuzzifier != model::Defuzzifier::weighted_average && out.defuzzifier != model::Defuzzifier::weighted_sum)
+            return;
+        using Kind = detail::Term::Kind;
+        for (std::uint32_t slot = out.term_begin; slot < out.term_end; ++slot) {
+            const auto& term = d.terms[slot];
+            const bool constant = (term.kind == Kind::constant || term.kind == Kind::singleton) && std::isfinite(term.p[0]);
+            if (!constant && term.kind != Kind::linear) return;
+        }
+        std::vector<detail::SmallTsRule> rules;
+        for (std::uint32_t k = 0; k < block.rule_end - block.rule_begin; ++k) {
+            const auto& f = d.flat_rules[block.flat_begin + k];
+            if (f.output != 0) return;
+            const auto& term = d.terms[out.term_begin + f.term];
+            detail::SmallTsRule r;
+            r.leaf_begin = f.leaf_begin;
+            r.leaf_end = f.leaf_end;
+            r.form = f.form;
+            if (term.kind == Kind::linear) r.linear = std::get_if<model::Linear>(&term.shape);
+            else r.z = term.p[0];
+            rules.push_back(r);
+        }
+        d.small_ts_rules = std::move(rules);
+        d.small_ts_sum = out.defuzzifier == model::Defuzzifier::weighted_sum;
+        d.small_ts = true;
     }
 
     /// Recognises antecedents that are one membership, or memberships joined by one MIN, MAX or

@@ -159,6 +159,14 @@ struct SparseOutput {
     Kind kind = Kind::maximum;
 };
 
+/// A rule of a small Takagi-Sugeno engine (CompiledData::small_ts): its antecedent and its z.
+struct SmallTsRule {
+    std::uint32_t leaf_begin = 0, leaf_end = 0; ///< into CompiledData::rule_leaves
+    Rule::Form form = Rule::Form::leaf;
+    double z = 0.0;                              ///< Constant or Singleton: z
+    const model::Linear* linear = nullptr;       ///< Linear: its term's coefficients, z computed
+};
+
 struct CompiledData {
     model::Engine model;
     std::vector<std::string> input_names, output_names;
@@ -210,6 +218,17 @@ struct CompiledData {
     std::uint32_t sparse_always_begin = 0, sparse_rule_count = 0; ///< pivot_begin.back(), sparse_rules.size()
     std::vector<std::uint32_t> pivot_variables;    ///< indices into sparse_variables that hold pivots
     std::vector<SparseOutput> sparse_outputs;      ///< by output
+
+    /// The small Takagi-Sugeno evaluator (CompileOptions::small_takagi_sugeno; not with sparse):
+    /// one enabled block of flat rules, one enabled output written by it, weighted_average or
+    /// weighted_sum, not Tsukamoto nor merged singletons, every term Constant or Singleton with a
+    /// finite value or Linear, no bound parameters. evaluate() then runs the rules and sums their
+    /// degree·z in one loop and writes no activated array (inspect.cpp rebuilds it, sparse_last).
+    bool small_ts = false;
+    bool small_ts_sum = false;                     ///< weighted_sum (else weighted_average)
+    /// Rule order. Their Linear pointers are into terms, which compile() fills before them and
+    /// never changes after (CompiledData lives in one shared_ptr, never copied).
+    std::vector<SmallTsRule> small_ts_rules;
 };
 
 } // namespace fuzzy::detail

@@ -480,6 +480,76 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     return true;
 }
 
+/// The small Takagi-Sugeno evaluator (CompiledData::small_ts): the general path's values for one
+/// flat block and one weighted output, with the rules' degree·z summed as they run, in rule order
+/// (the order of the general path's activated array, so the sums are bit-identical). Memberships
+/// and rule degrees are written as there; the activated array is not (inspect.cpp rebuilds it
+/// from the rule degrees, sparse_last). Returns false, before writing any output, on a NaN input
+/// or membership: the general path then runs.
+[[gnu::noinline]] bool evaluate_small_ts(const detail::CompiledData& d, detail::WorkspaceData& w,
+                                         std::span<const double> inputs, std::span<double> outputs) noexcept {
+    const std::size_t input_count = d.input_variables.size();
+    double* const values = w.values.data();
+    for (std::size_t i = 0; i < input_count; ++i) {
+        double x = inputs[i];
+        if (std::isnan(x)) return false;
+        const auto& lock = d.input_locks[i];
+        if (lock.on) x = std::clamp(x, lock.low, lock.high);
+        values[d.input_variables[i]] = x;
+    }
+    const auto& out = d.outputs[0];
+    const auto out_variable = model::index(out.variable);
+    values[out_variable] = nan_value; // as the general path leaves it while the rules run
+    w.nan_membership = false;
+    for (const auto v : d.fuzzified_variables) fuzzify(d, w, v);
+    if (w.nan_membership) return false;
+
+    using Form = detail::Rule::Form;
+    const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
+    const double* const m = w.memberships.data();
+    const std::uint32_t* const leaves = d.rule_leaves.data();
+    const detail::SmallTsRule* const rules = d.small_ts_rules.data();
+    const std::size_t n = d.small_ts_rules.size();
+    double* const degrees = w.rule_degrees.data();
+    double sum = 0.0, weights = 0.0;
+    bool any = false;
+    for (std::size_t k = 0; k < n; ++k) {
+        const detail::SmallTsRule& r = rules[k];
+        const std::uint32_t* leaf = leaves + r.leaf_begin;
+        const std::uint32_t* const end = leaves + r.leaf_end;
+        const Form form = r.form;
+        // The same values as run_flat_block (no NaN membership here).
+        double v = m[*leaf++];
+        if (form == Form::minimum) {
+            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x < v ? x : v; }
+        } else if (form == Form::product) {
+            for (; leaf != end; ++leaf) v *= m[*leaf];
+        } else if (form == Form::maximum) {
+            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x > v ? x : v; }
+        }
+        if (std::isnan(v)) v = 0.0; // a product of 0 and ∞
+        degrees[k] = v;
+        if (!(v > threshold)) continue;
+        // defuzzify_output's Takagi-Sugeno sums: z is the Constant's (finite) value or the Linear's.
+        const double z = r.linear != nullptr ? eval::shapes::linear(*r.linear, w.values) : r.z;
+        any = true;
+        sum += v * z;
+        weights += v;
+    }
+    double value = nan_value;
+    if (any) value = d.small_ts_sum ? sum : (weights == 0.0 ? nan_value : sum / weights);
+    if (std::isnan(value)) {
+        const double previous = w.previous[0];
+        value = (out.no_change && !std::isnan(previous)) ? previous : out.default_value;
+    }
+    if (out.lock_range && !std::isnan(value)) value = std::clamp(value, out.low, out.high);
+    values[out_variable] = value;
+    outputs[0] = value;
+    w.previous[0] = value;
+    w.sparse_last = true;
+    return true;
+}
+
 } // namespace
 
 void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std::span<double> outputs,
@@ -491,6 +561,9 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
     if (d.sparse) {
         if (evaluate_sparse(d, w, inputs, outputs)) return;
         w.sparse_clean = false;
+        w.sparse_last = false;
+    } else if (d.small_ts) {
+        if (evaluate_small_ts(d, w, inputs, outputs)) return;
         w.sparse_last = false;
     }
 

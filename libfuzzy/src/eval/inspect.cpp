@@ -18,8 +18,9 @@ double term_membership(const model::Term& term, double x) noexcept {
 
 namespace {
 
-/// The output's activated terms of the last evaluation, in rule order. The sparse evaluator keeps
-/// no activated array: its rules are flat with plain conclusions, so the list is the conclusions of the rules that fired.
+/// The output's activated terms of the last evaluation, in rule order. The sparse and small
+/// Takagi-Sugeno evaluators keep no activated array: their rules are flat with plain conclusions,
+/// so the list is the conclusions of the rules that fired.
 std::vector<ActivatedTerm> activated_list(const detail::CompiledData& d, const detail::WorkspaceData& w, std::size_t output) {
     std::vector<ActivatedTerm> result;
     if (w.sparse_last) {

@@ -24,6 +24,11 @@ struct CompileOptions {
     /// (equal to rounding).
     enum class Sparse : std::uint8_t { automatic, never, always };
     Sparse sparse_evaluation = Sparse::automatic;
+    /// Whether evaluate() may run the straight evaluator of small Takagi-Sugeno engines (one block
+    /// of flat rules, one weighted-average or weighted-sum output over Constant, Singleton or
+    /// Linear terms; docs/architecture.md) when the sparse evaluator is not taken. Bit-identical
+    /// to the general path either way.
+    bool small_takagi_sugeno = true;
 };
 
 namespace detail {
