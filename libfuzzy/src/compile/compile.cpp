@@ -586,6 +586,15 @@ private:
             r.leaf_begin = f.leaf_begin;
             r.leaf_end = f.leaf_end;
             r.form = f.form;
+            const std::uint32_t count = f.leaf_end - f.leaf_begin;
+            if (f.form == detail::Rule::Form::leaf || (count == 1 && f.form != detail::Rule::Form::nodes)) {
+                r.pair = true;
+                r.a = r.b = d.rule_leaves[f.leaf_begin];
+            } else if (f.form == detail::Rule::Form::minimum && count == 2) {
+                r.pair = true;
+                r.a = d.rule_leaves[f.leaf_begin];
+                r.b = d.rule_leaves[f.leaf_begin + 1];
+            }
             if (term.kind == Kind::linear) r.linear = std::get_if<model::Linear>(&term.shape);
             else r.z = term.p[0];
             rules.push_back(r);

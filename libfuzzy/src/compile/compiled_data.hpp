@@ -162,6 +162,10 @@ struct SparseOutput {
 /// A rule of a small Takagi-Sugeno engine (CompiledData::small_ts): its antecedent and its z.
 struct SmallTsRule {
     std::uint32_t leaf_begin = 0, leaf_end = 0; ///< into CompiledData::rule_leaves
+    /// One leaf or MIN of two (the usual rules): the degree is min(memberships[a], memberships[b])
+    /// (a = b for one leaf); otherwise (pair false) form over the leaves.
+    bool pair = false;
+    std::uint32_t a = 0, b = 0;
     Rule::Form form = Rule::Form::leaf;
     double z = 0.0;                              ///< Constant or Singleton: z
     const model::Linear* linear = nullptr;       ///< Linear: its term's coefficients, z computed

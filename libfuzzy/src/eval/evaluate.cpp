@@ -500,9 +500,20 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     const auto& out = d.outputs[0];
     const auto out_variable = model::index(out.variable);
     values[out_variable] = nan_value; // as the general path leaves it while the rules run
-    w.nan_membership = false;
-    for (const auto v : d.fuzzified_variables) fuzzify(d, w, v);
-    if (w.nan_membership) return false;
+    // fuzzify() for inputs that are not NaN (the same formulas, one pointer for the stores).
+    double* const memberships = w.memberships.data();
+    const std::uint32_t* const term_base = d.term_base.data();
+    bool bad = false;
+    for (const auto v : d.fuzzified_variables) {
+        const double x = values[v];
+        if (std::isnan(x)) return false;
+        for (std::uint32_t slot = term_base[v]; slot < term_base[v + 1]; ++slot) {
+            const double mu = slot_membership(d, w, slot, x, false);
+            bad |= std::isnan(mu);
+            memberships[slot] = mu;
+        }
+    }
+    if (bad) return false;
 
     using Form = detail::Rule::Form;
     const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
@@ -515,17 +526,23 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     bool any = false;
     for (std::size_t k = 0; k < n; ++k) {
         const detail::SmallTsRule& r = rules[k];
-        const std::uint32_t* leaf = leaves + r.leaf_begin;
-        const std::uint32_t* const end = leaves + r.leaf_end;
-        const Form form = r.form;
-        // The same values as run_flat_block (no NaN membership here).
-        double v = m[*leaf++];
-        if (form == Form::minimum) {
-            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x < v ? x : v; }
-        } else if (form == Form::product) {
-            for (; leaf != end; ++leaf) v *= m[*leaf];
-        } else if (form == Form::maximum) {
-            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x > v ? x : v; }
+        // The same values as run_flat_block (no NaN membership here; min(x, x) = x).
+        double v = m[r.a];
+        if (r.pair) {
+            const double x = m[r.b];
+            v = x < v ? x : v;
+        } else {
+            const std::uint32_t* leaf = leaves + r.leaf_begin;
+            const std::uint32_t* const end = leaves + r.leaf_end;
+            const Form form = r.form;
+            v = m[*leaf++];
+            if (form == Form::minimum) {
+                for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x < v ? x : v; }
+            } else if (form == Form::product) {
+                for (; leaf != end; ++leaf) v *= m[*leaf];
+            } else if (form == Form::maximum) {
+                for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x > v ? x : v; }
+            }
         }
         if (std::isnan(v)) v = 0.0; // a product of 0 and ∞
         degrees[k] = v;
@@ -550,22 +567,9 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     return true;
 }
 
-} // namespace
-
-void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std::span<double> outputs,
-              Workspace& workspace) noexcept {
-    const auto& d = engine.data();
-    auto& w = workspace.data();
-    assert(w.owner == &d);
-    assert(inputs.size() == d.input_variables.size() && outputs.size() == d.outputs.size());
-    if (d.sparse) {
-        if (evaluate_sparse(d, w, inputs, outputs)) return;
-        w.sparse_clean = false;
-        w.sparse_last = false;
-    } else if (d.small_ts) {
-        if (evaluate_small_ts(d, w, inputs, outputs)) return;
-        w.sparse_last = false;
-    }
+/// The general path: every engine.
+[[gnu::noinline]] void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, std::span<const double> inputs,
+                                        std::span<double> outputs) noexcept {
 
     for (std::size_t i = 0; i < d.input_variables.size(); ++i) {
         double x = inputs[i];
@@ -632,6 +636,25 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
         outputs[o] = w.values[model::index(d.outputs[o].variable)];
         w.previous[o] = outputs[o];
     }
+}
+
+} // namespace
+
+void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std::span<double> outputs,
+              Workspace& workspace) noexcept {
+    const auto& d = engine.data();
+    auto& w = workspace.data();
+    assert(w.owner == &d);
+    assert(inputs.size() == d.input_variables.size() && outputs.size() == d.outputs.size());
+    if (d.small_ts) {
+        if (evaluate_small_ts(d, w, inputs, outputs)) return;
+        w.sparse_last = false;
+    } else if (d.sparse) {
+        if (evaluate_sparse(d, w, inputs, outputs)) return;
+        w.sparse_clean = false;
+        w.sparse_last = false;
+    }
+    evaluate_general(d, w, inputs, outputs);
 }
 
 } // namespace fuzzy
