@@ -302,14 +302,50 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     return eval::weighted(out.defuzzifier, std::span<const eval::Weighted>(items, count), weighted_options);
 }
 
+/// A flat antecedent's degree from its membership slots [leaf, end) (not empty): MIN, MAX, or
+/// PROD left to right, as the nodes compute it; one leaf is its membership. NaN memberships are
+/// the caller's business.
+[[gnu::always_inline]] inline double flat_degree(detail::Rule::Form form, const double* m, const std::uint32_t* leaf,
+                                                 const std::uint32_t* end) noexcept {
+    using Form = detail::Rule::Form;
+    double v = m[*leaf++];
+    if (form == Form::minimum) {
+        for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x < v ? x : v; }
+    } else if (form == Form::product) {
+        for (; leaf != end; ++leaf) v *= m[*leaf];
+    } else if (form == Form::maximum) {
+        for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x > v ? x : v; }
+    }
+    return v;
+}
+
+/// An output's crisp value after the defuzzifier: NaN (nothing fired, no area) becomes the
+/// previous value under NC or DEFAULT, then LOCK-RANGE clamps it.
+[[gnu::always_inline]] inline double settle(const detail::Output& out, double value, double previous) noexcept {
+    if (std::isnan(value)) value = (out.no_change && !std::isnan(previous)) ? previous : out.default_value;
+    if (out.lock_range && !std::isnan(value)) value = std::clamp(value, out.low, out.high);
+    return value;
+}
+
+/// The inputs into their variables, clamped by LOCK-RANGE, for the sparse and small
+/// Takagi-Sugeno paths. False at a NaN input (the general path handles those).
+[[gnu::always_inline]] inline bool store_inputs(const detail::CompiledData& d, double* values,
+                                                std::span<const double> inputs) noexcept {
+    const std::size_t input_count = d.input_variables.size();
+    for (std::size_t i = 0; i < input_count; ++i) {
+        double x = inputs[i];
+        if (std::isnan(x)) return false;
+        const auto& lock = d.input_locks[i];
+        if (lock.on) x = std::clamp(x, lock.low, lock.high);
+        values[d.input_variables[i]] = x;
+    }
+    return true;
+}
+
 [[gnu::always_inline]] inline void finish_output(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o) noexcept {
     const auto& out = d.outputs[o];
     double value = defuzzify_output(d, w, o);
-    if (std::isnan(value)) {
-        const double previous = w.previous[o];
-        value = (out.no_change && !std::isnan(previous)) ? previous : out.default_value;
-    }
-    if (out.lock_range && !std::isnan(value)) value = std::clamp(value, out.low, out.high);
+    value = settle(out, value, w.previous[o]);
     const auto v = model::index(out.variable);
     w.values[v] = value;
     if (out.fuzzify_after) fuzzify(d, w, v);
@@ -334,15 +370,8 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
 /// membership is NaN (a NaN input, or a shape that is NaN at x): the general path then runs.
 [[gnu::noinline]] bool evaluate_sparse(const detail::CompiledData& d, detail::WorkspaceData& w, std::span<const double> inputs,
                      std::span<double> outputs) noexcept {
-    const std::size_t input_count = d.input_variables.size();
     double* const values = w.values.data();
-    for (std::size_t i = 0; i < input_count; ++i) {
-        double x = inputs[i];
-        if (std::isnan(x)) return false;
-        const auto& lock = d.input_locks[i];
-        if (lock.on) x = std::clamp(x, lock.low, lock.high);
-        values[d.input_variables[i]] = x;
-    }
+    if (!store_inputs(d, values, inputs)) return false;
     double* const m = w.memberships.data();
     const bool clean = w.sparse_clean;
     const std::uint32_t* const candidates = d.sparse_candidates.data();
@@ -388,23 +417,12 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     std::uint32_t* const fired = w.sparse_fired.data();
     const detail::SparseConsequent* const consequents = d.sparse_consequents.data();
     const detail::Term* const terms = d.terms.data();
-    using Form = detail::Rule::Form;
     // Everything read from the tables goes through locals first: the stores into the workspace
     // could alias them as far as the compiler knows, and it would reload them on every iteration.
     const auto run = [&](const detail::SparseRule& r) {
-        const std::uint32_t* leaf = leaves + r.leaf_begin;
-        const std::uint32_t* const end = leaves + r.leaf_end;
-        const Form form = r.form;
         const std::uint32_t rule = r.rule, c_begin = r.consequent_begin, c_end = r.consequent_end;
-        double v = m[*leaf++];
         // No NaN can be here: the same values as run_flat_block.
-        if (form == Form::minimum) {
-            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x < v ? x : v; }
-        } else if (form == Form::product) {
-            for (; leaf != end; ++leaf) v *= m[*leaf];
-        } else if (form == Form::maximum) {
-            for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x > v ? x : v; }
-        }
+        const double v = flat_degree(r.form, m, leaves + r.leaf_begin, leaves + r.leaf_end);
         degrees[rule] = v;
         written[written_count++] = rule;
         if (!(v > threshold)) return;
@@ -466,11 +484,7 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
             weights[o] = 0.0;
         }
         fired[o] = 0;
-        if (std::isnan(value)) {
-            const double previous = w.previous[o];
-            value = (out.no_change && !std::isnan(previous)) ? previous : out.default_value;
-        }
-        if (out.lock_range && !std::isnan(value)) value = std::clamp(value, out.low, out.high);
+        value = settle(out, value, w.previous[o]);
         values[model::index(out.variable)] = value;
         outputs[o] = value;
         w.previous[o] = value;
@@ -488,15 +502,8 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
 /// or membership: the general path then runs.
 [[gnu::noinline]] bool evaluate_small_ts(const detail::CompiledData& d, detail::WorkspaceData& w,
                                          std::span<const double> inputs, std::span<double> outputs) noexcept {
-    const std::size_t input_count = d.input_variables.size();
     double* const values = w.values.data();
-    for (std::size_t i = 0; i < input_count; ++i) {
-        double x = inputs[i];
-        if (std::isnan(x)) return false;
-        const auto& lock = d.input_locks[i];
-        if (lock.on) x = std::clamp(x, lock.low, lock.high);
-        values[d.input_variables[i]] = x;
-    }
+    if (!store_inputs(d, values, inputs)) return false;
     const auto& out = d.outputs[0];
     const auto out_variable = model::index(out.variable);
     values[out_variable] = nan_value; // as the general path leaves it while the rules run
@@ -515,7 +522,6 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     }
     if (bad) return false;
 
-    using Form = detail::Rule::Form;
     const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
     const double* const m = w.memberships.data();
     const std::uint32_t* const leaves = d.rule_leaves.data();
@@ -532,17 +538,7 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
             const double x = m[r.b];
             v = x < v ? x : v;
         } else {
-            const std::uint32_t* leaf = leaves + r.leaf_begin;
-            const std::uint32_t* const end = leaves + r.leaf_end;
-            const Form form = r.form;
-            v = m[*leaf++];
-            if (form == Form::minimum) {
-                for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x < v ? x : v; }
-            } else if (form == Form::product) {
-                for (; leaf != end; ++leaf) v *= m[*leaf];
-            } else if (form == Form::maximum) {
-                for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x > v ? x : v; }
-            }
+            v = flat_degree(r.form, m, leaves + r.leaf_begin, leaves + r.leaf_end);
         }
         if (std::isnan(v)) v = 0.0; // a product of 0 and ∞
         degrees[k] = v;
@@ -555,11 +551,7 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     }
     double value = nan_value;
     if (any) value = d.small_ts_sum ? sum : (weights == 0.0 ? nan_value : sum / weights);
-    if (std::isnan(value)) {
-        const double previous = w.previous[0];
-        value = (out.no_change && !std::isnan(previous)) ? previous : out.default_value;
-    }
-    if (out.lock_range && !std::isnan(value)) value = std::clamp(value, out.low, out.high);
+    value = settle(out, value, w.previous[0]);
     values[out_variable] = value;
     outputs[0] = value;
     w.previous[0] = value;
