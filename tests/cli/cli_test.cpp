@@ -425,3 +425,15 @@ TEST(Cli, EvalWatchReevaluatesTheSetValuesAfterEachReload) {
     EXPECT_EQ(run.out(), "x,y\n4.00000000,3.00000000\n4.00000000,4.00000000\n");
     fs::remove_all(dir);
 }
+
+TEST(Cli, BenchVsFuzzyliteRefusesAModelFllCannotExpress) {
+    // pitch.fcl sums two blocks' outputs with a Linear term of a Mamdani output: FLL has no such
+    // term, so fuzzylite would run a different engine; bench must say so instead of comparing.
+    const auto run = fuzzyc("bench " + source("rules/auv/pitch.fcl") + " --vs-fuzzylite --seconds 0.01", true);
+    EXPECT_NE(run.status, 0) << run.out;
+    if (run.out.find("without libfuzzylite-dev") != std::string::npos)
+        GTEST_SKIP() << "fuzzyc was built without libfuzzylite-dev";
+    EXPECT_NE(run.out.find("[not-expressible]"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("cannot be written as FLL, so fuzzylite cannot run it"), std::string::npos) << run.out;
+    EXPECT_EQ(run.out.find("speedup"), std::string::npos) << run.out;
+}

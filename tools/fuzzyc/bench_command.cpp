@@ -152,9 +152,18 @@ int run_bench(const BenchOptions& options) {
         // fuzzylite gets our checked model written in its own FLL, so it runs the very engine we
         // run (any dialect, rule tables expanded), at its own default resolution.
         std::unique_ptr<fl::Engine> fl_engine;
+        fuzzy::DiagnosticBag diags;
+        const std::string fll = fuzzy::io::to_fll(model, diags);
+        if (diags.has_errors()) {
+            // A construct FLL cannot express (a Linear term of a Mamdani output, say): fuzzylite
+            // would run another engine than ours, so there is nothing to compare.
+            print_diagnostics(diags.diagnostics(), sources);
+            std::cerr << fmt::format("fuzzyc: error: '{}' cannot be written as FLL, so fuzzylite cannot run it\n",
+                                     options.file);
+            return exit_findings;
+        }
         try {
-            fuzzy::DiagnosticBag diags;
-            fl_engine.reset(fl::FllImporter().fromString(fuzzy::io::to_fll(model, diags)));
+            fl_engine.reset(fl::FllImporter().fromString(fll));
         } catch (const std::exception& e) {
             std::cerr << fmt::format("fuzzyc: error: fuzzylite cannot load '{}': {}\n", options.file, e.what());
             return exit_findings;
