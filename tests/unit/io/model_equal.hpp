@@ -23,6 +23,9 @@ struct Field {
     const char* name;
     M T::*member;
 };
+// Spelled out: clang before 17 does not deduce an aggregate's template arguments (P1816).
+template <class T, class M>
+Field(const char*, M T::*) -> Field<T, M>;
 
 struct Differ {
     std::ostringstream why;
