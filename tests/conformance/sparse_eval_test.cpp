@@ -120,6 +120,26 @@ std::vector<Loaded> load_all() {
     return result;
 }
 
+/// One row of inputs: mostly inside the range, some outside, many at the special values (term
+/// vertices and their neighbours, range ends), a few ±inf, NaN and integers.
+void random_row(const model::Engine& model, const std::vector<std::vector<double>>& specials, std::mt19937_64& random,
+                std::vector<double>& in) {
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        const auto& var = model.variable(model.inputs[i]);
+        const double lo = std::isfinite(var.range_low) ? var.range_low : -10.0;
+        const double hi = std::isfinite(var.range_high) ? var.range_high : 10.0;
+        const double span = std::max(hi - lo, 1e-9);
+        const int pick = static_cast<int>(random() % 100);
+        if (pick < 45) in[i] = std::uniform_real_distribution<double>(lo, hi)(random);
+        else if (pick < 55) in[i] = std::uniform_real_distribution<double>(lo - span, hi + span)(random);
+        else if (pick < 93) in[i] = specials[i][random() % specials[i].size()];
+        else if (pick < 95) in[i] = std::numeric_limits<double>::infinity();
+        else if (pick < 97) in[i] = -std::numeric_limits<double>::infinity();
+        else if (pick < 98) in[i] = std::numeric_limits<double>::quiet_NaN();
+        else in[i] = std::round(std::uniform_real_distribution<double>(lo, hi)(random));
+    }
+}
+
 TEST(SparseEvaluation, MatchesTheGeneralPath) {
     if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
     const auto engines = load_all();
@@ -141,20 +161,7 @@ TEST(SparseEvaluation, MatchesTheGeneralPath) {
         std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
         int mismatches = 0;
         for (int trial = 0; trial < 2500 && mismatches < 5; ++trial) {
-            for (std::size_t i = 0; i < in.size(); ++i) {
-                const auto& var = model.variable(model.inputs[i]);
-                const double lo = std::isfinite(var.range_low) ? var.range_low : -10.0;
-                const double hi = std::isfinite(var.range_high) ? var.range_high : 10.0;
-                const double span = std::max(hi - lo, 1e-9);
-                const int pick = static_cast<int>(random() % 100);
-                if (pick < 45) in[i] = std::uniform_real_distribution<double>(lo, hi)(random);
-                else if (pick < 55) in[i] = std::uniform_real_distribution<double>(lo - span, hi + span)(random);
-                else if (pick < 93) in[i] = specials[i][random() % specials[i].size()];
-                else if (pick < 95) in[i] = std::numeric_limits<double>::infinity();
-                else if (pick < 97) in[i] = -std::numeric_limits<double>::infinity();
-                else if (pick < 98) in[i] = std::numeric_limits<double>::quiet_NaN();
-                else in[i] = std::round(std::uniform_real_distribution<double>(lo, hi)(random));
-            }
+            random_row(model, specials, random, in);
             evaluate(fast, in, out_fast, ws_fast);
             evaluate(slow, in, out_slow, ws_slow);
             std::ostringstream where;
@@ -257,20 +264,7 @@ TEST(SmallTakagiSugeno, MatchesTheGeneralPath) {
         std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
         int mismatches = 0;
         for (int trial = 0; trial < 2500 && mismatches < 5; ++trial) {
-            for (std::size_t i = 0; i < in.size(); ++i) {
-                const auto& var = model.variable(model.inputs[i]);
-                const double lo = std::isfinite(var.range_low) ? var.range_low : -10.0;
-                const double hi = std::isfinite(var.range_high) ? var.range_high : 10.0;
-                const double span = std::max(hi - lo, 1e-9);
-                const int pick = static_cast<int>(random() % 100);
-                if (pick < 45) in[i] = std::uniform_real_distribution<double>(lo, hi)(random);
-                else if (pick < 55) in[i] = std::uniform_real_distribution<double>(lo - span, hi + span)(random);
-                else if (pick < 93) in[i] = specials[i][random() % specials[i].size()];
-                else if (pick < 95) in[i] = std::numeric_limits<double>::infinity();
-                else if (pick < 97) in[i] = -std::numeric_limits<double>::infinity();
-                else if (pick < 98) in[i] = std::numeric_limits<double>::quiet_NaN();
-                else in[i] = std::round(std::uniform_real_distribution<double>(lo, hi)(random));
-            }
+            random_row(model, specials, random, in);
             evaluate(fast, in, out_fast, ws_fast);
             evaluate(slow, in, out_slow, ws_slow);
             std::ostringstream where;
