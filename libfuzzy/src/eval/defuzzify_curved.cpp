@@ -477,6 +477,78 @@ void sigmoid_moments(double c, double k, double u, double v, double& area, doubl
     moment = c * area + first;
 }
 
+/// The Bell powers p = 2·slope with a closed form here: integers in [2, 64].
+constexpr unsigned max_bell_power = 64;
+
+/// cos θⱼ, sin θⱼ, cos 2θⱼ and sin 2θⱼ of the roots e^{iθⱼ}, θⱼ = π(2j + 1)/p, of 1 + sᵖ in the
+/// upper half plane (j < ⌊p/2⌋), per p; computed once, on first use.
+struct BellRoots {
+    std::array<std::array<std::array<double, 4>, max_bell_power / 2>, max_bell_power + 1> r{};
+};
+
+const BellRoots& bell_roots() noexcept {
+    static const BellRoots table = [] {
+        BellRoots t;
+        for (unsigned p = 2; p <= max_bell_power; ++p)
+            for (unsigned j = 0; j < p / 2; ++j) {
+                const double theta = std::numbers::pi * (2.0 * j + 1.0) / p;
+                t.r[p][j] = {std::cos(theta), std::sin(theta), std::cos(2.0 * theta), std::sin(2.0 * theta)};
+            }
+        return t;
+    }();
+    return table;
+}
+
+/// ∫ₐᵇ ds/(1 + sᵖ) and ∫ₐᵇ s ds/(1 + sᵖ) for 0 ≤ a ≤ b, p an integer in [2, 64]: by partial
+/// fractions over the roots ω = e^{iθ} of 1 + sᵖ, 1/(1 + sᵖ) = Σ −(ω/p)/(s − ω) and
+/// s/(1 + sᵖ) = Σ −(ω²/p)/(s − ω). A conjugate pair gives 2·Re(c·Δlog(s − ω)): the change of
+/// ln|s − ω| is ½·log1p((b − a)(a + b − 2cos θ)/|a − ω|²), that of arg(s − ω) the angle between
+/// a − ω and b − ω, one atan2 (no cancellation on short intervals). The real root −1 of an odd p
+/// gives ±log1p((b − a)/(1 + a))/p. Where aᵖ ≥ 16 (μ ≤ 1/17), the sums cancel to a small tail,
+/// so there the series 1/(1 + sᵖ) = Σₖ (−1)ᵏ⁺¹ s^{−pk} is integrated term by term instead.
+void bell_moments(unsigned p, double a, double b, double& f, double& g) noexcept {
+    f = 0.0;
+    g = 0.0;
+    if (!(b > a)) return;
+    const double pd = static_cast<double>(p), d = b - a;
+    if (a > 0.0 && integer_power(a, p) >= 16.0) {
+        // a^{1−pk} − b^{1−pk} = a^{1−pk}·((1 − qᵏ) − δqᵏ), q = (a/b)ᵖ, δ = (b − a)/a, with
+        // 1 − qᵏ = (1 − q)(1 + q + … + q^{k−1}) and 1 − q = −expm1(−p·log1p(δ)): no cancellation
+        // on short intervals (and likewise a^{2−pk} − b^{2−pk} with (b/a)² − 1 = δ(2 + δ))
+        const double delta = d / a, q = integer_power(a / b, p);
+        const double one_minus_q = -std::expm1(-pd * std::log1p(delta));
+        const double ra = integer_power(1.0 / a, p);
+        double ak = a, qk = 1.0, geometric = 0.0, sign = 1.0; // a^{1−pk}, qᵏ, Σ_{i<k} qⁱ
+        for (unsigned k = 1; k <= 40; ++k) {
+            ak *= ra;
+            geometric = 1.0 + q * geometric;
+            qk *= q;
+            const double m = pd * k, one_minus_qk = one_minus_q * geometric;
+            const double tf = ak * (one_minus_qk - delta * qk) / (m - 1.0);
+            f += sign * tf;
+            g += sign * (m == 2.0 ? std::log1p(delta) : a * ak * (one_minus_qk - delta * (2.0 + delta) * qk) / (m - 2.0));
+            if (tf <= 1e-17 * f) break;
+            sign = -sign;
+        }
+        return;
+    }
+    const auto& roots = bell_roots().r[p];
+    for (unsigned j = 0; j < p / 2; ++j) {
+        const double c = roots[j][0], s = roots[j][1];
+        const double ac = a - c;
+        const double na = ac * ac + s * s;                                   // |a − ω|²
+        const double l = 0.5 * std::log1p(d * (a + b - 2.0 * c) / na);      // Δ ln|s − ω|
+        const double phi = std::atan2(s * d, ac * (b - c) + s * s);          // Δ arg(s − ω)
+        f += 2.0 / pd * (-c * l + s * phi);
+        g += 2.0 / pd * (-roots[j][2] * l + roots[j][3] * phi);
+    }
+    if (p % 2 == 1) {
+        const double l = std::log1p(d / (1.0 + a));
+        f += l / pd;
+        g -= l / pd;
+    }
+}
+
 
 struct Moments {
     double area = 0.0;
@@ -616,9 +688,24 @@ struct Quadrature {
             r.moment = t.k * (a * area + (rising ? -c : c) * (v - u));
             return r;
         }
+        case Kind::bell: {
+            if (t.bell_power < 2) break;
+            // 1/(1 + tᵖ), t = |x − c|/w on one side of c: the partial-fraction moments
+            const auto& s = *std::get_if<model::Bell>(t.shape);
+            const double w = std::abs(s.width);
+            const bool right = mid >= s.center;
+            const double near = std::max(0.0, (right ? u - s.center : s.center - v) / w);
+            const double far = std::max(near, (right ? v - s.center : s.center - u) / w);
+            double f = 0.0, g = 0.0;
+            bell_moments(t.bell_power, near, far, f, g);
+            const double area = w * f, first = w * w * g;
+            r.area = t.k * area;
+            r.moment = t.k * (s.center * area + (right ? first : -first));
+            return r;
+        }
         default: break;
         }
-        // Bell, SigmoidProduct: adaptive, started on the term's transition points (where a Bell
+        // Bell (2·slope not an integer in [2, 64]), SigmoidProduct: adaptive, started on the term's transition points (where a Bell
         // or a factor sigmoid is 0.99, 0.5 and 0.01) so that the steep parts get their own panels.
         std::array<double, 8> cuts{};
         std::size_t nc = 0;
@@ -876,12 +963,8 @@ struct Engine {
         return false;
     }
 
-    /// A base interval where two candidates may cross more than once (or one is not monotonic):
-    /// the leader is sampled on a grid, every change of leader between two samples is located
-    /// by a bracketed root, and between those roots the envelope of all candidates is integrated
-    /// adaptively. A double crossing the grid does not see stays inside a Gauss–Kronrod panel,
-    /// whose error estimate then forces subdivision, as in the general method.
-    /// Term i leads at xl and term j at xr: their crossing r is a cut. When a third candidate
+    /// Term i leads at xl and term j at xr (the ends of one cell of uncertain_interval()): their
+    /// crossing r is a cut. When a third candidate
     /// beats both at r, it leads around r, and each side is resolved in turn.
     void leader_change(std::size_t i, std::size_t j, double xl, double xr, const std::size_t* cand, std::size_t nc,
                        double* cut, std::size_t& n_cut, std::size_t cap, int depth) const noexcept {
@@ -943,6 +1026,133 @@ struct Engine {
         }
     }
 
+    /// An upper bound on |d/dx value(t, x)| on [x0, x1] inside the current base interval, where t
+    /// is monotonic and unclipped or constant, given its values y0, y1 at the ends; inf when none
+    /// is known. (Clipping only lowers the slope.)
+    [[nodiscard]] static double slope_bound(const Term& t, double x0, double x1, double y0, double y1) noexcept {
+        // the largest μ(1 − μ) on an interval where μ runs monotonically from m0 to m1 (a hair
+        // above, for rounding)
+        const auto hump = [](double m0, double m1) {
+            if ((m0 - 0.5) * (m1 - 0.5) <= 0.0) return 0.25;
+            return std::max(m0 * (1.0 - m0), m1 * (1.0 - m1)) * (1.0 + 1e-12);
+        };
+        if (t.constant) return 0.0;
+        const double e = std::sqrt(std::numbers::e);
+        switch (t.kind) {
+        case Kind::polynomial:
+            // straight: the secant; a monotonic quadratic: at most twice it (its derivative is linear)
+            return (t.linear ? 1.0 : 2.0) * std::abs(y1 - y0) / (x1 - x0);
+        case Kind::gaussian:
+        case Kind::gauss2:
+        case Kind::gauss_product: {
+            // (k·scale/σ)·τe^{−τ²/2}, τ = |x − m|/σ on one side of m: largest at τ = 1 or at the
+            // end nearer it (Gauss2 and GaussianProduct are one Gaussian on each of their pieces)
+            double mean = 0.0, sd = 1.0, scale = 1.0;
+            if (!gaussian_at(t, 0.5 * (x0 + x1), mean, sd, scale)) return inf;
+            const double t0 = std::abs(x0 - mean) / sd, t1 = std::abs(x1 - mean) / sd;
+            const auto h = [](double tau) { return tau * std::exp(-0.5 * tau * tau); };
+            const bool peak = (t0 - 1.0) * (t1 - 1.0) <= 0.0;
+            return t.k * scale / sd * (peak ? 1.0 / e : std::max(h(t0), h(t1)) * (1.0 + 1e-12));
+        }
+        case Kind::bell: {
+            // p·sᵖ⁻¹/(1 + sᵖ)² ≤ (p + 1)²/(4p) for p = 2·slope ≥ 1 (a cusp at the centre below)
+            const auto& b = *std::get_if<model::Bell>(t.shape);
+            const double p = 2.0 * b.slope;
+            return p >= 1.0 ? t.k * (p + 1.0) * (p + 1.0) / (4.0 * p * std::abs(b.width)) : inf;
+        }
+        case Kind::cosine: {
+            // (2π/w)·√(μ(1 − μ)): largest where μ = ½, or at the end nearer it
+            const double w = std::get_if<model::Cosine>(t.shape)->width;
+            return t.k * 2.0 * std::numbers::pi / w * std::sqrt(std::min(0.25, hump(y0 / t.k, y1 / t.k)));
+        }
+        case Kind::sigmoid: // |s|·μ(1 − μ), likewise
+            return t.k * std::abs(std::get_if<model::Sigmoid>(t.shape)->slope) * std::min(0.25, hump(y0 / t.k, y1 / t.k));
+        case Kind::sigmoid_product: {
+            const auto& g = *std::get_if<model::SigmoidProduct>(t.shape);
+            return t.k * 0.25 * (std::abs(g.rising) + std::abs(g.falling));
+        }
+        case Kind::sigmoid_difference: {
+            // |s₁' − s₂'| ≤ |r₁|·s₁(1 − s₁) + |r₂|·s₂(1 − s₂), each sigmoid monotonic
+            const auto& g = *std::get_if<model::SigmoidDifference>(t.shape);
+            const auto part = [&](double c, double r) {
+                return std::abs(r) * std::min(0.25, hump(shapes::sigmoid(x0, c, r), shapes::sigmoid(x1, c, r)));
+            };
+            return t.k * (part(g.left, g.rising) + part(g.right, g.falling));
+        }
+        case Kind::spike: // (10/|w|)·value: largest at the end nearer the centre
+            return 10.0 / std::abs(std::get_if<model::Spike>(t.shape)->width) * std::max(y0, y1) * (1.0 + 1e-12);
+        case Kind::concave: {
+            // k·C/|a − x| has slope k·C/(a − x)² = value²/(k·C), largest at the end nearer the pole
+            const auto& c = *std::get_if<model::Concave>(t.shape);
+            const double y = std::max(y0, y1);
+            return y * y / (t.k * std::abs(c.end - c.inflection));
+        }
+        }
+        return inf;
+    }
+
+    /// Samples of the candidates at one point, with the leader (the first largest value).
+    struct Sample {
+        double x;
+        std::size_t lead;
+        std::array<double, max_terms> y;
+    };
+
+    [[nodiscard]] Sample sample(double x, const std::size_t* cand, std::size_t nc) const noexcept {
+        Sample s;
+        s.x = x;
+        s.lead = cand[0];
+        double best = -inf;
+        for (std::size_t c = 0; c < nc; ++c) {
+            s.y[c] = value(terms[cand[c]], x);
+            if (s.y[c] > best) { best = s.y[c]; s.lead = cand[c]; }
+        }
+        return s;
+    }
+
+    /// [l.x, r.x] with the same leader ℓ at both ends has no other leader inside when, for every
+    /// other candidate c, (ℓ − c)(l) + (ℓ − c)(r) > L·(r.x − l.x) with L ≥ |(ℓ − c)'| there: the
+    /// difference stays positive (each end's margin falls by at most L per unit length).
+    [[nodiscard]] bool certified(const Sample& l, const Sample& r, const std::size_t* cand, std::size_t nc) const noexcept {
+        std::size_t li = 0;
+        while (cand[li] != l.lead) ++li;
+        const Term& tl = terms[l.lead];
+        const double width = r.x - l.x;
+        const double sl = slope_bound(tl, l.x, r.x, l.y[li], r.y[li]);
+        const int dl = tl.constant ? 0 : (tl.vr > tl.vl ? 1 : -1);
+        for (std::size_t c = 0; c < nc; ++c) {
+            if (c == li) continue;
+            const Term& tc = terms[cand[c]];
+            const double sc = slope_bound(tc, l.x, r.x, l.y[c], r.y[c]);
+            const int dc = tc.constant ? 0 : (tc.vr > tc.vl ? 1 : -1);
+            // two terms moving the same way: |f' − g'| ≤ max(|f'|, |g'|)
+            const double lip = dl == dc ? std::max(sl, sc) : sl + sc;
+            if (!((l.y[li] - l.y[c]) + (r.y[li] - r.y[c]) > lip * width)) return false;
+        }
+        return true;
+    }
+
+    /// Resolves the leader on [l.x, r.x]: certified, or bisected down to cells of at most `cell`,
+    /// where a change of leader between the ends is located as by the grid before.
+    void resolve_leader(const Sample& l, const Sample& r, const std::size_t* cand, std::size_t nc, double cell,
+                        double* cut, std::size_t& n_cut, std::size_t cap) const noexcept {
+        if (n_cut >= cap) return;
+        if (l.lead == r.lead && certified(l, r, cand, nc)) return;
+        if (r.x - l.x <= cell) {
+            if (l.lead != r.lead) leader_change(l.lead, r.lead, l.x, r.x, cand, nc, cut, n_cut, cap, 0);
+            return;
+        }
+        const Sample m = sample(0.5 * (l.x + r.x), cand, nc);
+        resolve_leader(l, m, cand, nc, cell, cut, n_cut, cap);
+        resolve_leader(m, r, cand, nc, cell, cut, n_cut, cap);
+    }
+
+    /// A base interval where two candidates may cross more than once and no closed form finds the
+    /// crossings. The leader is resolved on cells of at most half the smallest feature length of
+    /// the candidates (at least 32 and at most 512 cells): by bisection, stopped early wherever a
+    /// Lipschitz bound shows that the leader cannot change (certified()); every change of leader
+    /// between the ends of a cell is located by a bracketed root (leader_change). Between those
+    /// points one term leads, and each such piece is integrated as that term alone.
     void uncertain_interval(double a, double b, const std::size_t* cand, std::size_t nc) noexcept {
         double scale = inf;
         for (std::size_t c = 0; c < nc; ++c) scale = std::min(scale, feature_scale(terms[cand[c]]));
@@ -950,22 +1160,9 @@ struct Engine {
         const std::size_t grid = cells < 32.0 ? 32 : (cells > 512.0 ? 512 : static_cast<std::size_t>(cells));
         std::array<double, 2 * max_cuts + 2> cut{};
         std::size_t n_cut = 0;
-        std::size_t prev_lead = max_terms;
-        double prev_x = a;
-        for (std::size_t g = 0; g <= grid; ++g) {
-            const double x = g == 0 ? a + 1e-12 * (b - a)
-                                    : (g == grid ? b - 1e-12 * (b - a) : a + (b - a) * static_cast<double>(g) / grid);
-            std::size_t lead = cand[0];
-            double best = -inf;
-            for (std::size_t c = 0; c < nc; ++c) {
-                const double y = value(terms[cand[c]], x);
-                if (y > best) { best = y; lead = cand[c]; }
-            }
-            if (prev_lead != max_terms && lead != prev_lead)
-                leader_change(prev_lead, lead, prev_x, x, cand, nc, cut.data(), n_cut, cut.size() - 2, 0);
-            prev_lead = lead;
-            prev_x = x;
-        }
+        const double x0 = a + 1e-12 * (b - a), x1 = b - 1e-12 * (b - a);
+        resolve_leader(sample(x0, cand, nc), sample(x1, cand, nc), cand, nc, (x1 - x0) / static_cast<double>(grid),
+                       cut.data(), n_cut, cut.size() - 2);
         if (n_cut >= cut.size() - 2) { overflow = true; return; } // changes may be lost: the general method
         cut[n_cut++] = a;
         cut[n_cut++] = b;

@@ -421,6 +421,64 @@ TEST(DefuzzifyCurved, SigmoidDifferenceExtremaAreKinks) {
     }
 }
 
+TEST(DefuzzifyCurved, BellMomentsInClosedForm) {
+    // A Bell whose 2·slope is an integer in [2, 64] is integrated by partial fractions (and its
+    // tail series): exact, and equal to brute force on pieces at every level of the side, from the
+    // plateau to tails far below 1/17, odd and even powers, clipped and scaled.
+    std::mt19937 rng(4242);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int k = 0; k < 40; ++k) {
+        const double slope = 0.5 * static_cast<double>(2 + rng() % 63);
+        const double centre = -4.0 + 20.0 * u(rng), width = (k % 2 == 0 ? -1.0 : 1.0) * (0.3 + 3.0 * u(rng));
+        const model::Membership bell = model::Bell{centre, width, slope};
+        const double degree = k % 5 == 0 ? 1.0 : (k % 5 == 1 ? 1e-300 : 0.05 + 0.95 * u(rng));
+        Case c;
+        c.terms = {{&bell, k % 3 == 0 ? 0.5 + 0.5 * u(rng) : 1.0, degree}};
+        for (TNorm act : {TNorm::minimum, TNorm::product}) {
+            Aggregation agg;
+            agg.activation = act;
+            agg.low = -2;
+            agg.high = 14;
+            const double range = agg.high - agg.low;
+            SCOPED_TRACE(::testing::Message() << "case " << k << " slope " << slope << " " << model::keyword(act));
+            DefuzzifyReport report;
+            const double cog = run(Defuzzifier::centroid, c, agg, true, &report);
+            const Reference ref = brute_force(c, agg, 2'000'000);
+            if (std::isnan(ref.centroid)) {
+                EXPECT_TRUE(std::isnan(cog));
+                continue;
+            }
+            EXPECT_TRUE(report.exact);
+            EXPECT_EQ(report.area_error, 0.0);
+            EXPECT_NEAR(cog, ref.centroid, 1e-9 * range);
+            EXPECT_NEAR(run(Defuzzifier::bisector, c, agg, true), ref.bisector, 1e-9 * range);
+            EXPECT_NEAR(report.area, ref.area, 1e-9 * range * c.terms[0].height * std::min(1.0, degree));
+            EXPECT_NEAR(cog, run(Defuzzifier::centroid, c, agg, false), 1e-9 * range);
+        }
+    }
+    // far tails only: a Bell centred 10 widths outside the range keeps its relative accuracy
+    const model::Membership far = model::Bell{-12.0, 1.0, 2.0};
+    Case c;
+    c.terms = {{&far, 1.0, 1.0}};
+    Aggregation agg;
+    agg.low = -2;
+    agg.high = 14;
+    DefuzzifyReport report;
+    const double cog = run(Defuzzifier::centroid, c, agg, true, &report);
+    // ∫ 1/(1 + t⁴) and ∫ t/(1 + t⁴) over t ∈ [10, 26] from their antiderivatives, in long double
+    // (in double, f(26) − f(10) would lose four digits to cancellation)
+    const auto f = [](long double t) {
+        const long double r = std::sqrt(2.0L);
+        return (std::log((t * t + r * t + 1) / (t * t - r * t + 1)) + 2 * std::atan(r * t + 1) + 2 * std::atan(r * t - 1)) /
+               (4 * r);
+    };
+    const auto g = [](long double t) { return 0.5L * std::atan(t * t); };
+    const double area = static_cast<double>(f(26) - f(10));
+    const double first = static_cast<double>(g(26) - g(10));
+    EXPECT_NEAR(report.area, area, 1e-15 * area);
+    EXPECT_NEAR(cog, -12.0 + first / area, 1e-12);
+}
+
 TEST(DefuzzifyCurved, SmoothSumsMatchGeneralMethod) {
     using model::SNorm;
     const std::initializer_list<TNorm> acts{TNorm::minimum, TNorm::product, TNorm::einstein_product,
