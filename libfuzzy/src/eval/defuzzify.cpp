@@ -861,12 +861,7 @@ double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
             total.moment += m.moment;
             total.error += m.error;
         });
-        if (report) {
-            report->area = total.area;
-            report->area_error = total.error;
-            report->pieces = integ.pieces;
-            report->exact = integ.exact;
-        }
+        if (report) *report = {.area_error = total.error, .area = total.area, .pieces = integ.pieces, .exact = integ.exact};
         if (!(total.area > 0.0)) return nan;
         if (defuzzifier == Defuzzifier::centroid) return total.moment / total.area;
 

@@ -20,9 +20,10 @@
 // constant or one monotonic formula, and the envelope switches between terms only where two of
 // them cross. Those crossings are found exactly (closed forms, or a bracketed root when at most
 // one crossing is possible), and each piece integrates its one term: in closed form for
-// constants, polynomials, Gaussians, Cosines and Spikes, by adaptive Gauss–Kronrod otherwise.
-// Where two terms could cross more than once and no closed form is known, the piece integrates
-// the envelope of its candidates adaptively, as the general method does.
+// constants, polynomials, Gaussians, Cosines, Spikes, Sigmoids, Concaves and Bells of integer
+// 2·slope, by adaptive Gauss–Kronrod otherwise. Where two terms could cross more than once and
+// no closed form is known, the leader is resolved by bisection down to a grid of cells, stopped
+// early where a Lipschitz bound certifies that it cannot change (docs/numerics.md).
 
 namespace fuzzy::eval::detail {
 namespace {
@@ -405,11 +406,8 @@ bool classify(const model::Membership& m, Kind& kind, bool& curved) noexcept {
             } else if constexpr (std::is_same_v<T, model::Gaussian>) {
                 kind = Kind::gaussian;
                 return finite(s.mean, s.sd) && s.sd != 0.0;
-            } else if constexpr (std::is_same_v<T, model::Gauss2>) {
-                kind = Kind::gauss2;
-                return finite(s.mean_a, s.sd_a, s.mean_b, s.sd_b) && s.sd_a != 0.0 && s.sd_b != 0.0;
-            } else if constexpr (std::is_same_v<T, model::GaussianProduct>) {
-                kind = Kind::gauss_product;
+            } else if constexpr (std::is_same_v<T, model::Gauss2> || std::is_same_v<T, model::GaussianProduct>) {
+                kind = std::is_same_v<T, model::Gauss2> ? Kind::gauss2 : Kind::gauss_product;
                 return finite(s.mean_a, s.sd_a, s.mean_b, s.sd_b) && s.sd_a != 0.0 && s.sd_b != 0.0;
             } else if constexpr (std::is_same_v<T, model::Bell>) {
                 kind = Kind::bell;
@@ -442,6 +440,29 @@ bool classify(const model::Membership& m, Kind& kind, bool& curved) noexcept {
             }
         },
         m);
+}
+
+/// Singletons and Linear terms have measure zero under the exact method, as in the general one.
+[[nodiscard]] bool measure_zero(const Activated& a) noexcept {
+    return std::holds_alternative<model::Singleton>(*a.shape) || std::holds_alternative<model::Singletons>(*a.shape) ||
+           std::holds_alternative<model::Linear>(*a.shape);
+}
+
+/// The term of an activated shape: under MIN clipped at the degree, under PROD scaled by it, and
+/// under the other activations (EPROD, HPROD: smooth_sums() folds the degree itself) neither.
+/// False when classify() does not know the shape.
+bool make_term(Term& t, const Activated& a, TNorm act, bool& curved) noexcept {
+    if (!classify(*a.shape, t.kind, curved)) return false;
+    t.linear = !curved;
+    t.bell_power = 0;
+    if (const auto* b = std::get_if<model::Bell>(a.shape)) {
+        const double p = 2.0 * b->slope;
+        if (p >= 1.0 && p <= 64.0 && p == std::floor(p)) t.bell_power = static_cast<unsigned>(p);
+    }
+    t.shape = a.shape;
+    t.k = act == TNorm::product ? a.height * a.degree : a.height;
+    t.clip = act == TNorm::minimum ? a.degree : inf;
+    return true;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1190,6 +1211,15 @@ struct Engine {
         add_piece(u, v, best, terms[best].constant);
     }
 
+    /// The own breakpoints of every term, sorted and without repeats, into out (max_breaks).
+    std::size_t merged_breaks(double* out) const noexcept {
+        std::size_t m = 0;
+        for (std::size_t j = 0; j < n; ++j)
+            for (std::size_t i = 0; i < terms[j].np; ++i) out[m++] = terms[j].px[i];
+        std::sort(out, out + m);
+        return static_cast<std::size_t>(std::unique(out, out + m) - out);
+    }
+
     /// Sweeps the base intervals in increasing x and records the envelope's pieces.
     void sweep(const double* breaks, std::size_t n_breaks) noexcept {
         std::array<std::size_t, max_terms> cand{};
@@ -1265,28 +1295,65 @@ struct Engine {
 constexpr std::size_t max_sum_terms = 8; // ASUM expands into 2ⁿ − 1 products
 
 /// Gaussians (or constants) exp(λᵢ − αᵢ(x − mᵢ)²) on one interval; α = 0 for a clipped term.
+/// The products of unclipped Gaussians (one per subset under ASUM, one per term under SUM) do not
+/// depend on the interval: each is computed once per defuzzification, keyed by its subset (or
+/// term), and so are ln(1 − cᵢ) of the clipped terms. Consecutive intervals share an end, where
+/// erfc(|z|) and e^{−z²} of each product are kept from the interval before.
 struct GaussSum {
     std::array<double, max_terms> lambda{}, alpha{}, mean{};
     std::size_t n = 0;
     bool asum = true;
 
-    /// ∫ and ∫x of exp(Λ − A(x − M)²)·e^{shift} over [u, v] for one product.
-    static void product_moments(double e, double a, double m, double u, double v, double& area,
-                                double& moment) noexcept {
-        if (a == 0.0) {
-            const double c = std::exp(e);
-            area = c * (v - u);
-            moment = c * (v - u) * 0.5 * (u + v);
-            return;
+    static constexpr std::size_t max_keys = std::size_t{1} << max_sum_terms;
+    struct Product {
+        double c, a, m, r; // e^{Λ − Σαᵢ(mᵢ − M)²}, A = Σαᵢ, M, √A
+        double x;          // the last end seen (NaN: none), with erfc(|z|) and e^{−z²} there
+        double erfc_z, exp_z;
+    };
+    mutable std::array<Product, max_keys> products; // uninitialised: read only where known
+    mutable std::array<bool, max_keys> known{};
+    mutable std::array<double, max_terms> log_clipped{}; // ln(1 − cᵢ), where log_known
+    mutable std::array<bool, max_terms> log_known{};
+
+    /// The product exp(e − a(x − m)²), computed once under `key`.
+    const Product& product(std::size_t key, double e, double a, double m) const noexcept {
+        Product& p = products[key];
+        if (!known[key]) {
+            known[key] = true;
+            p = {std::exp(e), a, m, std::sqrt(a), nan, 0.0, 0.0};
         }
-        const double r = std::sqrt(a), zu = r * (u - m), zv = r * (v - m);
-        double d;
-        if (zu >= 0.0) d = std::erfc(zu) - std::erfc(zv);
-        else if (zv <= 0.0) d = std::erfc(-zv) - std::erfc(-zu);
-        else d = std::erf(zv) - std::erf(zu);
-        const double c = std::exp(e);
-        area = c * 0.5 * std::sqrt(std::numbers::pi) / r * d;
-        moment = m * area + c * 0.5 / a * (std::exp(-zu * zu) - std::exp(-zv * zv));
+        return p;
+    }
+
+    /// ∫ and ∫x of the product p over [u, v], reusing its values at u when u was its last end.
+    static void product_moments(Product& p, double u, double v, double& area, double& moment) noexcept {
+        const double zu = p.r * (u - p.m), zv = p.r * (v - p.m);
+        double d, gu, gv;
+        if (zu < 0.0 && zv > 0.0) { // the mode inside: erf, no cancellation
+            d = std::erf(zv) - std::erf(zu);
+            gu = std::exp(-zu * zu);
+            gv = std::exp(-zv * zv);
+            p.x = nan;
+        } else {
+            const bool again = p.x == u;
+            const double eu = again ? p.erfc_z : std::erfc(std::abs(zu));
+            gu = again ? p.exp_z : std::exp(-zu * zu);
+            const double ev = std::erfc(std::abs(zv));
+            gv = std::exp(-zv * zv);
+            d = zu >= 0.0 ? eu - ev : ev - eu; // on the piece's side of the mode
+            p.x = v;
+            p.erfc_z = ev;
+            p.exp_z = gv;
+        }
+        area = p.c * 0.5 * std::sqrt(std::numbers::pi) / p.r * d;
+        moment = p.m * area + p.c * 0.5 / p.a * (gu - gv);
+    }
+
+    /// ∫ and ∫x of a constant e^{λ} over [u, v].
+    static void constant_moments(double lambda, double u, double v, double& area, double& moment) noexcept {
+        const double c = std::exp(lambda);
+        area = c * (v - u);
+        moment = c * (v - u) * 0.5 * (u + v);
     }
 
     /// ∫ and ∫x of the aggregate over [u, v]: Σ fᵢ, or 1 − Π(1 − fᵢ) = Σ_{S≠∅} (−1)^{|S|+1} Π_S fᵢ,
@@ -1297,7 +1364,11 @@ struct GaussSum {
         if (!asum) {
             for (std::size_t i = 0; i < n; ++i) {
                 double ai = 0.0, mi = 0.0;
-                product_moments(lambda[i], alpha[i], mean[i], u, v, ai, mi);
+                if (alpha[i] == 0.0) constant_moments(lambda[i], u, v, ai, mi);
+                else {
+                    product(i, lambda[i], alpha[i], mean[i]);
+                    product_moments(products[i], u, v, ai, mi);
+                }
                 area += ai;
                 moment += mi;
             }
@@ -1310,30 +1381,45 @@ struct GaussSum {
         std::size_t ng = 0;
         double log_c = 0.0;
         for (std::size_t i = 0; i < n; ++i) {
-            if (alpha[i] == 0.0) log_c += std::log1p(-std::exp(lambda[i]));
-            else gauss[ng++] = i;
+            if (alpha[i] == 0.0) {
+                if (!log_known[i]) {
+                    log_known[i] = true;
+                    log_clipped[i] = std::log1p(-std::exp(lambda[i]));
+                }
+                log_c += log_clipped[i];
+            } else {
+                gauss[ng++] = i;
+            }
         }
         const double c = std::exp(log_c), rest = -std::expm1(log_c);
         area = rest * (v - u);
         moment = rest * (v - u) * 0.5 * (u + v);
         const std::uint32_t subsets = 1u << ng;
         for (std::uint32_t s = 1; s < subsets; ++s) {
-            double l = 0.0, a = 0.0, b = 0.0;
+            std::size_t key = 0;
             int bits = 0;
-            for (std::size_t k = 0; k < ng; ++k) {
-                if (!(s >> k & 1u)) continue;
-                const std::size_t i = gauss[k];
-                ++bits;
-                l += lambda[i];
-                a += alpha[i];
-                b += alpha[i] * mean[i];
-            }
-            const double m = b / a;
-            double e = l; // Λ − Σ αᵢ(mᵢ − M)², the product's exponent at its own mode
             for (std::size_t k = 0; k < ng; ++k)
-                if (s >> k & 1u) e -= alpha[gauss[k]] * (mean[gauss[k]] - m) * (mean[gauss[k]] - m);
+                if (s >> k & 1u) {
+                    key |= std::size_t{1} << gauss[k];
+                    ++bits;
+                }
+            if (!known[key]) {
+                double l = 0.0, a = 0.0, b = 0.0;
+                for (std::size_t k = 0; k < ng; ++k) {
+                    if (!(s >> k & 1u)) continue;
+                    const std::size_t i = gauss[k];
+                    l += lambda[i];
+                    a += alpha[i];
+                    b += alpha[i] * mean[i];
+                }
+                const double m = b / a;
+                double e = l; // Λ − Σ αᵢ(mᵢ − M)², the product's exponent at its own mode
+                for (std::size_t k = 0; k < ng; ++k)
+                    if (s >> k & 1u) e -= alpha[gauss[k]] * (mean[gauss[k]] - m) * (mean[gauss[k]] - m);
+                product(key, e, a, m);
+            }
             double pa = 0.0, pm = 0.0;
-            product_moments(e, a, m, u, v, pa, pm);
+            product_moments(products[key], u, v, pa, pm);
             const double sign = bits % 2 == 1 ? c : -c;
             area += sign * pa;
             moment += sign * pm;
@@ -1360,14 +1446,11 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
                      (agg.accumulation == SNorm::normalized_sum && agg.nsum == model::NormalizedSumMode::global);
     if (!asum && !sum) return false;
     const double low = agg.low, high = agg.high;
-    struct G { double k, clip, mean, alpha, r; };
+    struct G { double k, clip, mean, alpha, r, log_k, log_clip; };
     std::array<G, max_terms> g{};
     std::size_t n = 0;
     for (const Activated& a : terms) {
-        if (!(a.degree > 0.0)) continue;
-        if (std::holds_alternative<model::Singleton>(*a.shape) || std::holds_alternative<model::Singletons>(*a.shape) ||
-            std::holds_alternative<model::Linear>(*a.shape))
-            continue;
+        if (!(a.degree > 0.0) || measure_zero(a)) continue;
         const auto* gs = std::get_if<model::Gaussian>(a.shape);
         if (!gs || !std::isfinite(gs->mean) || !std::isfinite(gs->sd) || gs->sd == 0.0) return false;
         if (!(a.height > 0.0) || !std::isfinite(a.height) || !std::isfinite(a.degree)) return false;
@@ -1384,6 +1467,8 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
         }
         // clipped on |x − m| < r, where k·e^{−α(x−m)²} > clip
         t.r = t.clip < t.k ? std::sqrt(std::log(t.k / t.clip) / t.alpha) : 0.0;
+        t.log_k = std::log(t.k);
+        t.log_clip = t.r > 0.0 ? std::log(t.clip) : 0.0;
     }
     if (n == 0) return false;
     // the general method's tail cut: Gaussians below 1e-17 over the whole range count as 0
@@ -1410,7 +1495,7 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
         out.asum = asum;
         for (std::size_t i = 0; i < n; ++i) {
             const bool clipped = std::abs(mid - g[i].mean) < g[i].r;
-            out.lambda[i] = std::log(clipped ? g[i].clip : g[i].k);
+            out.lambda[i] = clipped ? g[i].log_clip : g[i].log_k;
             out.alpha[i] = clipped ? 0.0 : g[i].alpha;
             out.mean[i] = g[i].mean;
         }
@@ -1426,12 +1511,7 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
         area += pa;
         moment += pm;
     }
-    if (report) {
-        report->area = area;
-        report->area_error = 0.0;
-        report->pieces = static_cast<std::uint32_t>(nb - 1);
-        report->exact = true;
-    }
+    if (report) *report = {.area_error = 0.0, .area = area, .pieces = static_cast<std::uint32_t>(nb - 1), .exact = true};
     if (!(area > 0.0) || !std::isfinite(area) || !visible) {
         result = nan;
         return true;
@@ -1524,12 +1604,7 @@ template <class Aggregate>
 bool integrate_sums(const Aggregate& aggregate, const Engine& e, double peak, bool visible, const Aggregation& agg,
                     Defuzzifier defuzzifier, DefuzzifyReport* report, double& result) noexcept {
     std::array<double, max_breaks> breaks; // uninitialised: only the first n_breaks are read
-    std::size_t n_breaks = 0;
-    for (std::size_t j = 0; j < e.n; ++j)
-        for (std::size_t i = 0; i < e.terms[j].np; ++i) breaks[n_breaks++] = e.terms[j].px[i];
-    std::sort(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(n_breaks));
-    n_breaks = static_cast<std::size_t>(std::unique(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(n_breaks)) -
-                                        breaks.begin());
+    const std::size_t n_breaks = e.merged_breaks(breaks.data());
     const Quadrature quad{1e-10 * peak, std::max({std::abs(agg.low), std::abs(agg.high), 1.0})};
     std::array<double, max_breaks> piece_area; // uninitialised: only the first n_breaks − 1 are read
     Moments total;
@@ -1540,12 +1615,9 @@ bool integrate_sums(const Aggregate& aggregate, const Engine& e, double peak, bo
         total.moment += m.moment;
         total.error += m.error;
     }
-    if (report) {
-        report->area = total.area;
-        report->area_error = total.error;
-        report->pieces = static_cast<std::uint32_t>(n_breaks - 1);
-        report->exact = false;
-    }
+    if (report)
+        *report = {.area_error = total.error, .area = total.area, .pieces = static_cast<std::uint32_t>(n_breaks - 1),
+                   .exact = false};
     if (!(total.area > 0.0) || !std::isfinite(total.area) || !visible) {
         result = nan;
         return true;
@@ -1591,24 +1663,13 @@ bool smooth_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     bool any_curved = false;
     double peak = 0.0;
     for (const Activated& a : terms) {
-        if (!(a.degree > 0.0)) continue;
-        if (std::holds_alternative<model::Singleton>(*a.shape) || std::holds_alternative<model::Singletons>(*a.shape) ||
-            std::holds_alternative<model::Linear>(*a.shape))
-            continue;
+        if (!(a.degree > 0.0) || measure_zero(a)) continue;
         if (!(a.height > 0.0) || !std::isfinite(a.height) || !std::isfinite(a.degree)) return false;
         if (e.n == max_terms) return false;
         Term& t = e.terms[e.n];
         bool curved = false;
-        if (!classify(*a.shape, t.kind, curved)) return false;
+        if (!make_term(t, a, act, curved)) return false;
         any_curved = any_curved || curved;
-        t.linear = !curved;
-        if (const auto* b = std::get_if<model::Bell>(a.shape)) {
-            const double p = 2.0 * b->slope;
-            if (p >= 1.0 && p <= 64.0 && p == std::floor(p)) t.bell_power = static_cast<unsigned>(p);
-        }
-        t.shape = a.shape;
-        t.k = act == TNorm::product ? a.height * a.degree : a.height;
-        t.clip = act == TNorm::minimum ? a.degree : inf;
         degree[e.n] = a.degree;
         same[e.n] = e.n;
         for (std::size_t j = 0; j < e.n; ++j)
@@ -1691,10 +1752,7 @@ bool envelope_method(Defuzzifier defuzzifier, std::span<const Activated> terms, 
     double peak = 0.0;
     for (std::size_t i = 0; i < terms.size(); ++i) {
         const Activated& a = terms[i];
-        if (!(a.degree > 0.0)) continue;
-        if (std::holds_alternative<model::Singleton>(*a.shape) || std::holds_alternative<model::Singletons>(*a.shape) ||
-            std::holds_alternative<model::Linear>(*a.shape))
-            continue; // measure zero, as in the general method
+        if (!(a.degree > 0.0) || measure_zero(a)) continue;
         if (!(a.height > 0.0) || !std::isfinite(a.height) || !std::isfinite(a.degree)) return false;
         // Under MAX a term activated twice counts once, with its larger degree.
         bool dominated = false;
@@ -1711,21 +1769,8 @@ bool envelope_method(Defuzzifier defuzzifier, std::span<const Activated> terms, 
         if (e.n == max_terms) return false;
         Term& t = e.terms[e.n];
         bool curved = false;
-        if (!classify(*a.shape, t.kind, curved)) return false;
+        if (!make_term(t, a, agg.activation, curved)) return false;
         any_curved = any_curved || curved;
-        t.linear = !curved;
-        if (const auto* b = std::get_if<model::Bell>(a.shape)) {
-            const double p = 2.0 * b->slope;
-            if (p >= 1.0 && p <= 64.0 && p == std::floor(p)) t.bell_power = static_cast<unsigned>(p);
-        }
-        t.shape = a.shape;
-        if (agg.activation == TNorm::minimum) {
-            t.k = a.height;
-            t.clip = a.degree;
-        } else {
-            t.k = a.height * a.degree;
-            t.clip = inf;
-        }
         peak = std::max(peak, a.height * std::max(1.0, a.degree));
         ++e.n;
     }
@@ -1734,21 +1779,13 @@ bool envelope_method(Defuzzifier defuzzifier, std::span<const Activated> terms, 
     if (!e.prepare(agg.activation)) return false;
 
     std::array<double, max_breaks> breaks; // uninitialised: only the first n_breaks are read
-    std::size_t n_breaks = 0;
-    for (std::size_t j = 0; j < e.n; ++j)
-        for (std::size_t i = 0; i < e.terms[j].np; ++i) breaks[n_breaks++] = e.terms[j].px[i];
-    std::sort(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(n_breaks));
-    n_breaks = static_cast<std::size_t>(std::unique(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(n_breaks)) -
-                                        breaks.begin());
+    const std::size_t n_breaks = e.merged_breaks(breaks.data());
     e.sweep(breaks.data(), n_breaks);
     if (e.overflow) return false;
 
-    if (report) {
-        report->area = e.total.area;
-        report->area_error = e.total.error;
-        report->pieces = static_cast<std::uint32_t>(e.n_pieces);
-        report->exact = e.total.exact;
-    }
+    if (report)
+        *report = {.area_error = e.total.error, .area = e.total.area, .pieces = static_cast<std::uint32_t>(e.n_pieces),
+                   .exact = e.total.exact};
     if (!(e.total.area > 0.0) || !std::isfinite(e.total.area) || !e.visible) {
         result = nan;
         return true;

@@ -80,6 +80,15 @@ Case random_case(std::mt19937& rng, int flavour) {
     return c;
 }
 
+/// MAX accumulation under `act` on random_case's range [−2, 14].
+Aggregation on_test_range(TNorm act) {
+    Aggregation agg;
+    agg.activation = act;
+    agg.low = -2;
+    agg.high = 14;
+    return agg;
+}
+
 TEST(DefuzzifyCurved, AppliesToCurvedMaxEngines) {
     const model::Membership g1 = model::Gaussian{3, 1}, g2 = model::Gaussian{6, 0.5};
     const std::vector<Activated> terms{{&g1, 1, 0.7}, {&g2, 1, 0.4}};
@@ -202,10 +211,7 @@ void compare_with_general(int flavour, unsigned seed, int cases) {
     for (int k = 0; k < cases; ++k) {
         const Case c = random_case(rng, flavour);
         for (TNorm act : {TNorm::minimum, TNorm::product}) {
-            Aggregation agg;
-            agg.activation = act;
-            agg.low = -2;
-            agg.high = 14;
+            const Aggregation agg = on_test_range(act);
             const double range = agg.high - agg.low;
             double r = 0;
             taken += detail::defuzzify_curved(Defuzzifier::centroid, c.terms, agg, nullptr, r) ? 1 : 0;
@@ -435,10 +441,7 @@ TEST(DefuzzifyCurved, BellMomentsInClosedForm) {
         Case c;
         c.terms = {{&bell, k % 3 == 0 ? 0.5 + 0.5 * u(rng) : 1.0, degree}};
         for (TNorm act : {TNorm::minimum, TNorm::product}) {
-            Aggregation agg;
-            agg.activation = act;
-            agg.low = -2;
-            agg.high = 14;
+            const Aggregation agg = on_test_range(act);
             const double range = agg.high - agg.low;
             SCOPED_TRACE(::testing::Message() << "case " << k << " slope " << slope << " " << model::keyword(act));
             DefuzzifyReport report;
@@ -460,9 +463,7 @@ TEST(DefuzzifyCurved, BellMomentsInClosedForm) {
     const model::Membership far = model::Bell{-12.0, 1.0, 2.0};
     Case c;
     c.terms = {{&far, 1.0, 1.0}};
-    Aggregation agg;
-    agg.low = -2;
-    agg.high = 14;
+    const Aggregation agg = on_test_range(TNorm::minimum);
     DefuzzifyReport report;
     const double cog = run(Defuzzifier::centroid, c, agg, true, &report);
     // ∫ 1/(1 + t⁴) and ∫ t/(1 + t⁴) over t ∈ [10, 26] from their antiderivatives, in long double
