@@ -1201,12 +1201,23 @@ struct Engine {
         const double du = 1e-12 * (v - u), uu = u + du, vv = v - du;
         std::size_t best = cand[0];
         double best_v = -inf, best_ends = -inf;
+        bool have_ends = false; // best_ends is known only once a tie needs it
         for (std::size_t c = 0; c < nc; ++c) {
             const Term& t = terms[cand[c]];
             const double y = value(t, m);
             if (y < best_v) continue;
+            if (y > best_v) {
+                best_v = y;
+                best = cand[c];
+                have_ends = false;
+                continue;
+            }
+            if (!have_ends) {
+                best_ends = value(terms[best], uu) + value(terms[best], vv);
+                have_ends = true;
+            }
             const double ends = value(t, uu) + value(t, vv);
-            if (y > best_v || ends > best_ends) { best_v = y; best_ends = ends; best = cand[c]; }
+            if (ends > best_ends) { best_v = y; best_ends = ends; best = cand[c]; }
         }
         add_piece(u, v, best, terms[best].constant);
     }
