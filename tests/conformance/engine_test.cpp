@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <new>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -135,8 +136,12 @@ TEST(Engine, SparseEvaluateAllocatesNothing) {
     // evaluation to the general path and back.
     SourceManager sources;
     DiagnosticBag diags;
-    auto engine = load_file(std::string(FUZZY_SOURCE_DIR) + "/rules/auv/pitch_paper.fcl", sources, diags);
-    ASSERT_TRUE(engine.has_value());
+    auto loaded = load_file(std::string(FUZZY_SOURCE_DIR) + "/rules/auv/pitch_paper.fcl", sources, diags);
+    ASSERT_TRUE(loaded.has_value());
+    // The rule-table evaluator would be taken first.
+    CompileOptions options;
+    options.rule_table_evaluation = CompileOptions::RuleTable::never;
+    const std::optional<CompiledEngine> engine = compile(loaded->model(), options);
     ASSERT_TRUE(engine->data().sparse);
     Workspace ws(*engine);
     std::vector<double> in{1, 2}, out(1);
@@ -144,6 +149,26 @@ TEST(Engine, SparseEvaluateAllocatesNothing) {
     const long before = allocations.load();
     for (int i = 0; i < 1000; ++i) {
         in[0] = (i % 91) - 45.0;
+        in[1] = i % 100 == 0 ? std::nan("") : ((i * 7) % 61) - 30.0;
+        evaluate(*engine, in, out, ws);
+    }
+    EXPECT_EQ(allocations.load() - before, 0);
+}
+
+TEST(Engine, RuleTableEvaluateAllocatesNothing) {
+    // The rule-table evaluator (docs/architecture.md), with now and then a NaN input that sends
+    // an evaluation to the general path and back, and inputs on the breaks of its intervals.
+    SourceManager sources;
+    DiagnosticBag diags;
+    auto engine = load_file(std::string(FUZZY_SOURCE_DIR) + "/rules/auv/pitch_paper.fcl", sources, diags);
+    ASSERT_TRUE(engine.has_value());
+    ASSERT_TRUE(engine->data().table);
+    Workspace ws(*engine);
+    std::vector<double> in{1, 2}, out(1);
+    evaluate(*engine, in, out, ws);
+    const long before = allocations.load();
+    for (int i = 0; i < 1000; ++i) {
+        in[0] = (i % 91) - 45.0 + (i % 3 == 0 ? 0.0 : 0.37);
         in[1] = i % 100 == 0 ? std::nan("") : ((i * 7) % 61) - 30.0;
         evaluate(*engine, in, out, ws);
     }

@@ -12,6 +12,7 @@
 #include <fuzzy/load.hpp>
 
 #include "compile/compiled_data.hpp"
+#include "eval/workspace_data.hpp"
 #include "support/corpus.hpp"
 
 #include <gtest/gtest.h>
@@ -149,6 +150,8 @@ TEST(SparseEvaluation, MatchesTheGeneralPath) {
         CompileOptions off, on;
         off.sparse_evaluation = CompileOptions::Sparse::never;
         on.sparse_evaluation = CompileOptions::Sparse::always;
+        // The rule-table evaluator comes first where it applies: off here.
+        off.rule_table_evaluation = on.rule_table_evaluation = CompileOptions::RuleTable::never;
         const CompiledEngine fast = compile(model, on), slow = compile(model, off);
         ASSERT_FALSE(slow.data().sparse) << name;
         if (!fast.data().sparse) continue;
@@ -232,9 +235,12 @@ TEST(SparseEvaluation, WhichEnginesTakeThePath) {
         "rules/auv/heading.fcl",
         "rules/auv/pitch_paper.fcl",
     };
+    // Without the rule-table evaluator, which is taken first where it applies.
+    CompileOptions options;
+    options.rule_table_evaluation = CompileOptions::RuleTable::never;
     std::set<std::string> sparse;
     for (const auto& [name, model] : load_all())
-        if (compile(model).data().sparse) sparse.insert(name);
+        if (compile(model, options).data().sparse) sparse.insert(name);
     for (const auto& name : expected) EXPECT_TRUE(sparse.count(name)) << name << " no longer takes the sparse path";
     for (const auto& name : sparse) EXPECT_TRUE(expected.count(name)) << name << " now takes the sparse path: add it here";
 }
@@ -340,6 +346,250 @@ TEST(SmallTakagiSugeno, WhichEnginesTakeThePath) {
         if (compile(model).data().small_ts) small.insert(name);
     for (const auto& name : expected) EXPECT_TRUE(small.count(name)) << name << " no longer takes the small Takagi-Sugeno path";
     for (const auto& name : small) EXPECT_TRUE(expected.count(name)) << name << " now takes the small Takagi-Sugeno path: add it here";
+}
+
+} // namespace
+
+namespace {
+
+// The rule-table evaluator (CompileOptions::rule_table_evaluation) against the general path (every
+// other evaluator off) and against the sparse path: outputs, memberships, rule degrees, activated
+// terms and the aggregated set bit-identical, on the same rows through one Workspace each.
+TEST(RuleTableEvaluation, MatchesTheGeneralAndSparsePaths) {
+    if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
+    const auto engines = load_all();
+    std::size_t table_engines = 0;
+    for (const auto& [name, model] : engines) {
+        CompileOptions on, general, sparse;
+        on.rule_table_evaluation = CompileOptions::RuleTable::always;
+        general.rule_table_evaluation = sparse.rule_table_evaluation = CompileOptions::RuleTable::never;
+        general.sparse_evaluation = CompileOptions::Sparse::never;
+        general.small_takagi_sugeno = false;
+        sparse.sparse_evaluation = CompileOptions::Sparse::always;
+        const CompiledEngine fast = compile(model, on), slow = compile(model, general), other = compile(model, sparse);
+        ASSERT_FALSE(slow.data().table) << name;
+        ASSERT_FALSE(other.data().table) << name;
+        if (!fast.data().table) continue;
+        ASSERT_FALSE(fast.data().sparse || fast.data().small_ts) << name;
+        ++table_engines;
+        Workspace ws_fast(fast), ws_slow(slow), ws_other(other);
+        std::vector<std::vector<double>> specials;
+        for (const auto id : model.inputs) specials.push_back(special_values(model, model.variable(id)));
+        std::mt19937_64 random(13);
+        std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count()),
+            out_other(fast.output_count());
+        int mismatches = 0;
+        for (int trial = 0; trial < 3000 && mismatches < 5; ++trial) {
+            random_row(model, specials, random, in);
+            evaluate(fast, in, out_fast, ws_fast);
+            evaluate(slow, in, out_slow, ws_slow);
+            evaluate(other, in, out_other, ws_other);
+            std::ostringstream where;
+            where << name << " trial " << trial << " inputs";
+            for (const double x : in) where << ' ' << x;
+            const std::string at = where.str();
+            for (std::size_t o = 0; o < out_fast.size(); ++o) {
+                const bool ok = same_bits(out_fast[o], out_slow[o]) && same_bits(out_fast[o], out_other[o]);
+                if (!ok) ++mismatches;
+                EXPECT_TRUE(ok) << at << ": output " << o << " table " << out_fast[o] << " general " << out_slow[o]
+                                << " sparse " << out_other[o];
+                const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
+                EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
+                for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
+                    EXPECT_EQ(af[k].term, as[k].term) << at;
+                    EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
+                }
+                const auto& var = model.variable(model.outputs[o]);
+                const double lo = std::isfinite(var.range_low) ? var.range_low : -1.0;
+                const double hi = std::isfinite(var.range_high) ? var.range_high : 1.0;
+                for (const double x : {lo, 0.3 * lo + 0.7 * hi, hi}) {
+                    const double a = aggregated_membership(fast, ws_fast, o, x);
+                    const double b = aggregated_membership(slow, ws_slow, o, x);
+                    EXPECT_TRUE(same_bits(a, b)) << at << ": aggregated membership at " << x;
+                }
+            }
+            const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
+            ASSERT_EQ(rf.size(), rs.size());
+            for (std::size_t r = 0; r < rf.size(); ++r) {
+                // -0 and +0 are the same degree
+                if (!(rf[r] == rs[r] || same_bits(rf[r], rs[r]))) ++mismatches;
+                EXPECT_TRUE(rf[r] == rs[r] || same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
+            }
+            for (const auto id : model.inputs) {
+                const auto& var = model.variable(id);
+                for (std::size_t t = 0; t < var.terms.size(); ++t) {
+                    const auto tid = static_cast<model::TermId>(t);
+                    const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
+                    if (!(a == b || same_bits(a, b))) ++mismatches;
+                    EXPECT_TRUE(a == b || same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name
+                                                           << ' ' << a << " vs " << b;
+                }
+            }
+        }
+    }
+    EXPECT_GT(table_engines, 20u);
+}
+
+TEST(RuleTableEvaluation, WhichEnginesTakeThePath) {
+    if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
+    // Enabled blocks of flat MIN, PROD or MAX rules with plain conclusions over the inputs, input
+    // terms with known supports, exact piecewise-linear Mamdani outputs (MAX; MIN or PROD; COG,
+    // COA or a maximum) of at most 64 terms. The others (NOT, hedges, weights, rules that read
+    // outputs, other accumulations, Takagi-Sugeno, curved output terms, sampled defuzzifiers)
+    // take the other paths.
+    const std::set<std::string> expected{
+        "fuzzylite/mamdani/ObstacleAvoidance.fcl",
+        "fuzzylite/mamdani/SimpleDimmer.fcl",
+        "fuzzylite/mamdani/matlab/shower.fcl",
+        "fuzzylite/mamdani/matlab/tank.fcl",
+        "fuzzylite/mamdani/matlab/tank2.fcl",
+        "fuzzylite/mamdani/matlab/tipper.fcl",
+        "fuzzylite/mamdani/matlab/tipper1.fcl",
+        "jfuzzylogic/fcl/ip.fcl",
+        "jfuzzylogic/fcl/qurat.fcl",
+        "jfuzzylogic/fcl/s2.fcl",
+        "jfuzzylogic/fcl/tipper.fcl",
+        "jfuzzylogic/fcl/z.fcl",
+        "jfuzzylogic/html/fcl/tipper.fcl",
+        "jfuzzylogic/src/net/sourceforge/jFuzzyLogic/demo/dynamics/tipper.fcl",
+        "jfuzzylogic/tests/junit_shashankrao.fcl",
+        "jfuzzylogic/tests/junit_tipper.fcl",
+        "jfuzzylogic/tests/tipper.fcl",
+        "rules/auv/avoidance.fcl",
+        "rules/auv/depth_paper.fcl",
+        "rules/auv/heading.fcl",
+        "rules/auv/pitch_paper.fcl",
+        "rules/tipper.fcl",
+    };
+    std::set<std::string> table;
+    for (const auto& [name, model] : load_all())
+        if (compile(model).data().table) table.insert(name);
+    for (const auto& name : expected) EXPECT_TRUE(table.count(name)) << name << " no longer takes the rule-table path";
+    for (const auto& name : table) EXPECT_TRUE(expected.count(name)) << name << " now takes the rule-table path: add it here";
+}
+
+} // namespace
+
+namespace {
+
+// Engines written for the corners of the rule-table evaluator: three and four inputs (the
+// odometer), PROD, rules with a subset of the inputs, two rules of one combination, OR rules,
+// Ramp and Gaussian inputs (evaluated terms), several blocks, two outputs, NC and LOCK-RANGE,
+// Points with vertical segments.
+TEST(RuleTableEvaluation, MatchesTheGeneralPathOnItsCorners) {
+    const std::vector<std::string> sources{
+        R"(FUNCTION_BLOCK three
+VAR_INPUT a : REAL; b : REAL; c : REAL; END_VAR
+VAR_OUTPUT y : REAL; z : REAL; END_VAR
+FUZZIFY a RANGE := (0 .. 10); TERM lo := (0, 1) (5, 0); TERM mid := (2, 0) (5, 1) (8, 0); TERM hi := (5, 0) (10, 1); END_FUZZIFY
+FUZZIFY b RANGE := (-1 .. 1); TERM n := (-1, 1) (0, 1) (0, 0.5) (0.5, 0); TERM p := (0, 0) (0, 0.25) (1, 1); END_FUZZIFY
+FUZZIFY c RANGE := (0 .. 4); TERM s := (0, 1) (2, 0); TERM l := (1, 0) (4, 1); END_FUZZIFY
+DEFUZZIFY y RANGE := (0 .. 20); TERM t1 := (0, 0) (5, 1) (10, 0); TERM t2 := (5, 0) (10, 1) (15, 0); TERM t3 := (10, 0) (20, 1);
+  METHOD : COG; DEFAULT := NC; LOCK : RANGE; END_DEFUZZIFY
+DEFUZZIFY z RANGE := (0 .. 1); TERM u := (0, 1) (1, 0); TERM v := (0, 0) (1, 1); METHOD : MM; DEFAULT := 0.5; END_DEFUZZIFY
+RULEBLOCK r AND : PROD; OR : MAX; ACT : PROD; ACCU : MAX;
+  RULE 1 : IF a IS lo AND b IS n AND c IS s THEN y IS t1;
+  RULE 2 : IF a IS mid AND b IS n AND c IS l THEN y IS t2, z IS u;
+  RULE 3 : IF a IS hi AND b IS p AND c IS l THEN y IS t3;
+  RULE 4 : IF a IS hi AND b IS p AND c IS l THEN z IS v;
+  RULE 5 : IF a IS mid THEN y IS t2;
+  RULE 6 : IF b IS p AND a IS lo THEN z IS v;
+  RULE 7 : IF a IS lo OR c IS l THEN z IS u;
+  RULE 8 : IF a IS mid AND a IS hi THEN y IS t3;
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)",
+        R"(FUNCTION_BLOCK four
+VAR_INPUT a : REAL; b : REAL; c : REAL; d : REAL; END_VAR
+VAR_OUTPUT y : REAL; END_VAR
+FUZZIFY a RANGE := (0 .. 1); TERM l := RAMP 1 0; TERM r := RAMP 0 1; END_FUZZIFY
+FUZZIFY b RANGE := (0 .. 1); TERM l := TRIAN 0 0 0.6; TERM r := TRAPE 0.3 0.7 1 1; END_FUZZIFY
+FUZZIFY c RANGE := (0 .. 1); TERM g := GAUSS 0.5 0.2; TERM h := TRIAN 0.2 0.5 0.8; END_FUZZIFY
+FUZZIFY d RANGE := (0 .. 1); TERM l := TRAPE -1 0 0.2 0.5; TERM r := TRIAN 0.4 1 1; END_FUZZIFY
+DEFUZZIFY y RANGE := (0 .. 1); TERM a := TRIAN 0 0.25 0.5; TERM b := TRIAN 0.25 0.5 0.75; TERM c := TRAPE 0.5 0.75 1 1;
+  METHOD : COA; DEFAULT := 0; END_DEFUZZIFY
+RULEBLOCK one AND : MIN; ACT : MIN; ACCU : MAX;
+  RULE 1 : IF a IS l AND b IS l AND c IS g AND d IS l THEN y IS a;
+  RULE 2 : IF a IS r AND b IS r AND c IS h AND d IS r THEN y IS c;
+  RULE 3 : IF a IS r AND b IS l AND c IS g AND d IS r THEN y IS b;
+END_RULEBLOCK
+RULEBLOCK two AND : MIN; ACT : MIN; ACCU : MAX;
+  RULE 1 : IF c IS h THEN y IS b;
+  RULE 2 : IF d IS l AND a IS r THEN y IS a;
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)",
+    };
+    for (const auto& text : sources) {
+        SourceManager sources_manager;
+        DiagnosticBag diags;
+        const SourceFile& file = sources_manager.add("corner.fcl", text);
+        LoadOptions options;
+        options.lint = false;
+        auto library = load_model(file, diags, options);
+        std::ostringstream rendered;
+        render_text(rendered, diags.diagnostics(), sources_manager);
+        ASSERT_TRUE(library.has_value()) << rendered.str();
+        const model::Engine& model = library->engines.front();
+        CompileOptions on, general;
+        on.rule_table_evaluation = CompileOptions::RuleTable::always;
+        general.rule_table_evaluation = CompileOptions::RuleTable::never;
+        general.sparse_evaluation = CompileOptions::Sparse::never;
+        general.small_takagi_sugeno = false;
+        const CompiledEngine fast = compile(model, on), slow = compile(model, general);
+        ASSERT_TRUE(fast.data().table) << model.name;
+        std::uint32_t widest = 0;
+        for (const auto& g : fast.data().table_groups) widest = std::max(widest, g.dim_count);
+        EXPECT_GE(widest, 3u) << model.name;
+        int taken = 0, finite = 0;
+        Workspace ws_fast(fast), ws_slow(slow);
+        std::vector<std::vector<double>> specials;
+        for (const auto id : model.inputs) specials.push_back(special_values(model, model.variable(id)));
+        std::mt19937_64 random(17);
+        std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
+        int mismatches = 0;
+        for (int trial = 0; trial < 20000 && mismatches < 5; ++trial) {
+            random_row(model, specials, random, in);
+            evaluate(fast, in, out_fast, ws_fast);
+            evaluate(slow, in, out_slow, ws_slow);
+            taken += ws_fast.data().sparse_last ? 1 : 0;
+            finite += std::isfinite(out_fast[0]) && out_fast[0] != 0.0 ? 1 : 0;
+            std::ostringstream where;
+            where << model.name << " trial " << trial << " inputs";
+            for (const double x : in) where << ' ' << x;
+            const std::string at = where.str();
+            for (std::size_t o = 0; o < out_fast.size(); ++o) {
+                const bool ok = same_bits(out_fast[o], out_slow[o]);
+                if (!ok) ++mismatches;
+                EXPECT_TRUE(ok) << at << ": output " << o << " table " << out_fast[o] << " general " << out_slow[o];
+                const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
+                EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
+                for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
+                    EXPECT_EQ(af[k].term, as[k].term) << at;
+                    EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
+                }
+            }
+            const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
+            ASSERT_EQ(rf.size(), rs.size());
+            for (std::size_t r = 0; r < rf.size(); ++r) {
+                if (!(rf[r] == rs[r] || same_bits(rf[r], rs[r]))) ++mismatches;
+                EXPECT_TRUE(rf[r] == rs[r] || same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
+            }
+            for (const auto id : model.inputs) {
+                const auto& var = model.variable(id);
+                for (std::size_t t = 0; t < var.terms.size(); ++t) {
+                    const auto tid = static_cast<model::TermId>(t);
+                    const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
+                    if (!(a == b || same_bits(a, b))) ++mismatches;
+                    EXPECT_TRUE(a == b || same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name
+                                                           << ' ' << a << " vs " << b;
+                }
+            }
+        }
+        // The path runs (NaN inputs leave it), and rules fire.
+        EXPECT_GT(taken, 15000) << model.name;
+        EXPECT_GT(finite, 5000) << model.name;
+    }
 }
 
 } // namespace

@@ -57,8 +57,9 @@ public:
         find_last_writers();
         for (std::size_t b = 0; b < engine_.blocks.size(); ++b) lower_block(b);
         size_outputs();
-        if (options_.sparse_evaluation != CompileOptions::Sparse::never) lower_sparse();
-        if (options_.small_takagi_sugeno && !d.sparse) lower_small_ts();
+        if (options_.rule_table_evaluation != CompileOptions::RuleTable::never) lower_table();
+        if (options_.sparse_evaluation != CompileOptions::Sparse::never && !d.table) lower_sparse();
+        if (options_.small_takagi_sugeno && !d.sparse && !d.table) lower_small_ts();
         return data_;
     }
 
@@ -558,6 +559,280 @@ private:
         d.sparse_candidates = std::move(candidates);
         d.sparse_outputs = std::move(outputs);
         d.sparse = true;
+    }
+
+    /// The pieces of one input term on the open interval (lo, hi) between consecutive breaks, for
+    /// the rule-table evaluator: whether it is 0 there (nullopt) and otherwise its formula. The
+    /// breaks hold every finite vertex of Triangle, Trapezoid and Points terms, so each of them
+    /// follows one branch of its shape function on the whole interval (see TablePiece).
+    static std::optional<detail::TablePiece> table_piece(const detail::Term& term, std::uint32_t slot, std::uint32_t index,
+                                                         const std::vector<Piece>& support, double lo, double hi) {
+        detail::TablePiece p;
+        p.slot = slot;
+        p.term = index;
+        p.height = term.height;
+        const auto constant = [&](double mu) -> std::optional<detail::TablePiece> {
+            if (mu == 0.0) return std::nullopt;
+            p.kind = detail::TablePiece::Kind::constant;
+            p.value = term.height * mu;
+            return p;
+        };
+        const auto linear = [&](double y0, double dy, double x0, double dx) -> std::optional<detail::TablePiece> {
+            p.kind = detail::TablePiece::Kind::linear;
+            p.value = y0;
+            p.dy = dy;
+            p.x0 = x0;
+            p.dx = dx;
+            return p;
+        };
+        constexpr double inf = std::numeric_limits<double>::infinity();
+        if (table_kind(term) == detail::Term::Kind::triangle) {
+            const double a = term.p[0], b = term.p[1], c = term.p[2];
+            if (hi <= a || lo >= c) return std::nullopt;
+            // shapes::triangle: (x − a)/(b − a) below b, (c − x)/(c − b) = (−1·(x − c))/(c − b) above.
+            if (hi <= b) return a == -inf ? constant(1.0) : linear(0.0, 1.0, a, b - a);
+            return c == inf ? constant(1.0) : linear(0.0, -1.0, c, c - b);
+        }
+        if (table_kind(term) == detail::Term::Kind::trapezoid) {
+            const double a = term.p[0], b = term.p[1], c = term.p[2], d = term.p[3];
+            if (hi <= a || lo >= d) return std::nullopt;
+            // shapes::trapezoid's min(1, (x − a)/(b − a)) is the quotient itself for x < b.
+            if (hi <= b) return a == -inf ? constant(1.0) : linear(0.0, 1.0, a, b - a);
+            if (hi <= c) return constant(1.0);
+            return d == inf ? constant(1.0) : linear(0.0, -1.0, d, d - c);
+        }
+        if (table_kind(term) == detail::Term::Kind::points) {
+            const auto& pts = *std::get_if<model::Points>(&term.shape);
+            const std::size_t n = pts.x.size();
+            if (hi <= pts.x[0]) return constant(pts.y[0]);
+            if (lo >= pts.x[n - 1]) return constant(pts.y[n - 1]);
+            // shapes::points: the segment ending at the first x[i] ≥ x.
+            std::size_t i = 1;
+            while (pts.x[i] < hi) ++i;
+            const double y0 = pts.y[i - 1], y1 = pts.y[i];
+            if (y0 == y1) return constant(y0); // y0 + 0 = y0 (no −0 here)
+            return linear(y0, y1 - y0, pts.x[i - 1], pts.x[i] - pts.x[i - 1]);
+        }
+        const bool hit = std::any_of(support.begin(), support.end(), [&](const Piece& q) { return q.lo < hi && q.hi > lo; });
+        if (!hit) return std::nullopt;
+        p.kind = detail::TablePiece::Kind::other;
+        return p;
+    }
+
+    /// The shapes the rule-table evaluator follows piece by piece (others are evaluated): a
+    /// Triangle, Trapezoid or Points with finite vertices in order (infinite outer feet allowed for
+    /// the first two), no −0 among the Points' values.
+    static detail::Term::Kind table_kind(const detail::Term& term) {
+        using Kind = detail::Term::Kind;
+        constexpr double inf = std::numeric_limits<double>::infinity();
+        const auto no_nan = [](double x) { return !std::isnan(x); };
+        if (term.bound) return Kind::other;
+        if (term.kind == Kind::triangle) {
+            const double a = term.p[0], b = term.p[1], c = term.p[2];
+            if (no_nan(a) && std::isfinite(b) && no_nan(c) && a <= b && b <= c && a != inf && c != -inf) return Kind::triangle;
+        } else if (term.kind == Kind::trapezoid) {
+            const double a = term.p[0], b = term.p[1], c = term.p[2], d = term.p[3];
+            if (no_nan(a) && std::isfinite(b) && std::isfinite(c) && no_nan(d) && a <= b && b <= c && c <= d && a != inf &&
+                d != -inf)
+                return Kind::trapezoid;
+        } else if (term.kind == Kind::points) {
+            const auto& pts = *std::get_if<model::Points>(&term.shape);
+            if (pts.x.empty() || pts.x.size() != pts.y.size()) return Kind::other;
+            for (std::size_t i = 0; i < pts.x.size(); ++i) {
+                if (!std::isfinite(pts.x[i]) || !std::isfinite(pts.y[i]) || std::signbit(pts.y[i])) return Kind::other;
+                if (i > 0 && !(pts.x[i - 1] <= pts.x[i])) return Kind::other;
+            }
+            return Kind::points;
+        }
+        return Kind::other;
+    }
+
+    /// Decides whether the rule-table evaluator applies and builds its tables.
+    void lower_table() {
+        auto& d = *data_;
+        using Form = detail::Rule::Form;
+        if (d.blocks.empty() || d.rules.empty() || !d.bound_term_slot.empty()) return;
+        for (const auto& block : d.blocks)
+            if (!block.enabled) return;
+        for (const auto& rule : d.rules) {
+            if (rule.form == Form::nodes || rule.weight != 1.0 || rule.weight_variable != no_index ||
+                rule.consequent_begin == rule.consequent_end)
+                return;
+            for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
+                const auto& cons = d.consequents[c];
+                if (cons.hedge_begin != cons.hedge_end || cons.weight != 1.0 || cons.weight_variable != no_index) return;
+            }
+        }
+        for (const auto& out : d.outputs) {
+            if (out.fuzzify_after || !out.piecewise_linear || out.term_end - out.term_begin > 64) return;
+            static_assert(eval::pl::max_lines >= 64, "64 terms never overflow eval::pl::defuzzify");
+        }
+        // Inputs: every term non-negative with a known support.
+        std::vector<detail::TableVariable> variables;
+        std::vector<double> breaks;
+        std::vector<std::uint32_t> lists;
+        std::vector<detail::TablePiece> pieces;
+        std::vector<std::uint32_t> variable_of_slot(d.terms.size(), no_index);
+        for (const auto v : d.fuzzified_variables) {
+            detail::TableVariable tv;
+            tv.variable = v;
+            tv.slot_begin = d.term_base[v];
+            tv.slot_end = d.term_base[v + 1];
+            std::vector<std::vector<Piece>> supports;
+            std::vector<double> ends;
+            const auto add_end = [&](double x) {
+                if (std::isfinite(x)) ends.push_back(x);
+            };
+            for (std::uint32_t slot = tv.slot_begin; slot < tv.slot_end; ++slot) {
+                const auto& term = d.terms[slot];
+                auto p = support(term);
+                if (!p) return;
+                for (const auto& piece : *p) {
+                    if (std::isnan(piece.lo) || std::isnan(piece.hi)) {
+                        *p = {{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), true}};
+                        break;
+                    }
+                }
+                switch (table_kind(term)) {
+                case detail::Term::Kind::triangle:
+                    for (int i = 0; i < 3; ++i) add_end(term.p[i]);
+                    break;
+                case detail::Term::Kind::trapezoid:
+                    for (int i = 0; i < 4; ++i) add_end(term.p[i]);
+                    break;
+                case detail::Term::Kind::points:
+                    for (const double x : std::get_if<model::Points>(&term.shape)->x) add_end(x);
+                    break;
+                default:
+                    for (const auto& piece : *p) {
+                        add_end(piece.lo);
+                        add_end(piece.hi);
+                    }
+                    break;
+                }
+                supports.push_back(std::move(*p));
+                variable_of_slot[slot] = u32(variables.size());
+            }
+            std::sort(ends.begin(), ends.end());
+            ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+            tv.break_begin = u32(breaks.size());
+            tv.break_count = u32(ends.size());
+            breaks.insert(breaks.end(), ends.begin(), ends.end());
+            tv.list_begin = u32(lists.size());
+            constexpr double inf = std::numeric_limits<double>::infinity();
+            for (std::size_t k = 0; k <= ends.size(); ++k) {
+                const double lo = k == 0 ? -inf : ends[k - 1];
+                const double hi = k == ends.size() ? inf : ends[k];
+                lists.push_back(u32(pieces.size()));
+                for (std::uint32_t slot = tv.slot_begin; slot < tv.slot_end; ++slot) {
+                    const auto piece = table_piece(d.terms[slot], slot, slot - tv.slot_begin, supports[slot - tv.slot_begin], lo, hi);
+                    if (piece) pieces.push_back(*piece);
+                }
+            }
+            // x at a break: every term, evaluated.
+            lists.push_back(u32(pieces.size()));
+            for (std::uint32_t slot = tv.slot_begin; slot < tv.slot_end; ++slot) {
+                detail::TablePiece p;
+                p.slot = slot;
+                p.term = slot - tv.slot_begin;
+                p.height = d.terms[slot].height;
+                pieces.push_back(p);
+            }
+            lists.push_back(u32(pieces.size()));
+            variables.push_back(tv);
+        }
+        // Rules: MIN, PROD and single-leaf rules into tables by their sequence of inputs, a second
+        // table of the same sequence when a cell is taken; MAX rules always run.
+        struct Building {
+            std::vector<std::uint32_t> dims; ///< table variables
+            Form form;
+            std::vector<std::uint32_t> cells;
+        };
+        std::vector<Building> groups;
+        std::vector<std::uint32_t> always;
+        constexpr std::size_t max_cells = std::size_t{1} << 16;
+        std::size_t total_cells = 0;
+        for (std::uint32_t r = 0; r < d.rules.size(); ++r) {
+            const auto& rule = d.rules[r];
+            std::vector<std::uint32_t> dims, terms;
+            for (std::uint32_t l = rule.leaf_begin; l < rule.leaf_end; ++l) {
+                const auto slot = d.rule_leaves[l];
+                if (variable_of_slot[slot] == no_index) return; // not an input's term
+                dims.push_back(variable_of_slot[slot]);
+                terms.push_back(slot - variables[variable_of_slot[slot]].slot_begin);
+            }
+            if (dims.size() > detail::table_max_dims) return;
+            if (rule.form == Form::maximum) {
+                always.push_back(r);
+                continue;
+            }
+            const Form form = rule.form == Form::product && dims.size() > 1 ? Form::product : Form::minimum;
+            std::size_t cell = 0, stride = 1;
+            for (std::size_t i = dims.size(); i-- > 0;) {
+                cell += terms[i] * stride;
+                stride *= variables[dims[i]].slot_end - variables[dims[i]].slot_begin;
+            }
+            Building* target = nullptr;
+            for (auto& g : groups) {
+                if (g.dims == dims && g.form == form && g.cells[cell] == no_index) {
+                    target = &g;
+                    break;
+                }
+            }
+            if (target == nullptr) {
+                total_cells += stride;
+                if (total_cells > max_cells) return;
+                groups.push_back({dims, form, std::vector<std::uint32_t>(stride, no_index)});
+                target = &groups.back();
+            }
+            target->cells[cell] = r;
+        }
+        for (const auto& rule : d.rules) {
+            detail::TableRule tr;
+            tr.first = {u32(d.outputs.size()), u32(d.terms.size()), 0};
+            bool first = true;
+            tr.extra_begin = u32(d.table_conclusions.size());
+            for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
+                const auto& cons = d.consequents[c];
+                const auto slot = d.outputs[cons.output].term_begin + cons.term;
+                if (d.terms[slot].pl_count == 0) continue;
+                const detail::TableConclusion tc{cons.output, slot, std::uint64_t{1} << cons.term};
+                if (first) tr.first = tc;
+                else d.table_conclusions.push_back(tc);
+                first = false;
+            }
+            tr.extra_end = u32(d.table_conclusions.size());
+            d.table_rules.push_back(tr);
+        }
+        d.table_pl_inputs.assign(d.terms.size(), {});
+        for (const auto& out : d.outputs) {
+            for (std::uint32_t slot = out.term_begin; slot < out.term_end; ++slot) {
+                const auto& term = d.terms[slot];
+                d.table_pl_inputs[slot] = {d.pl_vertices.data() + term.pl_begin, term.pl_count, 0, 0.0, &term.pl_form};
+            }
+        }
+        for (const auto& g : groups) {
+            detail::TableGroup tg;
+            tg.dim_begin = u32(d.table_dims.size());
+            tg.dim_count = u32(g.dims.size());
+            tg.cell_begin = u32(d.table_cells.size());
+            tg.form = g.form;
+            std::size_t stride = 1;
+            std::vector<detail::TableDim> dims(g.dims.size());
+            for (std::size_t i = g.dims.size(); i-- > 0;) {
+                dims[i] = {g.dims[i], u32(stride)};
+                stride *= variables[g.dims[i]].slot_end - variables[g.dims[i]].slot_begin;
+            }
+            d.table_dims.insert(d.table_dims.end(), dims.begin(), dims.end());
+            d.table_cells.insert(d.table_cells.end(), g.cells.begin(), g.cells.end());
+            d.table_groups.push_back(tg);
+        }
+        d.table_always = std::move(always);
+        d.table_variables = std::move(variables);
+        d.table_breaks = std::move(breaks);
+        d.table_lists = std::move(lists);
+        d.table_pieces = std::move(pieces);
+        d.table = true;
     }
 
     /// Decides whether the small Takagi-Sugeno evaluator applies and builds its rule table.

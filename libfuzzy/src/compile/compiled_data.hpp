@@ -174,6 +174,64 @@ struct SmallTsRule {
     const model::Linear* linear = nullptr;       ///< Linear: its term's coefficients, z computed
 };
 
+/// A term of an input variable on one open interval between two breaks of the rule-table
+/// evaluator (CompiledData::table): height·μ there is a constant, or
+/// height·(y0 + (dy·(x − x0))/dx), which is the shape's own formula on that interval bit for bit
+/// (a Triangle's, Trapezoid's or Points' side; dy = ±1 for the first two), or anything else
+/// (other: the shape is evaluated).
+struct TablePiece {
+    enum class Kind : std::uint8_t { constant, linear, other };
+    Kind kind = Kind::other;
+    std::uint32_t slot = 0; ///< the term's slot in terms / memberships
+    std::uint32_t term = 0; ///< the term's index in its variable
+    double value = 0.0;     ///< constant: height·μ; linear: y0
+    double x0 = 0.0, dy = 0.0, dx = 1.0;
+    double height = 1.0;
+};
+
+/// An input of a rule-table engine. Its line is cut at the finite vertices of its Triangle,
+/// Trapezoid and Points terms and at the support ends of the others, X₀ < … < X_{K−1}; list k
+/// (k ≤ K) holds the pieces of the terms not 0 on the open interval (X_{k−1}, X_k) (X₋₁ = −∞,
+/// X_K = +∞, both included), list K + 1 every term as `other` (x at a break).
+struct TableVariable {
+    std::uint32_t variable = 0;
+    std::uint32_t slot_begin = 0, slot_end = 0;
+    std::uint32_t break_begin = 0, break_count = 0; ///< into CompiledData::table_breaks
+    std::uint32_t list_begin = 0;                  ///< into table_lists: break_count + 3 offsets
+};
+
+/// Rules of a rule-table engine over one sequence of inputs: MIN or PROD of one membership of
+/// each, in this order (PROD multiplies left to right, as the nodes do). The rule of the terms
+/// (t₀, …, t_{n−1}) is table_cells[cell_begin + Σ tᵢ·strideᵢ], no_index when there is none.
+struct TableGroup {
+    std::uint32_t dim_begin = 0, dim_count = 0; ///< into table_dims
+    std::uint32_t cell_begin = 0;
+    Rule::Form form = Rule::Form::minimum;       ///< minimum or product (leaf: one dimension)
+};
+
+/// Inputs of a rule-table rule at most (more: the evaluator is not used).
+inline constexpr std::uint32_t table_max_dims = 16;
+
+struct TableDim {
+    std::uint32_t variable = 0; ///< index into table_variables
+    std::uint32_t stride = 0;
+};
+
+/// A conclusion of a rule-table engine's rule: MAX of the degree into the output's term.
+struct TableConclusion {
+    std::uint32_t output = 0;    ///< outputs.size() for none (a sink nobody reads)
+    std::uint32_t term_slot = 0; ///< its slot in terms; terms.size() for none
+    std::uint64_t bit = 0;       ///< 1 << (index of the term in the output)
+};
+
+/// A rule of a rule-table engine: its first conclusion that counts, the others in
+/// CompiledData::table_conclusions. Conclusions to terms without area (pl_count 0) are left out:
+/// defuzzify_best gives NaN with or without them.
+struct TableRule {
+    TableConclusion first;
+    std::uint32_t extra_begin = 0, extra_end = 0;
+};
+
 struct CompiledData {
     model::Engine model;
     std::vector<std::string> input_names, output_names;
@@ -236,6 +294,28 @@ struct CompiledData {
     /// Rule order. Their Linear pointers are into terms, which compile() fills before them and
     /// never changes after (CompiledData lives in one shared_ptr, never copied).
     std::vector<SmallTsRule> small_ts_rules;
+
+    /// The rule-table evaluator (CompileOptions::rule_table_evaluation; sparse and small_ts are
+    /// then off): enabled blocks of flat rules with plain conclusions (no hedges, weights 1) that
+    /// read inputs only, no bound parameters, every input term non-negative with a known
+    /// support, every output exact piecewise-linear (MAX, MIN or PROD, eval::pl) with at most
+    /// 64 terms. evaluate() computes per input only the terms not 0 on the input's interval, walks
+    /// per group the cartesian product of those terms, finds the rules by index and takes the
+    /// MAX of their degrees per output term; MAX rules (table_always) run every time.
+    bool table = false;
+    std::vector<TableVariable> table_variables; ///< the inputs, in fuzzified_variables order
+    std::vector<double> table_breaks;
+    std::vector<std::uint32_t> table_lists;      ///< per variable break_count + 3 offsets into table_pieces
+    std::vector<TablePiece> table_pieces;
+    std::vector<TableGroup> table_groups;
+    std::vector<TableDim> table_dims;
+    std::vector<std::uint32_t> table_cells;      ///< rule index or no_index
+    std::vector<std::uint32_t> table_always;     ///< rules of MAX form, in rule order
+    std::vector<TableRule> table_rules;          ///< by rule
+    std::vector<TableConclusion> table_conclusions;
+    /// By term slot, for the terms of outputs: the term's eval::pl::Input (degree 0), its form
+    /// pointing into terms (filled before, never changed after).
+    std::vector<eval::pl::Input> table_pl_inputs;
 };
 
 } // namespace fuzzy::detail

@@ -3,6 +3,7 @@
 #include <fuzzy/eval/workspace.hpp>
 
 #include "compile/compiled_data.hpp"
+#include "eval/evaluate_table.hpp"
 #include "eval/kernels.hpp"
 #include "eval/shapes.hpp"
 #include "eval/workspace_data.hpp"
@@ -638,7 +639,11 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
     auto& w = workspace.data();
     assert(w.owner == &d);
     assert(inputs.size() == d.input_variables.size() && outputs.size() == d.outputs.size());
-    if (d.small_ts) {
+    if (d.table) {
+        if (detail::evaluate_table(d, w, inputs, outputs)) return;
+        w.table_clean = false;
+        w.sparse_last = false;
+    } else if (d.small_ts) {
         if (evaluate_small_ts(d, w, inputs, outputs)) return;
         w.sparse_last = false;
     } else if (d.sparse) {

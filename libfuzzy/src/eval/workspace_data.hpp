@@ -40,6 +40,18 @@ struct WorkspaceData {
     std::vector<double> sparse_best;             ///< by term slot: largest degree, −1 when none
     std::vector<double> sparse_sum, sparse_weights; ///< by output: Takagi-Sugeno Σ degree·z, Σ degree
     std::vector<std::uint32_t> sparse_fired;     ///< by output: rules fired
+
+    // The rule-table evaluator (CompiledData::table); sparse_last as above. Between its
+    // evaluations only the memberships of the last intervals and the degrees of the rules it ran
+    // are non-zero, table_best is 0 and table_touched is 0.
+    bool table_clean = false;                    ///< memberships and rule degrees as the table path left them
+    std::vector<std::uint32_t> table_list;       ///< by table variable: the list it used last time
+    struct Range { std::uint32_t begin, end; };
+    std::vector<Range> table_range;              ///< by table variable: that list's pieces
+    std::vector<std::uint32_t> table_written;    ///< rules whose degrees the last evaluation wrote
+    std::uint32_t table_written_count = 0;
+    std::vector<double> table_best;              ///< by term slot (+ a sink): largest degree of the output term
+    std::vector<std::uint64_t> table_touched;    ///< by output (+ a sink): bit t set when term t fired
 };
 
 } // namespace fuzzy::detail

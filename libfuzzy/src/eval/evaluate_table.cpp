@@ -1,0 +1,262 @@
+// SPDX-License-Identifier: MIT
+#include "eval/evaluate_table.hpp"
+
+#include "eval/defuzzify_pl.hpp"
+#include "eval/shapes.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace fuzzy::detail {
+
+namespace {
+
+constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
+
+// fuzzylite fires a rule only when Op::isGt(degree, 0) holds, with its global tolerance 1e-6
+// (as evaluate.cpp).
+constexpr double fuzzylite_epsilon = 1e-6;
+
+constexpr std::uint32_t max_dims = table_max_dims;
+
+/// The interval of x among the sorted breaks: the number of breaks ≤ x (as evaluate.cpp's locate).
+[[gnu::always_inline]] inline std::uint32_t locate(const double* breaks, std::uint32_t count, double x) noexcept {
+    if (count <= 16) {
+        std::uint32_t k = 0;
+        for (std::uint32_t j = 0; j < count; ++j) k += x >= breaks[j] ? 1u : 0u;
+        return k;
+    }
+    return static_cast<std::uint32_t>(std::upper_bound(breaks, breaks + count, x) - breaks);
+}
+
+/// A MAX rule's degree: MAX of its leaves, in order (flat_degree of evaluate.cpp).
+[[gnu::always_inline]] inline double maximum_degree(const double* m, const std::uint32_t* leaf, const std::uint32_t* end) noexcept {
+    double v = m[*leaf++];
+    for (; leaf != end; ++leaf) {
+        const double x = m[*leaf];
+        v = x > v ? x : v;
+    }
+    return v;
+}
+
+} // namespace
+
+bool evaluate_table(const CompiledData& d, WorkspaceData& w, std::span<const double> inputs,
+                    std::span<double> outputs) noexcept {
+    double* const values = w.values.data();
+    // The inputs, clamped by LOCK-RANGE (store_inputs of evaluate.cpp).
+    const std::size_t input_count = d.input_variables.size();
+    for (std::size_t i = 0; i < input_count; ++i) {
+        double x = inputs[i];
+        if (std::isnan(x)) return false;
+        const auto& lock = d.input_locks[i];
+        if (lock.on) x = std::clamp(x, lock.low, lock.high);
+        values[d.input_variables[i]] = x;
+    }
+
+    // Memberships of the terms of each input's interval; those of the last interval cleared.
+    double* const m = w.memberships.data();
+    const bool clean = w.table_clean;
+    const TablePiece* const pieces = d.table_pieces.data();
+    const std::uint32_t* const lists = d.table_lists.data();
+    const TableVariable* const variables = d.table_variables.data();
+    const std::size_t variable_count = d.table_variables.size();
+    std::uint32_t* const current = w.table_list.data();
+    WorkspaceData::Range* const ranges = w.table_range.data();
+    const Term* const terms = d.terms.data();
+    for (std::size_t i = 0; i < variable_count; ++i) {
+        const TableVariable& tv = variables[i];
+        const double x = values[tv.variable];
+        const double* const breaks = d.table_breaks.data() + tv.break_begin;
+        std::uint32_t k = locate(breaks, tv.break_count, x);
+        if (k > 0 && x == breaks[k - 1]) k = tv.break_count + 1; // at a break: every term
+        const std::uint32_t* const offsets = lists + tv.list_begin;
+        if (!clean) {
+            std::fill(m + tv.slot_begin, m + tv.slot_end, 0.0);
+        } else if (const std::uint32_t previous = current[i]; previous != k) {
+            for (std::uint32_t c = offsets[previous]; c < offsets[previous + 1]; ++c) m[pieces[c].slot] = 0.0;
+        }
+        current[i] = k;
+        const std::uint32_t begin = offsets[k], end = offsets[k + 1];
+        ranges[i] = {begin, end};
+        bool bad = false;
+        for (std::uint32_t c = begin; c < end; ++c) {
+            const TablePiece& p = pieces[c];
+            double mu;
+            if (p.kind == TablePiece::Kind::constant) {
+                mu = p.value;
+            } else if (p.kind == TablePiece::Kind::linear) {
+                // Finite: finite parameters, x inside a bounded interval.
+                mu = p.height * (p.value + (p.dy * (x - p.x0)) / p.dx);
+            } else {
+                mu = p.height * eval::shapes::evaluate(terms[p.slot].shape, x, w.values, {});
+                // NaN, or ∞ (a degree could become NaN): the general path.
+                bad |= !(std::abs(mu) <= std::numeric_limits<double>::max());
+            }
+            m[p.slot] = mu;
+        }
+        if (bad) {
+            w.table_clean = false;
+            return false;
+        }
+    }
+
+    // Rule degrees: the last evaluation's back to 0, then the rules of the non-zero combinations.
+    double* const degrees = w.rule_degrees.data();
+    std::uint32_t* const written = w.table_written.data();
+    if (!clean) {
+        std::fill(w.rule_degrees.begin(), w.rule_degrees.end(), 0.0);
+    } else {
+        const std::uint32_t n = w.table_written_count;
+        for (std::uint32_t j = 0; j < n; ++j) degrees[written[j]] = 0.0;
+    }
+    std::uint32_t written_count = 0;
+    const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
+    double* const best = w.table_best.data();
+    std::uint64_t* const touched = w.table_touched.data();
+    const TableRule* const rules = d.table_rules.data();
+    const TableConclusion* const conclusions = d.table_conclusions.data();
+    // v is finite (finite memberships: MIN and MAX are, a product may overflow to ∞ but a NaN
+    // needs an ∞ factor).
+    const auto fire = [&](std::uint32_t rule, double v) {
+        degrees[rule] = v;
+        if (!(v > threshold)) return;
+        const TableRule& r = rules[rule];
+        const auto accumulate = [&](const TableConclusion& tc) {
+            // best is 0 at rest and v > 0: MAX from 0 is the general path's MAX from −1.
+            double& b = best[tc.term_slot];
+            b = v > b ? v : b;
+            touched[tc.output] |= tc.bit;
+        };
+        accumulate(r.first);
+        for (std::uint32_t c = r.extra_begin; c < r.extra_end; ++c) accumulate(conclusions[c]);
+    };
+    const std::uint32_t* const cells = d.table_cells.data();
+    const TableDim* const all_dims = d.table_dims.data();
+    for (const TableGroup& g : d.table_groups) {
+        const TableDim* const dims = all_dims + g.dim_begin;
+        const std::uint32_t* const group_cells = cells + g.cell_begin;
+        if (g.dim_count == 1) {
+            const WorkspaceData::Range r0 = ranges[dims[0].variable];
+            for (std::uint32_t c = r0.begin; c < r0.end; ++c) {
+                const TablePiece& p = pieces[c];
+                const std::uint32_t rule = group_cells[p.term]; // the last stride is 1
+                if (rule == no_index) continue;
+                written[written_count++] = rule;
+                fire(rule, m[p.slot]);
+            }
+            continue;
+        }
+        if (g.dim_count == 2) {
+            const WorkspaceData::Range r0 = ranges[dims[0].variable], r1 = ranges[dims[1].variable];
+            const std::uint32_t stride0 = dims[0].stride;
+            const bool product = g.form == Rule::Form::product;
+            for (std::uint32_t c0 = r0.begin; c0 < r0.end; ++c0) {
+                const TablePiece& p0 = pieces[c0];
+                const double m0 = m[p0.slot];
+                const std::uint32_t* const row = group_cells + p0.term * stride0;
+                for (std::uint32_t c1 = r1.begin; c1 < r1.end; ++c1) {
+                    const TablePiece& p1 = pieces[c1];
+                    const std::uint32_t rule = row[p1.term];
+                    if (rule == no_index) continue;
+                    // flat_degree's MIN and PROD of two leaves, in leaf order.
+                    const double x = m[p1.slot];
+                    const double v = product ? m0 * x : (x < m0 ? x : m0);
+                    written[written_count++] = rule;
+                    fire(rule, v);
+                }
+            }
+            continue;
+        }
+        // More inputs: an odometer over the lists, the degree built up leaf by leaf.
+        const std::uint32_t n = g.dim_count;
+        std::uint32_t begin[max_dims], end[max_dims], pos[max_dims], offset[max_dims];
+        double prefix[max_dims];
+        bool empty = false;
+        for (std::uint32_t j = 0; j < n; ++j) {
+            begin[j] = ranges[dims[j].variable].begin;
+            end[j] = ranges[dims[j].variable].end;
+            pos[j] = begin[j];
+            empty |= begin[j] == end[j];
+        }
+        if (empty) continue;
+        const bool product = g.form == Rule::Form::product;
+        std::uint32_t j = 0;
+        for (;;) {
+            for (; j < n; ++j) {
+                const TablePiece& p = pieces[pos[j]];
+                const double x = m[p.slot];
+                const std::uint32_t off = p.term * dims[j].stride;
+                if (j == 0) {
+                    prefix[0] = x;
+                    offset[0] = off;
+                } else {
+                    const double v = prefix[j - 1];
+                    prefix[j] = product ? v * x : (x < v ? x : v);
+                    offset[j] = offset[j - 1] + off;
+                }
+            }
+            const std::uint32_t rule = group_cells[offset[n - 1]];
+            if (rule != no_index) {
+                written[written_count++] = rule;
+                // ((∞·0)·…): NaN is 0, as on the general path.
+                const double v = prefix[n - 1];
+                fire(rule, std::isnan(v) ? 0.0 : v);
+            }
+            // The next combination: the last list moves fastest.
+            bool done = false;
+            j = n - 1;
+            while (!done && ++pos[j] == end[j]) {
+                pos[j] = begin[j];
+                if (j == 0) done = true;
+                else --j;
+            }
+            if (done) break;
+        }
+    }
+    w.table_written_count = written_count;
+    // MAX rules: every time (their degrees are rewritten, never cleared).
+    const std::uint32_t* const leaves = d.rule_leaves.data();
+    for (const std::uint32_t r : d.table_always) {
+        const Rule& rule = d.rules[r];
+        fire(r, maximum_degree(m, leaves + rule.leaf_begin, leaves + rule.leaf_end));
+    }
+
+    // Outputs: eval::pl over the fired terms in term order (defuzzify_best of evaluate.cpp), then
+    // settle() of evaluate.cpp: NaN becomes the previous value (NC) or DEFAULT, then LOCK-RANGE.
+    const std::size_t output_count = d.outputs.size();
+    const eval::pl::Input* const pl_inputs = d.table_pl_inputs.data();
+    eval::pl::Input* const list = w.pl_inputs.data();
+    for (std::size_t o = 0; o < output_count; ++o) {
+        const Output& out = d.outputs[o];
+        std::uint64_t mask = touched[o];
+        touched[o] = 0;
+        double value = nan_value;
+        if (mask != 0) {
+            std::size_t n = 0;
+            for (; mask != 0; mask &= mask - 1) {
+                const std::uint32_t slot = out.term_begin + static_cast<std::uint32_t>(std::countr_zero(mask));
+                list[n] = pl_inputs[slot];
+                list[n].degree = best[slot];
+                best[slot] = 0.0;
+                ++n;
+            }
+            // At most 64 terms, eval::pl::max_lines: no overflow.
+            if (out.enabled) value = eval::pl::defuzzify(out.defuzzifier, std::span<eval::pl::Input>(list, n), out.activation);
+        }
+        const double previous = w.previous[o];
+        if (std::isnan(value)) value = (out.no_change && !std::isnan(previous)) ? previous : out.default_value;
+        if (out.lock_range && !std::isnan(value)) value = std::clamp(value, out.low, out.high);
+        values[model::index(out.variable)] = value;
+        outputs[o] = value;
+        w.previous[o] = value;
+    }
+    w.table_clean = true;
+    w.sparse_last = true;
+    return true;
+}
+
+} // namespace fuzzy::detail
