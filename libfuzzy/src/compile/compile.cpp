@@ -567,9 +567,9 @@ private:
     /// follows one branch of its shape function on the whole interval (see TablePiece).
     static std::optional<detail::TablePiece> table_piece(const detail::Term& term, std::uint32_t slot, std::uint32_t index,
                                                          const std::vector<Piece>& support, double lo, double hi) {
+        (void)index;
         detail::TablePiece p;
         p.slot = slot;
-        p.term = index;
         p.height = term.height;
         const auto constant = [&](double mu) -> std::optional<detail::TablePiece> {
             if (mu == 0.0) return std::nullopt;
@@ -672,10 +672,18 @@ private:
         std::vector<double> breaks;
         std::vector<std::uint32_t> lists;
         std::vector<detail::TablePiece> pieces;
+        std::vector<detail::TableCandidate> candidates;
         std::vector<std::uint32_t> variable_of_slot(d.terms.size(), no_index);
+        if (d.fuzzified_variables.size() != d.input_variables.size()) return;
         for (const auto v : d.fuzzified_variables) {
             detail::TableVariable tv;
             tv.variable = v;
+            const auto input = std::find(d.input_variables.begin(), d.input_variables.end(), v);
+            if (input == d.input_variables.end()) return;
+            tv.input = u32(input - d.input_variables.begin());
+            tv.lock_low = d.input_locks[tv.input].low;
+            tv.lock_high = d.input_locks[tv.input].high;
+            tv.lock_on = d.input_locks[tv.input].on;
             tv.slot_begin = d.term_base[v];
             tv.slot_end = d.term_base[v + 1];
             std::vector<std::vector<Piece>> supports;
@@ -717,7 +725,10 @@ private:
             ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
             tv.break_begin = u32(breaks.size());
             tv.break_count = u32(ends.size());
+            while ((std::size_t{1} << tv.levels) - 1 < ends.size()) ++tv.levels;
             breaks.insert(breaks.end(), ends.begin(), ends.end());
+            breaks.resize(breaks.size() + ((std::size_t{1} << tv.levels) - 1 - ends.size()),
+                          std::numeric_limits<double>::quiet_NaN());
             tv.list_begin = u32(lists.size());
             constexpr double inf = std::numeric_limits<double>::infinity();
             for (std::size_t k = 0; k <= ends.size(); ++k) {
@@ -726,7 +737,9 @@ private:
                 lists.push_back(u32(pieces.size()));
                 for (std::uint32_t slot = tv.slot_begin; slot < tv.slot_end; ++slot) {
                     const auto piece = table_piece(d.terms[slot], slot, slot - tv.slot_begin, supports[slot - tv.slot_begin], lo, hi);
-                    if (piece) pieces.push_back(*piece);
+                    if (!piece) continue;
+                    pieces.push_back(*piece);
+                    candidates.push_back({slot, slot - tv.slot_begin});
                 }
             }
             // x at a break: every term, evaluated.
@@ -734,9 +747,9 @@ private:
             for (std::uint32_t slot = tv.slot_begin; slot < tv.slot_end; ++slot) {
                 detail::TablePiece p;
                 p.slot = slot;
-                p.term = slot - tv.slot_begin;
                 p.height = d.terms[slot].height;
                 pieces.push_back(p);
+                candidates.push_back({slot, slot - tv.slot_begin});
             }
             lists.push_back(u32(pieces.size()));
             variables.push_back(tv);
@@ -832,6 +845,7 @@ private:
         d.table_breaks = std::move(breaks);
         d.table_lists = std::move(lists);
         d.table_pieces = std::move(pieces);
+        d.table_candidates = std::move(candidates);
         d.table = true;
     }
 

@@ -183,7 +183,6 @@ struct TablePiece {
     enum class Kind : std::uint8_t { constant, linear, other };
     Kind kind = Kind::other;
     std::uint32_t slot = 0; ///< the term's slot in terms / memberships
-    std::uint32_t term = 0; ///< the term's index in its variable
     double value = 0.0;     ///< constant: height·μ; linear: y0
     double x0 = 0.0, dy = 0.0, dx = 1.0;
     double height = 1.0;
@@ -195,9 +194,20 @@ struct TablePiece {
 /// X_K = +∞, both included), list K + 1 every term as `other` (x at a break).
 struct TableVariable {
     std::uint32_t variable = 0;
+    std::uint32_t input = 0; ///< index into the inputs of evaluate()
+    double lock_low = 0.0, lock_high = 0.0; ///< its LOCK-RANGE clamp, when lock_on
+    bool lock_on = false;
     std::uint32_t slot_begin = 0, slot_end = 0;
-    std::uint32_t break_begin = 0, break_count = 0; ///< into CompiledData::table_breaks
-    std::uint32_t list_begin = 0;                  ///< into table_lists: break_count + 3 offsets
+    /// Into CompiledData::table_breaks: the breaks, then NaN up to 2^levels − 1 entries (a
+    /// branch-free binary search counts the breaks ≤ x in `levels` steps).
+    std::uint32_t break_begin = 0, break_count = 0, levels = 0;
+    std::uint32_t list_begin = 0; ///< into table_lists: break_count + 3 offsets
+};
+
+/// What the walk over the combinations reads of a TablePiece (same index).
+struct TableCandidate {
+    std::uint32_t slot = 0; ///< the term's slot in memberships
+    std::uint32_t term = 0; ///< the term's index in its variable
 };
 
 /// Rules of a rule-table engine over one sequence of inputs: MIN or PROD of one membership of
@@ -307,6 +317,7 @@ struct CompiledData {
     std::vector<double> table_breaks;
     std::vector<std::uint32_t> table_lists;      ///< per variable break_count + 3 offsets into table_pieces
     std::vector<TablePiece> table_pieces;
+    std::vector<TableCandidate> table_candidates; ///< by piece
     std::vector<TableGroup> table_groups;
     std::vector<TableDim> table_dims;
     std::vector<std::uint32_t> table_cells;      ///< rule index or no_index

@@ -633,17 +633,21 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
 
 } // namespace
 
-void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std::span<double> outputs,
-              Workspace& workspace) noexcept {
-    const auto& d = engine.data();
-    auto& w = workspace.data();
-    assert(w.owner == &d);
-    assert(inputs.size() == d.input_variables.size() && outputs.size() == d.outputs.size());
-    if (d.table) {
-        if (detail::evaluate_table(d, w, inputs, outputs)) return;
-        w.table_clean = false;
-        w.sparse_last = false;
-    } else if (d.small_ts) {
+void detail::evaluate_table_fallback(const CompiledData& d, WorkspaceData& w, std::span<const double> inputs,
+                                     std::span<double> outputs) noexcept {
+    w.table_clean = false;
+    w.sparse_last = false;
+    evaluate_general(d, w, inputs, outputs);
+}
+
+namespace {
+
+/// evaluate() for every engine but the rule-table ones (out of line, so that evaluate() saves no
+/// registers before its tail call to the rule-table evaluator).
+/// Its parameters are in evaluate()'s order, so that the tail call moves no registers.
+[[gnu::noinline, gnu::noipa]] void evaluate_other(const detail::CompiledData& d, std::span<const double> inputs,
+                                      std::span<double> outputs, detail::WorkspaceData& w) noexcept {
+    if (d.small_ts) {
         if (evaluate_small_ts(d, w, inputs, outputs)) return;
         w.sparse_last = false;
     } else if (d.sparse) {
@@ -652,6 +656,18 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
         w.sparse_last = false;
     }
     evaluate_general(d, w, inputs, outputs);
+}
+
+} // namespace
+
+void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std::span<double> outputs,
+              Workspace& workspace) noexcept {
+    const auto& d = engine.data();
+    auto& w = workspace.data();
+    assert(w.owner == &d);
+    assert(inputs.size() == d.input_variables.size() && outputs.size() == d.outputs.size());
+    if (d.table) return detail::evaluate_table(d, inputs, outputs, w); // tail calls
+    evaluate_other(d, inputs, outputs, w);
 }
 
 } // namespace fuzzy

@@ -22,14 +22,13 @@ constexpr double fuzzylite_epsilon = 1e-6;
 
 constexpr std::uint32_t max_dims = table_max_dims;
 
-/// The interval of x among the sorted breaks: the number of breaks ≤ x (as evaluate.cpp's locate).
-[[gnu::always_inline]] inline std::uint32_t locate(const double* breaks, std::uint32_t count, double x) noexcept {
-    if (count <= 16) {
-        std::uint32_t k = 0;
-        for (std::uint32_t j = 0; j < count; ++j) k += x >= breaks[j] ? 1u : 0u;
-        return k;
-    }
-    return static_cast<std::uint32_t>(std::upper_bound(breaks, breaks + count, x) - breaks);
+/// The number of breaks ≤ x: a branch-free binary search over the 2^levels − 1 entries (the
+/// breaks, then NaN, which no x is ≥).
+[[gnu::always_inline]] inline std::uint32_t locate(const double* breaks, std::uint32_t levels, double x) noexcept {
+    std::uint32_t k = 0;
+    for (std::uint32_t step = (std::uint32_t{1} << levels) >> 1; step != 0; step >>= 1)
+        k += x >= breaks[k + step - 1] ? step : 0u;
+    return k;
 }
 
 /// A MAX rule's degree: MAX of its leaves, in order (flat_degree of evaluate.cpp).
@@ -44,23 +43,15 @@ constexpr std::uint32_t max_dims = table_max_dims;
 
 } // namespace
 
-bool evaluate_table(const CompiledData& d, WorkspaceData& w, std::span<const double> inputs,
-                    std::span<double> outputs) noexcept {
+void evaluate_table(const CompiledData& d, std::span<const double> inputs, std::span<double> outputs,
+                    WorkspaceData& w) noexcept {
     double* const values = w.values.data();
-    // The inputs, clamped by LOCK-RANGE (store_inputs of evaluate.cpp).
-    const std::size_t input_count = d.input_variables.size();
-    for (std::size_t i = 0; i < input_count; ++i) {
-        double x = inputs[i];
-        if (std::isnan(x)) return false;
-        const auto& lock = d.input_locks[i];
-        if (lock.on) x = std::clamp(x, lock.low, lock.high);
-        values[d.input_variables[i]] = x;
-    }
-
-    // Memberships of the terms of each input's interval; those of the last interval cleared.
+    // Per input: clamp (LOCK-RANGE), then the memberships of the terms of its interval; those of
+    // the last interval cleared. A NaN input returns before any output is written.
     double* const m = w.memberships.data();
     const bool clean = w.table_clean;
     const TablePiece* const pieces = d.table_pieces.data();
+    const TableCandidate* const candidates = d.table_candidates.data();
     const std::uint32_t* const lists = d.table_lists.data();
     const TableVariable* const variables = d.table_variables.data();
     const std::size_t variable_count = d.table_variables.size();
@@ -69,15 +60,18 @@ bool evaluate_table(const CompiledData& d, WorkspaceData& w, std::span<const dou
     const Term* const terms = d.terms.data();
     for (std::size_t i = 0; i < variable_count; ++i) {
         const TableVariable& tv = variables[i];
-        const double x = values[tv.variable];
+        double x = inputs[tv.input];
+        if (std::isnan(x)) return evaluate_table_fallback(d, w, inputs, outputs);
+        if (tv.lock_on) x = std::clamp(x, tv.lock_low, tv.lock_high);
+        values[tv.variable] = x;
         const double* const breaks = d.table_breaks.data() + tv.break_begin;
-        std::uint32_t k = locate(breaks, tv.break_count, x);
+        std::uint32_t k = locate(breaks, tv.levels, x);
         if (k > 0 && x == breaks[k - 1]) k = tv.break_count + 1; // at a break: every term
         const std::uint32_t* const offsets = lists + tv.list_begin;
         if (!clean) {
             std::fill(m + tv.slot_begin, m + tv.slot_end, 0.0);
         } else if (const std::uint32_t previous = current[i]; previous != k) {
-            for (std::uint32_t c = offsets[previous]; c < offsets[previous + 1]; ++c) m[pieces[c].slot] = 0.0;
+            for (std::uint32_t c = offsets[previous]; c < offsets[previous + 1]; ++c) m[candidates[c].slot] = 0.0;
         }
         current[i] = k;
         const std::uint32_t begin = offsets[k], end = offsets[k + 1];
@@ -98,10 +92,7 @@ bool evaluate_table(const CompiledData& d, WorkspaceData& w, std::span<const dou
             }
             m[p.slot] = mu;
         }
-        if (bad) {
-            w.table_clean = false;
-            return false;
-        }
+        if (bad) return evaluate_table_fallback(d, w, inputs, outputs);
     }
 
     // Rule degrees: the last evaluation's back to 0, then the rules of the non-zero combinations.
@@ -142,7 +133,7 @@ bool evaluate_table(const CompiledData& d, WorkspaceData& w, std::span<const dou
         if (g.dim_count == 1) {
             const WorkspaceData::Range r0 = ranges[dims[0].variable];
             for (std::uint32_t c = r0.begin; c < r0.end; ++c) {
-                const TablePiece& p = pieces[c];
+                const TableCandidate& p = candidates[c];
                 const std::uint32_t rule = group_cells[p.term]; // the last stride is 1
                 if (rule == no_index) continue;
                 written[written_count++] = rule;
@@ -155,11 +146,11 @@ bool evaluate_table(const CompiledData& d, WorkspaceData& w, std::span<const dou
             const std::uint32_t stride0 = dims[0].stride;
             const bool product = g.form == Rule::Form::product;
             for (std::uint32_t c0 = r0.begin; c0 < r0.end; ++c0) {
-                const TablePiece& p0 = pieces[c0];
+                const TableCandidate& p0 = candidates[c0];
                 const double m0 = m[p0.slot];
                 const std::uint32_t* const row = group_cells + p0.term * stride0;
                 for (std::uint32_t c1 = r1.begin; c1 < r1.end; ++c1) {
-                    const TablePiece& p1 = pieces[c1];
+                    const TableCandidate& p1 = candidates[c1];
                     const std::uint32_t rule = row[p1.term];
                     if (rule == no_index) continue;
                     // flat_degree's MIN and PROD of two leaves, in leaf order.
@@ -187,7 +178,7 @@ bool evaluate_table(const CompiledData& d, WorkspaceData& w, std::span<const dou
         std::uint32_t j = 0;
         for (;;) {
             for (; j < n; ++j) {
-                const TablePiece& p = pieces[pos[j]];
+                const TableCandidate& p = candidates[pos[j]];
                 const double x = m[p.slot];
                 const std::uint32_t off = p.term * dims[j].stride;
                 if (j == 0) {
@@ -256,7 +247,6 @@ bool evaluate_table(const CompiledData& d, WorkspaceData& w, std::span<const dou
     }
     w.table_clean = true;
     w.sparse_last = true;
-    return true;
 }
 
 } // namespace fuzzy::detail
