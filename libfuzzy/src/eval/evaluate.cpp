@@ -644,8 +644,15 @@ namespace {
 
 /// evaluate() for every engine but the rule-table ones (out of line, so that evaluate() saves no
 /// registers before its tail call to the rule-table evaluator).
+// GCC's IPA-SRA would drop the unused span sizes and make the tail call shuffle registers.
+#if defined(__clang__)
+#define FUZZY_NO_IPA
+#else
+#define FUZZY_NO_IPA __attribute__((noipa))
+#endif
+
 /// Its parameters are in evaluate()'s order, so that the tail call moves no registers.
-[[gnu::noinline, gnu::noipa]] void evaluate_other(const detail::CompiledData& d, std::span<const double> inputs,
+[[gnu::noinline]] FUZZY_NO_IPA void evaluate_other(const detail::CompiledData& d, std::span<const double> inputs,
                                       std::span<double> outputs, detail::WorkspaceData& w) noexcept {
     if (d.small_ts) {
         if (evaluate_small_ts(d, w, inputs, outputs)) return;
@@ -657,6 +664,8 @@ namespace {
     }
     evaluate_general(d, w, inputs, outputs);
 }
+
+#undef FUZZY_NO_IPA
 
 } // namespace
 
