@@ -389,7 +389,9 @@ TEST(RuleTableEvaluation, MatchesTheGeneralAndSparsePaths) {
             for (const double x : in) where << ' ' << x;
             const std::string at = where.str();
             for (std::size_t o = 0; o < out_fast.size(); ++o) {
-                const bool ok = same_bits(out_fast[o], out_slow[o]) && same_bits(out_fast[o], out_other[o]);
+                // The sparse path adds Takagi-Sugeno sums in another order.
+                const bool ts = takagi_sugeno(model.variable(model.outputs[o]).defuzzifier);
+                const bool ok = same_bits(out_fast[o], out_slow[o]) && (ts || same_bits(out_fast[o], out_other[o]));
                 if (!ok) ++mismatches;
                 EXPECT_TRUE(ok) << at << ": output " << o << " table " << out_fast[o] << " general " << out_slow[o]
                                 << " sparse " << out_other[o];
@@ -438,6 +440,7 @@ TEST(RuleTableEvaluation, WhichEnginesTakeThePath) {
     // outputs, other accumulations, Takagi-Sugeno, curved output terms, sampled defuzzifiers)
     // take the other paths.
     const std::set<std::string> expected{
+        "fuzzylite/hybrid/ObstacleAvoidance.fcl",
         "fuzzylite/mamdani/ObstacleAvoidance.fcl",
         "fuzzylite/mamdani/SimpleDimmer.fcl",
         "fuzzylite/mamdani/matlab/shower.fcl",
@@ -474,27 +477,28 @@ namespace {
 
 // Engines written for the corners of the rule-table evaluator: three and four inputs (the
 // odometer), PROD, rules with a subset of the inputs, two rules of one combination, OR rules,
-// Ramp and Gaussian inputs (evaluated terms), several blocks, two outputs, NC and LOCK-RANGE,
-// Points with vertical segments.
+// Ramp and Gaussian inputs (evaluated terms), several blocks, three outputs (one Takagi-Sugeno),
+// NC and LOCK-RANGE, Points with vertical segments.
 TEST(RuleTableEvaluation, MatchesTheGeneralPathOnItsCorners) {
     const std::vector<std::string> sources{
         R"(FUNCTION_BLOCK three
 VAR_INPUT a : REAL; b : REAL; c : REAL; END_VAR
-VAR_OUTPUT y : REAL; z : REAL; END_VAR
+VAR_OUTPUT y : REAL; z : REAL; w : REAL; END_VAR
 FUZZIFY a RANGE := (0 .. 10); TERM lo := (0, 1) (5, 0); TERM mid := (2, 0) (5, 1) (8, 0); TERM hi := (5, 0) (10, 1); END_FUZZIFY
 FUZZIFY b RANGE := (-1 .. 1); TERM n := (-1, 1) (0, 1) (0, 0.5) (0.5, 0); TERM p := (0, 0) (0, 0.25) (1, 1); END_FUZZIFY
 FUZZIFY c RANGE := (0 .. 4); TERM s := (0, 1) (2, 0); TERM l := (1, 0) (4, 1); END_FUZZIFY
 DEFUZZIFY y RANGE := (0 .. 20); TERM t1 := (0, 0) (5, 1) (10, 0); TERM t2 := (5, 0) (10, 1) (15, 0); TERM t3 := (10, 0) (20, 1);
   METHOD : COG; DEFAULT := NC; LOCK : RANGE; END_DEFUZZIFY
 DEFUZZIFY z RANGE := (0 .. 1); TERM u := (0, 1) (1, 0); TERM v := (0, 0) (1, 1); METHOD : MM; DEFAULT := 0.5; END_DEFUZZIFY
+DEFUZZIFY w RANGE := (0 .. 10); TERM k1 := 2; TERM k2 := 7; METHOD : COGS; DEFAULT := 0; END_DEFUZZIFY
 RULEBLOCK r AND : PROD; OR : MAX; ACT : PROD; ACCU : MAX;
-  RULE 1 : IF a IS lo AND b IS n AND c IS s THEN y IS t1;
+  RULE 1 : IF a IS lo AND b IS n AND c IS s THEN y IS t1, w IS k1;
   RULE 2 : IF a IS mid AND b IS n AND c IS l THEN y IS t2, z IS u;
   RULE 3 : IF a IS hi AND b IS p AND c IS l THEN y IS t3;
   RULE 4 : IF a IS hi AND b IS p AND c IS l THEN z IS v;
-  RULE 5 : IF a IS mid THEN y IS t2;
+  RULE 5 : IF a IS mid THEN y IS t2, w IS k2;
   RULE 6 : IF b IS p AND a IS lo THEN z IS v;
-  RULE 7 : IF a IS lo OR c IS l THEN z IS u;
+  RULE 7 : IF a IS lo OR c IS l THEN z IS u, w IS k2;
   RULE 8 : IF a IS mid AND a IS hi THEN y IS t3;
 END_RULEBLOCK
 END_FUNCTION_BLOCK

@@ -663,10 +663,37 @@ private:
                 if (cons.hedge_begin != cons.hedge_end || cons.weight != 1.0 || cons.weight_variable != no_index) return;
             }
         }
+        std::vector<detail::SparseOutput> kinds;
+        std::vector<bool> is_input(engine_.variables.size(), false);
+        for (const auto v : d.input_variables) is_input[v] = true;
         for (const auto& out : d.outputs) {
-            if (out.fuzzify_after || !out.piecewise_linear || out.term_end - out.term_begin > 64) return;
             static_assert(eval::pl::max_lines >= 64, "64 terms never overflow eval::pl::defuzzify");
+            if (out.fuzzify_after || out.term_end - out.term_begin > 64) return;
+            detail::SparseOutput kind;
+            if (!out.piecewise_linear) {
+                // Takagi-Sugeno: defuzzify_output's sums (finite z, or a Linear of the inputs).
+                if (out.tsukamoto || out.merge_singletons ||
+                    (out.defuzzifier != model::Defuzzifier::weighted_average &&
+                     out.defuzzifier != model::Defuzzifier::weighted_sum))
+                    return;
+                kind.kind = out.defuzzifier == model::Defuzzifier::weighted_sum ? detail::SparseOutput::Kind::weighted_sum
+                                                                               : detail::SparseOutput::Kind::weighted_average;
+                for (std::uint32_t slot = out.term_begin; slot < out.term_end; ++slot) {
+                    using Kind = detail::Term::Kind;
+                    const auto& term = d.terms[slot];
+                    if ((term.kind == Kind::constant || term.kind == Kind::singleton) && std::isfinite(term.p[0])) continue;
+                    if (term.kind != Kind::linear) return;
+                    for (const auto v : std::get_if<model::Linear>(&term.shape)->inputs)
+                        if (index(v) >= is_input.size() || !is_input[index(v)]) return;
+                }
+            }
+            kinds.push_back(kind);
         }
+        // Takagi-Sugeno engines have their own evaluators (small Takagi-Sugeno, sparse): only
+        // engines with a Mamdani output here.
+        if (std::none_of(kinds.begin(), kinds.end(),
+                         [](const detail::SparseOutput& k) { return k.kind == detail::SparseOutput::Kind::maximum; }))
+            return;
         // Inputs: every term non-negative with a known support.
         std::vector<detail::TableVariable> variables;
         std::vector<double> breaks;
@@ -800,6 +827,27 @@ private:
             }
             target->cells[cell] = r;
         }
+        // The sums of a Takagi-Sugeno output are added in visiting order: it must be rule order.
+        // Visiting order: the tables in order, each in the order of its cells, then the MAX rules.
+        std::vector<std::uint64_t> visit(d.rules.size(), 0);
+        for (std::size_t g = 0; g < groups.size(); ++g)
+            for (std::size_t c = 0; c < groups[g].cells.size(); ++c)
+                if (groups[g].cells[c] != no_index) visit[groups[g].cells[c]] = (std::uint64_t{g} << 32) | c;
+        for (std::size_t a = 0; a < always.size(); ++a) visit[always[a]] = (std::uint64_t{groups.size()} << 32) | a;
+        for (std::uint32_t o = 0; o < d.outputs.size(); ++o) {
+            if (kinds[o].kind == detail::SparseOutput::Kind::maximum) continue;
+            std::uint64_t last = 0;
+            bool any = false;
+            for (std::uint32_t r = 0; r < d.rules.size(); ++r) {
+                const auto& rule = d.rules[r];
+                bool writes = false;
+                for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) writes |= d.consequents[c].output == o;
+                if (!writes) continue;
+                if (any && !(visit[r] > last)) return;
+                last = visit[r];
+                any = true;
+            }
+        }
         for (const auto& rule : d.rules) {
             detail::TableRule tr;
             tr.first = {u32(d.outputs.size()), u32(d.terms.size()), 0};
@@ -808,8 +856,18 @@ private:
             for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
                 const auto& cons = d.consequents[c];
                 const auto slot = d.outputs[cons.output].term_begin + cons.term;
-                if (d.terms[slot].pl_count == 0) continue;
-                const detail::TableConclusion tc{cons.output, slot, std::uint64_t{1} << cons.term};
+                detail::TableConclusion tc{cons.output, slot, std::uint64_t{1} << cons.term};
+                if (kinds[cons.output].kind != detail::SparseOutput::Kind::maximum) {
+                    const auto& term = d.terms[slot];
+                    if (term.kind == detail::Term::Kind::linear) {
+                        tc.z_kind = detail::SparseConsequent::Z::linear;
+                    } else {
+                        tc.z_kind = detail::SparseConsequent::Z::constant;
+                        tc.z = term.p[0];
+                    }
+                } else if (d.terms[slot].pl_count == 0) {
+                    continue;
+                }
                 if (first) tr.first = tc;
                 else d.table_conclusions.push_back(tc);
                 first = false;
@@ -817,8 +875,12 @@ private:
             tr.extra_end = u32(d.table_conclusions.size());
             d.table_rules.push_back(tr);
         }
+        d.table_sums = std::any_of(kinds.begin(), kinds.end(),
+                                   [](const detail::SparseOutput& k) { return k.kind != detail::SparseOutput::Kind::maximum; });
+        d.table_outputs = std::move(kinds);
         d.table_pl_inputs.assign(d.terms.size(), {});
         for (const auto& out : d.outputs) {
+            if (!out.piecewise_linear) continue;
             for (std::uint32_t slot = out.term_begin; slot < out.term_end; ++slot) {
                 const auto& term = d.terms[slot];
                 d.table_pl_inputs[slot] = {d.pl_vertices.data() + term.pl_begin, term.pl_count, 0, 0.0, &term.pl_form};

@@ -232,6 +232,10 @@ struct TableConclusion {
     std::uint32_t output = 0;    ///< outputs.size() for none (a sink nobody reads)
     std::uint32_t term_slot = 0; ///< its slot in terms; terms.size() for none
     std::uint64_t bit = 0;       ///< 1 << (index of the term in the output)
+    /// Takagi-Sugeno outputs (weighted average or sum): Σ degree·z and Σ degree instead, z the
+    /// Constant's or Singleton's (finite) `z` or the Linear term's value.
+    SparseConsequent::Z z_kind = SparseConsequent::Z::none;
+    double z = 0.0;
 };
 
 /// A rule of a rule-table engine: its first conclusion that counts, the others in
@@ -309,7 +313,9 @@ struct CompiledData {
     /// then off): enabled blocks of flat rules with plain conclusions (no hedges, weights 1) that
     /// read inputs only, no bound parameters, every input term non-negative with a known
     /// support, every output exact piecewise-linear (MAX, MIN or PROD, eval::pl) with at most
-    /// 64 terms. evaluate() computes per input only the terms not 0 on the input's interval, walks
+    /// 64 terms or Takagi-Sugeno over finite Constants, Singletons and Linears of the inputs
+    /// whose rules the walk visits in rule order (so the sums are added in the general path's
+    /// order). evaluate() computes per input only the terms not 0 on the input's interval, walks
     /// per group the cartesian product of those terms, finds the rules by index and takes the
     /// MAX of their degrees per output term; MAX rules (table_always) run every time.
     bool table = false;
@@ -327,6 +333,8 @@ struct CompiledData {
     /// By term slot, for the terms of outputs: the term's eval::pl::Input (degree 0), its form
     /// pointing into terms (filled before, never changed after).
     std::vector<eval::pl::Input> table_pl_inputs;
+    std::vector<SparseOutput> table_outputs;     ///< by output: maximum, or the Takagi-Sugeno kind
+    bool table_sums = false;                     ///< some output is Takagi-Sugeno
 };
 
 } // namespace fuzzy::detail

@@ -43,8 +43,12 @@ constexpr std::uint32_t max_dims = table_max_dims;
 
 } // namespace
 
-void evaluate_table(const CompiledData& d, std::span<const double> inputs, std::span<double> outputs,
-                    WorkspaceData& w) noexcept {
+namespace {
+
+/// The evaluator; with_sums: the engine has Takagi-Sugeno outputs (kept out of the Mamdani-only
+/// code, where the branch alone cost 5 % on the pitch controller).
+template <bool with_sums>
+void run_table(const CompiledData& d, std::span<const double> inputs, std::span<double> outputs, WorkspaceData& w) noexcept {
     double* const values = w.values.data();
     // Per input: clamp (LOCK-RANGE), then the memberships of the terms of its interval; those of
     // the last interval cleared. A NaN input returns before any output is written.
@@ -108,6 +112,8 @@ void evaluate_table(const CompiledData& d, std::span<const double> inputs, std::
     const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
     double* const best = w.table_best.data();
     std::uint64_t* const touched = w.table_touched.data();
+    double* const sums = w.table_sum.data();
+    double* const weights = w.table_weights.data();
     const TableRule* const rules = d.table_rules.data();
     const TableConclusion* const conclusions = d.table_conclusions.data();
     // v is finite (finite memberships: MIN and MAX are, a product may overflow to ∞ but a NaN
@@ -117,10 +123,19 @@ void evaluate_table(const CompiledData& d, std::span<const double> inputs, std::
         if (!(v > threshold)) return;
         const TableRule& r = rules[rule];
         const auto accumulate = [&](const TableConclusion& tc) {
-            // best is 0 at rest and v > 0: MAX from 0 is the general path's MAX from −1.
-            double& b = best[tc.term_slot];
-            b = v > b ? v : b;
             touched[tc.output] |= tc.bit;
+            if (!with_sums || tc.z_kind == SparseConsequent::Z::none) {
+                // best is 0 at rest and v > 0: MAX from 0 is the general path's MAX from −1.
+                double& b = best[tc.term_slot];
+                b = v > b ? v : b;
+                return;
+            }
+            // defuzzify_output's Takagi-Sugeno sums, in rule order (compile.cpp checks the order).
+            const double z = tc.z_kind == SparseConsequent::Z::linear
+                                 ? eval::shapes::linear(*std::get_if<model::Linear>(&terms[tc.term_slot].shape), w.values)
+                                 : tc.z;
+            sums[tc.output] += v * z;
+            weights[tc.output] += v;
         };
         accumulate(r.first);
         for (std::uint32_t c = r.extra_begin; c < r.extra_end; ++c) accumulate(conclusions[c]);
@@ -226,7 +241,12 @@ void evaluate_table(const CompiledData& d, std::span<const double> inputs, std::
         std::uint64_t mask = touched[o];
         touched[o] = 0;
         double value = nan_value;
-        if (mask != 0) {
+        if (const auto kind = d.table_outputs[o].kind; with_sums && kind != SparseOutput::Kind::maximum) {
+            if (mask != 0 && out.enabled)
+                value = kind == SparseOutput::Kind::weighted_sum ? sums[o] : (weights[o] == 0.0 ? nan_value : sums[o] / weights[o]);
+            sums[o] = 0.0;
+            weights[o] = 0.0;
+        } else if (mask != 0) {
             std::size_t n = 0;
             for (; mask != 0; mask &= mask - 1) {
                 const std::uint32_t slot = out.term_begin + static_cast<std::uint32_t>(std::countr_zero(mask));
@@ -247,6 +267,14 @@ void evaluate_table(const CompiledData& d, std::span<const double> inputs, std::
     }
     w.table_clean = true;
     w.sparse_last = true;
+}
+
+} // namespace
+
+void evaluate_table(const CompiledData& d, std::span<const double> inputs, std::span<double> outputs,
+                    WorkspaceData& w) noexcept {
+    if (d.table_sums) run_table<true>(d, inputs, outputs, w);
+    else run_table<false>(d, inputs, outputs, w);
 }
 
 } // namespace fuzzy::detail

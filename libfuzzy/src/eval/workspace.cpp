@@ -41,6 +41,8 @@ Workspace::Workspace(const CompiledEngine& engine) : data_(std::make_unique<deta
         w.table_written.assign(d.rules.size(), 0);
         w.table_best.assign(d.terms.size() + 1, 0.0);
         w.table_touched.assign(d.outputs.size() + 1, 0);
+        w.table_sum.assign(d.outputs.size() + 1, 0.0);
+        w.table_weights.assign(d.outputs.size() + 1, 0.0);
     }
 }
 

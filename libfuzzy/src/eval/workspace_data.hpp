@@ -52,6 +52,7 @@ struct WorkspaceData {
     std::uint32_t table_written_count = 0;
     std::vector<double> table_best;              ///< by term slot (+ a sink): largest degree of the output term
     std::vector<std::uint64_t> table_touched;    ///< by output (+ a sink): bit t set when term t fired
+    std::vector<double> table_sum, table_weights; ///< by output (+ a sink): Takagi-Sugeno Σ degree·z, Σ degree
 };
 
 } // namespace fuzzy::detail
