@@ -30,11 +30,11 @@ struct CompileOptions {
     /// to the general path either way.
     bool small_takagi_sugeno = true;
     /// Whether evaluate() may run the rule-table evaluator (enabled blocks of flat MIN, PROD or
-    /// MAX rules with plain conclusions over the inputs, exact piecewise-linear Mamdani outputs;
-    /// docs/architecture.md): it computes only the input terms that are not 0 at the input and
-    /// looks up the rules of their combinations by index. It is taken before the sparse and
-    /// small Takagi-Sugeno evaluators. automatic and always: whenever the engine allows it.
-    /// Bit-identical to the general path either way.
+    /// MAX rules with plain conclusions over the inputs, exact piecewise-linear Mamdani outputs,
+    /// Takagi-Sugeno ones beside them; docs/architecture.md): it computes only the input terms
+    /// that are not 0 at the input and looks up the rules of their combinations by index. It is
+    /// taken before the sparse and small Takagi-Sugeno evaluators. automatic and always: whenever
+    /// the engine allows it. Bit-identical to the general path either way.
     enum class RuleTable : std::uint8_t { automatic, never, always };
     RuleTable rule_table_evaluation = RuleTable::automatic;
 };
