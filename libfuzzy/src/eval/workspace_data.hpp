@@ -32,7 +32,7 @@ struct WorkspaceData {
     // The sparse evaluator (CompiledData::sparse). Between its evaluations only the memberships
     // of the previous interval and the degrees of the rules it ran are non-zero; after an
     // evaluation on the general path everything is rewritten once.
-    bool sparse_last = false;  ///< the last evaluation took the sparse or small Takagi-Sugeno path (the activated arrays are stale)
+    bool sparse_last = false;  ///< the last evaluation took the sparse, small Takagi-Sugeno or rule-table path (the activated arrays are stale)
     bool sparse_clean = false; ///< memberships and rule degrees are as the sparse path left them
     std::vector<std::uint32_t> sparse_interval;  ///< by sparse variable: its interval last time
     std::vector<std::uint32_t> sparse_written;   ///< rules whose degrees the last evaluation wrote
