@@ -32,7 +32,7 @@ struct WorkspaceData {
     // The sparse evaluator (CompiledData::sparse). Between its evaluations only the memberships
     // of the previous interval and the degrees of the rules it ran are non-zero; after an
     // evaluation on the general path everything is rewritten once.
-    bool sparse_last = false;  ///< the last evaluation took the sparse or small Takagi-Sugeno path (the activated arrays are stale)
+    bool sparse_last = false;  ///< the last evaluation took the sparse, small Takagi-Sugeno or rule-table path (the activated arrays are stale)
     bool sparse_clean = false; ///< memberships and rule degrees are as the sparse path left them
     std::vector<std::uint32_t> sparse_interval;  ///< by sparse variable: its interval last time
     std::vector<std::uint32_t> sparse_written;   ///< rules whose degrees the last evaluation wrote
@@ -40,6 +40,19 @@ struct WorkspaceData {
     std::vector<double> sparse_best;             ///< by term slot: largest degree, −1 when none
     std::vector<double> sparse_sum, sparse_weights; ///< by output: Takagi-Sugeno Σ degree·z, Σ degree
     std::vector<std::uint32_t> sparse_fired;     ///< by output: rules fired
+
+    // The rule-table evaluator (CompiledData::table); sparse_last as above. Between its
+    // evaluations only the memberships of the last intervals and the degrees of the rules it ran
+    // are non-zero, table_best is 0 and table_touched is 0.
+    bool table_clean = false;                    ///< memberships and rule degrees as the table path left them
+    std::vector<std::uint32_t> table_list;       ///< by table variable: the list it used last time
+    struct Range { std::uint32_t begin, end; };
+    std::vector<Range> table_range;              ///< by table variable: that list's pieces
+    std::vector<std::uint32_t> table_written;    ///< rules whose degrees the last evaluation wrote
+    std::uint32_t table_written_count = 0;
+    std::vector<double> table_best;              ///< by term slot (+ a sink): largest degree of the output term
+    std::vector<std::uint64_t> table_touched;    ///< by output (+ a sink): bit t set when term t fired
+    std::vector<double> table_sum, table_weights; ///< by output (+ a sink): Takagi-Sugeno Σ degree·z, Σ degree
 };
 
 } // namespace fuzzy::detail
