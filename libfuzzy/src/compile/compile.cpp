@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <optional>
+#include <type_traits>
 #include <utility>
 #include <variant>
 #include <stdexcept>
@@ -577,31 +579,131 @@ private:
             const bool constant = (term.kind == Kind::constant || term.kind == Kind::singleton) && std::isfinite(term.p[0]);
             if (!constant && term.kind != Kind::linear) return;
         }
+        // z of each output term: z0 + Σ coefficient·value, shapes::linear's sum in its order.
+        std::vector<double> z0(out.term_end - out.term_begin);
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> z_range(z0.size());
+        for (std::uint32_t t = 0; t < z0.size(); ++t) {
+            const auto& term = d.terms[out.term_begin + t];
+            const auto begin = u32(d.small_ts_products.size());
+            if (term.kind != Kind::linear) {
+                z0[t] = term.p[0];
+            } else {
+                const auto& l = *std::get_if<model::Linear>(&term.shape);
+                z0[t] = l.constant;
+                const std::size_t n = std::min(l.coefficients.size(), l.inputs.size());
+                for (std::size_t i = 0; i < n; ++i) {
+                    const auto v = index(l.inputs[i]);
+                    if (v >= engine_.variables.size()) {
+                        // shapes::linear gives NaN for a variable it does not have
+                        z0[t] = std::numeric_limits<double>::quiet_NaN();
+                        d.small_ts_products.resize(begin);
+                        break;
+                    }
+                    d.small_ts_products.push_back({l.coefficients[i], u32(v)});
+                }
+            }
+            z_range[t] = {begin, u32(d.small_ts_products.size())};
+        }
+        // The rules, and the one form they all fit.
+        using Form = detail::Rule::Form;
+        using TsForm = detail::SmallTsForm;
+        bool all_leaf = true, min2 = true, max2 = true;
+        std::uint32_t product = 0; // the leaf count of every rule when all are products, else 0
         std::vector<detail::SmallTsRule> rules;
         for (std::uint32_t k = 0; k < block.rule_end - block.rule_begin; ++k) {
             const auto& f = d.flat_rules[block.flat_begin + k];
-            if (f.output != 0) return;
-            const auto& term = d.terms[out.term_begin + f.term];
-            detail::SmallTsRule r;
-            r.leaf_begin = f.leaf_begin;
-            r.leaf_end = f.leaf_end;
-            r.form = f.form;
-            const std::uint32_t count = f.leaf_end - f.leaf_begin;
-            if (f.form == detail::Rule::Form::leaf || (count == 1 && f.form != detail::Rule::Form::nodes)) {
-                r.pair = true;
-                r.a = r.b = d.rule_leaves[f.leaf_begin];
-            } else if (f.form == detail::Rule::Form::minimum && count == 2) {
-                r.pair = true;
-                r.a = d.rule_leaves[f.leaf_begin];
-                r.b = d.rule_leaves[f.leaf_begin + 1];
+            if (f.output != 0) {
+                d.small_ts_products.clear();
+                return;
             }
-            if (term.kind == Kind::linear) r.linear = std::get_if<model::Linear>(&term.shape);
-            else r.z = term.p[0];
+            detail::SmallTsRule r;
+            const std::uint32_t count = f.leaf_end - f.leaf_begin;
+            r.form = f.form;
+            r.z0 = z0[f.term];
+            r.z_begin = z_range[f.term].first;
+            r.z_end = z_range[f.term].second;
+            const bool one = count == 1 && f.form != Form::nodes;
+            all_leaf &= one;
+            min2 &= one || (f.form == Form::minimum && count == 2);
+            max2 &= one || (f.form == Form::maximum && count == 2);
+            if (k == 0) product = f.form == Form::product && count >= 2 && count <= 4 ? count : 0;
+            else if (!(f.form == Form::product && count == product)) product = 0;
+            for (std::uint32_t i = 0; i < std::min<std::uint32_t>(count, 4); ++i)
+                r.leaf[i] = d.rule_leaves[f.leaf_begin + i];
+            if (count == 1) r.leaf[1] = r.leaf[0];
             rules.push_back(r);
         }
+        TsForm form = TsForm::general;
+        if (all_leaf) form = TsForm::leaf;
+        else if (min2) form = TsForm::min2;
+        else if (max2) form = TsForm::max2;
+        else if (product == 2) form = TsForm::product2;
+        else if (product == 3) form = TsForm::product3;
+        else if (product == 4) form = TsForm::product4;
+        if (form == TsForm::general) {
+            for (std::uint32_t k = 0; k < rules.size(); ++k) {
+                const auto& f = d.flat_rules[block.flat_begin + k];
+                rules[k].leaf[0] = f.leaf_begin;
+                rules[k].leaf[1] = f.leaf_end;
+            }
+        }
+        d.small_ts_form = form;
         d.small_ts_rules = std::move(rules);
+        lower_small_ts_terms();
         d.small_ts_sum = out.defuzzifier == model::Defuzzifier::weighted_sum;
         d.small_ts = true;
+    }
+
+    /// The input terms of a small Takagi-Sugeno engine, grouped by the kind of their formula.
+    void lower_small_ts_terms() {
+        auto& d = *data_;
+        using Kind = detail::SmallTsTerm::Kind;
+        std::vector<detail::SmallTsTerm> terms;
+        bool nan_degrees = false;
+        for (const auto v : d.fuzzified_variables) {
+            for (std::uint32_t slot = d.term_base[v]; slot < d.term_base[v + 1]; ++slot) {
+                const auto& term = d.terms[slot];
+                detail::SmallTsTerm t;
+                t.slot = slot;
+                t.variable = v;
+                t.height = term.height;
+                t.shape = &term.shape;
+                t.kind = Kind::other;
+                std::visit([&](const auto& s) {
+                    using S = std::decay_t<decltype(s)>;
+                    const auto set = [&](Kind kind, std::initializer_list<double> p) {
+                        t.kind = kind;
+                        std::copy(p.begin(), p.end(), t.p);
+                    };
+                    if constexpr (std::is_same_v<S, model::Triangle>) set(Kind::triangle, {s.a, s.b, s.c});
+                    else if constexpr (std::is_same_v<S, model::Trapezoid>) set(Kind::trapezoid, {s.a, s.b, s.c, s.d});
+                    else if constexpr (std::is_same_v<S, model::Ramp>) set(Kind::ramp, {s.start, s.end});
+                    else if constexpr (std::is_same_v<S, model::SShape>) set(Kind::s_shape, {s.start, s.end});
+                    else if constexpr (std::is_same_v<S, model::ZShape>) set(Kind::z_shape, {s.start, s.end});
+                    else if constexpr (std::is_same_v<S, model::PiShape>)
+                        set(Kind::pi_shape, {s.bottom_left, s.top_left, s.top_right, s.bottom_right});
+                    else if constexpr (std::is_same_v<S, model::Bell>) {
+                        set(Kind::bell, {s.center, s.width, 2.0 * s.slope});
+                        t.whole = eval::shapes::bell_whole_exponent(s.slope);
+                    } else if constexpr (std::is_same_v<S, model::Gaussian>) {
+                        // gauss() computes 2.0 * sd * sd the same way; a zero or infinite one
+                        // (sd 0, denormal or huge) takes its other branches.
+                        const double k = 2.0 * s.sd * s.sd;
+                        if (s.sd != 0.0 && k != 0.0 && std::isfinite(k)) set(Kind::gaussian, {s.mean, k});
+                    }
+                }, term.shape);
+                // Bounded shapes times a finite height: no 0·∞ in a product of memberships.
+                nan_degrees |= t.kind == Kind::other || !std::isfinite(t.height);
+                terms.push_back(t);
+            }
+        }
+        std::stable_sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) { return a.kind < b.kind; });
+        for (std::uint32_t i = 0; i < terms.size(); ++i) {
+            if (i == 0 || terms[i].kind != terms[i - 1].kind) d.small_ts_groups.push_back({terms[i].kind, i, i});
+            d.small_ts_groups.back().end = i + 1;
+        }
+        d.small_ts_terms = std::move(terms);
+        d.small_ts_nan_degrees = nan_degrees;
     }
 
     /// Recognises antecedents that are one membership, or memberships joined by one MIN, MAX or

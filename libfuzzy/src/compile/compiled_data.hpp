@@ -162,17 +162,56 @@ struct SparseOutput {
     Kind kind = Kind::maximum;
 };
 
-/// A rule of a small Takagi-Sugeno engine (CompiledData::small_ts): its antecedent and its z.
-struct SmallTsRule {
-    std::uint32_t leaf_begin = 0, leaf_end = 0; ///< into CompiledData::rule_leaves
-    /// One leaf or MIN of two (the usual rules): the degree is min(memberships[a], memberships[b])
-    /// (a = b for one leaf); otherwise (pair false) form over the leaves.
-    bool pair = false;
-    std::uint32_t a = 0, b = 0;
-    Rule::Form form = Rule::Form::leaf;
-    double z = 0.0;                              ///< Constant or Singleton: z
-    const model::Linear* linear = nullptr;       ///< Linear: its term's coefficients, z computed
+/// An input term of a small Takagi-Sugeno engine (CompiledData::small_ts), as its evaluator
+/// computes it: the kind picks an eval::shapes formula at compile time, p holds its parameters
+/// (with what the formula computes from them alone hoisted, bit for bit).
+struct SmallTsTerm {
+    enum class Kind : std::uint8_t {
+        triangle,   ///< p: a, b, c
+        trapezoid,  ///< p: a, b, c, d
+        ramp,       ///< p: start, end
+        gaussian,   ///< p: mean, 2·sd² (finite, non-zero: gauss_hoisted)
+        bell,       ///< p: center, width, 2·slope; whole: bell_whole_exponent
+        s_shape,    ///< p: start, end
+        z_shape,    ///< p: start, end
+        pi_shape,   ///< p: bottom left, top left, top right, bottom right
+        other,      ///< eval::shapes::evaluate(*shape)
+    };
+    Kind kind = Kind::other;
+    double p[4] = {0.0, 0.0, 0.0, 0.0};
+    double height = 1.0;
+    std::uint32_t slot = 0;     ///< into the memberships
+    std::uint32_t variable = 0; ///< into the variable values
+    unsigned whole = 0;
+    const model::Membership* shape = nullptr; ///< other: the term's shape (into terms)
 };
+
+/// A run of small_ts_terms of one kind: the evaluator's loop over it has no dispatch inside.
+struct SmallTsGroup {
+    SmallTsTerm::Kind kind = SmallTsTerm::Kind::other;
+    std::uint32_t begin = 0, end = 0;
+};
+
+/// One product coefficient·value of a Linear consequent.
+struct SmallTsProduct {
+    double coefficient = 0.0;
+    std::uint32_t variable = 0;
+};
+
+/// A rule of a small Takagi-Sugeno engine: its antecedent and its z = z0 + Σ products
+/// [z_begin, z_end) in order (a Constant or Singleton has none; a Linear's constant is z0).
+struct SmallTsRule {
+    /// The membership slots of the leaves (leaf, min2, max2: a rule of one leaf repeats it), or
+    /// for the general form leaf[0], leaf[1] = leaf_begin, leaf_end into rule_leaves.
+    std::uint32_t leaf[4] = {0, 0, 0, 0};
+    double z0 = 0.0;
+    std::uint32_t z_begin = 0, z_end = 0; ///< into CompiledData::small_ts_products
+    Rule::Form form = Rule::Form::leaf;   ///< general form only
+};
+
+/// How every rule of a small Takagi-Sugeno engine computes its degree: one membership, MIN or
+/// MAX of two, PROD of two, three or four, or (general) Rule::Form over its leaves.
+enum class SmallTsForm : std::uint8_t { leaf, min2, max2, product2, product3, product4, general };
 
 struct CompiledData {
     model::Engine model;
@@ -233,9 +272,15 @@ struct CompiledData {
     /// degree·z in one loop and writes no activated array (inspect.cpp rebuilds it, sparse_last).
     bool small_ts = false;
     bool small_ts_sum = false;                     ///< weighted_sum (else weighted_average)
-    /// Rule order. Their Linear pointers are into terms, which compile() fills before them and
-    /// never changes after (CompiledData lives in one shared_ptr, never copied).
-    std::vector<SmallTsRule> small_ts_rules;
+    SmallTsForm small_ts_form = SmallTsForm::general;
+    /// The rules' products can be NaN (0·∞: an input term's height or value may be infinite).
+    bool small_ts_nan_degrees = true;
+    std::vector<SmallTsRule> small_ts_rules; ///< rule order
+    std::vector<SmallTsProduct> small_ts_products;
+    /// The input terms grouped by kind. Their shape pointers are into terms, which compile()
+    /// fills before them and never changes after (CompiledData lives in one shared_ptr).
+    std::vector<SmallTsTerm> small_ts_terms;
+    std::vector<SmallTsGroup> small_ts_groups;
 };
 
 } // namespace fuzzy::detail

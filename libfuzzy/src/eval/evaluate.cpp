@@ -494,12 +494,89 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     return true;
 }
 
+/// height·μ at their inputs (not NaN) of a small Takagi-Sugeno engine's input terms of kind K,
+/// into the memberships: slot_membership's formulas, picked at compile time. Returns the sum of
+/// the memberships: NaN when one of them is (or, harmlessly, where +∞ meets −∞).
+template <detail::SmallTsTerm::Kind K>
+[[gnu::always_inline]] inline double small_ts_fuzzify(const detail::SmallTsTerm* t, const detail::SmallTsTerm* const end,
+                                                      const double* values, double* m,
+                                                      std::span<const double> variables) noexcept {
+    using Kind = detail::SmallTsTerm::Kind;
+    namespace shapes = eval::shapes;
+    double check = 0.0;
+    for (; t != end; ++t) {
+        const double x = values[t->variable];
+        const double* const p = t->p;
+        double mu;
+        if constexpr (K == Kind::triangle) mu = shapes::triangle(model::Triangle{p[0], p[1], p[2]}, x);
+        else if constexpr (K == Kind::trapezoid) mu = shapes::trapezoid(model::Trapezoid{p[0], p[1], p[2], p[3]}, x);
+        else if constexpr (K == Kind::ramp) mu = shapes::ramp(model::Ramp{p[0], p[1]}, x);
+        else if constexpr (K == Kind::gaussian) mu = shapes::gauss_hoisted(x, p[0], p[1]);
+        else if constexpr (K == Kind::bell) mu = shapes::bell(x, p[0], p[1], p[2], t->whole);
+        else if constexpr (K == Kind::s_shape) mu = shapes::pi_left(x, p[0], p[1]);
+        else if constexpr (K == Kind::z_shape) mu = shapes::pi_right(x, p[0], p[1]);
+        else if constexpr (K == Kind::pi_shape) mu = shapes::pi_left(x, p[0], p[1]) * shapes::pi_right(x, p[2], p[3]);
+        else mu = shapes::evaluate(*t->shape, x, variables, {});
+        mu = t->height * mu;
+        m[t->slot] = mu;
+        check += mu;
+    }
+    return check;
+}
+
+/// The rules of a small Takagi-Sugeno engine whose rules all have form F: run_flat_block's
+/// degrees (no NaN membership here; min(x, x) = x) and defuzzify_output's sums of degree·z, in
+/// rule order.
+template <detail::SmallTsForm F>
+[[gnu::always_inline]] inline void small_ts_rules(const detail::CompiledData& d, const double* m, const double* values,
+                                                  double* degrees, double threshold, double& sum_out,
+                                                  double& weights_out) noexcept {
+    using TsForm = detail::SmallTsForm;
+    const detail::SmallTsRule* const rules = d.small_ts_rules.data();
+    const std::size_t n = d.small_ts_rules.size();
+    const detail::SmallTsProduct* const products = d.small_ts_products.data();
+    const std::uint32_t* const leaves = d.rule_leaves.data();
+    const bool nan_degrees = d.small_ts_nan_degrees;
+    double sum = 0.0, weights = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const detail::SmallTsRule& r = rules[k];
+        double v = m[r.leaf[0]];
+        if constexpr (F == TsForm::min2) {
+            const double x = m[r.leaf[1]];
+            v = x < v ? x : v;
+        } else if constexpr (F == TsForm::max2) {
+            const double x = m[r.leaf[1]];
+            v = x > v ? x : v;
+        } else if constexpr (F == TsForm::product2 || F == TsForm::product3 || F == TsForm::product4) {
+            v *= m[r.leaf[1]];
+            if constexpr (F != TsForm::product2) v *= m[r.leaf[2]];
+            if constexpr (F == TsForm::product4) v *= m[r.leaf[3]];
+        } else if constexpr (F == TsForm::general) {
+            v = flat_degree(r.form, m, leaves + r.leaf[0], leaves + r.leaf[1]);
+        }
+        if constexpr (F != TsForm::leaf && F != TsForm::min2 && F != TsForm::max2) {
+            if (nan_degrees && std::isnan(v)) v = 0.0; // a product of 0 and ∞
+        }
+        degrees[k] = v;
+        if (!(v > threshold)) continue;
+        // z: the Constant's (finite) value, or shapes::linear's sum in its order.
+        double z = r.z0;
+        for (const detail::SmallTsProduct* p = products + r.z_begin, *const e = products + r.z_end; p != e; ++p)
+            z += p->coefficient * values[p->variable];
+        sum += v * z;
+        weights += v;
+    }
+    sum_out = sum;
+    weights_out = weights;
+}
+
 /// The small Takagi-Sugeno evaluator (CompiledData::small_ts): the general path's values for one
 /// flat block and one weighted output, with the rules' degree·z summed as they run, in rule order
-/// (the order of the general path's activated array, so the sums are bit-identical). Memberships
-/// and rule degrees are written as there; the activated array is not (inspect.cpp rebuilds it
-/// from the rule degrees, sparse_last). Returns false, before writing any output, on a NaN input
-/// or membership: the general path then runs.
+/// (the order of the general path's activated array, so the sums are bit-identical). The input
+/// terms are computed kind by kind, the rules by a loop made for their one form. Memberships and
+/// rule degrees are written as there; the activated array is not (inspect.cpp rebuilds it from
+/// the rule degrees, sparse_last). Returns false, before writing any output, on a NaN input or
+/// membership: the general path then runs.
 [[gnu::noinline]] bool evaluate_small_ts(const detail::CompiledData& d, detail::WorkspaceData& w,
                                          std::span<const double> inputs, std::span<double> outputs) noexcept {
     double* const values = w.values.data();
@@ -507,50 +584,43 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     const auto& out = d.outputs[0];
     const auto out_variable = model::index(out.variable);
     values[out_variable] = nan_value; // as the general path leaves it while the rules run
-    // fuzzify() for inputs that are not NaN (the same formulas, one pointer for the stores).
-    double* const memberships = w.memberships.data();
-    const std::uint32_t* const term_base = d.term_base.data();
-    bool bad = false;
-    for (const auto v : d.fuzzified_variables) {
-        const double x = values[v];
-        if (std::isnan(x)) return false;
-        for (std::uint32_t slot = term_base[v]; slot < term_base[v + 1]; ++slot) {
-            const double mu = slot_membership(d, w, slot, x, false);
-            bad |= std::isnan(mu);
-            memberships[slot] = mu;
+    double* const m = w.memberships.data();
+    const detail::SmallTsTerm* const terms = d.small_ts_terms.data();
+    double check = 0.0;
+    for (const auto& g : d.small_ts_groups) {
+        using Kind = detail::SmallTsTerm::Kind;
+        const auto* const begin = terms + g.begin;
+        const auto* const end = terms + g.end;
+        switch (g.kind) {
+        case Kind::triangle: check += small_ts_fuzzify<Kind::triangle>(begin, end, values, m, w.values); break;
+        case Kind::trapezoid: check += small_ts_fuzzify<Kind::trapezoid>(begin, end, values, m, w.values); break;
+        case Kind::ramp: check += small_ts_fuzzify<Kind::ramp>(begin, end, values, m, w.values); break;
+        case Kind::gaussian: check += small_ts_fuzzify<Kind::gaussian>(begin, end, values, m, w.values); break;
+        case Kind::bell: check += small_ts_fuzzify<Kind::bell>(begin, end, values, m, w.values); break;
+        case Kind::s_shape: check += small_ts_fuzzify<Kind::s_shape>(begin, end, values, m, w.values); break;
+        case Kind::z_shape: check += small_ts_fuzzify<Kind::z_shape>(begin, end, values, m, w.values); break;
+        case Kind::pi_shape: check += small_ts_fuzzify<Kind::pi_shape>(begin, end, values, m, w.values); break;
+        case Kind::other: check += small_ts_fuzzify<Kind::other>(begin, end, values, m, w.values); break;
         }
     }
-    if (bad) return false;
+    if (std::isnan(check)) return false;
 
     const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
-    const double* const m = w.memberships.data();
-    const std::uint32_t* const leaves = d.rule_leaves.data();
-    const detail::SmallTsRule* const rules = d.small_ts_rules.data();
-    const std::size_t n = d.small_ts_rules.size();
     double* const degrees = w.rule_degrees.data();
     double sum = 0.0, weights = 0.0;
-    bool any = false;
-    for (std::size_t k = 0; k < n; ++k) {
-        const detail::SmallTsRule& r = rules[k];
-        // The same values as run_flat_block (no NaN membership here; min(x, x) = x).
-        double v = m[r.a];
-        if (r.pair) {
-            const double x = m[r.b];
-            v = x < v ? x : v;
-        } else {
-            v = flat_degree(r.form, m, leaves + r.leaf_begin, leaves + r.leaf_end);
-        }
-        if (std::isnan(v)) v = 0.0; // a product of 0 and ∞
-        degrees[k] = v;
-        if (!(v > threshold)) continue;
-        // defuzzify_output's Takagi-Sugeno sums: z is the Constant's (finite) value or the Linear's.
-        const double z = r.linear != nullptr ? eval::shapes::linear(*r.linear, w.values) : r.z;
-        any = true;
-        sum += v * z;
-        weights += v;
+    using TsForm = detail::SmallTsForm;
+    switch (d.small_ts_form) {
+    case TsForm::leaf: small_ts_rules<TsForm::leaf>(d, m, values, degrees, threshold, sum, weights); break;
+    case TsForm::min2: small_ts_rules<TsForm::min2>(d, m, values, degrees, threshold, sum, weights); break;
+    case TsForm::max2: small_ts_rules<TsForm::max2>(d, m, values, degrees, threshold, sum, weights); break;
+    case TsForm::product2: small_ts_rules<TsForm::product2>(d, m, values, degrees, threshold, sum, weights); break;
+    case TsForm::product3: small_ts_rules<TsForm::product3>(d, m, values, degrees, threshold, sum, weights); break;
+    case TsForm::product4: small_ts_rules<TsForm::product4>(d, m, values, degrees, threshold, sum, weights); break;
+    case TsForm::general: small_ts_rules<TsForm::general>(d, m, values, degrees, threshold, sum, weights); break;
     }
+    // Some rule fired exactly when weights > 0 (each adds a degree above the threshold ≥ 0).
     double value = nan_value;
-    if (any) value = d.small_ts_sum ? sum : (weights == 0.0 ? nan_value : sum / weights);
+    if (weights > 0.0) value = d.small_ts_sum ? sum : sum / weights;
     value = settle(out, value, w.previous[0]);
     values[out_variable] = value;
     outputs[0] = value;

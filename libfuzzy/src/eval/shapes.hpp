@@ -39,6 +39,41 @@ inline double gauss(double x, double mean, double sd) noexcept {
     return std::exp(-0.5 * z * z);
 }
 
+// gauss() for a Gaussian whose k = 2·sd² is finite and non-zero, with k computed once (as
+// 2.0 * sd * sd): then d² / k is NaN only when d is, and the value is gauss()'s bit for bit.
+inline double gauss_hoisted(double x, double mean, double two_sd2) noexcept {
+    const double d = x - mean;
+    return std::exp(-((d * d) / two_sd2));
+}
+
+// tⁿ by squaring (n ≥ 1): for n ≤ 64 within (n − 1)/2 ulp of the exact power, plus the error
+// of t itself (std::pow is within 1 ulp).
+inline double whole_power(double t, unsigned n) noexcept {
+    double r = 1.0;
+    while (true) {
+        if (n & 1u) r *= t;
+        n >>= 1u;
+        if (n == 0) return r;
+        t *= t;
+    }
+}
+
+// The exponent 2·slope of a Bell as whole_power takes it, or 0 when it is not a whole number
+// in [1, 64] (then std::pow).
+inline unsigned bell_whole_exponent(double slope) noexcept {
+    const double e = 2.0 * slope;
+    if (!(e >= 1.0 && e <= 64.0)) return 0;
+    const auto n = static_cast<unsigned>(e);
+    return static_cast<double>(n) == e ? n : 0;
+}
+
+// 1 / (1 + |(x − c)/w|^e), e = 2·slope: by squarings when e is a whole number up to 64 (MATLAB's
+// usual slopes 1, 2, 4, ...), else std::pow. `whole` is bell_whole_exponent(slope).
+inline double bell(double x, double center, double width, double e, unsigned whole) noexcept {
+    const double t = std::abs((x - center) / width);
+    return 1.0 / (1.0 + (whole != 0 ? whole_power(t, whole) : std::pow(t, e)));
+}
+
 inline double triangle(const model::Triangle& t, double x) noexcept {
     if (x < t.a || x > t.c) return 0.0;
     if (x == t.b) return 1.0;
@@ -177,7 +212,7 @@ inline double evaluate(const model::Membership& m, double x, std::span<const dou
     case 10: {
         // 1 / (1 + |(x − c)/w|^(2s))
         const auto& b = *std::get_if<model::Bell>(&m);
-        return 1.0 / (1.0 + std::pow(std::abs((x - b.center) / b.width), 2.0 * b.slope));
+        return bell(x, b.center, b.width, 2.0 * b.slope, bell_whole_exponent(b.slope));
     }
     case 11: {
         // ½(1 + cos(2π(x − c)/w)) on [c − w/2, c + w/2]
