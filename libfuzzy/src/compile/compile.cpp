@@ -604,6 +604,22 @@ private:
             }
             z_range[t] = {begin, u32(d.small_ts_products.size())};
         }
+        // The z kind: no products at all, or every term's products over variables 0, 1, … n − 1.
+        detail::SmallTsZ z_kind = detail::SmallTsZ::constant;
+        std::uint32_t dense = 0;
+        if (!d.small_ts_products.empty()) {
+            z_kind = detail::SmallTsZ::dense;
+            dense = z_range[0].second - z_range[0].first;
+            for (std::uint32_t t = 0; t < z0.size(); ++t) {
+                const auto [b, e] = z_range[t];
+                if (e - b != dense) z_kind = detail::SmallTsZ::products;
+                for (std::uint32_t i = b; i < e; ++i)
+                    if (d.small_ts_products[i].variable != i - b) z_kind = detail::SmallTsZ::products;
+            }
+            if (z_kind == detail::SmallTsZ::dense) {
+                for (const auto& p : d.small_ts_products) d.small_ts_dense_coefficients.push_back(p.coefficient);
+            }
+        }
         // The rules, and the one form they all fit.
         using Form = detail::Rule::Form;
         using TsForm = detail::SmallTsForm;
@@ -614,14 +630,17 @@ private:
             const auto& f = d.flat_rules[block.flat_begin + k];
             if (f.output != 0) {
                 d.small_ts_products.clear();
+                d.small_ts_dense_coefficients.clear();
                 return;
             }
             detail::SmallTsRule r;
             const std::uint32_t count = f.leaf_end - f.leaf_begin;
             r.form = f.form;
             r.z0 = z0[f.term];
-            r.z_begin = z_range[f.term].first;
-            r.z_end = z_range[f.term].second;
+            // small_ts_products is complete: pointers into it stay valid
+            r.z_begin = d.small_ts_products.data() + z_range[f.term].first;
+            r.z_end = d.small_ts_products.data() + z_range[f.term].second;
+            if (z_kind == detail::SmallTsZ::dense) r.dense = d.small_ts_dense_coefficients.data() + z_range[f.term].first;
             const bool one = count == 1 && f.form != Form::nodes;
             all_leaf &= one;
             min2 &= one || (f.form == Form::minimum && count == 2);
@@ -648,6 +667,11 @@ private:
             }
         }
         d.small_ts_form = form;
+        d.small_ts_z = z_kind;
+        d.small_ts_dense = dense;
+        d.small_ts_plain_inputs = true;
+        for (std::uint32_t i = 0; i < d.input_variables.size(); ++i)
+            d.small_ts_plain_inputs &= d.input_variables[i] == i && !d.input_locks[i].on;
         d.small_ts_rules = std::move(rules);
         lower_small_ts_terms();
         d.small_ts_sum = out.defuzzifier == model::Defuzzifier::weighted_sum;

@@ -205,9 +205,19 @@ struct SmallTsRule {
     /// for the general form leaf[0], leaf[1] = leaf_begin, leaf_end into rule_leaves.
     std::uint32_t leaf[4] = {0, 0, 0, 0};
     double z0 = 0.0;
-    std::uint32_t z_begin = 0, z_end = 0; ///< into CompiledData::small_ts_products
+    /// Into CompiledData::small_ts_products, which compile() fills before the rules and never
+    /// changes after.
+    const SmallTsProduct* z_begin = nullptr;
+    const SmallTsProduct* z_end = nullptr;
     Rule::Form form = Rule::Form::leaf;   ///< general form only
+    /// SmallTsZ::dense: the coefficients of values[0 .. small_ts_dense) (into small_ts_dense_coefficients).
+    const double* dense = nullptr;
 };
+
+/// How z is computed for every rule: z0 alone (Constant, Singleton); z0 + Σ c[i]·values[i] over
+/// the first small_ts_dense variables (every Linear has one coefficient per input, inputs first,
+/// the usual fuzzylite Linear); or the products.
+enum class SmallTsZ : std::uint8_t { constant, dense, products };
 
 /// How every rule of a small Takagi-Sugeno engine computes its degree: one membership, MIN or
 /// MAX of two, PROD of two, three or four, or (general) Rule::Form over its leaves.
@@ -273,6 +283,10 @@ struct CompiledData {
     bool small_ts = false;
     bool small_ts_sum = false;                     ///< weighted_sum (else weighted_average)
     SmallTsForm small_ts_form = SmallTsForm::general;
+    SmallTsZ small_ts_z = SmallTsZ::products;
+    std::uint32_t small_ts_dense = 0;
+    std::vector<double> small_ts_dense_coefficients; ///< filled before the rules point into it
+    bool small_ts_plain_inputs = false; ///< input i is variable i, none has LOCK-RANGE
     /// The rules' products can be NaN (0·∞: an input term's height or value may be infinite).
     bool small_ts_nan_degrees = true;
     std::vector<SmallTsRule> small_ts_rules; ///< rule order

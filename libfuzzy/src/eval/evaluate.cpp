@@ -8,6 +8,7 @@
 #include "eval/workspace_data.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cassert>
 #include <cmath>
@@ -524,19 +525,22 @@ template <detail::SmallTsTerm::Kind K>
     return check;
 }
 
-/// The rules of a small Takagi-Sugeno engine whose rules all have form F: run_flat_block's
-/// degrees (no NaN membership here; min(x, x) = x) and defuzzify_output's sums of degree·z, in
-/// rule order.
-template <detail::SmallTsForm F>
-[[gnu::always_inline]] inline void small_ts_rules(const detail::CompiledData& d, const double* m, const double* values,
-                                                  double* degrees, double threshold, double& sum_out,
-                                                  double& weights_out) noexcept {
+struct SmallTsSums {
+    double sum = 0.0, weights = 0.0;
+};
+
+/// The rules of a small Takagi-Sugeno engine whose rules all have form F and z kind Z:
+/// run_flat_block's degrees (no NaN membership here; min(x, x) = x) and defuzzify_output's sums
+/// of degree·z, in rule order.
+template <detail::SmallTsForm F, detail::SmallTsZ Z>
+[[gnu::always_inline]] inline SmallTsSums small_ts_rules(const detail::CompiledData& d, const double* m, const double* values,
+                                             double* degrees, double threshold) noexcept {
     using TsForm = detail::SmallTsForm;
     const detail::SmallTsRule* const rules = d.small_ts_rules.data();
     const std::size_t n = d.small_ts_rules.size();
-    const detail::SmallTsProduct* const products = d.small_ts_products.data();
     const std::uint32_t* const leaves = d.rule_leaves.data();
     const bool nan_degrees = d.small_ts_nan_degrees;
+    const std::uint32_t dense = d.small_ts_dense;
     double sum = 0.0, weights = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
         const detail::SmallTsRule& r = rules[k];
@@ -561,13 +565,50 @@ template <detail::SmallTsForm F>
         if (!(v > threshold)) continue;
         // z: the Constant's (finite) value, or shapes::linear's sum in its order.
         double z = r.z0;
-        for (const detail::SmallTsProduct* p = products + r.z_begin, *const e = products + r.z_end; p != e; ++p)
-            z += p->coefficient * values[p->variable];
+        if constexpr (Z == detail::SmallTsZ::dense) {
+            const double* const c = r.dense;
+            for (std::uint32_t i = 0; i < dense; ++i) z += c[i] * values[i];
+        } else if constexpr (Z == detail::SmallTsZ::products) {
+            for (const detail::SmallTsProduct* p = r.z_begin; p != r.z_end; ++p) z += p->coefficient * values[p->variable];
+        }
         sum += v * z;
         weights += v;
     }
-    sum_out = sum;
-    weights_out = weights;
+    return {sum, weights};
+}
+
+/// small_ts_rules for the engine's form and z kind (all inline: one switch).
+[[gnu::always_inline]] inline SmallTsSums small_ts_run_rules(const detail::CompiledData& d, const double* m,
+                                                            const double* values, double* degrees,
+                                                            double threshold) noexcept {
+    using F = detail::SmallTsForm;
+    using Z = detail::SmallTsZ;
+    switch (static_cast<unsigned>(d.small_ts_form) * 3u + static_cast<unsigned>(d.small_ts_z)) {
+#define FUZZY_SMALL_TS_CASE(form, z)                                                                                    \
+    case static_cast<unsigned>(F::form) * 3u + static_cast<unsigned>(Z::z):                                            \
+        return small_ts_rules<F::form, Z::z>(d, m, values, degrees, threshold);
+#define FUZZY_SMALL_TS_CASES(form) FUZZY_SMALL_TS_CASE(form, constant) FUZZY_SMALL_TS_CASE(form, dense) FUZZY_SMALL_TS_CASE(form, products)
+        FUZZY_SMALL_TS_CASES(leaf)
+        FUZZY_SMALL_TS_CASES(min2)
+        FUZZY_SMALL_TS_CASES(max2)
+        FUZZY_SMALL_TS_CASES(product2)
+        FUZZY_SMALL_TS_CASES(product3)
+        FUZZY_SMALL_TS_CASES(product4)
+        FUZZY_SMALL_TS_CASES(general)
+#undef FUZZY_SMALL_TS_CASES
+#undef FUZZY_SMALL_TS_CASE
+    default: return {};
+    }
+}
+
+void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, std::span<const double> inputs,
+                      std::span<double> outputs) noexcept;
+
+/// A NaN input or membership on the small Takagi-Sugeno path: the general path instead.
+[[gnu::noinline, gnu::cold]] void small_ts_fall_back(const detail::CompiledData& d, detail::WorkspaceData& w,
+                                                     std::span<const double> inputs, std::span<double> outputs) noexcept {
+    w.sparse_last = false;
+    evaluate_general(d, w, inputs, outputs);
 }
 
 /// The small Takagi-Sugeno evaluator (CompiledData::small_ts): the general path's values for one
@@ -575,19 +616,32 @@ template <detail::SmallTsForm F>
 /// (the order of the general path's activated array, so the sums are bit-identical). The input
 /// terms are computed kind by kind, the rules by a loop made for their one form. Memberships and
 /// rule degrees are written as there; the activated array is not (inspect.cpp rebuilds it from
-/// the rule degrees, sparse_last). Returns false, before writing any output, on a NaN input or
-/// membership: the general path then runs.
-[[gnu::noinline]] bool evaluate_small_ts(const detail::CompiledData& d, detail::WorkspaceData& w,
+/// the rule degrees, sparse_last). On a NaN input or membership it runs the general path instead,
+/// before writing any output.
+[[gnu::noinline]] void evaluate_small_ts(const detail::CompiledData& d, detail::WorkspaceData& w,
                                          std::span<const double> inputs, std::span<double> outputs) noexcept {
     double* const values = w.values.data();
-    if (!store_inputs(d, values, inputs)) return false;
+    if (d.small_ts_plain_inputs) {
+        // Input i is variable i, no LOCK-RANGE: copy, and one NaN test on their sum (NaN when an
+        // input is, or, harmlessly, when +∞ meets −∞).
+        const std::size_t n = inputs.size();
+        const double* const in = inputs.data();
+        double check = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            values[i] = in[i];
+            check += in[i];
+        }
+        if (std::isnan(check)) return small_ts_fall_back(d, w, inputs, outputs);
+    } else if (!store_inputs(d, values, inputs)) {
+        return small_ts_fall_back(d, w, inputs, outputs);
+    }
     const auto& out = d.outputs[0];
     const auto out_variable = model::index(out.variable);
     values[out_variable] = nan_value; // as the general path leaves it while the rules run
     double* const m = w.memberships.data();
     const detail::SmallTsTerm* const terms = d.small_ts_terms.data();
     double check = 0.0;
-    for (const auto& g : d.small_ts_groups) {
+    for (const auto& g : d.small_ts_groups) { // usually one
         using Kind = detail::SmallTsTerm::Kind;
         const auto* const begin = terms + g.begin;
         const auto* const end = terms + g.end;
@@ -603,21 +657,10 @@ template <detail::SmallTsForm F>
         case Kind::other: check += small_ts_fuzzify<Kind::other>(begin, end, values, m, w.values); break;
         }
     }
-    if (std::isnan(check)) return false;
+    if (std::isnan(check)) return small_ts_fall_back(d, w, inputs, outputs);
 
     const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
-    double* const degrees = w.rule_degrees.data();
-    double sum = 0.0, weights = 0.0;
-    using TsForm = detail::SmallTsForm;
-    switch (d.small_ts_form) {
-    case TsForm::leaf: small_ts_rules<TsForm::leaf>(d, m, values, degrees, threshold, sum, weights); break;
-    case TsForm::min2: small_ts_rules<TsForm::min2>(d, m, values, degrees, threshold, sum, weights); break;
-    case TsForm::max2: small_ts_rules<TsForm::max2>(d, m, values, degrees, threshold, sum, weights); break;
-    case TsForm::product2: small_ts_rules<TsForm::product2>(d, m, values, degrees, threshold, sum, weights); break;
-    case TsForm::product3: small_ts_rules<TsForm::product3>(d, m, values, degrees, threshold, sum, weights); break;
-    case TsForm::product4: small_ts_rules<TsForm::product4>(d, m, values, degrees, threshold, sum, weights); break;
-    case TsForm::general: small_ts_rules<TsForm::general>(d, m, values, degrees, threshold, sum, weights); break;
-    }
+    const auto [sum, weights] = small_ts_run_rules(d, m, values, w.rule_degrees.data(), threshold);
     // Some rule fired exactly when weights > 0 (each adds a degree above the threshold ≥ 0).
     double value = nan_value;
     if (weights > 0.0) value = d.small_ts_sum ? sum : sum / weights;
@@ -626,7 +669,6 @@ template <detail::SmallTsForm F>
     outputs[0] = value;
     w.previous[0] = value;
     w.sparse_last = true;
-    return true;
 }
 
 /// The general path: every engine.
@@ -700,6 +742,14 @@ template <detail::SmallTsForm F>
     }
 }
 
+[[gnu::noinline]] void evaluate_sparse_or_general(const detail::CompiledData& d, detail::WorkspaceData& w,
+                                                  std::span<const double> inputs, std::span<double> outputs) noexcept {
+    if (evaluate_sparse(d, w, inputs, outputs)) return;
+    w.sparse_clean = false;
+    w.sparse_last = false;
+    evaluate_general(d, w, inputs, outputs);
+}
+
 } // namespace
 
 void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std::span<double> outputs,
@@ -708,14 +758,9 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
     auto& w = workspace.data();
     assert(w.owner == &d);
     assert(inputs.size() == d.input_variables.size() && outputs.size() == d.outputs.size());
-    if (d.small_ts) {
-        if (evaluate_small_ts(d, w, inputs, outputs)) return;
-        w.sparse_last = false;
-    } else if (d.sparse) {
-        if (evaluate_sparse(d, w, inputs, outputs)) return;
-        w.sparse_clean = false;
-        w.sparse_last = false;
-    }
+    // Tail calls: no frame here. The fast paths fall back to the general path themselves.
+    if (d.small_ts) return evaluate_small_ts(d, w, inputs, outputs);
+    if (d.sparse) return evaluate_sparse_or_general(d, w, inputs, outputs);
     evaluate_general(d, w, inputs, outputs);
 }
 
