@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "eval/membership.hpp"
+#include "eval/shapes.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -259,6 +264,95 @@ TEST(ModelFunctions, Classification) {
     EXPECT_TRUE(model::is_monotonic(model::Ramp{0, 1}));
     EXPECT_TRUE(model::is_monotonic(model::Concave{0, 1}));
     EXPECT_FALSE(model::is_monotonic(model::Gaussian{0, 1}));
+}
+
+} // namespace
+} // namespace fuzzy::eval
+
+namespace fuzzy::eval {
+namespace {
+
+/// Distance in units in the last place between two finite non-negative doubles.
+std::uint64_t ulps(double a, double b) {
+    const auto ia = std::bit_cast<std::uint64_t>(a), ib = std::bit_cast<std::uint64_t>(b);
+    return ia > ib ? ia - ib : ib - ia;
+}
+
+// A Bell whose 2·slope is a whole number up to 64 is computed by squarings (shapes::bell): the
+// power's relative error is at most (n − 1)·2⁻⁵³ (each squaring doubles the error before it), so
+// within n ulps of std::pow (itself within 1). Measured: 1 ulp for n ≤ 3, 4 for n = 8.
+TEST(BellWholeExponent, SquaringsAgreeWithPow) {
+    std::mt19937_64 random(5);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (unsigned n = 1; n <= 64; ++n) {
+        std::uint64_t worst = 0;
+        for (int i = 0; i < 4000; ++i) {
+            // t spread over [0, 2^(640/n)) so that tⁿ stays finite and normal
+            const double t = std::exp2(unit(random) * 600.0 / n - 300.0 / n);
+            const double whole = shapes::whole_power(t, n), p = std::pow(t, static_cast<double>(n));
+            ASSERT_TRUE(std::isfinite(p) && p > 0.0) << t << "^" << n;
+            worst = std::max(worst, ulps(whole, p));
+        }
+        EXPECT_LE(worst, n) << "n = " << n;
+        if (n <= 8) {
+            EXPECT_LE(worst, n <= 3 ? 1u : n <= 4 ? 2u : 4u) << "n = " << n;
+        }
+    }
+    EXPECT_EQ(shapes::whole_power(inf, 4), inf);
+    EXPECT_EQ(shapes::whole_power(0.0, 4), 0.0);
+    EXPECT_TRUE(std::isnan(shapes::whole_power(nan, 4)));
+}
+
+TEST(BellWholeExponent, WhichSlopesTakeIt) {
+    EXPECT_EQ(shapes::bell_whole_exponent(0.5), 1u);
+    EXPECT_EQ(shapes::bell_whole_exponent(1.0), 2u);
+    EXPECT_EQ(shapes::bell_whole_exponent(2.0), 4u);
+    EXPECT_EQ(shapes::bell_whole_exponent(4.0), 8u);
+    EXPECT_EQ(shapes::bell_whole_exponent(32.0), 64u);
+    EXPECT_EQ(shapes::bell_whole_exponent(32.5), 0u);
+    EXPECT_EQ(shapes::bell_whole_exponent(2.151), 0u);
+    EXPECT_EQ(shapes::bell_whole_exponent(0.0), 0u);
+    EXPECT_EQ(shapes::bell_whole_exponent(-2.0), 0u);
+    EXPECT_EQ(shapes::bell_whole_exponent(nan), 0u);
+    EXPECT_EQ(shapes::bell_whole_exponent(inf), 0u);
+}
+
+// The Bell membership itself, against the pow formula it replaces: a few ulps for the usual slopes.
+TEST(BellWholeExponent, MembershipWithinAFewUlpsOfPow) {
+    std::mt19937_64 random(7);
+    std::uniform_real_distribution<double> x_of(-20.0, 20.0);
+    for (const double slope : {0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 8.0}) {
+        const model::Bell b{1.25, 2.5, slope};
+        std::uint64_t worst = 0;
+        for (int i = 0; i < 20000; ++i) {
+            const double x = x_of(random);
+            const double old = 1.0 / (1.0 + std::pow(std::abs((x - b.center) / b.width), 2.0 * b.slope));
+            const double now = membership(model::Membership{b}, x);
+            if (old < std::numeric_limits<double>::min()) continue; // underflowed tails: both ~0
+            worst = std::max(worst, ulps(now, old));
+        }
+        EXPECT_LE(worst, 2.0 * slope + 1.0) << "slope " << slope;
+    }
+    // Non-whole 2·slope: std::pow as before, bit for bit.
+    const model::Bell b{-2.233, 1.578, 2.151};
+    for (const double x : {-5.0, -2.0, 0.0, 0.5, 3.0})
+        EXPECT_EQ(membership(model::Membership{b}, x), 1.0 / (1.0 + std::pow(std::abs((x - b.center) / b.width), 2.0 * b.slope)));
+}
+
+// gauss_hoisted is gauss with 2·sd² computed once: bit for bit.
+TEST(GaussHoisted, EqualsGauss) {
+    std::mt19937_64 random(9);
+    std::uniform_real_distribution<double> x_of(-30.0, 30.0);
+    for (const double sd : {0.03, 0.2, 1.5, 4.0, 1e3}) {
+        const double k = 2.0 * sd * sd;
+        for (int i = 0; i < 5000; ++i) {
+            const double x = x_of(random);
+            const double a = shapes::gauss(x, 0.004, sd), b = shapes::gauss_hoisted(x, 0.004, k);
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(a), std::bit_cast<std::uint64_t>(b)) << x << ' ' << sd;
+        }
+    }
+    EXPECT_EQ(shapes::gauss_hoisted(inf, 0.0, 2.0), 0.0);
+    EXPECT_EQ(shapes::gauss_hoisted(-inf, 0.0, 2.0), 0.0);
 }
 
 } // namespace
