@@ -216,15 +216,12 @@ namespace {
 TEST(SparseEvaluation, WhichEnginesTakeThePath) {
     if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
     // Single-block engines of flat rules whose input terms have known supports and whose outputs
-    // are MAX-accumulated or Takagi-Sugeno, with enough rules that skipping pays (automatic). The
-    // others (small rule bases, several blocks, hedges, rules that read outputs, SUM
+    // are MAX-accumulated or Takagi-Sugeno, with enough rules that skipping pays (automatic), and
+    // that the small Takagi-Sugeno evaluator does not take. The others (small rule bases, several blocks, hedges, rules that read outputs, SUM
     // accumulation, Tsukamoto, Function terms) take the general path.
     const std::set<std::string> expected{
         "fuzzylite/mamdani/AllTerms.fcl",
         "fuzzylite/mamdani/matlab/shower.fcl",
-        "fuzzylite/takagi-sugeno/matlab/slcpp1.fcl",
-        "fuzzylite/takagi-sugeno/octave/cubic_approximator.fcl",
-        "fuzzylite/takagi-sugeno/octave/heart_disease_risk.fcl",
         "jfuzzylogic/fcl/qurat.fcl",
         "jfuzzylogic/tests/junit_shashankrao.fcl",
         "rules/auv/avoidance.fcl",
@@ -250,10 +247,14 @@ TEST(SmallTakagiSugeno, MatchesTheGeneralPath) {
     const auto engines = load_all();
     std::size_t small_engines = 0;
     for (const auto& [name, model] : engines) {
+        // The reference is the general path: neither fast path (the sparse one leaves the degrees
+        // of the rules it skips +0 where the general path may have −0).
         CompileOptions off;
         off.small_takagi_sugeno = false;
+        off.sparse_evaluation = CompileOptions::Sparse::never;
         const CompiledEngine fast = compile(model), slow = compile(model, off);
         ASSERT_FALSE(slow.data().small_ts) << name;
+        ASSERT_FALSE(slow.data().sparse) << name;
         if (!fast.data().small_ts) continue;
         ASSERT_FALSE(fast.data().sparse) << name;
         ++small_engines;
@@ -313,9 +314,10 @@ TEST(SmallTakagiSugeno, MatchesTheGeneralPath) {
 
 TEST(SmallTakagiSugeno, WhichEnginesTakeThePath) {
     if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
-    // One block of flat rules and one weighted output over Constant, Singleton or Linear terms,
-    // on engines the sparse evaluator does not take. The others (several outputs or blocks,
-    // hedges, weights, rules that read outputs, Tsukamoto, Function terms) take the general path.
+    // One block of flat rules and one weighted output over Constant, Singleton or Linear terms
+    // (it goes before the sparse evaluator, which then takes none of these). The others (several
+    // outputs or blocks, hedges, weights, rules that read outputs, Tsukamoto, Function terms)
+    // take the general path.
     const std::set<std::string> expected{
         "fuzzylite/takagi-sugeno/ObstacleAvoidance.fcl",
         "fuzzylite/takagi-sugeno/SimpleDimmer.fcl",
@@ -328,10 +330,13 @@ TEST(SmallTakagiSugeno, WhichEnginesTakeThePath) {
         "fuzzylite/takagi-sugeno/matlab/slbb.fcl",
         "fuzzylite/takagi-sugeno/matlab/slcp.fcl",
         "fuzzylite/takagi-sugeno/matlab/slcp1.fcl",
+        "fuzzylite/takagi-sugeno/matlab/slcpp1.fcl",
         "fuzzylite/takagi-sugeno/matlab/sltbu_fl.fcl",
         "fuzzylite/takagi-sugeno/matlab/sugeno1.fcl",
         "fuzzylite/takagi-sugeno/matlab/tanksg.fcl",
         "fuzzylite/takagi-sugeno/matlab/tippersg.fcl",
+        "fuzzylite/takagi-sugeno/octave/cubic_approximator.fcl",
+        "fuzzylite/takagi-sugeno/octave/heart_disease_risk.fcl",
         "fuzzylite/takagi-sugeno/octave/linear_tip_calculator.fcl",
         "rules/auv/arbiter.fcl",
     };

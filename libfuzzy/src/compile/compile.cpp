@@ -59,8 +59,11 @@ public:
         find_last_writers();
         for (std::size_t b = 0; b < engine_.blocks.size(); ++b) lower_block(b);
         size_outputs();
-        if (options_.sparse_evaluation != CompileOptions::Sparse::never) lower_sparse();
-        if (options_.small_takagi_sugeno && !d.sparse) lower_small_ts();
+        // The small Takagi-Sugeno evaluator first: on the engines both take it is the faster (it
+        // computes every membership, but has no interval search or bookkeeping; docs/performance.md),
+        // unless the sparse one is asked for.
+        if (options_.small_takagi_sugeno && options_.sparse_evaluation != CompileOptions::Sparse::always) lower_small_ts();
+        if (options_.sparse_evaluation != CompileOptions::Sparse::never && !d.small_ts) lower_sparse();
         return data_;
     }
 
