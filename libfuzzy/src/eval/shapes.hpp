@@ -4,6 +4,7 @@
 // The membership formulas, inline, for the hot loops of the defuzzifier and the evaluator.
 // membership() in membership.hpp is the out-of-line entry point; both give identical results.
 
+#include "eval/fast_exp.hpp"
 #include "eval/membership.hpp"
 
 #include <algorithm>
@@ -30,20 +31,21 @@ inline double sigmoid(double x, double inflection, double slope) noexcept {
 // exp(−(x − mean)² / (2 sd²)); a zero sd is an impulse at the mean. When d² and 2sd² both
 // underflow to 0 or both overflow to inf (a denormal or a huge sd), the quotient is NaN: then
 // (d / sd)² is computed instead, which is also what gives 1 at the mean for a denormal sd.
+// The exponential is fast_exp (within 1 ulp of std::exp, inline).
 inline double gauss(double x, double mean, double sd) noexcept {
     if (sd == 0.0) return x == mean ? 1.0 : 0.0;
     const double d = x - mean;
     const double q = (d * d) / (2.0 * sd * sd);
-    if (!std::isnan(q)) return std::exp(-q);
+    if (!std::isnan(q)) return fast_exp(-q);
     const double z = d / sd;
-    return std::exp(-0.5 * z * z);
+    return fast_exp(-0.5 * z * z);
 }
 
 // gauss() for a Gaussian whose k = 2·sd² is finite and non-zero, with k computed once (as
 // 2.0 * sd * sd): then d² / k is NaN only when d is, and the value is gauss()'s bit for bit.
 inline double gauss_hoisted(double x, double mean, double two_sd2) noexcept {
     const double d = x - mean;
-    return std::exp(-((d * d) / two_sd2));
+    return fast_exp(-((d * d) / two_sd2));
 }
 
 // tⁿ by squaring (n ≥ 1): for n ≤ 64 within (n − 1)/2 ulp of the exact power, plus the error

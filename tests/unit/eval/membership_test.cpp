@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include "eval/fast_exp.hpp"
 #include "eval/membership.hpp"
 #include "eval/shapes.hpp"
 
@@ -337,6 +338,32 @@ TEST(BellWholeExponent, MembershipWithinAFewUlpsOfPow) {
     const model::Bell b{-2.233, 1.578, 2.151};
     for (const double x : {-5.0, -2.0, 0.0, 0.5, 3.0})
         EXPECT_EQ(membership(model::Membership{b}, x), 1.0 / (1.0 + std::pow(std::abs((x - b.center) / b.width), 2.0 * b.slope)));
+}
+
+// fast_exp (the Gaussian's exponential) against std::exp: at most 1 ulp apart, and rarely at all.
+TEST(FastExp, WithinOneUlpOfStdExp) {
+    std::mt19937_64 random(13);
+    std::uniform_real_distribution<double> wide(-708.0, 708.0), gaussian(-40.0, 0.0);
+    std::uint64_t worst = 0;
+    int differ = 0;
+    constexpr int n = 400000;
+    for (int i = 0; i < n; ++i) {
+        const double x = i % 2 == 0 ? wide(random) : gaussian(random);
+        const std::uint64_t d = ulps(fast_exp(x), std::exp(x));
+        worst = std::max(worst, d);
+        differ += d != 0 ? 1 : 0;
+    }
+    EXPECT_LE(worst, 1u);
+    EXPECT_LT(differ, n / 100);
+    for (const double x : {0.0, -0.0, 1e-300, -1e-300, 1.0, -1.0, 708.0, -708.0, 0.5, -0.5 * std::log(2.0)})
+        EXPECT_LE(ulps(fast_exp(x), std::exp(x)), 1u) << x;
+    EXPECT_EQ(fast_exp(0.0), 1.0);
+    EXPECT_EQ(fast_exp(-0.0), 1.0);
+    EXPECT_EQ(fast_exp(-inf), 0.0);
+    EXPECT_EQ(fast_exp(inf), inf);
+    EXPECT_EQ(fast_exp(-745.5), std::exp(-745.5)); // subnormal results: std::exp
+    EXPECT_EQ(fast_exp(-720.0), std::exp(-720.0));
+    EXPECT_TRUE(std::isnan(fast_exp(nan)));
 }
 
 // gauss_hoisted is gauss with 2·sd² computed once: bit for bit.
