@@ -621,6 +621,9 @@ private:
             }
             if (z_kind == detail::SmallTsZ::dense) {
                 for (const auto& p : d.small_ts_products) d.small_ts_dense_coefficients.push_back(p.coefficient);
+                constexpr detail::SmallTsZ unrolled[] = {detail::SmallTsZ::dense1, detail::SmallTsZ::dense2,
+                                                         detail::SmallTsZ::dense3, detail::SmallTsZ::dense4};
+                if (dense >= 1 && dense <= 4) z_kind = unrolled[dense - 1];
             }
         }
         // The rules, and the one form they all fit.
@@ -643,7 +646,8 @@ private:
             // small_ts_products is complete: pointers into it stay valid
             r.z_begin = d.small_ts_products.data() + z_range[f.term].first;
             r.z_end = d.small_ts_products.data() + z_range[f.term].second;
-            if (z_kind == detail::SmallTsZ::dense) r.dense = d.small_ts_dense_coefficients.data() + z_range[f.term].first;
+            if (!d.small_ts_dense_coefficients.empty())
+                r.dense = d.small_ts_dense_coefficients.data() + z_range[f.term].first;
             const bool one = count == 1 && f.form != Form::nodes;
             all_leaf &= one;
             min2 &= one || (f.form == Form::minimum && count == 2);
@@ -662,6 +666,10 @@ private:
         else if (product == 2) form = TsForm::product2;
         else if (product == 3) form = TsForm::product3;
         else if (product == 4) form = TsForm::product4;
+        lower_small_ts_terms();
+        // Products that can be 0·∞ need the general form's NaN test.
+        if (d.small_ts_nan_degrees && (form == TsForm::product2 || form == TsForm::product3 || form == TsForm::product4))
+            form = TsForm::general;
         if (form == TsForm::general) {
             for (std::uint32_t k = 0; k < rules.size(); ++k) {
                 const auto& f = d.flat_rules[block.flat_begin + k];
@@ -676,7 +684,6 @@ private:
         for (std::uint32_t i = 0; i < d.input_variables.size(); ++i)
             d.small_ts_plain_inputs &= d.input_variables[i] == i && !d.input_locks[i].on;
         d.small_ts_rules = std::move(rules);
-        lower_small_ts_terms();
         d.small_ts_sum = out.defuzzifier == model::Defuzzifier::weighted_sum;
         d.small_ts = true;
     }
@@ -710,8 +717,8 @@ private:
                     else if constexpr (std::is_same_v<S, model::PiShape>)
                         set(Kind::pi_shape, {s.bottom_left, s.top_left, s.top_right, s.bottom_right});
                     else if constexpr (std::is_same_v<S, model::Bell>) {
-                        set(Kind::bell, {s.center, s.width, 2.0 * s.slope});
                         t.whole = eval::shapes::bell_whole_exponent(s.slope);
+                        set(t.whole != 0 ? Kind::bell_whole : Kind::bell, {s.center, s.width, 2.0 * s.slope});
                     } else if constexpr (std::is_same_v<S, model::Gaussian>) {
                         // gauss() computes 2.0 * sd * sd the same way; a zero or infinite one
                         // (sd 0, denormal or huge) takes its other branches.

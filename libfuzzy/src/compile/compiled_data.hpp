@@ -171,7 +171,8 @@ struct SmallTsTerm {
         trapezoid,  ///< p: a, b, c, d
         ramp,       ///< p: start, end
         gaussian,   ///< p: mean, 2·sd² (finite, non-zero: gauss_hoisted)
-        bell,       ///< p: center, width, 2·slope; whole: bell_whole_exponent
+        bell,       ///< p: center, width, 2·slope (std::pow)
+        bell_whole, ///< p: center, width, 2·slope; whole: bell_whole_exponent (squarings)
         s_shape,    ///< p: start, end
         z_shape,    ///< p: start, end
         pi_shape,   ///< p: bottom left, top left, top right, bottom right
@@ -210,14 +211,14 @@ struct SmallTsRule {
     const SmallTsProduct* z_begin = nullptr;
     const SmallTsProduct* z_end = nullptr;
     Rule::Form form = Rule::Form::leaf;   ///< general form only
-    /// SmallTsZ::dense: the coefficients of values[0 .. small_ts_dense) (into small_ts_dense_coefficients).
+    /// SmallTsZ::dense*: the coefficients of values[0 .. small_ts_dense) (into small_ts_dense_coefficients).
     const double* dense = nullptr;
 };
 
 /// How z is computed for every rule: z0 alone (Constant, Singleton); z0 + Σ c[i]·values[i] over
 /// the first small_ts_dense variables (every Linear has one coefficient per input, inputs first,
-/// the usual fuzzylite Linear); or the products.
-enum class SmallTsZ : std::uint8_t { constant, dense, products };
+/// the usual fuzzylite Linear; dense1 to dense4 for 1 to 4 of them, unrolled); or the products.
+enum class SmallTsZ : std::uint8_t { constant, dense1, dense2, dense3, dense4, dense, products };
 
 /// How every rule of a small Takagi-Sugeno engine computes its degree: one membership, MIN or
 /// MAX of two, PROD of two, three or four, or (general) Rule::Form over its leaves.

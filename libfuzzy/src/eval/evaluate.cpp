@@ -513,7 +513,8 @@ template <detail::SmallTsTerm::Kind K>
         else if constexpr (K == Kind::trapezoid) mu = shapes::trapezoid(model::Trapezoid{p[0], p[1], p[2], p[3]}, x);
         else if constexpr (K == Kind::ramp) mu = shapes::ramp(model::Ramp{p[0], p[1]}, x);
         else if constexpr (K == Kind::gaussian) mu = shapes::gauss_hoisted(x, p[0], p[1]);
-        else if constexpr (K == Kind::bell) mu = shapes::bell(x, p[0], p[1], p[2], t->whole);
+        else if constexpr (K == Kind::bell) mu = shapes::bell(x, p[0], p[1], p[2], 0);
+        else if constexpr (K == Kind::bell_whole) mu = shapes::bell(x, p[0], p[1], p[2], t->whole);
         else if constexpr (K == Kind::s_shape) mu = shapes::pi_left(x, p[0], p[1]);
         else if constexpr (K == Kind::z_shape) mu = shapes::pi_right(x, p[0], p[1]);
         else if constexpr (K == Kind::pi_shape) mu = shapes::pi_left(x, p[0], p[1]) * shapes::pi_right(x, p[2], p[3]);
@@ -558,14 +559,21 @@ template <detail::SmallTsForm F, detail::SmallTsZ Z>
         } else if constexpr (F == TsForm::general) {
             v = flat_degree(r.form, m, leaves + r.leaf[0], leaves + r.leaf[1]);
         }
-        if constexpr (F != TsForm::leaf && F != TsForm::min2 && F != TsForm::max2) {
-            if (nan_degrees && std::isnan(v)) v = 0.0; // a product of 0 and ∞
+        if constexpr (F == TsForm::general) {
+            if (nan_degrees && std::isnan(v)) v = 0.0; // a product of 0 and ∞ (compile() leaves it to this form)
         }
         degrees[k] = v;
         if (!(v > threshold)) continue;
         // z: the Constant's (finite) value, or shapes::linear's sum in its order.
         double z = r.z0;
-        if constexpr (Z == detail::SmallTsZ::dense) {
+        using ZKind = detail::SmallTsZ;
+        if constexpr (Z == ZKind::dense1 || Z == ZKind::dense2 || Z == ZKind::dense3 || Z == ZKind::dense4) {
+            const double* const c = r.dense;
+            z += c[0] * values[0];
+            if constexpr (Z != ZKind::dense1) z += c[1] * values[1];
+            if constexpr (Z == ZKind::dense3 || Z == ZKind::dense4) z += c[2] * values[2];
+            if constexpr (Z == ZKind::dense4) z += c[3] * values[3];
+        } else if constexpr (Z == ZKind::dense) {
             const double* const c = r.dense;
             for (std::uint32_t i = 0; i < dense; ++i) z += c[i] * values[i];
         } else if constexpr (Z == detail::SmallTsZ::products) {
@@ -583,11 +591,15 @@ template <detail::SmallTsForm F, detail::SmallTsZ Z>
                                                             double threshold) noexcept {
     using F = detail::SmallTsForm;
     using Z = detail::SmallTsZ;
-    switch (static_cast<unsigned>(d.small_ts_form) * 3u + static_cast<unsigned>(d.small_ts_z)) {
+    constexpr unsigned zs = 7; // SmallTsZ values
+    switch (static_cast<unsigned>(d.small_ts_form) * zs + static_cast<unsigned>(d.small_ts_z)) {
 #define FUZZY_SMALL_TS_CASE(form, z)                                                                                    \
-    case static_cast<unsigned>(F::form) * 3u + static_cast<unsigned>(Z::z):                                            \
+    case static_cast<unsigned>(F::form) * zs + static_cast<unsigned>(Z::z):                                            \
         return small_ts_rules<F::form, Z::z>(d, m, values, degrees, threshold);
-#define FUZZY_SMALL_TS_CASES(form) FUZZY_SMALL_TS_CASE(form, constant) FUZZY_SMALL_TS_CASE(form, dense) FUZZY_SMALL_TS_CASE(form, products)
+#define FUZZY_SMALL_TS_CASES(form)                                                                                     \
+    FUZZY_SMALL_TS_CASE(form, constant) FUZZY_SMALL_TS_CASE(form, dense1) FUZZY_SMALL_TS_CASE(form, dense2)              \
+    FUZZY_SMALL_TS_CASE(form, dense3) FUZZY_SMALL_TS_CASE(form, dense4) FUZZY_SMALL_TS_CASE(form, dense)                 \
+    FUZZY_SMALL_TS_CASE(form, products)
         FUZZY_SMALL_TS_CASES(leaf)
         FUZZY_SMALL_TS_CASES(min2)
         FUZZY_SMALL_TS_CASES(max2)
@@ -651,6 +663,7 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
         case Kind::ramp: check += small_ts_fuzzify<Kind::ramp>(begin, end, values, m, w.values); break;
         case Kind::gaussian: check += small_ts_fuzzify<Kind::gaussian>(begin, end, values, m, w.values); break;
         case Kind::bell: check += small_ts_fuzzify<Kind::bell>(begin, end, values, m, w.values); break;
+        case Kind::bell_whole: check += small_ts_fuzzify<Kind::bell_whole>(begin, end, values, m, w.values); break;
         case Kind::s_shape: check += small_ts_fuzzify<Kind::s_shape>(begin, end, values, m, w.values); break;
         case Kind::z_shape: check += small_ts_fuzzify<Kind::z_shape>(begin, end, values, m, w.values); break;
         case Kind::pi_shape: check += small_ts_fuzzify<Kind::pi_shape>(begin, end, values, m, w.values); break;
