@@ -621,16 +621,18 @@ private:
             }
             if (z_kind == detail::SmallTsZ::dense) {
                 for (const auto& p : d.small_ts_products) d.small_ts_dense_coefficients.push_back(p.coefficient);
-                constexpr detail::SmallTsZ unrolled[] = {detail::SmallTsZ::dense1, detail::SmallTsZ::dense2,
-                                                         detail::SmallTsZ::dense3, detail::SmallTsZ::dense4};
-                if (dense >= 1 && dense <= 4) z_kind = unrolled[dense - 1];
+                if (dense >= 1 && dense <= 8)
+                    z_kind = static_cast<detail::SmallTsZ>(static_cast<unsigned>(detail::SmallTsZ::dense1) + dense - 1);
             }
         }
         // The rules, and the one form they all fit.
         using Form = detail::Rule::Form;
         using TsForm = detail::SmallTsForm;
         bool all_leaf = true, min2 = true, max2 = true;
-        std::uint32_t product = 0; // the leaf count of every rule when all are products, else 0
+        // Products of 2 to 4 leaves, all of one count; single leaves may join the products of 2,
+        // as the product with the workspace's 1 after the last membership (x·1 = x).
+        std::uint32_t product_count = 0;
+        bool product_ok = true, any_single = false;
         std::vector<detail::SmallTsRule> rules;
         for (std::uint32_t k = 0; k < block.rule_end - block.rule_begin; ++k) {
             const auto& f = d.flat_rules[block.flat_begin + k];
@@ -652,13 +654,17 @@ private:
             all_leaf &= one;
             min2 &= one || (f.form == Form::minimum && count == 2);
             max2 &= one || (f.form == Form::maximum && count == 2);
-            if (k == 0) product = f.form == Form::product && count >= 2 && count <= 4 ? count : 0;
-            else if (!(f.form == Form::product && count == product)) product = 0;
+            if (one) any_single = true;
+            else if (f.form == Form::product && count >= 2 && count <= 4 && (product_count == 0 || product_count == count))
+                product_count = count;
+            else product_ok = false;
             for (std::uint32_t i = 0; i < std::min<std::uint32_t>(count, 4); ++i)
                 r.leaf[i] = d.rule_leaves[f.leaf_begin + i];
             if (count == 1) r.leaf[1] = r.leaf[0];
             rules.push_back(r);
         }
+        const std::uint32_t product =
+            product_ok && product_count != 0 && (!any_single || product_count == 2) ? product_count : 0;
         TsForm form = TsForm::general;
         if (all_leaf) form = TsForm::leaf;
         else if (min2) form = TsForm::min2;
@@ -670,6 +676,13 @@ private:
         // Products that can be 0·∞ need the general form's NaN test.
         if (d.small_ts_nan_degrees && (form == TsForm::product2 || form == TsForm::product3 || form == TsForm::product4))
             form = TsForm::general;
+        if (form == TsForm::product2) {
+            const std::uint32_t unit = u32(d.terms.size()); // the workspace's 1
+            for (std::uint32_t k = 0; k < rules.size(); ++k) {
+                const auto& f = d.flat_rules[block.flat_begin + k];
+                if (f.leaf_end - f.leaf_begin == 1) rules[k].leaf[1] = unit;
+            }
+        }
         if (form == TsForm::general) {
             for (std::uint32_t k = 0; k < rules.size(); ++k) {
                 const auto& f = d.flat_rules[block.flat_begin + k];

@@ -217,8 +217,8 @@ struct SmallTsRule {
 
 /// How z is computed for every rule: z0 alone (Constant, Singleton); z0 + Σ c[i]·values[i] over
 /// the first small_ts_dense variables (every Linear has one coefficient per input, inputs first,
-/// the usual fuzzylite Linear; dense1 to dense4 for 1 to 4 of them, unrolled); or the products.
-enum class SmallTsZ : std::uint8_t { constant, dense1, dense2, dense3, dense4, dense, products };
+/// the usual fuzzylite Linear; dense1 to dense8 for 1 to 8 of them, unrolled); or the products.
+enum class SmallTsZ : std::uint8_t { constant, dense1, dense2, dense3, dense4, dense5, dense6, dense7, dense8, dense, products };
 
 /// How every rule of a small Takagi-Sugeno engine computes its degree: one membership, MIN or
 /// MAX of two, PROD of two, three or four, or (general) Rule::Form over its leaves.

@@ -13,6 +13,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace fuzzy {
 
@@ -567,12 +568,13 @@ template <detail::SmallTsForm F, detail::SmallTsZ Z>
         // z: the Constant's (finite) value, or shapes::linear's sum in its order.
         double z = r.z0;
         using ZKind = detail::SmallTsZ;
-        if constexpr (Z == ZKind::dense1 || Z == ZKind::dense2 || Z == ZKind::dense3 || Z == ZKind::dense4) {
+        if constexpr (Z >= ZKind::dense1 && Z <= ZKind::dense8) {
+            // z += c[0]·values[0]; z += c[1]·values[1]; … in that order, unrolled
             const double* const c = r.dense;
-            z += c[0] * values[0];
-            if constexpr (Z != ZKind::dense1) z += c[1] * values[1];
-            if constexpr (Z == ZKind::dense3 || Z == ZKind::dense4) z += c[2] * values[2];
-            if constexpr (Z == ZKind::dense4) z += c[3] * values[3];
+            constexpr std::size_t count = static_cast<std::size_t>(Z) - static_cast<std::size_t>(ZKind::dense1) + 1;
+            [&]<std::size_t... I>(std::index_sequence<I...>) {
+                ((z += c[I] * values[I]), ...);
+            }(std::make_index_sequence<count>{});
         } else if constexpr (Z == ZKind::dense) {
             const double* const c = r.dense;
             for (std::uint32_t i = 0; i < dense; ++i) z += c[i] * values[i];
@@ -591,15 +593,16 @@ template <detail::SmallTsForm F, detail::SmallTsZ Z>
                                                             double threshold) noexcept {
     using F = detail::SmallTsForm;
     using Z = detail::SmallTsZ;
-    constexpr unsigned zs = 7; // SmallTsZ values
+    constexpr unsigned zs = 11; // SmallTsZ values
     switch (static_cast<unsigned>(d.small_ts_form) * zs + static_cast<unsigned>(d.small_ts_z)) {
 #define FUZZY_SMALL_TS_CASE(form, z)                                                                                    \
     case static_cast<unsigned>(F::form) * zs + static_cast<unsigned>(Z::z):                                            \
         return small_ts_rules<F::form, Z::z>(d, m, values, degrees, threshold);
 #define FUZZY_SMALL_TS_CASES(form)                                                                                     \
     FUZZY_SMALL_TS_CASE(form, constant) FUZZY_SMALL_TS_CASE(form, dense1) FUZZY_SMALL_TS_CASE(form, dense2)              \
-    FUZZY_SMALL_TS_CASE(form, dense3) FUZZY_SMALL_TS_CASE(form, dense4) FUZZY_SMALL_TS_CASE(form, dense)                 \
-    FUZZY_SMALL_TS_CASE(form, products)
+    FUZZY_SMALL_TS_CASE(form, dense3) FUZZY_SMALL_TS_CASE(form, dense4) FUZZY_SMALL_TS_CASE(form, dense5)              \
+    FUZZY_SMALL_TS_CASE(form, dense6) FUZZY_SMALL_TS_CASE(form, dense7) FUZZY_SMALL_TS_CASE(form, dense8)              \
+    FUZZY_SMALL_TS_CASE(form, dense) FUZZY_SMALL_TS_CASE(form, products)
         FUZZY_SMALL_TS_CASES(leaf)
         FUZZY_SMALL_TS_CASES(min2)
         FUZZY_SMALL_TS_CASES(max2)

@@ -15,6 +15,7 @@ Workspace::Workspace(const CompiledEngine& engine) : data_(std::make_unique<deta
     w.owner = &d;
     w.values.assign(d.model.variables.size(), nan);
     w.memberships.assign(d.terms.size(), nan);
+    w.memberships.push_back(1.0); // slot terms.size(): the small Takagi-Sugeno evaluator's product with 1
     w.nodes.assign(d.nodes.size(), 0.0);
     w.rule_degrees.assign(d.rules.size(), 0.0);
     w.activated_degree.assign(d.activated_slots, 0.0);

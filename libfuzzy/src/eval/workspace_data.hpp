@@ -14,7 +14,7 @@ namespace fuzzy::detail {
 struct WorkspaceData {
     const CompiledData* owner = nullptr;
     std::vector<double> values;           ///< by variable id
-    std::vector<double> memberships;      ///< by term slot
+    std::vector<double> memberships;      ///< by term slot, and 1 after the last
     bool nan_membership = false;          ///< some membership of this evaluation is NaN
     std::vector<double> nodes;            ///< by node index
     std::vector<double> rule_degrees;     ///< by rule index
