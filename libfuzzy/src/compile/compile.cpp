@@ -705,6 +705,8 @@ private:
     void lower_small_ts_terms() {
         auto& d = *data_;
         using Kind = detail::SmallTsTerm::Kind;
+        constexpr double inf = std::numeric_limits<double>::infinity();
+        constexpr double nan = std::numeric_limits<double>::quiet_NaN();
         std::vector<detail::SmallTsTerm> terms;
         bool nan_degrees = false;
         for (const auto v : d.fuzzified_variables) {
@@ -725,10 +727,16 @@ private:
                     if constexpr (std::is_same_v<S, model::Triangle>) set(Kind::triangle, {s.a, s.b, s.c});
                     else if constexpr (std::is_same_v<S, model::Trapezoid>) set(Kind::trapezoid, {s.a, s.b, s.c, s.d});
                     else if constexpr (std::is_same_v<S, model::Ramp>) set(Kind::ramp, {s.start, s.end});
-                    else if constexpr (std::is_same_v<S, model::SShape>) set(Kind::s_shape, {s.start, s.end});
-                    else if constexpr (std::is_same_v<S, model::ZShape>) set(Kind::z_shape, {s.start, s.end});
-                    else if constexpr (std::is_same_v<S, model::PiShape>)
-                        set(Kind::pi_shape, {s.bottom_left, s.top_left, s.top_right, s.bottom_right});
+                    // S and Z join the Pi shapes (one loop): pi_right(x, ∞, ∞) and pi_left(x, NaN, NaN)
+                    // are 1 for every x that is not NaN, and times 1 each is itself.
+                    else if constexpr (std::is_same_v<S, model::SShape>) set(Kind::pi_shape, {s.start, s.end, inf, inf});
+                    else if constexpr (std::is_same_v<S, model::ZShape>) set(Kind::pi_shape, {nan, nan, s.start, s.end});
+                    else if constexpr (std::is_same_v<S, model::PiShape>) {
+                        // finite: the right half is never NaN, so a zero left half decides (below)
+                        if (std::isfinite(s.bottom_left) && std::isfinite(s.top_left) && std::isfinite(s.top_right) &&
+                            std::isfinite(s.bottom_right))
+                            set(Kind::pi_shape, {s.bottom_left, s.top_left, s.top_right, s.bottom_right});
+                    }
                     else if constexpr (std::is_same_v<S, model::Bell>) {
                         t.whole = eval::shapes::bell_whole_exponent(s.slope);
                         set(t.whole != 0 ? Kind::bell_whole : Kind::bell, {s.center, s.width, 2.0 * s.slope});

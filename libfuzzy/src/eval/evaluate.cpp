@@ -518,7 +518,12 @@ template <detail::SmallTsTerm::Kind K>
         else if constexpr (K == Kind::bell_whole) mu = shapes::bell(x, p[0], p[1], p[2], t->whole);
         else if constexpr (K == Kind::s_shape) mu = shapes::pi_left(x, p[0], p[1]);
         else if constexpr (K == Kind::z_shape) mu = shapes::pi_right(x, p[0], p[1]);
-        else if constexpr (K == Kind::pi_shape) mu = shapes::pi_left(x, p[0], p[1]) * shapes::pi_right(x, p[2], p[3]);
+        else if constexpr (K == Kind::pi_shape) {
+            // A zero left half is +0 and the right half is finite here (compile()): the product is
+            // +0 without it, as on the general path. Most terms of a partition are 0 at x.
+            const double left = shapes::pi_left(x, p[0], p[1]);
+            mu = left == 0.0 ? 0.0 : left * shapes::pi_right(x, p[2], p[3]);
+        }
         else mu = shapes::evaluate(*t->shape, x, variables, {});
         mu = t->height * mu;
         m[t->slot] = mu;
