@@ -173,9 +173,8 @@ struct SmallTsTerm {
         gaussian,   ///< p: mean, 2·sd² (finite, non-zero: gauss_hoisted)
         bell,       ///< p: center, width, 2·slope (std::pow)
         bell_whole, ///< p: center, width, 2·slope; whole: bell_whole_exponent (squarings)
-        s_shape,    ///< p: start, end (unused: compile() makes S and Z Pi shapes)
-        z_shape,    ///< p: start, end (unused)
-        pi_shape,   ///< p: bottom left, top left, top right, bottom right (S: ∞, ∞ on the right; Z: NaN, NaN on the left)
+        pi_shape,   ///< p: bottom left, top left, top right, bottom right (finite); SShape: start, end, ∞, ∞;
+                    ///< ZShape: NaN, NaN, start, end
         other,      ///< eval::shapes::evaluate(*shape)
     };
     Kind kind = Kind::other;

@@ -516,8 +516,6 @@ template <detail::SmallTsTerm::Kind K>
         else if constexpr (K == Kind::gaussian) mu = shapes::gauss_hoisted(x, p[0], p[1]);
         else if constexpr (K == Kind::bell) mu = shapes::bell(x, p[0], p[1], p[2], 0);
         else if constexpr (K == Kind::bell_whole) mu = shapes::bell(x, p[0], p[1], p[2], t->whole);
-        else if constexpr (K == Kind::s_shape) mu = shapes::pi_left(x, p[0], p[1]);
-        else if constexpr (K == Kind::z_shape) mu = shapes::pi_right(x, p[0], p[1]);
         else if constexpr (K == Kind::pi_shape) {
             // A zero left half is +0 and the right half is finite here (compile()): the product is
             // +0 without it, as on the general path. Most terms of a partition are 0 at x.
@@ -535,6 +533,26 @@ template <detail::SmallTsTerm::Kind K>
 struct SmallTsSums {
     double sum = 0.0, weights = 0.0;
 };
+
+/// small_ts_fuzzify for one group of terms.
+[[gnu::always_inline]] inline double small_ts_fuzzify_group(const detail::SmallTsGroup& g, const detail::SmallTsTerm* terms,
+                                                            const double* values, double* m,
+                                                            std::span<const double> variables) noexcept {
+    using Kind = detail::SmallTsTerm::Kind;
+    const auto* const begin = terms + g.begin;
+    const auto* const end = terms + g.end;
+    switch (g.kind) {
+    case Kind::triangle: return small_ts_fuzzify<Kind::triangle>(begin, end, values, m, variables);
+    case Kind::trapezoid: return small_ts_fuzzify<Kind::trapezoid>(begin, end, values, m, variables);
+    case Kind::ramp: return small_ts_fuzzify<Kind::ramp>(begin, end, values, m, variables);
+    case Kind::gaussian: return small_ts_fuzzify<Kind::gaussian>(begin, end, values, m, variables);
+    case Kind::bell: return small_ts_fuzzify<Kind::bell>(begin, end, values, m, variables);
+    case Kind::bell_whole: return small_ts_fuzzify<Kind::bell_whole>(begin, end, values, m, variables);
+    case Kind::pi_shape: return small_ts_fuzzify<Kind::pi_shape>(begin, end, values, m, variables);
+    case Kind::other: return small_ts_fuzzify<Kind::other>(begin, end, values, m, variables);
+    }
+    return 0.0;
+}
 
 /// The rules of a small Takagi-Sugeno engine whose rules all have form F and z kind Z:
 /// run_flat_block's degrees (no NaN membership here; min(x, x) = x) and defuzzify_output's sums
@@ -661,22 +679,12 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
     double* const m = w.memberships.data();
     const detail::SmallTsTerm* const terms = d.small_ts_terms.data();
     double check = 0.0;
-    for (const auto& g : d.small_ts_groups) { // usually one
-        using Kind = detail::SmallTsTerm::Kind;
-        const auto* const begin = terms + g.begin;
-        const auto* const end = terms + g.end;
-        switch (g.kind) {
-        case Kind::triangle: check += small_ts_fuzzify<Kind::triangle>(begin, end, values, m, w.values); break;
-        case Kind::trapezoid: check += small_ts_fuzzify<Kind::trapezoid>(begin, end, values, m, w.values); break;
-        case Kind::ramp: check += small_ts_fuzzify<Kind::ramp>(begin, end, values, m, w.values); break;
-        case Kind::gaussian: check += small_ts_fuzzify<Kind::gaussian>(begin, end, values, m, w.values); break;
-        case Kind::bell: check += small_ts_fuzzify<Kind::bell>(begin, end, values, m, w.values); break;
-        case Kind::bell_whole: check += small_ts_fuzzify<Kind::bell_whole>(begin, end, values, m, w.values); break;
-        case Kind::s_shape: check += small_ts_fuzzify<Kind::s_shape>(begin, end, values, m, w.values); break;
-        case Kind::z_shape: check += small_ts_fuzzify<Kind::z_shape>(begin, end, values, m, w.values); break;
-        case Kind::pi_shape: check += small_ts_fuzzify<Kind::pi_shape>(begin, end, values, m, w.values); break;
-        case Kind::other: check += small_ts_fuzzify<Kind::other>(begin, end, values, m, w.values); break;
-        }
+    const auto& groups = d.small_ts_groups;
+    if (groups.size() == 1) {
+        // The usual engine: one kind of input term, one loop (no group loop around it).
+        check = small_ts_fuzzify_group(groups[0], terms, values, m, w.values);
+    } else {
+        for (const auto& g : groups) check += small_ts_fuzzify_group(g, terms, values, m, w.values);
     }
     if (std::isnan(check)) return small_ts_fall_back(d, w, inputs, outputs);
 
