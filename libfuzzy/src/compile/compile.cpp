@@ -692,6 +692,11 @@ private:
         }
         d.small_ts_form = form;
         d.small_ts_z = z_kind;
+        d.small_ts_kernel = static_cast<std::uint8_t>(static_cast<unsigned>(form) * 11u + static_cast<unsigned>(z_kind));
+        d.small_ts_threshold = d.fuzzylite_thresholds ? 1e-6 : 0.0;
+        const auto out_variable = index(out.variable);
+        d.small_ts_reads_output = false;
+        for (const auto& p : d.small_ts_products) d.small_ts_reads_output |= p.variable == out_variable;
         d.small_ts_dense = dense;
         d.small_ts_plain_inputs = true;
         for (std::uint32_t i = 0; i < d.input_variables.size(); ++i)

@@ -284,6 +284,9 @@ struct CompiledData {
     bool small_ts_sum = false;                     ///< weighted_sum (else weighted_average)
     SmallTsForm small_ts_form = SmallTsForm::general;
     SmallTsZ small_ts_z = SmallTsZ::products;
+    std::uint8_t small_ts_kernel = 0;   ///< small_ts_form · 11 + small_ts_z: the rule loop evaluate() runs
+    double small_ts_threshold = 0.0;    ///< 1e-6 in the fuzzylite dialect (fuzzylite_thresholds), else 0
+    bool small_ts_reads_output = true;  ///< a Linear reads the output variable (NaN while the rules run)
     std::uint32_t small_ts_dense = 0;
     std::vector<double> small_ts_dense_coefficients; ///< filled before the rules point into it
     bool small_ts_plain_inputs = false; ///< input i is variable i, none has LOCK-RANGE

@@ -617,7 +617,7 @@ template <detail::SmallTsForm F, detail::SmallTsZ Z>
     using F = detail::SmallTsForm;
     using Z = detail::SmallTsZ;
     constexpr unsigned zs = 11; // SmallTsZ values
-    switch (static_cast<unsigned>(d.small_ts_form) * zs + static_cast<unsigned>(d.small_ts_z)) {
+    switch (d.small_ts_kernel) { // form · zs + z
 #define FUZZY_SMALL_TS_CASE(form, z)                                                                                    \
     case static_cast<unsigned>(F::form) * zs + static_cast<unsigned>(Z::z):                                            \
         return small_ts_rules<F::form, Z::z>(d, m, values, degrees, threshold);
@@ -675,7 +675,8 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
     }
     const auto& out = d.outputs[0];
     const auto out_variable = model::index(out.variable);
-    values[out_variable] = nan_value; // as the general path leaves it while the rules run
+    // As the general path leaves it while the rules run, when a Linear reads it.
+    if (d.small_ts_reads_output) values[out_variable] = nan_value;
     double* const m = w.memberships.data();
     const detail::SmallTsTerm* const terms = d.small_ts_terms.data();
     double check = 0.0;
@@ -688,8 +689,7 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
     }
     if (std::isnan(check)) return small_ts_fall_back(d, w, inputs, outputs);
 
-    const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
-    const auto [sum, weights] = small_ts_run_rules(d, m, values, w.rule_degrees.data(), threshold);
+    const auto [sum, weights] = small_ts_run_rules(d, m, values, w.rule_degrees.data(), d.small_ts_threshold);
     // Some rule fired exactly when weights > 0 (each adds a degree above the threshold ≥ 0).
     double value = nan_value;
     if (weights > 0.0) value = d.small_ts_sum ? sum : sum / weights;
