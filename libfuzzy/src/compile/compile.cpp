@@ -732,9 +732,9 @@ private:
                     if constexpr (std::is_same_v<S, model::Triangle>) set(Kind::triangle, {s.a, s.b, s.c});
                     else if constexpr (std::is_same_v<S, model::Trapezoid>) set(Kind::trapezoid, {s.a, s.b, s.c, s.d});
                     else if constexpr (std::is_same_v<S, model::Ramp>) set(Kind::ramp, {s.start, s.end});
-                    // S and Z join the Pi shapes (one loop): pi_right(x, ∞, ∞) and pi_left(x, NaN, NaN)
+                    // S and Z join the Pi shapes (one loop): pi_right(x, ∞, NaN) and pi_left(x, NaN, NaN)
                     // are 1 for every x that is not NaN, and times 1 each is itself.
-                    else if constexpr (std::is_same_v<S, model::SShape>) set(Kind::pi_shape, {s.start, s.end, inf, inf});
+                    else if constexpr (std::is_same_v<S, model::SShape>) set(Kind::pi_shape, {s.start, s.end, inf, nan});
                     else if constexpr (std::is_same_v<S, model::ZShape>) set(Kind::pi_shape, {nan, nan, s.start, s.end});
                     else if constexpr (std::is_same_v<S, model::PiShape>) {
                         // finite: the right half is never NaN, so a zero left half decides (below)

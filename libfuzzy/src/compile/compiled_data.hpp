@@ -173,7 +173,7 @@ struct SmallTsTerm {
         gaussian,   ///< p: mean, 2·sd² (finite, non-zero: gauss_hoisted)
         bell,       ///< p: center, width, 2·slope (std::pow)
         bell_whole, ///< p: center, width, 2·slope; whole: bell_whole_exponent (squarings)
-        pi_shape,   ///< p: bottom left, top left, top right, bottom right (finite); SShape: start, end, ∞, ∞;
+        pi_shape,   ///< p: bottom left, top left, top right, bottom right (finite); SShape: start, end, ∞, NaN;
                     ///< ZShape: NaN, NaN, start, end
         other,      ///< eval::shapes::evaluate(*shape)
     };

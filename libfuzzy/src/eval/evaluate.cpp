@@ -517,10 +517,10 @@ template <detail::SmallTsTerm::Kind K>
         else if constexpr (K == Kind::bell) mu = shapes::bell(x, p[0], p[1], p[2], 0);
         else if constexpr (K == Kind::bell_whole) mu = shapes::bell(x, p[0], p[1], p[2], t->whole);
         else if constexpr (K == Kind::pi_shape) {
-            // A zero left half is +0 and the right half is finite here (compile()): the product is
-            // +0 without it, as on the general path. Most terms of a partition are 0 at x.
-            const double left = shapes::pi_left(x, p[0], p[1]);
-            mu = left == 0.0 ? 0.0 : left * shapes::pi_right(x, p[2], p[3]);
+            // Outside (a, d) one half is +0 and the other finite and ≥ 0 (compile()): the product
+            // is +0, as on the general path, without computing it. Most terms of a partition are
+            // 0 at x. (The NaN ends of S and Z never compare.)
+            mu = x <= p[0] || x >= p[3] ? 0.0 : shapes::pi_left(x, p[0], p[1]) * shapes::pi_right(x, p[2], p[3]);
         }
         else mu = shapes::evaluate(*t->shape, x, variables, {});
         mu = t->height * mu;
