@@ -701,6 +701,13 @@ private:
         d.small_ts_plain_inputs = true;
         for (std::uint32_t i = 0; i < d.input_variables.size(); ++i)
             d.small_ts_plain_inputs &= d.input_variables[i] == i && !d.input_locks[i].on;
+        bool zero_coefficients = true;
+        for (const auto& p : d.small_ts_products) zero_coefficients &= p.coefficient == 0.0;
+        for (const double z : z0) zero_coefficients &= !(z == 0.0 && std::signbit(z));
+        // (the output variable is NaN while the rules run; every other variable is an input)
+        d.small_ts_finite_kernel = zero_coefficients && d.small_ts_plain_inputs && !d.small_ts_reads_output
+                                       ? static_cast<std::uint8_t>(static_cast<unsigned>(form) * 11u)
+                                       : d.small_ts_kernel;
         d.small_ts_rules = std::move(rules);
         d.small_ts_sum = out.defuzzifier == model::Defuzzifier::weighted_sum;
         d.small_ts = true;

@@ -285,6 +285,9 @@ struct CompiledData {
     SmallTsForm small_ts_form = SmallTsForm::general;
     SmallTsZ small_ts_z = SmallTsZ::products;
     std::uint8_t small_ts_kernel = 0;   ///< small_ts_form · 11 + small_ts_z: the rule loop evaluate() runs
+    /// The rule loop when every input is finite: with Constant z when every Linear coefficient is
+    /// 0 (then c·x is ±0 and z0 + ±0 = z0 for z0 not −0), else small_ts_kernel.
+    std::uint8_t small_ts_finite_kernel = 0;
     double small_ts_threshold = 0.0;    ///< 1e-6 in the fuzzylite dialect (fuzzylite_thresholds), else 0
     bool small_ts_reads_output = true;  ///< a Linear reads the output variable (NaN while the rules run)
     std::uint32_t small_ts_dense = 0;

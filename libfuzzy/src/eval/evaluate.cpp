@@ -611,13 +611,13 @@ template <detail::SmallTsForm F, detail::SmallTsZ Z>
 }
 
 /// small_ts_rules for the engine's form and z kind (all inline: one switch).
-[[gnu::always_inline]] inline SmallTsSums small_ts_run_rules(const detail::CompiledData& d, const double* m,
-                                                            const double* values, double* degrees,
+[[gnu::always_inline]] inline SmallTsSums small_ts_run_rules(const detail::CompiledData& d, unsigned kernel,
+                                                            const double* m, const double* values, double* degrees,
                                                             double threshold) noexcept {
     using F = detail::SmallTsForm;
     using Z = detail::SmallTsZ;
     constexpr unsigned zs = 11; // SmallTsZ values
-    switch (d.small_ts_kernel) { // form · zs + z
+    switch (kernel) { // form · zs + z
 #define FUZZY_SMALL_TS_CASE(form, z)                                                                                    \
     case static_cast<unsigned>(F::form) * zs + static_cast<unsigned>(Z::z):                                            \
         return small_ts_rules<F::form, Z::z>(d, m, values, degrees, threshold);
@@ -659,9 +659,10 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
 [[gnu::noinline]] void evaluate_small_ts(const detail::CompiledData& d, detail::WorkspaceData& w,
                                          std::span<const double> inputs, std::span<double> outputs) noexcept {
     double* const values = w.values.data();
+    unsigned kernel = d.small_ts_kernel;
     if (d.small_ts_plain_inputs) {
         // Input i is variable i, no LOCK-RANGE: copy, and one NaN test on their sum (NaN when an
-        // input is, or, harmlessly, when +∞ meets −∞).
+        // input is, or, harmlessly, when +∞ meets −∞; finite only when all are).
         const std::size_t n = inputs.size();
         const double* const in = inputs.data();
         double check = 0.0;
@@ -670,6 +671,7 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
             check += in[i];
         }
         if (std::isnan(check)) return small_ts_fall_back(d, w, inputs, outputs);
+        if (std::isfinite(check)) kernel = d.small_ts_finite_kernel;
     } else if (!store_inputs(d, values, inputs)) {
         return small_ts_fall_back(d, w, inputs, outputs);
     }
@@ -689,7 +691,7 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
     }
     if (std::isnan(check)) return small_ts_fall_back(d, w, inputs, outputs);
 
-    const auto [sum, weights] = small_ts_run_rules(d, m, values, w.rule_degrees.data(), d.small_ts_threshold);
+    const auto [sum, weights] = small_ts_run_rules(d, kernel, m, values, w.rule_degrees.data(), d.small_ts_threshold);
     // Some rule fired exactly when weights > 0 (each adds a degree above the threshold ≥ 0).
     double value = nan_value;
     if (weights > 0.0) value = d.small_ts_sum ? sum : sum / weights;
