@@ -664,14 +664,16 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
         // Input i is variable i, no LOCK-RANGE: copy, and one NaN test on their sum (NaN when an
         // input is, or, harmlessly, when +∞ meets −∞; finite only when all are).
         const std::size_t n = inputs.size();
-        const double* const in = inputs.data();
+        const double* __restrict const in = inputs.data();
+        double* __restrict const to = values;
         double check = 0.0;
         for (std::size_t i = 0; i < n; ++i) {
-            values[i] = in[i];
-            check += in[i];
+            const double x = in[i];
+            to[i] = x;
+            check += x;
         }
         if (std::isnan(check)) return small_ts_fall_back(d, w, inputs, outputs);
-        if (std::isfinite(check)) kernel = d.small_ts_finite_kernel;
+        if (d.small_ts_finite_kernel != kernel && std::isfinite(check)) kernel = d.small_ts_finite_kernel;
     } else if (!store_inputs(d, values, inputs)) {
         return small_ts_fall_back(d, w, inputs, outputs);
     }

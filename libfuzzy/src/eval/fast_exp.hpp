@@ -149,18 +149,22 @@ inline constexpr Entry table[128] = {
 };
 
 /// The bits of table[j].value less j·2⁴⁵, so that adding k·2⁴⁵ (k = 128·top + j) gives the bits of
-/// 2^top · table[j].value.
-struct Bits {
-    std::uint64_t b[128];
+/// 2^top · table[j].value; and the corrections, in arrays of their own (one scaled index for both).
+struct Split {
+    std::uint64_t bits[128];
+    double correction[128];
 };
 
-constexpr Bits make_bits() noexcept {
-    Bits r{};
-    for (std::uint64_t j = 0; j < 128; ++j) r.b[j] = std::bit_cast<std::uint64_t>(table[j].value) - (j << 45);
+constexpr Split make_split() noexcept {
+    Split r{};
+    for (std::uint64_t j = 0; j < 128; ++j) {
+        r.bits[j] = std::bit_cast<std::uint64_t>(table[j].value) - (j << 45);
+        r.correction[j] = table[j].correction;
+    }
     return r;
 }
 
-inline constexpr Bits bits = make_bits();
+inline constexpr Split split = make_split();
 
 } // namespace exp_detail
 
@@ -181,10 +185,10 @@ inline double fast_exp(double x) noexcept {
     const double r = (x - kd * ln2_hi) - kd * ln2_lo;
     const std::uint64_t j = ki & 127u;
     // 2⁵¹·2⁴⁵ wraps to 0 modulo 2⁶⁴: the offset drops out.
-    const double scale = std::bit_cast<double>(exp_detail::bits.b[j] + (ki << 45));
+    const double scale = std::bit_cast<double>(exp_detail::split.bits[j] + (ki << 45));
     const double r2 = r * r;
     const double p = r + r2 * (0.5 + r * (1.0 / 6.0 + r * (1.0 / 24.0 + r * (1.0 / 120.0))));
-    return scale + scale * (p + exp_detail::table[j].correction);
+    return scale + scale * (p + exp_detail::split.correction[j]);
 }
 
 } // namespace fuzzy::eval
