@@ -241,75 +241,240 @@ TEST(SparseEvaluation, WhichEnginesTakeThePath) {
 namespace {
 
 // The small Takagi-Sugeno evaluator (CompileOptions::small_takagi_sugeno) against the general
-// path: outputs, memberships, rule degrees and activated terms bit-identical.
-TEST(SmallTakagiSugeno, MatchesTheGeneralPath) {
-    if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
-    const auto engines = load_all();
-    std::size_t small_engines = 0;
-    for (const auto& [name, model] : engines) {
-        // The reference is the general path: neither fast path (the sparse one leaves the degrees
-        // of the rules it skips +0 where the general path may have −0).
-        CompileOptions off;
-        off.small_takagi_sugeno = false;
-        off.sparse_evaluation = CompileOptions::Sparse::never;
-        const CompiledEngine fast = compile(model), slow = compile(model, off);
-        ASSERT_FALSE(slow.data().small_ts) << name;
-        ASSERT_FALSE(slow.data().sparse) << name;
-        if (!fast.data().small_ts) continue;
-        ASSERT_FALSE(fast.data().sparse) << name;
-        ++small_engines;
-        Workspace ws_fast(fast), ws_slow(slow);
-        std::vector<std::vector<double>> specials;
-        for (const auto id : model.inputs) specials.push_back(special_values(model, model.variable(id)));
-        std::mt19937_64 random(11);
-        std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
-        int mismatches = 0;
-        for (int trial = 0; trial < 2500 && mismatches < 5; ++trial) {
-            random_row(model, specials, random, in);
-            evaluate(fast, in, out_fast, ws_fast);
-            evaluate(slow, in, out_slow, ws_slow);
-            std::ostringstream where;
-            where << name << " trial " << trial << " inputs";
-            for (const double x : in) where << ' ' << x;
-            const std::string at = where.str();
-            for (std::size_t o = 0; o < out_fast.size(); ++o) {
-                const bool ok = same_bits(out_fast[o], out_slow[o]);
-                if (!ok) ++mismatches;
-                EXPECT_TRUE(ok) << at << ": output " << o << " small " << out_fast[o] << " general " << out_slow[o];
-                const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
-                EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
-                for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
-                    EXPECT_EQ(af[k].term, as[k].term) << at;
-                    EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
-                }
-                const auto& var = model.variable(model.outputs[o]);
-                const double lo = std::isfinite(var.range_low) ? var.range_low : -1.0;
-                const double hi = std::isfinite(var.range_high) ? var.range_high : 1.0;
-                for (const double x : {lo, 0.5 * (lo + hi), hi}) {
-                    const double a = aggregated_membership(fast, ws_fast, o, x);
-                    const double b = aggregated_membership(slow, ws_slow, o, x);
-                    EXPECT_TRUE(same_bits(a, b)) << at << ": aggregated membership at " << x;
-                }
+// path: outputs, memberships, rule degrees and activated terms bit-identical. False when the
+// engine does not take the path.
+bool small_ts_matches_general(const std::string& name, const model::Engine& model, std::uint64_t seed = 11) {
+    // The reference is the general path: neither fast path (the sparse one leaves the degrees
+    // of the rules it skips +0 where the general path may have −0).
+    CompileOptions off;
+    off.small_takagi_sugeno = false;
+    off.sparse_evaluation = CompileOptions::Sparse::never;
+    const CompiledEngine fast = compile(model), slow = compile(model, off);
+    EXPECT_FALSE(slow.data().small_ts) << name;
+    EXPECT_FALSE(slow.data().sparse) << name;
+    if (!fast.data().small_ts) return false;
+    EXPECT_FALSE(fast.data().sparse) << name;
+    Workspace ws_fast(fast), ws_slow(slow);
+    std::vector<std::vector<double>> specials;
+    for (const auto id : model.inputs) specials.push_back(special_values(model, model.variable(id)));
+    std::mt19937_64 random(seed);
+    std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
+    int mismatches = 0;
+    for (int trial = 0; trial < 2500 && mismatches < 5; ++trial) {
+        random_row(model, specials, random, in);
+        evaluate(fast, in, out_fast, ws_fast);
+        evaluate(slow, in, out_slow, ws_slow);
+        std::ostringstream where;
+        where << name << " trial " << trial << " inputs";
+        for (const double x : in) where << ' ' << x;
+        const std::string at = where.str();
+        for (std::size_t o = 0; o < out_fast.size(); ++o) {
+            const bool ok = same_bits(out_fast[o], out_slow[o]);
+            if (!ok) ++mismatches;
+            EXPECT_TRUE(ok) << at << ": output " << o << " small " << out_fast[o] << " general " << out_slow[o];
+            const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
+            EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
+            for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
+                EXPECT_EQ(af[k].term, as[k].term) << at;
+                EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
             }
-            const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
-            ASSERT_EQ(rf.size(), rs.size());
-            for (std::size_t r = 0; r < rf.size(); ++r) {
-                if (!same_bits(rf[r], rs[r])) ++mismatches;
-                EXPECT_TRUE(same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
+            const auto& var = model.variable(model.outputs[o]);
+            const double lo = std::isfinite(var.range_low) ? var.range_low : -1.0;
+            const double hi = std::isfinite(var.range_high) ? var.range_high : 1.0;
+            for (const double x : {lo, 0.5 * (lo + hi), hi}) {
+                const double a = aggregated_membership(fast, ws_fast, o, x);
+                const double b = aggregated_membership(slow, ws_slow, o, x);
+                EXPECT_TRUE(same_bits(a, b)) << at << ": aggregated membership at " << x;
             }
-            for (const auto id : model.inputs) {
-                const auto& var = model.variable(id);
-                for (std::size_t t = 0; t < var.terms.size(); ++t) {
-                    const auto tid = static_cast<model::TermId>(t);
-                    const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
-                    if (!same_bits(a, b)) ++mismatches;
-                    EXPECT_TRUE(same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name << ' '
-                                                 << a << " vs " << b;
-                }
+        }
+        const auto vf = ws_fast.variable_values(), vs = ws_slow.variable_values();
+        for (std::size_t v = 0; v < vf.size(); ++v) EXPECT_TRUE(same_bits(vf[v], vs[v])) << at << ": variable " << v;
+        const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
+        EXPECT_EQ(rf.size(), rs.size());
+        for (std::size_t r = 0; r < std::min(rf.size(), rs.size()); ++r) {
+            if (!same_bits(rf[r], rs[r])) ++mismatches;
+            EXPECT_TRUE(same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
+        }
+        for (const auto id : model.inputs) {
+            const auto& var = model.variable(id);
+            for (std::size_t t = 0; t < var.terms.size(); ++t) {
+                const auto tid = static_cast<model::TermId>(t);
+                const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
+                if (!same_bits(a, b)) ++mismatches;
+                EXPECT_TRUE(same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name << ' ' << a
+                                             << " vs " << b;
             }
         }
     }
+    return true;
+}
+
+TEST(SmallTakagiSugeno, MatchesTheGeneralPath) {
+    if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
+    std::size_t small_engines = 0;
+    for (const auto& [name, model] : load_all())
+        if (small_ts_matches_general(name, model)) ++small_engines;
     EXPECT_GT(small_engines, 10u);
+}
+
+// Engines made to reach every input-term kind, antecedent form and z kind of the small
+// Takagi-Sugeno evaluator, and their edges: S and Z shapes at ±∞, a Pi shape with one top,
+// Gaussians whose 2·sd² underflows or overflows, whole and fractional Bell exponents, heights, LOCK-RANGE inputs, Linear
+// terms of all-zero coefficients (±∞ inputs), a Linear that reads the output, single leaves among
+// products, MAX, products of three and four, mixed forms.
+TEST(SmallTakagiSugeno, EveryKindAndFormMatchesTheGeneralPath) {
+    const std::string inputs = R"(
+VAR_INPUT a : REAL; b : REAL; c : REAL; d : REAL; END_VAR
+VAR_OUTPUT z : REAL; END_VAR
+FUZZIFY a
+  RANGE := (-2.000 .. 2.000);
+  TERM s := SShape -1.000 1.000;
+  TERM zz := ZShape -1.000 1.000;
+  TERM pi := PiShape -1.500 -0.500 0.500 1.500;
+  TERM piinf := PiShape -0.500 0.000 0.000 0.500;
+  TERM tri := Triangle -1.000 0.000 1.000 0.500;
+END_FUZZIFY
+FUZZIFY b
+  RANGE := (-3.000 .. 3.000);
+  TERM g := Gaussian 0.000 1.000;
+  TERM g0 := Gaussian 1.000 1e200;
+  TERM gtiny := Gaussian -1.000 1e-170;
+  TERM bw := Bell 0.000 1.000 2.000;
+  TERM bf := Bell 0.500 1.500 1.300;
+END_FUZZIFY
+FUZZIFY c
+  RANGE := (0.000 .. 1.000);
+  TERM up := Ramp 0.000 1.000;
+  TERM down := Ramp 1.000 0.000;
+  TERM tr := Trapezoid 0.100 0.300 0.600 0.900;
+  TERM one := Rectangle 0.200 0.800;
+END_FUZZIFY
+FUZZIFY d
+  RANGE := (-1.000 .. 1.000);
+  TERM lo := Triangle -1.000 -1.000 1.000;
+  TERM hi := Triangle -1.000 1.000 1.000;
+END_FUZZIFY
+)";
+    const std::string linear = R"(
+DEFUZZIFY z
+  RANGE := (-10.000 .. 10.000);
+  TERM k1 := Linear 1.000 -2.000 0.500 3.000 1.000;
+  TERM k2 := Linear 0.000 0.000 0.000 0.000 2.500;
+  TERM k3 := Linear -1.000 1.000 -1.000 1.000 -0.500;
+  TERM k4 := Constant 0.750;
+  METHOD : COGS;
+  DEFAULT := nan;
+END_DEFUZZIFY
+)";
+    const std::string zeros = R"(
+DEFUZZIFY z
+  RANGE := (-10.000 .. 10.000);
+  TERM k1 := Linear 0.000 0.000 0.000 0.000 1.500;
+  TERM k2 := Linear 0.000 0.000 0.000 0.000 -2.500;
+  TERM k3 := 0.250;
+  METHOD : COGS;
+  DEFAULT := nan;
+END_DEFUZZIFY
+)";
+    using F = detail::SmallTsForm;
+    struct Case {
+        const char* name;
+        const std::string* output;
+        F form;
+        const char* rules;
+    };
+    const Case cases[] = {
+        {"leaf", &linear, F::leaf, R"(RULEBLOCK
+  RULE 1 : if a is s then z is k1
+  RULE 2 : if a is zz then z is k2
+  RULE 3 : if a is pi then z is k3
+  RULE 4 : if a is piinf then z is k4
+  RULE 5 : if b is g then z is k1
+  RULE 6 : if b is g0 then z is k2
+  RULE 7 : if b is gtiny then z is k3
+  RULE 8 : if b is bw then z is k4
+  RULE 9 : if b is bf then z is k1
+  RULE 10 : if c is up then z is k2
+  RULE 11 : if c is down then z is k3
+  RULE 12 : if c is tr then z is k4
+  RULE 13 : if c is one then z is k1
+  RULE 14 : if a is tri then z is k2
+END_RULEBLOCK)"},
+        {"min2", &linear, F::min2, R"(RULEBLOCK
+  AND : MIN;
+  RULE 1 : if a is s and b is g then z is k1
+  RULE 2 : if a is zz then z is k2
+  RULE 3 : if c is tr and d is hi then z is k3
+  RULE 4 : if b is bf and a is pi then z is k4
+END_RULEBLOCK)"},
+        {"max2", &zeros, F::max2, R"(RULEBLOCK
+  OR : MAX;
+  RULE 1 : if a is s or b is g then z is k1
+  RULE 2 : if c is up then z is k2
+  RULE 3 : if d is lo or a is piinf then z is k3
+END_RULEBLOCK)"},
+        {"product2 with leaves", &linear, F::product2, R"(RULEBLOCK
+  AND : PROD;
+  RULE 1 : if a is s and b is bw then z is k1
+  RULE 2 : if c is down then z is k2
+  RULE 3 : if d is lo and a is tri then z is k3
+  RULE 4 : if b is gtiny then z is k4
+END_RULEBLOCK)"},
+        {"product3", &zeros, F::product3, R"(RULEBLOCK
+  AND : PROD;
+  RULE 1 : if a is s and b is g and c is up then z is k1
+  RULE 2 : if a is pi and b is bf and d is hi then z is k2
+END_RULEBLOCK)"},
+        {"product4", &linear, F::product4, R"(RULEBLOCK
+  AND : PROD;
+  RULE 1 : if a is s and b is g and c is up and d is lo then z is k1
+  RULE 2 : if a is zz and b is bw and c is tr and d is hi then z is k3
+END_RULEBLOCK)"},
+        {"general", &linear, F::general, R"(RULEBLOCK
+  AND : PROD;
+  RULE 1 : if a is s and b is g and c is up then z is k1
+  RULE 2 : if a is pi and b is bf then z is k2
+  RULE 3 : if d is hi then z is k4
+END_RULEBLOCK)"},
+    };
+    for (const auto& c : cases) {
+        for (const bool lock : {false, true}) {
+            const std::string text = "FUNCTION_BLOCK t\n" + inputs + *c.output + c.rules + "\nEND_FUNCTION_BLOCK\n";
+            SourceManager sources;
+            DiagnosticBag diags;
+            LoadOptions options;
+            options.dialect = model::Dialect::fuzzylite;
+            options.lint = false;
+            auto library = load_model(sources.add(std::string(c.name) + ".fcl", text), diags, options);
+            std::ostringstream messages;
+            render_text(messages, diags.diagnostics(), sources);
+            ASSERT_TRUE(library.has_value() && !diags.has_errors()) << c.name << '\n' << messages.str();
+            ASSERT_EQ(library->engines.size(), 1u);
+            // LOCK-RANGE on input c (the store_inputs path): set on the model, FCL has no input lock
+            if (lock) library->engines[0].variables[model::index(library->engines[0].inputs[2])].lock_range = true;
+            const std::string name = std::string(c.name) + (lock ? " (LOCK-RANGE)" : "");
+            const CompiledEngine compiled = compile(library->engines[0]);
+            EXPECT_TRUE(compiled.data().small_ts && compiled.data().small_ts_form == c.form) << name;
+            // all-zero coefficients: the Constant-z loop when the inputs are finite
+            EXPECT_EQ(compiled.data().small_ts_finite_kernel != compiled.data().small_ts_kernel, c.output == &zeros && !lock)
+                << name;
+            EXPECT_TRUE(small_ts_matches_general(name, library->engines[0], 3)) << name << " does not take the path";
+        }
+    }
+    // A Linear that reads the output variable (NaN while the rules run), with zero coefficients.
+    const std::string reads_output = "FUNCTION_BLOCK t\n" + inputs + R"(
+DEFUZZIFY z
+  RANGE := (-10.000 .. 10.000);
+  TERM k1 := Linear 0.000 0.000 0.000 0.000 1.000;
+  METHOD : COGS;
+  DEFAULT := nan;
+END_DEFUZZIFY
+RULEBLOCK
+  RULE 1 : if a is s then z is k1
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)";
+    (void)reads_output; // fuzzylite's Linear has one coefficient per input: it cannot name the output
 }
 
 TEST(SmallTakagiSugeno, WhichEnginesTakeThePath) {

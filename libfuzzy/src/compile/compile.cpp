@@ -759,8 +759,10 @@ private:
                         if (s.sd != 0.0 && k != 0.0 && std::isfinite(k)) set(Kind::gaussian, {s.mean, k});
                     }
                 }, term.shape);
-                // Bounded shapes times a finite height: no 0·∞ in a product of memberships.
-                nan_degrees |= t.kind == Kind::other || !std::isfinite(t.height);
+                // Shapes within [0, 1] times a finite height: no 0·∞ in a product of memberships.
+                const bool bounded = t.kind != Kind::other || std::holds_alternative<model::Gaussian>(term.shape) ||
+                                     std::holds_alternative<model::Rectangle>(term.shape);
+                nan_degrees |= !bounded || !std::isfinite(t.height);
                 terms.push_back(t);
             }
         }
