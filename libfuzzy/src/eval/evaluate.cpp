@@ -370,7 +370,7 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
 /// activated list is recovered from the rule degrees, see inspect.cpp); Takagi-Sugeno sums are
 /// added in pivot order instead of rule order. Returns false, before writing any output, when a
 /// membership is NaN (a NaN input, or a shape that is NaN at x): the general path then runs.
-[[gnu::noinline]] bool evaluate_sparse(const detail::CompiledData& d, detail::WorkspaceData& w, std::span<const double> inputs,
+[[gnu::always_inline]] inline bool evaluate_sparse(const detail::CompiledData& d, detail::WorkspaceData& w, std::span<const double> inputs,
                      std::span<double> outputs) noexcept {
     double* const values = w.values.data();
     if (!store_inputs(d, values, inputs)) return false;
