@@ -182,7 +182,7 @@ struct SmallTsTerm {
     double height = 1.0;
     std::uint32_t slot = 0;     ///< into the memberships
     std::uint32_t variable = 0; ///< into the variable values
-    unsigned whole = 0;
+    unsigned whole = 0;         ///< bell_whole: the exponent 2·slope
     const model::Membership* shape = nullptr; ///< other: the term's shape (into terms)
 };
 
@@ -201,8 +201,9 @@ struct SmallTsProduct {
 /// A rule of a small Takagi-Sugeno engine: its antecedent and its z = z0 + Σ products
 /// [z_begin, z_end) in order (a Constant or Singleton has none; a Linear's constant is z0).
 struct SmallTsRule {
-    /// The membership slots of the leaves (leaf, min2, max2: a rule of one leaf repeats it), or
-    /// for the general form leaf[0], leaf[1] = leaf_begin, leaf_end into rule_leaves.
+    /// The membership slots of the leaves (leaf, min2, max2: a rule of one leaf repeats it;
+    /// product2: a rule of one leaf has slot terms.size(), the workspace's 1), or for the general
+    /// form leaf[0], leaf[1] = leaf_begin, leaf_end into rule_leaves.
     std::uint32_t leaf[4] = {0, 0, 0, 0};
     double z0 = 0.0;
     /// Into CompiledData::small_ts_products, which compile() fills before the rules and never
@@ -220,7 +221,8 @@ struct SmallTsRule {
 enum class SmallTsZ : std::uint8_t { constant, dense1, dense2, dense3, dense4, dense5, dense6, dense7, dense8, dense, products };
 
 /// How every rule of a small Takagi-Sugeno engine computes its degree: one membership, MIN or
-/// MAX of two, PROD of two, three or four, or (general) Rule::Form over its leaves.
+/// MAX of two (or one leaf), PROD of two (or one leaf, times 1), three or four, or (general)
+/// Rule::Form over its leaves, with the NaN test of products that can be 0·∞.
 enum class SmallTsForm : std::uint8_t { leaf, min2, max2, product2, product3, product4, general };
 
 struct CompiledData {
@@ -275,7 +277,8 @@ struct CompiledData {
     std::vector<std::uint32_t> pivot_variables;    ///< indices into sparse_variables that hold pivots
     std::vector<SparseOutput> sparse_outputs;      ///< by output
 
-    /// The small Takagi-Sugeno evaluator (CompileOptions::small_takagi_sugeno; not with sparse):
+    /// The small Takagi-Sugeno evaluator (CompileOptions::small_takagi_sugeno; compile() tries it
+    /// before the sparse evaluator, which then does not take the engine):
     /// one enabled block of flat rules, one enabled output written by it, weighted_average or
     /// weighted_sum, not Tsukamoto nor merged singletons, every term Constant or Singleton with a
     /// finite value or Linear, no bound parameters. evaluate() then runs the rules and sums their
@@ -290,7 +293,7 @@ struct CompiledData {
     std::uint8_t small_ts_finite_kernel = 0;
     double small_ts_threshold = 0.0;    ///< 1e-6 in the fuzzylite dialect (fuzzylite_thresholds), else 0
     bool small_ts_reads_output = true;  ///< a Linear reads the output variable (NaN while the rules run)
-    std::uint32_t small_ts_dense = 0;
+    std::uint32_t small_ts_dense = 0;    ///< SmallTsZ::dense*: the Linear terms' coefficient count
     std::vector<double> small_ts_dense_coefficients; ///< filled before the rules point into it
     bool small_ts_plain_inputs = false; ///< input i is variable i, none has LOCK-RANGE
     /// The rules' products can be NaN (0·∞: an input term's height or value may be infinite).
