@@ -461,20 +461,38 @@ END_RULEBLOCK)"},
             EXPECT_TRUE(small_ts_matches_general(name, library->engines[0], 3)) << name << " does not take the path";
         }
     }
-    // A Linear that reads the output variable (NaN while the rules run), with zero coefficients.
-    const std::string reads_output = "FUNCTION_BLOCK t\n" + inputs + R"(
+    // An input term that reads the output variable (NaN while the rules run, on both paths).
+    const std::string reads_output = R"(FUNCTION_BLOCK t
+VAR_INPUT a : REAL; END_VAR
+VAR_OUTPUT z : REAL; END_VAR
+FUZZIFY a
+  RANGE := (0.000 .. 1.000);
+  TERM f := Function a*0.5+z;
+  TERM up := Ramp 0.000 1.000;
+END_FUZZIFY
 DEFUZZIFY z
   RANGE := (-10.000 .. 10.000);
-  TERM k1 := Linear 0.000 0.000 0.000 0.000 1.000;
+  TERM k1 := Linear 0.000 1.000;
   METHOD : COGS;
   DEFAULT := nan;
 END_DEFUZZIFY
 RULEBLOCK
-  RULE 1 : if a is s then z is k1
+  RULE 1 : if a is f then z is k1
+  RULE 2 : if a is up then z is k1
 END_RULEBLOCK
 END_FUNCTION_BLOCK
 )";
-    (void)reads_output; // fuzzylite's Linear has one coefficient per input: it cannot name the output
+    SourceManager sources;
+    DiagnosticBag diags;
+    LoadOptions options;
+    options.dialect = model::Dialect::fuzzylite;
+    options.lint = false;
+    auto library = load_model(sources.add("reads_output.fcl", reads_output), diags, options);
+    std::ostringstream messages;
+    render_text(messages, diags.diagnostics(), sources);
+    ASSERT_TRUE(library.has_value() && !diags.has_errors()) << messages.str();
+    EXPECT_TRUE(compile(library->engines[0]).data().small_ts_reads_output);
+    EXPECT_TRUE(small_ts_matches_general("reads_output", library->engines[0], 5)) << "reads_output does not take the path";
 }
 
 TEST(SmallTakagiSugeno, WhichEnginesTakeThePath) {

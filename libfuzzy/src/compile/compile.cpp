@@ -697,6 +697,9 @@ private:
         const auto out_variable = index(out.variable);
         d.small_ts_reads_output = false;
         for (const auto& p : d.small_ts_products) d.small_ts_reads_output |= p.variable == out_variable;
+        // A Function input term may read any variable, the output too.
+        for (const auto& t : d.small_ts_terms)
+            d.small_ts_reads_output |= std::holds_alternative<model::Function>(*t.shape);
         d.small_ts_dense = dense;
         d.small_ts_plain_inputs = true;
         for (std::uint32_t i = 0; i < d.input_variables.size(); ++i)
