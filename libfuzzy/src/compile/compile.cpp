@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <optional>
+#include <type_traits>
 #include <utility>
 #include <variant>
 #include <stdexcept>
@@ -57,9 +59,13 @@ public:
         find_last_writers();
         for (std::size_t b = 0; b < engine_.blocks.size(); ++b) lower_block(b);
         size_outputs();
+        // The rule-table evaluator first (it takes engines with a piecewise-linear Mamdani output),
+        // then the small Takagi-Sugeno one: on the engines both it and the sparse one take it is the
+        // faster (it computes every membership, but has no interval search or bookkeeping;
+        // docs/performance.md), unless the sparse one is asked for.
         if (options_.rule_table_evaluation != CompileOptions::RuleTable::never) lower_table();
-        if (options_.sparse_evaluation != CompileOptions::Sparse::never && !d.table) lower_sparse();
-        if (options_.small_takagi_sugeno && !d.sparse && !d.table) lower_small_ts();
+        if (options_.small_takagi_sugeno && !d.table && options_.sparse_evaluation != CompileOptions::Sparse::always) lower_small_ts();
+        if (options_.sparse_evaluation != CompileOptions::Sparse::never && !d.table && !d.small_ts) lower_sparse();
         return data_;
     }
 
@@ -928,31 +934,200 @@ private:
             const bool constant = (term.kind == Kind::constant || term.kind == Kind::singleton) && std::isfinite(term.p[0]);
             if (!constant && term.kind != Kind::linear) return;
         }
+        // z of each output term: z0 + Σ coefficient·value, shapes::linear's sum in its order.
+        std::vector<double> z0(out.term_end - out.term_begin);
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> z_range(z0.size());
+        for (std::uint32_t t = 0; t < z0.size(); ++t) {
+            const auto& term = d.terms[out.term_begin + t];
+            const auto begin = u32(d.small_ts_products.size());
+            if (term.kind != Kind::linear) {
+                z0[t] = term.p[0];
+            } else {
+                const auto& l = *std::get_if<model::Linear>(&term.shape);
+                z0[t] = l.constant;
+                const std::size_t n = std::min(l.coefficients.size(), l.inputs.size());
+                for (std::size_t i = 0; i < n; ++i) {
+                    const auto v = index(l.inputs[i]);
+                    if (v >= engine_.variables.size()) {
+                        // shapes::linear gives NaN for a variable it does not have
+                        z0[t] = std::numeric_limits<double>::quiet_NaN();
+                        d.small_ts_products.resize(begin);
+                        break;
+                    }
+                    d.small_ts_products.push_back({l.coefficients[i], u32(v)});
+                }
+            }
+            z_range[t] = {begin, u32(d.small_ts_products.size())};
+        }
+        // The z kind: no products at all, or every term's products over variables 0, 1, … n − 1.
+        detail::SmallTsZ z_kind = detail::SmallTsZ::constant;
+        std::uint32_t dense = 0;
+        if (!d.small_ts_products.empty()) {
+            z_kind = detail::SmallTsZ::dense;
+            dense = z_range[0].second - z_range[0].first;
+            for (std::uint32_t t = 0; t < z0.size(); ++t) {
+                const auto [b, e] = z_range[t];
+                if (e - b != dense) z_kind = detail::SmallTsZ::products;
+                for (std::uint32_t i = b; i < e; ++i)
+                    if (d.small_ts_products[i].variable != i - b) z_kind = detail::SmallTsZ::products;
+            }
+            if (z_kind == detail::SmallTsZ::dense) {
+                for (const auto& p : d.small_ts_products) d.small_ts_dense_coefficients.push_back(p.coefficient);
+                if (dense >= 1 && dense <= 8)
+                    z_kind = static_cast<detail::SmallTsZ>(static_cast<unsigned>(detail::SmallTsZ::dense1) + dense - 1);
+            }
+        }
+        // The rules, and the one form they all fit.
+        using Form = detail::Rule::Form;
+        using TsForm = detail::SmallTsForm;
+        bool all_leaf = true, min2 = true, max2 = true;
+        // Products of 2 to 4 leaves, all of one count; single leaves may join the products of 2,
+        // as the product with the workspace's 1 after the last membership (x·1 = x).
+        std::uint32_t product_count = 0;
+        bool product_ok = true, any_single = false;
         std::vector<detail::SmallTsRule> rules;
         for (std::uint32_t k = 0; k < block.rule_end - block.rule_begin; ++k) {
             const auto& f = d.flat_rules[block.flat_begin + k];
-            if (f.output != 0) return;
-            const auto& term = d.terms[out.term_begin + f.term];
-            detail::SmallTsRule r;
-            r.leaf_begin = f.leaf_begin;
-            r.leaf_end = f.leaf_end;
-            r.form = f.form;
-            const std::uint32_t count = f.leaf_end - f.leaf_begin;
-            if (f.form == detail::Rule::Form::leaf || (count == 1 && f.form != detail::Rule::Form::nodes)) {
-                r.pair = true;
-                r.a = r.b = d.rule_leaves[f.leaf_begin];
-            } else if (f.form == detail::Rule::Form::minimum && count == 2) {
-                r.pair = true;
-                r.a = d.rule_leaves[f.leaf_begin];
-                r.b = d.rule_leaves[f.leaf_begin + 1];
+            if (f.output != 0) {
+                d.small_ts_products.clear();
+                d.small_ts_dense_coefficients.clear();
+                return;
             }
-            if (term.kind == Kind::linear) r.linear = std::get_if<model::Linear>(&term.shape);
-            else r.z = term.p[0];
+            detail::SmallTsRule r;
+            const std::uint32_t count = f.leaf_end - f.leaf_begin;
+            r.form = f.form;
+            r.z0 = z0[f.term];
+            // small_ts_products is complete: pointers into it stay valid
+            r.z_begin = d.small_ts_products.data() + z_range[f.term].first;
+            r.z_end = d.small_ts_products.data() + z_range[f.term].second;
+            if (!d.small_ts_dense_coefficients.empty())
+                r.dense = d.small_ts_dense_coefficients.data() + z_range[f.term].first;
+            const bool one = count == 1 && f.form != Form::nodes;
+            all_leaf &= one;
+            min2 &= one || (f.form == Form::minimum && count == 2);
+            max2 &= one || (f.form == Form::maximum && count == 2);
+            if (one) any_single = true;
+            else if (f.form == Form::product && count >= 2 && count <= 4 && (product_count == 0 || product_count == count))
+                product_count = count;
+            else product_ok = false;
+            for (std::uint32_t i = 0; i < std::min<std::uint32_t>(count, 4); ++i)
+                r.leaf[i] = d.rule_leaves[f.leaf_begin + i];
+            if (count == 1) r.leaf[1] = r.leaf[0];
             rules.push_back(r);
         }
+        const std::uint32_t product =
+            product_ok && product_count != 0 && (!any_single || product_count == 2) ? product_count : 0;
+        TsForm form = TsForm::general;
+        if (all_leaf) form = TsForm::leaf;
+        else if (min2) form = TsForm::min2;
+        else if (max2) form = TsForm::max2;
+        else if (product == 2) form = TsForm::product2;
+        else if (product == 3) form = TsForm::product3;
+        else if (product == 4) form = TsForm::product4;
+        lower_small_ts_terms();
+        // Products that can be 0·∞ need the general form's NaN test.
+        if (d.small_ts_nan_degrees && (form == TsForm::product2 || form == TsForm::product3 || form == TsForm::product4))
+            form = TsForm::general;
+        if (form == TsForm::product2) {
+            const std::uint32_t unit = u32(d.terms.size()); // the workspace's 1
+            for (std::uint32_t k = 0; k < rules.size(); ++k) {
+                const auto& f = d.flat_rules[block.flat_begin + k];
+                if (f.leaf_end - f.leaf_begin == 1) rules[k].leaf[1] = unit;
+            }
+        }
+        if (form == TsForm::general) {
+            for (std::uint32_t k = 0; k < rules.size(); ++k) {
+                const auto& f = d.flat_rules[block.flat_begin + k];
+                rules[k].leaf[0] = f.leaf_begin;
+                rules[k].leaf[1] = f.leaf_end;
+            }
+        }
+        d.small_ts_form = form;
+        d.small_ts_z = z_kind;
+        d.small_ts_kernel = static_cast<std::uint8_t>(static_cast<unsigned>(form) * 11u + static_cast<unsigned>(z_kind));
+        d.small_ts_threshold = d.fuzzylite_thresholds ? 1e-6 : 0.0;
+        const auto out_variable = index(out.variable);
+        d.small_ts_reads_output = false;
+        for (const auto& p : d.small_ts_products) d.small_ts_reads_output |= p.variable == out_variable;
+        // A Function input term may read any variable, the output too.
+        for (const auto& t : d.small_ts_terms)
+            d.small_ts_reads_output |= std::holds_alternative<model::Function>(*t.shape);
+        d.small_ts_dense = dense;
+        d.small_ts_plain_inputs = true;
+        for (std::uint32_t i = 0; i < d.input_variables.size(); ++i)
+            d.small_ts_plain_inputs &= d.input_variables[i] == i && !d.input_locks[i].on;
+        bool zero_coefficients = true;
+        for (const auto& p : d.small_ts_products) zero_coefficients &= p.coefficient == 0.0;
+        for (const double z : z0) zero_coefficients &= !(z == 0.0 && std::signbit(z));
+        // (the output variable is NaN while the rules run; every other variable is an input)
+        d.small_ts_finite_kernel = zero_coefficients && d.small_ts_plain_inputs && !d.small_ts_reads_output
+                                       ? static_cast<std::uint8_t>(static_cast<unsigned>(form) * 11u)
+                                       : d.small_ts_kernel;
         d.small_ts_rules = std::move(rules);
         d.small_ts_sum = out.defuzzifier == model::Defuzzifier::weighted_sum;
         d.small_ts = true;
+    }
+
+    /// The input terms of a small Takagi-Sugeno engine, grouped by the kind of their formula.
+    void lower_small_ts_terms() {
+        auto& d = *data_;
+        using Kind = detail::SmallTsTerm::Kind;
+        constexpr double inf = std::numeric_limits<double>::infinity();
+        constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+        std::vector<detail::SmallTsTerm> terms;
+        bool nan_degrees = false;
+        for (const auto v : d.fuzzified_variables) {
+            for (std::uint32_t slot = d.term_base[v]; slot < d.term_base[v + 1]; ++slot) {
+                const auto& term = d.terms[slot];
+                detail::SmallTsTerm t;
+                t.slot = slot;
+                t.variable = v;
+                t.height = term.height;
+                t.shape = &term.shape;
+                t.kind = Kind::other;
+                std::visit([&](const auto& s) {
+                    using S = std::decay_t<decltype(s)>;
+                    const auto set = [&](Kind kind, std::initializer_list<double> p) {
+                        t.kind = kind;
+                        std::copy(p.begin(), p.end(), t.p);
+                    };
+                    if constexpr (std::is_same_v<S, model::Triangle>) set(Kind::triangle, {s.a, s.b, s.c});
+                    else if constexpr (std::is_same_v<S, model::Trapezoid>) set(Kind::trapezoid, {s.a, s.b, s.c, s.d});
+                    else if constexpr (std::is_same_v<S, model::Ramp>) set(Kind::ramp, {s.start, s.end});
+                    // S and Z join the Pi shapes (one loop): pi_right(x, ∞, NaN) and pi_left(x, NaN, NaN)
+                    // are 1 for every x that is not NaN, and times 1 each is itself.
+                    else if constexpr (std::is_same_v<S, model::SShape>) set(Kind::pi_shape, {s.start, s.end, inf, nan});
+                    else if constexpr (std::is_same_v<S, model::ZShape>) set(Kind::pi_shape, {nan, nan, s.start, s.end});
+                    else if constexpr (std::is_same_v<S, model::PiShape>) {
+                        // finite: the right half is never NaN, so a zero left half decides (below)
+                        if (std::isfinite(s.bottom_left) && std::isfinite(s.top_left) && std::isfinite(s.top_right) &&
+                            std::isfinite(s.bottom_right))
+                            set(Kind::pi_shape, {s.bottom_left, s.top_left, s.top_right, s.bottom_right});
+                    }
+                    else if constexpr (std::is_same_v<S, model::Bell>) {
+                        t.whole = eval::shapes::bell_whole_exponent(s.slope);
+                        set(t.whole != 0 ? Kind::bell_whole : Kind::bell, {s.center, s.width, 2.0 * s.slope});
+                    } else if constexpr (std::is_same_v<S, model::Gaussian>) {
+                        // gauss() computes 2.0 * sd * sd the same way; a zero or infinite one
+                        // (sd 0, denormal or huge) takes its other branches.
+                        const double k = 2.0 * s.sd * s.sd;
+                        if (s.sd != 0.0 && k != 0.0 && std::isfinite(k)) set(Kind::gaussian, {s.mean, k});
+                    }
+                }, term.shape);
+                // Shapes within [0, 1] times a finite height: no 0·∞ in a product of memberships.
+                const bool bounded = t.kind != Kind::other || std::holds_alternative<model::Gaussian>(term.shape) ||
+                                     std::holds_alternative<model::Rectangle>(term.shape);
+                nan_degrees |= !bounded || !std::isfinite(t.height);
+                terms.push_back(t);
+            }
+        }
+        std::stable_sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) { return a.kind < b.kind; });
+        for (std::uint32_t i = 0; i < terms.size(); ++i) {
+            if (i == 0 || terms[i].kind != terms[i - 1].kind) d.small_ts_groups.push_back({terms[i].kind, i, i});
+            d.small_ts_groups.back().end = i + 1;
+        }
+        d.small_ts_terms = std::move(terms);
+        d.small_ts_nan_degrees = nan_degrees;
     }
 
     /// Recognises antecedents that are one membership, or memberships joined by one MIN, MAX or

@@ -162,17 +162,68 @@ struct SparseOutput {
     Kind kind = Kind::maximum;
 };
 
-/// A rule of a small Takagi-Sugeno engine (CompiledData::small_ts): its antecedent and its z.
-struct SmallTsRule {
-    std::uint32_t leaf_begin = 0, leaf_end = 0; ///< into CompiledData::rule_leaves
-    /// One leaf or MIN of two (the usual rules): the degree is min(memberships[a], memberships[b])
-    /// (a = b for one leaf); otherwise (pair false) form over the leaves.
-    bool pair = false;
-    std::uint32_t a = 0, b = 0;
-    Rule::Form form = Rule::Form::leaf;
-    double z = 0.0;                              ///< Constant or Singleton: z
-    const model::Linear* linear = nullptr;       ///< Linear: its term's coefficients, z computed
+/// An input term of a small Takagi-Sugeno engine (CompiledData::small_ts), as its evaluator
+/// computes it: the kind picks an eval::shapes formula at compile time, p holds its parameters
+/// (with what the formula computes from them alone hoisted, bit for bit).
+struct SmallTsTerm {
+    enum class Kind : std::uint8_t {
+        triangle,   ///< p: a, b, c
+        trapezoid,  ///< p: a, b, c, d
+        ramp,       ///< p: start, end
+        gaussian,   ///< p: mean, 2·sd² (finite, non-zero: gauss_hoisted)
+        bell,       ///< p: center, width, 2·slope (std::pow)
+        bell_whole, ///< p: center, width, 2·slope; whole: bell_whole_exponent (squarings)
+        pi_shape,   ///< p: bottom left, top left, top right, bottom right (finite); SShape: start, end, ∞, NaN;
+                    ///< ZShape: NaN, NaN, start, end
+        other,      ///< eval::shapes::evaluate(*shape)
+    };
+    Kind kind = Kind::other;
+    double p[4] = {0.0, 0.0, 0.0, 0.0};
+    double height = 1.0;
+    std::uint32_t slot = 0;     ///< into the memberships
+    std::uint32_t variable = 0; ///< into the variable values
+    unsigned whole = 0;         ///< bell_whole: the exponent 2·slope
+    const model::Membership* shape = nullptr; ///< other: the term's shape (into terms)
 };
+
+/// A run of small_ts_terms of one kind: the evaluator's loop over it has no dispatch inside.
+struct SmallTsGroup {
+    SmallTsTerm::Kind kind = SmallTsTerm::Kind::other;
+    std::uint32_t begin = 0, end = 0;
+};
+
+/// One product coefficient·value of a Linear consequent.
+struct SmallTsProduct {
+    double coefficient = 0.0;
+    std::uint32_t variable = 0;
+};
+
+/// A rule of a small Takagi-Sugeno engine: its antecedent and its z = z0 + Σ products
+/// [z_begin, z_end) in order (a Constant or Singleton has none; a Linear's constant is z0).
+struct SmallTsRule {
+    /// The membership slots of the leaves (leaf, min2, max2: a rule of one leaf repeats it;
+    /// product2: a rule of one leaf has slot terms.size(), the workspace's 1), or for the general
+    /// form leaf[0], leaf[1] = leaf_begin, leaf_end into rule_leaves.
+    std::uint32_t leaf[4] = {0, 0, 0, 0};
+    double z0 = 0.0;
+    /// Into CompiledData::small_ts_products, which compile() fills before the rules and never
+    /// changes after.
+    const SmallTsProduct* z_begin = nullptr;
+    const SmallTsProduct* z_end = nullptr;
+    Rule::Form form = Rule::Form::leaf;   ///< general form only
+    /// SmallTsZ::dense*: the coefficients of values[0 .. small_ts_dense) (into small_ts_dense_coefficients).
+    const double* dense = nullptr;
+};
+
+/// How z is computed for every rule: z0 alone (Constant, Singleton); z0 + Σ c[i]·values[i] over
+/// the first small_ts_dense variables (every Linear has one coefficient per input, inputs first,
+/// the usual fuzzylite Linear; dense1 to dense8 for 1 to 8 of them, unrolled); or the products.
+enum class SmallTsZ : std::uint8_t { constant, dense1, dense2, dense3, dense4, dense5, dense6, dense7, dense8, dense, products };
+
+/// How every rule of a small Takagi-Sugeno engine computes its degree: one membership, MIN or
+/// MAX of two (or one leaf), PROD of two (or one leaf, times 1), three or four, or (general)
+/// Rule::Form over its leaves, with the NaN test of products that can be 0·∞.
+enum class SmallTsForm : std::uint8_t { leaf, min2, max2, product2, product3, product4, general };
 
 /// A term of an input variable on one open interval between two breaks of the rule-table
 /// evaluator (CompiledData::table): height·μ there is a constant, or
@@ -298,16 +349,33 @@ struct CompiledData {
     std::vector<std::uint32_t> pivot_variables;    ///< indices into sparse_variables that hold pivots
     std::vector<SparseOutput> sparse_outputs;      ///< by output
 
-    /// The small Takagi-Sugeno evaluator (CompileOptions::small_takagi_sugeno; not with sparse):
+    /// The small Takagi-Sugeno evaluator (CompileOptions::small_takagi_sugeno; compile() tries it
+    /// before the sparse evaluator, which then does not take the engine):
     /// one enabled block of flat rules, one enabled output written by it, weighted_average or
     /// weighted_sum, not Tsukamoto nor merged singletons, every term Constant or Singleton with a
     /// finite value or Linear, no bound parameters. evaluate() then runs the rules and sums their
     /// degree·z in one loop and writes no activated array (inspect.cpp rebuilds it, sparse_last).
     bool small_ts = false;
     bool small_ts_sum = false;                     ///< weighted_sum (else weighted_average)
-    /// Rule order. Their Linear pointers are into terms, which compile() fills before them and
-    /// never changes after (CompiledData lives in one shared_ptr, never copied).
-    std::vector<SmallTsRule> small_ts_rules;
+    SmallTsForm small_ts_form = SmallTsForm::general;
+    SmallTsZ small_ts_z = SmallTsZ::products;
+    std::uint8_t small_ts_kernel = 0;   ///< small_ts_form · 11 + small_ts_z: the rule loop evaluate() runs
+    /// The rule loop when every input is finite: with Constant z when every Linear coefficient is
+    /// 0 (then c·x is ±0 and z0 + ±0 = z0 for z0 not −0), else small_ts_kernel.
+    std::uint8_t small_ts_finite_kernel = 0;
+    double small_ts_threshold = 0.0;    ///< 1e-6 in the fuzzylite dialect (fuzzylite_thresholds), else 0
+    bool small_ts_reads_output = true;  ///< a Linear reads the output variable (NaN while the rules run)
+    std::uint32_t small_ts_dense = 0;    ///< SmallTsZ::dense*: the Linear terms' coefficient count
+    std::vector<double> small_ts_dense_coefficients; ///< filled before the rules point into it
+    bool small_ts_plain_inputs = false; ///< input i is variable i, none has LOCK-RANGE
+    /// The rules' products can be NaN (0·∞: an input term's height or value may be infinite).
+    bool small_ts_nan_degrees = true;
+    std::vector<SmallTsRule> small_ts_rules; ///< rule order
+    std::vector<SmallTsProduct> small_ts_products;
+    /// The input terms grouped by kind. Their shape pointers are into terms, which compile()
+    /// fills before them and never changes after (CompiledData lives in one shared_ptr).
+    std::vector<SmallTsTerm> small_ts_terms;
+    std::vector<SmallTsGroup> small_ts_groups;
 
     /// The rule-table evaluator (CompileOptions::rule_table_evaluation; sparse and small_ts are
     /// then off): enabled blocks of flat rules with plain conclusions (no hedges, weights 1) that

@@ -9,10 +9,12 @@
 #include "eval/workspace_data.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace fuzzy {
 
@@ -369,7 +371,7 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
 /// activated list is recovered from the rule degrees, see inspect.cpp); Takagi-Sugeno sums are
 /// added in pivot order instead of rule order. Returns false, before writing any output, when a
 /// membership is NaN (a NaN input, or a shape that is NaN at x): the general path then runs.
-[[gnu::noinline]] bool evaluate_sparse(const detail::CompiledData& d, detail::WorkspaceData& w, std::span<const double> inputs,
+[[gnu::always_inline]] inline bool evaluate_sparse(const detail::CompiledData& d, detail::WorkspaceData& w, std::span<const double> inputs,
                      std::span<double> outputs) noexcept {
     double* const values = w.values.data();
     if (!store_inputs(d, values, inputs)) return false;
@@ -495,69 +497,212 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     return true;
 }
 
-/// The small Takagi-Sugeno evaluator (CompiledData::small_ts): the general path's values for one
-/// flat block and one weighted output, with the rules' degree·z summed as they run, in rule order
-/// (the order of the general path's activated array, so the sums are bit-identical). Memberships
-/// and rule degrees are written as there; the activated array is not (inspect.cpp rebuilds it
-/// from the rule degrees, sparse_last). Returns false, before writing any output, on a NaN input
-/// or membership: the general path then runs.
-[[gnu::noinline]] bool evaluate_small_ts(const detail::CompiledData& d, detail::WorkspaceData& w,
-                                         std::span<const double> inputs, std::span<double> outputs) noexcept {
-    double* const values = w.values.data();
-    if (!store_inputs(d, values, inputs)) return false;
-    const auto& out = d.outputs[0];
-    const auto out_variable = model::index(out.variable);
-    values[out_variable] = nan_value; // as the general path leaves it while the rules run
-    // fuzzify() for inputs that are not NaN (the same formulas, one pointer for the stores).
-    double* const memberships = w.memberships.data();
-    const std::uint32_t* const term_base = d.term_base.data();
-    bool bad = false;
-    for (const auto v : d.fuzzified_variables) {
-        const double x = values[v];
-        if (std::isnan(x)) return false;
-        for (std::uint32_t slot = term_base[v]; slot < term_base[v + 1]; ++slot) {
-            const double mu = slot_membership(d, w, slot, x, false);
-            bad |= std::isnan(mu);
-            memberships[slot] = mu;
+/// height·μ at their inputs (not NaN) of a small Takagi-Sugeno engine's input terms of kind K,
+/// into the memberships: slot_membership's formulas, picked at compile time. Returns the sum of
+/// the memberships: NaN when one of them is (or, harmlessly, where +∞ meets −∞).
+template <detail::SmallTsTerm::Kind K>
+[[gnu::always_inline]] inline double small_ts_fuzzify(const detail::SmallTsTerm* t, const detail::SmallTsTerm* const end,
+                                                      const double* values, double* m,
+                                                      std::span<const double> variables) noexcept {
+    using Kind = detail::SmallTsTerm::Kind;
+    namespace shapes = eval::shapes;
+    double check = 0.0;
+    for (; t != end; ++t) {
+        const double x = values[t->variable];
+        const double* const p = t->p;
+        double mu;
+        if constexpr (K == Kind::triangle) mu = shapes::triangle(model::Triangle{p[0], p[1], p[2]}, x);
+        else if constexpr (K == Kind::trapezoid) mu = shapes::trapezoid(model::Trapezoid{p[0], p[1], p[2], p[3]}, x);
+        else if constexpr (K == Kind::ramp) mu = shapes::ramp(model::Ramp{p[0], p[1]}, x);
+        else if constexpr (K == Kind::gaussian) mu = shapes::gauss_hoisted(x, p[0], p[1]);
+        else if constexpr (K == Kind::bell) mu = shapes::bell(x, p[0], p[1], p[2], 0);
+        else if constexpr (K == Kind::bell_whole) mu = shapes::bell(x, p[0], p[1], p[2], t->whole);
+        else if constexpr (K == Kind::pi_shape) {
+            // Outside (a, d) one half is +0 and the other finite and ≥ 0 (compile()): the product
+            // is +0, as on the general path, without computing it. Most terms of a partition are
+            // 0 at x. (The NaN ends of S and Z never compare.)
+            mu = x <= p[0] || x >= p[3] ? 0.0 : shapes::pi_left(x, p[0], p[1]) * shapes::pi_right(x, p[2], p[3]);
         }
+        else mu = shapes::evaluate(*t->shape, x, variables, {});
+        mu = t->height * mu;
+        m[t->slot] = mu;
+        check += mu;
     }
-    if (bad) return false;
+    return check;
+}
 
-    const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
-    const double* const m = w.memberships.data();
-    const std::uint32_t* const leaves = d.rule_leaves.data();
+struct SmallTsSums {
+    double sum = 0.0, weights = 0.0;
+};
+
+/// small_ts_fuzzify for one group of terms.
+[[gnu::always_inline]] inline double small_ts_fuzzify_group(const detail::SmallTsGroup& g, const detail::SmallTsTerm* terms,
+                                                            const double* values, double* m,
+                                                            std::span<const double> variables) noexcept {
+    using Kind = detail::SmallTsTerm::Kind;
+    const auto* const begin = terms + g.begin;
+    const auto* const end = terms + g.end;
+    switch (g.kind) {
+    case Kind::triangle: return small_ts_fuzzify<Kind::triangle>(begin, end, values, m, variables);
+    case Kind::trapezoid: return small_ts_fuzzify<Kind::trapezoid>(begin, end, values, m, variables);
+    case Kind::ramp: return small_ts_fuzzify<Kind::ramp>(begin, end, values, m, variables);
+    case Kind::gaussian: return small_ts_fuzzify<Kind::gaussian>(begin, end, values, m, variables);
+    case Kind::bell: return small_ts_fuzzify<Kind::bell>(begin, end, values, m, variables);
+    case Kind::bell_whole: return small_ts_fuzzify<Kind::bell_whole>(begin, end, values, m, variables);
+    case Kind::pi_shape: return small_ts_fuzzify<Kind::pi_shape>(begin, end, values, m, variables);
+    case Kind::other: return small_ts_fuzzify<Kind::other>(begin, end, values, m, variables);
+    }
+    return 0.0;
+}
+
+/// The rules of a small Takagi-Sugeno engine whose rules all have form F and z kind Z:
+/// run_flat_block's degrees (no NaN membership here; min(x, x) = x) and defuzzify_output's sums
+/// of degree·z, in rule order.
+template <detail::SmallTsForm F, detail::SmallTsZ Z>
+[[gnu::always_inline]] inline SmallTsSums small_ts_rules(const detail::CompiledData& d, const double* m, const double* values,
+                                             double* degrees, double threshold) noexcept {
+    using TsForm = detail::SmallTsForm;
     const detail::SmallTsRule* const rules = d.small_ts_rules.data();
     const std::size_t n = d.small_ts_rules.size();
-    double* const degrees = w.rule_degrees.data();
+    const std::uint32_t* const leaves = d.rule_leaves.data();
+    const bool nan_degrees = d.small_ts_nan_degrees;
+    const std::uint32_t dense = d.small_ts_dense;
     double sum = 0.0, weights = 0.0;
-    bool any = false;
     for (std::size_t k = 0; k < n; ++k) {
         const detail::SmallTsRule& r = rules[k];
-        // The same values as run_flat_block (no NaN membership here; min(x, x) = x).
-        double v = m[r.a];
-        if (r.pair) {
-            const double x = m[r.b];
+        double v = m[r.leaf[0]];
+        if constexpr (F == TsForm::min2) {
+            const double x = m[r.leaf[1]];
             v = x < v ? x : v;
-        } else {
-            v = flat_degree(r.form, m, leaves + r.leaf_begin, leaves + r.leaf_end);
+        } else if constexpr (F == TsForm::max2) {
+            const double x = m[r.leaf[1]];
+            v = x > v ? x : v;
+        } else if constexpr (F == TsForm::product2 || F == TsForm::product3 || F == TsForm::product4) {
+            v *= m[r.leaf[1]];
+            if constexpr (F != TsForm::product2) v *= m[r.leaf[2]];
+            if constexpr (F == TsForm::product4) v *= m[r.leaf[3]];
+        } else if constexpr (F == TsForm::general) {
+            v = flat_degree(r.form, m, leaves + r.leaf[0], leaves + r.leaf[1]);
         }
-        if (std::isnan(v)) v = 0.0; // a product of 0 and ∞
+        if constexpr (F == TsForm::general) {
+            if (nan_degrees && std::isnan(v)) v = 0.0; // a product of 0 and ∞ (compile() leaves it to this form)
+        }
         degrees[k] = v;
         if (!(v > threshold)) continue;
-        // defuzzify_output's Takagi-Sugeno sums: z is the Constant's (finite) value or the Linear's.
-        const double z = r.linear != nullptr ? eval::shapes::linear(*r.linear, w.values) : r.z;
-        any = true;
+        // z: the Constant's (finite) value, or shapes::linear's sum in its order.
+        double z = r.z0;
+        using ZKind = detail::SmallTsZ;
+        if constexpr (Z >= ZKind::dense1 && Z <= ZKind::dense8) {
+            // z += c[0]·values[0]; z += c[1]·values[1]; … in that order, unrolled
+            const double* const c = r.dense;
+            constexpr std::size_t count = static_cast<std::size_t>(Z) - static_cast<std::size_t>(ZKind::dense1) + 1;
+            [&]<std::size_t... I>(std::index_sequence<I...>) {
+                ((z += c[I] * values[I]), ...);
+            }(std::make_index_sequence<count>{});
+        } else if constexpr (Z == ZKind::dense) {
+            const double* const c = r.dense;
+            for (std::uint32_t i = 0; i < dense; ++i) z += c[i] * values[i];
+        } else if constexpr (Z == detail::SmallTsZ::products) {
+            for (const detail::SmallTsProduct* p = r.z_begin; p != r.z_end; ++p) z += p->coefficient * values[p->variable];
+        }
         sum += v * z;
         weights += v;
     }
+    return {sum, weights};
+}
+
+/// small_ts_rules for the engine's form and z kind (all inline: one switch).
+[[gnu::always_inline]] inline SmallTsSums small_ts_run_rules(const detail::CompiledData& d, unsigned kernel,
+                                                            const double* m, const double* values, double* degrees,
+                                                            double threshold) noexcept {
+    using F = detail::SmallTsForm;
+    using Z = detail::SmallTsZ;
+    constexpr unsigned zs = 11; // SmallTsZ values
+    switch (kernel) { // form · zs + z
+#define FUZZY_SMALL_TS_CASE(form, z)                                                                                    \
+    case static_cast<unsigned>(F::form) * zs + static_cast<unsigned>(Z::z):                                            \
+        return small_ts_rules<F::form, Z::z>(d, m, values, degrees, threshold);
+#define FUZZY_SMALL_TS_CASES(form)                                                                                     \
+    FUZZY_SMALL_TS_CASE(form, constant) FUZZY_SMALL_TS_CASE(form, dense1) FUZZY_SMALL_TS_CASE(form, dense2)              \
+    FUZZY_SMALL_TS_CASE(form, dense3) FUZZY_SMALL_TS_CASE(form, dense4) FUZZY_SMALL_TS_CASE(form, dense5)              \
+    FUZZY_SMALL_TS_CASE(form, dense6) FUZZY_SMALL_TS_CASE(form, dense7) FUZZY_SMALL_TS_CASE(form, dense8)              \
+    FUZZY_SMALL_TS_CASE(form, dense) FUZZY_SMALL_TS_CASE(form, products)
+        FUZZY_SMALL_TS_CASES(leaf)
+        FUZZY_SMALL_TS_CASES(min2)
+        FUZZY_SMALL_TS_CASES(max2)
+        FUZZY_SMALL_TS_CASES(product2)
+        FUZZY_SMALL_TS_CASES(product3)
+        FUZZY_SMALL_TS_CASES(product4)
+        FUZZY_SMALL_TS_CASES(general)
+#undef FUZZY_SMALL_TS_CASES
+#undef FUZZY_SMALL_TS_CASE
+    default: return {};
+    }
+}
+
+void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, std::span<const double> inputs,
+                      std::span<double> outputs) noexcept;
+
+/// A NaN input or membership on the small Takagi-Sugeno path: the general path instead.
+[[gnu::noinline, gnu::cold]] void small_ts_fall_back(const detail::CompiledData& d, detail::WorkspaceData& w,
+                                                     std::span<const double> inputs, std::span<double> outputs) noexcept {
+    w.sparse_last = false;
+    evaluate_general(d, w, inputs, outputs);
+}
+
+/// The small Takagi-Sugeno evaluator (CompiledData::small_ts): the general path's values for one
+/// flat block and one weighted output, with the rules' degree·z summed as they run, in rule order
+/// (the order of the general path's activated array, so the sums are bit-identical). The input
+/// terms are computed kind by kind, the rules by a loop made for their one form. Memberships and
+/// rule degrees are written as there; the activated array is not (inspect.cpp rebuilds it from
+/// the rule degrees, sparse_last). On a NaN input or membership it runs the general path instead,
+/// before writing any output.
+[[gnu::noinline]] void evaluate_small_ts(const detail::CompiledData& d, detail::WorkspaceData& w,
+                                         std::span<const double> inputs, std::span<double> outputs) noexcept {
+    double* const values = w.values.data();
+    unsigned kernel = d.small_ts_kernel;
+    if (d.small_ts_plain_inputs) {
+        // Input i is variable i, no LOCK-RANGE: copy, and one NaN test on their sum (NaN when an
+        // input is, or, harmlessly, when +∞ meets −∞; finite only when all are).
+        const std::size_t n = inputs.size();
+        const double* __restrict const in = inputs.data();
+        double* __restrict const to = values;
+        double check = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const double x = in[i];
+            to[i] = x;
+            check += x;
+        }
+        if (std::isnan(check)) return small_ts_fall_back(d, w, inputs, outputs);
+        if (d.small_ts_finite_kernel != kernel && std::isfinite(check)) kernel = d.small_ts_finite_kernel;
+    } else if (!store_inputs(d, values, inputs)) {
+        return small_ts_fall_back(d, w, inputs, outputs);
+    }
+    const auto& out = d.outputs[0];
+    const auto out_variable = model::index(out.variable);
+    // As the general path leaves it while the rules run, when a Linear reads it.
+    if (d.small_ts_reads_output) values[out_variable] = nan_value;
+    double* const m = w.memberships.data();
+    const detail::SmallTsTerm* const terms = d.small_ts_terms.data();
+    double check = 0.0;
+    const auto& groups = d.small_ts_groups;
+    if (groups.size() == 1) {
+        // The usual engine: one kind of input term, one loop (no group loop around it).
+        check = small_ts_fuzzify_group(groups[0], terms, values, m, w.values);
+    } else {
+        for (const auto& g : groups) check += small_ts_fuzzify_group(g, terms, values, m, w.values);
+    }
+    if (std::isnan(check)) return small_ts_fall_back(d, w, inputs, outputs);
+
+    const auto [sum, weights] = small_ts_run_rules(d, kernel, m, values, w.rule_degrees.data(), d.small_ts_threshold);
+    // Some rule fired exactly when weights > 0 (each adds a degree above the threshold ≥ 0).
     double value = nan_value;
-    if (any) value = d.small_ts_sum ? sum : (weights == 0.0 ? nan_value : sum / weights);
+    if (weights > 0.0) value = d.small_ts_sum ? sum : sum / weights;
     value = settle(out, value, w.previous[0]);
     values[out_variable] = value;
     outputs[0] = value;
     w.previous[0] = value;
     w.sparse_last = true;
-    return true;
 }
 
 /// The general path: every engine.
@@ -631,6 +776,14 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     }
 }
 
+[[gnu::noinline]] void evaluate_sparse_or_general(const detail::CompiledData& d, detail::WorkspaceData& w,
+                                                  std::span<const double> inputs, std::span<double> outputs) noexcept {
+    if (evaluate_sparse(d, w, inputs, outputs)) return;
+    w.sparse_clean = false;
+    w.sparse_last = false;
+    evaluate_general(d, w, inputs, outputs);
+}
+
 } // namespace
 
 void detail::evaluate_table_fallback(const CompiledData& d, WorkspaceData& w, std::span<const double> inputs,
@@ -640,43 +793,17 @@ void detail::evaluate_table_fallback(const CompiledData& d, WorkspaceData& w, st
     evaluate_general(d, w, inputs, outputs);
 }
 
-namespace {
-
-/// evaluate() for every engine but the rule-table ones (out of line, so that evaluate() saves no
-/// registers before its tail call to the rule-table evaluator).
-// GCC's IPA-SRA would drop the unused span sizes and make the tail call shuffle registers.
-#if defined(__clang__)
-#define FUZZY_NO_IPA
-#else
-#define FUZZY_NO_IPA __attribute__((noipa))
-#endif
-
-/// Its parameters are in evaluate()'s order, so that the tail call moves no registers.
-[[gnu::noinline]] FUZZY_NO_IPA void evaluate_other(const detail::CompiledData& d, std::span<const double> inputs,
-                                      std::span<double> outputs, detail::WorkspaceData& w) noexcept {
-    if (d.small_ts) {
-        if (evaluate_small_ts(d, w, inputs, outputs)) return;
-        w.sparse_last = false;
-    } else if (d.sparse) {
-        if (evaluate_sparse(d, w, inputs, outputs)) return;
-        w.sparse_clean = false;
-        w.sparse_last = false;
-    }
-    evaluate_general(d, w, inputs, outputs);
-}
-
-#undef FUZZY_NO_IPA
-
-} // namespace
-
 void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std::span<double> outputs,
               Workspace& workspace) noexcept {
     const auto& d = engine.data();
     auto& w = workspace.data();
     assert(w.owner == &d);
     assert(inputs.size() == d.input_variables.size() && outputs.size() == d.outputs.size());
-    if (d.table) return detail::evaluate_table(d, inputs, outputs, w); // tail calls
-    evaluate_other(d, inputs, outputs, w);
+    // Tail calls: no frame here. The fast paths fall back to the general path themselves.
+    if (d.table) return detail::evaluate_table(d, inputs, outputs, w);
+    if (d.small_ts) return evaluate_small_ts(d, w, inputs, outputs);
+    if (d.sparse) return evaluate_sparse_or_general(d, w, inputs, outputs);
+    evaluate_general(d, w, inputs, outputs);
 }
 
 } // namespace fuzzy
