@@ -170,6 +170,72 @@ TEST(Engine, SmallTakagiSugenoEvaluateAllocatesNothing) {
     EXPECT_EQ(allocations.load() - before, 0);
 }
 
+TEST(Engine, WeightedEvaluateAllocatesNothing) {
+    // The weighted evaluator (docs/architecture.md): Takagi-Sugeno and Tsukamoto outputs, hedges,
+    // EPROD, Function terms (one reading another output), with now and then a NaN input that
+    // sends an evaluation to the general path and back.
+    const auto engine = load(R"(
+FUNCTION_BLOCK weighted
+VAR_INPUT u : REAL; v : REAL; END_VAR
+VAR_OUTPUT z : REAL; t : REAL; f : REAL; g : REAL; END_VAR
+FUZZIFY u
+  RANGE := (0.000 .. 10.000);
+  TERM low := Triangle 0.000 0.000 10.000;
+  TERM high := Triangle 0.000 10.000 10.000;
+END_FUZZIFY
+FUZZIFY v
+  RANGE := (0.000 .. 10.000);
+  TERM low := Gaussian 0.000 4.000;
+  TERM high := Gaussian 10.000 4.000;
+END_FUZZIFY
+DEFUZZIFY z
+  RANGE := (0.000 .. 20.000);
+  TERM small := 5.000;
+  TERM big := Linear 1.000 1.000 0.000;
+  METHOD : COGS;
+  DEFAULT := nan;
+END_DEFUZZIFY
+DEFUZZIFY t
+  RANGE := (0.000 .. 1.000);
+  TERM up := Sigmoid 0.500 20.000;
+  TERM down := ZShape 0.200 0.800;
+  METHOD : COGS;
+  DEFAULT := nan;
+END_DEFUZZIFY
+DEFUZZIFY f
+  RANGE := (-1.000 .. 1.000);
+  TERM sine := Function sin(u) * v;
+  METHOD : COGS;
+  DEFAULT := nan;
+END_DEFUZZIFY
+DEFUZZIFY g
+  RANGE := (-100.000 .. 100.000);
+  TERM diff := Function z - f;
+  METHOD : COGSS;
+  DEFAULT := nan;
+END_DEFUZZIFY
+RULEBLOCK
+  AND : EPROD;
+  RULE 1 : if u is very low and v is low then z is small and t is extremely up and f is sine
+  RULE 2 : if u is high and v is somewhat high then z is big and t is down and g is diff
+  RULE 3 : if u is any then f is sine
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)", model::Dialect::fuzzylite);
+    ASSERT_TRUE(engine.data().weighted);
+    Workspace ws(engine);
+    std::vector<double> in{1, 2}, out(engine.output_count());
+    evaluate(engine, in, out, ws);
+    EXPECT_TRUE(std::isfinite(out[0]) && std::isfinite(out[1]) && std::isfinite(out[2]) && std::isfinite(out[3]));
+    const long before = allocations.load();
+    for (int i = 0; i < 1000; ++i) {
+        in[0] = i % 11;
+        in[1] = i % 100 == 0 ? std::nan("") : (i * 7) % 11;
+        evaluate(engine, in, out, ws);
+    }
+    EXPECT_EQ(allocations.load() - before, 0);
+}
+
 TEST(Engine, ThreadsShareOneEngine) {
     const auto engine = load(tipper);
     std::vector<double> expected(121);

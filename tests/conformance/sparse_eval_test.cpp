@@ -343,3 +343,203 @@ TEST(SmallTakagiSugeno, WhichEnginesTakeThePath) {
 }
 
 } // namespace
+
+namespace {
+
+// The weighted evaluator (CompileOptions::weighted_outputs) against the general path: outputs,
+// memberships, rule degrees, activated terms and aggregated memberships bit-identical.
+TEST(WeightedOutputs, MatchesTheGeneralPath) {
+    if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
+    const auto engines = load_all();
+    std::size_t weighted_engines = 0;
+    for (const auto& [name, model] : engines) {
+        CompileOptions off;
+        off.weighted_outputs = false;
+        const CompiledEngine fast = compile(model), slow = compile(model, off);
+        ASSERT_FALSE(slow.data().weighted) << name;
+        if (!fast.data().weighted) continue;
+        ASSERT_FALSE(fast.data().sparse || fast.data().small_ts) << name;
+        ++weighted_engines;
+        Workspace ws_fast(fast), ws_slow(slow);
+        std::vector<std::vector<double>> specials;
+        for (const auto id : model.inputs) specials.push_back(special_values(model, model.variable(id)));
+        std::mt19937_64 random(13);
+        std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
+        int mismatches = 0;
+        for (int trial = 0; trial < 2500 && mismatches < 5; ++trial) {
+            random_row(model, specials, random, in);
+            evaluate(fast, in, out_fast, ws_fast);
+            evaluate(slow, in, out_slow, ws_slow);
+            std::ostringstream where;
+            where << name << " trial " << trial << " inputs";
+            for (const double x : in) where << ' ' << x;
+            const std::string at = where.str();
+            for (std::size_t o = 0; o < out_fast.size(); ++o) {
+                const bool ok = same_bits(out_fast[o], out_slow[o]);
+                if (!ok) ++mismatches;
+                EXPECT_TRUE(ok) << at << ": output " << o << " weighted " << out_fast[o] << " general " << out_slow[o];
+                const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
+                EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
+                for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
+                    EXPECT_EQ(af[k].term, as[k].term) << at;
+                    EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
+                }
+                const auto& var = model.variable(model.outputs[o]);
+                const double lo = std::isfinite(var.range_low) ? var.range_low : -1.0;
+                const double hi = std::isfinite(var.range_high) ? var.range_high : 1.0;
+                for (const double x : {lo, 0.5 * (lo + hi), hi}) {
+                    const double a = aggregated_membership(fast, ws_fast, o, x);
+                    const double b = aggregated_membership(slow, ws_slow, o, x);
+                    EXPECT_TRUE(same_bits(a, b)) << at << ": aggregated membership at " << x;
+                }
+            }
+            const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
+            ASSERT_EQ(rf.size(), rs.size());
+            for (std::size_t r = 0; r < rf.size(); ++r) {
+                if (!same_bits(rf[r], rs[r])) ++mismatches;
+                EXPECT_TRUE(same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
+            }
+            const auto vf = ws_fast.variable_values(), vs = ws_slow.variable_values();
+            for (std::size_t v = 0; v < vf.size(); ++v) EXPECT_TRUE(same_bits(vf[v], vs[v])) << at << ": variable " << v;
+            for (const auto id : model.inputs) {
+                const auto& var = model.variable(id);
+                for (std::size_t t = 0; t < var.terms.size(); ++t) {
+                    const auto tid = static_cast<model::TermId>(t);
+                    const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
+                    if (!same_bits(a, b)) ++mismatches;
+                    EXPECT_TRUE(same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name << ' '
+                                                 << a << " vs " << b;
+                }
+            }
+        }
+    }
+    EXPECT_GE(weighted_engines, 3u);
+}
+
+// Engines of the shapes the corpus has few of: conclusion weights, OR chains, NOT, Function
+// terms reading outputs, Tsukamoto outputs next to Takagi-Sugeno ones.
+TEST(WeightedOutputs, InlineEnginesMatchTheGeneralPath) {
+    const char* head = R"(
+FUNCTION_BLOCK weighted
+VAR_INPUT u : REAL; v : REAL; END_VAR
+VAR_OUTPUT z : REAL; t : REAL; f : REAL; g : REAL; END_VAR
+FUZZIFY u
+  RANGE := (0.000 .. 10.000);
+  TERM low := Triangle 0.000 0.000 10.000;
+  TERM high := Triangle 0.000 10.000 10.000;
+END_FUZZIFY
+FUZZIFY v
+  RANGE := (0.000 .. 10.000);
+  TERM low := Gaussian 0.000 4.000;
+  TERM high := Gaussian 10.000 4.000;
+END_FUZZIFY
+DEFUZZIFY z
+  RANGE := (0.000 .. 20.000);
+  TERM small := 5.000;
+  TERM big := Linear 1.000 1.000 0.000;
+  METHOD : COGS;
+  DEFAULT := nan | NC;
+END_DEFUZZIFY
+DEFUZZIFY t
+  RANGE := (0.000 .. 1.000);
+  TERM up := Sigmoid 0.500 20.000;
+  TERM down := ZShape 0.200 0.800;
+  TERM flat := Ramp 0.100 0.900;
+  TERM bend := Concave 0.400 0.600;
+  METHOD : COGS;
+  DEFAULT := nan;
+END_DEFUZZIFY
+DEFUZZIFY f
+  RANGE := (-1.000 .. 1.000);
+  TERM sine := Function sin(u) * v;
+  METHOD : COGS;
+  DEFAULT := nan;
+END_DEFUZZIFY
+DEFUZZIFY g
+  RANGE := (-100.000 .. 100.000);
+  TERM diff := Function z - f;
+  TERM half := 0.500;
+  METHOD : COGSS;
+  DEFAULT := nan;
+END_DEFUZZIFY
+)";
+    const std::vector<std::string> blocks{
+        R"(RULEBLOCK
+  AND : EPROD;
+  RULE 1 : if u is very low and v is low then z is small and t is extremely up and f is sine
+  RULE 2 : if u is high and v is somewhat high then z is big and t is down and g is diff
+  RULE 3 : if u is any then f is sine and t is bend
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)",
+        R"(RULEBLOCK
+  AND : MIN;
+  OR : ASUM;
+  RULE 1 : if u is somewhat low or v is not high or u is very high then z is small with 0.500
+  RULE 2 : if u is not low and v is high then t is flat and g is half and g is diff with 0.250
+  RULE 3 : if v is seldom low then t is very up and t is bend and z is big
+  RULE 4 : if u is high then f is sine
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)",
+    };
+    for (const auto& block : blocks) {
+        SourceManager sources;
+        DiagnosticBag diags;
+        LoadOptions options;
+        options.dialect = model::Dialect::fuzzylite;
+        options.lint = false;
+        const auto loaded = load_string(std::string(head) + block, "weighted.fcl", sources, diags, options);
+        std::ostringstream why;
+        render_text(why, diags.diagnostics(), sources);
+        ASSERT_TRUE(loaded.has_value()) << why.str();
+        const model::Engine& model = loaded->model();
+        CompileOptions off;
+        off.weighted_outputs = false;
+        const CompiledEngine fast = compile(model), slow = compile(model, off);
+        ASSERT_TRUE(fast.data().weighted);
+        ASSERT_FALSE(slow.data().weighted);
+        Workspace ws_fast(fast), ws_slow(slow);
+        std::vector<std::vector<double>> specials;
+        for (const auto id : model.inputs) specials.push_back(special_values(model, model.variable(id)));
+        std::mt19937_64 random(17);
+        std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
+        for (int trial = 0; trial < 3000; ++trial) {
+            random_row(model, specials, random, in);
+            evaluate(fast, in, out_fast, ws_fast);
+            evaluate(slow, in, out_slow, ws_slow);
+            for (std::size_t o = 0; o < out_fast.size(); ++o) {
+                ASSERT_TRUE(same_bits(out_fast[o], out_slow[o]))
+                    << "trial " << trial << " inputs " << in[0] << ' ' << in[1] << ": output " << o << ' ' << out_fast[o]
+                    << " vs " << out_slow[o];
+                const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
+                ASSERT_EQ(af.size(), as.size());
+                for (std::size_t k = 0; k < af.size(); ++k) {
+                    EXPECT_EQ(af[k].term, as[k].term);
+                    EXPECT_TRUE(same_bits(af[k].degree, as[k].degree));
+                }
+            }
+            const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
+            for (std::size_t r = 0; r < rf.size(); ++r) ASSERT_TRUE(same_bits(rf[r], rs[r])) << "trial " << trial << " rule " << r;
+        }
+    }
+}
+
+TEST(WeightedOutputs, WhichEnginesTakeThePath) {
+    if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
+    // One enabled block, every output weighted (Takagi-Sugeno or Tsukamoto), no bound parameters,
+    // no rule reading an output, on engines the sparse and small Takagi-Sugeno evaluators do not
+    // take (several outputs, hedges, weights, non-flat antecedents, Function terms, Tsukamoto).
+    const std::set<std::string> expected{
+        "fuzzylite/takagi-sugeno/approximation.fcl",
+        "fuzzylite/takagi-sugeno/octave/sugeno_tip_calculator.fcl",
+        "fuzzylite/tsukamoto/tsukamoto.fcl",
+    };
+    std::set<std::string> weighted;
+    for (const auto& [name, model] : load_all())
+        if (compile(model).data().weighted) weighted.insert(name);
+    for (const auto& name : expected) EXPECT_TRUE(weighted.count(name)) << name << " no longer takes the weighted path";
+    for (const auto& name : weighted) EXPECT_TRUE(expected.count(name)) << name << " now takes the weighted path: add it here";
+}
+
+} // namespace

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "compile/compiled_data.hpp"
+#include "eval/crisp.hpp"
 #include "eval/kernels.hpp"
 #include "eval/shapes.hpp"
 
@@ -59,6 +60,7 @@ public:
         size_outputs();
         if (options_.sparse_evaluation != CompileOptions::Sparse::never) lower_sparse();
         if (options_.small_takagi_sugeno && !d.sparse) lower_small_ts();
+        if (options_.weighted_outputs && !d.sparse && !d.small_ts) lower_weighted();
         return data_;
     }
 
@@ -94,6 +96,8 @@ private:
                         term.kind = Kind::singleton;
                         term.p[0] = s->x;
                     }
+                    if (const auto* f = std::get_if<model::Function>(&t.shape))
+                        term.checked_function = eval::expression::checked(f->expr, engine_.variables.size());
                 }
                 if (term.bound) {
                     term.bound_index = u32(d.bound_term_slot.size());
@@ -602,6 +606,175 @@ private:
         d.small_ts_rules = std::move(rules);
         d.small_ts_sum = out.defuzzifier == model::Defuzzifier::weighted_sum;
         d.small_ts = true;
+    }
+
+    /// Decides whether the weighted evaluator applies; builds its antecedents and the way each
+    /// conclusion's z is found.
+    void lower_weighted() {
+        auto& d = *data_;
+        using Z = detail::WeightedConsequent::Z;
+        using Kind = detail::Term::Kind;
+        if (d.blocks.size() != 1 || !d.bound_term_slot.empty() || d.outputs.empty()) return;
+        const auto& block = d.blocks[0];
+        if (!block.enabled || block.rule_begin != 0 || block.rule_end != d.rules.size()) return;
+        if (std::any_of(d.nodes.begin(), d.nodes.end(),
+                        [](const detail::Node& n) { return n.op == detail::Node::Op::output_degree; }))
+            return;
+        const std::size_t variable_count = engine_.variables.size();
+        const auto is_input = [&](std::size_t v) {
+            return v < variable_count && engine_.variables[v].kind == model::VariableKind::input;
+        };
+        // z read at the rule's time must be what it is when the general path finishes the output:
+        // the inputs do not change in between, the outputs do.
+        const auto reads_outputs = [&](const model::Membership& m) {
+            if (const auto* l = std::get_if<model::Linear>(&m)) {
+                const std::size_t n = std::min(l->coefficients.size(), l->inputs.size());
+                for (std::size_t i = 0; i < n; ++i) {
+                    const auto v = index(l->inputs[i]);
+                    if (v < variable_count && !is_input(v)) return true;
+                }
+            } else if (const auto* f = std::get_if<model::Function>(&m)) {
+                for (const auto& node : f->expr.tape) {
+                    if (node.op != model::Expression::Op::variable) continue;
+                    const auto v = index(node.variable);
+                    if (v < variable_count && !is_input(v)) return true;
+                }
+            }
+            return false;
+        };
+        std::vector<bool> later(d.outputs.size(), false);
+        for (std::uint32_t o = 0; o < d.outputs.size(); ++o) {
+            const auto& out = d.outputs[o];
+            if (out.fuzzify_after || out.merge_singletons) return;
+            if (out.defuzzifier != model::Defuzzifier::weighted_average && out.defuzzifier != model::Defuzzifier::weighted_sum)
+                return;
+            if (out.tsukamoto) continue;
+            for (std::uint32_t slot = out.term_begin; slot < out.term_end; ++slot)
+                if (reads_outputs(d.terms[slot].shape)) later[o] = true;
+        }
+        std::vector<detail::WeightedConsequent> consequents;
+        for (const auto& c : d.consequents) {
+            const auto& out = d.outputs[c.output];
+            detail::WeightedConsequent wc;
+            wc.output = c.output;
+            wc.term = c.term;
+            wc.activated_begin = out.activated_begin;
+            wc.hedge_begin = c.hedge_begin;
+            wc.hedge_end = c.hedge_end;
+            wc.weight = c.weight;
+            wc.weight_variable = c.weight_variable;
+            wc.plain = c.hedge_begin == c.hedge_end && c.weight == 1.0 && c.weight_variable == no_index;
+            const auto& term = d.terms[out.term_begin + c.term];
+            const auto& m = term.shape;
+            wc.shape = &m;
+            wc.height = term.height;
+            wc.low = out.low;
+            wc.high = out.high;
+            const auto tsukamoto = [&](Z kind, double p0, double p1) {
+                wc.z_kind = kind;
+                wc.p0 = p0;
+                wc.p1 = p1;
+            };
+            if (later[c.output]) {
+                wc.z_kind = Z::later;
+            } else if (out.tsukamoto) {
+                if (const auto* r = std::get_if<model::Ramp>(&m)) tsukamoto(Z::ramp, r->start, r->end);
+                else if (const auto* g = std::get_if<model::Sigmoid>(&m)) tsukamoto(Z::sigmoid, g->inflection, g->slope);
+                else if (const auto* s = std::get_if<model::SShape>(&m)) tsukamoto(Z::s_shape, s->start, s->end);
+                else if (const auto* z = std::get_if<model::ZShape>(&m)) tsukamoto(Z::z_shape, z->start, z->end);
+                else if (const auto* k = std::get_if<model::Concave>(&m)) tsukamoto(Z::concave, k->inflection, k->end);
+                else return; // not monotonic: out.tsukamoto would be false
+            } else if ((term.kind == Kind::constant || term.kind == Kind::singleton) && std::isfinite(term.p[0])) {
+                wc.z_kind = Z::constant;
+                wc.z = term.p[0];
+            } else if (term.kind == Kind::linear) {
+                wc.z_kind = Z::linear;
+            } else if (term.checked_function) {
+                wc.z_kind = Z::function;
+            } else {
+                wc.z_kind = Z::value;
+            }
+            consequents.push_back(wc);
+        }
+        // Antecedents: flat forms as they are; hedged memberships under one norm as a chain.
+        std::vector<detail::WeightedRule> rules;
+        std::vector<detail::WeightedLeaf> leaves;
+        std::vector<model::Hedge> hedges;
+        for (const auto& r : d.rules) {
+            detail::WeightedRule wr;
+            if (r.form != detail::Rule::Form::nodes) {
+                wr.kind = detail::WeightedRule::Kind::flat;
+            } else if (chain(r, wr, leaves, hedges)) {
+                wr.kind = detail::WeightedRule::Kind::chain;
+            } else {
+                wr.kind = detail::WeightedRule::Kind::nodes;
+            }
+            rules.push_back(wr);
+        }
+        d.weighted_consequents = std::move(consequents);
+        d.weighted_later.assign(later.begin(), later.end());
+        d.weighted_finish = block.finished_outputs;
+        d.weighted_finish.insert(d.weighted_finish.end(), d.unwritten_outputs.begin(), d.unwritten_outputs.end());
+        d.weighted_rules = std::move(rules);
+        d.weighted_leaves = std::move(leaves);
+        d.weighted_hedges = std::move(hedges);
+        d.weighted = true;
+    }
+
+    /// A rule's nodes as a chain (WeightedRule): a hedged membership, or a left chain
+    /// op(op(l₀, l₁), l₂)… of one T-norm or S-norm whose right operands are hedged memberships.
+    /// False (nothing appended) for any other tree.
+    bool chain(const detail::Rule& r, detail::WeightedRule& wr, std::vector<detail::WeightedLeaf>& leaves,
+               std::vector<model::Hedge>& hedges) const {
+        const auto& d = *data_;
+        using Op = detail::Node::Op;
+        const std::size_t leaves_mark = leaves.size(), hedges_mark = hedges.size();
+        // A hedged membership rooted at node i, appended to leaves.
+        const auto leaf = [&](std::uint32_t i) {
+            std::vector<model::Hedge> applied; // outermost first
+            while (d.nodes[i].op == Op::hedge) {
+                applied.push_back(static_cast<model::Hedge>(d.nodes[i].code));
+                i = d.nodes[i].a;
+            }
+            if (d.nodes[i].op != Op::membership) return false;
+            detail::WeightedLeaf l;
+            l.slot = d.nodes[i].a;
+            l.hedge_begin = u32(hedges.size());
+            hedges.insert(hedges.end(), applied.rbegin(), applied.rend());
+            l.hedge_end = u32(hedges.size());
+            leaves.push_back(l);
+            return true;
+        };
+        const auto give_up = [&] {
+            leaves.resize(leaves_mark);
+            hedges.resize(hedges_mark);
+            return false;
+        };
+        std::uint32_t root = r.node_end - 1;
+        const Op op = d.nodes[root].op;
+        wr.leaf_begin = u32(leaves.size());
+        if (op == Op::hedge || op == Op::membership) {
+            if (!leaf(root)) return give_up();
+            wr.op = Op::membership;
+            wr.leaf_end = u32(leaves.size());
+            return true;
+        }
+        if (op != Op::t_norm && op != Op::s_norm) return give_up();
+        const std::uint8_t code = d.nodes[root].code;
+        // Walk down the left spine, then append the leaves left to right.
+        std::vector<std::uint32_t> right;
+        std::uint32_t i = root;
+        while (d.nodes[i].op == op && d.nodes[i].code == code) {
+            right.push_back(d.nodes[i].b);
+            i = d.nodes[i].a;
+        }
+        if (!leaf(i)) return give_up();
+        for (auto it = right.rbegin(); it != right.rend(); ++it)
+            if (!leaf(*it)) return give_up();
+        wr.op = op;
+        wr.code = code;
+        wr.leaf_end = u32(leaves.size());
+        return true;
     }
 
     /// Recognises antecedents that are one membership, or memberships joined by one MIN, MAX or

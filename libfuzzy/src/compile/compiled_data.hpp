@@ -93,6 +93,9 @@ struct Term {
     double p[4] = {0.0, 0.0, 0.0, 0.0};
     double height = 1.0;
     bool bound = false; ///< has parameters bound to variables: use the workspace's copy
+    /// A Function whose tape eval::expression::checked accepts: its crisp value is
+    /// eval::expression::run, without evaluate_expression's checks (the same value).
+    bool checked_function = false;
     std::uint32_t bound_index = no_index;
     /// Output terms of a piecewise_linear output: height·μ on the range as vertices in
     /// CompiledData::pl_vertices (count 0: the term is 0 on the range or has no area).
@@ -174,6 +177,51 @@ struct SmallTsRule {
     const model::Linear* linear = nullptr;       ///< Linear: its term's coefficients, z computed
 };
 
+/// A conclusion of an engine on the weighted evaluator (CompiledData::weighted), by consequent:
+/// its Consequent's fields and how its term's crisp value is found once the degree is known.
+struct WeightedConsequent {
+    enum class Z : std::uint8_t {
+        later,    ///< the output's terms read other outputs: defuzzify_output when it is finished
+        constant, ///< a finite Constant or Singleton: `z`
+        value,    ///< any other term of a Takagi-Sugeno output: eval::crisp_value
+        linear,   ///< a Linear of input variables
+        function, ///< a Function of input variables whose tape eval::expression::checked accepts
+        ramp, sigmoid, s_shape, z_shape, concave, ///< Tsukamoto: the inverse at the degree
+    };
+    Z z_kind = Z::later;
+    /// No hedges, weight 1, no weight variable: the level is the running degree.
+    bool plain = false;
+    std::uint32_t output = 0, term = 0;
+    std::uint32_t activated_begin = 0; ///< the output's first activated slot
+    std::uint32_t hedge_begin = 0, hedge_end = 0; ///< into CompiledData::hedges, applied last to first
+    std::uint32_t weight_variable = no_index;
+    double weight = 1.0;
+    double z = 0.0; ///< constant
+    /// Tsukamoto: the shape's parameters (Ramp start, end; Sigmoid inflection, slope; SShape and
+    /// ZShape start, end; Concave inflection, end), the term's height, the output's range.
+    double p0 = 0.0, p1 = 0.0, height = 1.0, low = 0.0, high = 0.0;
+    const model::Membership* shape = nullptr; ///< linear, function, value: the term's shape in terms
+};
+
+/// An antecedent of an engine on the weighted evaluator, by rule. `chain`: hedged memberships
+/// joined by one T-norm or S-norm, left to right (((l₀ ∘ l₁) ∘ l₂) …, NaN in gives NaN as in the
+/// nodes), each leaf its membership under its hedges; `flat`: the rule's flat form; `nodes`: the
+/// node interpreter.
+struct WeightedRule {
+    enum class Kind : std::uint8_t { flat, chain, nodes };
+    Kind kind = Kind::nodes;
+    Node::Op op = Node::Op::membership; ///< chain: t_norm, s_norm, or membership for one leaf
+    std::uint8_t code = 0;               ///< chain: the norm
+    std::uint32_t leaf_begin = 0, leaf_end = 0; ///< chain: into CompiledData::weighted_leaves
+};
+
+/// A leaf of a chain: memberships[slot] under weighted_hedges[hedge_begin, hedge_end), applied in
+/// that order.
+struct WeightedLeaf {
+    std::uint32_t slot = 0;
+    std::uint32_t hedge_begin = 0, hedge_end = 0;
+};
+
 struct CompiledData {
     model::Engine model;
     std::vector<std::string> input_names, output_names;
@@ -236,6 +284,19 @@ struct CompiledData {
     /// Rule order. Their Linear pointers are into terms, which compile() fills before them and
     /// never changes after (CompiledData lives in one shared_ptr, never copied).
     std::vector<SmallTsRule> small_ts_rules;
+
+    /// The weighted evaluator (CompileOptions::weighted_outputs; not with sparse or small_ts): one
+    /// enabled block, no bound parameters, no rule reading an output, every output weighted_average
+    /// or weighted_sum (Takagi-Sugeno or Tsukamoto, not merged singletons). evaluate() then runs
+    /// the rules as the general path does and adds degree·z to each output's sums as the
+    /// conclusions fire; outputs whose terms read other outputs are finished by defuzzify_output.
+    bool weighted = false;
+    std::vector<WeightedConsequent> weighted_consequents; ///< by consequent
+    std::vector<std::uint8_t> weighted_later;            ///< by output: its terms read outputs
+    std::vector<std::uint32_t> weighted_finish;          ///< outputs in the general path's finishing order
+    std::vector<WeightedRule> weighted_rules;             ///< by rule
+    std::vector<WeightedLeaf> weighted_leaves;
+    std::vector<model::Hedge> weighted_hedges;
 };
 
 } // namespace fuzzy::detail

@@ -3,6 +3,7 @@
 #include <fuzzy/eval/workspace.hpp>
 
 #include "compile/compiled_data.hpp"
+#include "eval/crisp.hpp"
 #include "eval/kernels.hpp"
 #include "eval/shapes.hpp"
 #include "eval/workspace_data.hpp"
@@ -274,10 +275,17 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
                 continue;
             }
             if (!(degree != 0.0)) continue;
-            // crisp_value without its dispatch for the usual Linear term (same formula).
-            const double z = term.kind == detail::Term::Kind::linear
-                                 ? eval::shapes::linear(*std::get_if<model::Linear>(&term.shape), w.values)
-                                 : eval::crisp_value(shape_of(d, w, term_slot), w.values);
+            // crisp_value without its dispatch for the usual Linear term and a checked Function
+            // (the same formulas).
+            double z;
+            if (term.kind == detail::Term::Kind::linear) {
+                z = eval::shapes::linear(*std::get_if<model::Linear>(&term.shape), w.values);
+            } else if (term.checked_function) {
+                double stack[eval::expression::max_depth];
+                z = eval::expression::run(std::get_if<model::Function>(&term.shape)->expr, w.values.data(), nan_value, stack);
+            } else {
+                z = eval::crisp_value(shape_of(d, w, term_slot), w.values);
+            }
             any = true;
             sum += degree * z;
             weights += degree;
@@ -630,6 +638,8 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     }
 }
 
+#include "eval/evaluate_weighted.inc"
+
 } // namespace
 
 void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std::span<double> outputs,
@@ -645,6 +655,8 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
         if (evaluate_sparse(d, w, inputs, outputs)) return;
         w.sparse_clean = false;
         w.sparse_last = false;
+    } else if (d.weighted) {
+        if (evaluate_weighted(d, w, inputs, outputs)) return;
     }
     evaluate_general(d, w, inputs, outputs);
 }

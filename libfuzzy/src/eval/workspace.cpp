@@ -35,6 +35,7 @@ Workspace::Workspace(const CompiledEngine& engine) : data_(std::make_unique<deta
         w.sparse_weights.assign(d.outputs.size(), 0.0);
         w.sparse_fired.assign(d.outputs.size(), 0);
     }
+    if (d.weighted) w.weighted_sums.assign(d.outputs.size(), {});
 }
 
 Workspace::Workspace(Workspace&&) noexcept = default;

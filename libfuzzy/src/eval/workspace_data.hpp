@@ -40,6 +40,14 @@ struct WorkspaceData {
     std::vector<double> sparse_best;             ///< by term slot: largest degree, −1 when none
     std::vector<double> sparse_sum, sparse_weights; ///< by output: Takagi-Sugeno Σ degree·z, Σ degree
     std::vector<std::uint32_t> sparse_fired;     ///< by output: rules fired
+
+    // The weighted evaluator (CompiledData::weighted): by output, Σ degree·z, Σ degree and whether
+    // a non-zero degree was added.
+    struct WeightedSum {
+        double sum = 0.0, weights = 0.0;
+        bool any = false;
+    };
+    std::vector<WeightedSum> weighted_sums;
 };
 
 } // namespace fuzzy::detail

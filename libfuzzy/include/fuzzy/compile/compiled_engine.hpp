@@ -29,6 +29,12 @@ struct CompileOptions {
     /// Linear terms; docs/architecture.md) when the sparse evaluator is not taken. Bit-identical
     /// to the general path either way.
     bool small_takagi_sugeno = true;
+    /// Whether evaluate() may run the weighted evaluator (one block, no bound parameters, no rule
+    /// reading an output, every output weighted-average or weighted-sum over Takagi-Sugeno or
+    /// Tsukamoto terms; docs/architecture.md) when neither of the above is taken: the degree·z
+    /// sums are added as the conclusions fire instead of from the activated terms afterwards.
+    /// Bit-identical to the general path either way.
+    bool weighted_outputs = true;
 };
 
 namespace detail {
