@@ -81,6 +81,19 @@
                                          std::span<const double> inputs, std::span<double> outputs) noexcept {
     double* const values = w.values.data();
     if (!store_inputs(d, values, inputs)) return false;
+    // Everything read from the tables goes through locals first: the stores into the workspace
+    // could alias them as far as the compiler knows, and it would reload them on every iteration.
+    const detail::Output* const outs = d.outputs.data();
+    const std::size_t output_count = d.outputs.size();
+    // NaN while the inputs are fuzzified and the rules run, as on the general path (a Function
+    // membership or a weight may read an output).
+    std::uint32_t* const count = w.activated_count.data();
+    detail::WorkspaceData::WeightedSum* const sums = w.weighted_sums.data();
+    for (std::size_t o = 0; o < output_count; ++o) {
+        values[model::index(outs[o].variable)] = nan_value;
+        count[o] = 0;
+        sums[o] = {};
+    }
     double* const m = w.memberships.data();
     const std::uint32_t* const term_base = d.term_base.data();
     bool bad = false;
@@ -94,17 +107,6 @@
     }
     if (bad) return false;
     w.nan_membership = false;
-    // Everything read from the tables goes through locals first: the stores into the workspace
-    // could alias them as far as the compiler knows, and it would reload them on every iteration.
-    const detail::Output* const outs = d.outputs.data();
-    const std::size_t output_count = d.outputs.size();
-    std::uint32_t* const count = w.activated_count.data();
-    detail::WorkspaceData::WeightedSum* const sums = w.weighted_sums.data();
-    for (std::size_t o = 0; o < output_count; ++o) {
-        values[model::index(outs[o].variable)] = nan_value; // as the general path leaves it while the rules run
-        count[o] = 0;
-        sums[o] = {};
-    }
 
     const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
     const bool carry_hedges = d.fuzzylite_thresholds;
