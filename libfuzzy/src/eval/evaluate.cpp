@@ -4,6 +4,7 @@
 
 #include "compile/compiled_data.hpp"
 #include "eval/evaluate_table.hpp"
+#include "eval/crisp.hpp"
 #include "eval/kernels.hpp"
 #include "eval/shapes.hpp"
 #include "eval/workspace_data.hpp"
@@ -277,10 +278,17 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
                 continue;
             }
             if (!(degree != 0.0)) continue;
-            // crisp_value without its dispatch for the usual Linear term (same formula).
-            const double z = term.kind == detail::Term::Kind::linear
-                                 ? eval::shapes::linear(*std::get_if<model::Linear>(&term.shape), w.values)
-                                 : eval::crisp_value(shape_of(d, w, term_slot), w.values);
+            // crisp_value without its dispatch for the usual Linear term and a checked Function
+            // (the same formulas).
+            double z;
+            if (term.kind == detail::Term::Kind::linear) {
+                z = eval::shapes::linear(*std::get_if<model::Linear>(&term.shape), w.values);
+            } else if (term.checked_function) {
+                double stack[eval::expression::max_depth];
+                z = eval::expression::run(std::get_if<model::Function>(&term.shape)->expr, w.values.data(), nan_value, stack);
+            } else {
+                z = eval::crisp_value(shape_of(d, w, term_slot), w.values);
+            }
             any = true;
             sum += degree * z;
             weights += degree;
@@ -784,6 +792,14 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
     evaluate_general(d, w, inputs, outputs);
 }
 
+#include "eval/evaluate_weighted.inc"
+
+[[gnu::noinline]] void evaluate_weighted_or_general(const detail::CompiledData& d, detail::WorkspaceData& w,
+                                                    std::span<const double> inputs, std::span<double> outputs) noexcept {
+    if (evaluate_weighted(d, w, inputs, outputs)) return;
+    evaluate_general(d, w, inputs, outputs);
+}
+
 } // namespace
 
 void detail::evaluate_table_fallback(const CompiledData& d, WorkspaceData& w, std::span<const double> inputs,
@@ -803,6 +819,7 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
     if (d.table) return detail::evaluate_table(d, inputs, outputs, w);
     if (d.small_ts) return evaluate_small_ts(d, w, inputs, outputs);
     if (d.sparse) return evaluate_sparse_or_general(d, w, inputs, outputs);
+    if (d.weighted) return evaluate_weighted_or_general(d, w, inputs, outputs);
     evaluate_general(d, w, inputs, outputs);
 }
 

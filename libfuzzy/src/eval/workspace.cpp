@@ -45,6 +45,7 @@ Workspace::Workspace(const CompiledEngine& engine) : data_(std::make_unique<deta
         w.table_sum.assign(d.outputs.size() + 1, 0.0);
         w.table_weights.assign(d.outputs.size() + 1, 0.0);
     }
+    if (d.weighted) w.weighted_sums.assign(d.outputs.size(), {});
 }
 
 Workspace::Workspace(Workspace&&) noexcept = default;

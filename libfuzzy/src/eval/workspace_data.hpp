@@ -53,6 +53,13 @@ struct WorkspaceData {
     std::vector<double> table_best;              ///< by term slot (+ a sink): largest degree of the output term
     std::vector<std::uint64_t> table_touched;    ///< by output (+ a sink): bit t set when term t fired
     std::vector<double> table_sum, table_weights; ///< by output (+ a sink): Takagi-Sugeno Σ degree·z, Σ degree
+    // The weighted evaluator (CompiledData::weighted): by output, Σ degree·z, Σ degree and whether
+    // a non-zero degree was added.
+    struct WeightedSum {
+        double sum = 0.0, weights = 0.0;
+        bool any = false;
+    };
+    std::vector<WeightedSum> weighted_sums;
 };
 
 } // namespace fuzzy::detail

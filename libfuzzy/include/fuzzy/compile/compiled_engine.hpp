@@ -37,6 +37,12 @@ struct CompileOptions {
     /// the engine allows it. Bit-identical to the general path either way.
     enum class RuleTable : std::uint8_t { automatic, never, always };
     RuleTable rule_table_evaluation = RuleTable::automatic;
+    /// Whether evaluate() may run the weighted evaluator (one block, no bound parameters, no rule
+    /// reading an output, every output weighted-average or weighted-sum over Takagi-Sugeno or
+    /// Tsukamoto terms; docs/architecture.md) when neither of the above is taken: the degree·z
+    /// sums are added as the conclusions fire instead of from the activated terms afterwards.
+    /// Bit-identical to the general path either way.
+    bool weighted_outputs = true;
 };
 
 namespace detail {
