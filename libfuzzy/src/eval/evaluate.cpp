@@ -90,7 +90,7 @@ double output_degree(const detail::CompiledData& d, const detail::WorkspaceData&
     return degree;
 }
 
-double run_rule(const detail::CompiledData& d, detail::WorkspaceData& w, const detail::Rule& rule) noexcept {
+[[gnu::always_inline]] inline double run_rule(const detail::CompiledData& d, detail::WorkspaceData& w, const detail::Rule& rule) noexcept {
     using Form = detail::Rule::Form;
     if (rule.form != Form::nodes) {
         // Flat forms: the same values the nodes give (NaN anywhere makes the degree NaN).
@@ -235,6 +235,13 @@ double defuzzify_best(const detail::CompiledData& d, detail::WorkspaceData& w, s
     return defuzzify_activated(d, w, o, n);
 }
 
+/// A checked Function term's value (eval::expression::run), out of line so that its stack is not
+/// in the frames of the output loops that call it.
+[[gnu::noinline]] double checked_function_value(const model::Membership& shape, std::span<const double> values) noexcept {
+    double stack[eval::expression::max_depth];
+    return eval::expression::run(std::get_if<model::Function>(&shape)->expr, values.data(), nan_value, stack);
+}
+
 double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o) noexcept {
     const auto& out = d.outputs[o];
     const std::uint32_t count = w.activated_count[o];
@@ -284,8 +291,7 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
             if (term.kind == detail::Term::Kind::linear) {
                 z = eval::shapes::linear(*std::get_if<model::Linear>(&term.shape), w.values);
             } else if (term.checked_function) {
-                double stack[eval::expression::max_depth];
-                z = eval::expression::run(std::get_if<model::Function>(&term.shape)->expr, w.values.data(), nan_value, stack);
+                z = checked_function_value(term.shape, w.values);
             } else {
                 z = eval::crisp_value(shape_of(d, w, term_slot), w.values);
             }
