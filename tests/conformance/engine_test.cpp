@@ -124,82 +124,75 @@ TEST(Engine, NanInputNeverCrashes) {
     EXPECT_TRUE(std::isfinite(partly[0]));
 }
 
-TEST(Engine, EvaluateAllocatesNothing) {
-    const auto engine = load(tipper);
+namespace {
+
+// Heap allocations made by 1000 evaluations after a first one, the inputs of evaluation i set
+// by fill(i, inputs).
+template <class Fill>
+long allocations_in_evaluations(const CompiledEngine& engine, Fill fill) {
     Workspace ws(engine);
-    std::vector<double> in{3, 7}, out(1);
+    std::vector<double> in(engine.input_count(), 0.5), out(engine.output_count());
     evaluate(engine, in, out, ws);
     const long before = allocations.load();
     for (int i = 0; i < 1000; ++i) {
-        in[0] = i % 11;
-        in[1] = (i * 7) % 11;
+        fill(i, in);
         evaluate(engine, in, out, ws);
     }
-    EXPECT_EQ(allocations.load() - before, 0);
+    return allocations.load() - before;
+}
+
+CompiledEngine load_rules(const std::string& relative, const CompileOptions& options = {}) {
+    SourceManager sources;
+    DiagnosticBag diags;
+    auto loaded = load_file(std::string(FUZZY_SOURCE_DIR) + "/" + relative, sources, diags);
+    EXPECT_TRUE(loaded.has_value()) << relative;
+    return compile(loaded->model(), options);
+}
+
+// The pitch controller's rows: now and then a NaN input that sends an evaluation to the general
+// path and back, and inputs on the breaks of the rule-table intervals.
+void pitch_row(int i, std::vector<double>& in) {
+    in[0] = (i % 91) - 45.0 + (i % 3 == 0 ? 0.0 : 0.37);
+    in[1] = i % 100 == 0 ? std::nan("") : ((i * 7) % 61) - 30.0;
+}
+
+} // namespace
+
+TEST(Engine, EvaluateAllocatesNothing) {
+    const auto engine = load(tipper);
+    EXPECT_EQ(allocations_in_evaluations(engine, [](int i, std::vector<double>& in) {
+                  in[0] = i % 11;
+                  in[1] = (i * 7) % 11;
+              }),
+              0);
 }
 
 TEST(Engine, SparseEvaluateAllocatesNothing) {
-    // The sparse evaluator (docs/architecture.md), with now and then a NaN input that sends an
-    // evaluation to the general path and back.
-    SourceManager sources;
-    DiagnosticBag diags;
-    auto loaded = load_file(std::string(FUZZY_SOURCE_DIR) + "/rules/auv/pitch_paper.fcl", sources, diags);
-    ASSERT_TRUE(loaded.has_value());
-    // The rule-table evaluator would be taken first.
+    // The sparse evaluator (docs/architecture.md); the rule-table evaluator would be taken first.
     CompileOptions options;
     options.rule_table_evaluation = CompileOptions::RuleTable::never;
-    const std::optional<CompiledEngine> engine = compile(loaded->model(), options);
-    ASSERT_TRUE(engine->data().sparse);
-    Workspace ws(*engine);
-    std::vector<double> in{1, 2}, out(1);
-    evaluate(*engine, in, out, ws);
-    const long before = allocations.load();
-    for (int i = 0; i < 1000; ++i) {
-        in[0] = (i % 91) - 45.0;
-        in[1] = i % 100 == 0 ? std::nan("") : ((i * 7) % 61) - 30.0;
-        evaluate(*engine, in, out, ws);
-    }
-    EXPECT_EQ(allocations.load() - before, 0);
+    const auto engine = load_rules("rules/auv/pitch_paper.fcl", options);
+    ASSERT_TRUE(engine.data().sparse);
+    EXPECT_EQ(allocations_in_evaluations(engine, pitch_row), 0);
 }
 
 TEST(Engine, RuleTableEvaluateAllocatesNothing) {
-    // The rule-table evaluator (docs/architecture.md), with now and then a NaN input that sends
-    // an evaluation to the general path and back, and inputs on the breaks of its intervals.
-    SourceManager sources;
-    DiagnosticBag diags;
-    auto engine = load_file(std::string(FUZZY_SOURCE_DIR) + "/rules/auv/pitch_paper.fcl", sources, diags);
-    ASSERT_TRUE(engine.has_value());
-    ASSERT_TRUE(engine->data().table);
-    Workspace ws(*engine);
-    std::vector<double> in{1, 2}, out(1);
-    evaluate(*engine, in, out, ws);
-    const long before = allocations.load();
-    for (int i = 0; i < 1000; ++i) {
-        in[0] = (i % 91) - 45.0 + (i % 3 == 0 ? 0.0 : 0.37);
-        in[1] = i % 100 == 0 ? std::nan("") : ((i * 7) % 61) - 30.0;
-        evaluate(*engine, in, out, ws);
-    }
-    EXPECT_EQ(allocations.load() - before, 0);
+    // The rule-table evaluator (docs/architecture.md).
+    const auto engine = load_rules("rules/auv/pitch_paper.fcl");
+    ASSERT_TRUE(engine.data().table);
+    EXPECT_EQ(allocations_in_evaluations(engine, pitch_row), 0);
 }
 
 TEST(Engine, SmallTakagiSugenoEvaluateAllocatesNothing) {
     // The small Takagi-Sugeno evaluator (docs/architecture.md), with now and then a NaN input that
     // sends an evaluation to the general path and back.
-    SourceManager sources;
-    DiagnosticBag diags;
-    auto engine = load_file(std::string(FUZZY_SOURCE_DIR) + "/rules/auv/arbiter.fcl", sources, diags);
-    ASSERT_TRUE(engine.has_value());
-    ASSERT_TRUE(engine->data().small_ts);
-    Workspace ws(*engine);
-    std::vector<double> in(engine->input_count(), 0.5), out(engine->output_count());
-    evaluate(*engine, in, out, ws);
-    const long before = allocations.load();
-    for (int i = 0; i < 1000; ++i) {
-        for (std::size_t k = 0; k < in.size(); ++k) in[k] = ((i * (3 + 2 * static_cast<int>(k))) % 23) / 11.0 - 0.5;
-        if (i % 100 == 0) in[0] = std::nan("");
-        evaluate(*engine, in, out, ws);
-    }
-    EXPECT_EQ(allocations.load() - before, 0);
+    const auto engine = load_rules("rules/auv/arbiter.fcl");
+    ASSERT_TRUE(engine.data().small_ts);
+    EXPECT_EQ(allocations_in_evaluations(engine, [](int i, std::vector<double>& in) {
+                  for (std::size_t k = 0; k < in.size(); ++k) in[k] = ((i * (3 + 2 * static_cast<int>(k))) % 23) / 11.0 - 0.5;
+                  if (i % 100 == 0) in[0] = std::nan("");
+              }),
+              0);
 }
 
 TEST(Engine, WeightedEvaluateAllocatesNothing) {
@@ -255,17 +248,17 @@ END_RULEBLOCK
 END_FUNCTION_BLOCK
 )", model::Dialect::fuzzylite);
     ASSERT_TRUE(engine.data().weighted);
-    Workspace ws(engine);
-    std::vector<double> in{1, 2}, out(engine.output_count());
-    evaluate(engine, in, out, ws);
-    EXPECT_TRUE(std::isfinite(out[0]) && std::isfinite(out[1]) && std::isfinite(out[2]) && std::isfinite(out[3]));
-    const long before = allocations.load();
-    for (int i = 0; i < 1000; ++i) {
-        in[0] = i % 11;
-        in[1] = i % 100 == 0 ? std::nan("") : (i * 7) % 11;
+    {
+        Workspace ws(engine);
+        std::vector<double> in{1, 2}, out(engine.output_count());
         evaluate(engine, in, out, ws);
+        EXPECT_TRUE(std::isfinite(out[0]) && std::isfinite(out[1]) && std::isfinite(out[2]) && std::isfinite(out[3]));
     }
-    EXPECT_EQ(allocations.load() - before, 0);
+    EXPECT_EQ(allocations_in_evaluations(engine, [](int i, std::vector<double>& in) {
+                  in[0] = i % 11;
+                  in[1] = i % 100 == 0 ? std::nan("") : (i * 7) % 11;
+              }),
+              0);
 }
 
 TEST(Engine, ThreadsShareOneEngine) {
