@@ -367,22 +367,27 @@ private:
         return std::nullopt; // Linear, Function
     }
 
+    /// A flat antecedent, weight 1, and at least one conclusion, none hedged or weighted: every
+    /// conclusion then receives the antecedent's degree as it is (the sparse and rule-table paths).
+    bool plain_flat_rule(const detail::Rule& rule) const {
+        const auto& d = *data_;
+        if (rule.form == detail::Rule::Form::nodes || rule.weight != 1.0 || rule.weight_variable != no_index ||
+            rule.consequent_begin == rule.consequent_end)
+            return false;
+        for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
+            const auto& cons = d.consequents[c];
+            if (cons.hedge_begin != cons.hedge_end || cons.weight != 1.0 || cons.weight_variable != no_index) return false;
+        }
+        return true;
+    }
+
     /// Decides whether the sparse evaluator applies and builds its tables.
     void lower_sparse() {
         auto& d = *data_;
         using Form = detail::Rule::Form;
         if (d.blocks.size() != 1 || !d.blocks[0].enabled || !d.bound_term_slot.empty()) return;
-        for (std::uint32_t r = d.blocks[0].rule_begin; r < d.blocks[0].rule_end; ++r) {
-            // Every conclusion then receives the antecedent's degree as it is.
-            const auto& rule = d.rules[r];
-            if (rule.form == Form::nodes || rule.weight != 1.0 || rule.weight_variable != no_index ||
-                rule.consequent_begin == rule.consequent_end)
-                return;
-            for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
-                const auto& cons = d.consequents[c];
-                if (cons.hedge_begin != cons.hedge_end || cons.weight != 1.0 || cons.weight_variable != no_index) return;
-            }
-        }
+        for (std::uint32_t r = d.blocks[0].rule_begin; r < d.blocks[0].rule_end; ++r)
+            if (!plain_flat_rule(d.rules[r])) return;
         // Outputs: MAX-accumulated integral, or Takagi-Sugeno over Constant, Singleton and Linear
         // terms of the inputs (z then does not depend on other outputs).
         std::vector<detail::SparseOutput> outputs;
@@ -664,15 +669,8 @@ private:
         if (d.blocks.empty() || d.rules.empty() || !d.bound_term_slot.empty()) return;
         for (const auto& block : d.blocks)
             if (!block.enabled) return;
-        for (const auto& rule : d.rules) {
-            if (rule.form == Form::nodes || rule.weight != 1.0 || rule.weight_variable != no_index ||
-                rule.consequent_begin == rule.consequent_end)
-                return;
-            for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
-                const auto& cons = d.consequents[c];
-                if (cons.hedge_begin != cons.hedge_end || cons.weight != 1.0 || cons.weight_variable != no_index) return;
-            }
-        }
+        for (const auto& rule : d.rules)
+            if (!plain_flat_rule(rule)) return;
         std::vector<detail::SparseOutput> kinds;
         std::vector<bool> is_input(engine_.variables.size(), false);
         for (const auto v : d.input_variables) is_input[v] = true;

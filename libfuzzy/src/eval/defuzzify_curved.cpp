@@ -93,16 +93,8 @@ struct Term {
            k == Kind::sigmoid || k == Kind::sigmoid_product || k == Kind::spike || k == Kind::cosine;
 }
 
-/// tⁿ by squaring (n ≥ 1).
-[[nodiscard]] double integer_power(double t, unsigned n) noexcept {
-    double r = 1.0;
-    while (true) {
-        if (n & 1u) r *= t;
-        n >>= 1u;
-        if (n == 0) return r;
-        t *= t;
-    }
-}
+/// tⁿ by squaring (n ≥ 1), as the pointwise Bell takes it.
+using shapes::whole_power;
 
 [[nodiscard]] double mu(const Term& t, double x) noexcept {
     if (t.kind == Kind::gaussian) {
@@ -114,7 +106,7 @@ struct Term {
         // pow, equal to it within a few ulps
         const auto& b = *std::get_if<model::Bell>(t.shape);
         if (std::isnan(x)) return x;
-        return 1.0 / (1.0 + integer_power(std::abs((x - b.center) / b.width), t.bell_power));
+        return 1.0 / (1.0 + whole_power(std::abs((x - b.center) / b.width), t.bell_power));
     }
     return shapes::evaluate(*t.shape, x, {}, {});
 }
@@ -532,13 +524,13 @@ void bell_moments(unsigned p, double a, double b, double& f, double& g) noexcept
     g = 0.0;
     if (!(b > a)) return;
     const double pd = static_cast<double>(p), d = b - a;
-    if (a > 0.0 && integer_power(a, p) >= 16.0) {
+    if (a > 0.0 && whole_power(a, p) >= 16.0) {
         // a^{1−pk} − b^{1−pk} = a^{1−pk}·((1 − qᵏ) − δqᵏ), q = (a/b)ᵖ, δ = (b − a)/a, with
         // 1 − qᵏ = (1 − q)(1 + q + … + q^{k−1}) and 1 − q = −expm1(−p·log1p(δ)): no cancellation
         // on short intervals (and likewise a^{2−pk} − b^{2−pk} with (b/a)² − 1 = δ(2 + δ))
-        const double delta = d / a, q = integer_power(a / b, p);
+        const double delta = d / a, q = whole_power(a / b, p);
         const double one_minus_q = -std::expm1(-pd * std::log1p(delta));
-        const double ra = integer_power(1.0 / a, p);
+        const double ra = whole_power(1.0 / a, p);
         double ak = a, qk = 1.0, geometric = 0.0, sign = 1.0; // a^{1−pk}, qᵏ, Σ_{i<k} qⁱ
         for (unsigned k = 1; k <= 40; ++k) {
             ak *= ra;
