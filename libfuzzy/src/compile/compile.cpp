@@ -1047,7 +1047,7 @@ private:
         d.small_ts_form = form;
         d.small_ts_z = z_kind;
         d.small_ts_kernel = static_cast<std::uint8_t>(static_cast<unsigned>(form) * 11u + static_cast<unsigned>(z_kind));
-        d.small_ts_threshold = d.fuzzylite_thresholds ? 1e-6 : 0.0;
+        d.small_ts_threshold = d.fire_threshold();
         const auto out_variable = index(out.variable);
         d.small_ts_reads_output = false;
         for (const auto& p : d.small_ts_products) d.small_ts_reads_output |= p.variable == out_variable;

@@ -372,6 +372,9 @@ struct CompiledData {
     std::vector<std::uint32_t> unwritten_outputs; ///< outputs no rule writes: always their DEFAULT
 
     bool fuzzylite_thresholds = false; ///< drop activations ≤ 1e-6 like fuzzylite's Op::isGt
+    /// The degree a rule must exceed to fire: fuzzylite fires a rule only when Op::isGt(degree, 0)
+    /// holds, with its global tolerance 1e-6; 0 in the other dialects.
+    double fire_threshold() const noexcept { return fuzzylite_thresholds ? 1e-6 : 0.0; }
     std::vector<eval::pl::Vertex> pl_vertices; ///< of the terms of piecewise_linear outputs
     std::size_t max_pl_terms = 0;              ///< terms of the largest piecewise_linear output
     std::size_t max_scratch = 0;

@@ -25,9 +25,6 @@ namespace {
 
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 
-// fuzzylite fires a rule only when Op::isGt(degree, 0) holds, with its global tolerance 1e-6.
-constexpr double fuzzylite_epsilon = 1e-6;
-
 const model::Membership& shape_of(const detail::CompiledData& d, const detail::WorkspaceData& w, std::uint32_t slot) noexcept {
     const auto& term = d.terms[slot];
     return term.bound ? w.bound_shapes[term.bound_index] : term.shape;
@@ -419,14 +416,9 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
 
     double* const degrees = w.rule_degrees.data();
     std::uint32_t* const written = w.sparse_written.data();
-    if (!clean) {
-        std::fill(w.rule_degrees.begin(), w.rule_degrees.end(), 0.0);
-    } else {
-        const std::uint32_t n = w.sparse_written_count;
-        for (std::uint32_t j = 0; j < n; ++j) degrees[written[j]] = 0.0;
-    }
+    detail::clear_rule_degrees(w.rule_degrees, clean, written, w.sparse_written_count);
     std::uint32_t written_count = 0;
-    const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
+    const double threshold = d.fire_threshold();
     const std::uint32_t* const leaves = d.rule_leaves.data();
     double* const best = w.sparse_best.data();
     double* const sums = w.sparse_sum.data();
@@ -737,7 +729,7 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
     if (w.activated_count.size() == 1) w.activated_count[0] = 0;
     else std::fill(w.activated_count.begin(), w.activated_count.end(), 0u);
 
-    const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
+    const double threshold = d.fire_threshold();
     std::size_t rule_index = 0;
     for (const auto& block : d.blocks) {
         if (block.flat && block.enabled) {

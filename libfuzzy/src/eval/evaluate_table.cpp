@@ -16,10 +16,6 @@ namespace {
 
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 
-// fuzzylite fires a rule only when Op::isGt(degree, 0) holds, with its global tolerance 1e-6
-// (as evaluate.cpp).
-constexpr double fuzzylite_epsilon = 1e-6;
-
 constexpr std::uint32_t max_dims = table_max_dims;
 
 /// The number of breaks ≤ x: a branch-free binary search over the 2^levels − 1 entries (the
@@ -102,14 +98,9 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
     // Rule degrees: the last evaluation's back to 0, then the rules of the non-zero combinations.
     double* const degrees = w.rule_degrees.data();
     std::uint32_t* const written = w.table_written.data();
-    if (!clean) {
-        std::fill(w.rule_degrees.begin(), w.rule_degrees.end(), 0.0);
-    } else {
-        const std::uint32_t n = w.table_written_count;
-        for (std::uint32_t j = 0; j < n; ++j) degrees[written[j]] = 0.0;
-    }
+    clear_rule_degrees(w.rule_degrees, clean, written, w.table_written_count);
     std::uint32_t written_count = 0;
-    const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
+    const double threshold = d.fire_threshold();
     double* const best = w.table_best.data();
     std::uint64_t* const touched = w.table_touched.data();
     double* const sums = w.table_sum.data();

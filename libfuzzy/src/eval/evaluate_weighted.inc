@@ -105,7 +105,7 @@
     if (bad) return false;
     w.nan_membership = false;
 
-    const double threshold = d.fuzzylite_thresholds ? fuzzylite_epsilon : 0.0;
+    const double threshold = d.fire_threshold();
     const bool carry_hedges = d.fuzzylite_thresholds;
     const std::uint32_t* const leaves = d.rule_leaves.data();
     const detail::WeightedLeaf* const chain_leaves = d.weighted_leaves.data();

@@ -24,7 +24,7 @@ namespace {
 std::vector<ActivatedTerm> activated_list(const detail::CompiledData& d, const detail::WorkspaceData& w, std::size_t output) {
     std::vector<ActivatedTerm> result;
     if (w.sparse_last) {
-        const double threshold = d.fuzzylite_thresholds ? 1e-6 : 0.0;
+        const double threshold = d.fire_threshold();
         for (std::uint32_t r = 0; r < d.rules.size(); ++r) {
             const double degree = w.rule_degrees[r];
             if (!(degree > threshold)) continue;

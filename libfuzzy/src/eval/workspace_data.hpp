@@ -6,6 +6,7 @@
 #include "eval/defuzzify.hpp"
 #include "eval/defuzzify_pl.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -61,5 +62,17 @@ struct WorkspaceData {
     };
     std::vector<WeightedSum> weighted_sums;
 };
+
+/// Rule degrees back to 0 before a sparse or rule-table evaluation: every one when the workspace
+/// is not as that path left it (clean false), else only the `count` rules it wrote last time.
+inline void clear_rule_degrees(std::vector<double>& degrees, bool clean, const std::uint32_t* written,
+                               std::uint32_t count) noexcept {
+    if (!clean) {
+        std::fill(degrees.begin(), degrees.end(), 0.0);
+        return;
+    }
+    double* const d = degrees.data();
+    for (std::uint32_t j = 0; j < count; ++j) d[written[j]] = 0.0;
+}
 
 } // namespace fuzzy::detail
