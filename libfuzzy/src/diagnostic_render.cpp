@@ -133,7 +133,8 @@ std::string render_json(const std::vector<Diagnostic>& diagnostics, const Source
         }
         all.push_back(std::move(j));
     }
-    return all.dump(2);
+    // names and quoted text come from the file: bytes that are not UTF-8 become U+FFFD, never a throw
+    return all.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 } // namespace fuzzy

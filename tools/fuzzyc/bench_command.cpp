@@ -196,7 +196,7 @@ int run_bench(const BenchOptions& options) {
     }
     if (sink == 12345.678) text += " "; // keep the results observable
     if (options.format == "json")
-        std::cout << json.dump(2) << '\n';
+        std::cout << json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     else
         std::cout << text;
     return exit_ok;

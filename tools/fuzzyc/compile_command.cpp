@@ -103,7 +103,7 @@ int run_compile(const CompileCommandOptions& options) {
         if (sink == 1.2345) text += " ";
     }
     if (options.format == "json")
-        std::cout << json.dump(2) << '\n';
+        std::cout << json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     else
         std::cout << text;
     return exit_ok;

@@ -200,7 +200,7 @@ public:
             auto number = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
             for (std::size_t i = 0; i < in.size(); ++i) j[engine.input_name(i)] = number(in[i]);
             for (std::size_t o = 0; o < out.size(); ++o) j[engine.output_name(o)] = number(out[o]);
-            std::cout << j.dump() << '\n';
+            std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
             return;
         }
         line_.clear();

@@ -169,7 +169,7 @@ int run_explain(const ExplainOptions& options) {
                                      {"aggregated", samples}};
     }
     if (options.format == "json")
-        std::cout << json.dump(2) << '\n';
+        std::cout << json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     else
         std::cout << text;
     return exit_ok;

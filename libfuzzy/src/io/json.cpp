@@ -702,7 +702,7 @@ std::optional<m::Engine> read(std::string_view text, FileId file, DiagnosticSink
 } // namespace
 
 std::string to_json_text(const m::Engine& engine) {
-    return Writer{engine}.run().dump(2) + '\n';
+    return Writer{engine}.run().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
 }
 
 std::optional<m::Engine> from_json_text(std::string_view text, DiagnosticSink& sink) {

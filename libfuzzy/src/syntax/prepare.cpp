@@ -301,7 +301,10 @@ std::size_t utf8_length(const unsigned char* p, const unsigned char* last, std::
         if ((p[i] & 0xC0) != 0x80) return 0;
         code = (code << 6) | (p[i] & 0x3F);
     }
-    if (code < 0x80 || (n == 3 && code < 0x800) || (n == 4 && code < 0x10000) || code > 0x10FFFF) return 0;
+    // overlong forms, UTF-16 surrogates and code points past U+10FFFF are not UTF-8
+    if (code < 0x80 || (n == 3 && code < 0x800) || (n == 4 && code < 0x10000) || code > 0x10FFFF ||
+        (code >= 0xD800 && code <= 0xDFFF))
+        return 0;
     return n;
 }
 

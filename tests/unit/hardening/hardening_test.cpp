@@ -51,6 +51,29 @@ void load_and_poke(const std::string& text, const std::string& name) {
     }
 }
 
+// Strict UTF-8 (RFC 3629): no overlong forms, no UTF-16 surrogates, nothing past U+10FFFF.
+bool valid_utf8(const std::string& s) {
+    const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+    const auto* end = p + s.size();
+    while (p < end) {
+        const unsigned c = *p;
+        std::size_t n = 0;
+        unsigned lo = 0x80, hi = 0xBF; // the second byte's range
+        if (c < 0x80) n = 1;
+        else if (c >= 0xC2 && c <= 0xDF) n = 2;
+        else if (c >= 0xE0 && c <= 0xEF) n = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
+        else if (c >= 0xF0 && c <= 0xF4) n = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
+        else return false;
+        if (static_cast<std::size_t>(end - p) < n) return false;
+        for (std::size_t i = 1; i < n; ++i) {
+            const unsigned b = p[i];
+            if (i == 1 ? (b < lo || b > hi) : (b & 0xC0) != 0x80) return false;
+        }
+        p += n;
+    }
+    return true;
+}
+
 } // namespace
 
 TEST(Hardening, FuzzerRegressionsNeverCrash) {
@@ -137,4 +160,29 @@ TEST(Hardening, LongChainsAndManyTermsLoadOrAreDiagnosed) {
         points += i % 2 == 0 ? ", 0) " : ", 1) ";
     }
     load_and_poke(one_rule_engine("x IS low", points + ";"), "many_points.fcl");
+}
+
+// A file may hold any bytes. Diagnostics quote the offending character, and what they quote must
+// itself be UTF-8: the JSON renderer (`fuzzyc check --format json`) threw on a surrogate code point
+// (ED BA 80, found by the fuzzer) that the text preparation had taken for a character.
+TEST(Hardening, InvalidUtf8AnywhereGivesUtf8Diagnostics) {
+    const std::string base = read_file(std::string(FUZZY_SOURCE_DIR) + "/rules/tipper.fcl");
+    const std::vector<std::string> bad = {"\xBA", "\xED\xBA\x80", "\xC0\xBA", "\xF4\x90\x80\x80", "\xE2\x82",
+                                          "\xF8\x88\x80\x80\x80"};
+    std::size_t diagnosed = 0;
+    for (const auto& bytes : bad)
+        for (std::size_t at = 0; at <= base.size(); at += 7) {
+            std::string text = base;
+            text.insert(at, bytes);
+            SourceManager sources;
+            DiagnosticBag diags;
+            (void)load_string(text, "bad.fcl", sources, diags, LoadOptions{});
+            if (diags.has_errors()) ++diagnosed; // inside a comment the bytes are no error
+            for (const auto& d : diags.diagnostics())
+                ASSERT_TRUE(valid_utf8(d.message)) << "at " << at << ": " << d.message;
+            std::string json;
+            ASSERT_NO_THROW(json = render_json(diags.diagnostics(), sources)) << "at " << at;
+            EXPECT_TRUE(valid_utf8(json)) << "at " << at;
+        }
+    EXPECT_GT(diagnosed, 300u); // of 6 x 143 insertions, most outside the comments
 }
