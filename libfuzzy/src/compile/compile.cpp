@@ -1124,11 +1124,12 @@ private:
             }
         }
         std::stable_sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) { return a.kind < b.kind; });
-        for (std::uint32_t i = 0; i < terms.size(); ++i) {
-            if (i == 0 || terms[i].kind != terms[i - 1].kind) d.small_ts_groups.push_back({terms[i].kind, i, i});
-            d.small_ts_groups.back().end = i + 1;
-        }
         d.small_ts_terms = std::move(terms);
+        const detail::SmallTsTerm* const all = d.small_ts_terms.data();
+        for (std::uint32_t i = 0; i < d.small_ts_terms.size(); ++i) {
+            if (i == 0 || all[i].kind != all[i - 1].kind) d.small_ts_groups.push_back({all[i].kind, all + i, all + i});
+            d.small_ts_groups.back().end = all + i + 1;
+        }
         d.small_ts_nan_degrees = nan_degrees;
     }
 

@@ -190,9 +190,12 @@ struct SmallTsTerm {
 };
 
 /// A run of small_ts_terms of one kind: the evaluator's loop over it has no dispatch inside.
+/// [begin, end) points into CompiledData::small_ts_terms, which compile() fills before the groups
+/// and never changes after.
 struct SmallTsGroup {
     SmallTsTerm::Kind kind = SmallTsTerm::Kind::other;
-    std::uint32_t begin = 0, end = 0;
+    const SmallTsTerm* begin = nullptr;
+    const SmallTsTerm* end = nullptr;
 };
 
 /// One product coefficient·value of a Linear consequent.

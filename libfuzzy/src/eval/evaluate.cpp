@@ -4,6 +4,7 @@
 
 #include "compile/compiled_data.hpp"
 #include "eval/evaluate_table.hpp"
+#include "eval/fast_exp.hpp"
 #include "eval/crisp.hpp"
 #include "eval/kernels.hpp"
 #include "eval/shapes.hpp"
@@ -14,6 +15,7 @@
 #include <cstdint>
 #include <cassert>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -509,10 +511,27 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
 template <detail::SmallTsTerm::Kind K>
 [[gnu::always_inline]] inline double small_ts_fuzzify(const detail::SmallTsTerm* t, const detail::SmallTsTerm* const end,
                                                       const double* values, double* m,
-                                                      std::span<const double> variables) noexcept {
+                                                      const detail::WorkspaceData& w) noexcept {
     using Kind = detail::SmallTsTerm::Kind;
     namespace shapes = eval::shapes;
     double check = 0.0;
+    if constexpr (K == Kind::gaussian) {
+        // Two terms at a time, gauss_hoisted lane by lane (the same operations, so the same bits).
+        eval::Double2 sums = {0.0, 0.0};
+        for (; end - t >= 2; t += 2) {
+            const eval::Double2 d = eval::Double2{values[t[0].variable], values[t[1].variable]} -
+                                    eval::Double2{t[0].p[0], t[1].p[0]};
+            const eval::Double2 q = -((d * d) / eval::Double2{t[0].p[1], t[1].p[1]});
+            eval::Double2 e;
+            if (!eval::fast_exp_pair_nonpositive(q, e))
+                e = eval::Double2{eval::fast_exp_nonpositive(q[0]), eval::fast_exp_nonpositive(q[1])};
+            const eval::Double2 mu = eval::Double2{t[0].height, t[1].height} * e;
+            m[t[0].slot] = mu[0];
+            m[t[1].slot] = mu[1];
+            sums += mu;
+        }
+        check = sums[0] + sums[1];
+    }
     for (; t != end; ++t) {
         const double x = values[t->variable];
         const double* const p = t->p;
@@ -529,7 +548,7 @@ template <detail::SmallTsTerm::Kind K>
             // 0 at x. (The NaN ends of S and Z never compare.)
             mu = x <= p[0] || x >= p[3] ? 0.0 : shapes::pi_left(x, p[0], p[1]) * shapes::pi_right(x, p[2], p[3]);
         }
-        else mu = shapes::evaluate(*t->shape, x, variables, {});
+        else mu = shapes::evaluate(*t->shape, x, w.values, {});
         mu = t->height * mu;
         m[t->slot] = mu;
         check += mu;
@@ -542,23 +561,22 @@ struct SmallTsSums {
 };
 
 /// small_ts_fuzzify for one group of terms.
-[[gnu::always_inline]] inline double small_ts_fuzzify_group(const detail::SmallTsGroup& g, const detail::SmallTsTerm* terms,
-                                                            const double* values, double* m,
-                                                            std::span<const double> variables) noexcept {
+[[gnu::always_inline]] inline double small_ts_fuzzify_group(const detail::SmallTsGroup& g, const double* values, double* m,
+                                                            const detail::WorkspaceData& w) noexcept {
     using Kind = detail::SmallTsTerm::Kind;
-    const auto* const begin = terms + g.begin;
-    const auto* const end = terms + g.end;
+    const auto* const begin = g.begin;
+    const auto* const end = g.end;
     switch (g.kind) {
-    case Kind::triangle: return small_ts_fuzzify<Kind::triangle>(begin, end, values, m, variables);
-    case Kind::trapezoid: return small_ts_fuzzify<Kind::trapezoid>(begin, end, values, m, variables);
-    case Kind::ramp: return small_ts_fuzzify<Kind::ramp>(begin, end, values, m, variables);
-    case Kind::gaussian: return small_ts_fuzzify<Kind::gaussian>(begin, end, values, m, variables);
-    case Kind::bell: return small_ts_fuzzify<Kind::bell>(begin, end, values, m, variables);
-    case Kind::bell_whole: return small_ts_fuzzify<Kind::bell_whole>(begin, end, values, m, variables);
-    case Kind::pi_shape: return small_ts_fuzzify<Kind::pi_shape>(begin, end, values, m, variables);
-    case Kind::other: return small_ts_fuzzify<Kind::other>(begin, end, values, m, variables);
+    case Kind::triangle: return small_ts_fuzzify<Kind::triangle>(begin, end, values, m, w);
+    case Kind::trapezoid: return small_ts_fuzzify<Kind::trapezoid>(begin, end, values, m, w);
+    case Kind::ramp: return small_ts_fuzzify<Kind::ramp>(begin, end, values, m, w);
+    case Kind::gaussian: return small_ts_fuzzify<Kind::gaussian>(begin, end, values, m, w);
+    case Kind::bell: return small_ts_fuzzify<Kind::bell>(begin, end, values, m, w);
+    case Kind::bell_whole: return small_ts_fuzzify<Kind::bell_whole>(begin, end, values, m, w);
+    case Kind::pi_shape: return small_ts_fuzzify<Kind::pi_shape>(begin, end, values, m, w);
+    case Kind::other: return small_ts_fuzzify<Kind::other>(begin, end, values, m, w);
+    default: __builtin_unreachable();
     }
-    return 0.0;
 }
 
 /// The rules of a small Takagi-Sugeno engine whose rules all have form F and z kind Z:
@@ -568,14 +586,14 @@ template <detail::SmallTsForm F, detail::SmallTsZ Z>
 [[gnu::always_inline]] inline SmallTsSums small_ts_rules(const detail::CompiledData& d, const double* m, const double* values,
                                              double* degrees, double threshold) noexcept {
     using TsForm = detail::SmallTsForm;
-    const detail::SmallTsRule* const rules = d.small_ts_rules.data();
-    const std::size_t n = d.small_ts_rules.size();
+    const detail::SmallTsRule* rule = d.small_ts_rules.data();
+    const detail::SmallTsRule* const rules_end = rule + d.small_ts_rules.size();
     const std::uint32_t* const leaves = d.rule_leaves.data();
     const bool nan_degrees = d.small_ts_nan_degrees;
     const std::uint32_t dense = d.small_ts_dense;
     double sum = 0.0, weights = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-        const detail::SmallTsRule& r = rules[k];
+    for (; rule != rules_end; ++rule, ++degrees) {
+        const detail::SmallTsRule& r = *rule;
         double v = m[r.leaf[0]];
         if constexpr (F == TsForm::min2) {
             const double x = m[r.leaf[1]];
@@ -593,7 +611,7 @@ template <detail::SmallTsForm F, detail::SmallTsZ Z>
         if constexpr (F == TsForm::general) {
             if (nan_degrees && std::isnan(v)) v = 0.0; // a product of 0 and ∞ (compile() leaves it to this form)
         }
-        degrees[k] = v;
+        *degrees = v;
         if (!(v > threshold)) continue;
         // z: the Constant's (finite) value, or shapes::linear's sum in its order.
         double z = r.z0;
@@ -642,7 +660,7 @@ template <detail::SmallTsForm F, detail::SmallTsZ Z>
         FUZZY_SMALL_TS_CASES(general)
 #undef FUZZY_SMALL_TS_CASES
 #undef FUZZY_SMALL_TS_CASE
-    default: return {};
+    default: __builtin_unreachable(); // compile() sets only the kernels above
     }
 }
 
@@ -650,10 +668,19 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
                       std::span<double> outputs) noexcept;
 
 /// A NaN input or membership on the small Takagi-Sugeno path: the general path instead.
-[[gnu::noinline, gnu::cold]] void small_ts_fall_back(const detail::CompiledData& d, detail::WorkspaceData& w,
-                                                     std::span<const double> inputs, std::span<double> outputs) noexcept {
+[[gnu::noinline, gnu::cold]] void small_ts_fall_back(const detail::CompiledData& d, std::span<const double> inputs,
+                                                     std::span<double> outputs, detail::WorkspaceData& w) noexcept {
     w.sparse_last = false;
     evaluate_general(d, w, inputs, outputs);
+}
+
+/// The input terms of a small Takagi-Sugeno engine of several kinds, group by group (out of line:
+/// its loop would cost the usual engine of one kind registers).
+[[gnu::noinline]] double small_ts_fuzzify_groups(const detail::CompiledData& d, const double* values, double* m,
+                                                 const detail::WorkspaceData& w) noexcept {
+    double check = 0.0;
+    for (const auto& g : d.small_ts_groups) check += small_ts_fuzzify_group(g, values, m, w);
+    return check;
 }
 
 /// The small Takagi-Sugeno evaluator (CompiledData::small_ts): the general path's values for one
@@ -662,43 +689,50 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
 /// terms are computed kind by kind, the rules by a loop made for their one form. Memberships and
 /// rule degrees are written as there; the activated array is not (inspect.cpp rebuilds it from
 /// the rule degrees, sparse_last). On a NaN input or membership it runs the general path instead,
-/// before writing any output.
-[[gnu::noinline]] void evaluate_small_ts(const detail::CompiledData& d, detail::WorkspaceData& w,
-                                         std::span<const double> inputs, std::span<double> outputs) noexcept {
+/// before writing any output. (The parameters in evaluate()'s order: its tail call moves no
+/// registers.)
+[[gnu::noinline]] void evaluate_small_ts(const detail::CompiledData& d, std::span<const double> inputs,
+                                         std::span<double> outputs, detail::WorkspaceData& w) noexcept {
     double* const values = w.values.data();
     unsigned kernel = d.small_ts_kernel;
     if (d.small_ts_plain_inputs) {
         // Input i is variable i, no LOCK-RANGE: copy, and one NaN test on their sum (NaN when an
-        // input is, or, harmlessly, when +∞ meets −∞; finite only when all are).
+        // input is, or, harmlessly, when +∞ meets −∞; finite only when all are). There is at
+        // least one input (the rules read one).
+        const double* const in = inputs.data();
         const std::size_t n = inputs.size();
-        const double* __restrict const in = inputs.data();
-        double* __restrict const to = values;
-        double check = 0.0;
-        for (std::size_t i = 0; i < n; ++i) {
-            const double x = in[i];
-            to[i] = x;
-            check += x;
+        double check = in[0];
+        values[0] = in[0];
+        std::size_t i = 1;
+        if (n >= 3) {
+            // Two at a time (the sum's order does not matter for the tests below).
+            eval::Double2 sums = {0.0, 0.0};
+            for (; i + 2 <= n; i += 2) {
+                eval::Double2 x;
+                std::memcpy(&x, in + i, sizeof x);
+                std::memcpy(values + i, &x, sizeof x);
+                sums += x;
+            }
+            check += sums[0] + sums[1];
         }
-        if (std::isnan(check)) return small_ts_fall_back(d, w, inputs, outputs);
+        if (i < n) {
+            values[i] = in[i];
+            check += in[i];
+        }
+        if (std::isnan(check)) return small_ts_fall_back(d, inputs, outputs, w);
         if (d.small_ts_finite_kernel != kernel && std::isfinite(check)) kernel = d.small_ts_finite_kernel;
     } else if (!store_inputs(d, values, inputs)) {
-        return small_ts_fall_back(d, w, inputs, outputs);
+        return small_ts_fall_back(d, inputs, outputs, w);
     }
     const auto& out = d.outputs[0];
     const auto out_variable = model::index(out.variable);
     // As the general path leaves it while the rules run, when a Linear reads it.
     if (d.small_ts_reads_output) values[out_variable] = nan_value;
     double* const m = w.memberships.data();
-    const detail::SmallTsTerm* const terms = d.small_ts_terms.data();
-    double check = 0.0;
-    const auto& groups = d.small_ts_groups;
-    if (groups.size() == 1) {
-        // The usual engine: one kind of input term, one loop (no group loop around it).
-        check = small_ts_fuzzify_group(groups[0], terms, values, m, w.values);
-    } else {
-        for (const auto& g : groups) check += small_ts_fuzzify_group(g, terms, values, m, w.values);
-    }
-    if (std::isnan(check)) return small_ts_fall_back(d, w, inputs, outputs);
+    // The usual engine: one kind of input term, one loop (no group loop around it).
+    const double check = d.small_ts_groups.size() == 1 ? small_ts_fuzzify_group(d.small_ts_groups[0], values, m, w)
+                                                       : small_ts_fuzzify_groups(d, values, m, w);
+    if (std::isnan(check)) return small_ts_fall_back(d, inputs, outputs, w);
 
     const auto [sum, weights] = small_ts_run_rules(d, kernel, m, values, w.rule_degrees.data(), d.small_ts_threshold);
     // Some rule fired exactly when weights > 0 (each adds a degree above the threshold ≥ 0).
@@ -815,7 +849,7 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
     assert(inputs.size() == d.input_variables.size() && outputs.size() == d.outputs.size());
     // Tail calls: no frame here. The fast paths fall back to the general path themselves.
     if (d.table) return detail::evaluate_table(d, inputs, outputs, w);
-    if (d.small_ts) return evaluate_small_ts(d, w, inputs, outputs);
+    if (d.small_ts) return evaluate_small_ts(d, inputs, outputs, w);
     if (d.sparse) return evaluate_sparse_or_general(d, w, inputs, outputs);
     if (d.weighted) return evaluate_weighted_or_general(d, w, inputs, outputs);
     evaluate_general(d, w, inputs, outputs);

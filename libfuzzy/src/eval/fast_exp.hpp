@@ -4,8 +4,14 @@
 // eˣ for the Gaussian membership, inline: the table method (Tang's), without a call into libm.
 
 #include <bit>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace fuzzy::eval {
 
@@ -166,6 +172,65 @@ constexpr Split make_split() noexcept {
 
 inline constexpr Split split = make_split();
 
+/// c in every lane of T (a double, or a Double2 below).
+template <class T>
+constexpr T splat(double c) noexcept {
+    if constexpr (std::is_same_v<T, double>) return c;
+    else return T{c, c};
+}
+
+/// A constant of T as an operand. GCC builds a vector of two equal constants from a scalar load and
+/// a shuffle, two instructions, at every use; one 16-byte load is one.
+template <class T>
+[[gnu::always_inline]] inline T operand(const T& c) noexcept {
+#if defined(__SSE2__)
+    if constexpr (!std::is_same_v<T, double>) {
+        T r;
+        asm("movapd %1, %0" : "=x"(r) : "m"(c));
+        return r;
+    }
+#endif
+    return c;
+}
+
+/// fast_exp for |x| ≤ 708 (below), on a double, or lane by lane on a Double2 (Bits: the same
+/// lanes as integers): the same operations in the same order, so the same bits in every lane.
+template <class T, class Bits>
+[[gnu::always_inline]] inline T exp_in_range(T x) noexcept {
+    struct Constants {
+        T shift, n_over_ln2, ln2_hi, ln2_lo, c2, c3, c4, c5;
+    };
+    static constexpr Constants k = {
+        splat<T>(0x1.8p52),                // adding it rounds to an integer
+        splat<T>(0x1.71547652b82fep+7),    // 128 / ln 2
+        splat<T>(0x1.62e42fef00000p-8),    // ln 2 / 128, 33 bits: k · ln2_hi is exact
+        splat<T>(0x1.473de6af278edp-41),   // the rest of ln 2 / 128
+        splat<T>(0.5), splat<T>(1.0 / 6.0), splat<T>(1.0 / 24.0), splat<T>(1.0 / 120.0), // 1/n!
+    };
+    const T shift = operand(k.shift), n_over_ln2 = operand(k.n_over_ln2), ln2_hi = operand(k.ln2_hi),
+            ln2_lo = operand(k.ln2_lo), c2 = operand(k.c2), c3 = operand(k.c3), c4 = operand(k.c4), c5 = operand(k.c5);
+    const T kd_shifted = x * n_over_ln2 + shift;
+    const Bits ki = std::bit_cast<Bits>(kd_shifted); // low bits: 2⁵¹ + k
+    const T kd = kd_shifted - shift;
+    const T r = (x - kd * ln2_hi) - kd * ln2_lo;
+    Bits bits;
+    T correction;
+    if constexpr (std::is_same_v<T, double>) {
+        const std::uint64_t j = ki & 127u;
+        bits = split.bits[j];
+        correction = split.correction[j];
+    } else {
+        const std::uint64_t j0 = ki[0] & 127u, j1 = ki[1] & 127u;
+        bits = Bits{split.bits[j0], split.bits[j1]};
+        correction = T{split.correction[j0], split.correction[j1]};
+    }
+    // 2⁵¹·2⁴⁵ wraps to 0 modulo 2⁶⁴: the offset drops out.
+    const T scale = std::bit_cast<T>(bits + (ki << 45));
+    const T r2 = r * r;
+    const T p = r + r2 * (c2 + r * (c3 + r * (c4 + r * c5)));
+    return scale + scale * (p + correction);
+}
+
 } // namespace exp_detail
 
 /// eˣ. For |x| ≤ 708: x = (128·top + j)·ln2/128 + r with |r| ≤ ln2/256, eˣ = 2^top · 2^(j/128) · eʳ,
@@ -175,20 +240,34 @@ inline constexpr Split split = make_split();
 /// membership_test.cpp). Elsewhere (overflow, subnormal results, ±∞, NaN) std::exp.
 inline double fast_exp(double x) noexcept {
     if (!(std::abs(x) <= 708.0)) return std::exp(x);
-    constexpr double shift = 0x1.8p52;                // adding it rounds to an integer
-    constexpr double n_over_ln2 = 0x1.71547652b82fep+7; // 128 / ln 2
-    constexpr double ln2_hi = 0x1.62e42fef00000p-8;   // ln 2 / 128, 33 bits: k · ln2_hi is exact
-    constexpr double ln2_lo = 0x1.473de6af278edp-41;  // the rest of ln 2 / 128
-    const double kd_shifted = x * n_over_ln2 + shift;
-    const std::uint64_t ki = std::bit_cast<std::uint64_t>(kd_shifted); // low bits: 2⁵¹ + k
-    const double kd = kd_shifted - shift;
-    const double r = (x - kd * ln2_hi) - kd * ln2_lo;
-    const std::uint64_t j = ki & 127u;
-    // 2⁵¹·2⁴⁵ wraps to 0 modulo 2⁶⁴: the offset drops out.
-    const double scale = std::bit_cast<double>(exp_detail::split.bits[j] + (ki << 45));
-    const double r2 = r * r;
-    const double p = r + r2 * (0.5 + r * (1.0 / 6.0 + r * (1.0 / 24.0 + r * (1.0 / 120.0))));
-    return scale + scale * (p + exp_detail::split.correction[j]);
+    return exp_detail::exp_in_range<double, std::uint64_t>(x);
+}
+
+/// fast_exp(x) for x ≤ 0 or NaN (a Gaussian's exponent), bit for bit, with one comparison
+/// instead of |x| ≤ 708.
+inline double fast_exp_nonpositive(double x) noexcept {
+    assert(!(x > 0.0));
+    if (!(x >= -708.0)) return std::exp(x);
+    return exp_detail::exp_in_range<double, std::uint64_t>(x);
+}
+
+/// Two doubles in the lanes of a GCC/Clang vector (SSE2 on x86-64).
+using Double2 = double __attribute__((vector_size(16)));
+using Bits2 = std::uint64_t __attribute__((vector_size(16)));
+
+/// {fast_exp_nonpositive(x[0]), fast_exp_nonpositive(x[1])} (each ≤ 0 or NaN) bit for bit, one
+/// vector instruction where fast_exp has one (two table look-ups), into `result` when both are
+/// ≥ −708; else false and `result` untouched (then fast_exp_nonpositive lane by lane).
+[[gnu::always_inline]] inline bool fast_exp_pair_nonpositive(Double2 x, Double2& result) noexcept {
+    static constexpr Double2 low = {-708.0, -708.0};
+    const auto inside = x >= exp_detail::operand(low); // all ones in a lane in range (none for NaN)
+#if defined(__SSE2__)
+    if (_mm_movemask_pd(std::bit_cast<__m128d>(inside)) != 3) return false;
+#else
+    if ((inside[0] & inside[1]) == 0) return false;
+#endif
+    result = exp_detail::exp_in_range<Double2, Bits2>(x);
+    return true;
 }
 
 } // namespace fuzzy::eval

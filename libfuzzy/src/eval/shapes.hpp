@@ -36,16 +36,16 @@ inline double gauss(double x, double mean, double sd) noexcept {
     if (sd == 0.0) return x == mean ? 1.0 : 0.0;
     const double d = x - mean;
     const double q = (d * d) / (2.0 * sd * sd);
-    if (!std::isnan(q)) return fast_exp(-q);
+    if (!std::isnan(q)) return fast_exp_nonpositive(-q);
     const double z = d / sd;
-    return fast_exp(-0.5 * z * z);
+    return fast_exp_nonpositive(-0.5 * z * z);
 }
 
 // gauss() for a Gaussian whose k = 2·sd² is finite and non-zero, with k computed once (as
 // 2.0 * sd * sd): then d² / k is NaN only when d is, and the value is gauss()'s bit for bit.
 inline double gauss_hoisted(double x, double mean, double two_sd2) noexcept {
     const double d = x - mean;
-    return fast_exp(-((d * d) / two_sd2));
+    return fast_exp_nonpositive(-((d * d) / two_sd2));
 }
 
 // tⁿ by squaring (n ≥ 1): for n ≤ 64 within (n − 1)/2 ulp of the exact power, plus the error

@@ -366,6 +366,43 @@ TEST(FastExp, WithinOneUlpOfStdExp) {
     EXPECT_TRUE(std::isnan(fast_exp(nan)));
 }
 
+// fast_exp_nonpositive is fast_exp for x ≤ 0 and NaN, and fast_exp_pair_nonpositive is it in each
+// lane, bit for bit; the pair declines when a lane is below −708 or NaN (fast_exp's std::exp branch).
+TEST(FastExpNonpositive, EqualsFastExpInEachLane) {
+    std::mt19937_64 random(17);
+    std::uniform_real_distribution<double> wide(-720.0, 0.0), gaussian(-40.0, 0.0);
+    const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+    int declined = 0;
+    constexpr int n = 200000;
+    for (int i = 0; i < n; ++i) {
+        const double a = i % 2 == 0 ? wide(random) : gaussian(random), b = i % 3 == 0 ? wide(random) : gaussian(random);
+        ASSERT_EQ(bits(fast_exp_nonpositive(a)), bits(fast_exp(a))) << a;
+        Double2 r = {nan, nan};
+        if (!fast_exp_pair_nonpositive(Double2{a, b}, r)) {
+            ++declined;
+            EXPECT_FALSE(a >= -708.0 && b >= -708.0) << a << ' ' << b;
+            EXPECT_TRUE(std::isnan(r[0]) && std::isnan(r[1])); // untouched
+            continue;
+        }
+        ASSERT_EQ(bits(r[0]), bits(fast_exp(a))) << a;
+        ASSERT_EQ(bits(r[1]), bits(fast_exp(b))) << b;
+    }
+    EXPECT_GT(declined, 0);
+    EXPECT_LT(declined, n / 10);
+    for (const double x : {0.0, -0.0, -1e-300, -708.0, -0.5 * std::log(2.0), -745.5, -inf, nan}) {
+        EXPECT_EQ(bits(fast_exp_nonpositive(x)), bits(fast_exp(x))) << x;
+        Double2 r;
+        if (x >= -708.0) {
+            ASSERT_TRUE(fast_exp_pair_nonpositive(Double2{x, -1.0}, r)) << x;
+            EXPECT_EQ(bits(r[0]), bits(fast_exp(x))) << x;
+            EXPECT_EQ(bits(r[1]), bits(fast_exp(-1.0))) << x;
+        } else {
+            EXPECT_FALSE(fast_exp_pair_nonpositive(Double2{0.0, x}, r)) << x;
+            EXPECT_FALSE(fast_exp_pair_nonpositive(Double2{x, 0.0}, r)) << x;
+        }
+    }
+}
+
 // gauss_hoisted is gauss with 2·sd² computed once: bit for bit.
 TEST(GaussHoisted, EqualsGauss) {
     std::mt19937_64 random(9);
