@@ -467,6 +467,42 @@ END_RULEBLOCK)"},
             EXPECT_TRUE(small_ts_matches_general(name, library->engines[0], 3)) << name << " does not take the path";
         }
     }
+    // Triangle and Trapezoid shoulders at ±∞ (a model, not FCL, can have them): the general
+    // formula as `other`, the finite ones without its tests for ∞.
+    {
+        const std::string text = "FUNCTION_BLOCK t\n" + inputs + linear + R"(RULEBLOCK
+  AND : PROD;
+  RULE 1 : if d is lo and c is tr then z is k1
+  RULE 2 : if d is hi then z is k2
+  RULE 3 : if a is tri then z is k3
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)";
+        SourceManager sources;
+        DiagnosticBag diags;
+        LoadOptions options;
+        options.dialect = model::Dialect::fuzzylite;
+        options.lint = false;
+        auto library = load_model(sources.add("shoulders.fcl", text), diags, options);
+        ASSERT_TRUE(library.has_value() && !diags.has_errors());
+        auto& engine = library->engines[0];
+        const double inf = std::numeric_limits<double>::infinity();
+        auto& d_terms = engine.variables[model::index(engine.inputs[3])].terms;
+        d_terms[0].shape = model::Triangle{-inf, -1.0, 1.0};
+        d_terms[1].shape = model::Triangle{-1.0, 1.0, inf};
+        engine.variables[model::index(engine.inputs[2])].terms[2].shape = model::Trapezoid{-inf, 0.3, 0.6, inf};
+        const CompiledEngine compiled = compile(engine);
+        ASSERT_TRUE(compiled.data().small_ts);
+        EXPECT_EQ(compiled.data().small_ts_form, F::product2) << "bounded: no NaN test needed";
+        std::size_t others = 0, finite = 0;
+        for (const auto& t : compiled.data().small_ts_terms) {
+            others += t.kind == detail::SmallTsTerm::Kind::other ? 1 : 0;
+            finite += t.kind == detail::SmallTsTerm::Kind::triangle || t.kind == detail::SmallTsTerm::Kind::trapezoid ? 1 : 0;
+        }
+        EXPECT_EQ(others, 6u); // the three, c.one (Rectangle), b.g0 and b.gtiny (2·sd² not finite or 0)
+        EXPECT_EQ(finite, 1u); // a.tri
+        EXPECT_TRUE(small_ts_matches_general("shoulders", engine, 7)) << "shoulders does not take the path";
+    }
     // An input term that reads the output variable (NaN while the rules run, on both paths).
     const std::string reads_output = R"(FUNCTION_BLOCK t
 VAR_INPUT a : REAL; END_VAR

@@ -1093,8 +1093,12 @@ private:
                         t.kind = kind;
                         std::copy(p.begin(), p.end(), t.p);
                     };
-                    if constexpr (std::is_same_v<S, model::Triangle>) set(Kind::triangle, {s.a, s.b, s.c});
-                    else if constexpr (std::is_same_v<S, model::Trapezoid>) set(Kind::trapezoid, {s.a, s.b, s.c, s.d});
+                    // (shoulders at ±∞: the general formula, as `other`)
+                    if constexpr (std::is_same_v<S, model::Triangle>) {
+                        if (s.a != -inf && s.c != inf) set(Kind::triangle, {s.a, s.b, s.c});
+                    } else if constexpr (std::is_same_v<S, model::Trapezoid>) {
+                        if (s.a != -inf && s.d != inf) set(Kind::trapezoid, {s.a, s.b, s.c, s.d});
+                    }
                     else if constexpr (std::is_same_v<S, model::Ramp>) set(Kind::ramp, {s.start, s.end});
                     // S and Z join the Pi shapes (one loop): pi_right(x, ∞, NaN) and pi_left(x, NaN, NaN)
                     // are 1 for every x that is not NaN, and times 1 each is itself.
@@ -1118,7 +1122,9 @@ private:
                 }, term.shape);
                 // Shapes within [0, 1] times a finite height: no 0·∞ in a product of memberships.
                 const bool bounded = t.kind != Kind::other || std::holds_alternative<model::Gaussian>(term.shape) ||
-                                     std::holds_alternative<model::Rectangle>(term.shape);
+                                     std::holds_alternative<model::Rectangle>(term.shape) ||
+                                     std::holds_alternative<model::Triangle>(term.shape) ||
+                                     std::holds_alternative<model::Trapezoid>(term.shape);
                 nan_degrees |= !bounded || !std::isfinite(t.height);
                 terms.push_back(t);
             }
@@ -1130,6 +1136,8 @@ private:
             if (i == 0 || all[i].kind != all[i - 1].kind) d.small_ts_groups.push_back({all[i].kind, all + i, all + i});
             d.small_ts_groups.back().end = all + i + 1;
         }
+        d.small_ts_one_group = d.small_ts_groups.size() == 1;
+        if (!d.small_ts_groups.empty()) d.small_ts_group = d.small_ts_groups[0];
         d.small_ts_nan_degrees = nan_degrees;
     }
 

@@ -170,8 +170,8 @@ struct SparseOutput {
 /// (with what the formula computes from them alone hoisted, bit for bit).
 struct SmallTsTerm {
     enum class Kind : std::uint8_t {
-        triangle,   ///< p: a, b, c
-        trapezoid,  ///< p: a, b, c, d
+        triangle,   ///< p: a, b, c (a, c not infinite: shapes::triangle<true>)
+        trapezoid,  ///< p: a, b, c, d (a, d not infinite: shapes::trapezoid<true>)
         ramp,       ///< p: start, end
         gaussian,   ///< p: mean, 2·sd² (finite, non-zero: gauss_hoisted)
         bell,       ///< p: center, width, 2·slope (std::pow)
@@ -430,6 +430,8 @@ struct CompiledData {
     /// fills before them and never changes after (CompiledData lives in one shared_ptr).
     std::vector<SmallTsTerm> small_ts_terms;
     std::vector<SmallTsGroup> small_ts_groups;
+    bool small_ts_one_group = false;   ///< one group (the usual engine): small_ts_group, no group loop
+    SmallTsGroup small_ts_group;       ///< small_ts_groups[0]
 
     /// The rule-table evaluator (CompileOptions::rule_table_evaluation; sparse and small_ts are
     /// then off): enabled blocks of flat rules with plain conclusions (no hedges, weights 1) that

@@ -536,8 +536,8 @@ template <detail::SmallTsTerm::Kind K>
         const double x = values[t->variable];
         const double* const p = t->p;
         double mu;
-        if constexpr (K == Kind::triangle) mu = shapes::triangle(model::Triangle{p[0], p[1], p[2]}, x);
-        else if constexpr (K == Kind::trapezoid) mu = shapes::trapezoid(model::Trapezoid{p[0], p[1], p[2], p[3]}, x);
+        if constexpr (K == Kind::triangle) mu = shapes::triangle<true>(model::Triangle{p[0], p[1], p[2]}, x);
+        else if constexpr (K == Kind::trapezoid) mu = shapes::trapezoid<true>(model::Trapezoid{p[0], p[1], p[2], p[3]}, x);
         else if constexpr (K == Kind::ramp) mu = shapes::ramp(model::Ramp{p[0], p[1]}, x);
         else if constexpr (K == Kind::gaussian) mu = shapes::gauss_hoisted(x, p[0], p[1]);
         else if constexpr (K == Kind::bell) mu = shapes::bell(x, p[0], p[1], p[2], 0);
@@ -730,8 +730,8 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
     if (d.small_ts_reads_output) values[out_variable] = nan_value;
     double* const m = w.memberships.data();
     // The usual engine: one kind of input term, one loop (no group loop around it).
-    const double check = d.small_ts_groups.size() == 1 ? small_ts_fuzzify_group(d.small_ts_groups[0], values, m, w)
-                                                       : small_ts_fuzzify_groups(d, values, m, w);
+    const double check = d.small_ts_one_group ? small_ts_fuzzify_group(d.small_ts_group, values, m, w)
+                                              : small_ts_fuzzify_groups(d, values, m, w);
     if (std::isnan(check)) return small_ts_fall_back(d, inputs, outputs, w);
 
     const auto [sum, weights] = small_ts_run_rules(d, kernel, m, values, w.rule_degrees.data(), d.small_ts_threshold);

@@ -76,19 +76,23 @@ inline double bell(double x, double center, double width, double e, unsigned who
     return 1.0 / (1.0 + (whole != 0 ? whole_power(t, whole) : std::pow(t, e)));
 }
 
+// finite_ends: the caller knows that neither end is infinite (−∞ for a, +∞ for the last), and
+// the tests for them are left out (the same value).
+template <bool finite_ends = false>
 inline double triangle(const model::Triangle& t, double x) noexcept {
     if (x < t.a || x > t.c) return 0.0;
     if (x == t.b) return 1.0;
-    if (x < t.b) return t.a == -inf ? 1.0 : (x - t.a) / (t.b - t.a);
-    return t.c == inf ? 1.0 : (t.c - x) / (t.c - t.b);
+    if (x < t.b) return !finite_ends && t.a == -inf ? 1.0 : (x - t.a) / (t.b - t.a);
+    return !finite_ends && t.c == inf ? 1.0 : (t.c - x) / (t.c - t.b);
 }
 
+template <bool finite_ends = false>
 inline double trapezoid(const model::Trapezoid& t, double x) noexcept {
     if (x < t.a || x > t.d) return 0.0;
-    if (x < t.b) return t.a == -inf ? 1.0 : std::min(1.0, (x - t.a) / (t.b - t.a));
+    if (x < t.b) return !finite_ends && t.a == -inf ? 1.0 : std::min(1.0, (x - t.a) / (t.b - t.a));
     if (x <= t.c) return 1.0;
-    if (x < t.d) return t.d == inf ? 1.0 : (t.d - x) / (t.d - t.c);
-    return t.d == inf ? 1.0 : 0.0;
+    if (x < t.d) return !finite_ends && t.d == inf ? 1.0 : (t.d - x) / (t.d - t.c);
+    return !finite_ends && t.d == inf ? 1.0 : 0.0;
 }
 
 inline double ramp(const model::Ramp& r, double x) noexcept {
