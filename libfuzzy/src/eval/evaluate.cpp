@@ -505,6 +505,12 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     return true;
 }
 
+/// fast_exp_nonpositive lane by lane (a lane below −708: fast_exp_pair_nonpositive declined),
+/// out of line and cold, so that the loop around it keeps its registers.
+[[gnu::noinline, gnu::cold]] eval::Double2 exp_lanes(eval::Double2 q) noexcept {
+    return eval::Double2{eval::fast_exp_nonpositive(q[0]), eval::fast_exp_nonpositive(q[1])};
+}
+
 /// height·μ at their inputs (not NaN) of a small Takagi-Sugeno engine's input terms of kind K,
 /// into the memberships: slot_membership's formulas, picked at compile time. Returns the sum of
 /// the memberships: NaN when one of them is (or, harmlessly, where +∞ meets −∞).
@@ -523,8 +529,8 @@ template <detail::SmallTsTerm::Kind K>
                                     eval::Double2{t[0].p[0], t[1].p[0]};
             const eval::Double2 q = -((d * d) / eval::Double2{t[0].p[1], t[1].p[1]});
             eval::Double2 e;
-            if (!eval::fast_exp_pair_nonpositive(q, e))
-                e = eval::Double2{eval::fast_exp_nonpositive(q[0]), eval::fast_exp_nonpositive(q[1])};
+            if (!eval::fast_exp_pair_nonpositive(q, e)) [[unlikely]]
+                e = exp_lanes(q);
             const eval::Double2 mu = eval::Double2{t[0].height, t[1].height} * e;
             m[t[0].slot] = mu[0];
             m[t[1].slot] = mu[1];
@@ -532,6 +538,7 @@ template <detail::SmallTsTerm::Kind K>
         }
         check = sums[0] + sums[1];
     }
+#pragma GCC unroll 2
     for (; t != end; ++t) {
         const double x = values[t->variable];
         const double* const p = t->p;
@@ -592,6 +599,7 @@ template <detail::SmallTsForm F, detail::SmallTsZ Z>
     const bool nan_degrees = d.small_ts_nan_degrees;
     const std::uint32_t dense = d.small_ts_dense;
     double sum = 0.0, weights = 0.0;
+#pragma GCC unroll 2
     for (; rule != rules_end; ++rule, ++degrees) {
         const detail::SmallTsRule& r = *rule;
         double v = m[r.leaf[0]];

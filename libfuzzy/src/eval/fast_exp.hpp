@@ -233,13 +233,20 @@ template <class T, class Bits>
 
 } // namespace exp_detail
 
+namespace exp_detail {
+
+/// std::exp, out of line and cold: the loops around fast_exp keep their registers.
+[[gnu::noinline, gnu::cold]] inline double exp_outside(double x) noexcept { return std::exp(x); }
+
+} // namespace exp_detail
+
 /// eˣ. For |x| ≤ 708: x = (128·top + j)·ln2/128 + r with |r| ≤ ln2/256, eˣ = 2^top · 2^(j/128) · eʳ,
 /// eʳ − 1 by its Taylor polynomial to r⁵ (the rest below 6e−19), 2^(j/128) from the table with
 /// its correction: within about 0.502 ulp of the exact value, as close as std::exp (glibc: within
 /// 0.502 too), so the two differ by at most 1 ulp, and rarely at all (tests/unit/eval/
 /// membership_test.cpp). Elsewhere (overflow, subnormal results, ±∞, NaN) std::exp.
 inline double fast_exp(double x) noexcept {
-    if (!(std::abs(x) <= 708.0)) return std::exp(x);
+    if (!(std::abs(x) <= 708.0)) [[unlikely]] return exp_detail::exp_outside(x);
     return exp_detail::exp_in_range<double, std::uint64_t>(x);
 }
 
@@ -247,7 +254,7 @@ inline double fast_exp(double x) noexcept {
 /// instead of |x| ≤ 708.
 inline double fast_exp_nonpositive(double x) noexcept {
     assert(!(x > 0.0));
-    if (!(x >= -708.0)) return std::exp(x);
+    if (!(x >= -708.0)) [[unlikely]] return exp_detail::exp_outside(x);
     return exp_detail::exp_in_range<double, std::uint64_t>(x);
 }
 
