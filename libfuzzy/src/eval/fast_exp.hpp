@@ -172,47 +172,47 @@ constexpr Split make_split() noexcept {
 
 inline constexpr Split split = make_split();
 
-/// c in every lane of T (a double, or a Double2 below).
-template <class T>
-constexpr T splat(double c) noexcept {
-    if constexpr (std::is_same_v<T, double>) return c;
-    else return T{c, c};
-}
+} // namespace exp_detail
 
-/// A constant of T as an operand. GCC builds a vector of two equal constants from a scalar load and
-/// a shuffle, two instructions, at every use; one 16-byte load is one.
+/// Two doubles in the lanes of a GCC/Clang vector (SSE2 on x86-64).
+using Double2 = double __attribute__((vector_size(16)));
+using Bits2 = std::uint64_t __attribute__((vector_size(16)));
+
+namespace exp_detail {
+
+/// fast_exp's constants.
 template <class T>
-[[gnu::always_inline]] inline T operand(const T& c) noexcept {
-#if defined(__SSE2__)
-    if constexpr (!std::is_same_v<T, double>) {
-        T r;
-        asm("movapd %1, %0" : "=x"(r) : "m"(c));
-        return r;
-    }
-#endif
-    return c;
-}
+struct Constants {
+    T shift;      ///< adding it rounds to an integer
+    T n_over_ln2; ///< 128 / ln 2
+    T ln2_hi;     ///< ln 2 / 128, 33 bits: k · ln2_hi is exact
+    T ln2_lo;     ///< the rest of ln 2 / 128
+    T c2, c3, c4, c5; ///< 1/n!
+    T low;        ///< −708, the end of the range fast_exp_pair_nonpositive takes
+};
+
+inline constexpr Constants<double> scalar_constants = {
+    0x1.8p52, 0x1.71547652b82fep+7, 0x1.62e42fef00000p-8, 0x1.473de6af278edp-41,
+    0.5, 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0, -708.0,
+};
+
+/// scalar_constants in both lanes, defined out of line (membership.cpp): GCC builds a vector of
+/// two equal constants it knows from a scalar load and a shuffle at every use; one it does not
+/// know it reads from memory as an operand.
+extern const Constants<Double2> pair_constants;
 
 /// fast_exp for |x| ≤ 708 (below), on a double, or lane by lane on a Double2 (Bits: the same
 /// lanes as integers): the same operations in the same order, so the same bits in every lane.
 template <class T, class Bits>
 [[gnu::always_inline]] inline T exp_in_range(T x) noexcept {
-    struct Constants {
-        T shift, n_over_ln2, ln2_hi, ln2_lo, c2, c3, c4, c5;
-    };
-    static constexpr Constants k = {
-        splat<T>(0x1.8p52),                // adding it rounds to an integer
-        splat<T>(0x1.71547652b82fep+7),    // 128 / ln 2
-        splat<T>(0x1.62e42fef00000p-8),    // ln 2 / 128, 33 bits: k · ln2_hi is exact
-        splat<T>(0x1.473de6af278edp-41),   // the rest of ln 2 / 128
-        splat<T>(0.5), splat<T>(1.0 / 6.0), splat<T>(1.0 / 24.0), splat<T>(1.0 / 120.0), // 1/n!
-    };
-    const T shift = operand(k.shift), n_over_ln2 = operand(k.n_over_ln2), ln2_hi = operand(k.ln2_hi),
-            ln2_lo = operand(k.ln2_lo), c2 = operand(k.c2), c3 = operand(k.c3), c4 = operand(k.c4), c5 = operand(k.c5);
-    const T kd_shifted = x * n_over_ln2 + shift;
+    const Constants<T>& k = [] () -> const Constants<T>& {
+        if constexpr (std::is_same_v<T, double>) return scalar_constants;
+        else return pair_constants;
+    }();
+    const T kd_shifted = x * k.n_over_ln2 + k.shift;
     const Bits ki = std::bit_cast<Bits>(kd_shifted); // low bits: 2⁵¹ + k
-    const T kd = kd_shifted - shift;
-    const T r = (x - kd * ln2_hi) - kd * ln2_lo;
+    const T kd = kd_shifted - k.shift;
+    const T r = (x - kd * k.ln2_hi) - kd * k.ln2_lo;
     Bits bits;
     T correction;
     if constexpr (std::is_same_v<T, double>) {
@@ -227,13 +227,9 @@ template <class T, class Bits>
     // 2⁵¹·2⁴⁵ wraps to 0 modulo 2⁶⁴: the offset drops out.
     const T scale = std::bit_cast<T>(bits + (ki << 45));
     const T r2 = r * r;
-    const T p = r + r2 * (c2 + r * (c3 + r * (c4 + r * c5)));
+    const T p = r + r2 * (k.c2 + r * (k.c3 + r * (k.c4 + r * k.c5)));
     return scale + scale * (p + correction);
 }
-
-} // namespace exp_detail
-
-namespace exp_detail {
 
 /// std::exp, out of line and cold: the loops around fast_exp keep their registers.
 [[gnu::noinline, gnu::cold]] inline double exp_outside(double x) noexcept { return std::exp(x); }
@@ -258,16 +254,11 @@ inline double fast_exp_nonpositive(double x) noexcept {
     return exp_detail::exp_in_range<double, std::uint64_t>(x);
 }
 
-/// Two doubles in the lanes of a GCC/Clang vector (SSE2 on x86-64).
-using Double2 = double __attribute__((vector_size(16)));
-using Bits2 = std::uint64_t __attribute__((vector_size(16)));
-
 /// {fast_exp_nonpositive(x[0]), fast_exp_nonpositive(x[1])} (each ≤ 0 or NaN) bit for bit, one
 /// vector instruction where fast_exp has one (two table look-ups), into `result` when both are
 /// ≥ −708; else false and `result` untouched (then fast_exp_nonpositive lane by lane).
 [[gnu::always_inline]] inline bool fast_exp_pair_nonpositive(Double2 x, Double2& result) noexcept {
-    static constexpr Double2 low = {-708.0, -708.0};
-    const auto inside = x >= exp_detail::operand(low); // all ones in a lane in range (none for NaN)
+    const auto inside = x >= exp_detail::pair_constants.low; // all ones in a lane in range (none for NaN)
 #if defined(__SSE2__)
     if (_mm_movemask_pd(std::bit_cast<__m128d>(inside)) != 3) return false;
 #else

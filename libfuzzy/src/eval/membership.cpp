@@ -2,6 +2,7 @@
 #include "eval/membership.hpp"
 
 #include "eval/crisp.hpp"
+#include "eval/fast_exp.hpp"
 #include "eval/shapes.hpp"
 
 #include <algorithm>
@@ -15,6 +16,22 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 } // namespace
+
+namespace exp_detail {
+
+namespace {
+
+constexpr Double2 both(double c) noexcept { return Double2{c, c}; }
+
+} // namespace
+
+constexpr Constants<Double2> pair_constants = {
+    both(scalar_constants.shift), both(scalar_constants.n_over_ln2), both(scalar_constants.ln2_hi),
+    both(scalar_constants.ln2_lo), both(scalar_constants.c2),         both(scalar_constants.c3),
+    both(scalar_constants.c4),    both(scalar_constants.c5),         both(scalar_constants.low),
+};
+
+} // namespace exp_detail
 
 double membership(const model::Membership& m, double x) noexcept {
     if (std::holds_alternative<model::Linear>(m)) return nan;
