@@ -315,6 +315,22 @@ bool small_ts_matches_general(const std::string& name, const model::Engine& mode
     return true;
 }
 
+/// The one engine of FCL text in fuzzylite's dialect, without lint (a failure when it has errors).
+model::Engine load_engine_text(const std::string& name, const std::string& text) {
+    SourceManager sources;
+    DiagnosticBag diags;
+    LoadOptions options;
+    options.dialect = model::Dialect::fuzzylite;
+    options.lint = false;
+    auto library = load_model(sources.add(name, text), diags, options);
+    std::ostringstream messages;
+    render_text(messages, diags.diagnostics(), sources);
+    EXPECT_TRUE(library.has_value() && !diags.has_errors() && library->engines.size() == 1) << name << '\n'
+                                                                                             << messages.str();
+    if (!library || library->engines.empty()) return {};
+    return std::move(library->engines[0]);
+}
+
 TEST(SmallTakagiSugeno, MatchesTheGeneralPath) {
     if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
     std::size_t small_engines = 0;
@@ -478,14 +494,8 @@ END_RULEBLOCK)"},
 END_RULEBLOCK
 END_FUNCTION_BLOCK
 )";
-        SourceManager sources;
-        DiagnosticBag diags;
-        LoadOptions options;
-        options.dialect = model::Dialect::fuzzylite;
-        options.lint = false;
-        auto library = load_model(sources.add("shoulders.fcl", text), diags, options);
-        ASSERT_TRUE(library.has_value() && !diags.has_errors());
-        auto& engine = library->engines[0];
+        model::Engine engine = load_engine_text("shoulders.fcl", text);
+        ASSERT_FALSE(engine.inputs.empty());
         const double inf = std::numeric_limits<double>::infinity();
         auto& d_terms = engine.variables[model::index(engine.inputs[3])].terms;
         d_terms[0].shape = model::Triangle{-inf, -1.0, 1.0};
@@ -524,17 +534,10 @@ RULEBLOCK
 END_RULEBLOCK
 END_FUNCTION_BLOCK
 )";
-    SourceManager sources;
-    DiagnosticBag diags;
-    LoadOptions options;
-    options.dialect = model::Dialect::fuzzylite;
-    options.lint = false;
-    auto library = load_model(sources.add("reads_output.fcl", reads_output), diags, options);
-    std::ostringstream messages;
-    render_text(messages, diags.diagnostics(), sources);
-    ASSERT_TRUE(library.has_value() && !diags.has_errors()) << messages.str();
-    EXPECT_TRUE(compile(library->engines[0]).data().small_ts_reads_output);
-    EXPECT_TRUE(small_ts_matches_general("reads_output", library->engines[0], 5)) << "reads_output does not take the path";
+    const model::Engine engine = load_engine_text("reads_output.fcl", reads_output);
+    ASSERT_FALSE(engine.inputs.empty());
+    EXPECT_TRUE(compile(engine).data().small_ts_reads_output);
+    EXPECT_TRUE(small_ts_matches_general("reads_output", engine, 5)) << "reads_output does not take the path";
 }
 
 TEST(SmallTakagiSugeno, WhichEnginesTakeThePath) {
