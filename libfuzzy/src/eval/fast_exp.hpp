@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// eˣ for the Gaussian membership, inline: the table method (Tang's), without a call into libm.
+// eˣ for the Gaussian membership, inline: the table method (Tang's), without a call into libm; also
+// two at a time, in the lanes of a vector (the same bits).
 
 #include <bit>
 #include <cassert>
