@@ -315,6 +315,22 @@ bool small_ts_matches_general(const std::string& name, const model::Engine& mode
     return true;
 }
 
+/// The one engine of FCL text in fuzzylite's dialect, without lint (a failure when it has errors).
+model::Engine load_engine_text(const std::string& name, const std::string& text) {
+    SourceManager sources;
+    DiagnosticBag diags;
+    LoadOptions options;
+    options.dialect = model::Dialect::fuzzylite;
+    options.lint = false;
+    auto library = load_model(sources.add(name, text), diags, options);
+    std::ostringstream messages;
+    render_text(messages, diags.diagnostics(), sources);
+    EXPECT_TRUE(library.has_value() && !diags.has_errors() && library->engines.size() == 1) << name << '\n'
+                                                                                             << messages.str();
+    if (!library || library->engines.empty()) return {};
+    return std::move(library->engines[0]);
+}
+
 TEST(SmallTakagiSugeno, MatchesTheGeneralPath) {
     if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
     std::size_t small_engines = 0;
@@ -467,6 +483,36 @@ END_RULEBLOCK)"},
             EXPECT_TRUE(small_ts_matches_general(name, library->engines[0], 3)) << name << " does not take the path";
         }
     }
+    // Triangle and Trapezoid shoulders at ±∞ (a model, not FCL, can have them): the general
+    // formula as `other`, the finite ones without its tests for ∞.
+    {
+        const std::string text = "FUNCTION_BLOCK t\n" + inputs + linear + R"(RULEBLOCK
+  AND : PROD;
+  RULE 1 : if d is lo and c is tr then z is k1
+  RULE 2 : if d is hi then z is k2
+  RULE 3 : if a is tri then z is k3
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)";
+        model::Engine engine = load_engine_text("shoulders.fcl", text);
+        ASSERT_FALSE(engine.inputs.empty());
+        const double inf = std::numeric_limits<double>::infinity();
+        auto& d_terms = engine.variables[model::index(engine.inputs[3])].terms;
+        d_terms[0].shape = model::Triangle{-inf, -1.0, 1.0};
+        d_terms[1].shape = model::Triangle{-1.0, 1.0, inf};
+        engine.variables[model::index(engine.inputs[2])].terms[2].shape = model::Trapezoid{-inf, 0.3, 0.6, inf};
+        const CompiledEngine compiled = compile(engine);
+        ASSERT_TRUE(compiled.data().small_ts);
+        EXPECT_EQ(compiled.data().small_ts_form, F::product2) << "bounded: no NaN test needed";
+        std::size_t others = 0, finite = 0;
+        for (const auto& t : compiled.data().small_ts_terms) {
+            others += t.kind == detail::SmallTsTerm::Kind::other ? 1 : 0;
+            finite += t.kind == detail::SmallTsTerm::Kind::triangle || t.kind == detail::SmallTsTerm::Kind::trapezoid ? 1 : 0;
+        }
+        EXPECT_EQ(others, 6u); // the three, c.one (Rectangle), b.g0 and b.gtiny (2·sd² not finite or 0)
+        EXPECT_EQ(finite, 1u); // a.tri
+        EXPECT_TRUE(small_ts_matches_general("shoulders", engine, 7)) << "shoulders does not take the path";
+    }
     // An input term that reads the output variable (NaN while the rules run, on both paths).
     const std::string reads_output = R"(FUNCTION_BLOCK t
 VAR_INPUT a : REAL; END_VAR
@@ -488,17 +534,10 @@ RULEBLOCK
 END_RULEBLOCK
 END_FUNCTION_BLOCK
 )";
-    SourceManager sources;
-    DiagnosticBag diags;
-    LoadOptions options;
-    options.dialect = model::Dialect::fuzzylite;
-    options.lint = false;
-    auto library = load_model(sources.add("reads_output.fcl", reads_output), diags, options);
-    std::ostringstream messages;
-    render_text(messages, diags.diagnostics(), sources);
-    ASSERT_TRUE(library.has_value() && !diags.has_errors()) << messages.str();
-    EXPECT_TRUE(compile(library->engines[0]).data().small_ts_reads_output);
-    EXPECT_TRUE(small_ts_matches_general("reads_output", library->engines[0], 5)) << "reads_output does not take the path";
+    const model::Engine engine = load_engine_text("reads_output.fcl", reads_output);
+    ASSERT_FALSE(engine.inputs.empty());
+    EXPECT_TRUE(compile(engine).data().small_ts_reads_output);
+    EXPECT_TRUE(small_ts_matches_general("reads_output", engine, 5)) << "reads_output does not take the path";
 }
 
 TEST(SmallTakagiSugeno, WhichEnginesTakeThePath) {

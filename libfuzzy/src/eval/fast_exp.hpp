@@ -1,11 +1,18 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// eˣ for the Gaussian membership, inline: the table method (Tang's), without a call into libm.
+// eˣ for the Gaussian membership, inline: the table method (Tang's), without a call into libm; also
+// two at a time, in the lanes of a vector (the same bits).
 
 #include <bit>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace fuzzy::eval {
 
@@ -168,27 +175,98 @@ inline constexpr Split split = make_split();
 
 } // namespace exp_detail
 
+/// Two doubles in the lanes of a GCC/Clang vector (SSE2 on x86-64).
+using Double2 = double __attribute__((vector_size(16)));
+using Bits2 = std::uint64_t __attribute__((vector_size(16)));
+
+namespace exp_detail {
+
+/// fast_exp's constants.
+template <class T>
+struct Constants {
+    T shift;      ///< adding it rounds to an integer
+    T n_over_ln2; ///< 128 / ln 2
+    T ln2_hi;     ///< ln 2 / 128, 33 bits: k · ln2_hi is exact
+    T ln2_lo;     ///< the rest of ln 2 / 128
+    T c2, c3, c4, c5; ///< 1/n!
+    T low;        ///< −708, the end of the range fast_exp_pair_nonpositive takes
+};
+
+inline constexpr Constants<double> scalar_constants = {
+    0x1.8p52, 0x1.71547652b82fep+7, 0x1.62e42fef00000p-8, 0x1.473de6af278edp-41,
+    0.5, 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0, -708.0,
+};
+
+/// scalar_constants in both lanes, defined out of line (membership.cpp): GCC builds a vector of
+/// two equal constants it knows from a scalar load and a shuffle at every use; one it does not
+/// know it reads from memory as an operand.
+extern const Constants<Double2> pair_constants;
+
+/// fast_exp for |x| ≤ 708 (below), on a double, or lane by lane on a Double2 (Bits: the same
+/// lanes as integers): the same operations in the same order, so the same bits in every lane.
+template <class T, class Bits>
+[[gnu::always_inline]] inline T exp_in_range(T x) noexcept {
+    const Constants<T>& k = [] () -> const Constants<T>& {
+        if constexpr (std::is_same_v<T, double>) return scalar_constants;
+        else return pair_constants;
+    }();
+    const T kd_shifted = x * k.n_over_ln2 + k.shift;
+    const Bits ki = std::bit_cast<Bits>(kd_shifted); // low bits: 2⁵¹ + k
+    const T kd = kd_shifted - k.shift;
+    const T r = (x - kd * k.ln2_hi) - kd * k.ln2_lo;
+    Bits bits;
+    T correction;
+    if constexpr (std::is_same_v<T, double>) {
+        const std::uint64_t j = ki & 127u;
+        bits = split.bits[j];
+        correction = split.correction[j];
+    } else {
+        const std::uint64_t j0 = ki[0] & 127u, j1 = ki[1] & 127u;
+        bits = Bits{split.bits[j0], split.bits[j1]};
+        correction = T{split.correction[j0], split.correction[j1]};
+    }
+    // 2⁵¹·2⁴⁵ wraps to 0 modulo 2⁶⁴: the offset drops out.
+    const T scale = std::bit_cast<T>(bits + (ki << 45));
+    const T r2 = r * r;
+    const T p = r + r2 * (k.c2 + r * (k.c3 + r * (k.c4 + r * k.c5)));
+    return scale + scale * (p + correction);
+}
+
+/// std::exp, out of line and cold: the loops around fast_exp keep their registers.
+[[gnu::noinline, gnu::cold]] inline double exp_outside(double x) noexcept { return std::exp(x); }
+
+} // namespace exp_detail
+
 /// eˣ. For |x| ≤ 708: x = (128·top + j)·ln2/128 + r with |r| ≤ ln2/256, eˣ = 2^top · 2^(j/128) · eʳ,
 /// eʳ − 1 by its Taylor polynomial to r⁵ (the rest below 6e−19), 2^(j/128) from the table with
 /// its correction: within about 0.502 ulp of the exact value, as close as std::exp (glibc: within
 /// 0.502 too), so the two differ by at most 1 ulp, and rarely at all (tests/unit/eval/
 /// membership_test.cpp). Elsewhere (overflow, subnormal results, ±∞, NaN) std::exp.
 inline double fast_exp(double x) noexcept {
-    if (!(std::abs(x) <= 708.0)) return std::exp(x);
-    constexpr double shift = 0x1.8p52;                // adding it rounds to an integer
-    constexpr double n_over_ln2 = 0x1.71547652b82fep+7; // 128 / ln 2
-    constexpr double ln2_hi = 0x1.62e42fef00000p-8;   // ln 2 / 128, 33 bits: k · ln2_hi is exact
-    constexpr double ln2_lo = 0x1.473de6af278edp-41;  // the rest of ln 2 / 128
-    const double kd_shifted = x * n_over_ln2 + shift;
-    const std::uint64_t ki = std::bit_cast<std::uint64_t>(kd_shifted); // low bits: 2⁵¹ + k
-    const double kd = kd_shifted - shift;
-    const double r = (x - kd * ln2_hi) - kd * ln2_lo;
-    const std::uint64_t j = ki & 127u;
-    // 2⁵¹·2⁴⁵ wraps to 0 modulo 2⁶⁴: the offset drops out.
-    const double scale = std::bit_cast<double>(exp_detail::split.bits[j] + (ki << 45));
-    const double r2 = r * r;
-    const double p = r + r2 * (0.5 + r * (1.0 / 6.0 + r * (1.0 / 24.0 + r * (1.0 / 120.0))));
-    return scale + scale * (p + exp_detail::split.correction[j]);
+    if (!(std::abs(x) <= 708.0)) [[unlikely]] return exp_detail::exp_outside(x);
+    return exp_detail::exp_in_range<double, std::uint64_t>(x);
+}
+
+/// fast_exp(x) for x ≤ 0 or NaN (a Gaussian's exponent), bit for bit, with one comparison
+/// instead of |x| ≤ 708.
+inline double fast_exp_nonpositive(double x) noexcept {
+    assert(!(x > 0.0));
+    if (!(x >= -708.0)) [[unlikely]] return exp_detail::exp_outside(x);
+    return exp_detail::exp_in_range<double, std::uint64_t>(x);
+}
+
+/// {fast_exp_nonpositive(x[0]), fast_exp_nonpositive(x[1])} (each ≤ 0 or NaN) bit for bit, one
+/// vector instruction where fast_exp has one (two table look-ups), into `result` when both are
+/// ≥ −708; else false and `result` untouched (then fast_exp_nonpositive lane by lane).
+[[gnu::always_inline]] inline bool fast_exp_pair_nonpositive(Double2 x, Double2& result) noexcept {
+    const auto inside = x >= exp_detail::pair_constants.low; // all ones in a lane in range (none for NaN)
+#if defined(__SSE2__)
+    if (_mm_movemask_pd(std::bit_cast<__m128d>(inside)) != 3) return false;
+#else
+    if ((inside[0] & inside[1]) == 0) return false;
+#endif
+    result = exp_detail::exp_in_range<Double2, Bits2>(x);
+    return true;
 }
 
 } // namespace fuzzy::eval

@@ -36,16 +36,16 @@ inline double gauss(double x, double mean, double sd) noexcept {
     if (sd == 0.0) return x == mean ? 1.0 : 0.0;
     const double d = x - mean;
     const double q = (d * d) / (2.0 * sd * sd);
-    if (!std::isnan(q)) return fast_exp(-q);
+    if (!std::isnan(q)) return fast_exp_nonpositive(-q);
     const double z = d / sd;
-    return fast_exp(-0.5 * z * z);
+    return fast_exp_nonpositive(-0.5 * z * z);
 }
 
 // gauss() for a Gaussian whose k = 2·sd² is finite and non-zero, with k computed once (as
 // 2.0 * sd * sd): then d² / k is NaN only when d is, and the value is gauss()'s bit for bit.
 inline double gauss_hoisted(double x, double mean, double two_sd2) noexcept {
     const double d = x - mean;
-    return fast_exp(-((d * d) / two_sd2));
+    return fast_exp_nonpositive(-((d * d) / two_sd2));
 }
 
 // tⁿ by squaring (n ≥ 1): for n ≤ 64 within (n − 1)/2 ulp of the exact power, plus the error
@@ -76,19 +76,23 @@ inline double bell(double x, double center, double width, double e, unsigned who
     return 1.0 / (1.0 + (whole != 0 ? whole_power(t, whole) : std::pow(t, e)));
 }
 
+// finite_ends: the caller knows that neither end is infinite (−∞ for a, +∞ for the last), and
+// the tests for them are left out (the same value).
+template <bool finite_ends = false>
 inline double triangle(const model::Triangle& t, double x) noexcept {
     if (x < t.a || x > t.c) return 0.0;
     if (x == t.b) return 1.0;
-    if (x < t.b) return t.a == -inf ? 1.0 : (x - t.a) / (t.b - t.a);
-    return t.c == inf ? 1.0 : (t.c - x) / (t.c - t.b);
+    if (x < t.b) return !finite_ends && t.a == -inf ? 1.0 : (x - t.a) / (t.b - t.a);
+    return !finite_ends && t.c == inf ? 1.0 : (t.c - x) / (t.c - t.b);
 }
 
+template <bool finite_ends = false>
 inline double trapezoid(const model::Trapezoid& t, double x) noexcept {
     if (x < t.a || x > t.d) return 0.0;
-    if (x < t.b) return t.a == -inf ? 1.0 : std::min(1.0, (x - t.a) / (t.b - t.a));
+    if (x < t.b) return !finite_ends && t.a == -inf ? 1.0 : std::min(1.0, (x - t.a) / (t.b - t.a));
     if (x <= t.c) return 1.0;
-    if (x < t.d) return t.d == inf ? 1.0 : (t.d - x) / (t.d - t.c);
-    return t.d == inf ? 1.0 : 0.0;
+    if (x < t.d) return !finite_ends && t.d == inf ? 1.0 : (t.d - x) / (t.d - t.c);
+    return !finite_ends && t.d == inf ? 1.0 : 0.0;
 }
 
 inline double ramp(const model::Ramp& r, double x) noexcept {
