@@ -1108,7 +1108,8 @@ private:
                     }
                     else if constexpr (std::is_same_v<S, model::Bell>) {
                         t.whole = eval::shapes::bell_whole_exponent(s.slope);
-                        set(t.whole != 0 ? Kind::bell_whole : Kind::bell, {s.center, s.width, 2.0 * s.slope});
+                        const double e = 2.0 * s.slope;
+                        set(t.whole != 0 ? Kind::bell_whole : Kind::bell, {s.center, s.width, e, eval::pow_exponent_head(e)});
                     } else if constexpr (std::is_same_v<S, model::Gaussian>) {
                         // gauss() computes 2.0 * sd * sd the same way; a zero or infinite one
                         // (sd 0, denormal or huge) takes its other branches.

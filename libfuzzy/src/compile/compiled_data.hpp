@@ -174,7 +174,7 @@ struct SmallTsTerm {
         trapezoid,  ///< p: a, b, c, d
         ramp,       ///< p: start, end
         gaussian,   ///< p: mean, 2·sd² (finite, non-zero: gauss_hoisted)
-        bell,       ///< p: center, width, 2·slope (std::pow)
+        bell,       ///< p: center, width, e = 2·slope, eval::pow_exponent_head(e) (fast_pow)
         bell_whole, ///< p: center, width, 2·slope; whole: bell_whole_exponent (squarings)
         pi_shape,   ///< p: bottom left, top left, top right, bottom right (finite); SShape: start, end, ∞, NaN;
                     ///< ZShape: NaN, NaN, start, end

@@ -521,7 +521,7 @@ template <detail::SmallTsTerm::Kind K>
         else if constexpr (K == Kind::trapezoid) mu = shapes::trapezoid(model::Trapezoid{p[0], p[1], p[2], p[3]}, x);
         else if constexpr (K == Kind::ramp) mu = shapes::ramp(model::Ramp{p[0], p[1]}, x);
         else if constexpr (K == Kind::gaussian) mu = shapes::gauss_hoisted(x, p[0], p[1]);
-        else if constexpr (K == Kind::bell) mu = shapes::bell(x, p[0], p[1], p[2], 0);
+        else if constexpr (K == Kind::bell) mu = shapes::bell_fractional(x, p[0], p[1], p[2], p[3]);
         else if constexpr (K == Kind::bell_whole) mu = shapes::bell(x, p[0], p[1], p[2], t->whole);
         else if constexpr (K == Kind::pi_shape) {
             // Outside (a, d) one half is +0 and the other finite and ≥ 0 (compile()): the product

@@ -5,6 +5,7 @@
 // membership() in membership.hpp is the out-of-line entry point; both give identical results.
 
 #include "eval/fast_exp.hpp"
+#include "eval/fast_pow.hpp"
 #include "eval/membership.hpp"
 
 #include <algorithm>
@@ -70,10 +71,17 @@ inline unsigned bell_whole_exponent(double slope) noexcept {
 }
 
 // 1 / (1 + |(x − c)/w|^e), e = 2·slope: by squarings when e is a whole number up to 64 (MATLAB's
-// usual slopes 1, 2, 4, ...), else std::pow. `whole` is bell_whole_exponent(slope).
+// usual slopes 1, 2, 4, ...), else fast_pow (within 1 ulp of std::pow, inline). `whole` is
+// bell_whole_exponent(slope).
 inline double bell(double x, double center, double width, double e, unsigned whole) noexcept {
     const double t = std::abs((x - center) / width);
-    return 1.0 / (1.0 + (whole != 0 ? whole_power(t, whole) : std::pow(t, e)));
+    return 1.0 / (1.0 + (whole != 0 ? whole_power(t, whole) : fast_pow(t, e)));
+}
+
+// bell() with a fractional exponent, e_head = pow_exponent_head(e) computed once: the same bits.
+inline double bell_fractional(double x, double center, double width, double e, double e_head) noexcept {
+    const double t = std::abs((x - center) / width);
+    return 1.0 / (1.0 + fast_pow(t, e, e_head));
 }
 
 inline double triangle(const model::Triangle& t, double x) noexcept {

@@ -1,4 +1,5 @@
 fuzzy_add_test(eval_membership_test SOURCES membership_test.cpp)
+fuzzy_add_test(eval_fast_pow_test SOURCES fast_pow_test.cpp)
 fuzzy_add_test(eval_norms_test SOURCES norms_test.cpp)
 fuzzy_add_test(eval_defuzzify_test SOURCES defuzzify_test.cpp)
 fuzzy_add_test(eval_defuzzify_pl_test SOURCES defuzzify_pl_test.cpp)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "eval/fast_exp.hpp"
+#include "eval/fast_pow.hpp"
 #include "eval/membership.hpp"
 #include "eval/shapes.hpp"
 
@@ -334,10 +335,14 @@ TEST(BellWholeExponent, MembershipWithinAFewUlpsOfPow) {
         }
         EXPECT_LE(worst, 2.0 * slope + 1.0) << "slope " << slope;
     }
-    // Non-whole 2·slope: std::pow as before, bit for bit.
+    // Non-whole 2·slope: fast_pow, within 1 ulp of std::pow (tests/unit/eval/fast_pow_test.cpp), so
+    // the membership too.
     const model::Bell b{-2.233, 1.578, 2.151};
-    for (const double x : {-5.0, -2.0, 0.0, 0.5, 3.0})
-        EXPECT_EQ(membership(model::Membership{b}, x), 1.0 / (1.0 + std::pow(std::abs((x - b.center) / b.width), 2.0 * b.slope)));
+    for (const double x : {-5.0, -2.0, 0.0, 0.5, 3.0}) {
+        const double t = std::abs((x - b.center) / b.width);
+        EXPECT_EQ(membership(model::Membership{b}, x), 1.0 / (1.0 + fast_pow(t, 2.0 * b.slope)));
+        EXPECT_LE(ulps(membership(model::Membership{b}, x), 1.0 / (1.0 + std::pow(t, 2.0 * b.slope))), 1u);
+    }
 }
 
 // fast_exp (the Gaussian's exponential) against std::exp: at most 1 ulp apart, and rarely at all.
