@@ -6,6 +6,7 @@
 // eval::evaluate_expression (membership.cpp) are written with these, and so is the compiled
 // evaluator, so every path computes the same bits.
 
+#include "eval/fast_log.hpp"
 #include "eval/shapes.hpp"
 
 #include <cmath>
@@ -26,7 +27,7 @@ inline constexpr double macheps = 1e-6;
     const bool rising = s.slope > 0.0 || is_eq(s.slope, 0.0);
     if (is_eq(w, 1.0)) return rising ? range_high : range_low;
     if (is_eq(w, 0.0)) return rising ? range_low : range_high;
-    return s.inflection + std::log(1.0 / w - 1.0) / -s.slope;
+    return s.inflection + fast_log(1.0 / w - 1.0) / -s.slope;
 }
 
 /// Both square-root branches, keeping the one whose membership is closer to w (fuzzylite 6.0,

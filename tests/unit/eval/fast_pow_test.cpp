@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
-// fast_pow (the Bell's power, eval/fast_pow.hpp) against a long double reference and std::pow.
+// fast_pow (the Bell's power, eval/fast_pow.hpp) and fast_log (the Sigmoid's inverse, eval/fast_log.hpp)
+// against a long double reference and std::pow, std::log.
+#include "eval/fast_log.hpp"
 #include "eval/fast_pow.hpp"
 #include "eval/shapes.hpp"
 
@@ -167,6 +169,51 @@ TEST(FastPow, ExponentHead) {
         EXPECT_EQ(std::bit_cast<std::uint64_t>(shapes::bell_fractional(x, 50.0, 7.5, e, pow_exponent_head(e))),
                   std::bit_cast<std::uint64_t>(shapes::bell(x, 50.0, 7.5, e, 0)));
     }
+}
+
+// fast_log's bound: within 0.51 ulp of ln x near 1, 1.5 elsewhere (0.75 measured), 1 ulp of std::log.
+// 1.5·10⁶ points against logl: near 1, over every binade, and where the Sigmoid inverse takes it
+// (1/w − 1 for a degree w in (0, 1)).
+TEST(FastLog, WithinItsBoundOfTheExactLogarithm) {
+    std::mt19937_64 random(11);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    double worst = 0.0, worst_x = 0.0;
+    std::uint64_t worst_std = 0;
+    for (int i = 0; i < 1'500'000; ++i) {
+        const double x = i % 3 == 0   ? 1.0 + 0.05 * (unit(random) - 0.5)
+                         : i % 3 == 1 ? std::exp2(2045.0 * unit(random) - 1022.0)
+                                      : 1.0 / unit(random) - 1.0;
+        const long double exact = std::log(static_cast<long double>(x));
+        if (!(x >= smallest_normal) || exact == 0.0L || !std::isfinite(x)) continue;
+        const double got = fast_log(x);
+        const double nearest = std::abs(static_cast<double>(exact));
+        const double ulp = std::nextafter(nearest, inf) - nearest;
+        const double e = static_cast<double>(std::fabs(static_cast<long double>(got) - exact) / ulp);
+        if (e > worst) {
+            worst = e;
+            worst_x = x;
+        }
+        worst_std = std::max(worst_std, ulps(got, std::log(x)));
+    }
+    EXPECT_LE(worst, 1.0) << std::hexfloat << worst_x;
+    EXPECT_LE(worst_std, 1u);
+}
+
+TEST(FastLog, EdgeCasesAreStdLog) {
+    for (const double x : {0.0, -0.0, std::numeric_limits<double>::denorm_min(), 1e-310, -1.0, -inf, inf, nan}) {
+        const double got = fast_log(x), want = std::log(x);
+        if (std::isnan(want)) {
+            EXPECT_TRUE(std::isnan(got)) << x;
+        } else {
+            EXPECT_EQ(got, want) << x;
+        }
+    }
+    EXPECT_EQ(fast_log(1.0), 0.0);
+    EXPECT_EQ(fast_log(2.0), std::log(2.0));
+    EXPECT_EQ(fast_log(0.5), -std::log(2.0));
+    for (const double x : {smallest_normal, std::nextafter(1.0, 0.0), std::nextafter(1.0, 2.0), 1.5, 10.0, 1e300,
+                           std::numeric_limits<double>::max()})
+        EXPECT_LE(ulps(fast_log(x), std::log(x)), 1u) << x;
 }
 
 } // namespace
