@@ -254,7 +254,7 @@ double level_crossing(const Term& t, double level, double p, double q, double pp
     }
     case Kind::bell: {
         const auto& b = *std::get_if<model::Bell>(t.shape);
-        const double d = std::abs(b.width) * std::pow(1.0 / l - 1.0, 0.5 / b.slope);
+        const double d = std::abs(b.width) * fast_pow(1.0 / l - 1.0, 0.5 / b.slope);
         x = mid < b.center ? b.center - d : b.center + d;
         break;
     }
