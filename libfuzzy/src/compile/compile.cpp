@@ -282,6 +282,7 @@ private:
             if (!var.accumulation && out.activated_capacity == 0) out.accumulation = model::SNorm::maximum;
             out.scratch = eval::kernel_scratch_size(var.terms, out.activated_capacity, out.resolution);
             lower_piecewise_linear(out);
+            prepare_curved(out);
             d.max_scratch = std::max(d.max_scratch, out.scratch);
         }
         d.activated_slots = slot;
@@ -1342,6 +1343,23 @@ private:
         if (form == Form::nodes) return give_up();
         r.form = form;
         r.leaf_end = u32(d.rule_leaves.size());
+    }
+
+    /// What the curved exact defuzzifier of the output computes without the degrees.
+    void prepare_curved(detail::Output& out) {
+        const auto& d = *data_;
+        if (!options_.prepare_curved_outputs || out.piecewise_linear) return;
+        std::vector<const model::Membership*> shapes;
+        for (std::uint32_t slot = out.term_begin; slot < out.term_end; ++slot)
+            shapes.push_back(d.terms[slot].bound ? nullptr : &d.terms[slot].shape);
+        eval::Aggregation agg;
+        agg.activation = out.activation;
+        agg.accumulation = out.accumulation;
+        agg.nsum = d.model.nsum_mode;
+        agg.low = out.low;
+        agg.high = out.high;
+        agg.resolution = out.resolution;
+        out.curved = eval::prepare_curved(out.defuzzifier, shapes, agg);
     }
 
     /// Precomputes the vertex lists of an output the piecewise-linear defuzzifier handles.

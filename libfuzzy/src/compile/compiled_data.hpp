@@ -7,6 +7,7 @@
 #include <fuzzy/compile/compiled_engine.hpp>
 #include <fuzzy/model/engine.hpp>
 
+#include "eval/defuzzify_curved.hpp"
 #include "eval/defuzzify_pl.hpp"
 
 #include <cstdint>
@@ -126,6 +127,9 @@ struct Output {
     std::uint32_t term_begin = 0, term_end = 0;          ///< into CompiledData::terms
     std::uint32_t activated_begin = 0, activated_capacity = 0; ///< slots in the workspace
     std::size_t scratch = 0;    ///< doubles the defuzzifier needs
+    /// eval::prepare_curved of the terms (CompileOptions::prepare_curved_outputs; bound terms not
+    /// prepared); empty when not prepared.
+    eval::CurvedOutput curved;
 };
 
 /// An input variable of a sparse engine: where its terms can be non-zero. The sorted unique finite

@@ -16,12 +16,20 @@
 
 namespace fuzzy::eval {
 
+struct CurvedOutput; // eval/defuzzify_curved.hpp
+
+/// Activated::term of a term without prepared data.
+inline constexpr std::uint32_t no_term = 0xffffffffu;
+
 /// One activated consequent: the term's shape, its height, and the rule's firing degree times
 /// its weight. The same term may appear once per rule.
 struct Activated {
     const model::Membership* shape;
     double height;
     double degree;
+    /// The term's index in Aggregation::curved when `shape` is the shape that was prepared there
+    /// (not a copy with bound parameters); no_term otherwise.
+    std::uint32_t term = no_term;
 };
 
 /// How the activated terms are aggregated and over which universe.
@@ -39,6 +47,9 @@ struct Aggregation {
     /// the two); curved_fast_path = false turns off only the curved-shape one.
     bool fast_paths = true;
     bool curved_fast_path = true;
+    /// What prepare_curved() computed once for this output's terms (compile time), read by the
+    /// curved fast path through Activated::term; null: everything is computed per call.
+    const CurvedOutput* curved = nullptr;
 };
 
 /// Optional diagnostics of an exact defuzzification.

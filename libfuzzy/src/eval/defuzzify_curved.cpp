@@ -13,6 +13,7 @@
 #include <numbers>
 #include <type_traits>
 #include <variant>
+#include <vector>
 
 // The upper envelope of MIN- or PROD-activated terms, piece by piece. Every term is monotonic
 // between its own kinks (modes, vertices, joins); under MIN the points where it crosses its
@@ -80,6 +81,11 @@ struct Term {
     std::array<double, max_own> in_r;
     std::size_t np = 0;
     std::size_t cursor = 0;
+    // The own breakpoints and μ just inside them, when prepare_curved() computed them (own_n > 0).
+    const double* own_x = nullptr;
+    const double* own_mu_l = nullptr;
+    const double* own_mu_r = nullptr;
+    std::size_t own_n = 0;
     // On the current base interval: activated values just inside its ends.
     double vl = 0.0, vr = 0.0;
     bool constant = false;
@@ -440,21 +446,57 @@ bool classify(const model::Membership& m, Kind& kind, bool& curved) noexcept {
            std::holds_alternative<model::Linear>(*a.shape);
 }
 
-/// The term of an activated shape: under MIN clipped at the degree, under PROD scaled by it, and
-/// under the other activations (EPROD, HPROD: smooth_sums() folds the degree itself) neither.
-/// False when classify() does not know the shape.
-bool make_term(Term& t, const Activated& a, TNorm act, bool& curved) noexcept {
-    if (!classify(*a.shape, t.kind, curved)) return false;
+/// The shape of a term: its kind and Bell power; false when classify() does not know it.
+bool make_shape(Term& t, const model::Membership* shape, bool& curved) noexcept {
+    if (!classify(*shape, t.kind, curved)) return false;
     t.linear = !curved;
     t.bell_power = 0;
-    if (const auto* b = std::get_if<model::Bell>(a.shape)) {
+    if (const auto* b = std::get_if<model::Bell>(shape)) {
         const double p = 2.0 * b->slope;
         if (p >= 1.0 && p <= 64.0 && p == std::floor(p)) t.bell_power = static_cast<unsigned>(p);
     }
-    t.shape = a.shape;
+    t.shape = shape;
+    return true;
+}
+
+/// The term of an activated shape: under MIN clipped at the degree, under PROD scaled by it, and
+/// under the other activations (EPROD, HPROD: smooth_sums() folds the degree itself) neither,
+/// with its prepared own breakpoints when `cache` has them. False when classify() does not know
+/// the shape.
+bool make_term(Term& t, const Activated& a, TNorm act, const CurvedOutput* cache, bool& curved) noexcept {
+    if (!make_shape(t, a.shape, curved)) return false;
     t.k = act == TNorm::product ? a.height * a.degree : a.height;
     t.clip = act == TNorm::minimum ? a.degree : inf;
+    t.own_n = 0;
+    if (cache && a.term < cache->own.size()) {
+        const CurvedOutput::Own& o = cache->own[a.term];
+        t.own_n = o.n;
+        t.own_x = cache->own_x.data() + o.begin;
+        t.own_mu_l = cache->own_mu_l.data() + o.begin;
+        t.own_mu_r = cache->own_mu_r.data() + o.begin;
+    }
     return true;
+}
+
+/// A term's own breakpoints low = xs[0] < … < xs[n − 1] = high, between which it is monotonic,
+/// and μ just inside the ends of each own interval (1e-12 of its length in); returns n.
+std::size_t own_intervals(const Term& t, double low, double high, double* xs, double* mu_l, double* mu_r) noexcept {
+    std::array<double, max_own> raw{};
+    const std::size_t nk = own_kinks(t, low, high, raw.data());
+    std::size_t m = 0;
+    xs[m++] = low;
+    for (std::size_t i = 0; i < nk; ++i)
+        if (raw[i] > low && raw[i] < high) xs[m++] = raw[i];
+    xs[m++] = high;
+    std::sort(xs + 1, xs + m - 1);
+    m = static_cast<std::size_t>(std::unique(xs, xs + m) - xs);
+    for (std::size_t i = 0; i + 1 < m; ++i) {
+        const double p = xs[i], q = xs[i + 1];
+        const double d = 1e-12 * (q - p);
+        mu_l[i] = mu(t, p + d);
+        mu_r[i] = mu(t, q - d);
+    }
+    return m;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -813,26 +855,28 @@ struct Engine {
         total.exact = total.exact && m.exact;
     }
 
-    /// The terms' own breakpoints, with the clip crossings, and their values.
+    /// The terms' own breakpoints, with the clip crossings, and their values (the own breakpoints
+    /// and μ there from prepare_curved() when it has them: the same numbers).
     bool prepare(TNorm act) noexcept {
+        std::array<double, max_own> own_x, own_l, own_r; // uninitialised: filled by own_intervals
         for (std::size_t j = 0; j < n; ++j) {
             Term& t = terms[j];
-            std::array<double, max_own> raw{};
-            const std::size_t nk = own_kinks(t, low, high, raw.data());
-            std::array<double, max_own> xs{};
-            std::size_t m = 0;
-            xs[m++] = low;
-            for (std::size_t i = 0; i < nk; ++i)
-                if (raw[i] > low && raw[i] < high) xs[m++] = raw[i];
-            xs[m++] = high;
-            std::sort(xs.begin() + 1, xs.begin() + static_cast<std::ptrdiff_t>(m - 1));
-            m = static_cast<std::size_t>(std::unique(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(m)) - xs.begin());
+            const double* xs = t.own_x;
+            const double* mu_l = t.own_mu_l;
+            const double* mu_r = t.own_mu_r;
+            std::size_t m = t.own_n;
+            if (m == 0) {
+                m = own_intervals(t, low, high, own_x.data(), own_l.data(), own_r.data());
+                xs = own_x.data();
+                mu_l = own_l.data();
+                mu_r = own_r.data();
+            }
             t.np = 0;
             for (std::size_t i = 0; i + 1 < m; ++i) {
                 const double p = xs[i], q = xs[i + 1];
                 const double d = 1e-12 * (q - p);
                 const double pp = p + d, qq = q - d;
-                const double gp = t.k * mu(t, pp), gq = t.k * mu(t, qq);
+                const double gp = t.k * mu_l[i], gq = t.k * mu_r[i];
                 if (std::isnan(gp) || std::isnan(gq)) return false;
                 if (t.np + 2 >= max_own) return false;
                 t.px[t.np] = p;
@@ -1557,62 +1601,125 @@ struct SumTerms {
     std::array<double, max_terms> degree{}, clip{};
     std::size_t n = 0, n_shapes = 0;
 
+    /// The shape of a term (a Gaussian's parameters for shape_mu()).
+    [[nodiscard]] static Shape shape(const Term& t) noexcept {
+        Shape sh;
+        sh.term = &t;
+        if (const auto* g = t.kind == Kind::gaussian ? std::get_if<model::Gaussian>(t.shape) : nullptr) {
+            sh.gaussian = true;
+            sh.mean = g->mean;
+            sh.alpha = 0.5 / (g->sd * g->sd);
+        }
+        return sh;
+    }
+
+    /// μ of a shape at x (Gaussians inline).
+    [[nodiscard]] static double shape_mu(const Shape& s, double x) noexcept {
+        if (s.gaussian) {
+            const double d = x - s.mean;
+            return std::exp(-s.alpha * d * d);
+        }
+        return mu(*s.term, x);
+    }
+
+    /// One step of the fold, g = p/q accumulating ACT(dⱼ, v) = a/b, with one division at the end
+    /// instead of two per term: ESUM (g + f)/(1 + gf) = (pb + aq)/(qb + pa), ASUM g + f − gf =
+    /// (pb + a(q − p))/qb, SUM (pb + aq)/qb; EPROD dv/(1 + (1 − d)(1 − v)) has b ∈ [1, 2], so
+    /// q ≥ 1 and grows by at most 3 per term: no overflow or underflow for 32 terms.
+    template <TNorm Act, SNorm Acc>
+    static void step(double& p, double& q, double v, double degree, double clip) noexcept {
+        double a = v, b = 1.0;
+        if constexpr (Act == TNorm::minimum) a = std::min(clip, v);
+        else if constexpr (Act == TNorm::einstein_product) {
+            a = degree * v;
+            b = 1.0 + (1.0 - degree) * (1.0 - v);
+        } else if constexpr (Act == TNorm::hamacher_product) {
+            a = t_norm(Act, degree, v);
+        }
+        if constexpr (Acc == SNorm::einstein_sum) {
+            const double np = p * b + a * q;
+            q = q * b + p * a;
+            p = np;
+        } else if constexpr (Acc == SNorm::algebraic_sum) {
+            p = p * b + a * (q - p);
+            q *= b;
+        } else {
+            p = p * b + a * q;
+            q *= b;
+        }
+    }
+
     /// ACCU_j ACT(dⱼ, kⱼ·μⱼ(x)) folded from 0 (kⱼ includes the degree under PROD, the clip is the
     /// degree under MIN).
     template <TNorm Act, SNorm Acc>
     [[nodiscard]] double value(double x) const noexcept {
-        std::array<double, max_terms> m; // uninitialised: only the first n_shapes are read
-        for (std::size_t i = 0; i < n_shapes; ++i) {
-            const Shape& s = shapes[i];
-            if (s.gaussian) {
-                const double d = x - s.mean;
-                m[i] = s.term->k * std::exp(-s.alpha * d * d);
-            } else {
-                m[i] = s.term->k * mu(*s.term, x);
-            }
-        }
-        // The fold runs on g = p/q and f = a/b, with one division at the end instead of two per
-        // term: ESUM (g + f)/(1 + gf) = (pb + aq)/(qb + pa), ASUM g + f − gf = (pb + a(q − p))/qb,
-        // SUM (pb + aq)/qb; EPROD dv/(1 + (1 − d)(1 − v)) has b ∈ [1, 2], so q ≥ 1 and grows by at
-        // most 3 per term: no overflow or underflow for 32 terms.
+        std::array<double, max_terms> m{};
+        for (std::size_t i = 0; i < n_shapes; ++i) m[i] = shapes[i].term->k * shape_mu(shapes[i], x);
         double p = 0.0, q = 1.0;
-        for (std::size_t j = 0; j < n; ++j) {
-            const double v = m[shape_of[j]];
-            double a = v, b = 1.0;
-            if constexpr (Act == TNorm::minimum) a = std::min(clip[j], v);
-            else if constexpr (Act == TNorm::einstein_product) {
-                a = degree[j] * v;
-                b = 1.0 + (1.0 - degree[j]) * (1.0 - v);
-            } else if constexpr (Act == TNorm::hamacher_product) {
-                a = t_norm(Act, degree[j], v);
-            }
-            if constexpr (Acc == SNorm::einstein_sum) {
-                const double np = p * b + a * q;
-                q = q * b + p * a;
-                p = np;
-            } else if constexpr (Acc == SNorm::algebraic_sum) {
-                p = p * b + a * (q - p);
-                q *= b;
-            } else {
-                p = p * b + a * q;
-                q *= b;
-            }
-        }
+        for (std::size_t j = 0; j < n; ++j) step<Act, Acc>(p, q, m[shape_of[j]], degree[j], clip[j]);
         return p / q;
+    }
+
+    /// value() at the gauss_pair_size points where copy j's shape has μ = mu[j][i], into y.
+    template <TNorm Act, SNorm Acc>
+    void values(const double* const* mu, double* y) const noexcept {
+        constexpr std::size_t points = quadrature::gauss_pair_size;
+        std::array<double, points> p, q;
+        p.fill(0.0);
+        q.fill(1.0);
+        for (std::size_t j = 0; j < n; ++j) {
+            const double k = shapes[shape_of[j]].term->k, d = degree[j], c = clip[j];
+            const double* m = mu[j];
+            for (std::size_t i = 0; i < points; ++i) step<Act, Acc>(p[i], q[i], k * m[i], d, c);
+        }
+        for (std::size_t i = 0; i < points; ++i) y[i] = p[i] / q[i];
     }
 };
 
-/// Integrates a smooth sum over the terms' own pieces and finishes the centroid or bisector.
-template <class Aggregate>
-bool integrate_sums(const Aggregate& aggregate, const Engine& e, double peak, bool visible, const Aggregation& agg,
-                    Defuzzifier defuzzifier, DefuzzifyReport* report, double& result) noexcept {
-    std::array<double, max_breaks> breaks; // uninitialised: only the first n_breaks are read
-    const std::size_t n_breaks = e.merged_breaks(breaks.data());
+/// μ of every term at the nodes of every interval of CurvedOutput::sums_breaks, and which term
+/// each copy of a smooth sum is.
+struct SumNodes {
+    const double* mu = nullptr;  // CurvedOutput::sums_mu; null: not prepared
+    std::size_t n_terms = 0;
+    std::array<std::uint32_t, max_terms> term{}; // by copy
+};
+
+/// Integrates a smooth sum over the terms' own pieces and finishes the centroid or bisector. With
+/// prepared nodes, each interval's first Gauss–Legendre pair folds the prepared μ (the same
+/// numbers as `aggregate` at those nodes), and only an interval whose estimate is too large
+/// integrates `aggregate` adaptively.
+template <class Aggregate, class Values>
+bool integrate_sums(const Aggregate& aggregate, const Values& values, const SumNodes& nodes, const CurvedOutput* cache,
+                    const Engine& e, double peak, bool visible, const Aggregation& agg, Defuzzifier defuzzifier,
+                    DefuzzifyReport* report, double& result) noexcept {
+    std::array<double, max_breaks> own_breaks; // uninitialised: only the first n_breaks are read
+    const double* breaks = own_breaks.data();
+    std::size_t n_breaks = 0;
+    if (nodes.mu) {
+        breaks = cache->sums_breaks.data();
+        n_breaks = cache->sums_breaks.size();
+    } else {
+        n_breaks = e.merged_breaks(own_breaks.data());
+    }
     const Quadrature quad{1e-10 * peak, std::max({std::abs(agg.low), std::abs(agg.high), 1.0})};
     std::array<double, max_breaks> piece_area; // uninitialised: only the first n_breaks − 1 are read
     Moments total;
+    constexpr std::size_t points = quadrature::gauss_pair_size;
     for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
-        const Moments m = quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1]);
+        Moments m;
+        if (nodes.mu) {
+            std::array<const double*, max_terms> mu; // uninitialised: the first e.n are set
+            for (std::size_t j = 0; j < e.n; ++j) mu[j] = nodes.mu + (i * nodes.n_terms + nodes.term[j]) * points;
+            std::array<double, points> y; // uninitialised: values() fills it
+            values(mu.data(), y.data());
+            m = quadrature::gauss_pair_values<Moments>(y.data(), breaks[i], breaks[i + 1], quad.moment_scale);
+            m.exact = false;
+            // adaptive_pair's test on its first panel
+            if (m.error > quad.tol_density * (breaks[i + 1] - breaks[i]))
+                m = quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1]);
+        } else {
+            m = quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1]);
+        }
         piece_area[i] = m.area;
         total.area += m.area;
         total.moment += m.moment;
@@ -1665,14 +1772,20 @@ bool smooth_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     std::array<std::size_t, max_terms> same{}; // the first term with this shape and height
     bool any_curved = false;
     double peak = 0.0;
+    // The prepared nodes need no clip (its crossings would be breakpoints) and every copy prepared.
+    const CurvedOutput* cache = agg.curved;
+    SumNodes nodes;
+    bool prepared = cache && !cache->sums_mu.empty() && act != TNorm::minimum;
     for (const Activated& a : terms) {
         if (!(a.degree > 0.0) || measure_zero(a)) continue;
         if (!(a.height > 0.0) || !std::isfinite(a.height) || !std::isfinite(a.degree)) return false;
         if (e.n == max_terms) return false;
         Term& t = e.terms[e.n];
         bool curved = false;
-        if (!make_term(t, a, act, curved)) return false;
+        if (!make_term(t, a, act, cache, curved)) return false;
         any_curved = any_curved || curved;
+        prepared = prepared && t.own_n > 0;
+        nodes.term[e.n] = a.term;
         degree[e.n] = a.degree;
         same[e.n] = e.n;
         for (std::size_t j = 0; j < e.n; ++j)
@@ -1702,13 +1815,7 @@ bool smooth_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     for (std::size_t j = 0; j < e.n; ++j) {
         const Term& t = e.terms[j];
         if (same[j] == j) {
-            SumTerms::Shape& sh = sums.shapes[sums.n_shapes];
-            sh.term = &t;
-            if (const auto* g = t.kind == Kind::gaussian ? std::get_if<model::Gaussian>(t.shape) : nullptr) {
-                sh.gaussian = true;
-                sh.mean = g->mean;
-                sh.alpha = 0.5 / (g->sd * g->sd);
-            }
+            sums.shapes[sums.n_shapes] = SumTerms::shape(t);
             sums.shape_of[j] = sums.n_shapes++;
         } else {
             sums.shape_of[j] = sums.shape_of[same[j]];
@@ -1717,8 +1824,15 @@ bool smooth_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
         sums.clip[j] = t.clip;
     }
     sums.n = e.n;
+    if (prepared) {
+        nodes.mu = cache->sums_mu.data();
+        nodes.n_terms = cache->own.size();
+    }
     const auto run = [&](auto act_c, auto acc_c) {
-        return integrate_sums([&](double x) { return sums.value<decltype(act_c)::value, decltype(acc_c)::value>(x); },
+        constexpr TNorm Act = decltype(act_c)::value;
+        constexpr SNorm Acc = decltype(acc_c)::value;
+        return integrate_sums([&](double x) { return sums.value<Act, Acc>(x); },
+                              [&](const double* const* mu, double* y) { sums.values<Act, Acc>(mu, y); }, nodes, cache,
                               e, peak, visible, agg, defuzzifier, report, result);
     };
     using AC = std::integral_constant<SNorm, SNorm::algebraic_sum>;
@@ -1772,7 +1886,7 @@ bool envelope_method(Defuzzifier defuzzifier, std::span<const Activated> terms, 
         if (e.n == max_terms) return false;
         Term& t = e.terms[e.n];
         bool curved = false;
-        if (!make_term(t, a, agg.activation, curved)) return false;
+        if (!make_term(t, a, agg.activation, agg.curved, curved)) return false;
         any_curved = any_curved || curved;
         peak = std::max(peak, a.height * std::max(1.0, a.degree));
         ++e.n;
@@ -1827,6 +1941,11 @@ bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms,
     if (defuzzifier != Defuzzifier::centroid && defuzzifier != Defuzzifier::bisector) return false;
     const double low = agg.low, high = agg.high;
     if (!std::isfinite(low) || !std::isfinite(high) || !(high > low)) return false;
+    if (agg.curved && (agg.curved->low != low || agg.curved->high != high)) {
+        Aggregation own = agg;
+        own.curved = nullptr;
+        return defuzzify_curved(defuzzifier, terms, own, report, result);
+    }
     const bool min_prod = agg.activation == TNorm::minimum || agg.activation == TNorm::product;
     if (agg.accumulation != SNorm::maximum) {
         if (min_prod && gaussian_sums(defuzzifier, terms, agg, report, result)) return true;
@@ -1857,3 +1976,64 @@ bool defuzzify_curved(Defuzzifier defuzzifier, std::span<const Activated> terms,
 
 
 } // namespace fuzzy::eval::detail
+
+namespace fuzzy::eval {
+
+CurvedOutput prepare_curved(model::Defuzzifier defuzzifier, std::span<const model::Membership* const> shapes,
+                            const Aggregation& agg) {
+    using detail::max_own;
+    CurvedOutput c;
+    const double low = agg.low, high = agg.high;
+    if (agg.resolution != 0 || (defuzzifier != model::Defuzzifier::centroid && defuzzifier != model::Defuzzifier::bisector) ||
+        !std::isfinite(low) || !std::isfinite(high) || !(high > low))
+        return c;
+    c.low = low;
+    c.high = high;
+    c.own.resize(shapes.size());
+    std::vector<detail::Term> terms(shapes.size());
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+        detail::Term& t = terms[i];
+        bool curved = false;
+        if (!shapes[i] || !detail::make_shape(t, shapes[i], curved)) continue;
+        std::array<double, max_own> xs{}, mu_l{}, mu_r{};
+        const std::size_t m = detail::own_intervals(t, low, high, xs.data(), mu_l.data(), mu_r.data());
+        c.own[i] = {static_cast<std::uint32_t>(c.own_x.size()), static_cast<std::uint32_t>(m)};
+        c.own_x.insert(c.own_x.end(), xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(m));
+        c.own_mu_l.insert(c.own_mu_l.end(), mu_l.begin(), mu_l.begin() + static_cast<std::ptrdiff_t>(m));
+        c.own_mu_r.insert(c.own_mu_r.end(), mu_r.begin(), mu_r.begin() + static_cast<std::ptrdiff_t>(m));
+    }
+
+    // Smooth sums without a clip: the breakpoints of all prepared terms (a superset of those of the
+    // activated ones, so each interval is still smooth) and μ at their nodes, as SumTerms has it.
+    model::SNorm acc = agg.accumulation;
+    if (acc == model::SNorm::normalized_sum && agg.nsum == model::NormalizedSumMode::global) acc = model::SNorm::unbounded_sum;
+    const bool smooth_acc = acc == model::SNorm::algebraic_sum || acc == model::SNorm::unbounded_sum ||
+                            acc == model::SNorm::einstein_sum;
+    const bool no_clip = agg.activation == model::TNorm::product || agg.activation == model::TNorm::einstein_product ||
+                         agg.activation == model::TNorm::hamacher_product;
+    if (!smooth_acc || !no_clip || shapes.size() > detail::max_terms) return c;
+    std::vector<double> breaks;
+    for (const CurvedOutput::Own& o : c.own)
+        breaks.insert(breaks.end(), c.own_x.begin() + o.begin, c.own_x.begin() + o.begin + o.n);
+    std::sort(breaks.begin(), breaks.end());
+    breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+    constexpr std::size_t points = quadrature::gauss_pair_size;
+    if (breaks.size() < 2 || breaks.size() > detail::max_breaks ||
+        (breaks.size() - 1) * shapes.size() * points > std::size_t{1} << 16)
+        return c;
+    c.sums_breaks = breaks;
+    c.sums_mu.assign((breaks.size() - 1) * shapes.size() * points, 0.0);
+    for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
+        std::array<double, points> x{};
+        quadrature::gauss_pair_nodes(breaks[i], breaks[i + 1], x.data());
+        for (std::size_t j = 0; j < shapes.size(); ++j) {
+            if (c.own[j].n == 0) continue;
+            const detail::SumTerms::Shape s = detail::SumTerms::shape(terms[j]);
+            double* out = c.sums_mu.data() + (i * shapes.size() + j) * points;
+            for (std::size_t k = 0; k < points; ++k) out[k] = detail::SumTerms::shape_mu(s, x[k]);
+        }
+    }
+    return c;
+}
+
+} // namespace fuzzy::eval

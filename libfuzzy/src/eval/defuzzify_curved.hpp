@@ -9,7 +9,41 @@
 
 #include "eval/defuzzify.hpp"
 
+#include <cstdint>
 #include <span>
+#include <vector>
+
+namespace fuzzy::eval {
+
+/// What the curved fast path computes for an output's terms without the degrees, once per
+/// compiled output (prepare_curved()); immutable afterwards, shared by every evaluation.
+struct CurvedOutput {
+    /// A term's own breakpoints low = x₀ < … < x_{n−1} = high (between them it is monotonic) at
+    /// own_x[begin …], and μ just inside the ends of own interval i (1e-12 of its length in) at
+    /// own_mu_l[begin + i] and own_mu_r[begin + i]. n = 0: not prepared (a shape the fast path
+    /// does not know, or NaN there).
+    struct Own {
+        std::uint32_t begin = 0, n = 0;
+    };
+    double low = 0.0, high = 0.0; ///< the range it was prepared for (others: not used)
+    std::vector<Own> own;         ///< by term index (Activated::term)
+    std::vector<double> own_x, own_mu_l, own_mu_r;
+    /// Smooth sums without a clip (PROD, EPROD or HPROD under ESUM, ASUM, SUM or global NSUM): the
+    /// own breakpoints of all terms together, and on each interval between them μ of every term
+    /// at the nodes of the 20- and 14-point Gauss–Legendre rules,
+    /// sums_mu[(interval·terms + term)·34 + node] (20-point nodes first). Empty: not prepared.
+    std::vector<double> sums_breaks;
+    std::vector<double> sums_mu;
+};
+
+/// Prepares an output's terms for the curved fast path: `shapes` by term index (null: not
+/// prepared, e.g. a shape with parameters bound at run time), `aggregation` the output's
+/// operators and range (its `curved` is ignored). Allocates; call it at compile time.
+[[nodiscard]] CurvedOutput prepare_curved(model::Defuzzifier defuzzifier,
+                                          std::span<const model::Membership* const> shapes,
+                                          const Aggregation& aggregation);
+
+} // namespace fuzzy::eval
 
 namespace fuzzy::eval::detail {
 

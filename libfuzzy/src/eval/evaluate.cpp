@@ -195,6 +195,7 @@ double defuzzify_activated(const detail::CompiledData& d, detail::WorkspaceData&
     aggregation.high = out.high;
     aggregation.resolution = out.resolution;
     aggregation.variable_values = w.values;
+    if (!out.curved.own.empty()) aggregation.curved = &out.curved;
     return eval::defuzzify(out.defuzzifier, std::span<const eval::Activated>(w.activated.data() + out.activated_begin, n),
                            aggregation, std::span<double>(w.scratch.data(), w.scratch.size()));
 }
@@ -227,7 +228,8 @@ double defuzzify_best(const detail::CompiledData& d, detail::WorkspaceData& w, s
     for (std::uint32_t t = 0; t < out.term_end - out.term_begin; ++t) {
         if (best[t] < 0.0) continue;
         const auto term_slot = out.term_begin + t;
-        activated[n++] = {&shape_of(d, w, term_slot), d.terms[term_slot].height, best[t]};
+        activated[n++] = {&shape_of(d, w, term_slot), d.terms[term_slot].height, best[t],
+                          d.terms[term_slot].bound ? eval::no_term : t};
     }
     return defuzzify_activated(d, w, o, n);
 }
@@ -258,7 +260,8 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
         for (std::uint32_t i = 0; i < count; ++i) {
             const auto slot = out.activated_begin + i;
             const auto term_slot = out.term_begin + w.activated_term[slot];
-            activated[i] = {&shape_of(d, w, term_slot), d.terms[term_slot].height, w.activated_degree[slot]};
+            activated[i] = {&shape_of(d, w, term_slot), d.terms[term_slot].height, w.activated_degree[slot],
+                            d.terms[term_slot].bound ? eval::no_term : w.activated_term[slot]};
         }
         return defuzzify_activated(d, w, o, count);
     }

@@ -130,28 +130,33 @@ M gk15(const F& f, double a, double b, double moment_scale) noexcept {
     return result;
 }
 
-/// The 20-point Gauss–Legendre rule for ∫f and ∫x·f on [a, b], with the difference from the
-/// 14-point rule as its error estimate (34 evaluations). For analytic integrands it reaches in one
-/// panel what gk15() needs several bisections for: the estimate bounds the 14-point rule's error,
-/// and the 20-point rule's is smaller still. Fills M like gk15().
-template <class M, class F>
-M gauss_pair(const F& f, double a, double b, double moment_scale) noexcept {
+/// The nodes of gauss_pair() on [a, b]: gauss_pair_size of them, the 20-point rule's first.
+inline constexpr std::size_t gauss_pair_size = 34;
+
+inline void gauss_pair_nodes(double a, double b, double* x) noexcept {
+    const auto& t = legendre();
+    const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+    for (std::size_t i = 0; i < 20; ++i) x[i] = c + h * t.nodes[20][i];
+    for (std::size_t i = 0; i < 14; ++i) x[20 + i] = c + h * t.nodes[14][i];
+}
+
+/// gauss_pair() from the integrand's values y at gauss_pair_nodes(a, b).
+template <class M>
+M gauss_pair_values(const double* y, double a, double b, double moment_scale) noexcept {
     constexpr std::size_t hi = 20, lo = 14;
     const auto& t = legendre();
     const double c = 0.5 * (a + b), h = 0.5 * (b - a);
     double ah = 0.0, mh = 0.0, al = 0.0, ml = 0.0, abs_sum = 0.0;
     for (std::size_t i = 0; i < hi; ++i) {
         const double x = c + h * t.nodes[hi][i];
-        const double y = f(x);
-        ah += t.weights[hi][i] * y;
-        mh += t.weights[hi][i] * y * x;
-        abs_sum += t.weights[hi][i] * std::abs(y);
+        ah += t.weights[hi][i] * y[i];
+        mh += t.weights[hi][i] * y[i] * x;
+        abs_sum += t.weights[hi][i] * std::abs(y[i]);
     }
     for (std::size_t i = 0; i < lo; ++i) {
         const double x = c + h * t.nodes[lo][i];
-        const double y = f(x);
-        al += t.weights[lo][i] * y;
-        ml += t.weights[lo][i] * y * x;
+        al += t.weights[lo][i] * y[hi + i];
+        ml += t.weights[lo][i] * y[hi + i] * x;
     }
     M result{};
     result.area = ah * h;
@@ -159,6 +164,18 @@ M gauss_pair(const F& f, double a, double b, double moment_scale) noexcept {
     result.error = std::max((std::abs(ah - al) + std::abs(mh - ml) / moment_scale) * h,
                             50.0 * std::numeric_limits<double>::epsilon() * abs_sum * h);
     return result;
+}
+
+/// The 20-point Gauss–Legendre rule for ∫f and ∫x·f on [a, b], with the difference from the
+/// 14-point rule as its error estimate (34 evaluations). For analytic integrands it reaches in one
+/// panel what gk15() needs several bisections for: the estimate bounds the 14-point rule's error,
+/// and the 20-point rule's is smaller still. Fills M like gk15().
+template <class M, class F>
+M gauss_pair(const F& f, double a, double b, double moment_scale) noexcept {
+    std::array<double, gauss_pair_size> x, y; // uninitialised: all filled
+    gauss_pair_nodes(a, b, x.data());
+    for (std::size_t i = 0; i < gauss_pair_size; ++i) y[i] = f(x[i]);
+    return gauss_pair_values<M>(y.data(), a, b, moment_scale);
 }
 
 /// Globally adaptive Gauss–Kronrod (QUADPACK's QAG strategy): the segment with the largest

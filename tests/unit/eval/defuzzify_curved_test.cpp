@@ -6,11 +6,14 @@
 
 #include "eval/membership.hpp"
 #include "eval/norms.hpp"
+#include "eval/quadrature.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <numbers>
@@ -512,6 +515,169 @@ TEST(DefuzzifyCurved, SmoothSumsMatchBruteForce) {
             EXPECT_FALSE(report.exact);
         }
     }
+}
+
+/// Equal to the bit, or both NaN.
+bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) || (std::isnan(a) && std::isnan(b)); }
+
+/// The output of c's shapes prepared by prepare_curved (one shape in seven left out, as one with
+/// parameters bound at run time is), and c's terms pointing at it (into `prepared`).
+CurvedOutput prepare_case(const Case& c, const Aggregation& agg, Defuzzifier d, std::mt19937& rng, Case& prepared) {
+    std::vector<const model::Membership*> shapes;
+    for (const auto& shape : c.shapes) shapes.push_back(rng() % 7 == 0 ? nullptr : &shape);
+    prepared.terms = c.terms;
+    for (auto& t : prepared.terms) {
+        const auto i = static_cast<std::uint32_t>(t.shape - c.shapes.data());
+        t.term = shapes[i] ? i : no_term;
+    }
+    return prepare_curved(d, shapes, agg);
+}
+
+TEST(DefuzzifyCurved, PreparedOutputsMatchUnprepared) {
+    // What prepare_curved() computes once is what each call computed: under MAX (and whenever the
+    // prepared quadrature nodes are not used) the results are the same to the bit; the smooth sums
+    // on the prepared nodes integrate over the breakpoints of every prepared term, the same to the
+    // bit when those are the activated ones and within the error bound otherwise.
+    using model::SNorm;
+    struct Ops { TNorm act; SNorm acc; };
+    const Ops ops[] = {{TNorm::minimum, SNorm::maximum},          {TNorm::product, SNorm::maximum},
+                       {TNorm::product, SNorm::algebraic_sum},    {TNorm::einstein_product, SNorm::einstein_sum},
+                       {TNorm::hamacher_product, SNorm::unbounded_sum}, {TNorm::einstein_product, SNorm::normalized_sum},
+                       {TNorm::minimum, SNorm::einstein_sum},     {TNorm::product, SNorm::einstein_sum}};
+    std::mt19937 rng(314);
+    int on_nodes = 0, other_breaks = 0, compared = 0, arbitrated = 0;
+    for (int k = 0; k < 400; ++k) {
+        Case c = k % 2 == 0 ? random_case(rng, k % 3) : with_sigmoid_difference(rng, k % 3);
+        for (auto& t : c.terms)
+            if (rng() % 4 == 0) t.degree = 0.0; // a rule that did not fire
+        for (const Ops& o : ops) {
+            Aggregation agg;
+            agg.activation = o.act;
+            agg.accumulation = o.acc;
+            agg.nsum = model::NormalizedSumMode::global;
+            agg.low = -2;
+            agg.high = 14;
+            const double range = agg.high - agg.low;
+            for (Defuzzifier d : {Defuzzifier::centroid, Defuzzifier::bisector}) {
+                Case p;
+                const CurvedOutput prepared = prepare_case(c, agg, d, rng, p);
+                Aggregation with = agg;
+                with.curved = &prepared;
+                SCOPED_TRACE(::testing::Message() << "case " << k << " " << model::keyword(o.act) << "/"
+                                                  << model::keyword(o.acc) << " " << model::keyword(d));
+                DefuzzifyReport before, after;
+                const double a = run(d, c, agg, true, &before);
+                const double b = run(d, p, with, true, &after);
+                ++compared;
+                // the nodes are used when every activated copy is prepared and there is no clip
+                bool nodes = !prepared.sums_mu.empty() && o.act != TNorm::minimum;
+                std::vector<bool> active(c.shapes.size(), false);
+                for (const auto& t : p.terms)
+                    if (t.degree > 0.0) {
+                        active[t.shape - c.shapes.data()] = true;
+                        nodes = nodes && t.term != no_term;
+                    }
+                bool same_breaks = true;
+                for (std::size_t i = 0; i < c.shapes.size(); ++i)
+                    if (prepared.own[i].n > 0 && !active[i]) same_breaks = false;
+                on_nodes += nodes ? 1 : 0;
+                if (!nodes || same_breaks) {
+                    EXPECT_TRUE(same(a, b)) << a << " vs " << b;
+                    EXPECT_TRUE(same(before.area, after.area));
+                    EXPECT_TRUE(same(before.area_error, after.area_error));
+                    EXPECT_EQ(before.exact, after.exact);
+                    continue;
+                }
+                ++other_breaks;
+                if (std::isnan(a)) {
+                    EXPECT_TRUE(std::isnan(b)) << b;
+                    continue;
+                }
+                double peak = 0.0;
+                for (const auto& t : c.terms) peak = std::max(peak, t.height * std::max(1.0, t.degree));
+                EXPECT_LE(after.area_error, 1e-9 * range * peak);
+                if (std::abs(a - b) <= 1e-9 * range) {
+                    EXPECT_NEAR(before.area, after.area, 1e-9 * range * peak);
+                    continue;
+                }
+                // They differ: brute force decides, and the prepared nodes must not be the farther
+                // (the finer breakpoints have helped a steep SigmoidProduct that one panel missed
+                // with a small estimate; degrees of 1e-300 lose digits to subnormals either way).
+                ++arbitrated;
+                const Reference ref = brute_force(c, agg, 2'000'000);
+                const double r = d == Defuzzifier::centroid ? ref.centroid : ref.bisector;
+                EXPECT_LE(std::abs(b - r), std::abs(a - r) + 1e-9 * range) << a << " vs " << b << ", brute force " << r;
+            }
+        }
+    }
+    EXPECT_GT(on_nodes, compared / 10);
+    EXPECT_GT(other_breaks, compared / 50);
+    EXPECT_LE(arbitrated, other_breaks / 50);
+    std::printf("%d runs, %d on prepared nodes, %d of them over other breakpoints, %d settled by brute force\n", compared,
+                on_nodes, other_breaks, arbitrated);
+}
+
+TEST(DefuzzifyCurved, PreparedSmoothSumsMatchAReferenceQuadrature) {
+    // investment_portfolio's output (fuzzylite corpus): three Gaussians of σ = 10 on [0, 100],
+    // AboutFifty activated by two rules, under EPROD, HPROD and PROD with ESUM, ASUM and SUM, at
+    // random degrees (some 0, some 1e-300), prepared. The reference is the 20-point Gauss–Legendre
+    // rule on 400 panels of 0.25 (the means are panel ends), summed in long double: on these
+    // analytic pieces exact to rounding. The centroid must be within 1e-9 of the range of it.
+    using model::SNorm;
+    const std::vector<model::Membership> shapes{model::Gaussian{15, 10}, model::Gaussian{50, 10}, model::Gaussian{85, 10}};
+    const std::vector<const model::Membership*> pointers{&shapes[0], &shapes[1], &shapes[2]};
+    std::mt19937 rng(2027);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const auto& legendre = quadrature::legendre();
+    int checked = 0;
+    for (TNorm act : {TNorm::einstein_product, TNorm::hamacher_product, TNorm::product}) {
+        for (SNorm acc : {SNorm::einstein_sum, SNorm::algebraic_sum, SNorm::unbounded_sum}) {
+            Aggregation agg;
+            agg.activation = act;
+            agg.accumulation = acc;
+            agg.low = 0;
+            agg.high = 100;
+            const CurvedOutput prepared = prepare_curved(Defuzzifier::centroid, pointers, agg);
+            ASSERT_EQ(prepared.sums_breaks.size(), 5u); // 0, 15, 50, 85, 100
+            Aggregation with = agg;
+            with.curved = &prepared;
+            for (int k = 0; k < 60; ++k) {
+                const auto degree = [&] {
+                    const unsigned pick = rng() % 8;
+                    return pick == 0 ? 0.0 : pick == 1 ? 1.0 : pick == 2 ? 1e-300 : u(rng);
+                };
+                Case c;
+                c.terms = {{&shapes[2], 1, degree(), 2}, {&shapes[0], 1, degree(), 0}, {&shapes[1], 1, 0.5 * degree(), 1},
+                           {&shapes[1], 1, 0.5 * degree(), 1}};
+                long double area = 0, moment = 0;
+                for (int panel = 0; panel < 400; ++panel) {
+                    const double lo = 0.25 * panel, half = 0.125;
+                    for (std::size_t i = 0; i < 20; ++i) {
+                        const double x = lo + half + half * legendre.nodes[20][i];
+                        double g = 0.0;
+                        for (const Activated& t : c.terms)
+                            g = s_norm(acc, g, t_norm(act, t.degree, t.height * membership(*t.shape, x)));
+                        area += static_cast<long double>(legendre.weights[20][i]) * half * g;
+                        moment += static_cast<long double>(legendre.weights[20][i]) * half * g * x;
+                    }
+                }
+                SCOPED_TRACE(::testing::Message() << model::keyword(act) << "/" << model::keyword(acc) << " case " << k);
+                DefuzzifyReport report;
+                const double cog = run(Defuzzifier::centroid, c, with, true, &report);
+                if (!(area > 0)) {
+                    EXPECT_TRUE(std::isnan(cog));
+                    continue;
+                }
+                if (area < 1e-250L) continue; // below what the Gauss rule and the cut see alike
+                EXPECT_NEAR(cog, static_cast<double>(moment / area), 1e-9 * 100);
+                EXPECT_NEAR(report.area, static_cast<double>(area), 1e-9 * 100);
+                EXPECT_LE(report.area_error, 1e-9 * 100);
+                EXPECT_NEAR(run(Defuzzifier::bisector, c, with, true), run(Defuzzifier::bisector, c, agg, true), 1e-9 * 100);
+                ++checked;
+            }
+        }
+    }
+    EXPECT_GT(checked, 400);
 }
 
 TEST(DefuzzifyCurved, MatchesBruteForce) {

@@ -43,6 +43,12 @@ struct CompileOptions {
     /// sums are added as the conclusions fire instead of from the activated terms afterwards.
     /// Bit-identical to the general path either way.
     bool weighted_outputs = true;
+    /// Whether compile() prepares what the exact defuzzifier of curved Mamdani outputs computes
+    /// without the degrees (each term's own breakpoints and its values there; for sums without a
+    /// clip, every term at the quadrature nodes; docs/numerics.md) instead of on every call. The
+    /// same numbers either way, except that the smooth sums then integrate over the breakpoints of
+    /// all the output's terms, not only the activated ones (equal within the error bound).
+    bool prepare_curved_outputs = true;
 };
 
 namespace detail {
