@@ -10,13 +10,17 @@
 
 #include "compile/compiled_data.hpp"
 #include "eval/defuzzify.hpp"
+#include "support/corpus.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -105,6 +109,76 @@ TEST(FastPaths, PiecewiseLinearOutputsMatchTheGeneralDefuzzifier) {
             EXPECT_GT(compared, 100) << c.path;
         }
     }
+}
+
+TEST(FastPaths, PreparedCurvedOutputsMatchUnprepared) {
+    // CompileOptions::prepare_curved_outputs: what the curved exact defuzzifier computes without
+    // the degrees, prepared at compile time, gives the same outputs to the bit, except where the
+    // smooth sums fold the prepared quadrature nodes: there the breakpoints are those of all the
+    // output's terms, and the outputs agree within 1e-9 of the range (the error bound).
+    const auto corpus = test::corpus_dir("fuzzylite");
+    if (!std::filesystem::exists(corpus)) GTEST_SKIP() << "corpus not found: " << corpus;
+    const auto same_bits = [](double a, double b) {
+        return (std::isnan(a) && std::isnan(b)) || std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+    };
+    std::set<std::string> with_nodes;
+    int prepared_outputs = 0;
+    for (const auto& path : test::corpus_files("fuzzylite")) {
+        const std::string name = std::filesystem::relative(path, corpus).string();
+        SourceManager sources;
+        DiagnosticBag diags;
+        const SourceFile* source = sources.load(path.string());
+        ASSERT_NE(source, nullptr) << name;
+        LoadOptions options;
+        options.dialect = model::Dialect::fuzzylite;
+        options.lint = false;
+        auto library = load_model(*source, diags, options);
+        if (!library || library->engines.empty()) continue;
+        const model::Engine& model = library->engines.front();
+        CompileOptions on, off;
+        off.prepare_curved_outputs = false;
+        const CompiledEngine fast = compile(model, on), slow = compile(model, off);
+        std::vector<double> tolerance(fast.output_count(), -1.0); // < 0: the same bits
+        bool any = false;
+        for (std::size_t o = 0; o < fast.output_count(); ++o) {
+            const auto& out = fast.data().outputs[o];
+            EXPECT_TRUE(slow.data().outputs[o].curved.own.empty()) << name;
+            if (out.curved.own.empty()) continue;
+            any = true;
+            ++prepared_outputs;
+            if (!out.curved.sums_mu.empty()) {
+                with_nodes.insert(name);
+                tolerance[o] = 1e-9 * (out.high - out.low);
+            }
+        }
+        if (!any) continue;
+        Workspace ws_fast(fast), ws_slow(slow);
+        std::mt19937_64 random(11);
+        std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
+        for (int trial = 0; trial < 2000; ++trial) {
+            for (std::size_t i = 0; i < in.size(); ++i) {
+                const auto& var = model.variable(model.inputs[i]);
+                const double lo = std::isfinite(var.range_low) ? var.range_low : -10.0;
+                const double hi = std::isfinite(var.range_high) ? var.range_high : 10.0;
+                in[i] = std::uniform_real_distribution<double>(lo, hi)(random);
+            }
+            evaluate(fast, in, out_fast, ws_fast);
+            evaluate(slow, in, out_slow, ws_slow);
+            for (std::size_t o = 0; o < out_fast.size(); ++o) {
+                const double a = out_fast[o], b = out_slow[o];
+                if (tolerance[o] < 0.0) {
+                    EXPECT_TRUE(same_bits(a, b)) << name << " output " << o << " trial " << trial << ": " << a << " vs " << b;
+                } else {
+                    EXPECT_TRUE(same_bits(a, b) || std::abs(a - b) <= tolerance[o])
+                        << name << " output " << o << " trial " << trial << ": " << a << " vs " << b;
+                }
+            }
+        }
+    }
+    EXPECT_GE(prepared_outputs, 9); // the curved Mamdani outputs of the corpus
+    // The outputs whose smooth sums fold prepared nodes: sums without a clip (PROD, EPROD, HPROD)
+    const std::set<std::string> expected{"mamdani/octave/investment_portfolio.fcl"};
+    EXPECT_EQ(with_nodes, expected);
 }
 
 } // namespace
