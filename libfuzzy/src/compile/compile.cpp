@@ -1352,14 +1352,7 @@ private:
         std::vector<const model::Membership*> shapes;
         for (std::uint32_t slot = out.term_begin; slot < out.term_end; ++slot)
             shapes.push_back(d.terms[slot].bound ? nullptr : &d.terms[slot].shape);
-        eval::Aggregation agg;
-        agg.activation = out.activation;
-        agg.accumulation = out.accumulation;
-        agg.nsum = d.model.nsum_mode;
-        agg.low = out.low;
-        agg.high = out.high;
-        agg.resolution = out.resolution;
-        out.curved = eval::prepare_curved(out.defuzzifier, shapes, agg);
+        out.curved = eval::prepare_curved(out.defuzzifier, shapes, detail::aggregation_of(out, d.model.nsum_mode));
     }
 
     /// Precomputes the vertex lists of an output the piecewise-linear defuzzifier handles.

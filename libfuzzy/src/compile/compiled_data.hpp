@@ -132,6 +132,19 @@ struct Output {
     eval::CurvedOutput curved;
 };
 
+/// The operators and range of an output as eval::defuzzify takes them (no variable values, nothing
+/// prepared).
+inline eval::Aggregation aggregation_of(const Output& out, model::NormalizedSumMode nsum) noexcept {
+    eval::Aggregation a;
+    a.activation = out.activation;
+    a.accumulation = out.accumulation;
+    a.nsum = nsum;
+    a.low = out.low;
+    a.high = out.high;
+    a.resolution = out.resolution;
+    return a;
+}
+
 /// An input variable of a sparse engine: where its terms can be non-zero. The sorted unique finite
 /// ends of its terms' supports X₀ < … < X_{K−1} cut the line into the K + 1 intervals
 /// (−∞, X₀), [X₀, X₁), …, [X_{K−1}, +∞]; interval k lists (CSR) the slots of the terms that can

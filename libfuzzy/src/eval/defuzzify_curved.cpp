@@ -67,28 +67,30 @@ enum class Kind : std::uint8_t {
     sigmoid_difference,
 };
 
+// No default member initialisers: Engine holds max_terms of them, and make_term() sets what a
+// term reads before prepare() and the sweep set the rest.
 struct Term {
-    const model::Membership* shape = nullptr;
-    Kind kind = Kind::polynomial;
-    bool linear = false; // straight segments between its kinks
-    unsigned bell_power = 0; // a Bell's 2·slope when that is an integer in [1, 64]
-    double k = 1.0;     // the activated value is min(clip, k·μ(x))
-    double clip = inf;
+    const model::Membership* shape;
+    Kind kind;
+    bool linear;         // straight segments between its kinks
+    unsigned bell_power; // a Bell's 2·slope when that is an integer in [1, 64]
+    double k;            // the activated value is min(clip, k·μ(x))
+    double clip;
     // Own breakpoints px[0] = low < … < px[np − 1] = high, and on each own interval c the
     // activated values just inside its ends.
     std::array<double, max_own> px;
     std::array<double, max_own> in_l;
     std::array<double, max_own> in_r;
-    std::size_t np = 0;
-    std::size_t cursor = 0;
+    std::size_t np;
+    std::size_t cursor;
     // The own breakpoints and μ just inside them, when prepare_curved() computed them (own_n > 0).
-    const double* own_x = nullptr;
-    const double* own_mu_l = nullptr;
-    const double* own_mu_r = nullptr;
-    std::size_t own_n = 0;
+    const double* own_x;
+    const double* own_mu_l;
+    const double* own_mu_r;
+    std::size_t own_n;
     // On the current base interval: activated values just inside its ends.
-    double vl = 0.0, vr = 0.0;
-    bool constant = false;
+    double vl, vr;
+    bool constant;
 };
 
 /// Shapes whose logarithm is concave between their kinks: straight segments and the quadratics
@@ -259,8 +261,15 @@ double level_crossing(const Term& t, double level, double p, double q, double pp
         break;
     }
     case Kind::bell: {
+        // |x − c| = w·(1/l − 1)^{1/2s}; for 2s = 2, 4, …, 64 by square roots (each correctly
+        // rounded, so within about an ulp, like pow)
         const auto& b = *std::get_if<model::Bell>(t.shape);
-        const double d = std::abs(b.width) * std::pow(1.0 / l - 1.0, 0.5 / b.slope);
+        double r = 1.0 / l - 1.0;
+        if (t.bell_power >= 2 && (t.bell_power & (t.bell_power - 1)) == 0)
+            for (unsigned q = t.bell_power; q > 1; q /= 2) r = std::sqrt(r);
+        else
+            r = std::pow(r, 0.5 / b.slope);
+        const double d = std::abs(b.width) * r;
         x = mid < b.center ? b.center - d : b.center + d;
         break;
     }
@@ -467,6 +476,10 @@ bool make_term(Term& t, const Activated& a, TNorm act, const CurvedOutput* cache
     if (!make_shape(t, a.shape, curved)) return false;
     t.k = act == TNorm::product ? a.height * a.degree : a.height;
     t.clip = act == TNorm::minimum ? a.degree : inf;
+    t.np = t.cursor = 0;
+    t.vl = t.vr = 0.0;
+    t.constant = false;
+    t.own_x = t.own_mu_l = t.own_mu_r = nullptr;
     t.own_n = 0;
     if (cache && a.term < cache->own.size()) {
         const CurvedOutput::Own& o = cache->own[a.term];
@@ -1271,6 +1284,7 @@ struct Engine {
     void sweep(const double* breaks, std::size_t n_breaks) noexcept {
         std::array<std::size_t, max_terms> cand{};
         std::array<double, max_cuts + 2> cuts{};
+        std::array<double, max_terms> upper; // uninitialised: the first n are set per interval
         for (std::size_t bi = 0; bi + 1 < n_breaks && !overflow; ++bi) {
             const double a = breaks[bi], b = breaks[bi + 1];
             if (!(b > a)) continue;
@@ -1279,15 +1293,14 @@ struct Engine {
             for (std::size_t j = 0; j < n; ++j) {
                 Term& t = terms[j];
                 while (t.cursor + 2 < t.np && t.px[t.cursor + 1] <= a) ++t.cursor;
-                floor = std::max(floor, std::min(t.in_l[t.cursor], t.in_r[t.cursor]));
+                const double l = t.in_l[t.cursor], r = t.in_r[t.cursor];
+                floor = std::max(floor, std::min(l, r));
+                upper[j] = std::max(l, r);
             }
             const double margin = 1e-12 * floor;
             std::size_t nk = 0;
-            for (std::size_t j = 0; j < n; ++j) {
-                const Term& t = terms[j];
-                const double ub = std::max(t.in_l[t.cursor], t.in_r[t.cursor]);
-                if (ub > 0.0 && ub >= floor - margin) cand[nk++] = j;
-            }
+            for (std::size_t j = 0; j < n; ++j)
+                if (upper[j] > 0.0 && upper[j] >= floor - margin) cand[nk++] = j;
             if (nk == 0) continue;
             if (nk == 1) {
                 Term& t = terms[cand[0]];

@@ -818,6 +818,12 @@ std::optional<double> try_defuzzify(Defuzzifier defuzzifier, std::span<const Act
     if (agg.resolution != 0 || !agg.fast_paths) return std::nullopt;
     if (!applies(defuzzifier, agg.activation, agg.accumulation)) return std::nullopt;
     if (!finite(agg.low) || !finite(agg.high) || !(agg.high > agg.low)) return std::nullopt;
+    // A curved activated term rules it out: decided before the arrays below are set up (their
+    // Inputs' initialisers cost more than the test).
+    for (const Activated& t : terms)
+        if (t.degree > 0.0 && vertex_capacity(*t.shape) == 0 && !std::holds_alternative<model::Singleton>(*t.shape) &&
+            !std::holds_alternative<model::Singletons>(*t.shape) && !std::holds_alternative<model::Linear>(*t.shape))
+            return std::nullopt;
     constexpr std::size_t vertex_room = 512, input_room = 128;
     std::array<Vertex, vertex_room> vertices;
     std::array<Input, input_room> inputs;

@@ -187,13 +187,7 @@ void run_flat_block(const detail::CompiledData& d, detail::WorkspaceData& w, con
 /// eval::defuzzify over the first n entries of the output's activated array.
 double defuzzify_activated(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o, std::uint32_t n) noexcept {
     const auto& out = d.outputs[o];
-    eval::Aggregation aggregation;
-    aggregation.activation = out.activation;
-    aggregation.accumulation = out.accumulation;
-    aggregation.nsum = d.model.nsum_mode;
-    aggregation.low = out.low;
-    aggregation.high = out.high;
-    aggregation.resolution = out.resolution;
+    eval::Aggregation aggregation = detail::aggregation_of(out, d.model.nsum_mode);
     aggregation.variable_values = w.values;
     if (!out.curved.own.empty()) aggregation.curved = &out.curved;
     return eval::defuzzify(out.defuzzifier, std::span<const eval::Activated>(w.activated.data() + out.activated_begin, n),
