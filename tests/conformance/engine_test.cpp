@@ -13,6 +13,7 @@
 #include <cstring>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <new>
 #include <optional>
 #include <sstream>
@@ -181,6 +182,27 @@ TEST(Engine, RuleTableEvaluateAllocatesNothing) {
     const auto engine = load_rules("rules/auv/pitch_paper.fcl");
     ASSERT_TRUE(engine.data().table);
     EXPECT_EQ(allocations_in_evaluations(engine, pitch_row), 0);
+}
+
+TEST(Engine, PreparedCurvedEvaluateAllocatesNothing) {
+    // Curved Mamdani outputs with what compile() prepared (eval::prepare_curved): the envelope
+    // method (AllTerms) and the smooth sums on prepared nodes (investment_portfolio).
+    const std::string corpus = std::string(FUZZY_SHARED_DIR) + "/corpus/fuzzylite/mamdani/";
+    if (!std::filesystem::exists(corpus)) GTEST_SKIP() << "corpus not found: " << corpus;
+    for (const char* file : {"AllTerms.fcl", "octave/investment_portfolio.fcl"}) {
+        SourceManager sources;
+        DiagnosticBag diags;
+        LoadOptions options;
+        options.dialect = model::Dialect::fuzzylite;
+        const auto engine = load_file(corpus + file, sources, diags, options);
+        ASSERT_TRUE(engine.has_value()) << file;
+        ASSERT_FALSE(engine->data().outputs[0].curved.own.empty()) << file;
+        EXPECT_EQ(allocations_in_evaluations(*engine, [](int i, std::vector<double>& in) {
+                      for (std::size_t k = 0; k < in.size(); ++k) in[k] = ((i * (3 + 2 * static_cast<int>(k))) % 41) / 4.0;
+                  }),
+                  0)
+            << file;
+    }
 }
 
 TEST(Engine, SmallTakagiSugenoEvaluateAllocatesNothing) {

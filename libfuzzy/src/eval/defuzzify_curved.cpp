@@ -918,6 +918,10 @@ struct Engine {
         return true;
     }
 
+    /// The value of a candidate at x in the current base interval: a constant one's (it is
+    /// monotonic there, with equal values just inside both ends) without evaluating it.
+    [[nodiscard]] static double on_interval(const Term& t, double x) noexcept { return t.constant ? t.vl : value(t, x); }
+
     /// Candidate cut points of the envelope between terms i and j on (a, b); false when they
     /// may cross more than once and no closed form finds the crossings.
     bool crossings(const Term& ti, const Term& tj, double a, double b, double aa, double bb, double* out,
@@ -1049,7 +1053,7 @@ struct Engine {
         std::size_t m = max_terms;
         double best = at;
         for (std::size_t c = 0; c < nc; ++c) {
-            const double y = value(terms[cand[c]], r);
+            const double y = on_interval(terms[cand[c]], r);
             if (y > best) { best = y; m = cand[c]; }
         }
         if (m == max_terms || depth > 8) {
@@ -1174,7 +1178,7 @@ struct Engine {
         s.lead = cand[0];
         double best = -inf;
         for (std::size_t c = 0; c < nc; ++c) {
-            s.y[c] = value(terms[cand[c]], x);
+            s.y[c] = on_interval(terms[cand[c]], x);
             if (s.y[c] > best) { best = s.y[c]; s.lead = cand[c]; }
         }
         return s;
@@ -1253,7 +1257,7 @@ struct Engine {
         bool have_ends = false; // best_ends is known only once a tie needs it
         for (std::size_t c = 0; c < nc; ++c) {
             const Term& t = terms[cand[c]];
-            const double y = value(t, m);
+            const double y = on_interval(t, m);
             if (y < best_v) continue;
             if (y > best_v) {
                 best_v = y;
@@ -1262,10 +1266,10 @@ struct Engine {
                 continue;
             }
             if (!have_ends) {
-                best_ends = value(terms[best], uu) + value(terms[best], vv);
+                best_ends = on_interval(terms[best], uu) + on_interval(terms[best], vv);
                 have_ends = true;
             }
-            const double ends = value(t, uu) + value(t, vv);
+            const double ends = on_interval(t, uu) + on_interval(t, vv);
             if (ends > best_ends) { best_v = y; best_ends = ends; best = cand[c]; }
         }
         add_piece(u, v, best, terms[best].constant);
@@ -1315,8 +1319,14 @@ struct Engine {
             floor = 0.0;
             for (std::size_t c = 0; c < nk; ++c) {
                 Term& t = terms[cand[c]];
-                t.vl = value(t, aa);
-                t.vr = value(t, bb);
+                if (t.in_l[t.cursor] == t.clip && t.in_r[t.cursor] == t.clip) {
+                    // clipped over its whole own interval (monotonic there, at the clip at both
+                    // inner points): the clip is its value
+                    t.vl = t.vr = t.clip;
+                } else {
+                    t.vl = value(t, aa);
+                    t.vr = value(t, bb);
+                }
                 t.constant = t.vl == t.vr;
                 floor = std::max(floor, std::min(t.vl, t.vr));
             }
