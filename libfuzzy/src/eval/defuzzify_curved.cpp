@@ -1614,10 +1614,10 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
 
 /// The activated terms of a smooth sum: the distinct shapes, and per copy its shape, degree and clip.
 struct SumTerms {
-    struct Shape {
-        const Term* term = nullptr;
-        bool gaussian = false;
-        double mean = 0.0, alpha = 0.0; // k·e^{−α(x − mean)²}
+    struct Shape { // no default member initialisers: shape() makes them, max_terms are held
+        const Term* term;
+        bool gaussian;
+        double mean, alpha; // k·e^{−α(x − mean)²}
     };
     std::array<Shape, max_terms> shapes;
     std::array<std::size_t, max_terms> shape_of{};
@@ -1626,8 +1626,7 @@ struct SumTerms {
 
     /// The shape of a term (a Gaussian's parameters for shape_mu()).
     [[nodiscard]] static Shape shape(const Term& t) noexcept {
-        Shape sh;
-        sh.term = &t;
+        Shape sh{&t, false, 0.0, 0.0};
         if (const auto* g = t.kind == Kind::gaussian ? std::get_if<model::Gaussian>(t.shape) : nullptr) {
             sh.gaussian = true;
             sh.mean = g->mean;
