@@ -967,6 +967,95 @@ END_FUNCTION_BLOCK
     }
 }
 
+// special_values of every input, in input order.
+std::vector<std::vector<double>> input_specials(const model::Engine& model) {
+    std::vector<std::vector<double>> specials;
+    for (const auto id : model.inputs) specials.push_back(special_values(model, model.variable(id)));
+    return specials;
+}
+
+// Rules skipped at a zero membership (CompileOptions::skip_zero_rules): every T-norm over hedged
+// Triangle and Trapezoid leaves, a `not` and an `any` leaf (which do not keep 0), fuzzylite's
+// carried conclusion hedges. Skipping on, off and the general path give the same bits.
+TEST(WeightedOutputs, SkippedRulesMatchTheGeneralPath) {
+    // Compact, one statement group per line.
+    const char* head = R"(
+FUNCTION_BLOCK skipping
+VAR_INPUT u : REAL; v : REAL; END_VAR VAR_OUTPUT z : REAL; y : REAL; END_VAR
+FUZZIFY u RANGE := (0 .. 10); TERM low := Trapezoid 0 0 2 6; TERM mid := Triangle 2 5 8;
+  TERM high := Trapezoid 4 8 10 10 0.75; END_FUZZIFY
+FUZZIFY v RANGE := (0 .. 10); TERM low := Triangle 0 0 6; TERM high := Triangle 4 10 10; END_FUZZIFY
+DEFUZZIFY z RANGE := (0 .. 20); TERM small := 5; TERM big := 15; METHOD : COGS; DEFAULT := nan; END_DEFUZZIFY
+DEFUZZIFY y RANGE := (0 .. 20); TERM small := 2; TERM big := Linear 1 1 0; METHOD : COGSS; DEFAULT := nan; END_DEFUZZIFY
+RULEBLOCK
+)";
+    const char* rules = R"(
+  RULE 1 : if u is extremely low and v is very low then z is extremely small and y is very small
+  RULE 2 : if u is mid and v is somewhat high then z is big and y is big
+  RULE 3 : if u is very very high and v is seldom low and u is mid then z is small and y is very big
+  RULE 4 : if u is not low and v is high then z is big
+  RULE 5 : if u is any and v is very high then y is small
+  RULE 6 : if u is seldom mid then z is very big with 0.500
+  RULE 7 : if u is high and v is low then z is small and y is small
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)";
+    for (const char* norm : {"MIN", "PROD", "BDIF", "DPROD", "EPROD", "HPROD", "NMIN"}) {
+        SourceManager sources;
+        DiagnosticBag diags;
+        LoadOptions options;
+        options.dialect = model::Dialect::fuzzylite;
+        options.lint = false;
+        const auto loaded = load_string(std::string(head) + "  AND : " + norm + ";" + rules, "skipping.fcl", sources,
+                                        diags, options);
+        ASSERT_TRUE(loaded.has_value()) << norm << ": " << diags.diagnostics().size() << " diagnostics";
+        const model::Engine& model = loaded->model();
+        CompileOptions general, unskipped;
+        general.weighted_outputs = false;
+        unskipped.skip_zero_rules = false;
+        const CompiledEngine fast = compile(model), plain = compile(model, unskipped), slow = compile(model, general);
+        ASSERT_TRUE(fast.data().weighted && plain.data().weighted) << norm;
+        const auto guarded = [](const CompiledEngine& e) {
+            return std::count_if(e.data().weighted_rules.begin(), e.data().weighted_rules.end(),
+                                 [](const detail::WeightedRule& r) { return r.guard != 0; });
+        };
+        // Rules 1, 2, 3, 6 and 7 have leaves that keep 0; 4 (a `not` beside a plain leaf) and 5 too.
+        EXPECT_EQ(guarded(fast), 7) << norm;
+        EXPECT_EQ(guarded(plain), 0) << norm;
+        const std::vector<std::vector<double>> specials = input_specials(model);
+        std::mt19937_64 random(19);
+        Workspace ws_fast(fast), ws_plain(plain), ws_slow(slow);
+        std::vector<double> in(fast.input_count());
+        std::vector<double> out_fast(fast.output_count()), out_plain(out_fast), out_slow(out_fast);
+        int skipped = 0;
+        for (int trial = 0; trial < 3000; ++trial) {
+            random_row(model, specials, random, in);
+            evaluate(fast, in, out_fast, ws_fast);
+            evaluate(plain, in, out_plain, ws_plain);
+            evaluate(slow, in, out_slow, ws_slow);
+            for (std::size_t o = 0; o < out_fast.size(); ++o) {
+                ASSERT_TRUE(same_bits(out_fast[o], out_slow[o]))
+                    << norm << " trial " << trial << " inputs " << in[0] << ' ' << in[1] << ": output " << o << ' '
+                    << out_fast[o] << " vs " << out_slow[o];
+                ASSERT_TRUE(same_bits(out_plain[o], out_slow[o])) << norm << " trial " << trial << ": output " << o;
+                const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
+                ASSERT_EQ(af.size(), as.size()) << norm << " trial " << trial;
+                for (std::size_t k = 0; k < af.size(); ++k) {
+                    EXPECT_EQ(af[k].term, as[k].term);
+                    EXPECT_TRUE(same_bits(af[k].degree, as[k].degree));
+                }
+            }
+            const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
+            for (std::size_t r = 0; r < rf.size(); ++r) {
+                ASSERT_TRUE(same_bits(rf[r], rs[r])) << norm << " trial " << trial << " rule " << r << ' ' << rf[r] << " vs " << rs[r];
+                skipped += rf[r] == 0.0 ? 1 : 0;
+            }
+        }
+        // Zeros are common on these supports: the skipping is exercised.
+        EXPECT_GT(skipped, 3000) << norm;
+    }
+}
+
 TEST(WeightedOutputs, WhichEnginesTakeThePath) {
     if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
     // One enabled block, every output weighted (Takagi-Sugeno or Tsukamoto), no bound parameters,

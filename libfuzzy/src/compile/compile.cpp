@@ -8,6 +8,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <limits>
+#include <map>
 #include <optional>
 #include <type_traits>
 #include <utility>
@@ -1226,8 +1227,15 @@ private:
         std::vector<model::Hedge> hedges;
         for (const auto& r : d.rules) {
             detail::WeightedRule wr;
+            wr.simple = r.simple;
+            wr.weighted = r.weight != 1.0 || r.weight_variable != no_index;
+            wr.consequent_begin = r.consequent_begin;
+            wr.consequent_end = r.consequent_end;
             if (r.form != detail::Rule::Form::nodes) {
                 wr.kind = detail::WeightedRule::Kind::flat;
+                wr.form = r.form;
+                wr.leaf_begin = r.leaf_begin;
+                wr.leaf_end = r.leaf_end;
             } else if (chain(r, wr, leaves, hedges)) {
                 wr.kind = detail::WeightedRule::Kind::chain;
             } else {
@@ -1235,14 +1243,139 @@ private:
             }
             rules.push_back(wr);
         }
+        if (options_.skip_zero_rules) {
+            for (std::size_t r = 0; r < rules.size(); ++r) {
+                const std::uint64_t guard = zero_guard(d.rules[r], rules[r], leaves, hedges);
+                rules[r].guard = guard;
+                for (std::uint32_t slot = 0; slot < 64; ++slot)
+                    if ((guard >> slot) & 1u) d.weighted_guard_end = std::max(d.weighted_guard_end, slot + 1);
+            }
+        }
         d.weighted_consequents = std::move(consequents);
         d.weighted_later.assign(later.begin(), later.end());
         d.weighted_finish = block.finished_outputs;
         d.weighted_finish.insert(d.weighted_finish.end(), d.unwritten_outputs.begin(), d.unwritten_outputs.end());
+        // The hedged leaves once each, grouped by their hedges: the chains read every leaf as a
+        // membership slot.
+        d.weighted_hedged_base = u32(d.terms.size() + 1);
+        using Key = std::vector<std::uint32_t>; // hedges…, slot
+        std::map<Key, std::uint32_t> hedged_index;
+        for (const auto& wr : rules) {
+            if (wr.kind != detail::WeightedRule::Kind::chain) continue;
+            for (std::uint32_t i = wr.leaf_begin; i < wr.leaf_end; ++i) {
+                const auto& l = leaves[i];
+                if (l.hedge_begin == l.hedge_end) continue;
+                Key key;
+                for (std::uint32_t h = l.hedge_begin; h < l.hedge_end; ++h) key.push_back(static_cast<std::uint32_t>(hedges[h]));
+                key.push_back(l.slot);
+                hedged_index.emplace(key, 0);
+            }
+        }
+        // In key order: the leaves with the same hedges are neighbours.
+        for (auto& [key, index] : hedged_index) {
+            index = u32(d.weighted_hedged.size());
+            std::vector<model::Hedge> applied;
+            for (auto it = key.begin(); it + 1 != key.end(); ++it) applied.push_back(static_cast<model::Hedge>(*it));
+            detail::WeightedLeaf entry;
+            entry.slot = key.back();
+            entry.hedge_begin = u32(d.weighted_hedges.size());
+            d.weighted_hedges.insert(d.weighted_hedges.end(), applied.begin(), applied.end());
+            entry.hedge_end = u32(d.weighted_hedges.size());
+            entry.zero_stays = unit_membership(entry.slot) && std::all_of(applied.begin(), applied.end(), keeps_zero);
+            using RunKind = detail::WeightedHedgeRun::Kind;
+            RunKind kind = RunKind::any_hedges;
+            if (applied == std::vector<model::Hedge>{model::Hedge::very}) kind = RunKind::very;
+            else if (applied == std::vector<model::Hedge>{model::Hedge::extremely}) kind = RunKind::extremely;
+            else if (applied == std::vector<model::Hedge>{model::Hedge::very, model::Hedge::very}) kind = RunKind::very_very;
+            else if (applied.size() == 1) kind = RunKind::single;
+            auto& runs = d.weighted_hedge_runs;
+            const bool same = !runs.empty() && runs.back().kind == kind &&
+                              ((kind != RunKind::any_hedges && kind != RunKind::single) ||
+                               std::equal(applied.begin(), applied.end(), d.weighted_hedges.begin() + d.weighted_hedged.back().hedge_begin,
+                                          d.weighted_hedges.begin() + d.weighted_hedged.back().hedge_end));
+            if (!same) runs.push_back({kind, applied.front(), index, index});
+            ++runs.back().end;
+            d.weighted_hedged.push_back(entry);
+        }
+        for (auto& wr : rules) {
+            if (wr.kind != detail::WeightedRule::Kind::chain) continue;
+            const std::uint32_t begin = u32(d.weighted_slots.size());
+            for (std::uint32_t i = wr.leaf_begin; i < wr.leaf_end; ++i) {
+                const auto& l = leaves[i];
+                if (l.hedge_begin == l.hedge_end) {
+                    d.weighted_slots.push_back(l.slot);
+                    continue;
+                }
+                Key key;
+                for (std::uint32_t h = l.hedge_begin; h < l.hedge_end; ++h) key.push_back(static_cast<std::uint32_t>(hedges[h]));
+                key.push_back(l.slot);
+                d.weighted_slots.push_back(d.weighted_hedged_base + hedged_index.at(key));
+            }
+            wr.leaf_begin = begin;
+            wr.leaf_end = u32(d.weighted_slots.size());
+        }
         d.weighted_rules = std::move(rules);
-        d.weighted_leaves = std::move(leaves);
-        d.weighted_hedges = std::move(hedges);
         d.weighted = true;
+    }
+
+    /// Whether a hedge gives +0 at +0 (and maps [0, 1] into itself, as every hedge does).
+    static bool keeps_zero(model::Hedge h) {
+        return h == model::Hedge::very || h == model::Hedge::extremely || h == model::Hedge::somewhat ||
+               h == model::Hedge::seldom;
+    }
+
+    /// Whether the membership in `slot` is always +0 or in (0, 1] (never −0, never above 1): an
+    /// unbound Triangle or Trapezoid with ordered parameters and a height in [+0, 1].
+    bool unit_membership(std::uint32_t slot) const {
+        const auto& term = data_->terms[slot];
+        using Kind = detail::Term::Kind;
+        if (term.bound || !(term.height >= 0.0 && term.height <= 1.0) || std::signbit(term.height)) return false;
+        const std::size_t n = term.kind == Kind::triangle ? 3 : term.kind == Kind::trapezoid ? 4 : 0;
+        if (n == 0) return false;
+        for (std::size_t i = 1; i < n; ++i)
+            if (!(term.p[i - 1] <= term.p[i])) return false; // also false on NaN
+        return true;
+    }
+
+    /// The guard of a rule on the weighted evaluator (WeightedRule::guard): its leaves whose being
+    /// 0 makes the degree +0 bit for bit. With every leaf a unit membership, every hedged leaf is
+    /// in [+0, 1] (each hedge maps [0, 1] into itself and never gives −0) and so is every partial
+    /// T-norm (up to a rounding above 1 for EPROD and HPROD, still below 2); each T-norm then gives
+    /// exactly +0 when one operand is +0 and the other is in [+0, 2), and very, extremely, somewhat
+    /// and seldom keep +0 at +0 (not, any do not). MIN and PROD of plain leaves likewise. No NaN
+    /// can arise, so the degree is the +0 that the general path stores.
+    std::uint64_t zero_guard(const detail::Rule& rule, const detail::WeightedRule& wr,
+                             const std::vector<detail::WeightedLeaf>& leaves, const std::vector<model::Hedge>& hedges) const {
+        const auto& d = *data_;
+        using Form = detail::Rule::Form;
+        using Kind = detail::WeightedRule::Kind;
+        std::uint64_t guard = 0;
+        const auto add = [&](std::uint32_t slot) {
+            if (slot < 64) guard |= std::uint64_t{1} << slot;
+        };
+        if (wr.kind == Kind::flat) {
+            if (rule.form != Form::leaf && rule.form != Form::minimum && rule.form != Form::product) return 0;
+            for (std::uint32_t i = rule.leaf_begin; i < rule.leaf_end; ++i)
+                if (!unit_membership(d.rule_leaves[i])) return 0;
+            for (std::uint32_t i = rule.leaf_begin; i < rule.leaf_end; ++i) add(d.rule_leaves[i]);
+            return guard;
+        }
+        if (wr.kind != Kind::chain || (wr.op != detail::Node::Op::membership && wr.op != detail::Node::Op::t_norm)) return 0;
+        if (wr.op == detail::Node::Op::t_norm) {
+            using model::TNorm;
+            switch (static_cast<TNorm>(wr.code)) {
+            case TNorm::minimum: case TNorm::product: case TNorm::bounded_difference: case TNorm::drastic_product:
+            case TNorm::einstein_product: case TNorm::hamacher_product: case TNorm::nilpotent_minimum: break;
+            default: return 0;
+            }
+        }
+        for (std::uint32_t i = wr.leaf_begin; i < wr.leaf_end; ++i)
+            if (!unit_membership(leaves[i].slot)) return 0;
+        for (std::uint32_t i = wr.leaf_begin; i < wr.leaf_end; ++i) {
+            const auto& l = leaves[i];
+            if (std::all_of(hedges.begin() + l.hedge_begin, hedges.begin() + l.hedge_end, keeps_zero)) add(l.slot);
+        }
+        return guard;
     }
 
     /// A rule's nodes as a chain (WeightedRule): a hedged membership, or a left chain

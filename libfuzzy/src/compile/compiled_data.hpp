@@ -333,16 +333,37 @@ struct WeightedConsequent {
 struct WeightedRule {
     enum class Kind : std::uint8_t { flat, chain, nodes };
     Kind kind = Kind::nodes;
+    /// Membership slots (bit s: slot s < 64) any of which being 0 makes the rule's degree +0
+    /// exactly (CompileOptions::skip_zero_rules): evaluate() then writes the degree without
+    /// computing it. 0: the rule is always computed.
+    std::uint64_t guard = 0;
     Node::Op op = Node::Op::membership; ///< chain: t_norm, s_norm, or membership for one leaf
     std::uint8_t code = 0;               ///< chain: the norm
-    std::uint32_t leaf_begin = 0, leaf_end = 0; ///< chain: into CompiledData::weighted_leaves
+    Rule::Form form = Rule::Form::nodes; ///< flat: the rule's form
+    bool simple = false;                 ///< the Rule's `simple`
+    bool weighted = false;               ///< the rule has a weight other than 1 or a weight variable
+    /// Chain: into CompiledData::weighted_slots; flat: the Rule's range of rule_leaves.
+    std::uint32_t leaf_begin = 0, leaf_end = 0;
+    std::uint32_t consequent_begin = 0, consequent_end = 0; ///< the Rule's
 };
 
-/// A leaf of a chain: memberships[slot] under weighted_hedges[hedge_begin, hedge_end), applied in
-/// that order.
+/// A hedged membership of a chain: memberships[slot] under weighted_hedges[hedge_begin, hedge_end),
+/// applied in that order.
 struct WeightedLeaf {
     std::uint32_t slot = 0;
     std::uint32_t hedge_begin = 0, hedge_end = 0;
+    /// The membership is +0 or in (0, 1] and every hedge keeps +0 at +0: at 0 the hedges are not run.
+    bool zero_stays = false;
+};
+
+/// A run of CompiledData::weighted_hedged [begin, end) that share their hedges: one loop each,
+/// `very`, `extremely` and `very very` without a dispatch per hedge, another single hedge with
+/// one dispatch per run.
+struct WeightedHedgeRun {
+    enum class Kind : std::uint8_t { any_hedges, very, extremely, very_very, single };
+    Kind kind = Kind::any_hedges;
+    model::Hedge hedge = model::Hedge::very; ///< single
+    std::uint32_t begin = 0, end = 0;
 };
 
 struct CompiledData {
@@ -465,8 +486,17 @@ struct CompiledData {
     std::vector<std::uint8_t> weighted_later;            ///< by output: its terms read outputs
     std::vector<std::uint32_t> weighted_finish;          ///< outputs in the general path's finishing order
     std::vector<WeightedRule> weighted_rules;             ///< by rule
-    std::vector<WeightedLeaf> weighted_leaves;
+    /// Each distinct hedged membership of the chains, computed once per evaluation into
+    /// memberships[weighted_hedged_base + k] (slots after the terms' and the constant 1's).
+    std::vector<WeightedLeaf> weighted_hedged;
+    std::vector<WeightedHedgeRun> weighted_hedge_runs;
+    std::uint32_t weighted_hedged_base = 0;
     std::vector<model::Hedge> weighted_hedges;
+    /// The chains' leaves: membership slots, a hedged one's in weighted_hedged's range.
+    std::vector<std::uint32_t> weighted_slots;
+    /// 1 + the largest slot a guard names (0: no guards): evaluate() collects which memberships
+    /// below it are 0 as a mask.
+    std::uint32_t weighted_guard_end = 0;
 };
 
 } // namespace fuzzy::detail

@@ -4,26 +4,29 @@
 // store_inputs, settle, flat_degree, run_rule, defuzzify_output), so the two paths compute every
 // value with the same code.
 
-/// A chain antecedent (WeightedRule::Kind::chain): the values the nodes give.
-[[gnu::always_inline]] inline double chain_degree(const detail::WeightedLeaf* leaf, const detail::WeightedLeaf* end,
-                                                  const model::Hedge* hedges, const double* m,
+/// eval::hedge with the hedges of the corpus tested first: a compare instead of the switch's jump
+/// (the same formula, constant-folded).
+[[gnu::always_inline]] inline double weighted_hedge(model::Hedge h, double v) noexcept {
+    if (h == model::Hedge::very) return eval::hedge(model::Hedge::very, v);
+    if (h == model::Hedge::extremely) return eval::hedge(model::Hedge::extremely, v);
+    return eval::hedge(h, v);
+}
+
+/// A chain antecedent (WeightedRule::Kind::chain) over its leaves' membership slots (the hedged
+/// ones computed before the rules): the values the nodes give.
+[[gnu::always_inline]] inline double chain_degree(const std::uint32_t* slot, const std::uint32_t* end, const double* m,
                                                   const detail::WeightedRule& r) noexcept {
-    const auto hedged = [&](const detail::WeightedLeaf& l) {
-        double v = m[l.slot];
-        for (std::uint32_t h = l.hedge_begin; h < l.hedge_end; ++h) v = eval::hedge(hedges[h], v);
-        return v;
-    };
-    double v = hedged(*leaf++);
+    double v = m[*slot++];
     if (r.op == detail::Node::Op::t_norm) {
         const auto norm = static_cast<model::TNorm>(r.code);
-        for (; leaf != end; ++leaf) {
-            const double x = hedged(*leaf);
+        for (; slot != end; ++slot) {
+            const double x = m[*slot];
             v = (std::isnan(v) || std::isnan(x)) ? nan_value : eval::t_norm(norm, v, x);
         }
     } else if (r.op == detail::Node::Op::s_norm) {
         const auto norm = static_cast<model::SNorm>(r.code);
-        for (; leaf != end; ++leaf) {
-            const double x = hedged(*leaf);
+        for (; slot != end; ++slot) {
+            const double x = m[*slot];
             v = (std::isnan(v) || std::isnan(x)) ? nan_value : eval::s_norm(norm, v, x);
         }
     }
@@ -104,12 +107,48 @@
     }
     if (bad) return false;
     w.nan_membership = false;
+    // The chains' hedged leaves, each once.
+    const model::Hedge* const chain_hedges = d.weighted_hedges.data();
+    double* const hedged = m + d.weighted_hedged_base;
+    const detail::WeightedLeaf* const hedged_leaves = d.weighted_hedged.data();
+    for (const detail::WeightedHedgeRun& run : d.weighted_hedge_runs) {
+        using Kind = detail::WeightedHedgeRun::Kind;
+        using model::Hedge;
+        switch (run.kind) {
+        case Kind::very:
+            for (std::uint32_t k = run.begin; k < run.end; ++k) hedged[k] = eval::hedge(Hedge::very, m[hedged_leaves[k].slot]);
+            break;
+        case Kind::extremely:
+            for (std::uint32_t k = run.begin; k < run.end; ++k)
+                hedged[k] = eval::hedge(Hedge::extremely, m[hedged_leaves[k].slot]);
+            break;
+        case Kind::very_very:
+            for (std::uint32_t k = run.begin; k < run.end; ++k)
+                hedged[k] = eval::hedge(Hedge::very, eval::hedge(Hedge::very, m[hedged_leaves[k].slot]));
+            break;
+        case Kind::single:
+            for (std::uint32_t k = run.begin; k < run.end; ++k) hedged[k] = eval::hedge(run.hedge, m[hedged_leaves[k].slot]);
+            break;
+        case Kind::any_hedges:
+            for (std::uint32_t k = run.begin; k < run.end; ++k) {
+                const detail::WeightedLeaf& l = hedged_leaves[k];
+                double v = m[l.slot];
+                if (!(l.zero_stays && v == 0.0))
+                    for (std::uint32_t h = l.hedge_begin; h < l.hedge_end; ++h) v = weighted_hedge(chain_hedges[h], v);
+                hedged[k] = v;
+            }
+            break;
+        }
+    }
+    // Bit s: memberships[s] is 0 (the slots the guards name, all below 64).
+    std::uint64_t zero = 0;
+    for (std::uint32_t slot = 0; slot < d.weighted_guard_end; ++slot)
+        zero |= static_cast<std::uint64_t>(m[slot] == 0.0) << slot;
 
     const double threshold = d.fire_threshold();
     const bool carry_hedges = d.fuzzylite_thresholds;
     const std::uint32_t* const leaves = d.rule_leaves.data();
-    const detail::WeightedLeaf* const chain_leaves = d.weighted_leaves.data();
-    const model::Hedge* const chain_hedges = d.weighted_hedges.data();
+    const std::uint32_t* const chain_slots = d.weighted_slots.data();
     const model::Hedge* const hedges = d.hedges.data();
     const detail::Rule* const rules = d.rules.data();
     const detail::WeightedRule* const weighted_rules = d.weighted_rules.data();
@@ -119,50 +158,55 @@
     double* const degrees = w.rule_degrees.data();
     const std::size_t rule_count = d.rules.size();
     for (std::size_t r = 0; r < rule_count; ++r) {
-        const detail::Rule& rule = rules[r];
         const detail::WeightedRule& wr = weighted_rules[r];
-        double degree;
-        if (wr.kind == detail::WeightedRule::Kind::flat)
-            degree = flat_degree(rule.form, m, leaves + rule.leaf_begin, leaves + rule.leaf_end);
-        else if (wr.kind == detail::WeightedRule::Kind::chain)
-            degree = chain_degree(chain_leaves + wr.leaf_begin, chain_leaves + wr.leaf_end, chain_hedges, m, wr);
-        else
-            degree = run_rule(d, w, rule);
-        if (std::isnan(degree)) degree = 0.0;
-        degrees[r] = degree;
-        const std::uint32_t c_begin = rule.consequent_begin, c_end = rule.consequent_end;
-        if (rule.simple) {
-            // Written always, counted when it fires, as in the general path.
-            const detail::WeightedConsequent& c = consequents[c_begin];
-            const std::uint32_t slot = c.activated_begin + count[c.output];
-            active_term[slot] = c.term;
-            active_degree[slot] = degree;
-            if (!(degree > threshold)) continue;
-            ++count[c.output];
-            fire_weighted(c, degree, sums, w);
+        if ((wr.guard & zero) != 0) {
+            // The degree is +0 (compile.cpp, zero_guard): nothing fires.
+            degrees[r] = 0.0;
             continue;
         }
-        double fired = degree * rule.weight;
-        if (rule.weight_variable != no_index) fired *= std::clamp(values[rule.weight_variable], 0.0, 1.0);
+        double degree;
+        if (wr.kind == detail::WeightedRule::Kind::flat)
+            degree = flat_degree(wr.form, m, leaves + wr.leaf_begin, leaves + wr.leaf_end);
+        else if (wr.kind == detail::WeightedRule::Kind::chain)
+            degree = chain_degree(chain_slots + wr.leaf_begin, chain_slots + wr.leaf_end, m, wr);
+        else
+            degree = run_rule(d, w, rules[r]);
+        if (std::isnan(degree)) degree = 0.0;
+        degrees[r] = degree;
+        const detail::WeightedConsequent* c = consequents + wr.consequent_begin;
+        if (wr.simple) {
+            // Written always, counted when it fires, as in the general path.
+            const std::uint32_t slot = c->activated_begin + count[c->output];
+            active_term[slot] = c->term;
+            active_degree[slot] = degree;
+            if (!(degree > threshold)) continue;
+            ++count[c->output];
+            fire_weighted(*c, degree, sums, w);
+            continue;
+        }
+        double fired = degree;
+        if (wr.weighted) {
+            const detail::Rule& rule = rules[r];
+            fired *= rule.weight;
+            if (rule.weight_variable != no_index) fired *= std::clamp(values[rule.weight_variable], 0.0, 1.0);
+        }
         if (!(fired > threshold)) continue;
         // The general path's conclusion loop (fuzzylite carries each conclusion's hedges over to
-        // the next; a plain conclusion's level is the running degree times 1).
+        // the next; a plain conclusion's level is the running degree times 1, and leaves it as it is).
         double running = fired;
-        for (std::uint32_t k = c_begin; k < c_end; ++k) {
-            const detail::WeightedConsequent& c = consequents[k];
+        const detail::WeightedConsequent* const c_end = consequents + wr.consequent_end;
+        for (; c != c_end; ++c) {
             double level = carry_hedges ? running : fired;
-            if (!c.plain) {
-                for (std::uint32_t h = c.hedge_end; h > c.hedge_begin; --h) level = eval::hedge(hedges[h - 1], level);
+            if (!c->plain) {
+                for (std::uint32_t h = c->hedge_end; h > c->hedge_begin; --h) level = weighted_hedge(hedges[h - 1], level);
                 running = level;
-                level *= c.weight;
-                if (c.weight_variable != no_index) level *= std::clamp(values[c.weight_variable], 0.0, 1.0);
-            } else {
-                running = level;
+                level *= c->weight;
+                if (c->weight_variable != no_index) level *= std::clamp(values[c->weight_variable], 0.0, 1.0);
             }
-            const std::uint32_t slot = c.activated_begin + count[c.output]++;
-            active_term[slot] = c.term;
+            const std::uint32_t slot = c->activated_begin + count[c->output]++;
+            active_term[slot] = c->term;
             active_degree[slot] = level;
-            fire_weighted(c, level, sums, w);
+            fire_weighted(*c, level, sums, w);
         }
     }
 

@@ -45,7 +45,10 @@ Workspace::Workspace(const CompiledEngine& engine) : data_(std::make_unique<deta
         w.table_sum.assign(d.outputs.size() + 1, 0.0);
         w.table_weights.assign(d.outputs.size() + 1, 0.0);
     }
-    if (d.weighted) w.weighted_sums.assign(d.outputs.size(), {});
+    if (d.weighted) {
+        w.weighted_sums.assign(d.outputs.size(), {});
+        w.memberships.resize(d.weighted_hedged_base + d.weighted_hedged.size(), 0.0); // the hedged leaves
+    }
 }
 
 Workspace::Workspace(Workspace&&) noexcept = default;

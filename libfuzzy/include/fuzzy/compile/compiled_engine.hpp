@@ -43,6 +43,11 @@ struct CompileOptions {
     /// sums are added as the conclusions fire instead of from the activated terms afterwards.
     /// Bit-identical to the general path either way.
     bool weighted_outputs = true;
+    /// On the weighted evaluator: whether a rule is skipped (its degree written as +0, its
+    /// conclusions not visited) when a membership it cannot fire without is 0 — a leaf of a
+    /// MIN, PROD or T-norm antecedent whose hedges keep 0 at 0, over input terms whose values are
+    /// in [0, 1] (docs/performance.md, "The weighted evaluator"). Bit-identical either way.
+    bool skip_zero_rules = true;
 };
 
 namespace detail {
