@@ -1221,6 +1221,16 @@ private:
             }
             consequents.push_back(wc);
         }
+        // Plain constant conclusions reached at the fired degree (fuzzylite carries the hedges of
+        // the conclusions before them over).
+        for (const auto& r : d.rules) {
+            bool carried = false;
+            for (std::uint32_t k = r.consequent_begin; k < r.consequent_end; ++k) {
+                auto& wc = consequents[k];
+                wc.fast = wc.plain && wc.z_kind == Z::constant && !carried;
+                carried = carried || (d.fuzzylite_thresholds && wc.hedge_begin != wc.hedge_end);
+            }
+        }
         // Antecedents: flat forms as they are; hedged memberships under one norm as a chain.
         std::vector<detail::WeightedRule> rules;
         std::vector<detail::WeightedLeaf> leaves;
@@ -1231,6 +1241,8 @@ private:
             wr.weighted = r.weight != 1.0 || r.weight_variable != no_index;
             wr.consequent_begin = r.consequent_begin;
             wr.consequent_end = r.consequent_end;
+            wr.fast = std::all_of(consequents.begin() + r.consequent_begin, consequents.begin() + r.consequent_end,
+                                  [](const detail::WeightedConsequent& c) { return c.fast; });
             if (r.form != detail::Rule::Form::nodes) {
                 wr.kind = detail::WeightedRule::Kind::flat;
                 wr.form = r.form;
@@ -1250,6 +1262,15 @@ private:
                 for (std::uint32_t slot = 0; slot < 64; ++slot)
                     if ((guard >> slot) & 1u) d.weighted_guard_end = std::max(d.weighted_guard_end, slot + 1);
             }
+        }
+        const std::size_t chunks = (rules.size() + 63) / 64;
+        d.weighted_all_rules.assign(chunks, 0);
+        d.weighted_skips.assign(d.weighted_guard_end * chunks, 0);
+        for (std::size_t r = 0; r < rules.size(); ++r) {
+            const std::uint64_t bit = std::uint64_t{1} << (r % 64);
+            d.weighted_all_rules[r / 64] |= bit;
+            for (std::uint32_t slot = 0; slot < d.weighted_guard_end; ++slot)
+                if ((rules[r].guard >> slot) & 1u) d.weighted_skips[slot * chunks + r / 64] |= bit;
         }
         d.weighted_consequents = std::move(consequents);
         d.weighted_later.assign(later.begin(), later.end());

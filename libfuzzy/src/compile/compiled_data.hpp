@@ -314,6 +314,9 @@ struct WeightedConsequent {
     Z z_kind = Z::later;
     /// No hedges, weight 1, no weight variable: the level is the running degree.
     bool plain = false;
+    /// Plain, constant, and its rule's running degree is still the fired degree when it is reached
+    /// (no conclusion before it with hedges, or the hedges do not carry over): its level is not 0.
+    bool fast = false;
     std::uint32_t output = 0, term = 0;
     std::uint32_t activated_begin = 0; ///< the output's first activated slot
     std::uint32_t hedge_begin = 0, hedge_end = 0; ///< into CompiledData::hedges, applied last to first
@@ -342,6 +345,7 @@ struct WeightedRule {
     Rule::Form form = Rule::Form::nodes; ///< flat: the rule's form
     bool simple = false;                 ///< the Rule's `simple`
     bool weighted = false;               ///< the rule has a weight other than 1 or a weight variable
+    bool fast = false;                   ///< every conclusion is WeightedConsequent::fast
     /// Chain: into CompiledData::weighted_slots; flat: the Rule's range of rule_leaves.
     std::uint32_t leaf_begin = 0, leaf_end = 0;
     std::uint32_t consequent_begin = 0, consequent_end = 0; ///< the Rule's
@@ -497,6 +501,12 @@ struct CompiledData {
     /// 1 + the largest slot a guard names (0: no guards): evaluate() collects which memberships
     /// below it are 0 as a mask.
     std::uint32_t weighted_guard_end = 0;
+    /// The rules by 64 (chunk c: rules 64c to 64c + 63, bit r − 64c each): all of them, and per
+    /// slot below weighted_guard_end the rules with the slot in their guard,
+    /// weighted_skips[slot · chunks + c]. evaluate() skips the OR of the masks of the zero
+    /// memberships and runs the others.
+    std::vector<std::uint64_t> weighted_all_rules;
+    std::vector<std::uint64_t> weighted_skips;
 };
 
 } // namespace fuzzy::detail

@@ -50,12 +50,11 @@
     }
 }
 
-/// Adds an activated conclusion's degree·z to its output's sums.
+/// Adds an activated conclusion's degree·z to its output's sums s.
 [[gnu::always_inline]] inline void fire_weighted(const detail::WeightedConsequent& c, double level,
-                                                 detail::WorkspaceData::WeightedSum* sums,
+                                                 detail::WorkspaceData::WeightedSum& s,
                                                  const detail::WorkspaceData& w) noexcept {
     using Z = detail::WeightedConsequent::Z;
-    auto& s = sums[c.output];
     if (c.z_kind == Z::constant) {
         s.any |= level != 0.0;
         s.sum += level * c.z;
@@ -87,11 +86,9 @@
     const std::size_t output_count = d.outputs.size();
     // NaN while the inputs are fuzzified and the rules run, as on the general path (a Function
     // membership or a weight may read an output).
-    std::uint32_t* const count = w.activated_count.data();
     detail::WorkspaceData::WeightedSum* const sums = w.weighted_sums.data();
     for (std::size_t o = 0; o < output_count; ++o) {
         values[model::index(outs[o].variable)] = nan_value;
-        count[o] = 0;
         sums[o] = {};
     }
     double* const m = w.memberships.data();
@@ -140,11 +137,6 @@
             break;
         }
     }
-    // Bit s: memberships[s] is 0 (the slots the guards name, all below 64).
-    std::uint64_t zero = 0;
-    for (std::uint32_t slot = 0; slot < d.weighted_guard_end; ++slot)
-        zero |= static_cast<std::uint64_t>(m[slot] == 0.0) << slot;
-
     const double threshold = d.fire_threshold();
     const bool carry_hedges = d.fuzzylite_thresholds;
     const std::uint32_t* const leaves = d.rule_leaves.data();
@@ -156,14 +148,9 @@
     std::uint32_t* const active_term = w.activated_term.data();
     double* const active_degree = w.activated_degree.data();
     double* const degrees = w.rule_degrees.data();
-    const std::size_t rule_count = d.rules.size();
-    for (std::size_t r = 0; r < rule_count; ++r) {
+    // One rule that is not skipped, as the general path runs it.
+    const auto run = [&](std::size_t r) {
         const detail::WeightedRule& wr = weighted_rules[r];
-        if ((wr.guard & zero) != 0) {
-            // The degree is +0 (compile.cpp, zero_guard): nothing fires.
-            degrees[r] = 0.0;
-            continue;
-        }
         double degree;
         if (wr.kind == detail::WeightedRule::Kind::flat)
             degree = flat_degree(wr.form, m, leaves + wr.leaf_begin, leaves + wr.leaf_end);
@@ -176,13 +163,14 @@
         const detail::WeightedConsequent* c = consequents + wr.consequent_begin;
         if (wr.simple) {
             // Written always, counted when it fires, as in the general path.
-            const std::uint32_t slot = c->activated_begin + count[c->output];
+            auto& s = sums[c->output];
+            const std::uint32_t slot = c->activated_begin + s.count;
             active_term[slot] = c->term;
             active_degree[slot] = degree;
-            if (!(degree > threshold)) continue;
-            ++count[c->output];
-            fire_weighted(*c, degree, sums, w);
-            continue;
+            if (!(degree > threshold)) return;
+            ++s.count;
+            fire_weighted(*c, degree, s, w);
+            return;
         }
         double fired = degree;
         if (wr.weighted) {
@@ -190,25 +178,64 @@
             fired *= rule.weight;
             if (rule.weight_variable != no_index) fired *= std::clamp(values[rule.weight_variable], 0.0, 1.0);
         }
-        if (!(fired > threshold)) continue;
-        // The general path's conclusion loop (fuzzylite carries each conclusion's hedges over to
-        // the next; a plain conclusion's level is the running degree times 1, and leaves it as it is).
+        if (!(fired > threshold)) return;
+        // The general path's conclusion loop: fuzzylite carries each conclusion's hedges over to
+        // the next (the running degree); the other dialects hedge each conclusion alone, so their
+        // running degree stays `fired`. A plain conclusion's level is the running degree times 1.
         double running = fired;
         const detail::WeightedConsequent* const c_end = consequents + wr.consequent_end;
+        if (wr.fast) {
+            // Every conclusion plain, to a finite constant, at `fired` (> threshold ≥ 0, so the
+            // level is not 0): fire_weighted's constant case.
+            for (; c != c_end; ++c) {
+                auto& s = sums[c->output];
+                const std::uint32_t slot = c->activated_begin + s.count++;
+                active_term[slot] = c->term;
+                active_degree[slot] = fired;
+                s.any = true;
+                s.sum += fired * c->z;
+                s.weights += fired;
+            }
+            return;
+        }
         for (; c != c_end; ++c) {
-            double level = carry_hedges ? running : fired;
+            auto& s = sums[c->output];
+            double level = running;
             if (!c->plain) {
                 for (std::uint32_t h = c->hedge_end; h > c->hedge_begin; --h) level = weighted_hedge(hedges[h - 1], level);
-                running = level;
+                if (carry_hedges) running = level;
                 level *= c->weight;
                 if (c->weight_variable != no_index) level *= std::clamp(values[c->weight_variable], 0.0, 1.0);
             }
-            const std::uint32_t slot = c->activated_begin + count[c->output]++;
+            const std::uint32_t slot = c->activated_begin + s.count++;
             active_term[slot] = c->term;
             active_degree[slot] = level;
-            fire_weighted(*c, level, sums, w);
+            fire_weighted(*c, level, s, w);
         }
+    };
+    // By 64 rules, bit r of a mask rule r: the rules a zero membership skips (compile.cpp,
+    // zero_guard), their degree +0 and nothing fired; the others run in rule order.
+    const std::size_t chunks = d.weighted_all_rules.size();
+    const std::size_t rule_count = d.rules.size();
+    const std::uint64_t* const skips = d.weighted_skips.data();
+    const std::uint32_t guard_end = d.weighted_guard_end;
+    for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
+        std::uint64_t skipped = 0;
+        if (guard_end != 0) {
+            for (std::uint32_t slot = 0; slot < guard_end; ++slot)
+                if (m[slot] == 0.0) skipped |= skips[slot * chunks + chunk];
+            // Every degree of the chunk to +0 first (a few vector stores); the rules that run
+            // overwrite theirs.
+            double* const chunk_degrees = degrees + 64 * chunk;
+            const std::size_t chunk_size = std::min<std::size_t>(64, rule_count - 64 * chunk);
+            for (std::size_t i = 0; i < chunk_size; ++i) chunk_degrees[i] = 0.0;
+        }
+        for (std::uint64_t k = d.weighted_all_rules[chunk] & ~skipped; k != 0; k &= k - 1)
+            run(64 * chunk + static_cast<std::size_t>(std::countr_zero(k)));
     }
+
+    std::uint32_t* const count = w.activated_count.data();
+    for (std::size_t o = 0; o < output_count; ++o) count[o] = sums[o].count;
 
     // defuzzify_output's last step and finish_output, in the general path's order.
     const std::uint8_t* const later = d.weighted_later.data();

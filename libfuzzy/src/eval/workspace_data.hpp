@@ -58,6 +58,7 @@ struct WorkspaceData {
     // a non-zero degree was added.
     struct WeightedSum {
         double sum = 0.0, weights = 0.0;
+        std::uint32_t count = 0; ///< the output's activated count while the rules run
         bool any = false;
     };
     std::vector<WeightedSum> weighted_sums;
