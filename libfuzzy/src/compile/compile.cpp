@@ -1142,6 +1142,8 @@ private:
         if (d.blocks.size() != 1 || !d.bound_term_slot.empty() || d.outputs.empty()) return;
         const auto& block = d.blocks[0];
         if (!block.enabled || block.rule_begin != 0 || block.rule_end != d.rules.size()) return;
+        // evaluate() stores each output's activated count as it finishes it: every output once.
+        if (block.finished_outputs.size() + d.unwritten_outputs.size() != d.outputs.size()) return;
         if (std::any_of(d.nodes.begin(), d.nodes.end(),
                         [](const detail::Node& n) { return n.op == detail::Node::Op::output_degree; }))
             return;
@@ -1279,24 +1281,20 @@ private:
         // The hedged leaves once each, grouped by their hedges: the chains read every leaf as a
         // membership slot.
         d.weighted_hedged_base = u32(d.terms.size() + 1);
-        using Key = std::vector<std::uint32_t>; // hedges…, slot
-        std::map<Key, std::uint32_t> hedged_index;
+        std::map<std::vector<std::uint32_t>, std::uint32_t> hedged_index;
         for (const auto& wr : rules) {
             if (wr.kind != detail::WeightedRule::Kind::chain) continue;
             for (std::uint32_t i = wr.leaf_begin; i < wr.leaf_end; ++i) {
                 const auto& l = leaves[i];
                 if (l.hedge_begin == l.hedge_end) continue;
-                Key key;
-                for (std::uint32_t h = l.hedge_begin; h < l.hedge_end; ++h) key.push_back(static_cast<std::uint32_t>(hedges[h]));
-                key.push_back(l.slot);
-                hedged_index.emplace(key, 0);
+                hedged_index.emplace(hedged_key(l, hedges), 0);
             }
         }
         // In key order: the leaves with the same hedges are neighbours.
         for (auto& [key, index] : hedged_index) {
             index = u32(d.weighted_hedged.size());
             std::vector<model::Hedge> applied;
-            for (auto it = key.begin(); it + 1 != key.end(); ++it) applied.push_back(static_cast<model::Hedge>(*it));
+            for (auto it = key.begin() + 1; it + 1 != key.end(); ++it) applied.push_back(static_cast<model::Hedge>(*it));
             detail::WeightedLeaf entry;
             entry.slot = key.back();
             entry.hedge_begin = u32(d.weighted_hedges.size());
@@ -1327,16 +1325,22 @@ private:
                     d.weighted_slots.push_back(l.slot);
                     continue;
                 }
-                Key key;
-                for (std::uint32_t h = l.hedge_begin; h < l.hedge_end; ++h) key.push_back(static_cast<std::uint32_t>(hedges[h]));
-                key.push_back(l.slot);
-                d.weighted_slots.push_back(d.weighted_hedged_base + hedged_index.at(key));
+                d.weighted_slots.push_back(d.weighted_hedged_base + hedged_index.at(hedged_key(l, hedges)));
             }
             wr.leaf_begin = begin;
             wr.leaf_end = u32(d.weighted_slots.size());
         }
         d.weighted_rules = std::move(rules);
         d.weighted = true;
+    }
+
+    /// A hedged leaf's identity for sharing: its hedge count, its hedges, its slot (so the map
+    /// orders the leaves with the same hedges next to each other).
+    static std::vector<std::uint32_t> hedged_key(const detail::WeightedLeaf& l, const std::vector<model::Hedge>& hedges) {
+        std::vector<std::uint32_t> key{l.hedge_end - l.hedge_begin};
+        for (std::uint32_t h = l.hedge_begin; h < l.hedge_end; ++h) key.push_back(static_cast<std::uint32_t>(hedges[h]));
+        key.push_back(l.slot);
+        return key;
     }
 
     /// Whether a hedge gives +0 at +0 (and maps [0, 1] into itself, as every hedge does).

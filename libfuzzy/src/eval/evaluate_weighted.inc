@@ -234,18 +234,19 @@
             run(64 * chunk + static_cast<std::size_t>(std::countr_zero(k)));
     }
 
+    // defuzzify_output's last step and finish_output, in the general path's order (every output
+    // is in weighted_finish once: its activated count is stored there).
     std::uint32_t* const count = w.activated_count.data();
-    for (std::size_t o = 0; o < output_count; ++o) count[o] = sums[o].count;
-
-    // defuzzify_output's last step and finish_output, in the general path's order.
     const std::uint8_t* const later = d.weighted_later.data();
     double* const previous = w.previous.data();
     for (const std::uint32_t o : d.weighted_finish) {
         const detail::Output& out = outs[o];
+        const auto& s = sums[o];
+        count[o] = s.count;
         double value = nan_value;
         if (later[o] != 0) {
             value = defuzzify_output(d, w, o);
-        } else if (const auto& s = sums[o]; count[o] != 0 && out.enabled && s.any) {
+        } else if (out.enabled && s.any) { // any: some conclusion fired, so the count is not 0
             value = out.defuzzifier == model::Defuzzifier::weighted_sum ? s.sum
                                                                         : (s.weights == 0.0 ? nan_value : s.sum / s.weights);
         }
