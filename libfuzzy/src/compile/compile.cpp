@@ -1330,6 +1330,14 @@ private:
             wr.leaf_begin = begin;
             wr.leaf_end = u32(d.weighted_slots.size());
         }
+        for (const auto v : d.fuzzified_variables) {
+            using Kind = detail::Term::Kind;
+            const auto first = d.terms.begin() + d.term_base[v], last = d.terms.begin() + d.term_base[v + 1];
+            Kind kind = first == last ? Kind::other : first->kind;
+            if (kind != Kind::triangle && kind != Kind::trapezoid) kind = Kind::other;
+            if (std::any_of(first, last, [&](const detail::Term& t) { return t.kind != kind; })) kind = Kind::other;
+            d.weighted_input_kinds.push_back(kind);
+        }
         d.weighted_rules = std::move(rules);
         d.weighted = true;
     }

@@ -490,6 +490,9 @@ struct CompiledData {
     std::vector<std::uint8_t> weighted_later;            ///< by output: its terms read outputs
     std::vector<std::uint32_t> weighted_finish;          ///< outputs in the general path's finishing order
     std::vector<WeightedRule> weighted_rules;             ///< by rule
+    /// By fuzzified variable: Term::Kind::triangle or trapezoid when all its terms are of that
+    /// kind (one loop without slot_membership's switch), else other.
+    std::vector<Term::Kind> weighted_input_kinds;
     /// Each distinct hedged membership of the chains, computed once per evaluation into
     /// memberships[weighted_hedged_base + k] (slots after the terms' and the constant 1's).
     std::vector<WeightedLeaf> weighted_hedged;

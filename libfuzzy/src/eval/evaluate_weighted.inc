@@ -93,13 +93,40 @@
     }
     double* const m = w.memberships.data();
     const std::uint32_t* const term_base = d.term_base.data();
+    const detail::Term* const terms = d.terms.data();
     bool bad = false;
-    for (const auto v : d.fuzzified_variables) {
+    const std::size_t fuzzified_count = d.fuzzified_variables.size();
+    for (std::size_t i = 0; i < fuzzified_count; ++i) {
+        const std::uint32_t v = d.fuzzified_variables[i];
         const double x = values[v];
-        for (std::uint32_t slot = term_base[v]; slot < term_base[v + 1]; ++slot) {
-            const double mu = slot_membership(d, w, slot, x, false);
-            bad |= std::isnan(mu);
-            m[slot] = mu;
+        const std::uint32_t begin = term_base[v], end = term_base[v + 1];
+        // slot_membership's formulas, without its switch when every term is of one kind.
+        using Kind = detail::Term::Kind;
+        switch (d.weighted_input_kinds[i]) {
+        case Kind::triangle:
+            for (std::uint32_t slot = begin; slot < end; ++slot) {
+                const detail::Term& t = terms[slot];
+                const double mu = t.height * eval::shapes::triangle(model::Triangle{t.p[0], t.p[1], t.p[2]}, x);
+                bad |= std::isnan(mu);
+                m[slot] = mu;
+            }
+            break;
+        case Kind::trapezoid:
+            for (std::uint32_t slot = begin; slot < end; ++slot) {
+                const detail::Term& t = terms[slot];
+                const double mu =
+                    t.height * eval::shapes::trapezoid(model::Trapezoid{t.p[0], t.p[1], t.p[2], t.p[3]}, x);
+                bad |= std::isnan(mu);
+                m[slot] = mu;
+            }
+            break;
+        default:
+            for (std::uint32_t slot = begin; slot < end; ++slot) {
+                const double mu = slot_membership(d, w, slot, x, false);
+                bad |= std::isnan(mu);
+                m[slot] = mu;
+            }
+            break;
         }
     }
     if (bad) return false;
