@@ -251,11 +251,9 @@
         if (guard_end != 0) {
             for (std::uint32_t slot = 0; slot < guard_end; ++slot)
                 if (m[slot] == 0.0) skipped |= skips[slot * chunks + chunk];
-            // Every degree of the chunk to +0 first (a few vector stores); the rules that run
-            // overwrite theirs.
-            double* const chunk_degrees = degrees + 64 * chunk;
+            // Every degree of the chunk to +0 first (all bits 0); the rules that run overwrite theirs.
             const std::size_t chunk_size = std::min<std::size_t>(64, rule_count - 64 * chunk);
-            for (std::size_t i = 0; i < chunk_size; ++i) chunk_degrees[i] = 0.0;
+            std::memset(degrees + 64 * chunk, 0, chunk_size * sizeof(double));
         }
         for (std::uint64_t k = d.weighted_all_rules[chunk] & ~skipped; k != 0; k &= k - 1)
             run(64 * chunk + static_cast<std::size_t>(std::countr_zero(k)));
