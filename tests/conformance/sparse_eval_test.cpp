@@ -982,7 +982,7 @@ TEST(WeightedOutputs, SkippedRulesMatchTheGeneralPath) {
     const char* head = R"(
 FUNCTION_BLOCK skipping
 VAR_INPUT u : REAL; v : REAL; END_VAR VAR_OUTPUT z : REAL; y : REAL; END_VAR
-FUZZIFY u RANGE := (0 .. 10); TERM low := Trapezoid 0 0 2 6; TERM mid := Triangle 2 5 8;
+FUZZIFY u RANGE := (0 .. 10); TERM low := Trapezoid 0 0 2 6; TERM mid := Triangle 0 5 8;
   TERM high := Trapezoid 4 8 10 10 0.75; END_FUZZIFY
 FUZZIFY v RANGE := (0 .. 10); TERM low := Triangle 0 0 6; TERM high := Triangle 4 10 10; END_FUZZIFY
 DEFUZZIFY z RANGE := (0 .. 20); TERM small := 5; TERM big := 15; METHOD : COGS; DEFAULT := nan; END_DEFUZZIFY
@@ -1030,6 +1030,8 @@ END_FUNCTION_BLOCK
         int skipped = 0;
         for (int trial = 0; trial < 3000; ++trial) {
             random_row(model, specials, random, in);
+            // ±0 inputs: u is mid at −0 is (−0 − 0)/5 = −0, a zero the guards do not cover.
+            if (trial % 7 == 0) in[trial % 2] = (trial % 3 == 0) ? -0.0 : 0.0;
             evaluate(fast, in, out_fast, ws_fast);
             evaluate(plain, in, out_plain, ws_plain);
             evaluate(slow, in, out_slow, ws_slow);
@@ -1054,6 +1056,60 @@ END_FUNCTION_BLOCK
         // Zeros are common on these supports: the skipping is exercised.
         EXPECT_GT(skipped, 3000) << norm;
     }
+}
+
+// More than 64 rules: the skipped rules are found 64 at a time (two chunks here).
+TEST(WeightedOutputs, SkippedRulesBeyondSixtyFourMatchTheGeneralPath) {
+    const char* terms[] = {"low", "mid", "high"};
+    const char* hedges[] = {"", "very ", "extremely ", "somewhat ", "not "};
+    std::ostringstream text;
+    text << R"(
+FUNCTION_BLOCK many
+VAR_INPUT u : REAL; v : REAL; END_VAR VAR_OUTPUT z : REAL; END_VAR
+FUZZIFY u RANGE := (0 .. 10); TERM low := Trapezoid 0 0 2 6; TERM mid := Triangle 2 5 8;
+  TERM high := Trapezoid 4 8 10 10; END_FUZZIFY
+FUZZIFY v RANGE := (0 .. 10); TERM low := Triangle 0 0 6; TERM mid := Triangle 2 5 8; TERM high := Triangle 4 10 10; END_FUZZIFY
+DEFUZZIFY z RANGE := (0 .. 20); TERM small := 5; TERM big := 15; METHOD : COGS; DEFAULT := nan; END_DEFUZZIFY
+RULEBLOCK
+  AND : EPROD;
+)";
+    for (int r = 0; r < 90; ++r)
+        text << "  RULE " << r + 1 << " : if u is " << hedges[r % 5] << terms[r % 3] << " and v is " << hedges[(r / 5) % 5]
+             << terms[(r / 3) % 3] << " then z is " << (r % 2 == 0 ? "very small" : "big") << "\n";
+    text << "END_RULEBLOCK\nEND_FUNCTION_BLOCK\n";
+    SourceManager sources;
+    DiagnosticBag diags;
+    LoadOptions options;
+    options.dialect = model::Dialect::fuzzylite;
+    options.lint = false;
+    const auto loaded = load_string(text.str(), "many.fcl", sources, diags, options);
+    ASSERT_TRUE(loaded.has_value()) << diags.diagnostics().size() << " diagnostics";
+    const model::Engine& model = loaded->model();
+    CompileOptions general;
+    general.weighted_outputs = false;
+    const CompiledEngine fast = compile(model), slow = compile(model, general);
+    ASSERT_TRUE(fast.data().weighted);
+    ASSERT_EQ(fast.data().weighted_all_rules.size(), 2u);
+    Workspace ws_fast(fast), ws_slow(slow);
+    const std::vector<std::vector<double>> specials = input_specials(model);
+    std::mt19937_64 random(23);
+    std::vector<double> in(2), out_fast(1), out_slow(1);
+    int skipped = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+        random_row(model, specials, random, in);
+        evaluate(fast, in, out_fast, ws_fast);
+        evaluate(slow, in, out_slow, ws_slow);
+        ASSERT_TRUE(same_bits(out_fast[0], out_slow[0])) << "trial " << trial << ' ' << out_fast[0] << " vs " << out_slow[0];
+        const auto af = activated_terms(fast, ws_fast, 0), as = activated_terms(slow, ws_slow, 0);
+        ASSERT_EQ(af.size(), as.size()) << "trial " << trial;
+        for (std::size_t k = 0; k < af.size(); ++k) EXPECT_TRUE(same_bits(af[k].degree, as[k].degree));
+        const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
+        for (std::size_t r = 0; r < rf.size(); ++r) {
+            ASSERT_TRUE(same_bits(rf[r], rs[r])) << "trial " << trial << " rule " << r;
+            skipped += rf[r] == 0.0 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(skipped, 2000 * 20);
 }
 
 TEST(WeightedOutputs, WhichEnginesTakeThePath) {

@@ -1357,7 +1357,8 @@ private:
                h == model::Hedge::seldom;
     }
 
-    /// Whether the membership in `slot` is always +0 or in (0, 1] (never −0, never above 1): an
+    /// Whether the membership in `slot` is in [0, 1] and, unless the input is ±0, +0 or positive
+    /// (never −0, which only (x − a) or (c − x) with x and a parameter both zeros gives): an
     /// unbound Triangle or Trapezoid with ordered parameters and a height in [+0, 1].
     bool unit_membership(std::uint32_t slot) const {
         const auto& term = data_->terms[slot];
@@ -1371,7 +1372,8 @@ private:
     }
 
     /// The guard of a rule on the weighted evaluator (WeightedRule::guard): its leaves whose being
-    /// 0 makes the degree +0 bit for bit. With every leaf a unit membership, every hedged leaf is
+    /// 0 makes the degree +0 bit for bit when no input is ±0 (evaluate() skips nothing then). With
+    /// every leaf a unit membership, every hedged leaf is
     /// in [+0, 1] (each hedge maps [0, 1] into itself and never gives −0) and so is every partial
     /// T-norm (up to a rounding above 1 for EPROD and HPROD, still below 2); each T-norm then gives
     /// exactly +0 when one operand is +0 and the other is in [+0, 2), and very, extremely, somewhat

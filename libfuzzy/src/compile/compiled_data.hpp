@@ -356,7 +356,7 @@ struct WeightedRule {
 struct WeightedLeaf {
     std::uint32_t slot = 0;
     std::uint32_t hedge_begin = 0, hedge_end = 0;
-    /// The membership is +0 or in (0, 1] and every hedge keeps +0 at +0: at 0 the hedges are not run.
+    /// The membership is in [0, 1] and every hedge keeps +0 at +0: at +0 the hedges are not run.
     bool zero_stays = false;
 };
 

@@ -157,7 +157,7 @@
             for (std::uint32_t k = run.begin; k < run.end; ++k) {
                 const detail::WeightedLeaf& l = hedged_leaves[k];
                 double v = m[l.slot];
-                if (!(l.zero_stays && v == 0.0))
+                if (!(l.zero_stays && std::bit_cast<std::uint64_t>(v) == 0)) // +0 only: the hedges make −0 +0
                     for (std::uint32_t h = l.hedge_begin; h < l.hedge_end; ++h) v = weighted_hedge(chain_hedges[h], v);
                 hedged[k] = v;
             }
@@ -246,9 +246,14 @@
     const std::size_t rule_count = d.rules.size();
     const std::uint64_t* const skips = d.weighted_skips.data();
     const std::uint32_t guard_end = d.weighted_guard_end;
+    // A zero input can give a −0 membership ((−0 − 0)/(b − a)), for which the guards' argument
+    // (every leaf +0 or positive) fails: then every rule runs. Any other input gives no −0.
+    bool zero_input = false;
+    if (guard_end != 0)
+        for (const std::uint32_t v : d.input_variables) zero_input |= values[v] == 0.0;
     for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
         std::uint64_t skipped = 0;
-        if (guard_end != 0) {
+        if (guard_end != 0 && !zero_input) {
             for (std::uint32_t slot = 0; slot < guard_end; ++slot)
                 if (m[slot] == 0.0) skipped |= skips[slot * chunks + chunk];
             // Every degree of the chunk to +0 first (all bits 0); the rules that run overwrite theirs.

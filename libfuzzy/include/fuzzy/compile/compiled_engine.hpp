@@ -45,8 +45,9 @@ struct CompileOptions {
     bool weighted_outputs = true;
     /// On the weighted evaluator: whether a rule is skipped (its degree written as +0, its
     /// conclusions not visited) when a membership it cannot fire without is 0 — a leaf of a
-    /// MIN, PROD or T-norm antecedent whose hedges keep 0 at 0, over input terms whose values are
-    /// in [0, 1] (docs/performance.md, "The weighted evaluator"). Bit-identical either way.
+    /// MIN, PROD or T-norm antecedent whose hedges keep 0 at 0, over Triangle and Trapezoid
+    /// input terms with values in [0, 1], no input ±0 (docs/performance.md, "The weighted
+    /// evaluator"). Bit-identical either way.
     bool skip_zero_rules = true;
 };
 
