@@ -8,6 +8,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <limits>
+#include <map>
 #include <optional>
 #include <type_traits>
 #include <utility>
@@ -1152,6 +1153,8 @@ private:
         if (d.blocks.size() != 1 || !d.bound_term_slot.empty() || d.outputs.empty()) return;
         const auto& block = d.blocks[0];
         if (!block.enabled || block.rule_begin != 0 || block.rule_end != d.rules.size()) return;
+        // evaluate() stores each output's activated count as it finishes it: every output once.
+        if (block.finished_outputs.size() + d.unwritten_outputs.size() != d.outputs.size()) return;
         if (std::any_of(d.nodes.begin(), d.nodes.end(),
                         [](const detail::Node& n) { return n.op == detail::Node::Op::output_degree; }))
             return;
@@ -1231,14 +1234,33 @@ private:
             }
             consequents.push_back(wc);
         }
+        // Plain constant conclusions reached at the fired degree (fuzzylite carries the hedges of
+        // the conclusions before them over).
+        for (const auto& r : d.rules) {
+            bool carried = false;
+            for (std::uint32_t k = r.consequent_begin; k < r.consequent_end; ++k) {
+                auto& wc = consequents[k];
+                wc.fast = wc.plain && wc.z_kind == Z::constant && !carried;
+                carried = carried || (d.fuzzylite_thresholds && wc.hedge_begin != wc.hedge_end);
+            }
+        }
         // Antecedents: flat forms as they are; hedged memberships under one norm as a chain.
         std::vector<detail::WeightedRule> rules;
         std::vector<detail::WeightedLeaf> leaves;
         std::vector<model::Hedge> hedges;
         for (const auto& r : d.rules) {
             detail::WeightedRule wr;
+            wr.simple = r.simple;
+            wr.weighted = r.weight != 1.0 || r.weight_variable != no_index;
+            wr.consequent_begin = r.consequent_begin;
+            wr.consequent_end = r.consequent_end;
+            wr.fast = std::all_of(consequents.begin() + r.consequent_begin, consequents.begin() + r.consequent_end,
+                                  [](const detail::WeightedConsequent& c) { return c.fast; });
             if (r.form != detail::Rule::Form::nodes) {
                 wr.kind = detail::WeightedRule::Kind::flat;
+                wr.form = r.form;
+                wr.leaf_begin = r.leaf_begin;
+                wr.leaf_end = r.leaf_end;
             } else if (chain(r, wr, leaves, hedges)) {
                 wr.kind = detail::WeightedRule::Kind::chain;
             } else {
@@ -1246,14 +1268,160 @@ private:
             }
             rules.push_back(wr);
         }
+        if (options_.skip_zero_rules) {
+            for (std::size_t r = 0; r < rules.size(); ++r) {
+                const std::uint64_t guard = zero_guard(d.rules[r], rules[r], leaves, hedges);
+                rules[r].guard = guard;
+                for (std::uint32_t slot = 0; slot < 64; ++slot)
+                    if ((guard >> slot) & 1u) d.weighted_guard_end = std::max(d.weighted_guard_end, slot + 1);
+            }
+        }
+        const std::size_t chunks = (rules.size() + 63) / 64;
+        d.weighted_all_rules.assign(chunks, 0);
+        d.weighted_skips.assign(d.weighted_guard_end * chunks, 0);
+        for (std::size_t r = 0; r < rules.size(); ++r) {
+            const std::uint64_t bit = std::uint64_t{1} << (r % 64);
+            d.weighted_all_rules[r / 64] |= bit;
+            for (std::uint32_t slot = 0; slot < d.weighted_guard_end; ++slot)
+                if ((rules[r].guard >> slot) & 1u) d.weighted_skips[slot * chunks + r / 64] |= bit;
+        }
         d.weighted_consequents = std::move(consequents);
         d.weighted_later.assign(later.begin(), later.end());
         d.weighted_finish = block.finished_outputs;
         d.weighted_finish.insert(d.weighted_finish.end(), d.unwritten_outputs.begin(), d.unwritten_outputs.end());
+        // The hedged leaves once each, grouped by their hedges: the chains read every leaf as a
+        // membership slot.
+        d.weighted_hedged_base = u32(d.terms.size() + 1);
+        std::map<std::vector<std::uint32_t>, std::uint32_t> hedged_index;
+        for (const auto& wr : rules) {
+            if (wr.kind != detail::WeightedRule::Kind::chain) continue;
+            for (std::uint32_t i = wr.leaf_begin; i < wr.leaf_end; ++i) {
+                const auto& l = leaves[i];
+                if (l.hedge_begin == l.hedge_end) continue;
+                hedged_index.emplace(hedged_key(l, hedges), 0);
+            }
+        }
+        // In key order: the leaves with the same hedges are neighbours.
+        for (auto& [key, index] : hedged_index) {
+            index = u32(d.weighted_hedged.size());
+            std::vector<model::Hedge> applied;
+            for (auto it = key.begin() + 1; it + 1 != key.end(); ++it) applied.push_back(static_cast<model::Hedge>(*it));
+            detail::WeightedLeaf entry;
+            entry.slot = key.back();
+            entry.hedge_begin = u32(d.weighted_hedges.size());
+            d.weighted_hedges.insert(d.weighted_hedges.end(), applied.begin(), applied.end());
+            entry.hedge_end = u32(d.weighted_hedges.size());
+            entry.zero_stays = unit_membership(entry.slot) && std::all_of(applied.begin(), applied.end(), keeps_zero);
+            using RunKind = detail::WeightedHedgeRun::Kind;
+            RunKind kind = RunKind::any_hedges;
+            if (applied == std::vector<model::Hedge>{model::Hedge::very}) kind = RunKind::very;
+            else if (applied == std::vector<model::Hedge>{model::Hedge::extremely}) kind = RunKind::extremely;
+            else if (applied == std::vector<model::Hedge>{model::Hedge::very, model::Hedge::very}) kind = RunKind::very_very;
+            else if (applied.size() == 1) kind = RunKind::single;
+            auto& runs = d.weighted_hedge_runs;
+            const bool same = !runs.empty() && runs.back().kind == kind &&
+                              ((kind != RunKind::any_hedges && kind != RunKind::single) ||
+                               std::equal(applied.begin(), applied.end(), d.weighted_hedges.begin() + d.weighted_hedged.back().hedge_begin,
+                                          d.weighted_hedges.begin() + d.weighted_hedged.back().hedge_end));
+            if (!same) runs.push_back({kind, applied.front(), index, index});
+            ++runs.back().end;
+            d.weighted_hedged.push_back(entry);
+        }
+        for (auto& wr : rules) {
+            if (wr.kind != detail::WeightedRule::Kind::chain) continue;
+            const std::uint32_t begin = u32(d.weighted_slots.size());
+            for (std::uint32_t i = wr.leaf_begin; i < wr.leaf_end; ++i) {
+                const auto& l = leaves[i];
+                if (l.hedge_begin == l.hedge_end) {
+                    d.weighted_slots.push_back(l.slot);
+                    continue;
+                }
+                d.weighted_slots.push_back(d.weighted_hedged_base + hedged_index.at(hedged_key(l, hedges)));
+            }
+            wr.leaf_begin = begin;
+            wr.leaf_end = u32(d.weighted_slots.size());
+        }
+        for (const auto v : d.fuzzified_variables) {
+            using Kind = detail::Term::Kind;
+            const auto first = d.terms.begin() + d.term_base[v], last = d.terms.begin() + d.term_base[v + 1];
+            Kind kind = first == last ? Kind::other : first->kind;
+            if (kind != Kind::triangle && kind != Kind::trapezoid) kind = Kind::other;
+            if (std::any_of(first, last, [&](const detail::Term& t) { return t.kind != kind; })) kind = Kind::other;
+            d.weighted_input_kinds.push_back(kind);
+        }
         d.weighted_rules = std::move(rules);
-        d.weighted_leaves = std::move(leaves);
-        d.weighted_hedges = std::move(hedges);
         d.weighted = true;
+    }
+
+    /// A hedged leaf's identity for sharing: its hedge count, its hedges, its slot (so the map
+    /// orders the leaves with the same hedges next to each other).
+    static std::vector<std::uint32_t> hedged_key(const detail::WeightedLeaf& l, const std::vector<model::Hedge>& hedges) {
+        std::vector<std::uint32_t> key{l.hedge_end - l.hedge_begin};
+        for (std::uint32_t h = l.hedge_begin; h < l.hedge_end; ++h) key.push_back(static_cast<std::uint32_t>(hedges[h]));
+        key.push_back(l.slot);
+        return key;
+    }
+
+    /// Whether a hedge gives +0 at +0 (and maps [0, 1] into itself, as every hedge does).
+    static bool keeps_zero(model::Hedge h) {
+        return h == model::Hedge::very || h == model::Hedge::extremely || h == model::Hedge::somewhat ||
+               h == model::Hedge::seldom;
+    }
+
+    /// Whether the membership in `slot` is in [0, 1] and, unless the input is ±0, +0 or positive
+    /// (never −0, which only (x − a) or (c − x) with x and a parameter both zeros gives): an
+    /// unbound Triangle or Trapezoid with ordered parameters and a height in [+0, 1].
+    bool unit_membership(std::uint32_t slot) const {
+        const auto& term = data_->terms[slot];
+        using Kind = detail::Term::Kind;
+        if (term.bound || !(term.height >= 0.0 && term.height <= 1.0) || std::signbit(term.height)) return false;
+        const std::size_t n = term.kind == Kind::triangle ? 3 : term.kind == Kind::trapezoid ? 4 : 0;
+        if (n == 0) return false;
+        for (std::size_t i = 1; i < n; ++i)
+            if (!(term.p[i - 1] <= term.p[i])) return false; // also false on NaN
+        return true;
+    }
+
+    /// The guard of a rule on the weighted evaluator (WeightedRule::guard): its leaves whose being
+    /// 0 makes the degree +0 bit for bit when no input is ±0 (evaluate() skips nothing then). With
+    /// every leaf a unit membership, every hedged leaf is
+    /// in [+0, 1] (each hedge maps [0, 1] into itself and never gives −0) and so is every partial
+    /// T-norm (up to a rounding above 1 for EPROD and HPROD, still below 2); each T-norm then gives
+    /// exactly +0 when one operand is +0 and the other is in [+0, 2), and very, extremely, somewhat
+    /// and seldom keep +0 at +0 (not, any do not). MIN and PROD of plain leaves likewise. No NaN
+    /// can arise, so the degree is the +0 that the general path stores.
+    std::uint64_t zero_guard(const detail::Rule& rule, const detail::WeightedRule& wr,
+                             const std::vector<detail::WeightedLeaf>& leaves, const std::vector<model::Hedge>& hedges) const {
+        const auto& d = *data_;
+        using Form = detail::Rule::Form;
+        using Kind = detail::WeightedRule::Kind;
+        std::uint64_t guard = 0;
+        const auto add = [&](std::uint32_t slot) {
+            if (slot < 64) guard |= std::uint64_t{1} << slot;
+        };
+        if (wr.kind == Kind::flat) {
+            if (rule.form != Form::leaf && rule.form != Form::minimum && rule.form != Form::product) return 0;
+            for (std::uint32_t i = rule.leaf_begin; i < rule.leaf_end; ++i)
+                if (!unit_membership(d.rule_leaves[i])) return 0;
+            for (std::uint32_t i = rule.leaf_begin; i < rule.leaf_end; ++i) add(d.rule_leaves[i]);
+            return guard;
+        }
+        if (wr.kind != Kind::chain || (wr.op != detail::Node::Op::membership && wr.op != detail::Node::Op::t_norm)) return 0;
+        if (wr.op == detail::Node::Op::t_norm) {
+            using model::TNorm;
+            switch (static_cast<TNorm>(wr.code)) {
+            case TNorm::minimum: case TNorm::product: case TNorm::bounded_difference: case TNorm::drastic_product:
+            case TNorm::einstein_product: case TNorm::hamacher_product: case TNorm::nilpotent_minimum: break;
+            default: return 0;
+            }
+        }
+        for (std::uint32_t i = wr.leaf_begin; i < wr.leaf_end; ++i)
+            if (!unit_membership(leaves[i].slot)) return 0;
+        for (std::uint32_t i = wr.leaf_begin; i < wr.leaf_end; ++i) {
+            const auto& l = leaves[i];
+            if (std::all_of(hedges.begin() + l.hedge_begin, hedges.begin() + l.hedge_end, keeps_zero)) add(l.slot);
+        }
+        return guard;
     }
 
     /// A rule's nodes as a chain (WeightedRule): a hedged membership, or a left chain

@@ -4,26 +4,29 @@
 // store_inputs, settle, flat_degree, run_rule, defuzzify_output), so the two paths compute every
 // value with the same code.
 
-/// A chain antecedent (WeightedRule::Kind::chain): the values the nodes give.
-[[gnu::always_inline]] inline double chain_degree(const detail::WeightedLeaf* leaf, const detail::WeightedLeaf* end,
-                                                  const model::Hedge* hedges, const double* m,
+/// eval::hedge with the hedges of the corpus tested first: a compare instead of the switch's jump
+/// (the same formula, constant-folded).
+[[gnu::always_inline]] inline double weighted_hedge(model::Hedge h, double v) noexcept {
+    if (h == model::Hedge::very) return eval::hedge(model::Hedge::very, v);
+    if (h == model::Hedge::extremely) return eval::hedge(model::Hedge::extremely, v);
+    return eval::hedge(h, v);
+}
+
+/// A chain antecedent (WeightedRule::Kind::chain) over its leaves' membership slots (the hedged
+/// ones computed before the rules): the values the nodes give.
+[[gnu::always_inline]] inline double chain_degree(const std::uint32_t* slot, const std::uint32_t* end, const double* m,
                                                   const detail::WeightedRule& r) noexcept {
-    const auto hedged = [&](const detail::WeightedLeaf& l) {
-        double v = m[l.slot];
-        for (std::uint32_t h = l.hedge_begin; h < l.hedge_end; ++h) v = eval::hedge(hedges[h], v);
-        return v;
-    };
-    double v = hedged(*leaf++);
+    double v = m[*slot++];
     if (r.op == detail::Node::Op::t_norm) {
         const auto norm = static_cast<model::TNorm>(r.code);
-        for (; leaf != end; ++leaf) {
-            const double x = hedged(*leaf);
+        for (; slot != end; ++slot) {
+            const double x = m[*slot];
             v = (std::isnan(v) || std::isnan(x)) ? nan_value : eval::t_norm(norm, v, x);
         }
     } else if (r.op == detail::Node::Op::s_norm) {
         const auto norm = static_cast<model::SNorm>(r.code);
-        for (; leaf != end; ++leaf) {
-            const double x = hedged(*leaf);
+        for (; slot != end; ++slot) {
+            const double x = m[*slot];
             v = (std::isnan(v) || std::isnan(x)) ? nan_value : eval::s_norm(norm, v, x);
         }
     }
@@ -47,12 +50,11 @@
     }
 }
 
-/// Adds an activated conclusion's degree·z to its output's sums.
+/// Adds an activated conclusion's degree·z to its output's sums s.
 [[gnu::always_inline]] inline void fire_weighted(const detail::WeightedConsequent& c, double level,
-                                                 detail::WorkspaceData::WeightedSum* sums,
+                                                 detail::WorkspaceData::WeightedSum& s,
                                                  const detail::WorkspaceData& w) noexcept {
     using Z = detail::WeightedConsequent::Z;
-    auto& s = sums[c.output];
     if (c.z_kind == Z::constant) {
         s.any |= level != 0.0;
         s.sum += level * c.z;
@@ -84,32 +86,88 @@
     const std::size_t output_count = d.outputs.size();
     // NaN while the inputs are fuzzified and the rules run, as on the general path (a Function
     // membership or a weight may read an output).
-    std::uint32_t* const count = w.activated_count.data();
     detail::WorkspaceData::WeightedSum* const sums = w.weighted_sums.data();
     for (std::size_t o = 0; o < output_count; ++o) {
         values[model::index(outs[o].variable)] = nan_value;
-        count[o] = 0;
         sums[o] = {};
     }
     double* const m = w.memberships.data();
     const std::uint32_t* const term_base = d.term_base.data();
+    const detail::Term* const terms = d.terms.data();
     bool bad = false;
-    for (const auto v : d.fuzzified_variables) {
+    const std::size_t fuzzified_count = d.fuzzified_variables.size();
+    for (std::size_t i = 0; i < fuzzified_count; ++i) {
+        const std::uint32_t v = d.fuzzified_variables[i];
         const double x = values[v];
-        for (std::uint32_t slot = term_base[v]; slot < term_base[v + 1]; ++slot) {
-            const double mu = slot_membership(d, w, slot, x, false);
-            bad |= std::isnan(mu);
-            m[slot] = mu;
+        const std::uint32_t begin = term_base[v], end = term_base[v + 1];
+        // slot_membership's formulas, without its switch when every term is of one kind.
+        using Kind = detail::Term::Kind;
+        switch (d.weighted_input_kinds[i]) {
+        case Kind::triangle:
+            for (std::uint32_t slot = begin; slot < end; ++slot) {
+                const detail::Term& t = terms[slot];
+                const double mu = t.height * eval::shapes::triangle(model::Triangle{t.p[0], t.p[1], t.p[2]}, x);
+                bad |= std::isnan(mu);
+                m[slot] = mu;
+            }
+            break;
+        case Kind::trapezoid:
+            for (std::uint32_t slot = begin; slot < end; ++slot) {
+                const detail::Term& t = terms[slot];
+                const double mu =
+                    t.height * eval::shapes::trapezoid(model::Trapezoid{t.p[0], t.p[1], t.p[2], t.p[3]}, x);
+                bad |= std::isnan(mu);
+                m[slot] = mu;
+            }
+            break;
+        default:
+            for (std::uint32_t slot = begin; slot < end; ++slot) {
+                const double mu = slot_membership(d, w, slot, x, false);
+                bad |= std::isnan(mu);
+                m[slot] = mu;
+            }
+            break;
         }
     }
     if (bad) return false;
     w.nan_membership = false;
-
+    // The chains' hedged leaves, each once.
+    const model::Hedge* const chain_hedges = d.weighted_hedges.data();
+    double* const hedged = m + d.weighted_hedged_base;
+    const detail::WeightedLeaf* const hedged_leaves = d.weighted_hedged.data();
+    for (const detail::WeightedHedgeRun& run : d.weighted_hedge_runs) {
+        using Kind = detail::WeightedHedgeRun::Kind;
+        using model::Hedge;
+        switch (run.kind) {
+        case Kind::very:
+            for (std::uint32_t k = run.begin; k < run.end; ++k) hedged[k] = eval::hedge(Hedge::very, m[hedged_leaves[k].slot]);
+            break;
+        case Kind::extremely:
+            for (std::uint32_t k = run.begin; k < run.end; ++k)
+                hedged[k] = eval::hedge(Hedge::extremely, m[hedged_leaves[k].slot]);
+            break;
+        case Kind::very_very:
+            for (std::uint32_t k = run.begin; k < run.end; ++k)
+                hedged[k] = eval::hedge(Hedge::very, eval::hedge(Hedge::very, m[hedged_leaves[k].slot]));
+            break;
+        case Kind::single:
+            for (std::uint32_t k = run.begin; k < run.end; ++k) hedged[k] = eval::hedge(run.hedge, m[hedged_leaves[k].slot]);
+            break;
+        case Kind::any_hedges:
+            for (std::uint32_t k = run.begin; k < run.end; ++k) {
+                const detail::WeightedLeaf& l = hedged_leaves[k];
+                double v = m[l.slot];
+                if (!(l.zero_stays && std::bit_cast<std::uint64_t>(v) == 0)) // +0 only: the hedges make −0 +0
+                    for (std::uint32_t h = l.hedge_begin; h < l.hedge_end; ++h) v = weighted_hedge(chain_hedges[h], v);
+                hedged[k] = v;
+            }
+            break;
+        }
+    }
     const double threshold = d.fire_threshold();
     const bool carry_hedges = d.fuzzylite_thresholds;
     const std::uint32_t* const leaves = d.rule_leaves.data();
-    const detail::WeightedLeaf* const chain_leaves = d.weighted_leaves.data();
-    const model::Hedge* const chain_hedges = d.weighted_hedges.data();
+    const std::uint32_t* const chain_slots = d.weighted_slots.data();
     const model::Hedge* const hedges = d.hedges.data();
     const detail::Rule* const rules = d.rules.data();
     const detail::WeightedRule* const weighted_rules = d.weighted_rules.data();
@@ -117,64 +175,108 @@
     std::uint32_t* const active_term = w.activated_term.data();
     double* const active_degree = w.activated_degree.data();
     double* const degrees = w.rule_degrees.data();
-    const std::size_t rule_count = d.rules.size();
-    for (std::size_t r = 0; r < rule_count; ++r) {
-        const detail::Rule& rule = rules[r];
+    // One rule that is not skipped, as the general path runs it.
+    const auto run = [&](std::size_t r) {
         const detail::WeightedRule& wr = weighted_rules[r];
         double degree;
         if (wr.kind == detail::WeightedRule::Kind::flat)
-            degree = flat_degree(rule.form, m, leaves + rule.leaf_begin, leaves + rule.leaf_end);
+            degree = flat_degree(wr.form, m, leaves + wr.leaf_begin, leaves + wr.leaf_end);
         else if (wr.kind == detail::WeightedRule::Kind::chain)
-            degree = chain_degree(chain_leaves + wr.leaf_begin, chain_leaves + wr.leaf_end, chain_hedges, m, wr);
+            degree = chain_degree(chain_slots + wr.leaf_begin, chain_slots + wr.leaf_end, m, wr);
         else
-            degree = run_rule(d, w, rule);
+            degree = run_rule(d, w, rules[r]);
         if (std::isnan(degree)) degree = 0.0;
         degrees[r] = degree;
-        const std::uint32_t c_begin = rule.consequent_begin, c_end = rule.consequent_end;
-        if (rule.simple) {
+        const detail::WeightedConsequent* c = consequents + wr.consequent_begin;
+        if (wr.simple) {
             // Written always, counted when it fires, as in the general path.
-            const detail::WeightedConsequent& c = consequents[c_begin];
-            const std::uint32_t slot = c.activated_begin + count[c.output];
-            active_term[slot] = c.term;
+            auto& s = sums[c->output];
+            const std::uint32_t slot = c->activated_begin + s.count;
+            active_term[slot] = c->term;
             active_degree[slot] = degree;
-            if (!(degree > threshold)) continue;
-            ++count[c.output];
-            fire_weighted(c, degree, sums, w);
-            continue;
+            if (!(degree > threshold)) return;
+            ++s.count;
+            fire_weighted(*c, degree, s, w);
+            return;
         }
-        double fired = degree * rule.weight;
-        if (rule.weight_variable != no_index) fired *= std::clamp(values[rule.weight_variable], 0.0, 1.0);
-        if (!(fired > threshold)) continue;
-        // The general path's conclusion loop (fuzzylite carries each conclusion's hedges over to
-        // the next; a plain conclusion's level is the running degree times 1).
+        double fired = degree;
+        if (wr.weighted) {
+            const detail::Rule& rule = rules[r];
+            fired *= rule.weight;
+            if (rule.weight_variable != no_index) fired *= std::clamp(values[rule.weight_variable], 0.0, 1.0);
+        }
+        if (!(fired > threshold)) return;
+        // The general path's conclusion loop: fuzzylite carries each conclusion's hedges over to
+        // the next (the running degree); the other dialects hedge each conclusion alone, so their
+        // running degree stays `fired`. A plain conclusion's level is the running degree times 1.
         double running = fired;
-        for (std::uint32_t k = c_begin; k < c_end; ++k) {
-            const detail::WeightedConsequent& c = consequents[k];
-            double level = carry_hedges ? running : fired;
-            if (!c.plain) {
-                for (std::uint32_t h = c.hedge_end; h > c.hedge_begin; --h) level = eval::hedge(hedges[h - 1], level);
-                running = level;
-                level *= c.weight;
-                if (c.weight_variable != no_index) level *= std::clamp(values[c.weight_variable], 0.0, 1.0);
-            } else {
-                running = level;
+        const detail::WeightedConsequent* const c_end = consequents + wr.consequent_end;
+        if (wr.fast) {
+            // Every conclusion plain, to a finite constant, at `fired` (> threshold ≥ 0, so the
+            // level is not 0): fire_weighted's constant case.
+            for (; c != c_end; ++c) {
+                auto& s = sums[c->output];
+                const std::uint32_t slot = c->activated_begin + s.count++;
+                active_term[slot] = c->term;
+                active_degree[slot] = fired;
+                s.any = true;
+                s.sum += fired * c->z;
+                s.weights += fired;
             }
-            const std::uint32_t slot = c.activated_begin + count[c.output]++;
-            active_term[slot] = c.term;
-            active_degree[slot] = level;
-            fire_weighted(c, level, sums, w);
+            return;
         }
+        for (; c != c_end; ++c) {
+            auto& s = sums[c->output];
+            double level = running;
+            if (!c->plain) {
+                for (std::uint32_t h = c->hedge_end; h > c->hedge_begin; --h) level = weighted_hedge(hedges[h - 1], level);
+                if (carry_hedges) running = level;
+                level *= c->weight;
+                if (c->weight_variable != no_index) level *= std::clamp(values[c->weight_variable], 0.0, 1.0);
+            }
+            const std::uint32_t slot = c->activated_begin + s.count++;
+            active_term[slot] = c->term;
+            active_degree[slot] = level;
+            fire_weighted(*c, level, s, w);
+        }
+    };
+    // By 64 rules, bit r of a mask rule r: the rules a zero membership skips (compile.cpp,
+    // zero_guard), their degree +0 and nothing fired; the others run in rule order.
+    const std::size_t chunks = d.weighted_all_rules.size();
+    const std::size_t rule_count = d.rules.size();
+    const std::uint64_t* const skips = d.weighted_skips.data();
+    const std::uint32_t guard_end = d.weighted_guard_end;
+    // A zero input can give a −0 membership ((−0 − 0)/(b − a)), for which the guards' argument
+    // (every leaf +0 or positive) fails: then every rule runs. Any other input gives no −0.
+    bool zero_input = false;
+    if (guard_end != 0)
+        for (const std::uint32_t v : d.input_variables) zero_input |= values[v] == 0.0;
+    for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
+        std::uint64_t skipped = 0;
+        if (guard_end != 0 && !zero_input) {
+            for (std::uint32_t slot = 0; slot < guard_end; ++slot)
+                if (m[slot] == 0.0) skipped |= skips[slot * chunks + chunk];
+            // Every degree of the chunk to +0 first (all bits 0); the rules that run overwrite theirs.
+            const std::size_t chunk_size = std::min<std::size_t>(64, rule_count - 64 * chunk);
+            std::memset(degrees + 64 * chunk, 0, chunk_size * sizeof(double));
+        }
+        for (std::uint64_t k = d.weighted_all_rules[chunk] & ~skipped; k != 0; k &= k - 1)
+            run(64 * chunk + static_cast<std::size_t>(std::countr_zero(k)));
     }
 
-    // defuzzify_output's last step and finish_output, in the general path's order.
+    // defuzzify_output's last step and finish_output, in the general path's order (every output
+    // is in weighted_finish once: its activated count is stored there).
+    std::uint32_t* const count = w.activated_count.data();
     const std::uint8_t* const later = d.weighted_later.data();
     double* const previous = w.previous.data();
     for (const std::uint32_t o : d.weighted_finish) {
         const detail::Output& out = outs[o];
+        const auto& s = sums[o];
+        count[o] = s.count;
         double value = nan_value;
         if (later[o] != 0) {
             value = defuzzify_output(d, w, o);
-        } else if (const auto& s = sums[o]; count[o] != 0 && out.enabled && s.any) {
+        } else if (out.enabled && s.any) { // any: some conclusion fired, so the count is not 0
             value = out.defuzzifier == model::Defuzzifier::weighted_sum ? s.sum
                                                                         : (s.weights == 0.0 ? nan_value : s.sum / s.weights);
         }

@@ -49,6 +49,12 @@ struct CompileOptions {
     /// same numbers either way, except that the smooth sums then integrate over the breakpoints of
     /// all the output's terms, not only the activated ones (equal within the error bound).
     bool prepare_curved_outputs = true;
+    /// On the weighted evaluator: whether a rule is skipped (its degree written as +0, its
+    /// conclusions not visited) when a membership it cannot fire without is 0 — a leaf of a
+    /// MIN, PROD or T-norm antecedent whose hedges keep 0 at 0, over Triangle and Trapezoid
+    /// input terms with values in [0, 1], no input ±0 (docs/performance.md, "The weighted
+    /// evaluator"). Bit-identical either way.
+    bool skip_zero_rules = true;
 };
 
 namespace detail {
