@@ -104,8 +104,15 @@ private:
                         term.kind = Kind::singleton;
                         term.p[0] = s->x;
                     }
-                    if (const auto* f = std::get_if<model::Function>(&t.shape))
+                    if (const auto* f = std::get_if<model::Function>(&t.shape)) {
                         term.checked_function = eval::expression::checked(f->expr, engine_.variables.size());
+                        if (term.checked_function) {
+                            // The crisp value reads the membership argument as NaN.
+                            const auto steps = eval::expression::compile_steps(f->expr, eval::shapes::nan);
+                            term.tape_begin = u32(d.tape_steps.size());
+                            d.tape_steps.insert(d.tape_steps.end(), steps.begin(), steps.end());
+                        }
+                    }
                 }
                 if (term.bound) {
                     term.bound_index = u32(d.bound_term_slot.size());
@@ -1229,6 +1236,7 @@ private:
                 wc.z_kind = Z::linear;
             } else if (term.checked_function) {
                 wc.z_kind = Z::function;
+                wc.tape = d.tape_steps.data() + term.tape_begin;
             } else {
                 wc.z_kind = Z::value;
             }

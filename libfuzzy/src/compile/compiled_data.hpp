@@ -7,6 +7,7 @@
 #include <fuzzy/compile/compiled_engine.hpp>
 #include <fuzzy/model/engine.hpp>
 
+#include "eval/crisp.hpp"
 #include "eval/defuzzify_curved.hpp"
 #include "eval/defuzzify_pl.hpp"
 
@@ -95,8 +96,10 @@ struct Term {
     double height = 1.0;
     bool bound = false; ///< has parameters bound to variables: use the workspace's copy
     /// A Function whose tape eval::expression::checked accepts: its crisp value is
-    /// eval::expression::run, without evaluate_expression's checks (the same value).
+    /// eval::expression::run_steps from CompiledData::tape_steps[tape_begin], the tape's
+    /// eval::expression::compile_steps (evaluate_expression's value, without its checks).
     bool checked_function = false;
+    std::uint32_t tape_begin = 0;
     std::uint32_t bound_index = no_index;
     /// Output terms of a piecewise_linear output: height·μ on the range as vertices in
     /// CompiledData::pl_vertices (count 0: the term is 0 on the range or has no area).
@@ -347,6 +350,7 @@ struct WeightedConsequent {
     /// ZShape start, end; Concave inflection, end), the term's height, the output's range.
     double p0 = 0.0, p1 = 0.0, height = 1.0, low = 0.0, high = 0.0;
     const model::Membership* shape = nullptr; ///< linear, function, value: the term's shape in terms
+    const eval::expression::Step* tape = nullptr; ///< function: its Term's steps in tape_steps
 };
 
 /// An antecedent of an engine on the weighted evaluator, by rule. `chain`: hedged memberships
@@ -421,6 +425,7 @@ struct CompiledData {
     /// holds, with its global tolerance 1e-6; 0 in the other dialects.
     double fire_threshold() const noexcept { return fuzzylite_thresholds ? 1e-6 : 0.0; }
     std::vector<eval::pl::Vertex> pl_vertices; ///< of the terms of piecewise_linear outputs
+    std::vector<eval::expression::Step> tape_steps; ///< of the checked Function terms (Term::tape_begin)
     std::size_t max_pl_terms = 0;              ///< terms of the largest piecewise_linear output
     std::size_t max_scratch = 0;
     std::size_t activated_slots = 0;

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace fuzzy::eval::inverse {
 
@@ -113,6 +114,41 @@ enum class Arity : std::uint8_t { leaf, unary, binary };
     }
 }
 
+/// The position of a unary operator in Step::Code's run from negate to round.
+[[nodiscard]] inline int unary_index(Op op) noexcept {
+    switch (op) {
+    case Op::negate: return 0;
+    case Op::exp: return 1;
+    case Op::ln: return 2;
+    case Op::log10: return 3;
+    case Op::sin: return 4;
+    case Op::cos: return 5;
+    case Op::tan: return 6;
+    case Op::asin: return 7;
+    case Op::acos: return 8;
+    case Op::atan: return 9;
+    case Op::sinh: return 10;
+    case Op::cosh: return 11;
+    case Op::tanh: return 12;
+    case Op::sqrt: return 13;
+    case Op::abs: return 14;
+    case Op::floor: return 15;
+    case Op::ceil: return 16;
+    default: return 17; // round
+    }
+}
+
+/// The position of a binary operator in Step::Code's runs add, subtract, multiply, divide, binary.
+[[nodiscard]] inline int binary_index(Op op) noexcept {
+    switch (op) {
+    case Op::add: return 0;
+    case Op::subtract: return 1;
+    case Op::multiply: return 2;
+    case Op::divide: return 3;
+    default: return 4;
+    }
+}
+
 /// The largest stack a tape that checked() accepts may need in run().
 inline constexpr std::size_t max_depth = 32;
 
@@ -162,6 +198,153 @@ inline constexpr std::size_t max_depth = 32;
         }
     }
     return stack[0];
+}
+
+/// A step of a compiled tape (compile_steps): the top of run()'s stack is an accumulator `acc`,
+/// the rest a stack, and a leaf that feeds a binary operator directly is that step's operand.
+struct Step {
+    enum class Code : std::uint8_t {
+        load_variable, load_number, ///< acc = the leaf (the stack is empty)
+        push_variable, push_number, ///< stack[top++] = acc; acc = the leaf
+        add, subtract, multiply, divide, binary, ///< acc = stack[--top] ∘ acc
+        add_variable, subtract_variable, multiply_variable, divide_variable, binary_variable, ///< acc ∘= the variable
+        add_number, subtract_number, multiply_number, divide_number, binary_number,             ///< acc ∘= the number
+        negate, exp, ln, log10, sin, cos, tan, asin, acos, atan, sinh, cosh, tanh, sqrt, abs, floor, ceil,
+        round, ///< acc = f(acc)
+        end,   ///< the value is acc
+    };
+    Code code = Code::load_number;
+    Op op = Op::number; ///< binary*: the operator
+    std::uint32_t variable = 0;
+    double value = 0.0;
+};
+
+/// The steps of a tape that checked() accepts, with `argument` leaves read as that number: the
+/// operations of run() in its order on the same operands (only where they are read from changes),
+/// so run_steps gives run()'s bits. A unary or binary operator of numbers only is computed here,
+/// by the same unary() and binary() run() would call.
+[[nodiscard]] inline std::vector<Step> compile_steps(const model::Expression& e, double argument) {
+    using Code = Step::Code;
+    std::vector<Step> steps;
+    bool live = false;        // acc holds a value
+    bool pending = false;     // `leaf` is read but not yet emitted
+    Step leaf;
+    const auto is_number = [&] {
+        return !steps.empty() && (steps.back().code == Code::load_number || steps.back().code == Code::push_number);
+    };
+    const auto flush = [&] {
+        if (!pending) return;
+        const bool number = leaf.code == Code::load_number;
+        if (live) leaf.code = number ? Code::push_number : Code::push_variable;
+        steps.push_back(leaf);
+        live = true;
+        pending = false;
+    };
+    for (const auto& node : e.tape) {
+        switch (arity(node.op)) {
+        case Arity::leaf:
+            flush();
+            leaf = {};
+            if (node.op == Op::variable) {
+                leaf.code = Code::load_variable;
+                leaf.variable = static_cast<std::uint32_t>(model::index(node.variable));
+            } else {
+                leaf.code = Code::load_number;
+                leaf.value = node.op == Op::number ? node.value : argument;
+            }
+            pending = true;
+            break;
+        case Arity::unary:
+            flush();
+            if (is_number()) {
+                steps.back().value = unary(node.op, steps.back().value);
+            } else {
+                Step s;
+                s.code = static_cast<Code>(static_cast<int>(Code::negate) + unary_index(node.op));
+                steps.push_back(s);
+            }
+            break;
+        case Arity::binary: {
+            const int k = binary_index(node.op);
+            if (pending) {
+                if (leaf.code == Code::load_number && is_number()) {
+                    steps.back().value = binary(node.op, steps.back().value, leaf.value);
+                } else {
+                    Step s = leaf;
+                    const int base = leaf.code == Code::load_number ? static_cast<int>(Code::add_number)
+                                                                    : static_cast<int>(Code::add_variable);
+                    s.code = static_cast<Code>(base + k);
+                    s.op = node.op;
+                    steps.push_back(s);
+                }
+                pending = false;
+            } else {
+                Step s;
+                s.code = static_cast<Code>(static_cast<int>(Code::add) + k);
+                s.op = node.op;
+                steps.push_back(s);
+            }
+            break;
+        }
+        }
+    }
+    flush();
+    Step last;
+    last.code = Code::end;
+    steps.push_back(last);
+    return steps;
+}
+
+/// run() over compile_steps of its tape (up to its `end` step); `stack` holds max_depth doubles.
+[[nodiscard, gnu::always_inline]] inline double run_steps(const Step* step, const double* variable_values,
+                                                          double* stack) noexcept {
+    using Code = Step::Code;
+    double acc = 0.0;
+    std::size_t top = 0;
+    for (;; ++step) {
+        const Step& s = *step;
+        switch (s.code) {
+        case Code::load_variable: acc = variable_values[s.variable]; break;
+        case Code::load_number: acc = s.value; break;
+        case Code::push_variable: stack[top++] = acc; acc = variable_values[s.variable]; break;
+        case Code::push_number: stack[top++] = acc; acc = s.value; break;
+        case Code::add: acc = stack[--top] + acc; break;
+        case Code::subtract: acc = stack[--top] - acc; break;
+        case Code::multiply: acc = stack[--top] * acc; break;
+        case Code::divide: acc = stack[--top] / acc; break;
+        case Code::binary: --top; acc = binary(s.op, stack[top], acc); break;
+        case Code::add_variable: acc = acc + variable_values[s.variable]; break;
+        case Code::subtract_variable: acc = acc - variable_values[s.variable]; break;
+        case Code::multiply_variable: acc = acc * variable_values[s.variable]; break;
+        case Code::divide_variable: acc = acc / variable_values[s.variable]; break;
+        case Code::binary_variable: acc = binary(s.op, acc, variable_values[s.variable]); break;
+        case Code::add_number: acc = acc + s.value; break;
+        case Code::subtract_number: acc = acc - s.value; break;
+        case Code::multiply_number: acc = acc * s.value; break;
+        case Code::divide_number: acc = acc / s.value; break;
+        case Code::binary_number: acc = binary(s.op, acc, s.value); break;
+        case Code::negate: acc = unary(Op::negate, acc); break;
+        case Code::exp: acc = unary(Op::exp, acc); break;
+        case Code::ln: acc = unary(Op::ln, acc); break;
+        case Code::log10: acc = unary(Op::log10, acc); break;
+        case Code::sin: acc = unary(Op::sin, acc); break;
+        case Code::cos: acc = unary(Op::cos, acc); break;
+        case Code::tan: acc = unary(Op::tan, acc); break;
+        case Code::asin: acc = unary(Op::asin, acc); break;
+        case Code::acos: acc = unary(Op::acos, acc); break;
+        case Code::atan: acc = unary(Op::atan, acc); break;
+        case Code::sinh: acc = unary(Op::sinh, acc); break;
+        case Code::cosh: acc = unary(Op::cosh, acc); break;
+        case Code::tanh: acc = unary(Op::tanh, acc); break;
+        case Code::sqrt: acc = unary(Op::sqrt, acc); break;
+        case Code::abs: acc = unary(Op::abs, acc); break;
+        case Code::floor: acc = unary(Op::floor, acc); break;
+        case Code::ceil: acc = unary(Op::ceil, acc); break;
+        case Code::round: acc = unary(Op::round, acc); break;
+        case Code::end: return acc;
+        default: __builtin_unreachable();
+        }
+    }
 }
 
 } // namespace fuzzy::eval::expression

@@ -232,11 +232,11 @@ double defuzzify_best(const detail::CompiledData& d, detail::WorkspaceData& w, s
     return defuzzify_activated(d, w, o, n);
 }
 
-/// A checked Function term's value (eval::expression::run), out of line so that its stack is not
-/// in the frames of the output loops that call it.
-[[gnu::noinline]] double checked_function_value(const model::Membership& shape, std::span<const double> values) noexcept {
+/// A checked Function term's value (eval::expression::run_steps over its compiled steps), out of
+/// line so that its stack is not in the frames of the output loops that call it.
+[[gnu::noinline]] double checked_function_value(const eval::expression::Step* steps, const double* values) noexcept {
     double stack[eval::expression::max_depth];
-    return eval::expression::run(std::get_if<model::Function>(&shape)->expr, values.data(), nan_value, stack);
+    return eval::expression::run_steps(steps, values, stack);
 }
 
 double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o) noexcept {
@@ -289,7 +289,7 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
             if (term.kind == detail::Term::Kind::linear) {
                 z = eval::shapes::linear(*std::get_if<model::Linear>(&term.shape), w.values);
             } else if (term.checked_function) {
-                z = checked_function_value(term.shape, w.values);
+                z = checked_function_value(d.tape_steps.data() + term.tape_begin, w.values.data());
             } else {
                 z = eval::crisp_value(shape_of(d, w, term_slot), w.values);
             }

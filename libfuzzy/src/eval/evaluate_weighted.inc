@@ -45,7 +45,7 @@
     case Z::z_shape: return eval::inverse::z_shape(model::ZShape{c.p0, c.p1}, degree, c.height);
     case Z::concave: return eval::inverse::concave(model::Concave{c.p0, c.p1}, degree, c.height);
     case Z::linear: return eval::shapes::linear(*std::get_if<model::Linear>(c.shape), w.values);
-    case Z::function: return checked_function_value(*c.shape, w.values);
+    case Z::function: return checked_function_value(c.tape, w.values.data());
     default: return eval::crisp_value(*c.shape, w.values);
     }
 }

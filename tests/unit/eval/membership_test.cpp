@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include "eval/crisp.hpp"
 #include "eval/fast_exp.hpp"
 #include "eval/fast_pow.hpp"
 #include "eval/membership.hpp"
@@ -211,6 +212,95 @@ TEST(Expression, TwoArgumentFunctions) {
     EXPECT_DOUBLE_EQ(evaluate_expression(expr({num(1), num(1), op(Op::atan2)}), none, 0, stack),
                      std::numbers::pi / 4);
     EXPECT_DOUBLE_EQ(evaluate_expression(expr({num(2), op(Op::negate), op(Op::abs)}), none, 0, stack), 2);
+}
+
+TEST(ExpressionSteps, FuseLeavesAndFoldNumbers) {
+    using Code = expression::Step::Code;
+    const auto codes = [](const model::Expression& e) {
+        std::vector<Code> c;
+        for (const auto& s : expression::compile_steps(e, shapes::nan)) c.push_back(s.code);
+        return c;
+    };
+    // sin(v0) / v0, fabs(v0 - v1): a leaf feeding an operator is its operand
+    EXPECT_EQ(codes(expr({var(0), op(Op::sin), var(0), op(Op::divide)})),
+              (std::vector<Code>{Code::load_variable, Code::sin, Code::divide_variable, Code::end}));
+    EXPECT_EQ(codes(expr({var(0), var(1), op(Op::subtract), op(Op::abs)})),
+              (std::vector<Code>{Code::load_variable, Code::subtract_variable, Code::abs, Code::end}));
+    // (2 + 3) * v0, -(4) ^ v1 - v0 * 0.5: operators of numbers only are computed once
+    const auto folded = expression::compile_steps(expr({num(2), num(3), op(Op::add), var(0), op(Op::multiply)}), 0.0);
+    ASSERT_EQ(folded.size(), 3u);
+    EXPECT_EQ(folded[0].code, Code::load_number);
+    EXPECT_EQ(folded[0].value, 5.0);
+    EXPECT_EQ(folded[1].code, Code::multiply_variable);
+    EXPECT_EQ(codes(expr({num(4), op(Op::negate), var(1), op(Op::pow), var(0), num(0.5), op(Op::multiply),
+                          op(Op::subtract)})),
+              (std::vector<Code>{Code::load_number, Code::binary_variable, Code::push_variable, Code::multiply_number,
+                                 Code::subtract, Code::end}));
+    // the argument is a number
+    const auto arg = expression::compile_steps(expr({op(Op::argument), num(2), op(Op::divide)}), 3.0);
+    ASSERT_EQ(arg.size(), 2u);
+    EXPECT_EQ(arg[0].value, 1.5);
+}
+
+// Random well-formed tapes over every operator, variables and numbers including ±0, ±inf and
+// NaN: run_steps over compile_steps gives evaluate_expression's bits (NaN for NaN).
+TEST(ExpressionSteps, BitIdenticalToTheTape) {
+    const std::vector<Op> unary_ops{Op::negate, Op::exp, Op::ln, Op::log10, Op::sin, Op::cos, Op::tan,
+                                    Op::asin, Op::acos, Op::atan, Op::sinh, Op::cosh, Op::tanh, Op::sqrt,
+                                    Op::abs, Op::floor, Op::ceil, Op::round};
+    const std::vector<Op> binary_ops{Op::add, Op::subtract, Op::multiply, Op::divide, Op::power, Op::modulo,
+                                     Op::pow, Op::atan2, Op::fmod, Op::min, Op::max};
+    const double inf = std::numeric_limits<double>::infinity();
+    const std::vector<double> numbers{0.0, -0.0, 1.0, -2.5, 0.5, 3.0, 1e-300, 1e300, inf, -inf, shapes::nan};
+    std::mt19937_64 rng(20261223);
+    const auto pick = [&](std::size_t n) { return static_cast<std::size_t>(rng() % n); };
+    std::uniform_real_distribution<double> real(-4.0, 4.0);
+    std::size_t with_push = 0, finite = 0;
+    for (int trial = 0; trial < 4000; ++trial) {
+        std::vector<model::Expression::Node> tape;
+        std::size_t depth = 0;
+        const std::size_t length = 1 + pick(14);
+        while (tape.size() < length || depth > 1) {
+            const std::size_t r = pick(10);
+            if (depth < 2 && (depth == 0 || r < 5) && tape.size() < length && depth < 8) {
+                const std::size_t k = pick(5);
+                tape.push_back(k == 0 ? num(numbers[pick(numbers.size())])
+                                      : k == 1 ? op(Op::argument) : k == 2 ? num(real(rng)) : var(static_cast<std::uint32_t>(pick(3))));
+                ++depth;
+            } else if (r < 3 || depth < 2) {
+                tape.push_back(op(unary_ops[pick(unary_ops.size())]));
+            } else {
+                tape.push_back(op(binary_ops[pick(binary_ops.size())]));
+                --depth;
+            }
+        }
+        const auto e = expr(tape);
+        ASSERT_TRUE(expression::checked(e, 3));
+        const bool min_max = std::any_of(tape.begin(), tape.end(),
+                                         [](const auto& n) { return n.op == Op::min || n.op == Op::max; });
+        const auto steps = expression::compile_steps(e, shapes::nan);
+        for (const auto& s : steps) with_push += s.code == expression::Step::Code::push_variable ||
+                                                s.code == expression::Step::Code::push_number;
+        for (int row = 0; row < 8; ++row) {
+            std::vector<double> vars(3);
+            for (auto& v : vars) v = pick(4) == 0 ? numbers[pick(numbers.size())] : real(rng);
+            std::vector<double> stack(expression::max_depth);
+            double steps_stack[expression::max_depth];
+            const double want = evaluate_expression(e, vars, shapes::nan, stack);
+            const double got = expression::run_steps(steps.data(), vars.data(), steps_stack);
+            // Any NaN is the same NaN, and with min or max in the tape +0 is -0: the sign of a NaN
+            // and fmin/fmax of +0 and -0 follow the operand order GCC picks for these commutative
+            // operations, which may differ between two copies of the same code.
+            ASSERT_TRUE((std::isnan(got) && std::isnan(want)) ||
+                        std::bit_cast<std::uint64_t>(got) == std::bit_cast<std::uint64_t>(want) ||
+                        (min_max && got == want))
+                << "trial " << trial << " row " << row << ": " << got << " vs " << want;
+            finite += std::isfinite(want);
+        }
+    }
+    // the tapes exercised the stack
+    EXPECT_GT(with_push, 500u);
+    EXPECT_GT(finite, 8000u);
 }
 
 TEST(CrispValue, ConstantLinearFunctionSingleton) {
