@@ -92,6 +92,7 @@ struct Term {
     enum class Kind : std::uint8_t { other, triangle, trapezoid, constant, points, linear, singleton };
     model::Membership shape;
     Kind kind = Kind::other;
+    std::uint32_t tape_begin = 0; ///< checked_function: its first step (here, it fills the padding after kind)
     double p[4] = {0.0, 0.0, 0.0, 0.0};
     double height = 1.0;
     bool bound = false; ///< has parameters bound to variables: use the workspace's copy
@@ -99,7 +100,6 @@ struct Term {
     /// eval::expression::run_steps from CompiledData::tape_steps[tape_begin], the tape's
     /// eval::expression::compile_steps (evaluate_expression's value, without its checks).
     bool checked_function = false;
-    std::uint32_t tape_begin = 0;
     std::uint32_t bound_index = no_index;
     /// Output terms of a piecewise_linear output: height·μ on the range as vertices in
     /// CompiledData::pl_vertices (count 0: the term is 0 on the range or has no area).
