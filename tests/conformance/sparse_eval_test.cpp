@@ -12,6 +12,7 @@
 #include <fuzzy/load.hpp>
 
 #include "compile/compiled_data.hpp"
+#include "eval/membership.hpp"
 #include "eval/workspace_data.hpp"
 #include "support/corpus.hpp"
 
@@ -23,6 +24,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <random>
 #include <set>
 #include <sstream>
@@ -84,10 +86,21 @@ std::vector<double> special_values(const model::Engine& engine, const model::Var
                 add(s.x);
             } else if constexpr (std::is_same_v<S, model::Binary>) {
                 add(s.start);
+            } else if constexpr (std::is_same_v<S, model::Bell>) {
+                add(s.center - s.width); add(s.center); add(s.center + s.width);
+            } else if constexpr (std::is_same_v<S, model::Gaussian>) {
+                add(s.mean - s.sd); add(s.mean); add(s.mean + s.sd);
             }
         }, t.shape);
     }
     return v;
+}
+
+// special_values of every input, in input order.
+std::vector<std::vector<double>> input_specials(const model::Engine& model) {
+    std::vector<std::vector<double>> specials;
+    for (const auto id : model.inputs) specials.push_back(special_values(model, model.variable(id)));
+    return specials;
 }
 
 bool same_bits(double a, double b) {
@@ -261,8 +274,7 @@ bool small_ts_matches_general(const std::string& name, const model::Engine& mode
     if (!fast.data().small_ts) return false;
     EXPECT_FALSE(fast.data().sparse) << name;
     Workspace ws_fast(fast), ws_slow(slow);
-    std::vector<std::vector<double>> specials;
-    for (const auto id : model.inputs) specials.push_back(special_values(model, model.variable(id)));
+    const auto specials = input_specials(model);
     std::mt19937_64 random(seed);
     std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
     int mismatches = 0;
@@ -897,6 +909,61 @@ TEST(WeightedOutputs, MatchesTheGeneralPath) {
     EXPECT_GE(weighted_engines, 3u);
 }
 
+// FCL text in fuzzylite's dialect, without lint; a failure (with the diagnostics) when it does
+// not load.
+std::optional<CompiledEngine> load_fuzzylite(const std::string& text, const std::string& name) {
+    SourceManager sources;
+    DiagnosticBag diags;
+    LoadOptions options;
+    options.dialect = model::Dialect::fuzzylite;
+    options.lint = false;
+    auto loaded = load_string(text, name, sources, diags, options);
+    if (!loaded) {
+        std::ostringstream why;
+        render_text(why, diags.diagnostics(), sources);
+        ADD_FAILURE() << why.str();
+    }
+    return loaded;
+}
+
+// `trials` random rows through the weighted evaluator (fast) and the general path (slow):
+// outputs, activated terms and rule degrees bit-identical; then row_check(at, ws_fast, ws_slow)
+// for each row.
+template <typename RowCheck>
+void expect_weighted_rows_match(const model::Engine& model, std::uint64_t seed, int trials, RowCheck row_check) {
+    CompileOptions off;
+    off.weighted_outputs = false;
+    const CompiledEngine fast = compile(model), slow = compile(model, off);
+    ASSERT_TRUE(fast.data().weighted);
+    ASSERT_FALSE(slow.data().weighted);
+    Workspace ws_fast(fast), ws_slow(slow);
+    const auto specials = input_specials(model);
+    std::mt19937_64 random(seed);
+    std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
+    for (int trial = 0; trial < trials; ++trial) {
+        random_row(model, specials, random, in);
+        evaluate(fast, in, out_fast, ws_fast);
+        evaluate(slow, in, out_slow, ws_slow);
+        std::ostringstream where;
+        where << "trial " << trial << " inputs";
+        for (const double x : in) where << ' ' << x;
+        const std::string at = where.str();
+        for (std::size_t o = 0; o < out_fast.size(); ++o) {
+            ASSERT_TRUE(same_bits(out_fast[o], out_slow[o]))
+                << at << ": output " << o << ' ' << out_fast[o] << " vs " << out_slow[o];
+            const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
+            ASSERT_EQ(af.size(), as.size()) << at;
+            for (std::size_t k = 0; k < af.size(); ++k) {
+                EXPECT_EQ(af[k].term, as[k].term) << at;
+                EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
+            }
+        }
+        const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
+        for (std::size_t r = 0; r < rf.size(); ++r) ASSERT_TRUE(same_bits(rf[r], rs[r])) << at << ": rule " << r;
+        row_check(at, ws_fast, ws_slow);
+    }
+}
+
 // Engines of the shapes the corpus has few of: conclusion weights, OR chains, NOT, Function
 // terms reading outputs, Tsukamoto outputs next to Takagi-Sugeno ones.
 TEST(WeightedOutputs, InlineEnginesMatchTheGeneralPath) {
@@ -965,52 +1032,104 @@ END_FUNCTION_BLOCK
 )",
     };
     for (const auto& block : blocks) {
-        SourceManager sources;
-        DiagnosticBag diags;
-        LoadOptions options;
-        options.dialect = model::Dialect::fuzzylite;
-        options.lint = false;
-        const auto loaded = load_string(std::string(head) + block, "weighted.fcl", sources, diags, options);
-        std::ostringstream why;
-        render_text(why, diags.diagnostics(), sources);
-        ASSERT_TRUE(loaded.has_value()) << why.str();
-        const model::Engine& model = loaded->model();
-        CompileOptions off;
-        off.weighted_outputs = false;
-        const CompiledEngine fast = compile(model), slow = compile(model, off);
-        ASSERT_TRUE(fast.data().weighted);
-        ASSERT_FALSE(slow.data().weighted);
-        Workspace ws_fast(fast), ws_slow(slow);
-        std::vector<std::vector<double>> specials;
-        for (const auto id : model.inputs) specials.push_back(special_values(model, model.variable(id)));
-        std::mt19937_64 random(17);
-        std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
-        for (int trial = 0; trial < 3000; ++trial) {
-            random_row(model, specials, random, in);
-            evaluate(fast, in, out_fast, ws_fast);
-            evaluate(slow, in, out_slow, ws_slow);
-            for (std::size_t o = 0; o < out_fast.size(); ++o) {
-                ASSERT_TRUE(same_bits(out_fast[o], out_slow[o]))
-                    << "trial " << trial << " inputs " << in[0] << ' ' << in[1] << ": output " << o << ' ' << out_fast[o]
-                    << " vs " << out_slow[o];
-                const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
-                ASSERT_EQ(af.size(), as.size());
-                for (std::size_t k = 0; k < af.size(); ++k) {
-                    EXPECT_EQ(af[k].term, as[k].term);
-                    EXPECT_TRUE(same_bits(af[k].degree, as[k].degree));
-                }
-            }
-            const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
-            for (std::size_t r = 0; r < rf.size(); ++r) ASSERT_TRUE(same_bits(rf[r], rs[r])) << "trial " << trial << " rule " << r;
-        }
+        const auto loaded = load_fuzzylite(std::string(head) + block, "weighted.fcl");
+        ASSERT_TRUE(loaded.has_value());
+        expect_weighted_rows_match(loaded->model(), 17, 3000, [](const std::string&, const Workspace&, const Workspace&) {});
     }
 }
 
-// special_values of every input, in input order.
-std::vector<std::vector<double>> input_specials(const model::Engine& model) {
-    std::vector<std::vector<double>> specials;
-    for (const auto id : model.inputs) specials.push_back(special_values(model, model.variable(id)));
-    return specials;
+// Bells and Gaussians, which slot_membership and the weighted evaluator compute from the
+// parameters copied into detail::Term (Term::Kind::bell, gaussian) instead of through
+// shapes::evaluate: height·eval::membership's bits on every path, at the degenerate parameters
+// too (a denormal width, an sd whose square underflows, a denormal or huge sd, zero, negative,
+// fractional and large slopes).
+// Tsukamoto rules of several plain conclusions (WeightedRule::inverses) next to hedged and
+// weighted ones: the weighted evaluator gives the general path's bits.
+TEST(WeightedOutputs, CurvedTermsAndTsukamotoConclusionsMatchTheGeneralPath) {
+    const std::string text = R"(
+FUNCTION_BLOCK curved
+VAR_INPUT b : REAL; g : REAL; m : REAL; END_VAR
+VAR_OUTPUT t : REAL; s : REAL; END_VAR
+FUZZIFY b
+  RANGE := (-10.000 .. 10.000);
+  TERM b1 := Bell -10.000 5.000 3.000;
+  TERM b2 := Bell 0.000 5.000 0.250 0.500;
+  TERM b3 := Bell 10.000 5.000 40.000;
+  TERM b4 := Bell 2.000 1e-310 1.000;
+  TERM b5 := Bell -3.000 2.000 0.000;
+  TERM b6 := Bell 1.000 3.000 -1.000;
+  TERM b7 := Bell 4.000 1.500 1.700;
+END_FUZZIFY
+FUZZIFY g
+  RANGE := (-10.000 .. 10.000);
+  TERM g1 := Gaussian -5.000 3.000;
+  TERM g2 := Gaussian 0.000 1e-300;
+  TERM g3 := Gaussian 1.000 1e-310 0.750;
+  TERM g4 := Gaussian 2.000 1e300;
+END_FUZZIFY
+FUZZIFY m
+  RANGE := (0.000 .. 10.000);
+  TERM lo := Triangle 0.000 0.000 10.000;
+  TERM mid := Bell 5.000 2.000 2.000;
+  TERM hi := Gaussian 10.000 3.000;
+END_FUZZIFY
+DEFUZZIFY t
+  RANGE := (0.000 .. 1.000);
+  TERM up := Sigmoid 0.500 20.000;
+  TERM fall := Sigmoid 0.500 -20.000;
+  TERM flat := Sigmoid 0.500 0.000;
+  TERM ramp := Ramp 0.900 0.100;
+  METHOD : COGS;
+  DEFAULT := nan;
+END_DEFUZZIFY
+DEFUZZIFY s
+  RANGE := (0.000 .. 1.000);
+  TERM rise := SShape 0.100 0.700;
+  TERM drop := ZShape 0.200 0.800;
+  TERM bend := Concave 0.400 0.600;
+  METHOD : COGS;
+  DEFAULT := nan;
+END_DEFUZZIFY
+RULEBLOCK
+  AND : PROD;
+  OR : MAX;
+  RULE 1 : if b is b1 and g is g1 then t is up and s is rise
+  RULE 2 : if b is b2 or m is mid then t is fall and s is drop and t is ramp
+  RULE 3 : if b is b3 and g is g2 then t is flat and s is bend with 0.500
+  RULE 4 : if b is b4 and g is g3 then t is ramp and s is very rise
+  RULE 5 : if b is b5 and m is hi then t is up
+  RULE 6 : if b is b6 and g is g4 then s is bend and t is fall
+  RULE 7 : if b is b7 or m is lo then s is drop and t is up
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)";
+    const auto loaded = load_fuzzylite(text, "curved.fcl");
+    ASSERT_TRUE(loaded.has_value());
+    const model::Engine& model = loaded->model();
+    const CompiledEngine fast = compile(model);
+    using Kind = detail::Term::Kind;
+    // b and g take the weighted evaluator's one-kind loops, m slot_membership.
+    EXPECT_EQ(fast.data().weighted_input_kinds, (std::vector<Kind>{Kind::bell, Kind::gaussian, Kind::other}));
+    const auto inverses = std::count_if(fast.data().weighted_rules.begin(), fast.data().weighted_rules.end(),
+                                        [](const detail::WeightedRule& r) { return r.inverses; });
+    EXPECT_EQ(inverses, 5); // rules 1, 2, 3 (at its weight), 6 and 7; 4 is hedged, 5 simple
+    expect_weighted_rows_match(model, 23, 4000, [&](const std::string& at, const Workspace& ws_fast, const Workspace& ws_slow) {
+        const auto values = ws_slow.variable_values();
+        for (const auto id : model.inputs) {
+            const auto& var = model.variable(id);
+            const double x = values[model::index(id)];
+            for (std::size_t k = 0; k < var.terms.size(); ++k) {
+                const auto tid = static_cast<model::TermId>(k);
+                const double expected = var.terms[k].height * eval::membership(var.terms[k].shape, x);
+                EXPECT_TRUE(same_bits(ws_slow.membership(id, tid), expected))
+                    << at << ": " << var.name << '.' << var.terms[k].name << " general " << ws_slow.membership(id, tid)
+                    << " vs " << expected;
+                EXPECT_TRUE(same_bits(ws_fast.membership(id, tid), expected))
+                    << at << ": " << var.name << '.' << var.terms[k].name << " weighted " << ws_fast.membership(id, tid)
+                    << " vs " << expected;
+            }
+        }
+    });
 }
 
 // Rules skipped at a zero membership (CompileOptions::skip_zero_rules): every T-norm over hedged

@@ -103,6 +103,13 @@ private:
                     } else if (const auto* s = std::get_if<model::Singleton>(&t.shape)) {
                         term.kind = Kind::singleton;
                         term.p[0] = s->x;
+                    } else if (const auto* b = std::get_if<model::Bell>(&t.shape)) {
+                        term.kind = Kind::bell;
+                        term.p[0] = b->center; term.p[1] = b->width; term.p[2] = 2.0 * b->slope;
+                        term.p[3] = eval::shapes::bell_whole_exponent(b->slope);
+                    } else if (const auto* g = std::get_if<model::Gaussian>(&t.shape)) {
+                        term.kind = Kind::gaussian;
+                        term.p[0] = g->mean; term.p[1] = g->sd;
                     }
                     if (const auto* f = std::get_if<model::Function>(&t.shape))
                         term.checked_function = eval::expression::checked(f->expr, engine_.variables.size());
@@ -1206,8 +1213,6 @@ private:
             const auto& m = term.shape;
             wc.shape = &m;
             wc.height = term.height;
-            wc.low = out.low;
-            wc.high = out.high;
             const auto tsukamoto = [&](Z kind, double p0, double p1) {
                 wc.z_kind = kind;
                 wc.p0 = p0;
@@ -1216,8 +1221,14 @@ private:
             if (later[c.output]) {
                 wc.z_kind = Z::later;
             } else if (out.tsukamoto) {
-                if (const auto* r = std::get_if<model::Ramp>(&m)) tsukamoto(Z::ramp, r->start, r->end);
-                else if (const auto* g = std::get_if<model::Sigmoid>(&m)) tsukamoto(Z::sigmoid, g->inflection, g->slope);
+                if (const auto* r = std::get_if<model::Ramp>(&m)) {
+                    tsukamoto(Z::ramp, r->start, r->end - r->start);
+                } else if (const auto* g = std::get_if<model::Sigmoid>(&m)) {
+                    tsukamoto(Z::sigmoid, g->inflection, -g->slope);
+                    const bool rising = eval::inverse::sigmoid_rising(g->slope);
+                    wc.low = rising ? out.low : out.high;
+                    wc.high = rising ? out.high : out.low;
+                }
                 else if (const auto* s = std::get_if<model::SShape>(&m)) tsukamoto(Z::s_shape, s->start, s->end);
                 else if (const auto* z = std::get_if<model::ZShape>(&m)) tsukamoto(Z::z_shape, z->start, z->end);
                 else if (const auto* k = std::get_if<model::Concave>(&m)) tsukamoto(Z::concave, k->inflection, k->end);
@@ -1254,8 +1265,11 @@ private:
             wr.weighted = r.weight != 1.0 || r.weight_variable != no_index;
             wr.consequent_begin = r.consequent_begin;
             wr.consequent_end = r.consequent_end;
-            wr.fast = std::all_of(consequents.begin() + r.consequent_begin, consequents.begin() + r.consequent_end,
-                                  [](const detail::WeightedConsequent& c) { return c.fast; });
+            const auto first = consequents.begin() + r.consequent_begin, last = consequents.begin() + r.consequent_end;
+            wr.fast = std::all_of(first, last, [](const detail::WeightedConsequent& c) { return c.fast; });
+            wr.inverses = !r.simple && std::all_of(first, last, [](const detail::WeightedConsequent& c) {
+                return c.plain && c.z_kind >= Z::ramp && c.z_kind <= Z::concave;
+            });
             if (r.form != detail::Rule::Form::nodes) {
                 wr.kind = detail::WeightedRule::Kind::flat;
                 wr.form = r.form;
@@ -1345,7 +1359,8 @@ private:
             using Kind = detail::Term::Kind;
             const auto first = d.terms.begin() + d.term_base[v], last = d.terms.begin() + d.term_base[v + 1];
             Kind kind = first == last ? Kind::other : first->kind;
-            if (kind != Kind::triangle && kind != Kind::trapezoid) kind = Kind::other;
+            if (kind != Kind::triangle && kind != Kind::trapezoid && kind != Kind::bell && kind != Kind::gaussian)
+                kind = Kind::other;
             if (std::any_of(first, last, [&](const detail::Term& t) { return t.kind != kind; })) kind = Kind::other;
             d.weighted_input_kinds.push_back(kind);
         }

@@ -87,8 +87,10 @@ struct Block {
 
 /// A variable's term as the evaluator sees it.
 struct Term {
-    /// The shapes evaluate() reads from `p` instead of visiting `shape` (same formulas).
-    enum class Kind : std::uint8_t { other, triangle, trapezoid, constant, points, linear, singleton };
+    /// The shapes evaluate() reads from `p` instead of visiting `shape` (same formulas). bell:
+    /// center, width, 2·slope and eval::shapes::bell_whole_exponent(slope); gaussian: mean, sd
+    /// (these two last: slot_membership tests kind >= bell).
+    enum class Kind : std::uint8_t { other, triangle, trapezoid, constant, points, linear, singleton, bell, gaussian };
     model::Membership shape;
     Kind kind = Kind::other;
     double p[4] = {0.0, 0.0, 0.0, 0.0};
@@ -343,8 +345,9 @@ struct WeightedConsequent {
     std::uint32_t weight_variable = no_index;
     double weight = 1.0;
     double z = 0.0; ///< constant
-    /// Tsukamoto: the shape's parameters (Ramp start, end; Sigmoid inflection, slope; SShape and
-    /// ZShape start, end; Concave inflection, end), the term's height, the output's range.
+    /// Tsukamoto: what the inverse needs that does not depend on the degree (Ramp start and
+    /// end − start; Sigmoid inflection, −slope, and in low and high its values at degrees 0 and 1;
+    /// SShape and ZShape start, end; Concave inflection, end), the term's height.
     double p0 = 0.0, p1 = 0.0, height = 1.0, low = 0.0, high = 0.0;
     const model::Membership* shape = nullptr; ///< linear, function, value: the term's shape in terms
 };
@@ -366,6 +369,9 @@ struct WeightedRule {
     bool simple = false;                 ///< the Rule's `simple`
     bool weighted = false;               ///< the rule has a weight other than 1 or a weight variable
     bool fast = false;                   ///< every conclusion is WeightedConsequent::fast
+    /// Not simple, every conclusion plain and to a Tsukamoto term: each at the fired degree (not
+    /// 0), its crisp value the inverse.
+    bool inverses = false;
     /// Chain: into CompiledData::weighted_slots; flat: the Rule's range of rule_leaves.
     std::uint32_t leaf_begin = 0, leaf_end = 0;
     std::uint32_t consequent_begin = 0, consequent_end = 0; ///< the Rule's
@@ -512,8 +518,9 @@ struct CompiledData {
     std::vector<std::uint8_t> weighted_later;            ///< by output: its terms read outputs
     std::vector<std::uint32_t> weighted_finish;          ///< outputs in the general path's finishing order
     std::vector<WeightedRule> weighted_rules;             ///< by rule
-    /// By fuzzified variable: Term::Kind::triangle or trapezoid when all its terms are of that
-    /// kind (one loop without slot_membership's switch), else other.
+    /// By fuzzified variable: Term::Kind::triangle, trapezoid, bell or gaussian when all its terms
+    /// are of that kind (one loop without slot_membership's switch, the curved ones inline), else
+    /// other.
     std::vector<Term::Kind> weighted_input_kinds;
     /// Each distinct hedged membership of the chains, computed once per evaluation into
     /// memberships[weighted_hedged_base + k] (slots after the terms' and the constant 1's).

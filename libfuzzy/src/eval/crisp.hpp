@@ -20,14 +20,27 @@ inline constexpr double macheps = 1e-6;
 
 [[nodiscard]] inline bool is_eq(double a, double b) noexcept { return a == b || std::abs(a - b) < macheps; }
 
+/// ramp() with span = end − start computed once (the same bits).
+[[nodiscard]] inline double ramp_span(double start, double span, double w) noexcept { return start + w * span; }
+
 /// Scales [0, 1] onto [start, end].
-[[nodiscard]] inline double ramp(const model::Ramp& r, double w) noexcept { return r.start + w * (r.end - r.start); }
+[[nodiscard]] inline double ramp(const model::Ramp& r, double w) noexcept { return ramp_span(r.start, r.end - r.start, w); }
+
+/// sigmoid() with what does not depend on w computed once (the same bits): neg_slope = −slope,
+/// at_zero and at_one the values at degrees 0 and 1 (the range's ends, by the slope's sign).
+[[nodiscard]] inline double sigmoid_prepared(double inflection, double neg_slope, double at_zero, double at_one,
+                                             double w) noexcept {
+    if (is_eq(w, 1.0)) return at_one;
+    if (is_eq(w, 0.0)) return at_zero;
+    return inflection + fast_log(1.0 / w - 1.0) / neg_slope;
+}
+
+/// sigmoid()'s at_zero and at_one: a rising (or flat) sigmoid reaches the range's high end at 1.
+[[nodiscard]] inline bool sigmoid_rising(double slope) noexcept { return slope > 0.0 || is_eq(slope, 0.0); }
 
 [[nodiscard]] inline double sigmoid(const model::Sigmoid& s, double w, double range_low, double range_high) noexcept {
-    const bool rising = s.slope > 0.0 || is_eq(s.slope, 0.0);
-    if (is_eq(w, 1.0)) return rising ? range_high : range_low;
-    if (is_eq(w, 0.0)) return rising ? range_low : range_high;
-    return s.inflection + fast_log(1.0 / w - 1.0) / -s.slope;
+    const bool rising = sigmoid_rising(s.slope);
+    return sigmoid_prepared(s.inflection, -s.slope, rising ? range_low : range_high, rising ? range_high : range_low, w);
 }
 
 /// Both square-root branches, keeping the one whose membership is closer to w (fuzzylite 6.0,

@@ -44,6 +44,16 @@ void bind_parameters(const detail::CompiledData& d, detail::WorkspaceData& w) no
     }
 }
 
+/// μ(x) of a Bell or Gaussian term (Term::Kind::bell, gaussian) from the parameters in `p`:
+/// shapes::evaluate's formulas. Out of line, so that slot_membership stays as small where it is
+/// inlined as with the call to shapes::evaluate it has for the other curved kinds.
+[[gnu::noinline]] double curved_membership(const detail::Term& term, double x) noexcept {
+    if (std::isnan(x)) return nan_value;
+    if (term.kind == detail::Term::Kind::bell)
+        return eval::shapes::bell(x, term.p[0], term.p[1], term.p[2], static_cast<unsigned>(term.p[3]));
+    return eval::shapes::gauss(x, term.p[0], term.p[1]);
+}
+
 /// height·μ(x) of one term, as every path of evaluate() computes it (shapes::evaluate is
 /// eval::membership inline: one switch per term, no call).
 [[gnu::always_inline]] inline double slot_membership(const detail::CompiledData& d, const detail::WorkspaceData& w,
@@ -63,7 +73,10 @@ void bind_parameters(const detail::CompiledData& d, detail::WorkspaceData& w) no
     case Kind::points:
         shape_mu = x_nan ? nan_value : eval::shapes::points(*std::get_if<model::Points>(&term.shape), x);
         break;
-    default: shape_mu = eval::shapes::evaluate(shape_of(d, w, slot), x, w.values, {}); break;
+    default:
+        shape_mu = term.kind >= Kind::bell ? curved_membership(term, x)
+                                           : eval::shapes::evaluate(shape_of(d, w, slot), x, w.values, {});
+        break;
     }
     return term.height * shape_mu;
 }

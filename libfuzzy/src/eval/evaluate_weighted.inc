@@ -39,8 +39,8 @@
                                                 const detail::WorkspaceData& w) noexcept {
     using Z = detail::WeightedConsequent::Z;
     switch (c.z_kind) {
-    case Z::ramp: return eval::inverse::ramp(model::Ramp{c.p0, c.p1}, degree);
-    case Z::sigmoid: return eval::inverse::sigmoid(model::Sigmoid{c.p0, c.p1}, degree, c.low, c.high);
+    case Z::ramp: return eval::inverse::ramp_span(c.p0, c.p1, degree);
+    case Z::sigmoid: return eval::inverse::sigmoid_prepared(c.p0, c.p1, c.low, c.high, degree);
     case Z::s_shape: return eval::inverse::s_shape(model::SShape{c.p0, c.p1}, degree, c.height);
     case Z::z_shape: return eval::inverse::z_shape(model::ZShape{c.p0, c.p1}, degree, c.height);
     case Z::concave: return eval::inverse::concave(model::Concave{c.p0, c.p1}, degree, c.height);
@@ -66,6 +66,38 @@
     s.any = true;
     s.sum += level * z;
     s.weights += level;
+}
+
+/// The memberships of an input whose terms are not all Triangles or all Trapezoids (x not NaN):
+/// slot_membership's values, the Bells and Gaussians of an input of only those inline; whether one
+/// is NaN. Out of line, once per input: evaluate_weighted's own loops compile as without it.
+[[gnu::noinline]] bool weighted_other_memberships(const detail::CompiledData& d, const detail::WorkspaceData& w,
+                                                  detail::Term::Kind kind, std::uint32_t begin, std::uint32_t end,
+                                                  double x, double* m) noexcept {
+    const detail::Term* const terms = d.terms.data();
+    bool bad = false;
+    if (kind == detail::Term::Kind::bell) {
+        for (std::uint32_t slot = begin; slot < end; ++slot) {
+            const detail::Term& t = terms[slot];
+            const double mu = t.height * eval::shapes::bell(x, t.p[0], t.p[1], t.p[2], static_cast<unsigned>(t.p[3]));
+            bad |= std::isnan(mu);
+            m[slot] = mu;
+        }
+    } else if (kind == detail::Term::Kind::gaussian) {
+        for (std::uint32_t slot = begin; slot < end; ++slot) {
+            const detail::Term& t = terms[slot];
+            const double mu = t.height * eval::shapes::gauss(x, t.p[0], t.p[1]);
+            bad |= std::isnan(mu);
+            m[slot] = mu;
+        }
+    } else {
+        for (std::uint32_t slot = begin; slot < end; ++slot) {
+            const double mu = slot_membership(d, w, slot, x, false);
+            bad |= std::isnan(mu);
+            m[slot] = mu;
+        }
+    }
+    return bad;
 }
 
 /// The weighted evaluator: the general path's values for one enabled block whose outputs are all
@@ -120,13 +152,7 @@
                 m[slot] = mu;
             }
             break;
-        default:
-            for (std::uint32_t slot = begin; slot < end; ++slot) {
-                const double mu = slot_membership(d, w, slot, x, false);
-                bad |= std::isnan(mu);
-                m[slot] = mu;
-            }
-            break;
+        default: bad |= weighted_other_memberships(d, w, d.weighted_input_kinds[i], begin, end, x, m); break;
         }
     }
     if (bad) return false;
@@ -221,6 +247,20 @@
                 active_degree[slot] = fired;
                 s.any = true;
                 s.sum += fired * c->z;
+                s.weights += fired;
+            }
+            return;
+        }
+        if (wr.inverses) {
+            // fire_weighted at level `fired` (not 0) for each, without its tests.
+            for (; c != c_end; ++c) {
+                auto& s = sums[c->output];
+                const std::uint32_t slot = c->activated_begin + s.count++;
+                active_term[slot] = c->term;
+                active_degree[slot] = fired;
+                const double z = weighted_z(*c, fired, w);
+                s.any = true;
+                s.sum += fired * z;
                 s.weights += fired;
             }
             return;
