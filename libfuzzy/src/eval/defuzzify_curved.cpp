@@ -491,11 +491,93 @@ bool make_term(Term& t, const Activated& a, TNorm act, const CurvedOutput* cache
     return true;
 }
 
-/// A term's own breakpoints low = xs[0] < … < xs[n − 1] = high, between which it is monotonic,
-/// and μ just inside the ends of each own interval (1e-12 of its length in); returns n.
+/// The length over which a term's shape changes (a leader shorter than it is not missed by
+/// a grid of half that spacing); infinite for straight and quadratic pieces.
+[[nodiscard]] double feature_scale(const Term& t) noexcept {
+    switch (t.kind) {
+    case Kind::gaussian: return std::abs(std::get_if<model::Gaussian>(t.shape)->sd);
+    case Kind::gauss2: {
+        const auto& g = *std::get_if<model::Gauss2>(t.shape);
+        return std::min(std::abs(g.sd_a), std::abs(g.sd_b));
+    }
+    case Kind::gauss_product: {
+        const auto& g = *std::get_if<model::GaussianProduct>(t.shape);
+        return std::min(std::abs(g.sd_a), std::abs(g.sd_b));
+    }
+    case Kind::bell: {
+        const auto& b = *std::get_if<model::Bell>(t.shape);
+        return std::abs(b.width) / std::max(1.0, b.slope);
+    }
+    case Kind::cosine: return 0.25 * std::get_if<model::Cosine>(t.shape)->width;
+    case Kind::sigmoid: return 1.0 / std::abs(std::get_if<model::Sigmoid>(t.shape)->slope);
+    case Kind::sigmoid_product: {
+        const auto& g = *std::get_if<model::SigmoidProduct>(t.shape);
+        return 1.0 / std::max(std::abs(g.rising), std::abs(g.falling));
+    }
+    case Kind::sigmoid_difference: {
+        const auto& g = *std::get_if<model::SigmoidDifference>(t.shape);
+        return 1.0 / std::max(std::abs(g.rising), std::abs(g.falling));
+    }
+    case Kind::spike: return 0.1 * std::abs(std::get_if<model::Spike>(t.shape)->width);
+    case Kind::concave: {
+        const auto& c = *std::get_if<model::Concave>(t.shape);
+        return std::abs(c.end - c.inflection);
+    }
+    default: return inf;
+    }
+}
+
+/// Points graded away from where a curved shape changes fastest (its mode, centre or inflection
+/// c): c ± f·8ʲ, j = 0, 1, …, f its feature_scale(), inside (low, high), up to the first where μ
+/// is 0 or 1 (an exponential tail keeps its scale f: it must end flat), when the range is wider
+/// than 256·f. A Gauss–Legendre pair on [u, v] has its outermost nodes 0.17 % of v − u inside
+/// the ends, so a panel much wider than the features at its end can miss them with both rules,
+/// and then their difference estimates nothing (a narrow body, or one just outside the range
+/// whose steep tail is all that lies inside). Between these points every panel is at most 7
+/// times its distance from c, so the rules see the shape where it lives and the adaptive
+/// bisection takes over; on ranges of at most 256 feature lengths the end nodes see it anyway.
+std::size_t graded_points(const Term& t, double low, double high, double* out, std::size_t room) noexcept {
+    const double f = feature_scale(t);
+    if (!(f > 0.0) || !(256.0 * f < high - low)) return 0;
+    std::array<double, 2> centres{nan, nan};
+    const auto pair = [&](double x, double y) { centres = {x, y}; };
+    switch (t.kind) {
+    case Kind::gaussian: centres[0] = std::get_if<model::Gaussian>(t.shape)->mean; break;
+    case Kind::gauss2: { const auto* g = std::get_if<model::Gauss2>(t.shape); pair(g->mean_a, g->mean_b); break; }
+    case Kind::gauss_product: { const auto* g = std::get_if<model::GaussianProduct>(t.shape); pair(g->mean_a, g->mean_b); break; }
+    case Kind::bell: centres[0] = std::get_if<model::Bell>(t.shape)->center; break;
+    case Kind::sigmoid: centres[0] = std::get_if<model::Sigmoid>(t.shape)->inflection; break;
+    case Kind::sigmoid_product: { const auto* g = std::get_if<model::SigmoidProduct>(t.shape); pair(g->left, g->right); break; }
+    case Kind::sigmoid_difference: { const auto* g = std::get_if<model::SigmoidDifference>(t.shape); pair(g->left, g->right); break; }
+    case Kind::spike: centres[0] = std::get_if<model::Spike>(t.shape)->center; break;
+    default: break;
+    }
+    std::size_t n = 0;
+    for (const double c : centres) {
+        if (!std::isfinite(c)) continue;
+        for (const double side : {-1.0, 1.0}) {
+            double d = f;
+            for (int j = 0; j < 24; ++j, d *= 8.0) {
+                const double x = c + side * d;
+                if (side < 0.0 ? x <= low : x >= high) break; // past the range's far end
+                if (x > low && x < high && n < room) out[n++] = x;
+                const double m = mu(t, x);
+                if (!(m > 0.0 && m < 1.0)) break; // a tail that underflows, or a saturated side: flat from here
+            }
+        }
+    }
+    return n;
+}
+
+/// A term's own breakpoints low = xs[0] < … < xs[n − 1] = high, between which it is monotonic
+/// (own_kinks(), with the graded_points()), and μ just inside the ends of each own interval
+/// (1e-12 of its length in); returns n.
 std::size_t own_intervals(const Term& t, double low, double high, double* xs, double* mu_l, double* mu_r) noexcept {
     std::array<double, max_own> raw{};
-    const std::size_t nk = own_kinks(t, low, high, raw.data());
+    std::size_t nk = own_kinks(t, low, high, raw.data());
+    // room for the clip crossings (Engine::prepare): one per monotonic run, nk + 1 of them
+    const std::size_t room = 2 * nk + 6 < max_own ? max_own - 6 - 2 * nk : 0;
+    nk += graded_points(t, low, high, raw.data() + nk, room);
     std::size_t m = 0;
     xs[m++] = low;
     for (std::size_t i = 0; i < nk; ++i)
@@ -636,18 +718,27 @@ struct Quadrature {
         return r;
     }
 
-    /// Globally adaptive Gauss–Legendre 20/14 on [a, b], for analytic integrands.
+    /// The 20/14 Gauss–Legendre pair on [a, b].
     template <class F>
-    Moments adaptive_pair(const F& f, double a, double b) const noexcept {
-        Moments total = quadrature::adaptive<Moments>(
-            [&](double u, double v) {
-                Moments r = quadrature::gauss_pair<Moments>(f, u, v, moment_scale);
-                r.exact = false;
-                return r;
-            },
-            a, b, tol_density * (b - a));
+    Moments pair(const F& f, double a, double b) const noexcept {
+        Moments r = quadrature::gauss_pair<Moments>(f, a, b, moment_scale);
+        r.exact = false;
+        return r;
+    }
+
+    /// Globally adaptive Gauss–Legendre 20/14 on [a, b], for analytic integrands, from its first
+    /// panel pair(f, a, b).
+    template <class F>
+    Moments adaptive_pair(const F& f, double a, double b, const Moments& first) const noexcept {
+        Moments total = quadrature::adaptive<Moments>([&](double u, double v) { return pair(f, u, v); }, a, b,
+                                                      tol_density * (b - a), first);
         total.exact = false;
         return total;
+    }
+
+    template <class F>
+    Moments adaptive_pair(const F& f, double a, double b) const noexcept {
+        return adaptive_pair(f, a, b, pair(f, a, b));
     }
 
     /// Globally adaptive Gauss–Kronrod (QUADPACK's QAG) on [a, b], bounded work.
@@ -868,6 +959,21 @@ struct Engine {
         total.exact = total.exact && m.exact;
     }
 
+    /// Integrates every piece again to `tol_density` per unit length (when lower than quad's).
+    void reintegrate(double tol_density) noexcept {
+        quad.tol_density = std::min(quad.tol_density, tol_density);
+        total = {};
+        for (std::size_t i = 0; i < n_pieces; ++i) {
+            Piece& p = pieces[i];
+            const Moments m = integrate(p, p.u, p.v);
+            p.area = m.area;
+            total.area += m.area;
+            total.moment += m.moment;
+            total.error += m.error;
+            total.exact = total.exact && m.exact;
+        }
+    }
+
     /// The terms' own breakpoints, with the clip crossings, and their values (the own breakpoints
     /// and μ there from prepare_curved() when it has them: the same numbers).
     bool prepare(TNorm act) noexcept {
@@ -1062,42 +1168,6 @@ struct Engine {
         }
         leader_change(i, m, xl, r, cand, nc, cut, n_cut, cap, depth + 1);
         leader_change(m, j, r, xr, cand, nc, cut, n_cut, cap, depth + 1);
-    }
-
-    /// The length over which a term's shape changes (a leader shorter than it is not missed by
-    /// a grid of half that spacing); infinite for straight and quadratic pieces.
-    [[nodiscard]] static double feature_scale(const Term& t) noexcept {
-        switch (t.kind) {
-        case Kind::gaussian: return std::abs(std::get_if<model::Gaussian>(t.shape)->sd);
-        case Kind::gauss2: {
-            const auto& g = *std::get_if<model::Gauss2>(t.shape);
-            return std::min(std::abs(g.sd_a), std::abs(g.sd_b));
-        }
-        case Kind::gauss_product: {
-            const auto& g = *std::get_if<model::GaussianProduct>(t.shape);
-            return std::min(std::abs(g.sd_a), std::abs(g.sd_b));
-        }
-        case Kind::bell: {
-            const auto& b = *std::get_if<model::Bell>(t.shape);
-            return std::abs(b.width) / std::max(1.0, b.slope);
-        }
-        case Kind::cosine: return 0.25 * std::get_if<model::Cosine>(t.shape)->width;
-        case Kind::sigmoid: return 1.0 / std::abs(std::get_if<model::Sigmoid>(t.shape)->slope);
-        case Kind::sigmoid_product: {
-            const auto& g = *std::get_if<model::SigmoidProduct>(t.shape);
-            return 1.0 / std::max(std::abs(g.rising), std::abs(g.falling));
-        }
-        case Kind::sigmoid_difference: {
-            const auto& g = *std::get_if<model::SigmoidDifference>(t.shape);
-            return 1.0 / std::max(std::abs(g.rising), std::abs(g.falling));
-        }
-        case Kind::spike: return 0.1 * std::abs(std::get_if<model::Spike>(t.shape)->width);
-        case Kind::concave: {
-            const auto& c = *std::get_if<model::Concave>(t.shape);
-            return std::abs(c.end - c.inflection);
-        }
-        default: return inf;
-        }
     }
 
     /// An upper bound on |d/dx value(t, x)| on [x0, x1] inside the current base interval, where t
@@ -1723,12 +1793,12 @@ bool integrate_sums(const Aggregate& aggregate, const Values& values, const SumN
     } else {
         n_breaks = e.merged_breaks(own_breaks.data());
     }
-    const Quadrature quad{1e-10 * peak, std::max({std::abs(agg.low), std::abs(agg.high), 1.0})};
-    std::array<double, max_breaks> piece_area; // uninitialised: only the first n_breaks − 1 are read
-    Moments total;
+    Quadrature quad{1e-10 * peak, std::max({std::abs(agg.low), std::abs(agg.high), 1.0})};
+    std::array<Moments, max_breaks> piece; // uninitialised: only the first n_breaks − 1 are read
     constexpr std::size_t points = quadrature::gauss_pair_size;
+    Moments total;
     for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
-        Moments m;
+        Moments& m = piece[i];
         if (nodes.mu) {
             std::array<const double*, max_terms> mu; // uninitialised: the first e.n are set
             for (std::size_t j = 0; j < e.n; ++j) mu[j] = nodes.mu + (i * nodes.n_terms + nodes.term[j]) * points;
@@ -1736,16 +1806,29 @@ bool integrate_sums(const Aggregate& aggregate, const Values& values, const SumN
             values(mu.data(), y.data());
             m = quadrature::gauss_pair_values<Moments>(y.data(), breaks[i], breaks[i + 1], quad.moment_scale);
             m.exact = false;
-            // adaptive_pair's test on its first panel
-            if (m.error > quad.tol_density * (breaks[i + 1] - breaks[i]))
-                m = quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1]);
         } else {
-            m = quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1]);
+            m = quad.pair(aggregate, breaks[i], breaks[i + 1]);
         }
-        piece_area[i] = m.area;
+        if (m.error > quad.tol_density * (breaks[i + 1] - breaks[i])) // adaptive_pair's test on its first panel
+            m = quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1], m);
         total.area += m.area;
         total.moment += m.moment;
         total.error += m.error;
+    }
+    // An error E (in units of ∫μ, the moment's divided by S = moment_scale) moves the centroid by up
+    // to S·E/A. Where the area is far below peak·(high − low) (a tail, degrees of 1e-300), the
+    // pieces whose estimate is too large are integrated again, to E ≤ 1e-9·(high − low)·A/S.
+    if (const double tol = 1e-9 * total.area / quad.moment_scale; total.error > tol * (e.high - e.low)) {
+        quad.tol_density = std::min(quad.tol_density, tol);
+        total = {};
+        for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
+            Moments& m = piece[i];
+            if (m.error > quad.tol_density * (breaks[i + 1] - breaks[i]))
+                m = quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1]);
+            total.area += m.area;
+            total.moment += m.moment;
+            total.error += m.error;
+        }
     }
     if (report)
         *report = {.area_error = total.error, .area = total.area, .pieces = static_cast<std::uint32_t>(n_breaks - 1),
@@ -1761,9 +1844,10 @@ bool integrate_sums(const Aggregate& aggregate, const Values& values, const SumN
     const double half = 0.5 * total.area;
     double cumulative = 0.0;
     for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
-        if (cumulative + piece_area[i] < half && i + 2 < n_breaks) { cumulative += piece_area[i]; continue; }
+        const double piece_area = piece[i].area;
+        if (cumulative + piece_area < half && i + 2 < n_breaks) { cumulative += piece_area; continue; }
         const double u = breaks[i], v = breaks[i + 1], target = std::max(0.0, half - cumulative);
-        const double x0 = u + (v - u) * (piece_area[i] > 0.0 ? std::min(1.0, target / piece_area[i]) : 0.5);
+        const double x0 = u + (v - u) * (piece_area > 0.0 ? std::min(1.0, target / piece_area) : 0.5);
         result = solve_area([&](double x) { return quad.adaptive_pair(aggregate, u, x).area; }, aggregate, u, v, x0, target,
                             1e-14 * total.area);
         return true;
@@ -1921,6 +2005,10 @@ bool envelope_method(Defuzzifier defuzzifier, std::span<const Activated> terms, 
     const std::size_t n_breaks = e.merged_breaks(breaks.data());
     e.sweep(breaks.data(), n_breaks);
     if (e.overflow) return false;
+    // As in integrate_sums(): an error E moves the centroid by at most S·E/A, so where the area is
+    // far below peak·(high − low), the pieces are integrated again to E ≤ 1e-9·(high − low)·A/S.
+    if (const double tol = 1e-9 * e.total.area / e.quad.moment_scale; e.total.error > tol * (high - low))
+        e.reintegrate(tol);
 
     if (report)
         *report = {.area_error = e.total.error, .area = e.total.area, .pieces = static_cast<std::uint32_t>(e.n_pieces),

@@ -184,14 +184,15 @@ M gauss_pair(const F& f, double a, double b, double moment_scale) noexcept {
 /// 200 segments (2·200 − 1 rules), so no integrand (a jump the breakpoints missed, a tolerance
 /// below rounding noise) makes evaluation take unbounded time; when the bound is reached the
 /// work has gone where the error was, and the remaining estimate is in the result's `error`.
-/// Segments shorter than 1e-13 relative are not split. noexcept and allocation-free.
+/// Segments shorter than 1e-13 relative are not split. `first` is rule(a, b), when the caller has
+/// it already. noexcept and allocation-free.
 template <class M, class Rule>
-M adaptive(const Rule& rule, double a, double b, double tol) noexcept {
+M adaptive(const Rule& rule, double a, double b, double tol, const M& first) noexcept {
     struct Seg { double a, b; M m; };
     constexpr std::size_t max_segments = 200;
     std::array<Seg, max_segments> segs; // uninitialised: only the first n are read
     std::size_t n = 0;
-    segs[n++] = {a, b, rule(a, b)};
+    segs[n++] = {a, b, first};
     double error = segs[0].m.error;
     while (error > tol && n < max_segments) {
         std::size_t worst = max_segments;
@@ -215,6 +216,11 @@ M adaptive(const Rule& rule, double a, double b, double tol) noexcept {
         total.error += segs[i].m.error;
     }
     return total;
+}
+
+template <class M, class Rule>
+M adaptive(const Rule& rule, double a, double b, double tol) noexcept {
+    return adaptive<M>(rule, a, b, tol, rule(a, b));
 }
 
 } // namespace fuzzy::eval::quadrature

@@ -704,5 +704,94 @@ TEST(DefuzzifyCurved, MatchesBruteForce) {
     }
 }
 
+/// ∫ ACCU ACT(dⱼ, hⱼ·μⱼ) and its first moment over [low, high] by the 20-point Gauss–Legendre rule
+/// on `panels` equal panels, summed in long double: on smooth integrands far finer than any
+/// feature, exact to rounding.
+Reference fine_gauss(const Case& c, const Aggregation& agg, int panels) {
+    const auto& legendre = quadrature::legendre();
+    const double width = (agg.high - agg.low) / panels, half = 0.5 * width;
+    long double area = 0, moment = 0;
+    for (int panel = 0; panel < panels; ++panel) {
+        const double centre = agg.low + half + width * panel;
+        for (std::size_t i = 0; i < 20; ++i) {
+            const double x = centre + half * legendre.nodes[20][i];
+            double g = 0.0;
+            for (const Activated& t : c.terms)
+                g = s_norm(agg.accumulation, g, t_norm(agg.activation, t.degree, t.height * membership(*t.shape, x)));
+            area += static_cast<long double>(legendre.weights[20][i]) * half * g;
+            moment += static_cast<long double>(legendre.weights[20][i]) * half * g * x;
+        }
+    }
+    Reference r;
+    r.area = static_cast<double>(area);
+    r.centroid = static_cast<double>(moment / area);
+    return r;
+}
+
+TEST(DefuzzifyCurved, QuadratureErrorBoundHoldsForTailsAndSmallAreas) {
+    // Cases where the 20/14 (or 15/7) estimate was accepted against 1e-10·peak·(high − low) although
+    // the centroid was far from 1e-9 of the range: (1) PreparedOutputsMatchUnprepared's case 56, a
+    // slope-7.5 Bell centred outside [−2, 14] whose tail (area 3e-14) was integrated to an absolute
+    // 1e-19 (estimate 1e-16, honest) but a relative 4e-6 (centroid off by 5e-6, unprepared; the
+    // prepared path split at the other term's centre); (2) a Gaussian of σ = 0.01 centred 5σ
+    // beyond the range, which no node of one panel over [−2, 14] sees (area 9e-27 for 3.7e-10,
+    // estimate 2e-26, centroid off by 0.05); (3) the same Bell with slope 7.3 under MAX
+    // (Gauss–Kronrod, centroid off by 8e-4); (4) case 169: a SigmoidDifference at degree 1e-300
+    // (centroid off by 0.015 at an honest estimate of 2e-301 for the area 1e-299).
+    using model::SNorm;
+    const model::Membership bell = model::Bell{16.835003964339055, 0.4836435641245514, 7.5};
+    const model::Membership other = model::Bell{8.7959142467474045, 2.4446341267896226, 4.8535430654725831};
+    const model::Membership bell_73 = model::Bell{16.835003964339055, 0.4836435641245514, 7.3};
+    const model::Membership narrow = model::Gaussian{14.05, 0.01};
+    const model::Membership difference =
+        model::SigmoidDifference{8.9030491243962295, 12.686353998771802, -17.2544681928735, 12.458258129438072, false};
+    struct Row {
+        const model::Membership* shape;
+        double degree;
+        TNorm act;
+        SNorm acc;
+    };
+    const Row rows[] = {
+        {&bell, 0.055331018932120814, TNorm::product, SNorm::algebraic_sum},
+        {&bell, 0.055331018932120814, TNorm::einstein_product, SNorm::einstein_sum},
+        {&narrow, 0.055331018932120814, TNorm::product, SNorm::einstein_sum},
+        {&narrow, 0.055331018932120814, TNorm::einstein_product, SNorm::algebraic_sum},
+        {&bell_73, 0.055331018932120814, TNorm::product, SNorm::maximum},
+        {&bell_73, 0.055331018932120814, TNorm::minimum, SNorm::maximum},
+        {&difference, 1e-300, TNorm::product, SNorm::algebraic_sum},
+        {&difference, 1e-300, TNorm::einstein_product, SNorm::einstein_sum},
+    };
+    const std::vector<const model::Membership*> shapes{&bell, &other, &bell_73, &narrow, &difference};
+    for (const Row& row : rows) {
+        Aggregation agg;
+        agg.activation = row.act;
+        agg.accumulation = row.acc;
+        agg.low = -2;
+        agg.high = 14;
+        const double range = agg.high - agg.low;
+        Case c;
+        const auto term = static_cast<std::uint32_t>(std::find(shapes.begin(), shapes.end(), row.shape) - shapes.begin());
+        c.terms = {{row.shape, 0.94261580672648515, row.degree, term}, {&other, 1.0, 0.0, 1}};
+        // a SigmoidDifference's kink (|s₁ − s₂| = 0) inside a panel: the midpoint rule instead
+        const Reference ref = row.shape == &difference ? brute_force(c, agg, 2'000'000) : fine_gauss(c, agg, 3200);
+        const CurvedOutput prepared = prepare_curved(Defuzzifier::centroid, shapes, agg);
+        Aggregation with = agg;
+        with.curved = &prepared;
+        for (const Aggregation* a : {&agg, &with}) {
+            SCOPED_TRACE(::testing::Message() << row.shape->index() << " " << model::keyword(row.act) << "/"
+                                              << model::keyword(row.acc) << (a == &with ? " prepared" : ""));
+            double r = 0;
+            ASSERT_TRUE(detail::defuzzify_curved(Defuzzifier::centroid, c.terms, *a, nullptr, r));
+            DefuzzifyReport report;
+            const double cog = run(Defuzzifier::centroid, c, *a, true, &report);
+            EXPECT_NEAR(cog, ref.centroid, 1e-9 * range);
+            EXPECT_NEAR(report.area, ref.area, 1e-9 * ref.area);
+            if (row.shape != &difference) { // the reference is exact to rounding: the bound must hold
+                EXPECT_LE(std::abs(report.area - ref.area), report.area_error + 1e-15 * ref.area);
+            }
+        }
+    }
+}
+
 } // namespace
 } // namespace fuzzy::eval
