@@ -5,6 +5,10 @@ include(GoogleTest)
 get_filename_component(FUZZY_DEFAULT_SHARED ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
 set(FUZZY_SHARED_DIR ${FUZZY_DEFAULT_SHARED} CACHE PATH "The shared/ folder with corpus/ and auv/")
 
+# Each test's time limit: a guard against hangs, not a speed check. The sanitizer builds
+# (tools/sanitize.sh) raise it: ASan + UBSan run the CLI-over-the-corpus test 10-20x slower.
+set(FUZZY_TEST_TIMEOUT 300 CACHE STRING "Seconds before ctest stops a test")
+
 # fuzzy_add_test(NAME SOURCES... [LIBS ...]) — one gtest executable, discovered test by test.
 function(fuzzy_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
@@ -14,7 +18,7 @@ function(fuzzy_add_test name)
   target_compile_definitions(${name} PRIVATE
     FUZZY_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FUZZY_SHARED_DIR="${FUZZY_SHARED_DIR}"
     FUZZY_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${FUZZY_TEST_TIMEOUT})
 endfunction()
 
 if(FUZZY_BUILD_TESTS)

@@ -16,7 +16,7 @@ case "$kind" in
     # The brute-force comparisons of the exact defuzzifiers (millions of samples each) take over
     # 300 s under ASan and check arithmetic, not memory: the Release run (tools/test.sh) has them.
     filter=(-E "${FUZZY_ASAN_EXCLUDE:-MatchesBruteForce|MaximaMatchDenseSampling}")
-    extra=(-DFUZZY_BUILD_FUZZERS=ON -DFUZZY_BUILD_AUV="${FUZZY_BUILD_AUV:-ON}")
+    extra=(-DFUZZY_BUILD_FUZZERS=ON -DFUZZY_BUILD_AUV="${FUZZY_BUILD_AUV:-ON}" -DFUZZY_TEST_TIMEOUT=1200)
     targets=()
     export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
     export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
