@@ -6,6 +6,7 @@
 #include <fuzzy/diagnostic_render.hpp>
 #include <fuzzy/eval/evaluate.hpp>
 #include <fuzzy/eval/inspect.hpp>
+#include <fuzzy/io/load_any.hpp>
 #include <fuzzy/load.hpp>
 
 #include "compile/compiled_data.hpp"
@@ -182,3 +183,62 @@ TEST(FastPaths, PreparedCurvedOutputsMatchUnprepared) {
 }
 
 } // namespace
+
+// Found in review: an input term of height 2 gives a degree of 2, and Einstein's product
+// ab / (1 + (1 − a)(1 − b)) of 2 and μ has its pole where μ = 0, inside the range. The smooth sums
+// integrated it and, from the prepared nodes, answered −1.03 on the range [−1, 1]. Such terms
+// now go to the general method (inside the range, prepared or not the same within 1e-9).
+TEST(FastPaths, EinsteinProductOfADegreeAboveOneStaysInRange) {
+    const std::string fll = R"(Engine: e15
+InputVariable: x0
+  range: -1.000 1.000
+  term: t0 Triangle -0.9662386915840475 -0.5 -0.5
+  term: t1 Triangle -0.5 -0.5 -0.0
+  term: t2 Triangle -0.0 -0.0 0.5
+  term: t3 Triangle -0.0 -0.0 0.5537775585587916
+  term: t4 Triangle -1.0 -0.0 0.5 2.0
+  term: t5 Triangle -0.0 0.5 0.5
+OutputVariable: y0
+  range: -1.000 1.000
+  aggregation: EinsteinSum
+  defuzzifier: Centroid
+  default: nan
+  term: c0 Triangle -0.7914676874091315 -0.4914676874091315 -0.1914676874091315
+  term: c1 Triangle 0.5454872237339827 0.8454872237339828 1.1454872237339828
+  term: c2 Sigmoid -0.0766595868285822 -10.0
+  term: c3 Triangle -0.6306389366951219 -0.3306389366951219 -0.03063893669512191
+RuleBlock: rb
+  conjunction: Minimum
+  disjunction: Maximum
+  implication: EinsteinProduct
+  rule: if x0 is t4 then y0 is very c2
+  rule: if x0 is not t2 then y0 is c2
+  rule: if x0 is any t3 then y0 is c2
+)";
+    SourceManager sources;
+    DiagnosticBag diags;
+    const SourceFile& file = sources.add("height2.fll", fll);
+    LoadOptions options;
+    options.dialect = model::Dialect::fuzzylite;
+    options.lint = false;
+    auto library = io::load_any(file, diags, io::Format::fll, options);
+    ASSERT_TRUE(library && !library->engines.empty()) << render_json(diags.diagnostics(), sources);
+    CompileOptions off;
+    off.prepare_curved_outputs = false;
+    const CompiledEngine on_engine = compile(library->engines.front()), off_engine = compile(library->engines.front(), off);
+    Workspace ws_on(on_engine), ws_off(off_engine);
+    int compared = 0;
+    for (const double x : {-0.18006693468278967, -0.5, -0.1, 0.1, 0.3}) {
+        const double in[] = {x};
+        double a[1], b[1];
+        evaluate(on_engine, in, a, ws_on);
+        evaluate(off_engine, in, b, ws_off);
+        ASSERT_EQ(std::isnan(a[0]), std::isnan(b[0])) << "x = " << x;
+        if (std::isnan(a[0])) continue;
+        EXPECT_NEAR(a[0], b[0], 2e-9) << "x = " << x; // 1e-9 of the range
+        EXPECT_GE(a[0], -1.0) << "x = " << x;
+        EXPECT_LE(a[0], 1.0) << "x = " << x;
+        ++compared;
+    }
+    EXPECT_GT(compared, 0);
+}

@@ -1885,6 +1885,9 @@ bool smooth_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     for (const Activated& a : terms) {
         if (!(a.degree > 0.0) || measure_zero(a)) continue;
         if (!(a.height > 0.0) || !std::isfinite(a.height) || !std::isfinite(a.degree)) return false;
+        // EPROD's and HPROD's poles lie outside [0, 1]²: a degree or a height above 1 (terms of
+        // height 2, weights above 1) could put one inside the range, where no quadrature is exact
+        if (!min_prod && (a.degree > 1.0 || a.height > 1.0)) return false;
         if (e.n == max_terms) return false;
         Term& t = e.terms[e.n];
         bool curved = false;
