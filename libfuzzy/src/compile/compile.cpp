@@ -1071,7 +1071,8 @@ private:
         for (const auto& t : d.small_ts_terms)
             d.small_ts_reads_output |= std::holds_alternative<model::Function>(*t.shape);
         d.small_ts_dense = dense;
-        d.small_ts_plain_inputs = true;
+        // (the plain copy reads the first input unconditionally: an engine without inputs takes the other)
+        d.small_ts_plain_inputs = !d.input_variables.empty();
         for (std::uint32_t i = 0; i < d.input_variables.size(); ++i)
             d.small_ts_plain_inputs &= d.input_variables[i] == i && !d.input_locks[i].on;
         bool zero_coefficients = true;

@@ -718,7 +718,7 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
     if (d.small_ts_plain_inputs) {
         // Input i is variable i, no LOCK-RANGE: copy, and one NaN test on their sum (NaN when an
         // input is, or, harmlessly, when +∞ meets −∞; finite only when all are). There is at
-        // least one input (the rules read one).
+        // least one input (compile() sets small_ts_plain_inputs only then).
         const double* const in = inputs.data();
         const std::size_t n = inputs.size();
         double check = in[0];
