@@ -162,12 +162,11 @@ enum class Arity : std::uint8_t { leaf, unary, binary };
     }
 }
 
-/// The largest stack a tape that checked() accepts may need in run().
+/// The largest stack a tape that checked() accepts may need (run_steps' `stack`).
 inline constexpr std::size_t max_depth = 32;
 
-/// Whether run() may evaluate the tape: it never pops an empty stack, ends with one value, needs
-/// at most max_depth entries and reads only variables below variable_count. evaluate_expression
-/// gives the same value as run() on such a tape.
+/// Whether compile_steps may compile the tape: it never pops an empty stack, ends with one value,
+/// needs at most max_depth entries and reads only variables below variable_count.
 [[nodiscard]] inline bool checked(const model::Expression& e, std::size_t variable_count) noexcept {
     std::size_t top = 0;
     for (const auto& node : e.tape) {
@@ -189,31 +188,7 @@ inline constexpr std::size_t max_depth = 32;
     return top == 1;
 }
 
-/// evaluate_expression without its checks, for a tape checked() accepted; `stack` holds
-/// max_depth doubles.
-[[nodiscard]] inline double run(const model::Expression& e, const double* variable_values, double argument,
-                                double* stack) noexcept {
-    std::size_t top = 0;
-    for (const auto& node : e.tape) {
-        switch (node.op) {
-        case Op::number: stack[top++] = node.value; break;
-        case Op::variable: stack[top++] = variable_values[model::index(node.variable)]; break;
-        case Op::argument: stack[top++] = argument; break;
-        case Op::add: --top; stack[top - 1] = stack[top - 1] + stack[top]; break;
-        case Op::subtract: --top; stack[top - 1] = stack[top - 1] - stack[top]; break;
-        case Op::multiply: --top; stack[top - 1] = stack[top - 1] * stack[top]; break;
-        case Op::divide: --top; stack[top - 1] = stack[top - 1] / stack[top]; break;
-        case Op::power: case Op::modulo: case Op::pow: case Op::atan2: case Op::fmod: case Op::min: case Op::max:
-            --top;
-            stack[top - 1] = binary(node.op, stack[top - 1], stack[top]);
-            break;
-        default: stack[top - 1] = unary(node.op, stack[top - 1]); break;
-        }
-    }
-    return stack[0];
-}
-
-/// A step of a compiled tape (compile_steps): the top of run()'s stack is an accumulator `acc`,
+/// A step of a compiled tape (compile_steps): the top of the tape's stack is an accumulator `acc`,
 /// the rest a stack, and a leaf that feeds a binary operator directly is that step's operand.
 struct Step {
     enum class Code : std::uint8_t {
@@ -233,9 +208,9 @@ struct Step {
 };
 
 /// The steps of a tape that checked() accepts, with `argument` leaves read as that number: the
-/// operations of run() in its order on the same operands (only where they are read from changes),
-/// so run_steps gives run()'s bits. A unary or binary operator of numbers only is computed here,
-/// by the same unary() and binary() run() would call.
+/// operations of evaluate_expression in its order on the same operands (only where they are read
+/// from changes), so run_steps gives its bits. A unary or binary operator of numbers only is
+/// computed here, by the same unary() and binary() it calls.
 [[nodiscard]] inline std::vector<Step> compile_steps(const model::Expression& e, double argument) {
     using Code = Step::Code;
     std::vector<Step> steps;
@@ -308,7 +283,8 @@ struct Step {
     return steps;
 }
 
-/// run() over compile_steps of its tape (up to its `end` step); `stack` holds max_depth doubles.
+/// A tape's value from its compile_steps (up to its `end` step), as evaluate_expression computes
+/// it without the checks; `stack` holds max_depth doubles.
 [[nodiscard, gnu::always_inline]] inline double run_steps(const Step* step, const double* variable_values,
                                                           double* stack) noexcept {
     using Code = Step::Code;
