@@ -415,6 +415,7 @@ private:
             const std::string_view content = raw.substr(b, e - b);
             const std::size_t at = pos + b;
             if (!content.empty() && content[0] != '%' && content[0] != '#') {
+                errors_ += detail::report_invalid_utf8(sink_, file_.id(), content, at, utf8_reported_);
                 if (content.front() == '[' && content.back() == ']' && content.find('=') == std::string_view::npos &&
                     (sections_.empty() || sections_.back().name != "Rules" || !std::isdigit(static_cast<unsigned char>(content[1])))) {
                     sections_.push_back({std::string(content.substr(1, content.size() - 2)), at, at + content.size(), {}, {}});
@@ -819,6 +820,7 @@ private:
     std::vector<Section> sections_;
     m::Engine e_;
     std::size_t errors_ = 0;
+    std::size_t utf8_reported_ = 0;
 };
 
 } // namespace
@@ -829,6 +831,7 @@ std::string to_fis(const m::Engine& engine, DiagnosticSink& sink) {
 }
 
 std::optional<m::Engine> from_fis(const SourceFile& file, DiagnosticSink& sink) {
+    if (!detail::screen_file(file, sink)) return std::nullopt;
     FisReader r{file, sink};
     return r.run();
 }

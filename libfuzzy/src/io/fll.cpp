@@ -274,6 +274,9 @@ private:
             if (nl == std::string_view::npos) nl = text.size();
             std::string_view raw = text.substr(pos, nl - pos);
             if (const auto hash = raw.find('#'); hash != std::string_view::npos) raw = raw.substr(0, hash);
+            // names become identifiers of every format we write: bytes that are not UTF-8 are errors
+            // (in comments they are ignored, as in FCL)
+            errors_ += detail::report_invalid_utf8(sink_, file_.id(), raw, pos, utf8_reported_);
             std::size_t begin = pos;
             const bool indented = !raw.empty() && std::isspace(static_cast<unsigned char>(raw[0]));
             const auto content = trim(raw, begin);
@@ -502,6 +505,7 @@ private:
     m::VariableId current_ = m::VariableId::none;
     m::Engine e_;
     std::size_t errors_ = 0;
+    std::size_t utf8_reported_ = 0;
 };
 
 } // namespace
@@ -513,6 +517,7 @@ std::string to_fll(const m::Engine& engine, DiagnosticSink& sink) {
 }
 
 std::optional<m::Engine> from_fll(const SourceFile& file, DiagnosticSink& sink) {
+    if (!detail::screen_file(file, sink)) return std::nullopt;
     FllReader r{file, sink};
     return r.run();
 }

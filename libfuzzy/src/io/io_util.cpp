@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "io/io_util.hpp"
 
+#include <fuzzy/syntax/parse.hpp>
+
+#include "syntax/prepare.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -49,6 +53,33 @@ bool is_case_insensitive_equal(std::string_view a, std::string_view b) noexcept 
 void report(DiagnosticSink& sink, DiagId id, FileId file, std::size_t begin, std::size_t end, std::string message) {
     SourceSpan span{file, static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(std::max(begin, end))};
     sink.report(make_diagnostic(id, span, std::move(message)));
+}
+
+bool screen_file(const SourceFile& file, DiagnosticSink& sink) {
+    return syntax::parser::screen_text(file, sink, syntax::ParseOptions{}.max_file_bytes);
+}
+
+std::size_t report_invalid_utf8(DiagnosticSink& sink, FileId file, std::string_view text, std::size_t offset,
+                                std::size_t& reported) {
+    const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+    const auto* last = p + text.size();
+    std::size_t runs = 0;
+    for (const unsigned char* q = p; q != last;) {
+        std::uint32_t code = 0;
+        if (const std::size_t n = syntax::parser::utf8_length(q, last, code); n != 0) {
+            q += n;
+            continue;
+        }
+        const unsigned char* run = q;
+        while (q != last && syntax::parser::utf8_length(q, last, code) == 0) ++q;
+        ++runs;
+        if (reported++ < 20) {
+            const auto begin = offset + static_cast<std::size_t>(run - p);
+            report(sink, DiagId::invalid_character, file, begin, offset + static_cast<std::size_t>(q - p),
+                   fmt::format("invalid UTF-8 byte 0x{:02X}", *run));
+        }
+    }
+    return runs;
 }
 
 void report_at(DiagnosticSink& sink, DiagId id, const SourceSpan& span, std::string message) {

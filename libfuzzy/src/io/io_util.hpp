@@ -88,6 +88,16 @@ struct RuleStyle {
 /// Reports an error located at [begin, end) of `file`.
 void report(DiagnosticSink& sink, DiagId id, FileId file, std::size_t begin, std::size_t end, std::string message);
 
+/// The checks every line-based reader (FLL, FIS) makes before reading: the shared refusals of
+/// `syntax::parser::screen_text` (too large, empty, binary). False when the file is refused.
+[[nodiscard]] bool screen_file(const SourceFile& file, DiagnosticSink& sink);
+
+/// Reports each run of bytes in `text` (at byte `offset` of `file`) that is not UTF-8 as an
+/// invalid-character error, the first 20 of a file only; `reported` counts them across calls.
+/// Returns how many runs this call found.
+std::size_t report_invalid_utf8(DiagnosticSink& sink, FileId file, std::string_view text, std::size_t offset,
+                                std::size_t& reported);
+
 /// A located diagnostic on a model element (its span may be invalid for models built in code).
 void report_at(DiagnosticSink& sink, DiagId id, const SourceSpan& span, std::string message);
 

@@ -276,7 +276,25 @@ const char* ParserState::function_block_sync(const char* it) const noexcept {
 
 namespace {
 
-/// Length of the UTF-8 sequence at `p`, 0 when it is not valid UTF-8.
+bool is_token_char(char c) noexcept {
+    if (is_word_char(c) || is_blank(c)) return true;
+    switch (c) {
+    case '(': case ')': case ',': case ';': case ':': case '=': case '.': case '+': case '-':
+    case '*': case '/': case '^': case '%': case '|':
+        return true;
+    default:
+        return false;
+    }
+}
+
+void blank(std::string& text, std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i) {
+        if (text[i] != '\n') text[i] = ' ';
+    }
+}
+
+} // namespace
+
 std::size_t utf8_length(const unsigned char* p, const unsigned char* last, std::uint32_t& code) noexcept {
     const unsigned char c = *p;
     std::size_t n = 0;
@@ -308,33 +326,14 @@ std::size_t utf8_length(const unsigned char* p, const unsigned char* last, std::
     return n;
 }
 
-bool is_token_char(char c) noexcept {
-    if (is_word_char(c) || is_blank(c)) return true;
-    switch (c) {
-    case '(': case ')': case ',': case ';': case ':': case '=': case '.': case '+': case '-':
-    case '*': case '/': case '^': case '%': case '|':
-        return true;
-    default:
-        return false;
-    }
-}
-
-void blank(std::string& text, std::size_t from, std::size_t to) {
-    for (std::size_t i = from; i < to; ++i) {
-        if (text[i] != '\n') text[i] = ' ';
-    }
-}
-
-} // namespace
-
-std::optional<PreparedText> prepare(const SourceFile& file, DiagnosticSink& sink, const ParseOptions& options) {
+bool screen_text(const SourceFile& file, DiagnosticSink& sink, std::uint64_t max_file_bytes) {
     const std::string& source = file.text();
     const FileId id = file.id();
-    if (source.size() > options.max_file_bytes || source.size() >= std::numeric_limits<std::uint32_t>::max()) {
+    if (source.size() > max_file_bytes || source.size() >= std::numeric_limits<std::uint32_t>::max()) {
         sink.report(make_diagnostic(DiagId::file_too_large, SourceSpan::file_only(id),
                                     "file is " + std::to_string(source.size()) + " bytes, more than the limit of "
-                                        + std::to_string(options.max_file_bytes)));
-        return std::nullopt;
+                                        + std::to_string(max_file_bytes)));
+        return false;
     }
     std::size_t start = 0;
     if (source.size() >= 3 && source.compare(0, 3, "\xEF\xBB\xBF") == 0) start = 3;
@@ -342,7 +341,7 @@ std::optional<PreparedText> prepare(const SourceFile& file, DiagnosticSink& sink
     for (std::size_t i = start; i < source.size() && only_blanks; ++i) only_blanks = is_blank(source[i]);
     if (only_blanks) {
         sink.report(make_diagnostic(DiagId::empty_file, SourceSpan::file_only(id), "file is empty"));
-        return std::nullopt;
+        return false;
     }
 
     // binary: any NUL, or more than a tenth of the bytes neither text nor valid UTF-8
@@ -361,7 +360,7 @@ std::optional<PreparedText> prepare(const SourceFile& file, DiagnosticSink& sink
                     const auto at = static_cast<std::uint32_t>(q - p);
                     sink.report(make_diagnostic(DiagId::binary_file, SourceSpan{id, at, at + 1},
                                                 "file looks binary (it contains a NUL byte), not a rule file"));
-                    return std::nullopt;
+                    return false;
                 }
                 ++bad;
                 ++q;
@@ -373,9 +372,19 @@ std::optional<PreparedText> prepare(const SourceFile& file, DiagnosticSink& sink
             const auto at = static_cast<std::uint32_t>(first_bad);
             sink.report(make_diagnostic(DiagId::binary_file, SourceSpan{id, at, at + 1},
                                         "file looks binary (mostly non-text bytes), not a rule file"));
-            return std::nullopt;
+            return false;
         }
     }
+
+    return true;
+}
+
+std::optional<PreparedText> prepare(const SourceFile& file, DiagnosticSink& sink, const ParseOptions& options) {
+    if (!screen_text(file, sink, options.max_file_bytes)) return std::nullopt;
+    const std::string& source = file.text();
+    const FileId id = file.id();
+    std::size_t start = 0;
+    if (source.size() >= 3 && source.compare(0, 3, "\xEF\xBB\xBF") == 0) start = 3;
 
     PreparedText prepared;
     prepared.text = source;

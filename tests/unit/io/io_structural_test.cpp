@@ -229,6 +229,34 @@ TEST(Fll, UnknownTermInRuleSuggests) {
     EXPECT_TRUE(contains(d.message, "did you mean 'low'")) << d.message;
 }
 
+TEST(Fll, BytesThatAreNotUtf8AreLocatedErrorsOutsideComments) {
+    // a name with a UTF-16 surrogate (ED BA 80), one with a stray FF; the comment's byte is no error
+    const std::string text = fll_a_to_b("lo\xED\xBA\x80w Triangle 0 0 1", "if a is lo\xED\xBA\x80w then b is u") +
+                             "# a comment with \xFF\n";
+    SourceManager sources;
+    const auto& file = sources.add("bad.fll", text);
+    DiagnosticBag bag;
+    EXPECT_FALSE(io::from_fll(file, bag).has_value());
+    ASSERT_EQ(count(bag, DiagId::invalid_character), 2u) << messages(bag);
+    for (const auto& d : bag.diagnostics()) {
+        if (d.id != DiagId::invalid_character) continue;
+        EXPECT_EQ(file.slice(d.span), "\xED\xBA\x80");
+        EXPECT_TRUE(contains(d.message, "invalid UTF-8 byte 0xED")) << d.message;
+    }
+    DiagnosticBag clean;
+    EXPECT_TRUE(fll_from_text("ok.fll", fll_a_to_b("low Triangle 0 0 1", "if a is low then b is u") + "# \xFF\n", clean))
+        << messages(clean);
+}
+
+TEST(Fll, EmptyAndBinaryFilesAreRefusedLikeFcl) {
+    DiagnosticBag empty;
+    EXPECT_FALSE(fll_from_text("empty.fll", " \n\t\n", empty).has_value());
+    EXPECT_EQ(count(empty, DiagId::empty_file), 1u) << messages(empty);
+    DiagnosticBag binary;
+    EXPECT_FALSE(fll_from_text("nul.fll", std::string("Engine: a\0b\n", 12), binary).has_value());
+    EXPECT_EQ(count(binary, DiagId::binary_file), 1u) << messages(binary);
+}
+
 TEST(Fll, FunctionTermsParseToATape) {
     const std::string text = "Engine: f\nInputVariable: inputX\n  range: 0 10\n  term: near Triangle 0 1 2\n"
                              "OutputVariable: fx\n  range: -1 1\n  defuzzifier: WeightedAverage Automatic\n"
@@ -332,6 +360,20 @@ TEST(Fis, MapsMatlabParameterOrders) {
     EXPECT_EQ(b.rules[1].nodes[0].hedges, (std::vector<model::Hedge>{model::Hedge::negation, model::Hedge::very}));
     EXPECT_EQ(b.rules[1].consequents[0].hedges, (std::vector<model::Hedge>{model::Hedge::somewhat}));
     EXPECT_EQ(b.rules[1].weight, 0.5);
+}
+
+TEST(Fis, BytesThatAreNotUtf8AreLocatedErrorsAndBinaryIsRefused) {
+    SourceManager sources;
+    const std::string text = "[System]\nName='t\xFF\xFE'\n% \xFF in a comment\n";
+    const auto& file = sources.add("bad.fis", text);
+    DiagnosticBag bag;
+    EXPECT_FALSE(io::from_fis(file, bag).has_value());
+    ASSERT_EQ(count(bag, DiagId::invalid_character), 1u) << messages(bag);
+    for (const auto& d : bag.diagnostics())
+        if (d.id == DiagId::invalid_character) EXPECT_EQ(file.slice(d.span), "\xFF\xFE");
+    DiagnosticBag binary;
+    EXPECT_FALSE(io::from_fis(sources.add("nul.fis", std::string("[System]\0", 9)), binary).has_value());
+    EXPECT_EQ(count(binary, DiagId::binary_file), 1u) << messages(binary);
 }
 
 TEST(Fis, RoundTripIsExact) {
