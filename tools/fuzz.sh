@@ -5,7 +5,8 @@
 # FUZZY_BUILD_FUZZERS=ON (e.g. build-asan/ from `tools/sanitize.sh asan`, which is what .ci/run does)
 # it is reused as it is; otherwise a fuzzer-only build is configured there.
 # FUZZY_FUZZ_SEED (default 1) fixes libFuzzer's random seed, so a CI run mutates the same way every time.
-# Seeds: rules/, tests/ and the shared corpus (FUZZY_SHARED_DIR, default ../shared). The growing
+# Seeds: the FCL, FLL, FIS and JSON files of rules/, tests/ (tests/fuzz/seeds/ has FLL, FIS and JSON
+# ones) and the shared corpus (FUZZY_SHARED_DIR, default ../shared). The growing
 # corpus stays in $build/fuzz-corpus/; a crash leaves its input in $build/fuzz-artifacts/
 # and makes this script fail: copy it to tests/fuzz/regressions/ (tests/unit/hardening runs them).
 set -euo pipefail
@@ -29,9 +30,9 @@ rm -rf "$seeds"
 mkdir -p "$seeds" "$corpus" "$artifacts"
 n=0
 while IFS= read -r -d '' file; do
-  cp "$file" "$seeds/seed_$n.fcl"
+  cp "$file" "$seeds/seed_$n.${file##*.}"
   n=$((n + 1))
-done < <(find rules tests "$shared/corpus" -type f \( -name '*.fcl' -o -name '*.fll' \) -size -64k -print0 2>/dev/null | sort -z)
+done < <(find rules tests "$shared/corpus" -type f \( -name '*.fcl' -o -name '*.fll' -o -name '*.fis' -o -name '*.json' \) -size -64k -print0 2>/dev/null | sort -z)
 echo "fuzz: $n seed files, $seconds s, seed $seed"
 
 ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}" \

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
-// libFuzzer entry point: any bytes through parse + check + compile + evaluate, in every dialect,
-// with the diagnostics rendered as text and JSON. Must never crash, hang, leak or hit UB.
+// libFuzzer entry point: any bytes through parse + check + compile + evaluate, in every FCL dialect
+// and as FLL, FIS and JSON, with the diagnostics rendered as text and JSON. Must never crash, hang, leak or hit UB.
 #include <fuzzy/fuzzy.h>
 #include <fuzzy/fuzzy.hpp>
+#include <fuzzy/io/load_any.hpp>
 
 #include <cmath>
 #include <cstddef>
@@ -54,6 +55,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         fuzzy::render_text(rendered, diags.diagnostics(), sources);
         (void)fuzzy::render_json(diags.diagnostics(), sources);
         if (engine) evaluate_everywhere(*engine, data, size);
+    }
+    // The other formats' readers, then compile and evaluate what they accept.
+    for (const auto format : {fuzzy::io::Format::fll, fuzzy::io::Format::fis, fuzzy::io::Format::json}) {
+        fuzzy::SourceManager sources;
+        fuzzy::DiagnosticBag diags;
+        const auto& file = sources.add("fuzz", text);
+        auto library = fuzzy::io::load_any(file, diags, format);
+        std::ostringstream rendered;
+        fuzzy::render_text(rendered, diags.diagnostics(), sources);
+        (void)fuzzy::render_json(diags.diagnostics(), sources);
+        if (library)
+            for (const auto& model : library->engines) evaluate_everywhere(fuzzy::compile(model), data, size);
     }
     // The C boundary: never throws, always a status.
     fuzzy_engine* engine = nullptr;

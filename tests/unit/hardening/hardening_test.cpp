@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
-// Hostile input: every fuzzer crasher kept in tests/fuzz/regressions/, and evaluation with NaN, ±inf,
+// Hostile input: every fuzzer crasher kept in tests/fuzz/regressions/ (read as FCL, FLL, FIS and JSON), and evaluation with NaN, ±inf,
 // values far outside RANGE and denormals, whose results are defined (docs/reliability.md).
 #include "support/files.hpp"
 
 #include <fuzzy/fuzzy.hpp>
+#include <fuzzy/io/load_any.hpp>
 
 #include <gtest/gtest.h>
 
@@ -27,8 +28,32 @@ const double nan_value = std::numeric_limits<double>::quiet_NaN();
 const double specials[] = {0.0,  -0.0, 1e308, -1e308, 1e-310, -1e-310, std::numeric_limits<double>::denorm_min(),
                            inf,  -inf, nan_value, 1e6, -1e6};
 
-// Loads `text` in every dialect and evaluates whatever loads on the special values.
+void poke(const CompiledEngine& engine) {
+    Workspace ws(engine);
+    std::vector<double> in(engine.input_count()), out(engine.output_count());
+    for (const double x : specials) {
+        std::fill(in.begin(), in.end(), x);
+        evaluate(engine, in, out, ws);
+    }
+}
+
+// Loads `text` in every FCL dialect and as FLL, FIS and JSON, and evaluates whatever loads on the
+// special values.
 void load_and_poke(const std::string& text, const std::string& name) {
+    for (const auto format : {io::Format::fll, io::Format::fis, io::Format::json}) {
+        SourceManager sources;
+        DiagnosticBag diags;
+        const auto library = io::load_any(sources.add(name, text), diags, format);
+        std::ostringstream rendered;
+        render_text(rendered, diags.diagnostics(), sources);
+        (void)render_json(diags.diagnostics(), sources);
+        if (!library) {
+            EXPECT_TRUE(diags.has_errors()) << name << " as " << io::format_name(format)
+                                            << ": failed to load without an error diagnostic";
+            continue;
+        }
+        for (const auto& model : library->engines) poke(compile(model));
+    }
     for (const auto dialect : {model::Dialect::iec, model::Dialect::jfuzzylogic, model::Dialect::fuzzylite}) {
         SourceManager sources;
         DiagnosticBag diags;
@@ -42,12 +67,7 @@ void load_and_poke(const std::string& text, const std::string& name) {
             EXPECT_TRUE(diags.has_errors()) << name << ": failed to load without an error diagnostic";
             continue;
         }
-        Workspace ws(*engine);
-        std::vector<double> in(engine->input_count()), out(engine->output_count());
-        for (const double x : specials) {
-            std::fill(in.begin(), in.end(), x);
-            evaluate(*engine, in, out, ws);
-        }
+        poke(*engine);
     }
 }
 
