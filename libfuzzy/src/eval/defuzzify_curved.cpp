@@ -116,6 +116,19 @@ using shapes::whole_power;
         if (std::isnan(x)) return x;
         return 1.0 / (1.0 + whole_power(std::abs((x - b.center) / b.width), t.bell_power));
     }
+    if (t.kind == Kind::sigmoid_difference) {
+        // s₁ − s₂ as the integration of a piece takes it (Quadrature::single): where both
+        // arguments are positive, as s̄₂ − s̄₁ of the mirrored sigmoids s̄ = 1 − s. The direct
+        // difference of two sigmoids near 1 rounds to 0 over a whole neighbourhood of the point
+        // where they are equal (about 1e-6 wide at slopes 12 and 17 with both at 1 − 5e-12), so
+        // a clip crossing found with it can lie far from the true one, and the piece between them
+        // was integrated unclipped (2.3e-22 for the area 1.6e-299 at degree 1e-300).
+        const auto& s = *std::get_if<model::SigmoidDifference>(t.shape);
+        const double a1 = s.rising * (x - s.left), a2 = s.falling * (x - s.right);
+        const double d = a1 > 0.0 && a2 > 0.0 ? 1.0 / (1.0 + std::exp(a2)) - 1.0 / (1.0 + std::exp(a1))
+                                              : 1.0 / (1.0 + std::exp(-a1)) - 1.0 / (1.0 + std::exp(-a2));
+        return s.clamped ? std::max(0.0, d) : std::abs(d);
+    }
     return shapes::evaluate(*t.shape, x, {}, {});
 }
 
@@ -823,6 +836,18 @@ struct Quadrature {
             // (the sign of s₁ − s₂ is that of the difference of the logistic's arguments, which
             // does not round to 0 where both sigmoids round to 1)
             const auto& s = *std::get_if<model::SigmoidDifference>(t.shape);
+            if ((v - u) * std::max(std::abs(s.rising), std::abs(s.falling)) <= 1e-2) {
+                // A piece much shorter than the sigmoids' scale, as next to where s₁ = s₂ under a
+                // tiny clip: the antiderivatives below lose ε·s̄/r each to rounding, far more than
+                // such a piece holds (1.8e-28 for the 3e-34 of a piece 7e-14 long at degree 1e-20).
+                // The 3-point Gauss rule on μ itself: the sigmoids are analytic within π/r of the
+                // real axis, so its relative error is below (r(v − u)/4π)⁶ ≤ 1e-18.
+                const double h = 0.5 * (v - u), e = h * std::sqrt(0.6);
+                const double f0 = mu(t, mid - e), f1 = mu(t, mid), f2 = mu(t, mid + e);
+                r.area = t.k * h * (5.0 * (f0 + f2) + 8.0 * f1) / 9.0;
+                r.moment = t.k * h * (5.0 * (f0 * (mid - e) + f2 * (mid + e)) + 8.0 * f1 * mid) / 9.0;
+                return r;
+            }
             const double g = s.rising * (mid - s.left) - s.falling * (mid - s.right);
             const bool upper = s.rising * (mid - s.left) > 0.0 && s.falling * (mid - s.right) > 0.0;
             const double sign = (g >= 0.0 ? 1.0 : -1.0) * (upper ? -1.0 : 1.0);

@@ -793,5 +793,53 @@ TEST(DefuzzifyCurved, QuadratureErrorBoundHoldsForTailsAndSmallAreas) {
     }
 }
 
+TEST(DefuzzifyCurved, SigmoidDifferenceClippedAtTinyDegreesNearItsZero) {
+    // |s₁ − s₂| with both sigmoids at 1 − 5e-12 where they are equal (x₀ ≈ 10.95): the direct
+    // difference rounds to 0 within about 1e-6 of x₀, while the pieces integrate the mirrored
+    // sigmoids s̄₂ − s̄₁, which do not. A clip crossing found with the rounded values lay 1e-6 from
+    // the true one, and the piece between was integrated unclipped: at degree 1e-30 to 1e-300 the
+    // area was 2.3e-22 (at most 16·degree is possible) and the centroid 10.95, not 6, reported
+    // exact. Reference: the midpoint rule in long double with the mirrored sigmoids, on 10⁶ cells
+    // within 0.05 of x₀ (10⁻⁷ wide: the notch where |s₁ − s₂| < degree is 1.4e-7 wide at 1e-17)
+    // and 10⁵ on each side, where μ is clipped (or, at 1e-12, smooth).
+    const model::SigmoidDifference s{8.9030491243962295, 12.686353998771802, -17.2544681928735, 12.458258129438072, false};
+    const model::Membership difference = s;
+    const double height = 0.94261580672648515;
+    Aggregation agg;
+    agg.activation = TNorm::minimum;
+    agg.low = -2;
+    agg.high = 14;
+    const double range = agg.high - agg.low;
+    const double x0 = (s.rising * s.left - s.falling * s.right) / (s.rising - s.falling);
+    const auto logistic = [](long double t) { return 1.0L / (1.0L + std::exp(-t)); };
+    for (double degree : {1e-12, 1e-17, 1e-20, 1e-30, 1e-100, 1e-300}) {
+        SCOPED_TRACE(::testing::Message() << "degree " << degree);
+        long double area = 0, moment = 0;
+        const auto cells = [&](long double from, long double to, int n) {
+            const long double dx = (to - from) / n;
+            for (int i = 0; i < n; ++i) {
+                const long double x = from + (i + 0.5L) * dx;
+                const long double a1 = s.rising * (x - s.left), a2 = s.falling * (x - s.right);
+                const long double d = a1 > 0 && a2 > 0 ? logistic(-a2) - logistic(-a1) : logistic(a1) - logistic(a2);
+                const long double y = std::min(static_cast<long double>(degree), height * std::abs(d));
+                area += y * dx;
+                moment += y * x * dx;
+            }
+        };
+        cells(agg.low, x0 - 0.05, 100'000);
+        cells(x0 - 0.05, x0 + 0.05, 1'000'000);
+        cells(x0 + 0.05, agg.high, 100'000);
+        const double ref_area = static_cast<double>(area), ref_centroid = static_cast<double>(moment / area);
+        Case c;
+        c.terms = {{&difference, height, degree}};
+        DefuzzifyReport report;
+        const double cog = run(Defuzzifier::centroid, c, agg, true, &report);
+        EXPECT_TRUE(report.exact);
+        EXPECT_LE(report.area, degree * range * (1 + 1e-12));
+        EXPECT_NEAR(report.area, ref_area, 1e-9 * ref_area);
+        EXPECT_NEAR(cog, ref_centroid, 1e-9 * range);
+    }
+}
+
 } // namespace
 } // namespace fuzzy::eval
