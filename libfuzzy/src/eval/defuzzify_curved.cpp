@@ -240,6 +240,18 @@ bool symmetric_form(const Term& t, double& c, double& w, double& param) noexcept
     }
 }
 
+/// |x − c| where a Bell's μ is l ∈ (0, 1): w·(1/l − 1)^{1/2s}; for 2s = 2, 4, …, 64 by square
+/// roots (each correctly rounded, so within about an ulp, like pow).
+[[nodiscard]] double bell_radius(const Term& t, double l) noexcept {
+    const auto& b = *std::get_if<model::Bell>(t.shape);
+    double r = 1.0 / l - 1.0;
+    if (t.bell_power >= 2 && (t.bell_power & (t.bell_power - 1)) == 0)
+        for (unsigned q = t.bell_power; q > 1; q /= 2) r = std::sqrt(r);
+    else
+        r = fast_pow(r, 0.5 / b.slope);
+    return std::abs(b.width) * r;
+}
+
 /// x in [p, q] where k·μ(x) = level, on an own interval where the term is monotonic and
 /// (gp − level)·(gq − level) < 0 at the interior points p', q'. Closed form where μ inverts.
 double level_crossing(const Term& t, double level, double p, double q, double pp, double qq, double gp,
@@ -274,15 +286,8 @@ double level_crossing(const Term& t, double level, double p, double q, double pp
         break;
     }
     case Kind::bell: {
-        // |x − c| = w·(1/l − 1)^{1/2s}; for 2s = 2, 4, …, 64 by square roots (each correctly
-        // rounded, so within about an ulp, like pow)
         const auto& b = *std::get_if<model::Bell>(t.shape);
-        double r = 1.0 / l - 1.0;
-        if (t.bell_power >= 2 && (t.bell_power & (t.bell_power - 1)) == 0)
-            for (unsigned q = t.bell_power; q > 1; q /= 2) r = std::sqrt(r);
-        else
-            r = fast_pow(r, 0.5 / b.slope);
-        const double d = std::abs(b.width) * r;
+        const double d = bell_radius(t, l);
         x = mid < b.center ? b.center - d : b.center + d;
         break;
     }
@@ -972,11 +977,16 @@ struct Engine {
 
     void add_piece(double u, double v, std::size_t term, bool constant) noexcept {
         if (!(v > u)) return;
-        visible = visible || reaches_cut(terms[term], constant);
+        const Piece p{u, v, term, constant, terms[term].vl, 0.0};
+        add_piece(p, integrate(p, u, v));
+    }
+
+    /// A piece whose moments m are known.
+    void add_piece(const Piece& piece, const Moments& m) noexcept {
+        visible = visible || reaches_cut(terms[piece.term], piece.constant);
         if (n_pieces == max_pieces) { overflow = true; return; }
         Piece& p = pieces[n_pieces++];
-        p = {u, v, term, constant, terms[term].vl, 0.0};
-        const Moments m = integrate(p, u, v);
+        p = piece;
         p.area = m.area;
         total.area += m.area;
         total.moment += m.moment;
@@ -997,6 +1007,155 @@ struct Engine {
             total.error += m.error;
             total.exact = total.exact && m.exact;
         }
+    }
+
+    /// Cosines of one width, or Bells of one width and slope, all with one k (MIN with equal heights,
+    /// or PROD with equal products): as φ decreases in |x − c|, min(clipᵢ, k·φ(|x − cᵢ|)) =
+    /// k·φ(max(|x − cᵢ|, rᵢ)) with rᵢ the distance where k·φ = clipᵢ (0 when the clip is not
+    /// reached), so the envelope is k·φ(D(x)) with D = minᵢ max(|x − cᵢ|, rᵢ), piecewise linear with
+    /// slopes −1, 0 and 1. Its kinks are among cᵢ, cⱼ ± rᵢ and (cᵢ + cⱼ)/2, and a Cosine ends where
+    /// D = w/2, at some cᵢ ± w/2. Between consecutive such points one term leads, at its clip or
+    /// unclipped on one side of its centre, found at the middle by comparing distances only: no
+    /// membership is evaluated, and each maximal piece is integrated once. False when the terms are
+    /// not of that form (then the sweep runs).
+    bool symmetric_envelope() noexcept {
+        constexpr std::size_t max_symmetric = 8;
+        if (n == 0 || n > max_symmetric) return false;
+        const Term& first = terms[0];
+        if (first.kind != Kind::cosine && first.kind != Kind::bell) return false;
+        double c0 = 0.0, w0 = 0.0, param0 = 0.0;
+        symmetric_form(first, c0, w0, param0);
+        std::array<double, max_symmetric> centre, radius, phi_clip;
+        for (std::size_t i = 0; i < n; ++i) {
+            const Term& t = terms[i];
+            double w = 0.0, param = 0.0;
+            if (t.kind != first.kind || t.k != first.k || !symmetric_form(t, centre[i], w, param) || w != w0 ||
+                param != param0)
+                return false;
+            const double l = t.clip / t.k;
+            if (!(l < 1.0)) radius[i] = 0.0;
+            else if (t.kind == Kind::cosine) {
+                // ½(1 + cos θ) = l at θ = 2 asin √(1 − l) from the centre, φ = π − θ = 2 asin √l from
+                // the support's end: each the smaller of the two where it is accurate
+                const double near = 2.0 * std::asin(std::sqrt(l <= 0.5 ? l : 1.0 - l));
+                phi_clip[i] = l <= 0.5 ? near : std::numbers::pi - near;
+                radius[i] = (std::numbers::pi - phi_clip[i]) * w / (2.0 * std::numbers::pi);
+            } else
+                radius[i] = bell_radius(t, l);
+            if (!(radius[i] >= 0.0) || !std::isfinite(radius[i])) return false;
+        }
+        const bool cosine = first.kind == Kind::cosine;
+        const double support = 0.5 * w0; // a Cosine's half-width: 0 beyond it
+        // Each cut remembers the term whose side it lies on and the distance from that term's centre
+        // when that is a radius (its cos θ of a Cosine is then 2lⱼ − 1), the centre or the half-width.
+        struct Cut {
+            double x;
+            std::uint8_t term, at; // at: a radius index, or centre_at, support_at, unknown_at
+        };
+        constexpr std::uint8_t centre_at = max_symmetric, support_at = max_symmetric + 1, unknown_at = max_symmetric + 2;
+        std::array<Cut, max_symmetric * (2 * max_symmetric + 5) + 2> cut;
+        std::size_t nc = 0;
+        std::size_t who = 0;
+        const auto put = [&](double x, std::size_t at) {
+            if (x > low && x < high) cut[nc++] = {x, static_cast<std::uint8_t>(who), static_cast<std::uint8_t>(at)};
+        };
+        for (std::size_t i = 0; i < n; ++i) {
+            who = i;
+            put(centre[i], centre_at);
+            for (std::size_t j = 0; j < n; ++j) {
+                // the side of i meets the top of j at cᵢ ± rⱼ when that lies on the top (rⱼ ≥ rᵢ
+                // then follows); j's own clip points with j = i
+                // (with a margin for rounding: a cut too many is harmless)
+                const double r = radius[j], reach = r * (1.0 + 1e-12);
+                if (r > 0.0 && r >= radius[i]) {
+                    if (std::abs(centre[i] - r - centre[j]) <= reach) put(centre[i] - r, j);
+                    if (std::abs(centre[i] + r - centre[j]) <= reach) put(centre[i] + r, j);
+                }
+                // two sides meet at the middle when neither is clipped there
+                if (j > i) {
+                    const double m = 0.5 * (centre[i] + centre[j]), h = std::abs(m - centre[i]);
+                    if (h * (1.0 + 1e-12) >= std::max(radius[i], radius[j])) put(m, unknown_at);
+                }
+            }
+            if (cosine) { put(centre[i] - support, support_at); put(centre[i] + support, support_at); }
+        }
+        cut[nc++] = {low, 0, unknown_at};
+        cut[nc++] = {high, 0, unknown_at};
+        for (std::size_t i = 1; i < nc; ++i) // insertion sort: a few dozen points at most
+            for (std::size_t j = i; j > 0 && cut[j].x < cut[j - 1].x; --j) std::swap(cut[j], cut[j - 1]);
+        // A Cosine's side as 1 − cos φ, φ = π − |θ| ∈ [0, π] the angle from the support's end: its
+        // integrals G(φ) = φ − sin φ and H(φ) = ∫₀^φ ψ(1 − cos ψ) = φ²/2 − φ sin φ − cos φ + 1 by
+        // their series below φ = ½ (they cancel there: a clip of 1e-13 leaves φ ≈ 6e-7 at the tails),
+        // with φ, sin φ and cos φ known at the clip points (sin²(φ/2) = l) and at the centre.
+        const double omega = 2.0 * std::numbers::pi / w0;
+        struct Angle {
+            double g, h;
+        };
+        const auto integrals = [](double phi, double sn, double cs) {
+            if (phi >= 0.5) return Angle{phi - sn, 0.5 * phi * phi - phi * sn - cs + 1.0};
+            const double p2 = phi * phi;
+            // φ³/3! − φ⁵/5! + …, and φ⁴/8 − φ⁶/144 + … (Σ (−1)ᵏ⁺¹ φ^{2k+2}/((2k)!(2k + 2)))
+            double g = 0.0, h = 0.0, term = phi, fact = 1.0;
+            for (int k = 1; k <= 8; ++k) {
+                term *= p2;        // φ^{2k+1}
+                fact *= (2.0 * k) * (2.0 * k + 1.0);
+                const double sign = k % 2 == 1 ? 1.0 : -1.0;
+                g += sign * term / fact;
+                h += sign * term * phi * (2.0 * k + 1.0) / (fact * (2.0 * k + 2.0));
+            }
+            return Angle{g, h};
+        };
+        const auto angle = [&](const Cut& q, std::size_t i) {
+            if (q.term == i && q.at < max_symmetric) {
+                const double l = terms[q.at].clip / terms[q.at].k;
+                return integrals(phi_clip[q.at], 2.0 * std::sqrt(l * (1.0 - l)), 1.0 - 2.0 * l);
+            }
+            if (q.term == i && q.at == centre_at) return integrals(std::numbers::pi, 0.0, -1.0);
+            if (q.term == i && q.at == support_at) return Angle{0.0, 0.0};
+            const double phi = std::max(0.0, std::numbers::pi - omega * std::abs(q.x - centre[i]));
+            return integrals(phi, std::sin(phi), std::cos(phi));
+        };
+        std::size_t lead = max_terms;
+        int regime = 0;
+        std::size_t start = 0;
+        const auto flush = [&](std::size_t end) {
+            if (lead == max_terms) return;
+            Term& t = terms[lead];
+            const double u = cut[start].x, v = cut[end].x;
+            if (regime == 0) { t.vl = t.vr = t.clip; add_piece(u, v, lead, true); return; }
+            t.vl = t.vr = t.k; // only whether it is visible reads them on such a piece
+            if (!cosine) { add_piece(u, v, lead, false); return; }
+            // ½k(1 − cos φ) with x = e ∓ φ/ω, e the support's end on the piece's side: ∫ = ½k·ΔG/ω,
+            // ∫x = ½k(e·ΔG ∓ ΔH/ω)/ω, Δ from the end nearer e to the other
+            const Angle au = angle(cut[start], lead), av = angle(cut[end], lead);
+            const bool right = regime > 0;
+            const double e = right ? centre[lead] + support : centre[lead] - support;
+            const double dg = right ? au.g - av.g : av.g - au.g, dh = right ? au.h - av.h : av.h - au.h;
+            Moments m;
+            m.area = 0.5 * t.k * dg / omega;
+            m.moment = 0.5 * t.k * (e * dg + (right ? -dh : dh) / omega) / omega;
+            add_piece(Piece{u, v, lead, false, t.vl, 0.0}, m);
+        };
+        for (std::size_t c = 0; c + 1 < nc; ++c) {
+            const double a = cut[c].x, b = cut[c + 1].x;
+            if (!(b > a)) continue;
+            const double m = 0.5 * (a + b);
+            std::size_t best = max_terms;
+            double dist = inf;
+            for (std::size_t i = 0; i < n; ++i) {
+                const double e = std::max(std::abs(m - centre[i]), radius[i]);
+                if (e < dist) { dist = e; best = i; }
+            }
+            int side = std::abs(m - centre[best]) < radius[best] ? 0 : (m < centre[best] ? -1 : 1);
+            if (cosine && side != 0 && dist >= support) best = max_terms; // nothing above 0 here
+            if (best == lead && side == regime) continue;
+            flush(c);
+            lead = best;
+            regime = side;
+            start = c;
+        }
+        flush(nc - 1);
+        return true;
     }
 
     /// The terms' own breakpoints, with the clip crossings, and their values (the own breakpoints
@@ -2027,11 +2186,12 @@ bool envelope_method(Defuzzifier defuzzifier, std::span<const Activated> terms, 
     }
     if (!any_curved || e.n == 0) return false;
     e.quad = {1e-10 * peak, std::max({std::abs(low), std::abs(high), 1.0})};
-    if (!e.prepare(agg.activation)) return false;
-
-    std::array<double, max_breaks> breaks; // uninitialised: only the first n_breaks are read
-    const std::size_t n_breaks = e.merged_breaks(breaks.data());
-    e.sweep(breaks.data(), n_breaks);
+    if (!e.symmetric_envelope()) {
+        if (!e.prepare(agg.activation)) return false;
+        std::array<double, max_breaks> breaks; // uninitialised: only the first n_breaks are read
+        const std::size_t n_breaks = e.merged_breaks(breaks.data());
+        e.sweep(breaks.data(), n_breaks);
+    }
     if (e.overflow) return false;
     // As in integrate_sums(): an error E moves the centroid by at most S·E/A, so where the area is
     // far below peak·(high − low), the pieces are integrated again to E ≤ 1e-9·(high − low)·A/S.

@@ -841,5 +841,110 @@ TEST(DefuzzifyCurved, SigmoidDifferenceClippedAtTinyDegreesNearItsZero) {
     }
 }
 
+/// The centroid and area by the midpoint rule in long double, on 2·10⁶ cells spread over the
+/// panels between the Cosines' support ends (where μ jumps from 0 to a tiny clip: a cell across
+/// such a jump would be off by O(cell)).
+Reference split_brute_force(const Case& c, const Aggregation& agg) {
+    std::vector<double> ends{agg.low, agg.high};
+    for (const Activated& t : c.terms)
+        if (const auto* q = std::get_if<model::Cosine>(t.shape))
+            for (double x : {q->center - 0.5 * q->width, q->center + 0.5 * q->width})
+                if (x > agg.low && x < agg.high) ends.push_back(x);
+    std::sort(ends.begin(), ends.end());
+    long double area = 0, moment = 0;
+    for (std::size_t p = 0; p + 1 < ends.size(); ++p) {
+        const long double a = ends[p], b = ends[p + 1];
+        const auto n = static_cast<std::size_t>(2e6 * static_cast<double>((b - a) / (agg.high - agg.low))) + 1;
+        const long double dx = (b - a) / n;
+        for (std::size_t i = 0; i < n; ++i) {
+            const long double x = a + (i + 0.5L) * dx;
+            double g = 0.0;
+            for (const Activated& t : c.terms)
+                g = s_norm(agg.accumulation, g,
+                           t_norm(agg.activation, t.degree, t.height * membership(*t.shape, static_cast<double>(x))));
+            area += g * dx;
+            moment += g * x * dx;
+        }
+    }
+    Reference r;
+    r.area = static_cast<double>(area);
+    if (area > 0) r.centroid = static_cast<double>(moment / area);
+    return r;
+}
+
+TEST(DefuzzifyCurved, EqualWidthCosinesAndBellsMatchGeneralMethod) {
+    // Cosines of one width, or Bells of one width and slope, with one k: the envelope from the
+    // distances to their centres (Engine::symmetric_envelope), against the general breakpoint
+    // method to 1e-9 of the range (centroid, bisector, area relative); where they differ, a midpoint
+    // rule split at the support ends decides the centroid and area (the fast path within 1e-8 and no
+    // farther than the general method, which misses a tail at tiny clips). Centres inside
+    // and outside [−2, 14], coinciding ones, degrees equal, above the height, or down to 1e-300,
+    // up to 9 terms (9 take the sweep), under MIN and under PROD with one degree.
+    std::mt19937 rng(46);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int checked = 0, arbitrated = 0;
+    for (int k = 0; k < 600; ++k) {
+        const int family = k % 3; // Cosines, Bells of integer 2·slope, Bells of another slope
+        const double width = (family == 0 ? 0.3 : 0.1) + 4.0 * u(rng);
+        const double slope = family == 1 ? 0.5 * static_cast<double>(1 + rng() % 16) : 0.6 + 6.0 * u(rng);
+        const double height = rng() % 3 == 0 ? 0.3 + 0.7 * u(rng) : 1.0;
+        const TNorm act = rng() % 4 == 0 ? TNorm::product : TNorm::minimum;
+        const std::size_t n = 1 + rng() % 9;
+        Case c;
+        c.shapes.reserve(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            double centre = -5.0 + 22.0 * u(rng);
+            if (i > 0 && rng() % 6 == 0) // coinciding centres
+                centre = family == 0 ? std::get<model::Cosine>(c.shapes[0]).center : std::get<model::Bell>(c.shapes[0]).center;
+            if (family == 0) c.shapes.emplace_back(model::Cosine{centre, width});
+            else c.shapes.emplace_back(model::Bell{centre, rng() % 2 ? width : -width, slope});
+        }
+        const double shared = 0.05 + 0.95 * u(rng);
+        for (std::size_t i = 0; i < n; ++i) {
+            double d = u(rng);
+            switch (rng() % 8) {
+            case 0: d = 1e-300; break;
+            case 1: d = 1e-12 * u(rng); break;
+            case 2: d = 1.0; break;
+            case 3: d = shared; break;
+            default: break;
+            }
+            if (act == TNorm::product) d = shared;
+            c.terms.push_back({&c.shapes[i], height, d});
+        }
+        const Aggregation agg = on_test_range(act);
+        const double range = agg.high - agg.low;
+        SCOPED_TRACE(::testing::Message() << "case " << k << " " << model::keyword(act) << " n " << n);
+        DefuzzifyReport fast_report, general_report;
+        const double cog = run(Defuzzifier::centroid, c, agg, true, &fast_report);
+        const double cog_ref = run(Defuzzifier::centroid, c, agg, false, &general_report);
+        if (std::isnan(cog_ref)) {
+            EXPECT_TRUE(std::isnan(cog));
+            continue;
+        }
+        const double coa = run(Defuzzifier::bisector, c, agg, true);
+        const double coa_ref = run(Defuzzifier::bisector, c, agg, false);
+        const double tol = 1e-9 * range;
+        if (std::abs(cog - cog_ref) <= tol && std::abs(coa - coa_ref) <= tol &&
+            std::abs(fast_report.area - general_report.area) <= tol * fast_report.area) {
+            ++checked;
+        } else {
+            ++arbitrated;
+            const Reference ref = split_brute_force(c, agg);
+            EXPECT_NEAR(cog, ref.centroid, 1e-8 * range);
+            EXPECT_LE(std::abs(cog - ref.centroid), std::abs(cog_ref - ref.centroid) + tol);
+            EXPECT_LE(std::abs(fast_report.area - ref.area), std::abs(general_report.area - ref.area) + 1e-9 * ref.area);
+            EXPECT_NEAR(fast_report.area, ref.area, 1e-8 * ref.area);
+        }
+        if (n <= 8 && (family == 0 || (family == 1 && slope >= 1.0))) { // closed forms (2·slope ≥ 2)
+            EXPECT_TRUE(fast_report.exact);
+        }
+    }
+    EXPECT_GT(checked, 500);
+    EXPECT_LE(arbitrated, 30);
+    std::printf("equal-width Cosines and Bells: %d agree with the general method, %d settled by brute force\n",
+                checked, arbitrated);
+}
+
 } // namespace
 } // namespace fuzzy::eval
