@@ -1046,14 +1046,15 @@ struct Engine {
         }
         const bool cosine = first.kind == Kind::cosine;
         const double support = 0.5 * w0; // a Cosine's half-width: 0 beyond it
-        // Each cut remembers the term whose side it lies on and the distance from that term's centre
-        // when that is a radius (its cos θ of a Cosine is then 2lⱼ − 1), the centre or the half-width.
+        // Each cut remembers the term whose side it lies on and its distance from that term's centre
+        // when that is a radius rⱼ (a Cosine's angle there is then known, φⱼ), 0 or the half-width.
         struct Cut {
             double x;
             std::uint8_t term, at; // at: a radius index, or centre_at, support_at, unknown_at
         };
         constexpr std::uint8_t centre_at = max_symmetric, support_at = max_symmetric + 1, unknown_at = max_symmetric + 2;
-        std::array<Cut, max_symmetric * (2 * max_symmetric + 5) + 2> cut;
+        // per term: its centre, 2 per radius, a middle per later term, 2 support ends; and the range
+        std::array<Cut, max_symmetric * (3 * max_symmetric + 3) + 2> cut;
         std::size_t nc = 0;
         std::size_t who = 0;
         const auto put = [&](double x, std::size_t at) {

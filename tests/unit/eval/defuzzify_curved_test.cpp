@@ -208,6 +208,22 @@ Reference brute_force(const Case& c, const Aggregation& agg_in, std::size_t n) {
     return r;
 }
 
+/// Centroid and bisector by the fast path and by the general method, with their reports.
+struct Both {
+    double cog, cog_ref, coa = nan, coa_ref = nan;
+    DefuzzifyReport fast, general;
+};
+
+Both run_both(const Case& c, const Aggregation& agg) {
+    Both b{};
+    b.cog = run(Defuzzifier::centroid, c, agg, true, &b.fast);
+    b.cog_ref = run(Defuzzifier::centroid, c, agg, false, &b.general);
+    if (std::isnan(b.cog_ref)) return b;
+    b.coa = run(Defuzzifier::bisector, c, agg, true);
+    b.coa_ref = run(Defuzzifier::bisector, c, agg, false);
+    return b;
+}
+
 void compare_with_general(int flavour, unsigned seed, int cases) {
     std::mt19937 rng(seed);
     int taken = 0, arbitrated = 0;
@@ -218,17 +234,15 @@ void compare_with_general(int flavour, unsigned seed, int cases) {
             const double range = agg.high - agg.low;
             double r = 0;
             taken += detail::defuzzify_curved(Defuzzifier::centroid, c.terms, agg, nullptr, r) ? 1 : 0;
-            DefuzzifyReport fast_report, general_report;
-            const double cog = run(Defuzzifier::centroid, c, agg, true, &fast_report);
-            const double cog_ref = run(Defuzzifier::centroid, c, agg, false, &general_report);
+            const Both both = run_both(c, agg);
+            const DefuzzifyReport &fast_report = both.fast, &general_report = both.general;
+            const double cog = both.cog, cog_ref = both.cog_ref, coa = both.coa, coa_ref = both.coa_ref;
             SCOPED_TRACE(::testing::Message() << "flavour " << flavour << " case " << k << " "
                                               << model::keyword(act));
             if (std::isnan(cog_ref)) {
                 EXPECT_TRUE(std::isnan(cog));
                 continue;
             }
-            const double coa = run(Defuzzifier::bisector, c, agg, true);
-            const double coa_ref = run(Defuzzifier::bisector, c, agg, false);
             const double tol = 1e-9 * range;
             if (std::abs(cog - cog_ref) <= tol && std::abs(coa - coa_ref) <= tol) {
                 EXPECT_NEAR(fast_report.area, general_report.area, tol);
@@ -915,15 +929,13 @@ TEST(DefuzzifyCurved, EqualWidthCosinesAndBellsMatchGeneralMethod) {
         const Aggregation agg = on_test_range(act);
         const double range = agg.high - agg.low;
         SCOPED_TRACE(::testing::Message() << "case " << k << " " << model::keyword(act) << " n " << n);
-        DefuzzifyReport fast_report, general_report;
-        const double cog = run(Defuzzifier::centroid, c, agg, true, &fast_report);
-        const double cog_ref = run(Defuzzifier::centroid, c, agg, false, &general_report);
+        const Both both = run_both(c, agg);
+        const DefuzzifyReport &fast_report = both.fast, &general_report = both.general;
+        const double cog = both.cog, cog_ref = both.cog_ref, coa = both.coa, coa_ref = both.coa_ref;
         if (std::isnan(cog_ref)) {
             EXPECT_TRUE(std::isnan(cog));
             continue;
         }
-        const double coa = run(Defuzzifier::bisector, c, agg, true);
-        const double coa_ref = run(Defuzzifier::bisector, c, agg, false);
         const double tol = 1e-9 * range;
         if (std::abs(cog - cog_ref) <= tol && std::abs(coa - coa_ref) <= tol &&
             std::abs(fast_report.area - general_report.area) <= tol * fast_report.area) {
