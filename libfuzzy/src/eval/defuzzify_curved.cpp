@@ -1057,28 +1057,33 @@ struct Engine {
         std::array<Cut, max_symmetric * (3 * max_symmetric + 3) + 2> cut;
         std::size_t nc = 0;
         std::size_t who = 0;
-        const auto put = [&](double x, std::size_t at) {
-            if (x > low && x < high) cut[nc++] = {x, static_cast<std::uint8_t>(who), static_cast<std::uint8_t>(at)};
+        // A candidate x where D would be `at_d` is a kink only if no term is lower there (with a
+        // margin for rounding: a cut too many is harmless, one too few is not).
+        const double margin = 1e-12 * w0;
+        const auto put = [&](double x, std::size_t at, double at_d) {
+            if (!(x > low && x < high)) return;
+            for (std::size_t k = 0; k < n; ++k)
+                if (std::max(std::abs(x - centre[k]), radius[k]) < at_d - margin) return;
+            cut[nc++] = {x, static_cast<std::uint8_t>(who), static_cast<std::uint8_t>(at)};
         };
         for (std::size_t i = 0; i < n; ++i) {
             who = i;
-            put(centre[i], centre_at);
+            // the bottom of an unclipped term (a clipped one's sides do not reach its centre)
+            if (radius[i] == 0.0) put(centre[i], centre_at, 0.0);
             for (std::size_t j = 0; j < n; ++j) {
-                // the side of i meets the top of j at cᵢ ± rⱼ when that lies on the top (rⱼ ≥ rᵢ
-                // then follows); j's own clip points with j = i
-                // (with a margin for rounding: a cut too many is harmless)
-                const double r = radius[j], reach = r * (1.0 + 1e-12);
+                // the side of i meets the top of j at cᵢ ± rⱼ (rⱼ ≥ rᵢ); j's own clip points for j = i
+                const double r = radius[j];
                 if (r > 0.0 && r >= radius[i]) {
-                    if (std::abs(centre[i] - r - centre[j]) <= reach) put(centre[i] - r, j);
-                    if (std::abs(centre[i] + r - centre[j]) <= reach) put(centre[i] + r, j);
+                    put(centre[i] - r, j, r);
+                    put(centre[i] + r, j, r);
                 }
-                // two sides meet at the middle when neither is clipped there
+                // two sides meet at the middle
                 if (j > i) {
                     const double m = 0.5 * (centre[i] + centre[j]), h = std::abs(m - centre[i]);
-                    if (h * (1.0 + 1e-12) >= std::max(radius[i], radius[j])) put(m, unknown_at);
+                    if (h * (1.0 + 1e-12) >= std::max(radius[i], radius[j])) put(m, unknown_at, h);
                 }
             }
-            if (cosine) { put(centre[i] - support, support_at); put(centre[i] + support, support_at); }
+            if (cosine) { put(centre[i] - support, support_at, support); put(centre[i] + support, support_at, support); }
         }
         cut[nc++] = {low, 0, unknown_at};
         cut[nc++] = {high, 0, unknown_at};
@@ -1234,6 +1239,22 @@ struct Engine {
             for (std::size_t i = before; i < nc; ++i) out[i] += mi;
             return true;
         }
+        // A Gaussian (or a Gaussian side) and a Spike, e^{−α|x − c|}: ln kᵢ − (x − m)²/2σ² = ln kⱼ −
+        // α·side·(x − c) on the piece's side of c, a quadratic in t = x − m.
+        if (si != 0 && sj != 0 && (ti.kind == Kind::spike || tj.kind == Kind::spike)) {
+            const Term& g = ti.kind == Kind::spike ? tj : ti;
+            const Term& sp = ti.kind == Kind::spike ? ti : tj;
+            if (gaussian_at(g, mid, mi, sdi, gi)) {
+                const auto& spike = *std::get_if<model::Spike>(sp.shape);
+                const double alpha = 10.0 / std::abs(spike.width), side = mid >= spike.center ? 1.0 : -1.0;
+                const double ratio = std::log(g.k * gi / sp.k);
+                const std::size_t before = nc;
+                quadratic_roots(0.5 / (sdi * sdi), -alpha * side, -alpha * side * (mi - spike.center) - ratio, a - mi,
+                                b - mi, out, nc);
+                for (std::size_t i = before; i < nc; ++i) out[i] += mi;
+                return true;
+            }
+        }
         if (si == 0 || sj == 0 || si != sj) {
             // a constant and a monotonic term, or two of opposite directions: at most one crossing
             if ((dl < 0.0 && dr > 0.0) || (dl > 0.0 && dr < 0.0)) {
@@ -1290,10 +1311,12 @@ struct Engine {
             }
             return true;
         }
-        // A log-concave term and a Concave (a hyperbola, log-convex): ln fᵢ − ln fⱼ is concave, so
-        // they cross at most twice, once on each side of the maximum of fᵢ/fⱼ.
-        const bool concave_j = tj.kind == Kind::concave && log_concave(ti.kind);
-        const bool concave_i = ti.kind == Kind::concave && log_concave(tj.kind);
+        // A log-concave term and a log-convex one (a Concave, a hyperbola; or a Spike, log-linear on
+        // each side): ln fᵢ − ln fⱼ is concave, so they cross at most twice, once on each side of
+        // the maximum of fᵢ/fⱼ.
+        const auto log_convex = [](Kind k) { return k == Kind::concave || k == Kind::spike; };
+        const bool concave_j = log_convex(tj.kind) && log_concave(ti.kind);
+        const bool concave_i = !concave_j && log_convex(ti.kind) && log_concave(tj.kind);
         if (concave_i || concave_j) {
             const Term& f = concave_j ? ti : tj;
             const Term& g = concave_j ? tj : ti;
