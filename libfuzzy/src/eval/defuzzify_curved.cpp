@@ -88,6 +88,8 @@ struct Term {
     const double* own_mu_l;
     const double* own_mu_r;
     std::size_t own_n;
+    // A Bell's prepared antiderivatives (CurvedOutput::bell_table) when its power has them, else null.
+    const CurvedOutput* bell_table;
     // On the current base interval: activated values just inside its ends.
     double vl, vr;
     bool constant;
@@ -499,6 +501,7 @@ bool make_term(Term& t, const Activated& a, TNorm act, const CurvedOutput* cache
     t.constant = false;
     t.own_x = t.own_mu_l = t.own_mu_r = nullptr;
     t.own_n = 0;
+    t.bell_table = cache && t.bell_power >= 2 && cache->bell_power == t.bell_power ? cache : nullptr;
     if (cache && a.term < cache->own.size()) {
         const CurvedOutput::Own& o = cache->own[a.term];
         t.own_n = o.n;
@@ -718,6 +721,93 @@ void bell_moments(unsigned p, double a, double b, double& f, double& g) noexcept
 }
 
 
+/// The Chebyshev points' count and the panel layout of CurvedOutput::bell_table for power p.
+constexpr std::size_t bell_n = CurvedOutput::bell_coefficients;
+constexpr std::size_t bell_stride = 2 * bell_n + 2; // F and G at the panel's start, then the pairs
+
+/// F − F(start) and G − G(start) on panel k of a prepared Bell table at t (Clenshaw), and the
+/// panel's F(start), G(start).
+void bell_panel_at(const CurvedOutput& c, std::size_t k, double t, double& f, double& g, double& f0,
+                   double& g0) noexcept {
+    const double* row = c.bell_table.data() + k * bell_stride;
+    f0 = row[0];
+    g0 = row[1];
+    const double* coef = row + 2;
+    const double z = 2.0 * (t - static_cast<double>(k) * c.bell_panel) / c.bell_panel - 1.0, z2 = 2.0 * z;
+    double bf1 = 0.0, bf2 = 0.0, bg1 = 0.0, bg2 = 0.0;
+    for (std::size_t i = bell_n - 1; i > 0; --i) {
+        const double nf = coef[2 * i] + z2 * bf1 - bf2, ng = coef[2 * i + 1] + z2 * bg1 - bg2;
+        bf2 = bf1; bf1 = nf;
+        bg2 = bg1; bg1 = ng;
+    }
+    f = coef[0] + z * bf1 - bf2;
+    g = coef[1] + z * bg1 - bg2;
+}
+
+/// bell_moments() from a prepared table on the part of [a, b] below its end (the series above):
+/// F and G differenced within one panel where a and b share it, so a short piece loses only
+/// ε·(panel's F) to rounding. The table interpolates bell_moments() itself.
+void bell_table_moments(const CurvedOutput& c, double a, double b, double& f, double& g) noexcept {
+    const double top = std::min(b, c.bell_end);
+    const std::size_t panels = c.bell_table.size() / bell_stride;
+    const auto panel = [&](double t) {
+        return std::min(panels - 1, static_cast<std::size_t>(t / c.bell_panel));
+    };
+    const std::size_t ka = panel(a), kb = panel(top);
+    double fa = 0.0, ga = 0.0, fa0 = 0.0, ga0 = 0.0, fb = 0.0, gb = 0.0, fb0 = 0.0, gb0 = 0.0;
+    bell_panel_at(c, ka, a, fa, ga, fa0, ga0);
+    bell_panel_at(c, kb, top, fb, gb, fb0, gb0);
+    if (ka == kb) {
+        f = fb - fa;
+        g = gb - ga;
+    } else {
+        f = (fb0 - fa0) + (fb - fa);
+        g = (gb0 - ga0) + (gb - ga);
+    }
+    if (b > top) {
+        double tf = 0.0, tg = 0.0;
+        bell_moments(c.bell_power, top, b, tf, tg);
+        f += tf;
+        g += tg;
+    }
+}
+
+/// The table of CurvedOutput::bell_table for power p (2 ≤ p ≤ 64): panels of width sin(π/p)/8, a
+/// sixteenth of the distance from the real axis of the roots of 1 + sᵖ nearest to it, so that the
+/// Bernstein ellipse through them has ρ ≈ 32 and the interpolant of degree 16 is within rounding of
+/// bell_moments() (DefuzzifyCurved.BellTableMatchesPartialFractions).
+void prepare_bell_table(unsigned p, CurvedOutput& c) {
+    double end = std::pow(16.0, 1.0 / static_cast<double>(p));
+    while (whole_power(end, p) < 16.0) end = std::nextafter(end, inf);
+    const double width = std::sin(std::numbers::pi / static_cast<double>(p)) / 8.0;
+    const auto panels = static_cast<std::size_t>(std::ceil(end / width));
+    c.bell_power = p;
+    c.bell_panel = width;
+    c.bell_end = end;
+    c.bell_table.assign(panels * bell_stride, 0.0);
+    std::array<double, bell_n> vf{}, vg{};
+    for (std::size_t k = 0; k < panels; ++k) {
+        double* row = c.bell_table.data() + k * bell_stride;
+        const double s = static_cast<double>(k) * width;
+        bell_moments(p, 0.0, s, row[0], row[1]);
+        for (std::size_t j = 0; j < bell_n; ++j) {
+            const double x = std::cos(std::numbers::pi * (static_cast<double>(j) + 0.5) / bell_n);
+            bell_moments(p, s, s + 0.5 * width * (x + 1.0), vf[j], vg[j]);
+        }
+        for (std::size_t i = 0; i < bell_n; ++i) {
+            double cf = 0.0, cg = 0.0;
+            for (std::size_t j = 0; j < bell_n; ++j) {
+                const double w = std::cos(std::numbers::pi * static_cast<double>(i) * (static_cast<double>(j) + 0.5) / bell_n);
+                cf += vf[j] * w;
+                cg += vg[j] * w;
+            }
+            const double scale = (i == 0 ? 1.0 : 2.0) / bell_n;
+            row[2 + 2 * i] = scale * cf;
+            row[3 + 2 * i] = scale * cg;
+        }
+    }
+}
+
 struct Moments {
     double area = 0.0;
     double moment = 0.0;
@@ -886,7 +976,12 @@ struct Quadrature {
             const double near = std::max(0.0, (right ? u - s.center : s.center - v) / w);
             const double far = std::max(near, (right ? v - s.center : s.center - u) / w);
             double f = 0.0, g = 0.0;
-            bell_moments(t.bell_power, near, far, f, g);
+            // the prepared table where the piece starts below its end and is not so short that
+            // differencing its antiderivatives would lose more than the closed form's rounding
+            if (t.bell_table && near < t.bell_table->bell_end && far - near >= 1e-4)
+                bell_table_moments(*t.bell_table, near, far, f, g);
+            else
+                bell_moments(t.bell_power, near, far, f, g);
             const double area = w * f, first = w * w * g;
             r.area = t.k * area;
             r.moment = t.k * (s.center * area + (right ? first : -first));
@@ -2323,6 +2418,7 @@ CurvedOutput prepare_curved(model::Defuzzifier defuzzifier, std::span<const mode
         c.own_x.insert(c.own_x.end(), xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(m));
         c.own_mu_l.insert(c.own_mu_l.end(), mu_l.begin(), mu_l.begin() + static_cast<std::ptrdiff_t>(m));
         c.own_mu_r.insert(c.own_mu_r.end(), mu_r.begin(), mu_r.begin() + static_cast<std::ptrdiff_t>(m));
+        if (c.bell_power == 0 && t.kind == detail::Kind::bell && t.bell_power >= 2) detail::prepare_bell_table(t.bell_power, c);
     }
 
     // Smooth sums without a clip: the breakpoints of all prepared terms (a superset of those of the

@@ -34,6 +34,15 @@ struct CurvedOutput {
     /// sums_mu[(interval·terms + term)·34 + node] (20-point nodes first). Empty: not prepared.
     std::vector<double> sums_breaks;
     std::vector<double> sums_mu;
+    /// Bells of a whole 2·slope p = bell_power in [2, 64] (that of the first such term): the
+    /// antiderivatives F(t) = ∫₀ᵗ ds/(1 + sᵖ) and G(t) = ∫₀ᵗ s ds/(1 + sᵖ) on [0, bell_end]
+    /// (bell_endᵖ ≥ 16, where the tail series takes over), in panels of width bell_panel: per panel
+    /// F and G at its start, then the Chebyshev coefficients of F − F(start) and G − G(start)
+    /// interleaved (bell_coefficients pairs). bell_power 0: not prepared.
+    static constexpr std::size_t bell_coefficients = 17;
+    unsigned bell_power = 0;
+    double bell_panel = 0.0, bell_end = 0.0;
+    std::vector<double> bell_table;
 };
 
 /// Prepares an output's terms for the curved fast path: `shapes` by term index (null: not

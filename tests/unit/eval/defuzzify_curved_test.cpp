@@ -595,6 +595,22 @@ TEST(DefuzzifyCurved, PreparedOutputsMatchUnprepared) {
                 for (std::size_t i = 0; i < c.shapes.size(); ++i)
                     if (prepared.own[i].n > 0 && !active[i]) same_breaks = false;
                 on_nodes += nodes ? 1 : 0;
+                // Bells of the prepared table's power interpolate their closed form (within 1e-12
+                // relative, BellTableMatchesPartialFractions): not the same bits
+                bool bell_table = false;
+                for (const auto& t : p.terms)
+                    if (const auto* bell = std::get_if<model::Bell>(t.shape); bell && t.degree > 0.0)
+                        bell_table = bell_table || 2.0 * bell->slope == static_cast<double>(prepared.bell_power);
+                if (!nodes && bell_table) {
+                    if (std::isnan(a)) {
+                        EXPECT_TRUE(std::isnan(b)) << b;
+                    } else {
+                        EXPECT_NEAR(a, b, 1e-12 * range);
+                        EXPECT_NEAR(before.area, after.area, 1e-12 * before.area);
+                        EXPECT_EQ(before.exact, after.exact);
+                    }
+                    continue;
+                }
                 if (!nodes || same_breaks) {
                     EXPECT_TRUE(same(a, b)) << a << " vs " << b;
                     EXPECT_TRUE(same(before.area, after.area));
@@ -956,6 +972,62 @@ TEST(DefuzzifyCurved, EqualWidthCosinesAndBellsMatchGeneralMethod) {
     EXPECT_LE(arbitrated, 30);
     std::printf("equal-width Cosines and Bells: %d agree with the general method, %d settled by brute force\n",
                 checked, arbitrated);
+}
+
+TEST(DefuzzifyCurved, BellTableMatchesPartialFractions) {
+    // The prepared table of a Bell's antiderivatives (CurvedOutput::bell_table, Chebyshev panels of
+    // a sixteenth of the roots' distance from the real axis) against the partial fractions it
+    // interpolates, on the unprepared path: lone Bells of 2·slope p from 2 to 64, clipped so that
+    // the pieces start and end anywhere from the plateau to the tail (short ones, from 1e-4 of a
+    // width, included), centres inside and outside the range, under MIN and PROD, centroid and area
+    // to 1e-12 relative (the largest difference seen is 1.2e-13, at the level of the partial
+    // fractions' own rounding); and mam21's four Bells of slope 8 at random degrees.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int compared = 0;
+    for (int k = 0; k < 3000; ++k) {
+        const unsigned power = 2 + static_cast<unsigned>(rng() % 63);
+        const double width = 0.05 + 3.0 * u(rng);
+        Case c;
+        c.shapes.reserve(4);
+        const bool four = k % 4 == 0; // mam21's output: slope 8, width 1.67, centres ±1.67 and ±5
+        const int n = four ? 4 : 1;
+        for (int i = 0; i < n; ++i) {
+            if (four) c.shapes.emplace_back(model::Bell{(i < 2 ? -1.0 : 1.0) * (i % 2 == 0 ? 5.0 : 1.67), 1.67, 8.0});
+            else c.shapes.emplace_back(model::Bell{-4.0 + 22.0 * u(rng), rng() % 2 ? width : -width, 0.5 * power});
+        }
+        for (int i = 0; i < n; ++i) {
+            double d = u(rng);
+            if (rng() % 5 == 0) d = 1.0 - 1e-4 * u(rng); // a clip point just off the centre
+            if (rng() % 7 == 0) d = 1e-6 * u(rng);      // out in the tail
+            c.terms.push_back({&c.shapes[static_cast<std::size_t>(i)], 1.0, d, static_cast<std::uint32_t>(i)});
+        }
+        const TNorm act = rng() % 3 == 0 ? TNorm::product : TNorm::minimum;
+        Aggregation agg;
+        agg.activation = act;
+        agg.low = four ? -5 : -2;
+        agg.high = four ? 5 : 14;
+        const double range = agg.high - agg.low;
+        std::vector<const model::Membership*> shapes;
+        for (const auto& m : c.shapes) shapes.push_back(&m);
+        const CurvedOutput prepared = prepare_curved(Defuzzifier::centroid, shapes, agg);
+        ASSERT_EQ(prepared.bell_power, four ? 16u : power);
+        Aggregation with = agg;
+        with.curved = &prepared;
+        SCOPED_TRACE(::testing::Message() << "case " << k << " p " << prepared.bell_power);
+        DefuzzifyReport plain, table;
+        const double a = run(Defuzzifier::centroid, c, agg, true, &plain);
+        const double b = run(Defuzzifier::centroid, c, with, true, &table);
+        if (std::isnan(a)) {
+            EXPECT_TRUE(std::isnan(b));
+            continue;
+        }
+        EXPECT_NEAR(a, b, 1e-12 * range);
+        EXPECT_NEAR(plain.area, table.area, 1e-12 * plain.area);
+        EXPECT_TRUE(table.exact);
+        ++compared;
+    }
+    EXPECT_GT(compared, 2500);
 }
 
 } // namespace
