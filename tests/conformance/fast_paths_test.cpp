@@ -116,13 +116,14 @@ TEST(FastPaths, PreparedCurvedOutputsMatchUnprepared) {
     // CompileOptions::prepare_curved_outputs: what the curved exact defuzzifier computes without
     // the degrees, prepared at compile time, gives the same outputs to the bit, except where the
     // smooth sums fold the prepared quadrature nodes: there the breakpoints are those of all the
-    // output's terms, and the outputs agree within 1e-9 of the range (the error bound).
+    // output's terms, and the outputs agree within 1e-9 of the range (the error bound); and where
+    // Bells of a whole 2·slope take their prepared antiderivatives, within 1e-12 of the range.
     const auto corpus = test::corpus_dir("fuzzylite");
     if (!std::filesystem::exists(corpus)) GTEST_SKIP() << "corpus not found: " << corpus;
     const auto same_bits = [](double a, double b) {
         return (std::isnan(a) && std::isnan(b)) || std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
     };
-    std::set<std::string> with_nodes;
+    std::set<std::string> with_nodes, with_bell_table;
     int prepared_outputs = 0;
     for (const auto& path : test::corpus_files("fuzzylite")) {
         const std::string name = std::filesystem::relative(path, corpus).string();
@@ -150,6 +151,10 @@ TEST(FastPaths, PreparedCurvedOutputsMatchUnprepared) {
             if (!out.curved.sums_mu.empty()) {
                 with_nodes.insert(name);
                 tolerance[o] = 1e-9 * (out.high - out.low);
+            } else if (out.curved.bell_power != 0) {
+                // the Bells' prepared antiderivatives interpolate the partial fractions to 1e-12
+                with_bell_table.insert(name);
+                tolerance[o] = 1e-12 * (out.high - out.low);
             }
         }
         if (!any) continue;
@@ -180,6 +185,9 @@ TEST(FastPaths, PreparedCurvedOutputsMatchUnprepared) {
     // The outputs whose smooth sums fold prepared nodes: sums without a clip (PROD, EPROD, HPROD)
     const std::set<std::string> expected{"mamdani/octave/investment_portfolio.fcl"};
     EXPECT_EQ(with_nodes, expected);
+    // The outputs with Bells of a whole 2·slope under MAX
+    const std::set<std::string> bells{"mamdani/AllTerms.fcl", "mamdani/matlab/mam21.fcl", "mamdani/matlab/mam22.fcl"};
+    EXPECT_EQ(with_bell_table, bells);
 }
 
 } // namespace
