@@ -88,6 +88,8 @@ struct Term {
     const double* own_mu_l;
     const double* own_mu_r;
     std::size_t own_n;
+    // A Bell's prepared antiderivatives (CurvedOutput::bell_table) when its power has them, else null.
+    const CurvedOutput* bell_table;
     // On the current base interval: activated values just inside its ends.
     double vl, vr;
     bool constant;
@@ -115,6 +117,19 @@ using shapes::whole_power;
         const auto& b = *std::get_if<model::Bell>(t.shape);
         if (std::isnan(x)) return x;
         return 1.0 / (1.0 + whole_power(std::abs((x - b.center) / b.width), t.bell_power));
+    }
+    if (t.kind == Kind::sigmoid_difference) {
+        // s₁ − s₂ as the integration of a piece takes it (Quadrature::single): where both
+        // arguments are positive, as s̄₂ − s̄₁ of the mirrored sigmoids s̄ = 1 − s. The direct
+        // difference of two sigmoids near 1 rounds to 0 over a whole neighbourhood of the point
+        // where they are equal (about 1e-6 wide at slopes 12 and 17 with both at 1 − 5e-12), so
+        // a clip crossing found with it can lie far from the true one, and the piece between them
+        // was integrated unclipped (2.3e-22 for the area 1.6e-299 at degree 1e-300).
+        const auto& s = *std::get_if<model::SigmoidDifference>(t.shape);
+        const double a1 = s.rising * (x - s.left), a2 = s.falling * (x - s.right);
+        const double d = a1 > 0.0 && a2 > 0.0 ? 1.0 / (1.0 + std::exp(a2)) - 1.0 / (1.0 + std::exp(a1))
+                                              : 1.0 / (1.0 + std::exp(-a1)) - 1.0 / (1.0 + std::exp(-a2));
+        return s.clamped ? std::max(0.0, d) : std::abs(d);
     }
     return shapes::evaluate(*t.shape, x, {}, {});
 }
@@ -227,6 +242,18 @@ bool symmetric_form(const Term& t, double& c, double& w, double& param) noexcept
     }
 }
 
+/// |x − c| where a Bell's μ is l ∈ (0, 1): w·(1/l − 1)^{1/2s}; for 2s = 2, 4, …, 64 by square
+/// roots (each correctly rounded, so within about an ulp, like pow).
+[[nodiscard]] double bell_radius(const Term& t, double l) noexcept {
+    const auto& b = *std::get_if<model::Bell>(t.shape);
+    double r = 1.0 / l - 1.0;
+    if (t.bell_power >= 2 && (t.bell_power & (t.bell_power - 1)) == 0)
+        for (unsigned q = t.bell_power; q > 1; q /= 2) r = std::sqrt(r);
+    else
+        r = fast_pow(r, 0.5 / b.slope);
+    return std::abs(b.width) * r;
+}
+
 /// x in [p, q] where k·μ(x) = level, on an own interval where the term is monotonic and
 /// (gp − level)·(gq − level) < 0 at the interior points p', q'. Closed form where μ inverts.
 double level_crossing(const Term& t, double level, double p, double q, double pp, double qq, double gp,
@@ -261,15 +288,8 @@ double level_crossing(const Term& t, double level, double p, double q, double pp
         break;
     }
     case Kind::bell: {
-        // |x − c| = w·(1/l − 1)^{1/2s}; for 2s = 2, 4, …, 64 by square roots (each correctly
-        // rounded, so within about an ulp, like pow)
         const auto& b = *std::get_if<model::Bell>(t.shape);
-        double r = 1.0 / l - 1.0;
-        if (t.bell_power >= 2 && (t.bell_power & (t.bell_power - 1)) == 0)
-            for (unsigned q = t.bell_power; q > 1; q /= 2) r = std::sqrt(r);
-        else
-            r = fast_pow(r, 0.5 / b.slope);
-        const double d = std::abs(b.width) * r;
+        const double d = bell_radius(t, l);
         x = mid < b.center ? b.center - d : b.center + d;
         break;
     }
@@ -481,6 +501,7 @@ bool make_term(Term& t, const Activated& a, TNorm act, const CurvedOutput* cache
     t.constant = false;
     t.own_x = t.own_mu_l = t.own_mu_r = nullptr;
     t.own_n = 0;
+    t.bell_table = cache && t.bell_power >= 2 && cache->bell_power == t.bell_power ? cache : nullptr;
     if (cache && a.term < cache->own.size()) {
         const CurvedOutput::Own& o = cache->own[a.term];
         t.own_n = o.n;
@@ -700,6 +721,93 @@ void bell_moments(unsigned p, double a, double b, double& f, double& g) noexcept
 }
 
 
+/// The Chebyshev points' count and the panel layout of CurvedOutput::bell_table for power p.
+constexpr std::size_t bell_n = CurvedOutput::bell_coefficients;
+constexpr std::size_t bell_stride = 2 * bell_n + 2; // F and G at the panel's start, then the pairs
+
+/// F − F(start) and G − G(start) on panel k of a prepared Bell table at t (Clenshaw), and the
+/// panel's F(start), G(start).
+void bell_panel_at(const CurvedOutput& c, std::size_t k, double t, double& f, double& g, double& f0,
+                   double& g0) noexcept {
+    const double* row = c.bell_table.data() + k * bell_stride;
+    f0 = row[0];
+    g0 = row[1];
+    const double* coef = row + 2;
+    const double z = 2.0 * (t - static_cast<double>(k) * c.bell_panel) / c.bell_panel - 1.0, z2 = 2.0 * z;
+    double bf1 = 0.0, bf2 = 0.0, bg1 = 0.0, bg2 = 0.0;
+    for (std::size_t i = bell_n - 1; i > 0; --i) {
+        const double nf = coef[2 * i] + z2 * bf1 - bf2, ng = coef[2 * i + 1] + z2 * bg1 - bg2;
+        bf2 = bf1; bf1 = nf;
+        bg2 = bg1; bg1 = ng;
+    }
+    f = coef[0] + z * bf1 - bf2;
+    g = coef[1] + z * bg1 - bg2;
+}
+
+/// bell_moments() from a prepared table on the part of [a, b] below its end (the series above):
+/// F and G differenced within one panel where a and b share it, so a short piece loses only
+/// ε·(panel's F) to rounding. The table interpolates bell_moments() itself.
+void bell_table_moments(const CurvedOutput& c, double a, double b, double& f, double& g) noexcept {
+    const double top = std::min(b, c.bell_end);
+    const std::size_t panels = c.bell_table.size() / bell_stride;
+    const auto panel = [&](double t) {
+        return std::min(panels - 1, static_cast<std::size_t>(t / c.bell_panel));
+    };
+    const std::size_t ka = panel(a), kb = panel(top);
+    double fa = 0.0, ga = 0.0, fa0 = 0.0, ga0 = 0.0, fb = 0.0, gb = 0.0, fb0 = 0.0, gb0 = 0.0;
+    bell_panel_at(c, ka, a, fa, ga, fa0, ga0);
+    bell_panel_at(c, kb, top, fb, gb, fb0, gb0);
+    if (ka == kb) {
+        f = fb - fa;
+        g = gb - ga;
+    } else {
+        f = (fb0 - fa0) + (fb - fa);
+        g = (gb0 - ga0) + (gb - ga);
+    }
+    if (b > top) {
+        double tf = 0.0, tg = 0.0;
+        bell_moments(c.bell_power, top, b, tf, tg);
+        f += tf;
+        g += tg;
+    }
+}
+
+/// The table of CurvedOutput::bell_table for power p (2 ≤ p ≤ 64): panels of width sin(π/p)/8, a
+/// sixteenth of the distance from the real axis of the roots of 1 + sᵖ nearest to it, so that the
+/// Bernstein ellipse through them has ρ ≈ 32 and the interpolant of degree 16 is within rounding of
+/// bell_moments() (DefuzzifyCurved.BellTableMatchesPartialFractions).
+void prepare_bell_table(unsigned p, CurvedOutput& c) {
+    double end = std::pow(16.0, 1.0 / static_cast<double>(p));
+    while (whole_power(end, p) < 16.0) end = std::nextafter(end, inf);
+    const double width = std::sin(std::numbers::pi / static_cast<double>(p)) / 8.0;
+    const auto panels = static_cast<std::size_t>(std::ceil(end / width));
+    c.bell_power = p;
+    c.bell_panel = width;
+    c.bell_end = end;
+    c.bell_table.assign(panels * bell_stride, 0.0);
+    std::array<double, bell_n> vf{}, vg{};
+    for (std::size_t k = 0; k < panels; ++k) {
+        double* row = c.bell_table.data() + k * bell_stride;
+        const double s = static_cast<double>(k) * width;
+        bell_moments(p, 0.0, s, row[0], row[1]);
+        for (std::size_t j = 0; j < bell_n; ++j) {
+            const double x = std::cos(std::numbers::pi * (static_cast<double>(j) + 0.5) / bell_n);
+            bell_moments(p, s, s + 0.5 * width * (x + 1.0), vf[j], vg[j]);
+        }
+        for (std::size_t i = 0; i < bell_n; ++i) {
+            double cf = 0.0, cg = 0.0;
+            for (std::size_t j = 0; j < bell_n; ++j) {
+                const double w = std::cos(std::numbers::pi * static_cast<double>(i) * (static_cast<double>(j) + 0.5) / bell_n);
+                cf += vf[j] * w;
+                cg += vg[j] * w;
+            }
+            const double scale = (i == 0 ? 1.0 : 2.0) / bell_n;
+            row[2 + 2 * i] = scale * cf;
+            row[3 + 2 * i] = scale * cg;
+        }
+    }
+}
+
 struct Moments {
     double area = 0.0;
     double moment = 0.0;
@@ -823,6 +931,18 @@ struct Quadrature {
             // (the sign of s₁ − s₂ is that of the difference of the logistic's arguments, which
             // does not round to 0 where both sigmoids round to 1)
             const auto& s = *std::get_if<model::SigmoidDifference>(t.shape);
+            if ((v - u) * std::max(std::abs(s.rising), std::abs(s.falling)) <= 1e-2) {
+                // A piece much shorter than the sigmoids' scale, as next to where s₁ = s₂ under a
+                // tiny clip: the antiderivatives below lose ε·s̄/r each to rounding, far more than
+                // such a piece holds (1.8e-28 for the 3e-34 of a piece 7e-14 long at degree 1e-20).
+                // The 3-point Gauss rule on μ itself: the sigmoids are analytic within π/r of the
+                // real axis, so its relative error is below (r(v − u)/4π)⁶ ≤ 1e-18.
+                const double h = 0.5 * (v - u), e = h * std::sqrt(0.6);
+                const double f0 = mu(t, mid - e), f1 = mu(t, mid), f2 = mu(t, mid + e);
+                r.area = t.k * h * (5.0 * (f0 + f2) + 8.0 * f1) / 9.0;
+                r.moment = t.k * h * (5.0 * (f0 * (mid - e) + f2 * (mid + e)) + 8.0 * f1 * mid) / 9.0;
+                return r;
+            }
             const double g = s.rising * (mid - s.left) - s.falling * (mid - s.right);
             const bool upper = s.rising * (mid - s.left) > 0.0 && s.falling * (mid - s.right) > 0.0;
             const double sign = (g >= 0.0 ? 1.0 : -1.0) * (upper ? -1.0 : 1.0);
@@ -856,7 +976,12 @@ struct Quadrature {
             const double near = std::max(0.0, (right ? u - s.center : s.center - v) / w);
             const double far = std::max(near, (right ? v - s.center : s.center - u) / w);
             double f = 0.0, g = 0.0;
-            bell_moments(t.bell_power, near, far, f, g);
+            // the prepared table where the piece starts below its end and is not so short that
+            // differencing its antiderivatives would lose more than the closed form's rounding
+            if (t.bell_table && near < t.bell_table->bell_end && far - near >= 1e-4)
+                bell_table_moments(*t.bell_table, near, far, f, g);
+            else
+                bell_moments(t.bell_power, near, far, f, g);
             const double area = w * f, first = w * w * g;
             r.area = t.k * area;
             r.moment = t.k * (s.center * area + (right ? first : -first));
@@ -947,11 +1072,16 @@ struct Engine {
 
     void add_piece(double u, double v, std::size_t term, bool constant) noexcept {
         if (!(v > u)) return;
-        visible = visible || reaches_cut(terms[term], constant);
+        const Piece p{u, v, term, constant, terms[term].vl, 0.0};
+        add_piece(p, integrate(p, u, v));
+    }
+
+    /// A piece whose moments m are known.
+    void add_piece(const Piece& piece, const Moments& m) noexcept {
+        visible = visible || reaches_cut(terms[piece.term], piece.constant);
         if (n_pieces == max_pieces) { overflow = true; return; }
         Piece& p = pieces[n_pieces++];
-        p = {u, v, term, constant, terms[term].vl, 0.0};
-        const Moments m = integrate(p, u, v);
+        p = piece;
         p.area = m.area;
         total.area += m.area;
         total.moment += m.moment;
@@ -972,6 +1102,161 @@ struct Engine {
             total.error += m.error;
             total.exact = total.exact && m.exact;
         }
+    }
+
+    /// Cosines of one width, or Bells of one width and slope, all with one k (MIN with equal heights,
+    /// or PROD with equal products): as φ decreases in |x − c|, min(clipᵢ, k·φ(|x − cᵢ|)) =
+    /// k·φ(max(|x − cᵢ|, rᵢ)) with rᵢ the distance where k·φ = clipᵢ (0 when the clip is not
+    /// reached), so the envelope is k·φ(D(x)) with D = minᵢ max(|x − cᵢ|, rᵢ), piecewise linear with
+    /// slopes −1, 0 and 1. Its kinks are among cᵢ, cⱼ ± rᵢ and (cᵢ + cⱼ)/2, and a Cosine ends where
+    /// D = w/2, at some cᵢ ± w/2. Between consecutive such points one term leads, at its clip or
+    /// unclipped on one side of its centre, found at the middle by comparing distances only: no
+    /// membership is evaluated, and each maximal piece is integrated once. False when the terms are
+    /// not of that form (then the sweep runs).
+    bool symmetric_envelope() noexcept {
+        constexpr std::size_t max_symmetric = 8;
+        if (n == 0 || n > max_symmetric) return false;
+        const Term& first = terms[0];
+        if (first.kind != Kind::cosine && first.kind != Kind::bell) return false;
+        double c0 = 0.0, w0 = 0.0, param0 = 0.0;
+        symmetric_form(first, c0, w0, param0);
+        std::array<double, max_symmetric> centre, radius, phi_clip;
+        for (std::size_t i = 0; i < n; ++i) {
+            const Term& t = terms[i];
+            double w = 0.0, param = 0.0;
+            if (t.kind != first.kind || t.k != first.k || !symmetric_form(t, centre[i], w, param) || w != w0 ||
+                param != param0)
+                return false;
+            const double l = t.clip / t.k;
+            if (!(l < 1.0)) radius[i] = 0.0;
+            else if (t.kind == Kind::cosine) {
+                // ½(1 + cos θ) = l at θ = 2 asin √(1 − l) from the centre, φ = π − θ = 2 asin √l from
+                // the support's end: each the smaller of the two where it is accurate
+                const double near = 2.0 * std::asin(std::sqrt(l <= 0.5 ? l : 1.0 - l));
+                phi_clip[i] = l <= 0.5 ? near : std::numbers::pi - near;
+                radius[i] = (std::numbers::pi - phi_clip[i]) * w / (2.0 * std::numbers::pi);
+            } else
+                radius[i] = bell_radius(t, l);
+            if (!(radius[i] >= 0.0) || !std::isfinite(radius[i])) return false;
+        }
+        const bool cosine = first.kind == Kind::cosine;
+        const double support = 0.5 * w0; // a Cosine's half-width: 0 beyond it
+        // Each cut remembers the term whose side it lies on and its distance from that term's centre
+        // when that is a radius rⱼ (a Cosine's angle there is then known, φⱼ), 0 or the half-width.
+        struct Cut {
+            double x;
+            std::uint8_t term, at; // at: a radius index, or centre_at, support_at, unknown_at
+        };
+        constexpr std::uint8_t centre_at = max_symmetric, support_at = max_symmetric + 1, unknown_at = max_symmetric + 2;
+        // per term: its centre, 2 per radius, a middle per later term, 2 support ends; and the range
+        std::array<Cut, max_symmetric * (3 * max_symmetric + 3) + 2> cut;
+        std::size_t nc = 0;
+        std::size_t who = 0;
+        // A candidate x where D would be `at_d` is a kink only if no term is lower there (with a
+        // margin for rounding: a cut too many is harmless, one too few is not).
+        const double margin = 1e-12 * w0;
+        const auto put = [&](double x, std::size_t at, double at_d) {
+            if (!(x > low && x < high)) return;
+            for (std::size_t k = 0; k < n; ++k)
+                if (std::max(std::abs(x - centre[k]), radius[k]) < at_d - margin) return;
+            cut[nc++] = {x, static_cast<std::uint8_t>(who), static_cast<std::uint8_t>(at)};
+        };
+        for (std::size_t i = 0; i < n; ++i) {
+            who = i;
+            // the bottom of an unclipped term (a clipped one's sides do not reach its centre)
+            if (radius[i] == 0.0) put(centre[i], centre_at, 0.0);
+            for (std::size_t j = 0; j < n; ++j) {
+                // the side of i meets the top of j at cᵢ ± rⱼ (rⱼ ≥ rᵢ); j's own clip points for j = i
+                const double r = radius[j];
+                if (r > 0.0 && r >= radius[i]) {
+                    put(centre[i] - r, j, r);
+                    put(centre[i] + r, j, r);
+                }
+                // two sides meet at the middle
+                if (j > i) {
+                    const double m = 0.5 * (centre[i] + centre[j]), h = std::abs(m - centre[i]);
+                    if (h * (1.0 + 1e-12) >= std::max(radius[i], radius[j])) put(m, unknown_at, h);
+                }
+            }
+            if (cosine) { put(centre[i] - support, support_at, support); put(centre[i] + support, support_at, support); }
+        }
+        cut[nc++] = {low, 0, unknown_at};
+        cut[nc++] = {high, 0, unknown_at};
+        for (std::size_t i = 1; i < nc; ++i) // insertion sort: a few dozen points at most
+            for (std::size_t j = i; j > 0 && cut[j].x < cut[j - 1].x; --j) std::swap(cut[j], cut[j - 1]);
+        // A Cosine's side as 1 − cos φ, φ = π − |θ| ∈ [0, π] the angle from the support's end: its
+        // integrals G(φ) = φ − sin φ and H(φ) = ∫₀^φ ψ(1 − cos ψ) = φ²/2 − φ sin φ − cos φ + 1 by
+        // their series below φ = ½ (they cancel there: a clip of 1e-13 leaves φ ≈ 6e-7 at the tails),
+        // with φ, sin φ and cos φ known at the clip points (sin²(φ/2) = l) and at the centre.
+        const double omega = 2.0 * std::numbers::pi / w0;
+        struct Angle {
+            double g, h;
+        };
+        const auto integrals = [](double phi, double sn, double cs) {
+            if (phi >= 0.5) return Angle{phi - sn, 0.5 * phi * phi - phi * sn - cs + 1.0};
+            const double p2 = phi * phi;
+            // φ³/3! − φ⁵/5! + …, and φ⁴/8 − φ⁶/144 + … (Σ (−1)ᵏ⁺¹ φ^{2k+2}/((2k)!(2k + 2)))
+            double g = 0.0, h = 0.0, term = phi, fact = 1.0;
+            for (int k = 1; k <= 8; ++k) {
+                term *= p2;        // φ^{2k+1}
+                fact *= (2.0 * k) * (2.0 * k + 1.0);
+                const double sign = k % 2 == 1 ? 1.0 : -1.0;
+                g += sign * term / fact;
+                h += sign * term * phi * (2.0 * k + 1.0) / (fact * (2.0 * k + 2.0));
+            }
+            return Angle{g, h};
+        };
+        const auto angle = [&](const Cut& q, std::size_t i) {
+            if (q.term == i && q.at < max_symmetric) {
+                const double l = terms[q.at].clip / terms[q.at].k;
+                return integrals(phi_clip[q.at], 2.0 * std::sqrt(l * (1.0 - l)), 1.0 - 2.0 * l);
+            }
+            if (q.term == i && q.at == centre_at) return integrals(std::numbers::pi, 0.0, -1.0);
+            if (q.term == i && q.at == support_at) return Angle{0.0, 0.0};
+            const double phi = std::max(0.0, std::numbers::pi - omega * std::abs(q.x - centre[i]));
+            return integrals(phi, std::sin(phi), std::cos(phi));
+        };
+        std::size_t lead = max_terms;
+        int regime = 0;
+        std::size_t start = 0;
+        const auto flush = [&](std::size_t end) {
+            if (lead == max_terms) return;
+            Term& t = terms[lead];
+            const double u = cut[start].x, v = cut[end].x;
+            if (regime == 0) { t.vl = t.vr = t.clip; add_piece(u, v, lead, true); return; }
+            t.vl = t.vr = t.k; // only whether it is visible reads them on such a piece
+            if (!cosine) { add_piece(u, v, lead, false); return; }
+            // ½k(1 − cos φ) with x = e ∓ φ/ω, e the support's end on the piece's side: ∫ = ½k·ΔG/ω,
+            // ∫x = ½k(e·ΔG ∓ ΔH/ω)/ω, Δ from the end nearer e to the other
+            const Angle au = angle(cut[start], lead), av = angle(cut[end], lead);
+            const bool right = regime > 0;
+            const double e = right ? centre[lead] + support : centre[lead] - support;
+            const double dg = right ? au.g - av.g : av.g - au.g, dh = right ? au.h - av.h : av.h - au.h;
+            Moments m;
+            m.area = 0.5 * t.k * dg / omega;
+            m.moment = 0.5 * t.k * (e * dg + (right ? -dh : dh) / omega) / omega;
+            add_piece(Piece{u, v, lead, false, t.vl, 0.0}, m);
+        };
+        for (std::size_t c = 0; c + 1 < nc; ++c) {
+            const double a = cut[c].x, b = cut[c + 1].x;
+            if (!(b > a)) continue;
+            const double m = 0.5 * (a + b);
+            std::size_t best = max_terms;
+            double dist = inf;
+            for (std::size_t i = 0; i < n; ++i) {
+                const double e = std::max(std::abs(m - centre[i]), radius[i]);
+                if (e < dist) { dist = e; best = i; }
+            }
+            int side = std::abs(m - centre[best]) < radius[best] ? 0 : (m < centre[best] ? -1 : 1);
+            if (cosine && side != 0 && dist >= support) best = max_terms; // nothing above 0 here
+            if (best == lead && side == regime) continue;
+            flush(c);
+            lead = best;
+            regime = side;
+            start = c;
+        }
+        flush(nc - 1);
+        return true;
     }
 
     /// The terms' own breakpoints, with the clip crossings, and their values (the own breakpoints
@@ -1049,6 +1334,22 @@ struct Engine {
             for (std::size_t i = before; i < nc; ++i) out[i] += mi;
             return true;
         }
+        // A Gaussian (or a Gaussian side) and a Spike, e^{−α|x − c|}: ln kᵢ − (x − m)²/2σ² = ln kⱼ −
+        // α·side·(x − c) on the piece's side of c, a quadratic in t = x − m.
+        if (si != 0 && sj != 0 && (ti.kind == Kind::spike || tj.kind == Kind::spike)) {
+            const Term& g = ti.kind == Kind::spike ? tj : ti;
+            const Term& sp = ti.kind == Kind::spike ? ti : tj;
+            if (gaussian_at(g, mid, mi, sdi, gi)) {
+                const auto& spike = *std::get_if<model::Spike>(sp.shape);
+                const double alpha = 10.0 / std::abs(spike.width), side = mid >= spike.center ? 1.0 : -1.0;
+                const double ratio = std::log(g.k * gi / sp.k);
+                const std::size_t before = nc;
+                quadratic_roots(0.5 / (sdi * sdi), -alpha * side, -alpha * side * (mi - spike.center) - ratio, a - mi,
+                                b - mi, out, nc);
+                for (std::size_t i = before; i < nc; ++i) out[i] += mi;
+                return true;
+            }
+        }
         if (si == 0 || sj == 0 || si != sj) {
             // a constant and a monotonic term, or two of opposite directions: at most one crossing
             if ((dl < 0.0 && dr > 0.0) || (dl > 0.0 && dr < 0.0)) {
@@ -1105,10 +1406,12 @@ struct Engine {
             }
             return true;
         }
-        // A log-concave term and a Concave (a hyperbola, log-convex): ln fᵢ − ln fⱼ is concave, so
-        // they cross at most twice, once on each side of the maximum of fᵢ/fⱼ.
-        const bool concave_j = tj.kind == Kind::concave && log_concave(ti.kind);
-        const bool concave_i = ti.kind == Kind::concave && log_concave(tj.kind);
+        // A log-concave term and a log-convex one (a Concave, a hyperbola; or a Spike, log-linear on
+        // each side): ln fᵢ − ln fⱼ is concave, so they cross at most twice, once on each side of
+        // the maximum of fᵢ/fⱼ.
+        const auto log_convex = [](Kind k) { return k == Kind::concave || k == Kind::spike; };
+        const bool concave_j = log_convex(tj.kind) && log_concave(ti.kind);
+        const bool concave_i = !concave_j && log_convex(ti.kind) && log_concave(tj.kind);
         if (concave_i || concave_j) {
             const Term& f = concave_j ? ti : tj;
             const Term& g = concave_j ? tj : ti;
@@ -2002,11 +2305,12 @@ bool envelope_method(Defuzzifier defuzzifier, std::span<const Activated> terms, 
     }
     if (!any_curved || e.n == 0) return false;
     e.quad = {1e-10 * peak, std::max({std::abs(low), std::abs(high), 1.0})};
-    if (!e.prepare(agg.activation)) return false;
-
-    std::array<double, max_breaks> breaks; // uninitialised: only the first n_breaks are read
-    const std::size_t n_breaks = e.merged_breaks(breaks.data());
-    e.sweep(breaks.data(), n_breaks);
+    if (!e.symmetric_envelope()) {
+        if (!e.prepare(agg.activation)) return false;
+        std::array<double, max_breaks> breaks; // uninitialised: only the first n_breaks are read
+        const std::size_t n_breaks = e.merged_breaks(breaks.data());
+        e.sweep(breaks.data(), n_breaks);
+    }
     if (e.overflow) return false;
     // As in integrate_sums(): an error E moves the centroid by at most S·E/A, so where the area is
     // far below peak·(high − low), the pieces are integrated again to E ≤ 1e-9·(high − low)·A/S.
@@ -2114,6 +2418,7 @@ CurvedOutput prepare_curved(model::Defuzzifier defuzzifier, std::span<const mode
         c.own_x.insert(c.own_x.end(), xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(m));
         c.own_mu_l.insert(c.own_mu_l.end(), mu_l.begin(), mu_l.begin() + static_cast<std::ptrdiff_t>(m));
         c.own_mu_r.insert(c.own_mu_r.end(), mu_r.begin(), mu_r.begin() + static_cast<std::ptrdiff_t>(m));
+        if (c.bell_power == 0 && t.kind == detail::Kind::bell && t.bell_power >= 2) detail::prepare_bell_table(t.bell_power, c);
     }
 
     // Smooth sums without a clip: the breakpoints of all prepared terms (a superset of those of the

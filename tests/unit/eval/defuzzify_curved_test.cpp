@@ -208,6 +208,22 @@ Reference brute_force(const Case& c, const Aggregation& agg_in, std::size_t n) {
     return r;
 }
 
+/// Centroid and bisector by the fast path and by the general method, with their reports.
+struct Both {
+    double cog, cog_ref, coa = nan, coa_ref = nan;
+    DefuzzifyReport fast, general;
+};
+
+Both run_both(const Case& c, const Aggregation& agg) {
+    Both b{};
+    b.cog = run(Defuzzifier::centroid, c, agg, true, &b.fast);
+    b.cog_ref = run(Defuzzifier::centroid, c, agg, false, &b.general);
+    if (std::isnan(b.cog_ref)) return b;
+    b.coa = run(Defuzzifier::bisector, c, agg, true);
+    b.coa_ref = run(Defuzzifier::bisector, c, agg, false);
+    return b;
+}
+
 void compare_with_general(int flavour, unsigned seed, int cases) {
     std::mt19937 rng(seed);
     int taken = 0, arbitrated = 0;
@@ -218,17 +234,15 @@ void compare_with_general(int flavour, unsigned seed, int cases) {
             const double range = agg.high - agg.low;
             double r = 0;
             taken += detail::defuzzify_curved(Defuzzifier::centroid, c.terms, agg, nullptr, r) ? 1 : 0;
-            DefuzzifyReport fast_report, general_report;
-            const double cog = run(Defuzzifier::centroid, c, agg, true, &fast_report);
-            const double cog_ref = run(Defuzzifier::centroid, c, agg, false, &general_report);
+            const Both both = run_both(c, agg);
+            const DefuzzifyReport &fast_report = both.fast, &general_report = both.general;
+            const double cog = both.cog, cog_ref = both.cog_ref, coa = both.coa, coa_ref = both.coa_ref;
             SCOPED_TRACE(::testing::Message() << "flavour " << flavour << " case " << k << " "
                                               << model::keyword(act));
             if (std::isnan(cog_ref)) {
                 EXPECT_TRUE(std::isnan(cog));
                 continue;
             }
-            const double coa = run(Defuzzifier::bisector, c, agg, true);
-            const double coa_ref = run(Defuzzifier::bisector, c, agg, false);
             const double tol = 1e-9 * range;
             if (std::abs(cog - cog_ref) <= tol && std::abs(coa - coa_ref) <= tol) {
                 EXPECT_NEAR(fast_report.area, general_report.area, tol);
@@ -581,6 +595,22 @@ TEST(DefuzzifyCurved, PreparedOutputsMatchUnprepared) {
                 for (std::size_t i = 0; i < c.shapes.size(); ++i)
                     if (prepared.own[i].n > 0 && !active[i]) same_breaks = false;
                 on_nodes += nodes ? 1 : 0;
+                // Bells of the prepared table's power interpolate their closed form (within 1e-12
+                // relative, BellTableMatchesPartialFractions): not the same bits
+                bool bell_table = false;
+                for (const auto& t : p.terms)
+                    if (const auto* bell = std::get_if<model::Bell>(t.shape); bell && t.degree > 0.0)
+                        bell_table = bell_table || 2.0 * bell->slope == static_cast<double>(prepared.bell_power);
+                if (!nodes && bell_table) {
+                    if (std::isnan(a)) {
+                        EXPECT_TRUE(std::isnan(b)) << b;
+                    } else {
+                        EXPECT_NEAR(a, b, 1e-12 * range);
+                        EXPECT_NEAR(before.area, after.area, 1e-12 * before.area);
+                        EXPECT_EQ(before.exact, after.exact);
+                    }
+                    continue;
+                }
                 if (!nodes || same_breaks) {
                     EXPECT_TRUE(same(a, b)) << a << " vs " << b;
                     EXPECT_TRUE(same(before.area, after.area));
@@ -791,6 +821,213 @@ TEST(DefuzzifyCurved, QuadratureErrorBoundHoldsForTailsAndSmallAreas) {
             }
         }
     }
+}
+
+TEST(DefuzzifyCurved, SigmoidDifferenceClippedAtTinyDegreesNearItsZero) {
+    // |s₁ − s₂| with both sigmoids at 1 − 5e-12 where they are equal (x₀ ≈ 10.95): the direct
+    // difference rounds to 0 within about 1e-6 of x₀, while the pieces integrate the mirrored
+    // sigmoids s̄₂ − s̄₁, which do not. A clip crossing found with the rounded values lay 1e-6 from
+    // the true one, and the piece between was integrated unclipped: at degree 1e-30 to 1e-300 the
+    // area was 2.3e-22 (at most 16·degree is possible) and the centroid 10.95, not 6, reported
+    // exact. Reference: the midpoint rule in long double with the mirrored sigmoids, on 10⁶ cells
+    // within 0.05 of x₀ (10⁻⁷ wide: the notch where |s₁ − s₂| < degree is 1.4e-7 wide at 1e-17)
+    // and 10⁵ on each side, where μ is clipped (or, at 1e-12, smooth).
+    const model::SigmoidDifference s{8.9030491243962295, 12.686353998771802, -17.2544681928735, 12.458258129438072, false};
+    const model::Membership difference = s;
+    const double height = 0.94261580672648515;
+    Aggregation agg;
+    agg.activation = TNorm::minimum;
+    agg.low = -2;
+    agg.high = 14;
+    const double range = agg.high - agg.low;
+    const double x0 = (s.rising * s.left - s.falling * s.right) / (s.rising - s.falling);
+    const auto logistic = [](long double t) { return 1.0L / (1.0L + std::exp(-t)); };
+    for (double degree : {1e-12, 1e-17, 1e-20, 1e-30, 1e-100, 1e-300}) {
+        SCOPED_TRACE(::testing::Message() << "degree " << degree);
+        long double area = 0, moment = 0;
+        const auto cells = [&](long double from, long double to, int n) {
+            const long double dx = (to - from) / n;
+            for (int i = 0; i < n; ++i) {
+                const long double x = from + (i + 0.5L) * dx;
+                const long double a1 = s.rising * (x - s.left), a2 = s.falling * (x - s.right);
+                const long double d = a1 > 0 && a2 > 0 ? logistic(-a2) - logistic(-a1) : logistic(a1) - logistic(a2);
+                const long double y = std::min(static_cast<long double>(degree), height * std::abs(d));
+                area += y * dx;
+                moment += y * x * dx;
+            }
+        };
+        cells(agg.low, x0 - 0.05, 100'000);
+        cells(x0 - 0.05, x0 + 0.05, 1'000'000);
+        cells(x0 + 0.05, agg.high, 100'000);
+        const double ref_area = static_cast<double>(area), ref_centroid = static_cast<double>(moment / area);
+        Case c;
+        c.terms = {{&difference, height, degree}};
+        DefuzzifyReport report;
+        const double cog = run(Defuzzifier::centroid, c, agg, true, &report);
+        EXPECT_TRUE(report.exact);
+        EXPECT_LE(report.area, degree * range * (1 + 1e-12));
+        EXPECT_NEAR(report.area, ref_area, 1e-9 * ref_area);
+        EXPECT_NEAR(cog, ref_centroid, 1e-9 * range);
+    }
+}
+
+/// The centroid and area by the midpoint rule in long double, on 2·10⁶ cells spread over the
+/// panels between the Cosines' support ends (where μ jumps from 0 to a tiny clip: a cell across
+/// such a jump would be off by O(cell)).
+Reference split_brute_force(const Case& c, const Aggregation& agg) {
+    std::vector<double> ends{agg.low, agg.high};
+    for (const Activated& t : c.terms)
+        if (const auto* q = std::get_if<model::Cosine>(t.shape))
+            for (double x : {q->center - 0.5 * q->width, q->center + 0.5 * q->width})
+                if (x > agg.low && x < agg.high) ends.push_back(x);
+    std::sort(ends.begin(), ends.end());
+    long double area = 0, moment = 0;
+    for (std::size_t p = 0; p + 1 < ends.size(); ++p) {
+        const long double a = ends[p], b = ends[p + 1];
+        const auto n = static_cast<std::size_t>(2e6 * static_cast<double>((b - a) / (agg.high - agg.low))) + 1;
+        const long double dx = (b - a) / n;
+        for (std::size_t i = 0; i < n; ++i) {
+            const long double x = a + (i + 0.5L) * dx;
+            double g = 0.0;
+            for (const Activated& t : c.terms)
+                g = s_norm(agg.accumulation, g,
+                           t_norm(agg.activation, t.degree, t.height * membership(*t.shape, static_cast<double>(x))));
+            area += g * dx;
+            moment += g * x * dx;
+        }
+    }
+    Reference r;
+    r.area = static_cast<double>(area);
+    if (area > 0) r.centroid = static_cast<double>(moment / area);
+    return r;
+}
+
+TEST(DefuzzifyCurved, EqualWidthCosinesAndBellsMatchGeneralMethod) {
+    // Cosines of one width, or Bells of one width and slope, with one k: the envelope from the
+    // distances to their centres (Engine::symmetric_envelope), against the general breakpoint
+    // method to 1e-9 of the range (centroid, bisector, area relative); where they differ, a midpoint
+    // rule split at the support ends decides the centroid and area (the fast path within 1e-8 and no
+    // farther than the general method, which misses a tail at tiny clips). Centres inside
+    // and outside [−2, 14], coinciding ones, degrees equal, above the height, or down to 1e-300,
+    // up to 9 terms (9 take the sweep), under MIN and under PROD with one degree.
+    std::mt19937 rng(46);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int checked = 0, arbitrated = 0;
+    for (int k = 0; k < 600; ++k) {
+        const int family = k % 3; // Cosines, Bells of integer 2·slope, Bells of another slope
+        const double width = (family == 0 ? 0.3 : 0.1) + 4.0 * u(rng);
+        const double slope = family == 1 ? 0.5 * static_cast<double>(1 + rng() % 16) : 0.6 + 6.0 * u(rng);
+        const double height = rng() % 3 == 0 ? 0.3 + 0.7 * u(rng) : 1.0;
+        const TNorm act = rng() % 4 == 0 ? TNorm::product : TNorm::minimum;
+        const std::size_t n = 1 + rng() % 9;
+        Case c;
+        c.shapes.reserve(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            double centre = -5.0 + 22.0 * u(rng);
+            if (i > 0 && rng() % 6 == 0) // coinciding centres
+                centre = family == 0 ? std::get<model::Cosine>(c.shapes[0]).center : std::get<model::Bell>(c.shapes[0]).center;
+            if (family == 0) c.shapes.emplace_back(model::Cosine{centre, width});
+            else c.shapes.emplace_back(model::Bell{centre, rng() % 2 ? width : -width, slope});
+        }
+        const double shared = 0.05 + 0.95 * u(rng);
+        for (std::size_t i = 0; i < n; ++i) {
+            double d = u(rng);
+            switch (rng() % 8) {
+            case 0: d = 1e-300; break;
+            case 1: d = 1e-12 * u(rng); break;
+            case 2: d = 1.0; break;
+            case 3: d = shared; break;
+            default: break;
+            }
+            if (act == TNorm::product) d = shared;
+            c.terms.push_back({&c.shapes[i], height, d});
+        }
+        const Aggregation agg = on_test_range(act);
+        const double range = agg.high - agg.low;
+        SCOPED_TRACE(::testing::Message() << "case " << k << " " << model::keyword(act) << " n " << n);
+        const Both both = run_both(c, agg);
+        const DefuzzifyReport &fast_report = both.fast, &general_report = both.general;
+        const double cog = both.cog, cog_ref = both.cog_ref, coa = both.coa, coa_ref = both.coa_ref;
+        if (std::isnan(cog_ref)) {
+            EXPECT_TRUE(std::isnan(cog));
+            continue;
+        }
+        const double tol = 1e-9 * range;
+        if (std::abs(cog - cog_ref) <= tol && std::abs(coa - coa_ref) <= tol &&
+            std::abs(fast_report.area - general_report.area) <= tol * fast_report.area) {
+            ++checked;
+        } else {
+            ++arbitrated;
+            const Reference ref = split_brute_force(c, agg);
+            EXPECT_NEAR(cog, ref.centroid, 1e-8 * range);
+            EXPECT_LE(std::abs(cog - ref.centroid), std::abs(cog_ref - ref.centroid) + tol);
+            EXPECT_LE(std::abs(fast_report.area - ref.area), std::abs(general_report.area - ref.area) + 1e-9 * ref.area);
+            EXPECT_NEAR(fast_report.area, ref.area, 1e-8 * ref.area);
+        }
+        if (n <= 8 && (family == 0 || (family == 1 && slope >= 1.0))) { // closed forms (2·slope ≥ 2)
+            EXPECT_TRUE(fast_report.exact);
+        }
+    }
+    EXPECT_GT(checked, 500);
+    EXPECT_LE(arbitrated, 30);
+    std::printf("equal-width Cosines and Bells: %d agree with the general method, %d settled by brute force\n",
+                checked, arbitrated);
+}
+
+TEST(DefuzzifyCurved, BellTableMatchesPartialFractions) {
+    // The prepared table of a Bell's antiderivatives (CurvedOutput::bell_table, Chebyshev panels of
+    // a sixteenth of the roots' distance from the real axis) against the partial fractions it
+    // interpolates, on the unprepared path: lone Bells of 2·slope p from 2 to 64, clipped so that
+    // the pieces start and end anywhere from the plateau to the tail (short ones, from 1e-4 of a
+    // width, included), centres inside and outside the range, under MIN and PROD, centroid and area
+    // to 1e-12 relative (the largest difference seen is 1.2e-13, at the level of the partial
+    // fractions' own rounding); and mam21's four Bells of slope 8 at random degrees.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int compared = 0;
+    for (int k = 0; k < 3000; ++k) {
+        const unsigned power = 2 + static_cast<unsigned>(rng() % 63);
+        const double width = 0.05 + 3.0 * u(rng);
+        Case c;
+        c.shapes.reserve(4);
+        const bool four = k % 4 == 0; // mam21's output: slope 8, width 1.67, centres ±1.67 and ±5
+        const int n = four ? 4 : 1;
+        for (int i = 0; i < n; ++i) {
+            if (four) c.shapes.emplace_back(model::Bell{(i < 2 ? -1.0 : 1.0) * (i % 2 == 0 ? 5.0 : 1.67), 1.67, 8.0});
+            else c.shapes.emplace_back(model::Bell{-4.0 + 22.0 * u(rng), rng() % 2 ? width : -width, 0.5 * power});
+        }
+        for (int i = 0; i < n; ++i) {
+            double d = u(rng);
+            if (rng() % 5 == 0) d = 1.0 - 1e-4 * u(rng); // a clip point just off the centre
+            if (rng() % 7 == 0) d = 1e-6 * u(rng);      // out in the tail
+            c.terms.push_back({&c.shapes[static_cast<std::size_t>(i)], 1.0, d, static_cast<std::uint32_t>(i)});
+        }
+        const TNorm act = rng() % 3 == 0 ? TNorm::product : TNorm::minimum;
+        Aggregation agg;
+        agg.activation = act;
+        agg.low = four ? -5 : -2;
+        agg.high = four ? 5 : 14;
+        const double range = agg.high - agg.low;
+        std::vector<const model::Membership*> shapes;
+        for (const auto& m : c.shapes) shapes.push_back(&m);
+        const CurvedOutput prepared = prepare_curved(Defuzzifier::centroid, shapes, agg);
+        ASSERT_EQ(prepared.bell_power, four ? 16u : power);
+        Aggregation with = agg;
+        with.curved = &prepared;
+        SCOPED_TRACE(::testing::Message() << "case " << k << " p " << prepared.bell_power);
+        DefuzzifyReport plain, table;
+        const double a = run(Defuzzifier::centroid, c, agg, true, &plain);
+        const double b = run(Defuzzifier::centroid, c, with, true, &table);
+        if (std::isnan(a)) {
+            EXPECT_TRUE(std::isnan(b));
+            continue;
+        }
+        EXPECT_NEAR(a, b, 1e-12 * range);
+        EXPECT_NEAR(plain.area, table.area, 1e-12 * plain.area);
+        EXPECT_TRUE(table.exact);
+        ++compared;
+    }
+    EXPECT_GT(compared, 2500);
 }
 
 } // namespace
