@@ -5,6 +5,7 @@
 #include "eval/shapes.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
@@ -1291,12 +1292,20 @@ private:
             }
             rules.push_back(wr);
         }
+        std::vector<std::uint32_t> guarded_leaves;
         if (options_.skip_zero_rules) {
             for (std::size_t r = 0; r < rules.size(); ++r) {
                 const std::uint64_t guard = zero_guard(d.rules[r], rules[r], leaves, hedges);
                 rules[r].guard = guard;
                 for (std::uint32_t slot = 0; slot < 64; ++slot)
                     if ((guard >> slot) & 1u) d.weighted_guard_end = std::max(d.weighted_guard_end, slot + 1);
+                if (guard == 0) continue;
+                // The membership slots of every leaf of the rule (their inputs decide whether a −0
+                // can arise; each is a Triangle or Trapezoid, zero_guard).
+                if (rules[r].kind == detail::WeightedRule::Kind::chain)
+                    for (std::uint32_t i = rules[r].leaf_begin; i < rules[r].leaf_end; ++i) guarded_leaves.push_back(leaves[i].slot);
+                else
+                    for (std::uint32_t i = rules[r].leaf_begin; i < rules[r].leaf_end; ++i) guarded_leaves.push_back(d.rule_leaves[i]);
             }
         }
         const std::size_t chunks = (rules.size() + 63) / 64;
@@ -1315,12 +1324,24 @@ private:
         // The hedged leaves once each, grouped by their hedges: the chains read every leaf as a
         // membership slot.
         d.weighted_hedged_base = u32(d.terms.size() + 1);
+        // A leaf whose outermost hedges give exactly 1 after an `any` (`x is any`, `very any`) reads
+        // the membership slot after the terms', which holds 1 (hedge(any, μ) is 1 for every μ, NaN
+        // too; the hedges after it see only that 1).
+        const std::uint32_t one_slot = u32(d.terms.size());
+        const auto always_one = [&](const detail::WeightedLeaf& l) {
+            std::uint32_t h = l.hedge_end;
+            while (h > l.hedge_begin && hedges[h - 1] != model::Hedge::any) --h;
+            if (h == l.hedge_begin) return false;
+            double v = 1.0;
+            for (; h < l.hedge_end; ++h) v = eval::hedge(hedges[h], v);
+            return std::bit_cast<std::uint64_t>(v) == std::bit_cast<std::uint64_t>(1.0);
+        };
         std::map<std::vector<std::uint32_t>, std::uint32_t> hedged_index;
         for (const auto& wr : rules) {
             if (wr.kind != detail::WeightedRule::Kind::chain) continue;
             for (std::uint32_t i = wr.leaf_begin; i < wr.leaf_end; ++i) {
                 const auto& l = leaves[i];
-                if (l.hedge_begin == l.hedge_end) continue;
+                if (l.hedge_begin == l.hedge_end || always_one(l)) continue;
                 hedged_index.emplace(hedged_key(l, hedges), 0);
             }
         }
@@ -1359,6 +1380,10 @@ private:
                     d.weighted_slots.push_back(l.slot);
                     continue;
                 }
+                if (always_one(l)) {
+                    d.weighted_slots.push_back(one_slot);
+                    continue;
+                }
                 d.weighted_slots.push_back(d.weighted_hedged_base + hedged_index.at(hedged_key(l, hedges)));
             }
             wr.leaf_begin = begin;
@@ -1372,6 +1397,23 @@ private:
                 kind = Kind::other;
             if (std::any_of(first, last, [&](const detail::Term& t) { return t.kind != kind; })) kind = Kind::other;
             d.weighted_input_kinds.push_back(kind);
+        }
+        // The masks ORed as the memberships are computed: one chunk, every leaf of a guarded rule
+        // in an input of Triangles or of Trapezoids (the ±0 test is then over those inputs only).
+        d.weighted_slot_skips.assign(d.terms.size(), 0);
+        if (chunks == 1 && d.weighted_guard_end != 0) {
+            std::vector<bool> fused_slot(d.terms.size(), false);
+            for (std::size_t i = 0; i < d.fuzzified_variables.size(); ++i) {
+                const auto v = d.fuzzified_variables[i];
+                if (d.weighted_input_kinds[i] != Kind::triangle && d.weighted_input_kinds[i] != Kind::trapezoid) continue;
+                for (std::uint32_t slot = d.term_base[v]; slot < d.term_base[v + 1]; ++slot) fused_slot[slot] = true;
+            }
+            bool fused = true;
+            for (const std::uint32_t slot : guarded_leaves) fused = fused && fused_slot[slot];
+            if (fused) {
+                d.weighted_fused_guards = true;
+                for (std::uint32_t slot = 0; slot < d.weighted_guard_end; ++slot) d.weighted_slot_skips[slot] = d.weighted_skips[slot];
+            }
         }
         d.weighted_rules = std::move(rules);
         d.weighted = true;

@@ -544,6 +544,12 @@ struct CompiledData {
     /// memberships and runs the others.
     std::vector<std::uint64_t> weighted_all_rules;
     std::vector<std::uint64_t> weighted_skips;
+    /// One chunk, and every leaf of a guarded rule is a term of an input whose terms are all
+    /// Triangles or all Trapezoids: evaluate() ORs the masks while it computes those inputs'
+    /// memberships, from weighted_slot_skips (by slot, every term's: 0 for the slots of no guard),
+    /// and tests only those inputs for ±0.
+    bool weighted_fused_guards = false;
+    std::vector<std::uint64_t> weighted_slot_skips;
 };
 
 } // namespace fuzzy::detail

@@ -252,6 +252,48 @@ double defuzzify_best(const detail::CompiledData& d, detail::WorkspaceData& w, s
     return eval::expression::run_steps(steps, values, stack);
 }
 
+/// A Takagi-Sugeno output's value from its first `count` (not 0) activated slots: weighted
+/// average or sum of degree·z (not Tsukamoto, no merged singletons). defuzzify_output's branch for
+/// those outputs, and the weighted evaluator's for the outputs it finishes later (later_value).
+[[gnu::always_inline]] inline double takagi_sugeno_value(const detail::CompiledData& d, const detail::WorkspaceData& w,
+                                                         const detail::Output& out, std::uint32_t count) noexcept {
+    // Takagi-Sugeno: eval::weighted's sums in its order, without the intermediate array.
+    double sum = 0.0, weights = 0.0;
+    bool any = false;
+    for (std::uint32_t i = 0; i < count; ++i) {
+        const auto slot = out.activated_begin + i;
+        const double degree = w.activated_degree[slot];
+        const auto term_slot = out.term_begin + w.activated_term[slot];
+        const auto& term = d.terms[term_slot];
+        // A Constant or Singleton term's z is p[0] (eval::crisp_value returns the same number).
+        if ((term.kind == detail::Term::Kind::constant || term.kind == detail::Term::Kind::singleton) &&
+            std::isfinite(term.p[0])) {
+            // A zero degree adds exactly +0 to both sums when z is finite: no branch on it.
+            any |= degree != 0.0;
+            sum += degree * term.p[0];
+            weights += degree;
+            continue;
+        }
+        if (!(degree != 0.0)) continue;
+        // crisp_value without its dispatch for the usual Linear term and a checked Function
+        // (the same formulas).
+        double z;
+        if (term.kind == detail::Term::Kind::linear) {
+            z = eval::shapes::linear(*std::get_if<model::Linear>(&term.shape), w.values);
+        } else if (term.checked_function) {
+            z = checked_function_value(d.tape_steps.data() + term.tape_begin, w.values.data());
+        } else {
+            z = eval::crisp_value(shape_of(d, w, term_slot), w.values);
+        }
+        any = true;
+        sum += degree * z;
+        weights += degree;
+    }
+    if (!any) return nan_value;
+    if (out.defuzzifier == model::Defuzzifier::weighted_sum) return sum;
+    return weights == 0.0 ? nan_value : sum / weights;
+}
+
 double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o) noexcept {
     const auto& out = d.outputs[o];
     const std::uint32_t count = w.activated_count[o];
@@ -277,43 +319,8 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
         return defuzzify_activated(d, w, o, count);
     }
     if (!out.tsukamoto && !out.merge_singletons &&
-        (out.defuzzifier == model::Defuzzifier::weighted_average || out.defuzzifier == model::Defuzzifier::weighted_sum)) {
-        // Takagi-Sugeno: eval::weighted's sums in its order, without the intermediate array.
-        double sum = 0.0, weights = 0.0;
-        bool any = false;
-        for (std::uint32_t i = 0; i < count; ++i) {
-            const auto slot = out.activated_begin + i;
-            const double degree = w.activated_degree[slot];
-            const auto term_slot = out.term_begin + w.activated_term[slot];
-            const auto& term = d.terms[term_slot];
-            // A Constant or Singleton term's z is p[0] (eval::crisp_value returns the same number).
-            if ((term.kind == detail::Term::Kind::constant || term.kind == detail::Term::Kind::singleton) &&
-                std::isfinite(term.p[0])) {
-                // A zero degree adds exactly +0 to both sums when z is finite: no branch on it.
-                any |= degree != 0.0;
-                sum += degree * term.p[0];
-                weights += degree;
-                continue;
-            }
-            if (!(degree != 0.0)) continue;
-            // crisp_value without its dispatch for the usual Linear term and a checked Function
-            // (the same formulas).
-            double z;
-            if (term.kind == detail::Term::Kind::linear) {
-                z = eval::shapes::linear(*std::get_if<model::Linear>(&term.shape), w.values);
-            } else if (term.checked_function) {
-                z = checked_function_value(d.tape_steps.data() + term.tape_begin, w.values.data());
-            } else {
-                z = eval::crisp_value(shape_of(d, w, term_slot), w.values);
-            }
-            any = true;
-            sum += degree * z;
-            weights += degree;
-        }
-        if (!any) return nan_value;
-        if (out.defuzzifier == model::Defuzzifier::weighted_sum) return sum;
-        return weights == 0.0 ? nan_value : sum / weights;
-    }
+        (out.defuzzifier == model::Defuzzifier::weighted_average || out.defuzzifier == model::Defuzzifier::weighted_sum))
+        return takagi_sugeno_value(d, w, out, count);
     auto* items = w.weighted.data() + out.activated_begin;
     for (std::uint32_t i = 0; i < count; ++i) {
         const auto slot = out.activated_begin + i;
@@ -846,12 +853,6 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
 
 #include "eval/evaluate_weighted.inc"
 
-[[gnu::noinline]] void evaluate_weighted_or_general(const detail::CompiledData& d, detail::WorkspaceData& w,
-                                                    std::span<const double> inputs, std::span<double> outputs) noexcept {
-    if (evaluate_weighted(d, w, inputs, outputs)) return;
-    evaluate_general(d, w, inputs, outputs);
-}
-
 } // namespace
 
 void detail::evaluate_table_fallback(const CompiledData& d, WorkspaceData& w, std::span<const double> inputs,
@@ -871,7 +872,7 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
     if (d.table) return detail::evaluate_table(d, inputs, outputs, w);
     if (d.small_ts) return evaluate_small_ts(d, inputs, outputs, w);
     if (d.sparse) return evaluate_sparse_or_general(d, w, inputs, outputs);
-    if (d.weighted) return evaluate_weighted_or_general(d, w, inputs, outputs);
+    if (d.weighted) return evaluate_weighted(d, inputs, outputs, w);
     evaluate_general(d, w, inputs, outputs);
 }
 

@@ -68,6 +68,15 @@
     s.weights += level;
 }
 
+/// defuzzify_output for an output whose terms read other outputs (weighted_later): its
+/// Takagi-Sugeno branch, which lower_weighted guarantees (weighted average or sum, not Tsukamoto,
+/// no merged singletons), on count ≠ 0 activated slots of an enabled output. Out of line: the
+/// tapes it runs read the outputs finished before it.
+[[gnu::noinline]] double later_value(const detail::CompiledData& d, const detail::WorkspaceData& w, const detail::Output& out,
+                                     std::uint32_t count) noexcept {
+    return takagi_sugeno_value(d, w, out, count);
+}
+
 /// The memberships of an input whose terms are not all Triangles or all Trapezoids (x not NaN):
 /// slot_membership's values, the Bells and Gaussians of an input of only those inline; whether one
 /// is NaN. Out of line, once per input: evaluate_weighted's own loops compile as without it.
@@ -100,18 +109,24 @@
     return bad;
 }
 
+/// A NaN input or membership on the weighted path: the general path instead.
+[[gnu::noinline, gnu::cold]] void weighted_fall_back(const detail::CompiledData& d, std::span<const double> inputs,
+                                                     std::span<double> outputs, detail::WorkspaceData& w) noexcept {
+    evaluate_general(d, w, inputs, outputs);
+}
+
 /// The weighted evaluator: the general path's values for one enabled block whose outputs are all
 /// weighted (Takagi-Sugeno or Tsukamoto). Memberships, rule degrees and the activated arrays are
 /// written as there; each activated conclusion's degree·z is added to its output's sums as it
 /// fires, in the order of the activated array, so the sums are bit-identical (finite constants
 /// always, as defuzzify_output adds them: a zero degree adds exactly +0; every other z only at a
 /// non-zero degree). An output whose terms read other outputs is finished by defuzzify_output.
-/// Returns false, before writing any output, on a NaN input or membership: the general path then
-/// runs.
-[[gnu::noinline]] bool evaluate_weighted(const detail::CompiledData& d, detail::WorkspaceData& w,
-                                         std::span<const double> inputs, std::span<double> outputs) noexcept {
+/// On a NaN input or membership it runs the general path instead, before writing any output.
+/// (The parameters in evaluate()'s order: its tail call moves no registers.)
+[[gnu::noinline]] void evaluate_weighted(const detail::CompiledData& d, std::span<const double> inputs,
+                                         std::span<double> outputs, detail::WorkspaceData& w) noexcept {
     double* const values = w.values.data();
-    if (!store_inputs(d, values, inputs)) return false;
+    if (!store_inputs(d, values, inputs)) return weighted_fall_back(d, inputs, outputs, w);
     // Everything read from the tables goes through locals first: the stores into the workspace
     // could alias them as far as the compiler knows, and it would reload them on every iteration.
     const detail::Output* const outs = d.outputs.data();
@@ -127,6 +142,11 @@
     const std::uint32_t* const term_base = d.term_base.data();
     const detail::Term* const terms = d.terms.data();
     bool bad = false;
+    // weighted_fused_guards: the rules that a zero membership of a Triangle or Trapezoid input
+    // skips, and whether one of those inputs is ±0 (see below).
+    const std::uint64_t* const slot_skips = d.weighted_slot_skips.data();
+    std::uint64_t zero_skips = 0;
+    bool zero_unit_input = false;
     const std::size_t fuzzified_count = d.fuzzified_variables.size();
     for (std::size_t i = 0; i < fuzzified_count; ++i) {
         const std::uint32_t v = d.fuzzified_variables[i];
@@ -136,26 +156,30 @@
         using Kind = detail::Term::Kind;
         switch (d.weighted_input_kinds[i]) {
         case Kind::triangle:
+            zero_unit_input |= x == 0.0;
             for (std::uint32_t slot = begin; slot < end; ++slot) {
                 const detail::Term& t = terms[slot];
                 const double mu = t.height * eval::shapes::triangle(model::Triangle{t.p[0], t.p[1], t.p[2]}, x);
                 bad |= std::isnan(mu);
                 m[slot] = mu;
+                zero_skips |= mu == 0.0 ? slot_skips[slot] : 0u;
             }
             break;
         case Kind::trapezoid:
+            zero_unit_input |= x == 0.0;
             for (std::uint32_t slot = begin; slot < end; ++slot) {
                 const detail::Term& t = terms[slot];
                 const double mu =
                     t.height * eval::shapes::trapezoid(model::Trapezoid{t.p[0], t.p[1], t.p[2], t.p[3]}, x);
                 bad |= std::isnan(mu);
                 m[slot] = mu;
+                zero_skips |= mu == 0.0 ? slot_skips[slot] : 0u;
             }
             break;
         default: bad |= weighted_other_memberships(d, w, d.weighted_input_kinds[i], begin, end, x, m); break;
         }
     }
-    if (bad) return false;
+    if (bad) return weighted_fall_back(d, inputs, outputs, w);
     w.nan_membership = false;
     // The chains' hedged leaves, each once.
     const model::Hedge* const chain_hedges = d.weighted_hedges.data();
@@ -287,15 +311,21 @@
     const std::uint64_t* const skips = d.weighted_skips.data();
     const std::uint32_t guard_end = d.weighted_guard_end;
     // A zero input can give a −0 membership ((−0 − 0)/(b − a)), for which the guards' argument
-    // (every leaf +0 or positive) fails: then every rule runs. Any other input gives no −0.
-    bool zero_input = false;
-    if (guard_end != 0)
+    // (every leaf +0 or positive) fails: then every rule runs. Any other input gives no −0. With
+    // weighted_fused_guards (one chunk) the masks and the test are from the fuzzification above.
+    const bool fused = d.weighted_fused_guards;
+    bool zero_input = zero_unit_input;
+    if (guard_end != 0 && !fused)
         for (const std::uint32_t v : d.input_variables) zero_input |= values[v] == 0.0;
     for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
         std::uint64_t skipped = 0;
         if (guard_end != 0 && !zero_input) {
-            for (std::uint32_t slot = 0; slot < guard_end; ++slot)
-                if (m[slot] == 0.0) skipped |= skips[slot * chunks + chunk];
+            if (fused) {
+                skipped = zero_skips;
+            } else {
+                for (std::uint32_t slot = 0; slot < guard_end; ++slot)
+                    if (m[slot] == 0.0) skipped |= skips[slot * chunks + chunk];
+            }
             // Every degree of the chunk to +0 first (all bits 0); the rules that run overwrite theirs.
             const std::size_t chunk_size = std::min<std::size_t>(64, rule_count - 64 * chunk);
             std::memset(degrees + 64 * chunk, 0, chunk_size * sizeof(double));
@@ -315,7 +345,7 @@
         count[o] = s.count;
         double value = nan_value;
         if (later[o] != 0) {
-            value = defuzzify_output(d, w, o);
+            if (out.enabled && s.count != 0) value = later_value(d, w, out, s.count);
         } else if (out.enabled && s.any) { // any: some conclusion fired, so the count is not 0
             value = out.defuzzifier == model::Defuzzifier::weighted_sum ? s.sum
                                                                         : (s.weights == 0.0 ? nan_value : s.sum / s.weights);
@@ -325,5 +355,4 @@
         outputs[o] = value;
         previous[o] = value;
     }
-    return true;
 }
