@@ -5,6 +5,7 @@
 #include "compile/compiled_data.hpp"
 #include "eval/evaluate_table.hpp"
 #include "eval/fast_exp.hpp"
+#include "eval/fast_pow.hpp"
 #include "eval/crisp.hpp"
 #include "eval/kernels.hpp"
 #include "eval/shapes.hpp"
@@ -530,6 +531,12 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     return eval::Double2{eval::fast_exp_nonpositive(q[0]), eval::fast_exp_nonpositive(q[1])};
 }
 
+/// fast_pow lane by lane (fast_pow_pair declined: a lane outside its inline branch), out of line
+/// and cold, so that the loop around it keeps its registers.
+[[gnu::noinline, gnu::cold]] eval::Double2 pow_lanes(eval::Double2 x, eval::Double2 y, eval::Double2 y_head) noexcept {
+    return eval::Double2{eval::fast_pow(x[0], y[0], y_head[0]), eval::fast_pow(x[1], y[1], y_head[1])};
+}
+
 /// height·μ at their inputs (not NaN) of a small Takagi-Sugeno engine's input terms of kind K,
 /// into the memberships: slot_membership's formulas, picked at compile time. Returns the sum of
 /// the memberships: NaN when one of them is (or, harmlessly, where +∞ meets −∞).
@@ -551,6 +558,28 @@ template <detail::SmallTsTerm::Kind K>
             if (!eval::fast_exp_pair_nonpositive(q, e)) [[unlikely]]
                 e = exp_lanes(q);
             const eval::Double2 mu = eval::Double2{t[0].height, t[1].height} * e;
+            m[t[0].slot] = mu[0];
+            m[t[1].slot] = mu[1];
+            sums += mu;
+        }
+        check = sums[0] + sums[1];
+    }
+    if constexpr (K == Kind::bell) {
+        // Two terms at a time, bell_fractional lane by lane (the same operations, so the same
+        // bits): the two powers' chains of dependent steps side by side.
+        eval::Double2 sums = {0.0, 0.0};
+        const eval::Double2 one = {1.0, 1.0};
+        const eval::Bits2 magnitude = ~std::bit_cast<eval::Bits2>(eval::Double2{-0.0, -0.0});
+        for (; end - t >= 2; t += 2) {
+            const eval::Double2 q = (eval::Double2{values[t[0].variable], values[t[1].variable]} -
+                                     eval::Double2{t[0].p[0], t[1].p[0]}) /
+                                    eval::Double2{t[0].p[1], t[1].p[1]};
+            const eval::Double2 a = std::bit_cast<eval::Double2>(std::bit_cast<eval::Bits2>(q) & magnitude); // std::abs
+            const eval::Double2 e = {t[0].p[2], t[1].p[2]}, e_head = {t[0].p[3], t[1].p[3]};
+            eval::Double2 power;
+            if (!eval::fast_pow_pair(a, e, e_head, power)) [[unlikely]]
+                power = pow_lanes(a, e, e_head);
+            const eval::Double2 mu = eval::Double2{t[0].height, t[1].height} * (one / (one + power));
             m[t[0].slot] = mu[0];
             m[t[1].slot] = mu[1];
             sums += mu;

@@ -65,4 +65,54 @@ inline double fast_pow(double x, double y, double y_head) noexcept {
 /// xʸ: fast_pow(x, y, pow_exponent_head(y)).
 inline double fast_pow(double x, double y) noexcept { return fast_pow(x, y, pow_exponent_head(y)); }
 
+namespace pow_detail {
+
+/// fast_pow's constants in both lanes, defined out of line (membership.cpp; see
+/// exp_detail::pair_constants for why).
+struct PairConstants {
+    Double2 b2, b3, b4, b5, b6; ///< the logarithm's fit
+    Double2 a1, a2, a3, a4, a5; ///< (ln 2/128)ⁿ/n!
+    Double2 shift;              ///< 0x1.8p52
+    Double2 limit;              ///< 1020·128
+};
+extern const PairConstants pair_constants;
+
+} // namespace pow_detail
+
+/// {fast_pow(x[0], y[0], y_head[0]), fast_pow(x[1], y[1], y_head[1])} bit for bit, the two lanes'
+/// floating-point operations in one vector instruction each where fast_pow has one (the table
+/// look-ups and the integer parts lane by lane), so that the two chains of dependent steps run
+/// side by side: into `result` when both lanes take fast_pow's inline branch; else false and
+/// `result` untouched (then fast_pow lane by lane). The same operations in the same order as
+/// fast_pow (tests/unit/eval/fast_pow_test.cpp compares the two over many pairs).
+[[gnu::always_inline]] inline bool fast_pow_pair(Double2 x, Double2 y, Double2 y_head, Double2& result) noexcept {
+    const log_detail::Reduced r0 = log_detail::reduce(x[0]), r1 = log_detail::reduce(x[1]);
+    if (!(r0.normal && r1.normal)) return false;
+    const auto& t = log_detail::split;
+    const auto& k = pow_detail::pair_constants;
+    const std::uint64_t j0 = r0.index, j1 = r1.index;
+    const Double2 v = (Double2{r0.m, r1.m} - Double2{t.centre[j0], t.centre[j1]}) *
+                      Double2{t.scaled_inverse[j0], t.scaled_inverse[j1]};
+    const Double2 hi = Double2{static_cast<double>(static_cast<std::int64_t>(r0.biased << 7u)),
+                               static_cast<double>(static_cast<std::int64_t>(r1.biased << 7u))} +
+                       Double2{t.scaled_log_hi[j0], t.scaled_log_hi[j1]};
+    const Double2 g = v * v * (k.b2 + v * (k.b3 + v * (k.b4 + v * (k.b5 + v * k.b6))));
+    const Double2 lo = v + (g + Double2{t.scaled_log_lo[j0], t.scaled_log_lo[j1]});
+    const Double2 w_hi = y_head * hi;
+    const Double2 w_lo = (y - y_head) * hi + y * lo;
+    const Double2 w = w_hi + w_lo;
+    // |w| ≤ 130560 in both lanes (false for NaN): |w| as fast_pow's std::abs, the sign bit cleared
+    const Double2 abs_w = std::bit_cast<Double2>(std::bit_cast<Bits2>(w) & ~std::bit_cast<Bits2>(Double2{-0.0, -0.0}));
+    const auto inside = abs_w <= k.limit;
+    if ((inside[0] & inside[1]) == 0) return false;
+    const Double2 k_shifted = w + k.shift;
+    const Bits2 ki = std::bit_cast<Bits2>(k_shifted); // low bits: 2⁵¹ + k
+    const Double2 f = (w_hi - (k_shifted - k.shift)) + w_lo;
+    const std::uint64_t i0 = ki[0] & 127u, i1 = ki[1] & 127u;
+    const Double2 scale = std::bit_cast<Double2>(Bits2{exp_detail::split.bits[i0], exp_detail::split.bits[i1]} + (ki << 45));
+    const Double2 p = f * (k.a1 + f * (k.a2 + f * (k.a3 + f * (k.a4 + f * k.a5))));
+    result = scale + scale * (p + Double2{exp_detail::split.correction[i0], exp_detail::split.correction[i1]});
+    return true;
+}
+
 } // namespace fuzzy::eval

@@ -3,6 +3,7 @@
 
 #include "eval/crisp.hpp"
 #include "eval/fast_exp.hpp"
+#include "eval/fast_pow.hpp"
 #include "eval/shapes.hpp"
 
 #include <algorithm>
@@ -32,6 +33,24 @@ constexpr Constants<Double2> pair_constants = {
 };
 
 } // namespace exp_detail
+
+namespace pow_detail {
+
+namespace {
+
+constexpr Double2 both(double c) noexcept { return Double2{c, c}; }
+
+} // namespace
+
+// fast_pow's literals, in its order.
+constexpr PairConstants pair_constants = {
+    both(-0x1.62e42fefa39efp-9), both(0x1.47fd3ffa9c4dcp-17), both(-0x1.55046a1402401p-25),
+    both(0x1.7a3493a990949p-33), both(-0x1.b4eb97b375f5bp-41), both(0x1.62e42fefa39efp-8),
+    both(0x1.ebfbdff82c58fp-17), both(0x1.c6b08d704a0c0p-26), both(0x1.3b2ab6fba4e77p-35),
+    both(0x1.5d87fe78a6731p-45), both(0x1.8p52),               both(130560.0),
+};
+
+} // namespace pow_detail
 
 double membership(const model::Membership& m, double x) noexcept {
     if (std::holds_alternative<model::Linear>(m)) return nan;

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <utility>
 
 namespace fuzzy::eval {
 namespace {
@@ -169,6 +170,57 @@ TEST(FastPow, ExponentHead) {
         EXPECT_EQ(std::bit_cast<std::uint64_t>(shapes::bell_fractional(x, 50.0, 7.5, e, pow_exponent_head(e))),
                   std::bit_cast<std::uint64_t>(shapes::bell(x, 50.0, 7.5, e, 0)));
     }
+}
+
+// fast_pow_pair is fast_pow in each lane, bit for bit (the small Takagi-Sugeno evaluator's Bells
+// two at a time); it declines only when a lane takes fast_pow's std::pow branch, and then leaves
+// the result untouched. 400 000 pairs over the Bells' range, any base, large |y·ln x| and the edge
+// cases above.
+TEST(FastPowPair, EqualsFastPowInEachLane) {
+    std::mt19937_64 random(23);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+    const auto draw = [&](int kind) {
+        switch (kind % 4) {
+        case 0: return std::pair{10.0 * unit(random), 12.0 * unit(random)};                            // Bells
+        case 1: return std::pair{std::exp2(2045.0 * unit(random) - 1022.0), 64.0 * unit(random) - 32.0}; // any base
+        case 2: return std::pair{1e-30 + 1e30 * unit(random), 70.0 * unit(random) - 35.0};             // near the limits
+        default: return std::pair{1.0 + 0x1p-20 * (unit(random) - 0.5), 40.0 * unit(random)};          // near one
+        }
+    };
+    int declined = 0, accepted = 0;
+    const auto check = [&](double x0, double y0, double x1, double y1) {
+        const Double2 x = {x0, x1}, y = {y0, y1};
+        const Double2 head = {pow_exponent_head(y0), pow_exponent_head(y1)};
+        Double2 r = {nan, nan};
+        if (!fast_pow_pair(x, y, head, r)) {
+            ++declined;
+            EXPECT_TRUE(std::isnan(r[0]) && std::isnan(r[1])); // untouched
+            // some lane is std::pow's
+            EXPECT_TRUE(bits(fast_pow(x0, y0)) == bits(std::pow(x0, y0)) || bits(fast_pow(x1, y1)) == bits(std::pow(x1, y1)))
+                << x0 << " ^ " << y0 << ", " << x1 << " ^ " << y1;
+            return;
+        }
+        ++accepted;
+        ASSERT_EQ(bits(r[0]), bits(fast_pow(x0, y0))) << x0 << " ^ " << y0;
+        ASSERT_EQ(bits(r[1]), bits(fast_pow(x1, y1))) << x1 << " ^ " << y1;
+    };
+    constexpr int n = 400000;
+    for (int i = 0; i < n; ++i) {
+        const auto [x0, y0] = draw(i);
+        const auto [x1, y1] = draw(i / 4 + 1);
+        check(x0, y0, x1, y1);
+    }
+    EXPECT_GT(accepted, n / 4); // the wide draws often leave the inline range
+    EXPECT_GT(declined, 0);
+    const double xs[] = {0.0, -0.0, std::numeric_limits<double>::denorm_min(), smallest_normal, 0.5, 1.0,
+                         std::nextafter(1.0, 2.0), 3.0, 1e300, inf, -2.5, nan};
+    const double ys[] = {0.0, -0.0, 1e-300, 0.5, -3.7, 10.1, 32.0, std::nextafter(32.0, inf), 1e10, inf, nan};
+    for (const double x : xs)
+        for (const double y : ys) {
+            check(x, y, 2.5, 3.7);
+            check(2.5, 3.7, x, y);
+        }
 }
 
 // fast_log's bound: within 0.51 ulp of ln x near 1, 1.5 elsewhere (0.75 measured), 1 ulp of std::log.
