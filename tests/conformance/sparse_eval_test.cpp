@@ -1216,6 +1216,77 @@ END_FUNCTION_BLOCK
     }
 }
 
+// Inputs of one kind each (Triangles, one with a height below 1; Trapezoids) and one of two kinds
+// that no guarded rule reads: the zero-rule masks are ORed while those inputs are fuzzified
+// (weighted_fused_guards), a unit input's terms outside their supports are +0 without their
+// formula, a skipped rule's degree is cleared only when the last evaluation may have left another
+// value (weighted_written; NaN inputs between, which take the general path), and `any` leaves
+// whose hedges give 1 read the constant-1 slot. Bit-identical to the general path, memberships too.
+TEST(WeightedOutputs, FusedZeroMasksAndAnyLeavesMatchTheGeneralPath) {
+    const char* text = R"(
+FUNCTION_BLOCK fused
+VAR_INPUT u : REAL; v : REAL; s : REAL; END_VAR VAR_OUTPUT z : REAL; y : REAL; END_VAR
+FUZZIFY u RANGE := (-4 .. 10); TERM low := Triangle -4 0 4; TERM mid := Triangle 0 5 8 0.75; TERM high := Triangle 4 8 10; END_FUZZIFY
+FUZZIFY v RANGE := (-2 .. 10); TERM low := Trapezoid -2 0 2 6; TERM high := Trapezoid 0 8 10 10; END_FUZZIFY
+FUZZIFY s RANGE := (0 .. 10); TERM a := Triangle 0 2 6; TERM b := Trapezoid 4 6 8 10; END_FUZZIFY
+DEFUZZIFY z RANGE := (0 .. 20); TERM small := 5; TERM big := 15; METHOD : COGS; DEFAULT := nan | NC; END_DEFUZZIFY
+DEFUZZIFY y RANGE := (0 .. 20); TERM small := 2; TERM big := Function u + v; METHOD : COGS; DEFAULT := nan; END_DEFUZZIFY
+RULEBLOCK
+  AND : PROD;
+  RULE 1 : if u is low then z is small
+  RULE 2 : if u is mid and v is high then z is big
+  RULE 3 : if u is very high and v is low then y is big
+  RULE 4 : if u is any then y is small and z is small
+  RULE 5 : if v is any and u is high then z is big
+  RULE 6 : if u is not any then y is big
+  RULE 7 : if u is high then y is small
+  RULE 8 : if v is low then z is small
+  RULE 9 : if s is not a then z is big
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)";
+    const auto loaded = load_fuzzylite(text, "fused.fcl");
+    const model::Engine& model = loaded->model();
+    const CompiledEngine fast = compile(model);
+    ASSERT_TRUE(fast.data().weighted);
+    EXPECT_TRUE(fast.data().weighted_fused_guards);
+    EXPECT_EQ(fast.data().weighted_unit_inputs, (std::vector<std::uint8_t>{1, 1, 0}));
+    // `u is any` and `v is any` read the constant-1 slot; `u is not any` is computed.
+    const auto one_slot = static_cast<std::uint32_t>(fast.data().terms.size());
+    EXPECT_EQ(std::count(fast.data().weighted_slots.begin(), fast.data().weighted_slots.end(), one_slot), 2);
+    EXPECT_EQ(fast.data().weighted_hedged.size(), 3u); // not any, very high, not a
+    expect_weighted_rows_match(model, 29, 6000, [&](const std::string& at, const Workspace& ws_fast, const Workspace& ws_slow) {
+        for (const auto id : model.inputs) {
+            const auto& var = model.variable(id);
+            for (std::size_t k = 0; k < var.terms.size(); ++k) {
+                const auto tid = static_cast<model::TermId>(k);
+                EXPECT_TRUE(same_bits(ws_fast.membership(id, tid), ws_slow.membership(id, tid)))
+                    << at << ": " << var.name << '.' << var.terms[k].name;
+            }
+        }
+    });
+    // ±0 inputs (a −0 membership, (−0 − 0)/5 for u is mid, which no mask may skip) between
+    // others, in one workspace, so that the degrees left by the rows before them matter.
+    CompileOptions off;
+    off.weighted_outputs = false;
+    const CompiledEngine slow = compile(model, off);
+    Workspace ws_fast(fast), ws_slow(slow);
+    std::vector<double> out_fast(2), out_slow(2);
+    const double xs[] = {-0.0, 0.0, 1.0, 5.0, 7.5, -3.0, std::numeric_limits<double>::quiet_NaN(), 9.0};
+    for (const double u : xs)
+        for (const double v : xs)
+            for (const double w : {0.0, 3.0, 5.0}) {
+                const std::vector<double> in = {u, v, w};
+                evaluate(fast, in, out_fast, ws_fast);
+                evaluate(slow, in, out_slow, ws_slow);
+                for (std::size_t o = 0; o < 2; ++o)
+                    EXPECT_TRUE(same_bits(out_fast[o], out_slow[o])) << u << ' ' << v << ' ' << w << ": output " << o;
+                const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
+                for (std::size_t r = 0; r < rf.size(); ++r)
+                    EXPECT_TRUE(same_bits(rf[r], rs[r])) << u << ' ' << v << ' ' << w << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
+            }
+}
+
 // More than 64 rules: the skipped rules are found 64 at a time (two chunks here).
 TEST(WeightedOutputs, SkippedRulesBeyondSixtyFourMatchTheGeneralPath) {
     const char* terms[] = {"low", "mid", "high"};

@@ -1397,6 +1397,9 @@ private:
                 kind = Kind::other;
             if (std::any_of(first, last, [&](const detail::Term& t) { return t.kind != kind; })) kind = Kind::other;
             d.weighted_input_kinds.push_back(kind);
+            bool unit = kind == Kind::triangle || kind == Kind::trapezoid;
+            for (std::uint32_t slot = d.term_base[v]; unit && slot < d.term_base[v + 1]; ++slot) unit = unit_membership(slot);
+            d.weighted_unit_inputs.push_back(unit ? 1 : 0);
         }
         // The masks ORed as the memberships are computed: one chunk, every leaf of a guarded rule
         // in an input of Triangles or of Trapezoids (the ±0 test is then over those inputs only).

@@ -550,6 +550,9 @@ struct CompiledData {
     /// and tests only those inputs for ±0.
     bool weighted_fused_guards = false;
     std::vector<std::uint64_t> weighted_slot_skips;
+    /// By fuzzified input: 1 when its terms are all Triangles or all Trapezoids with heights in
+    /// [+0, 1] and ordered parameters (each height·μ is +0 outside its support).
+    std::vector<std::uint8_t> weighted_unit_inputs;
 };
 
 } // namespace fuzzy::detail

@@ -113,6 +113,7 @@
 [[gnu::noinline, gnu::cold]] void weighted_fall_back(const detail::CompiledData& d, std::span<const double> inputs,
                                                      std::span<double> outputs, detail::WorkspaceData& w) noexcept {
     evaluate_general(d, w, inputs, outputs);
+    std::fill(w.weighted_written.begin(), w.weighted_written.end(), ~std::uint64_t{0}); // every degree written
 }
 
 /// The weighted evaluator: the general path's values for one enabled block whose outputs are all
@@ -145,6 +146,7 @@
     // weighted_fused_guards: the rules that a zero membership of a Triangle or Trapezoid input
     // skips, and whether one of those inputs is ±0 (see below).
     const std::uint64_t* const slot_skips = d.weighted_slot_skips.data();
+    const std::uint8_t* const unit_inputs = d.weighted_unit_inputs.data();
     std::uint64_t zero_skips = 0;
     bool zero_unit_input = false;
     const std::size_t fuzzified_count = d.fuzzified_variables.size();
@@ -157,6 +159,22 @@
         switch (d.weighted_input_kinds[i]) {
         case Kind::triangle:
             zero_unit_input |= x == 0.0;
+            if (unit_inputs[i] != 0) {
+                // Every term a unit membership (height in [+0, 1]): outside [a, c] height·0 is +0.
+                for (std::uint32_t slot = begin; slot < end; ++slot) {
+                    const detail::Term& t = terms[slot];
+                    if (x < t.p[0] || x > t.p[2]) {
+                        m[slot] = 0.0;
+                        zero_skips |= slot_skips[slot];
+                        continue;
+                    }
+                    const double mu = t.height * eval::shapes::triangle(model::Triangle{t.p[0], t.p[1], t.p[2]}, x);
+                    bad |= std::isnan(mu);
+                    m[slot] = mu;
+                    zero_skips |= mu == 0.0 ? slot_skips[slot] : 0u;
+                }
+                break;
+            }
             for (std::uint32_t slot = begin; slot < end; ++slot) {
                 const detail::Term& t = terms[slot];
                 const double mu = t.height * eval::shapes::triangle(model::Triangle{t.p[0], t.p[1], t.p[2]}, x);
@@ -167,6 +185,23 @@
             break;
         case Kind::trapezoid:
             zero_unit_input |= x == 0.0;
+            if (unit_inputs[i] != 0) {
+                // As for Triangles: outside [a, d] height·0 is +0.
+                for (std::uint32_t slot = begin; slot < end; ++slot) {
+                    const detail::Term& t = terms[slot];
+                    if (x < t.p[0] || x > t.p[3]) {
+                        m[slot] = 0.0;
+                        zero_skips |= slot_skips[slot];
+                        continue;
+                    }
+                    const double mu =
+                        t.height * eval::shapes::trapezoid(model::Trapezoid{t.p[0], t.p[1], t.p[2], t.p[3]}, x);
+                    bad |= std::isnan(mu);
+                    m[slot] = mu;
+                    zero_skips |= mu == 0.0 ? slot_skips[slot] : 0u;
+                }
+                break;
+            }
             for (std::uint32_t slot = begin; slot < end; ++slot) {
                 const detail::Term& t = terms[slot];
                 const double mu =
@@ -307,7 +342,7 @@
     // By 64 rules, bit r of a mask rule r: the rules a zero membership skips (compile.cpp,
     // zero_guard), their degree +0 and nothing fired; the others run in rule order.
     const std::size_t chunks = d.weighted_all_rules.size();
-    const std::size_t rule_count = d.rules.size();
+    std::uint64_t* const written = w.weighted_written.data();
     const std::uint64_t* const skips = d.weighted_skips.data();
     const std::uint32_t guard_end = d.weighted_guard_end;
     // A zero input can give a −0 membership ((−0 − 0)/(b − a)), for which the guards' argument
@@ -326,11 +361,14 @@
                 for (std::uint32_t slot = 0; slot < guard_end; ++slot)
                     if (m[slot] == 0.0) skipped |= skips[slot * chunks + chunk];
             }
-            // Every degree of the chunk to +0 first (all bits 0); the rules that run overwrite theirs.
-            const std::size_t chunk_size = std::min<std::size_t>(64, rule_count - 64 * chunk);
-            std::memset(degrees + 64 * chunk, 0, chunk_size * sizeof(double));
+            // The skipped rules' degrees to +0 (all bits 0), where the last evaluation may have left
+            // another value.
+            for (std::uint64_t k = skipped & written[chunk]; k != 0; k &= k - 1)
+                degrees[64 * chunk + static_cast<std::size_t>(std::countr_zero(k))] = 0.0;
         }
-        for (std::uint64_t k = d.weighted_all_rules[chunk] & ~skipped; k != 0; k &= k - 1)
+        const std::uint64_t ran = d.weighted_all_rules[chunk] & ~skipped;
+        written[chunk] = ran;
+        for (std::uint64_t k = ran; k != 0; k &= k - 1)
             run(64 * chunk + static_cast<std::size_t>(std::countr_zero(k)));
     }
 

@@ -47,6 +47,7 @@ Workspace::Workspace(const CompiledEngine& engine) : data_(std::make_unique<deta
     }
     if (d.weighted) {
         w.weighted_sums.assign(d.outputs.size(), {});
+        w.weighted_written.assign(d.weighted_all_rules.size(), ~std::uint64_t{0});
         w.memberships.resize(d.weighted_hedged_base + d.weighted_hedged.size(), 0.0); // the hedged leaves
     }
 }

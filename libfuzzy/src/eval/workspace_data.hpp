@@ -62,6 +62,10 @@ struct WorkspaceData {
         bool any = false;
     };
     std::vector<WeightedSum> weighted_sums;
+    /// By 64 rules (CompiledData::weighted_all_rules' chunks): the rules whose degree may not be
+    /// +0 (written by the last evaluation's rules that ran, or by the general path: all ones). A
+    /// skipped rule's degree is written as +0 only when its bit is set.
+    std::vector<std::uint64_t> weighted_written;
 };
 
 /// Rule degrees back to 0 before a sparse or rule-table evaluation: every one when the workspace
