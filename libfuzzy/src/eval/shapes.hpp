@@ -52,6 +52,26 @@ inline double gauss_hoisted(double x, double mean, double two_sd2) noexcept {
 // tⁿ by squaring (n ≥ 1): for n ≤ 64 within (n − 1)/2 ulp of the exact power, plus the error
 // of t itself (std::pow is within 1 ulp).
 inline double whole_power(double t, unsigned n) noexcept {
+    // The usual exponents unrolled: the loop's products below, in its order (r starts as 1·tᵏ,
+    // which is tᵏ), so the same bits (tests/unit/eval/membership_test.cpp, WholePower).
+    switch (n) {
+    case 1: return t;
+    case 2: return t * t;
+    case 3: return t * (t * t);
+    case 4: {
+        const double t2 = t * t;
+        return t2 * t2;
+    }
+    case 6: {
+        const double t2 = t * t;
+        return t2 * (t2 * t2);
+    }
+    case 8: {
+        const double t2 = t * t, t4 = t2 * t2;
+        return t4 * t4;
+    }
+    default: break;
+    }
     double r = 1.0;
     while (true) {
         if (n & 1u) r *= t;

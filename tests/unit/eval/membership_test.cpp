@@ -395,6 +395,32 @@ TEST(BellWholeExponent, SquaringsAgreeWithPow) {
     EXPECT_TRUE(std::isnan(shapes::whole_power(nan, 4)));
 }
 
+// whole_power's unrolled exponents (1, 2, 3, 4, 6, 8) are its loop's products in its order: the
+// same bits as the loop, for every n ≤ 64, over 20 000 bases of every magnitude, ±0, ±∞, NaN and
+// subnormals.
+TEST(WholePower, UnrolledEqualsTheLoop) {
+    const auto loop = [](double t, unsigned n) {
+        double r = 1.0;
+        while (true) {
+            if (n & 1u) r *= t;
+            n >>= 1u;
+            if (n == 0) return r;
+            t *= t;
+        }
+    };
+    const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+    std::mt19937_64 random(31);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<double> ts = {0.0, -0.0, 1.0, 0.5, 2.0, std::numeric_limits<double>::denorm_min(), 1e-300, 1e300,
+                              std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()};
+    for (int i = 0; i < 20000; ++i) ts.push_back(std::exp2(80.0 * unit(random) - 40.0) * (i % 5 == 0 ? -1.0 : 1.0));
+    for (const double t : ts)
+        for (unsigned n = 1; n <= 64; ++n) {
+            const double got = shapes::whole_power(t, n), want = loop(t, n);
+            ASSERT_TRUE(bits(got) == bits(want) || (std::isnan(got) && std::isnan(want))) << t << " ^ " << n;
+        }
+}
+
 TEST(BellWholeExponent, WhichSlopesTakeIt) {
     EXPECT_EQ(shapes::bell_whole_exponent(0.5), 1u);
     EXPECT_EQ(shapes::bell_whole_exponent(1.0), 2u);
