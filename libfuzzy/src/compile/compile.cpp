@@ -1397,8 +1397,14 @@ private:
                 kind = Kind::other;
             if (std::any_of(first, last, [&](const detail::Term& t) { return t.kind != kind; })) kind = Kind::other;
             d.weighted_input_kinds.push_back(kind);
+            // Parameters of magnitude at most 2¹⁰²² (finite, so never NaN from ±∞ − ±∞): no difference
+            // of two of them or of x in [a, d] with one overflows, so no membership is NaN.
             bool unit = kind == Kind::triangle || kind == Kind::trapezoid;
-            for (std::uint32_t slot = d.term_base[v]; unit && slot < d.term_base[v + 1]; ++slot) unit = unit_membership(slot);
+            const std::size_t parameters = kind == Kind::triangle ? 3 : 4;
+            for (std::uint32_t slot = d.term_base[v]; unit && slot < d.term_base[v + 1]; ++slot) {
+                unit = unit_membership(slot);
+                for (std::size_t k = 0; k < parameters; ++k) unit = unit && std::abs(d.terms[slot].p[k]) <= 0x1p1022;
+            }
             d.weighted_unit_inputs.push_back(unit ? 1 : 0);
         }
         // The masks ORed as the memberships are computed: one chunk, every leaf of a guarded rule

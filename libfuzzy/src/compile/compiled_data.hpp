@@ -551,7 +551,8 @@ struct CompiledData {
     bool weighted_fused_guards = false;
     std::vector<std::uint64_t> weighted_slot_skips;
     /// By fuzzified input: 1 when its terms are all Triangles or all Trapezoids with heights in
-    /// [+0, 1] and ordered parameters (each height·μ is +0 outside its support).
+    /// [+0, 1] and ordered parameters of magnitude at most 2¹⁰²² (each height·μ is +0 outside its
+    /// support, and never NaN for an input that is not).
     std::vector<std::uint8_t> weighted_unit_inputs;
 };
 

@@ -168,8 +168,8 @@
                         zero_skips |= slot_skips[slot];
                         continue;
                     }
+                    // No NaN: (x − a)/(b − a) and (c − x)/(c − b) in [0, 1] (no overflow, compile.cpp).
                     const double mu = t.height * eval::shapes::triangle(model::Triangle{t.p[0], t.p[1], t.p[2]}, x);
-                    bad |= std::isnan(mu);
                     m[slot] = mu;
                     zero_skips |= mu == 0.0 ? slot_skips[slot] : 0u;
                 }
@@ -196,7 +196,6 @@
                     }
                     const double mu =
                         t.height * eval::shapes::trapezoid(model::Trapezoid{t.p[0], t.p[1], t.p[2], t.p[3]}, x);
-                    bad |= std::isnan(mu);
                     m[slot] = mu;
                     zero_skips |= mu == 0.0 ? slot_skips[slot] : 0u;
                 }
