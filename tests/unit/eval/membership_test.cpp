@@ -399,14 +399,11 @@ TEST(BellWholeExponent, SquaringsAgreeWithPow) {
 // same bits as the loop, for every n ≤ 64, over 20 000 bases of every magnitude, ±0, ±∞, NaN and
 // subnormals.
 TEST(WholePower, UnrolledEqualsTheLoop) {
+    // The loop's products: r takes the squarings t^(2^k) of the set bits of n, lowest first.
     const auto loop = [](double t, unsigned n) {
         double r = 1.0;
-        while (true) {
-            if (n & 1u) r *= t;
-            n >>= 1u;
-            if (n == 0) return r;
-            t *= t;
-        }
+        for (double square = t; n != 0; n >>= 1u, square *= square) r = (n & 1u) ? r * square : r;
+        return r;
     };
     const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
     std::mt19937_64 random(31);
