@@ -52,8 +52,9 @@ inline double gauss_hoisted(double x, double mean, double two_sd2) noexcept {
 // tⁿ by squaring (n ≥ 1): for n ≤ 64 within (n − 1)/2 ulp of the exact power, plus the error
 // of t itself (std::pow is within 1 ulp).
 inline double whole_power(double t, unsigned n) noexcept {
-    // The usual exponents unrolled: the loop's products below, in its order (r starts as 1·tᵏ,
-    // which is tᵏ), so the same bits (tests/unit/eval/membership_test.cpp, WholePower).
+    // The usual exponents (MATLAB's slopes 0.5 to 4, and 8) unrolled: the loop's products below,
+    // in its order (r starts as 1·tᵏ, which is tᵏ), so the same bits (tests/unit/eval/
+    // membership_test.cpp, WholePower).
     switch (n) {
     case 1: return t;
     case 2: return t * t;
@@ -69,6 +70,10 @@ inline double whole_power(double t, unsigned n) noexcept {
     case 8: {
         const double t2 = t * t, t4 = t2 * t2;
         return t4 * t4;
+    }
+    case 16: {
+        const double t2 = t * t, t4 = t2 * t2, t8 = t4 * t4;
+        return t8 * t8;
     }
     default: break;
     }

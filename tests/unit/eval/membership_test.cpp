@@ -395,7 +395,7 @@ TEST(BellWholeExponent, SquaringsAgreeWithPow) {
     EXPECT_TRUE(std::isnan(shapes::whole_power(nan, 4)));
 }
 
-// whole_power's unrolled exponents (1, 2, 3, 4, 6, 8) are its loop's products in its order: the
+// whole_power's unrolled exponents (1, 2, 3, 4, 6, 8, 16) are its loop's products in its order: the
 // same bits as the loop, for every n ≤ 64, over 20 000 bases of every magnitude, ±0, ±∞, NaN and
 // subnormals.
 TEST(WholePower, UnrolledEqualsTheLoop) {
