@@ -345,6 +345,7 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
                                                  const std::uint32_t* end) noexcept {
     using Form = detail::Rule::Form;
     double v = m[*leaf++];
+    if (leaf == end) return v; // one leaf (any form), without the form tests
     if (form == Form::minimum) {
         for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x < v ? x : v; }
     } else if (form == Form::product) {

@@ -135,10 +135,9 @@
     // NaN while the inputs are fuzzified and the rules run, as on the general path (a Function
     // membership or a weight may read an output).
     detail::WorkspaceData::WeightedSum* const sums = w.weighted_sums.data();
-    for (std::size_t o = 0; o < output_count; ++o) {
-        values[model::index(outs[o].variable)] = nan_value;
-        sums[o] = {};
-    }
+    // (The sums are all zero here: the finishing loop below clears each after reading it, and a
+    // fallback to the general path happens before any is touched.)
+    for (std::size_t o = 0; o < output_count; ++o) values[model::index(outs[o].variable)] = nan_value;
     double* const m = w.memberships.data();
     const std::uint32_t* const term_base = d.term_base.data();
     const detail::Term* const terms = d.terms.data();
@@ -378,7 +377,8 @@
     double* const previous = w.previous.data();
     for (const std::uint32_t o : d.weighted_finish) {
         const detail::Output& out = outs[o];
-        const auto& s = sums[o];
+        const detail::WorkspaceData::WeightedSum s = sums[o];
+        sums[o] = {};
         count[o] = s.count;
         double value = nan_value;
         if (later[o] != 0) {
