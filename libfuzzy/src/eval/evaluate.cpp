@@ -5,6 +5,7 @@
 #include "compile/compiled_data.hpp"
 #include "eval/evaluate_table.hpp"
 #include "eval/fast_exp.hpp"
+#include "eval/fast_pow.hpp"
 #include "eval/crisp.hpp"
 #include "eval/kernels.hpp"
 #include "eval/shapes.hpp"
@@ -252,6 +253,48 @@ double defuzzify_best(const detail::CompiledData& d, detail::WorkspaceData& w, s
     return eval::expression::run_steps(steps, values, stack);
 }
 
+/// A Takagi-Sugeno output's value from its first `count` (not 0) activated slots: weighted
+/// average or sum of degree·z (not Tsukamoto, no merged singletons). defuzzify_output's branch for
+/// those outputs, and the weighted evaluator's for the outputs it finishes later (later_value).
+[[gnu::always_inline]] inline double takagi_sugeno_value(const detail::CompiledData& d, const detail::WorkspaceData& w,
+                                                         const detail::Output& out, std::uint32_t count) noexcept {
+    // Takagi-Sugeno: eval::weighted's sums in its order, without the intermediate array.
+    double sum = 0.0, weights = 0.0;
+    bool any = false;
+    for (std::uint32_t i = 0; i < count; ++i) {
+        const auto slot = out.activated_begin + i;
+        const double degree = w.activated_degree[slot];
+        const auto term_slot = out.term_begin + w.activated_term[slot];
+        const auto& term = d.terms[term_slot];
+        // A Constant or Singleton term's z is p[0] (eval::crisp_value returns the same number).
+        if ((term.kind == detail::Term::Kind::constant || term.kind == detail::Term::Kind::singleton) &&
+            std::isfinite(term.p[0])) {
+            // A zero degree adds exactly +0 to both sums when z is finite: no branch on it.
+            any |= degree != 0.0;
+            sum += degree * term.p[0];
+            weights += degree;
+            continue;
+        }
+        if (!(degree != 0.0)) continue;
+        // crisp_value without its dispatch for the usual Linear term and a checked Function
+        // (the same formulas).
+        double z;
+        if (term.kind == detail::Term::Kind::linear) {
+            z = eval::shapes::linear(*std::get_if<model::Linear>(&term.shape), w.values);
+        } else if (term.checked_function) {
+            z = checked_function_value(d.tape_steps.data() + term.tape_begin, w.values.data());
+        } else {
+            z = eval::crisp_value(shape_of(d, w, term_slot), w.values);
+        }
+        any = true;
+        sum += degree * z;
+        weights += degree;
+    }
+    if (!any) return nan_value;
+    if (out.defuzzifier == model::Defuzzifier::weighted_sum) return sum;
+    return weights == 0.0 ? nan_value : sum / weights;
+}
+
 double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o) noexcept {
     const auto& out = d.outputs[o];
     const std::uint32_t count = w.activated_count[o];
@@ -277,43 +320,8 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
         return defuzzify_activated(d, w, o, count);
     }
     if (!out.tsukamoto && !out.merge_singletons &&
-        (out.defuzzifier == model::Defuzzifier::weighted_average || out.defuzzifier == model::Defuzzifier::weighted_sum)) {
-        // Takagi-Sugeno: eval::weighted's sums in its order, without the intermediate array.
-        double sum = 0.0, weights = 0.0;
-        bool any = false;
-        for (std::uint32_t i = 0; i < count; ++i) {
-            const auto slot = out.activated_begin + i;
-            const double degree = w.activated_degree[slot];
-            const auto term_slot = out.term_begin + w.activated_term[slot];
-            const auto& term = d.terms[term_slot];
-            // A Constant or Singleton term's z is p[0] (eval::crisp_value returns the same number).
-            if ((term.kind == detail::Term::Kind::constant || term.kind == detail::Term::Kind::singleton) &&
-                std::isfinite(term.p[0])) {
-                // A zero degree adds exactly +0 to both sums when z is finite: no branch on it.
-                any |= degree != 0.0;
-                sum += degree * term.p[0];
-                weights += degree;
-                continue;
-            }
-            if (!(degree != 0.0)) continue;
-            // crisp_value without its dispatch for the usual Linear term and a checked Function
-            // (the same formulas).
-            double z;
-            if (term.kind == detail::Term::Kind::linear) {
-                z = eval::shapes::linear(*std::get_if<model::Linear>(&term.shape), w.values);
-            } else if (term.checked_function) {
-                z = checked_function_value(d.tape_steps.data() + term.tape_begin, w.values.data());
-            } else {
-                z = eval::crisp_value(shape_of(d, w, term_slot), w.values);
-            }
-            any = true;
-            sum += degree * z;
-            weights += degree;
-        }
-        if (!any) return nan_value;
-        if (out.defuzzifier == model::Defuzzifier::weighted_sum) return sum;
-        return weights == 0.0 ? nan_value : sum / weights;
-    }
+        (out.defuzzifier == model::Defuzzifier::weighted_average || out.defuzzifier == model::Defuzzifier::weighted_sum))
+        return takagi_sugeno_value(d, w, out, count);
     auto* items = w.weighted.data() + out.activated_begin;
     for (std::uint32_t i = 0; i < count; ++i) {
         const auto slot = out.activated_begin + i;
@@ -337,6 +345,7 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
                                                  const std::uint32_t* end) noexcept {
     using Form = detail::Rule::Form;
     double v = m[*leaf++];
+    if (leaf == end) return v; // one leaf (any form), without the form tests
     if (form == Form::minimum) {
         for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x < v ? x : v; }
     } else if (form == Form::product) {
@@ -523,6 +532,12 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     return eval::Double2{eval::fast_exp_nonpositive(q[0]), eval::fast_exp_nonpositive(q[1])};
 }
 
+/// fast_pow lane by lane (fast_pow_pair declined: a lane outside its inline branch), out of line
+/// and cold, so that the loop around it keeps its registers.
+[[gnu::noinline, gnu::cold]] eval::Double2 pow_lanes(eval::Double2 x, eval::Double2 y, eval::Double2 y_head) noexcept {
+    return eval::Double2{eval::fast_pow(x[0], y[0], y_head[0]), eval::fast_pow(x[1], y[1], y_head[1])};
+}
+
 /// height·μ at their inputs (not NaN) of a small Takagi-Sugeno engine's input terms of kind K,
 /// into the memberships: slot_membership's formulas, picked at compile time. Returns the sum of
 /// the memberships: NaN when one of them is (or, harmlessly, where +∞ meets −∞).
@@ -544,6 +559,28 @@ template <detail::SmallTsTerm::Kind K>
             if (!eval::fast_exp_pair_nonpositive(q, e)) [[unlikely]]
                 e = exp_lanes(q);
             const eval::Double2 mu = eval::Double2{t[0].height, t[1].height} * e;
+            m[t[0].slot] = mu[0];
+            m[t[1].slot] = mu[1];
+            sums += mu;
+        }
+        check = sums[0] + sums[1];
+    }
+    if constexpr (K == Kind::bell) {
+        // Two terms at a time, bell_fractional lane by lane (the same operations, so the same
+        // bits): the two powers' chains of dependent steps side by side.
+        eval::Double2 sums = {0.0, 0.0};
+        const eval::Double2 one = {1.0, 1.0};
+        const eval::Bits2 magnitude = ~std::bit_cast<eval::Bits2>(eval::Double2{-0.0, -0.0});
+        for (; end - t >= 2; t += 2) {
+            const eval::Double2 q = (eval::Double2{values[t[0].variable], values[t[1].variable]} -
+                                     eval::Double2{t[0].p[0], t[1].p[0]}) /
+                                    eval::Double2{t[0].p[1], t[1].p[1]};
+            const eval::Double2 a = std::bit_cast<eval::Double2>(std::bit_cast<eval::Bits2>(q) & magnitude); // std::abs
+            const eval::Double2 e = {t[0].p[2], t[1].p[2]}, e_head = {t[0].p[3], t[1].p[3]};
+            eval::Double2 power;
+            if (!eval::fast_pow_pair(a, e, e_head, power)) [[unlikely]]
+                power = pow_lanes(a, e, e_head);
+            const eval::Double2 mu = eval::Double2{t[0].height, t[1].height} * (one / (one + power));
             m[t[0].slot] = mu[0];
             m[t[1].slot] = mu[1];
             sums += mu;
@@ -846,12 +883,6 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
 
 #include "eval/evaluate_weighted.inc"
 
-[[gnu::noinline]] void evaluate_weighted_or_general(const detail::CompiledData& d, detail::WorkspaceData& w,
-                                                    std::span<const double> inputs, std::span<double> outputs) noexcept {
-    if (evaluate_weighted(d, w, inputs, outputs)) return;
-    evaluate_general(d, w, inputs, outputs);
-}
-
 } // namespace
 
 void detail::evaluate_table_fallback(const CompiledData& d, WorkspaceData& w, std::span<const double> inputs,
@@ -871,7 +902,7 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
     if (d.table) return detail::evaluate_table(d, inputs, outputs, w);
     if (d.small_ts) return evaluate_small_ts(d, inputs, outputs, w);
     if (d.sparse) return evaluate_sparse_or_general(d, w, inputs, outputs);
-    if (d.weighted) return evaluate_weighted_or_general(d, w, inputs, outputs);
+    if (d.weighted) return evaluate_weighted(d, inputs, outputs, w);
     evaluate_general(d, w, inputs, outputs);
 }
 

@@ -68,6 +68,15 @@
     s.weights += level;
 }
 
+/// defuzzify_output for an output whose terms read other outputs (weighted_later): its
+/// Takagi-Sugeno branch, which lower_weighted guarantees (weighted average or sum, not Tsukamoto,
+/// no merged singletons), on count ≠ 0 activated slots of an enabled output. Out of line: the
+/// tapes it runs read the outputs finished before it.
+[[gnu::noinline]] double later_value(const detail::CompiledData& d, const detail::WorkspaceData& w, const detail::Output& out,
+                                     std::uint32_t count) noexcept {
+    return takagi_sugeno_value(d, w, out, count);
+}
+
 /// The memberships of an input whose terms are not all Triangles or all Trapezoids (x not NaN):
 /// slot_membership's values, the Bells and Gaussians of an input of only those inline; whether one
 /// is NaN. Out of line, once per input: evaluate_weighted's own loops compile as without it.
@@ -100,18 +109,25 @@
     return bad;
 }
 
+/// A NaN input or membership on the weighted path: the general path instead.
+[[gnu::noinline, gnu::cold]] void weighted_fall_back(const detail::CompiledData& d, std::span<const double> inputs,
+                                                     std::span<double> outputs, detail::WorkspaceData& w) noexcept {
+    evaluate_general(d, w, inputs, outputs);
+    std::fill(w.weighted_written.begin(), w.weighted_written.end(), ~std::uint64_t{0}); // every degree written
+}
+
 /// The weighted evaluator: the general path's values for one enabled block whose outputs are all
 /// weighted (Takagi-Sugeno or Tsukamoto). Memberships, rule degrees and the activated arrays are
 /// written as there; each activated conclusion's degree·z is added to its output's sums as it
 /// fires, in the order of the activated array, so the sums are bit-identical (finite constants
 /// always, as defuzzify_output adds them: a zero degree adds exactly +0; every other z only at a
 /// non-zero degree). An output whose terms read other outputs is finished by defuzzify_output.
-/// Returns false, before writing any output, on a NaN input or membership: the general path then
-/// runs.
-[[gnu::noinline]] bool evaluate_weighted(const detail::CompiledData& d, detail::WorkspaceData& w,
-                                         std::span<const double> inputs, std::span<double> outputs) noexcept {
+/// On a NaN input or membership it runs the general path instead, before writing any output.
+/// (The parameters in evaluate()'s order: its tail call moves no registers.)
+[[gnu::noinline]] void evaluate_weighted(const detail::CompiledData& d, std::span<const double> inputs,
+                                         std::span<double> outputs, detail::WorkspaceData& w) noexcept {
     double* const values = w.values.data();
-    if (!store_inputs(d, values, inputs)) return false;
+    if (!store_inputs(d, values, inputs)) return weighted_fall_back(d, inputs, outputs, w);
     // Everything read from the tables goes through locals first: the stores into the workspace
     // could alias them as far as the compiler knows, and it would reload them on every iteration.
     const detail::Output* const outs = d.outputs.data();
@@ -119,14 +135,19 @@
     // NaN while the inputs are fuzzified and the rules run, as on the general path (a Function
     // membership or a weight may read an output).
     detail::WorkspaceData::WeightedSum* const sums = w.weighted_sums.data();
-    for (std::size_t o = 0; o < output_count; ++o) {
-        values[model::index(outs[o].variable)] = nan_value;
-        sums[o] = {};
-    }
+    // (The sums are all zero here: the finishing loop below clears each after reading it, and a
+    // fallback to the general path happens before any is touched.)
+    for (std::size_t o = 0; o < output_count; ++o) values[model::index(outs[o].variable)] = nan_value;
     double* const m = w.memberships.data();
     const std::uint32_t* const term_base = d.term_base.data();
     const detail::Term* const terms = d.terms.data();
     bool bad = false;
+    // weighted_fused_guards: the rules that a zero membership of a Triangle or Trapezoid input
+    // skips, and whether one of those inputs is ±0 (see below).
+    const std::uint64_t* const slot_skips = d.weighted_slot_skips.data();
+    const std::uint8_t* const unit_inputs = d.weighted_unit_inputs.data();
+    std::uint64_t zero_skips = 0;
+    bool zero_unit_input = false;
     const std::size_t fuzzified_count = d.fuzzified_variables.size();
     for (std::size_t i = 0; i < fuzzified_count; ++i) {
         const std::uint32_t v = d.fuzzified_variables[i];
@@ -136,26 +157,62 @@
         using Kind = detail::Term::Kind;
         switch (d.weighted_input_kinds[i]) {
         case Kind::triangle:
+            zero_unit_input |= x == 0.0;
+            if (unit_inputs[i] != 0) {
+                // Every term a unit membership (height in [+0, 1]): outside [a, c] height·0 is +0.
+                for (std::uint32_t slot = begin; slot < end; ++slot) {
+                    const detail::Term& t = terms[slot];
+                    if (x < t.p[0] || x > t.p[2]) {
+                        m[slot] = 0.0;
+                        zero_skips |= slot_skips[slot];
+                        continue;
+                    }
+                    // No NaN: (x − a)/(b − a) and (c − x)/(c − b) in [0, 1] (no overflow, compile.cpp).
+                    const double mu = t.height * eval::shapes::triangle(model::Triangle{t.p[0], t.p[1], t.p[2]}, x);
+                    m[slot] = mu;
+                    zero_skips |= mu == 0.0 ? slot_skips[slot] : 0u;
+                }
+                break;
+            }
             for (std::uint32_t slot = begin; slot < end; ++slot) {
                 const detail::Term& t = terms[slot];
                 const double mu = t.height * eval::shapes::triangle(model::Triangle{t.p[0], t.p[1], t.p[2]}, x);
                 bad |= std::isnan(mu);
                 m[slot] = mu;
+                zero_skips |= mu == 0.0 ? slot_skips[slot] : 0u;
             }
             break;
         case Kind::trapezoid:
+            zero_unit_input |= x == 0.0;
+            if (unit_inputs[i] != 0) {
+                // As for Triangles: outside [a, d] height·0 is +0.
+                for (std::uint32_t slot = begin; slot < end; ++slot) {
+                    const detail::Term& t = terms[slot];
+                    if (x < t.p[0] || x > t.p[3]) {
+                        m[slot] = 0.0;
+                        zero_skips |= slot_skips[slot];
+                        continue;
+                    }
+                    const double mu =
+                        t.height * eval::shapes::trapezoid(model::Trapezoid{t.p[0], t.p[1], t.p[2], t.p[3]}, x);
+                    m[slot] = mu;
+                    zero_skips |= mu == 0.0 ? slot_skips[slot] : 0u;
+                }
+                break;
+            }
             for (std::uint32_t slot = begin; slot < end; ++slot) {
                 const detail::Term& t = terms[slot];
                 const double mu =
                     t.height * eval::shapes::trapezoid(model::Trapezoid{t.p[0], t.p[1], t.p[2], t.p[3]}, x);
                 bad |= std::isnan(mu);
                 m[slot] = mu;
+                zero_skips |= mu == 0.0 ? slot_skips[slot] : 0u;
             }
             break;
         default: bad |= weighted_other_memberships(d, w, d.weighted_input_kinds[i], begin, end, x, m); break;
         }
     }
-    if (bad) return false;
+    if (bad) return weighted_fall_back(d, inputs, outputs, w);
     w.nan_membership = false;
     // The chains' hedged leaves, each once.
     const model::Hedge* const chain_hedges = d.weighted_hedges.data();
@@ -283,24 +340,33 @@
     // By 64 rules, bit r of a mask rule r: the rules a zero membership skips (compile.cpp,
     // zero_guard), their degree +0 and nothing fired; the others run in rule order.
     const std::size_t chunks = d.weighted_all_rules.size();
-    const std::size_t rule_count = d.rules.size();
+    std::uint64_t* const written = w.weighted_written.data();
     const std::uint64_t* const skips = d.weighted_skips.data();
     const std::uint32_t guard_end = d.weighted_guard_end;
     // A zero input can give a −0 membership ((−0 − 0)/(b − a)), for which the guards' argument
-    // (every leaf +0 or positive) fails: then every rule runs. Any other input gives no −0.
-    bool zero_input = false;
-    if (guard_end != 0)
+    // (every leaf +0 or positive) fails: then every rule runs. Any other input gives no −0. With
+    // weighted_fused_guards (one chunk) the masks and the test are from the fuzzification above.
+    const bool fused = d.weighted_fused_guards;
+    bool zero_input = zero_unit_input;
+    if (guard_end != 0 && !fused)
         for (const std::uint32_t v : d.input_variables) zero_input |= values[v] == 0.0;
     for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
         std::uint64_t skipped = 0;
         if (guard_end != 0 && !zero_input) {
-            for (std::uint32_t slot = 0; slot < guard_end; ++slot)
-                if (m[slot] == 0.0) skipped |= skips[slot * chunks + chunk];
-            // Every degree of the chunk to +0 first (all bits 0); the rules that run overwrite theirs.
-            const std::size_t chunk_size = std::min<std::size_t>(64, rule_count - 64 * chunk);
-            std::memset(degrees + 64 * chunk, 0, chunk_size * sizeof(double));
+            if (fused) {
+                skipped = zero_skips;
+            } else {
+                for (std::uint32_t slot = 0; slot < guard_end; ++slot)
+                    if (m[slot] == 0.0) skipped |= skips[slot * chunks + chunk];
+            }
+            // The skipped rules' degrees to +0 (all bits 0), where the last evaluation may have left
+            // another value.
+            for (std::uint64_t k = skipped & written[chunk]; k != 0; k &= k - 1)
+                degrees[64 * chunk + static_cast<std::size_t>(std::countr_zero(k))] = 0.0;
         }
-        for (std::uint64_t k = d.weighted_all_rules[chunk] & ~skipped; k != 0; k &= k - 1)
+        const std::uint64_t ran = d.weighted_all_rules[chunk] & ~skipped;
+        written[chunk] = ran;
+        for (std::uint64_t k = ran; k != 0; k &= k - 1)
             run(64 * chunk + static_cast<std::size_t>(std::countr_zero(k)));
     }
 
@@ -311,11 +377,12 @@
     double* const previous = w.previous.data();
     for (const std::uint32_t o : d.weighted_finish) {
         const detail::Output& out = outs[o];
-        const auto& s = sums[o];
+        const detail::WorkspaceData::WeightedSum s = sums[o];
+        sums[o] = {};
         count[o] = s.count;
         double value = nan_value;
         if (later[o] != 0) {
-            value = defuzzify_output(d, w, o);
+            if (out.enabled && s.count != 0) value = later_value(d, w, out, s.count);
         } else if (out.enabled && s.any) { // any: some conclusion fired, so the count is not 0
             value = out.defuzzifier == model::Defuzzifier::weighted_sum ? s.sum
                                                                         : (s.weights == 0.0 ? nan_value : s.sum / s.weights);
@@ -325,5 +392,4 @@
         outputs[o] = value;
         previous[o] = value;
     }
-    return true;
 }
