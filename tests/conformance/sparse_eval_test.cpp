@@ -1288,3 +1288,170 @@ TEST(WeightedOutputs, WhichEnginesTakeThePath) {
 }
 
 } // namespace
+
+namespace {
+
+// Two compilations of one engine on the same rows, one Workspace each: outputs, variables,
+// memberships, rule degrees, activated terms and the aggregated set bit-identical (−0 and +0 the
+// same rule degree). The number of mismatching rows.
+int compare_compilations(const std::string& name, const model::Engine& model, const CompiledEngine& fast,
+                         const CompiledEngine& slow, std::uint64_t seed) {
+    Workspace ws_fast(fast), ws_slow(slow);
+    const auto specials = input_specials(model);
+    std::mt19937_64 random(seed);
+    std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
+    int mismatches = 0;
+    for (int trial = 0; trial < 2000 && mismatches < 5; ++trial) {
+        random_row(model, specials, random, in);
+        evaluate(fast, in, out_fast, ws_fast);
+        evaluate(slow, in, out_slow, ws_slow);
+        std::ostringstream where;
+        where << name << " trial " << trial << " inputs";
+        for (const double x : in) where << ' ' << x;
+        const std::string at = where.str();
+        bool row_ok = true;
+        for (std::size_t o = 0; o < out_fast.size(); ++o) {
+            row_ok &= same_bits(out_fast[o], out_slow[o]);
+            EXPECT_TRUE(same_bits(out_fast[o], out_slow[o])) << at << ": output " << o << ' ' << out_fast[o] << " vs " << out_slow[o];
+            const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
+            EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
+            for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
+                EXPECT_EQ(af[k].term, as[k].term) << at;
+                EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
+            }
+            const auto& var = model.variable(model.outputs[o]);
+            const double lo = std::isfinite(var.range_low) ? var.range_low : -1.0;
+            const double hi = std::isfinite(var.range_high) ? var.range_high : 1.0;
+            for (const double x : {lo, 0.3 * lo + 0.7 * hi, hi}) {
+                const double a = aggregated_membership(fast, ws_fast, o, x);
+                const double b = aggregated_membership(slow, ws_slow, o, x);
+                EXPECT_TRUE(same_bits(a, b)) << at << ": aggregated membership at " << x;
+            }
+        }
+        const auto vf = ws_fast.variable_values(), vs = ws_slow.variable_values();
+        for (std::size_t v = 0; v < vf.size(); ++v) {
+            row_ok &= same_bits(vf[v], vs[v]);
+            EXPECT_TRUE(same_bits(vf[v], vs[v])) << at << ": variable " << v;
+        }
+        const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
+        EXPECT_EQ(rf.size(), rs.size());
+        for (std::size_t r = 0; r < std::min(rf.size(), rs.size()); ++r) {
+            row_ok &= rf[r] == rs[r] || same_bits(rf[r], rs[r]);
+            EXPECT_TRUE(rf[r] == rs[r] || same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
+        }
+        for (const auto id : model.inputs) {
+            const auto& var = model.variable(id);
+            for (std::size_t t = 0; t < var.terms.size(); ++t) {
+                const auto tid = static_cast<model::TermId>(t);
+                const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
+                row_ok &= a == b || same_bits(a, b);
+                EXPECT_TRUE(a == b || same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name << ' '
+                                                       << a << " vs " << b;
+            }
+        }
+        if (!row_ok) ++mismatches;
+    }
+    return mismatches;
+}
+
+bool has_partition_output(const CompiledEngine& e) {
+    const auto& outs = e.data().outputs;
+    return std::any_of(outs.begin(), outs.end(), [](const detail::Output& o) { return o.pl_partition; });
+}
+
+bool has_curved_table_piece(const CompiledEngine& e) {
+    using Kind = detail::TablePiece::Kind;
+    const auto& pieces = e.data().table_pieces;
+    return std::any_of(pieces.begin(), pieces.end(), [](const detail::TablePiece& p) {
+        return p.kind == Kind::gaussian || p.kind == Kind::bell || p.kind == Kind::bell_whole;
+    });
+}
+
+// CompileOptions::partition_centroid and table_curved_terms against the same engine without them,
+// on the default evaluators and on the general path alone: every observable value bit-identical.
+TEST(PartitionCentroid, MatchesTheDefuzzifiersList) {
+    if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
+    std::size_t partition_engines = 0, curved_engines = 0;
+    for (const auto& [name, model] : load_all()) {
+        for (const bool general : {false, true}) {
+            CompileOptions on, off;
+            off.partition_centroid = false;
+            off.table_curved_terms = false;
+            if (general) {
+                for (CompileOptions* o : {&on, &off}) {
+                    o->rule_table_evaluation = CompileOptions::RuleTable::never;
+                    o->sparse_evaluation = CompileOptions::Sparse::never;
+                    o->small_takagi_sugeno = false;
+                    o->weighted_outputs = false;
+                }
+            }
+            const CompiledEngine fast = compile(model, on), slow = compile(model, off);
+            ASSERT_FALSE(has_partition_output(slow) || has_curved_table_piece(slow)) << name;
+            const bool partition = has_partition_output(fast), curved = has_curved_table_piece(fast);
+            if (!partition && !curved) continue;
+            partition_engines += partition && !general;
+            curved_engines += curved;
+            EXPECT_EQ(compare_compilations(name, model, fast, slow, general ? 17 : 19), 0) << name << (general ? " (general)" : "");
+        }
+    }
+    EXPECT_GT(partition_engines, 20u);
+    EXPECT_GT(curved_engines, 2u);
+}
+
+TEST(PartitionCentroid, WhichEnginesTakeThePath) {
+    if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
+    // Exact piecewise-linear centroid outputs whose triangles and trapezoids, in term order, each
+    // overlap only their neighbours (at least one such output).
+    const std::set<std::string> expected{
+        "fuzzylite/hybrid/ObstacleAvoidance.fcl",
+        "fuzzylite/hybrid/tipper.fcl",
+        "fuzzylite/mamdani/ObstacleAvoidance.fcl",
+        "fuzzylite/mamdani/SimpleDimmer.fcl",
+        "fuzzylite/mamdani/SimpleDimmerChained.fcl",
+        "fuzzylite/mamdani/SimpleDimmerInverse.fcl",
+        "fuzzylite/mamdani/matlab/shower.fcl",
+        "fuzzylite/mamdani/matlab/tank.fcl",
+        "fuzzylite/mamdani/matlab/tank2.fcl",
+        "fuzzylite/mamdani/matlab/tipper.fcl",
+        "fuzzylite/mamdani/matlab/tipper1.fcl",
+        "jfuzzylogic/fcl/membershipFunctionsDemo.fcl",
+        "jfuzzylogic/fcl/qurat.fcl",
+        "jfuzzylogic/fcl/robot.fcl",
+        "jfuzzylogic/fcl/s2.fcl",
+        "jfuzzylogic/fcl/tipper.fcl",
+        "jfuzzylogic/fcl/tipper_with.fcl",
+        "jfuzzylogic/fcl/z.fcl",
+        "jfuzzylogic/html/fcl/tipper.fcl",
+        "jfuzzylogic/paper/caseStudy/robot.fcl",
+        "jfuzzylogic/src/net/sourceforge/jFuzzyLogic/demo/dynamics/tipper.fcl",
+        "jfuzzylogic/tests/junit4.fcl",
+        "jfuzzylogic/tests/junit_tipper.fcl",
+        "jfuzzylogic/tests/noRules.fcl",
+        "jfuzzylogic/tests/tipper.fcl",
+        "rules/auv/avoidance.fcl",
+        "rules/auv/depth.fcl",
+        "rules/auv/depth_paper.fcl",
+        "rules/auv/heading.fcl",
+        "rules/auv/pitch.fcl",
+        "rules/auv/pitch_paper.fcl",
+        "rules/tipper.fcl",
+    };
+    std::set<std::string> partition, curved;
+    for (const auto& [name, model] : load_all()) {
+        const CompiledEngine e = compile(model);
+        if (has_partition_output(e)) partition.insert(name);
+        if (has_curved_table_piece(e)) curved.insert(name);
+    }
+    for (const auto& name : expected) EXPECT_TRUE(partition.count(name)) << name << " no longer takes the partition centroid";
+    for (const auto& name : partition) EXPECT_TRUE(expected.count(name)) << name << " now takes the partition centroid: add it here";
+    // Rule-table engines with Gaussian or Bell input terms.
+    const std::set<std::string> expected_curved{
+        "fuzzylite/mamdani/matlab/tank.fcl",
+        "fuzzylite/mamdani/matlab/tipper.fcl",
+        "fuzzylite/mamdani/matlab/tipper1.fcl",
+    };
+    for (const auto& name : expected_curved) EXPECT_TRUE(curved.count(name)) << name << " no longer computes its curved terms";
+    for (const auto& name : curved) EXPECT_TRUE(expected_curved.count(name)) << name << " now computes curved terms: add it here";
+}
+
+} // namespace

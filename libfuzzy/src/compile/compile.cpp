@@ -597,7 +597,8 @@ private:
     /// breaks hold every finite vertex of Triangle, Trapezoid and Points terms, so each of them
     /// follows one branch of its shape function on the whole interval (see TablePiece).
     static std::optional<detail::TablePiece> table_piece(const detail::Term& term, std::uint32_t slot, std::uint32_t index,
-                                                         const std::vector<Piece>& support, double lo, double hi) {
+                                                         const std::vector<Piece>& support, double lo, double hi,
+                                                         bool curved) {
         (void)index;
         detail::TablePiece p;
         p.slot = slot;
@@ -647,7 +648,37 @@ private:
         const bool hit = std::any_of(support.begin(), support.end(), [&](const Piece& q) { return q.lo < hi && q.hi > lo; });
         if (!hit) return std::nullopt;
         p.kind = detail::TablePiece::Kind::other;
+        if (curved) curved_piece(term, p);
         return p;
+    }
+
+    /// A Gaussian or Bell input term's piece as the formula the general path's curved_membership
+    /// computes, with what depends on its parameters alone hoisted (the same bits; see
+    /// TablePiece). Leaves `other` for the parameters that take gauss()'s other branches.
+    static void curved_piece(const detail::Term& term, detail::TablePiece& p) {
+        using Kind = detail::Term::Kind;
+        if (term.bound) return;
+        if (term.kind == Kind::gaussian) {
+            // gauss() computes 2.0 * sd * sd the same way; a zero or infinite one takes its other
+            // branches.
+            const double sd = term.p[1], k = 2.0 * sd * sd;
+            if (sd == 0.0 || k == 0.0 || !std::isfinite(k)) return;
+            p.kind = detail::TablePiece::Kind::gaussian;
+            p.x0 = term.p[0];
+            p.dx = k;
+        } else if (term.kind == Kind::bell) {
+            // term.p: center, width, e = 2·slope, bell_whole_exponent (0: fast_pow)
+            p.x0 = term.p[0];
+            p.dx = term.p[1];
+            p.dy = term.p[2];
+            if (term.p[3] != 0.0) {
+                p.kind = detail::TablePiece::Kind::bell_whole;
+                p.value = term.p[3];
+            } else {
+                p.kind = detail::TablePiece::Kind::bell;
+                p.value = eval::pow_exponent_head(term.p[2]);
+            }
+        }
     }
 
     /// The shapes the rule-table evaluator follows piece by piece (others are evaluated): a
@@ -787,7 +818,8 @@ private:
                 const double hi = k == ends.size() ? inf : ends[k];
                 lists.push_back(u32(pieces.size()));
                 for (std::uint32_t slot = tv.slot_begin; slot < tv.slot_end; ++slot) {
-                    const auto piece = table_piece(d.terms[slot], slot, slot - tv.slot_begin, supports[slot - tv.slot_begin], lo, hi);
+                    const auto piece = table_piece(d.terms[slot], slot, slot - tv.slot_begin, supports[slot - tv.slot_begin], lo, hi,
+                                                   options_.table_curved_terms);
                     if (!piece) continue;
                     pieces.push_back(*piece);
                     candidates.push_back({slot, slot - tv.slot_begin});
@@ -799,6 +831,7 @@ private:
                 detail::TablePiece p;
                 p.slot = slot;
                 p.height = d.terms[slot].height;
+                if (options_.table_curved_terms) curved_piece(d.terms[slot], p);
                 pieces.push_back(p);
                 candidates.push_back({slot, slot - tv.slot_begin});
             }
@@ -1594,6 +1627,25 @@ private:
         }
         out.piecewise_linear = true;
         d.max_pl_terms = std::max<std::size_t>(d.max_pl_terms, out.term_end - out.term_begin);
+        if (options_.partition_centroid && out.defuzzifier == model::Defuzzifier::centroid) {
+            std::vector<eval::pl::Input> listed;
+            std::vector<std::uint32_t> slots;
+            for (std::uint32_t slot = out.term_begin; slot < out.term_end; ++slot) {
+                const auto& term = d.terms[slot];
+                if (term.pl_count == 0) continue;
+                listed.push_back({d.pl_vertices.data() + term.pl_begin, term.pl_count, 0, 1.0, &term.pl_form});
+                slots.push_back(slot);
+            }
+            std::vector<std::uint8_t> overlaps(listed.size(), 0);
+            // evaluate() tests an overlap against the slot before (a term without area between
+            // two that overlap: the list instead).
+            bool adjacent = eval::pl::partition_of(listed, overlaps);
+            for (std::size_t k = 1; k < slots.size(); ++k) adjacent &= overlaps[k] == 0 || slots[k - 1] + 1 == slots[k];
+            if (adjacent) {
+                out.pl_partition = true;
+                for (std::size_t k = 1; k < slots.size(); ++k) d.terms[slots[k]].pl_overlaps_previous = overlaps[k] != 0;
+            }
+        }
     }
 
     const model::Engine& engine_;

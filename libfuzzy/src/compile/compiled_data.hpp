@@ -102,6 +102,8 @@ struct Term {
     /// eval::expression::run_steps from CompiledData::tape_steps[tape_begin], the tape's
     /// eval::expression::compile_steps (evaluate_expression's value, without its checks).
     bool checked_function = false;
+    /// On a pl_partition output: the support overlaps that of the term before (slot − 1).
+    bool pl_overlaps_previous = false;
     std::uint32_t bound_index = no_index;
     /// Output terms of a piecewise_linear output: height·μ on the range as vertices in
     /// CompiledData::pl_vertices (count 0: the term is 0 on the range or has no area).
@@ -129,6 +131,10 @@ struct Output {
     /// maxima: defuzzified
     /// by eval::pl from the terms' precomputed vertices.
     bool piecewise_linear = false;
+    /// A piecewise_linear centroid whose terms with area are eval::pl::partition_of (every subset
+    /// a partition in term order; CompileOptions::partition_centroid): evaluate() feeds their
+    /// closed forms straight to eval::pl::Partition, without the list for eval::pl::defuzzify.
+    bool pl_partition = false;
     std::uint32_t term_begin = 0, term_end = 0;          ///< into CompiledData::terms
     std::uint32_t activated_begin = 0, activated_capacity = 0; ///< slots in the workspace
     std::size_t scratch = 0;    ///< doubles the defuzzifier needs
@@ -259,7 +265,12 @@ enum class SmallTsForm : std::uint8_t { leaf, min2, max2, product2, product3, pr
 /// (a Triangle's, Trapezoid's or Points' side; dy = ±1 for the first two), or anything else
 /// (other: the shape is evaluated).
 struct TablePiece {
-    enum class Kind : std::uint8_t { constant, linear, other };
+    /// gaussian: x0 = mean, dx = 2·sd² (finite, non-zero: shapes::gauss_hoisted); bell: x0 =
+    /// center, dx = width, dy = 2·slope, value = pow_exponent_head(dy) (shapes::bell_fractional);
+    /// bell_whole: the same with value = its whole exponent (shapes::bell); other:
+    /// shapes::evaluate of the term. (CompileOptions::table_curved_terms off: Gaussians and Bells
+    /// are other.)
+    enum class Kind : std::uint8_t { constant, linear, other, gaussian, bell, bell_whole };
     Kind kind = Kind::other;
     std::uint32_t slot = 0; ///< the term's slot in terms / memberships
     double value = 0.0;     ///< constant: height·μ; linear: y0

@@ -232,43 +232,6 @@ bool sweep(std::span<Input> terms, TNorm act, Piece& piece, bool& overflow) noex
 }
 
 
-/// Twice ∫μ and six times ∫xμ of linear pieces (the factors 1/2 and 1/6 are applied once, at
-/// the end): for μ linear on [xa, xb], h = xb − xa,
-///   2∫μ = h(ya + yb),  6∫xμ = h(xa(2ya + yb) + xb(ya + 2yb)) = h((xa + xb)(ya + yb) + xa·ya + xb·yb).
-struct Sums {
-    double area2 = 0.0;
-    double moment6 = 0.0;
-
-    void piece(double xa, double ya, double xb, double yb) noexcept {
-        const double h = xb - xa, sy = ya + yb;
-        area2 += h * sy;
-        moment6 += h * ((xa + xb) * sy + xa * ya + xb * yb);
-    }
-    void flat(double xa, double xb, double y) noexcept {
-        const double hy = (xb - xa) * y;
-        area2 += 2.0 * hy;
-        moment6 += 3.0 * hy * (xa + xb);
-    }
-    /// min(d, μ) for μ linear from (xa, ya) to (xb, yb).
-    void clipped(double xa, double ya, double xb, double yb, double d) noexcept {
-        if (ya <= d && yb <= d) {
-            piece(xa, ya, xb, yb);
-        } else if (ya >= d && yb >= d) {
-            flat(xa, xb, d);
-        } else {
-            // One crossing, strictly inside: ya ≠ yb. A vertical piece (xa = xb) gives x = xa.
-            const double x = std::clamp(xa + (d - ya) * ((xb - xa) / (yb - ya)), xa, xb);
-            if (ya < d) {
-                piece(xa, ya, x, d);
-                flat(x, xb, d);
-            } else {
-                flat(xa, x, d);
-                piece(x, d, xb, yb);
-            }
-        }
-    }
-};
-
 /// A run of terms (in the order of their first vertex) whose supports overlap, joined by
 /// overlaps of positive width; supports of different clusters are disjoint or touch.
 struct Cluster {
@@ -380,59 +343,11 @@ Sums overlap_sums(const Input& a, const Input& b, double s, double e, TNorm act)
     return out.h > 0.0;
 }
 
-/// Sums of min(q·h, T(x)) for the trapezoid T with feet a and a + w, sides of widths α (rising)
-/// and β (falling), height h, cut at the fraction q ∈ (0, 1] of its height. With u = y/h the
-/// cut region is the strips a + αu ≤ x ≤ a + w − βu for 0 ≤ u ≤ q, so
-///   ∫μ  = h·q·(w − q(α + β)/2),
-///   ∫xμ = a∫μ + (h/2)·q·(w² − wβq + (β² − α²)q²/3);
-/// q = 1 is the whole trapezoid. No difference of nearly equal areas: exact for tiny q too.
-[[gnu::always_inline]] inline void trapezoid_sums(double a, double w, double alpha, double beta, double h, double q, Sums& s) noexcept {
-    const double hq = h * q;
-    const double area2 = hq * ((w + w) - q * (alpha + beta));
-    s.area2 += area2;
-    s.moment6 += 3.0 * a * area2 + hq * (3.0 * w * (w - beta * q) + (beta - alpha) * (beta + alpha) * (q * q));
-}
-
-/// ACT(degree, T) of a Tent from its Form.
-[[gnu::always_inline]] inline void form_sums(const Form& f, double degree, TNorm act, Sums& s) noexcept {
-    if (act == TNorm::product) {
-        s.area2 += degree * (f.area1 + f.area2);
-        s.moment6 += degree * (f.moment1 + (f.moment2 + f.moment3));
-        return;
-    }
-    const double q = std::min(1.0, degree * f.inv_h);
-    s.area2 += q * (f.area1 + q * f.area2);
-    s.moment6 += q * (f.moment1 + q * (f.moment2 + q * f.moment3));
-}
-
 /// ACT(degree, T) of a Tent.
 [[gnu::always_inline]] inline void tent_sums(const Tent& t, double degree, TNorm act, Sums& s) noexcept {
     const double w = t.d - t.a, alpha = t.b - t.a, beta = t.d - t.c;
     if (act == TNorm::product) trapezoid_sums(t.a, w, alpha, beta, degree * t.h, 1.0, s);
     else trapezoid_sums(t.a, w, alpha, beta, t.h, std::min(1.0, degree / t.h), s);
-}
-
-/// The overlap of two Tents of a fuzzy partition: the earlier one (i) only falls and the later
-/// one (j) only rises on it (cᵢ ≤ aⱼ < dᵢ ≤ bⱼ). There MIN(fᵢ, fⱼ) is a triangle on [aⱼ, dᵢ]
-/// whose apex is where the two lines cross; under MIN it is cut at min(dᵢ, dⱼ) as well. Returns
-/// false when the two are not placed so.
-[[gnu::always_inline]] inline bool tent_overlap(const Tent& i, double di, const Tent& j, double dj, TNorm act, Sums& s) noexcept {
-    if (!(i.c <= j.a && i.d <= j.b)) return false;
-    const double w = i.d - j.a;
-    // The falling line of i at aⱼ and the rising line of j at dᵢ (each exact when on a vertex).
-    double p = i.h * ((i.d - j.a) / (i.d - i.c));
-    double q = j.h * ((i.d - j.a) / (j.b - j.a));
-    if (act == TNorm::product) {
-        p *= di;
-        q *= dj;
-    }
-    const double t = p / (p + q);
-    const double alpha = t * w;
-    const double apex = p * (1.0 - t);
-    if (!(apex > 0.0)) return true;
-    const double cut = act == TNorm::product ? 1.0 : std::min(1.0, std::min(di, dj) / apex);
-    trapezoid_sums(j.a, w, alpha, w - alpha, apex, cut, s);
-    return true;
 }
 
 /// ∫μ and ∫xμ (as Sums) when no three supports overlap (the usual fuzzy partition): then
@@ -621,6 +536,31 @@ Form form_of(const Vertex* vertices, std::uint32_t count) noexcept {
     f.moment2 = 3.0 * t.a * f.area2 - 3.0 * t.h * w * beta;
     f.moment3 = t.h * (beta - alpha) * (beta + alpha);
     return f;
+}
+
+bool partition_of(std::span<const Input> terms, std::span<std::uint8_t> overlaps_previous) noexcept {
+    const std::size_t n = terms.size();
+    if (n > max_lines || overlaps_previous.size() != n) return false;
+    const auto start = [&](std::size_t k) { return terms[k].vertices[0].x; };
+    const auto end = [&](std::size_t k) { return terms[k].vertices[terms[k].count - 1].x; };
+    for (std::size_t k = 0; k < n; ++k) {
+        // partition_sums() takes a form with a Tent and skips a term of zero width.
+        if (terms[k].form == nullptr || !(terms[k].form->tent.h > 0.0) || !(end(k) > start(k))) return false;
+        overlaps_previous[k] = 0;
+        if (k == 0) continue;
+        if (!(start(k) >= start(k - 1))) return false;
+        // Apart from its neighbour, every earlier support ends at or before this one starts.
+        for (std::size_t i = 0; i + 1 < k; ++i)
+            if (start(k) < end(i)) return false;
+        if (start(k) < end(k - 1)) {
+            // tent_overlap()'s placement: the earlier one falls where the later one rises.
+            const Tent& a = terms[k - 1].form->tent;
+            const Tent& b = terms[k].form->tent;
+            if (!(a.c <= b.a && a.d <= b.b)) return false;
+            overlaps_previous[k] = 1;
+        }
+    }
+    return true;
 }
 
 bool applies(Defuzzifier defuzzifier, TNorm activation, SNorm accumulation) noexcept {

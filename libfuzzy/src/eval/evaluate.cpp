@@ -211,6 +211,29 @@ double defuzzify_activated(const detail::CompiledData& d, detail::WorkspaceData&
                            aggregation, std::span<double>(w.scratch.data(), w.scratch.size()));
 }
 
+/// defuzzify_best's eval::pl::defuzzify of a pl_partition output, from the compiled closed forms
+/// (out of line: inlined, it cost the other outputs of defuzzify_best registers).
+[[gnu::noinline]] double partition_centroid(const detail::CompiledData& d, const detail::Output& out, const double* best) noexcept {
+    eval::pl::Partition partition;
+    const detail::Term* previous = nullptr;
+    std::uint32_t previous_slot = no_index;
+    double previous_degree = 0.0;
+    for (std::uint32_t t = 0; t < out.term_end - out.term_begin; ++t) {
+        const double degree = best[t];
+        if (!(degree > 0.0)) continue;
+        const std::uint32_t slot = out.term_begin + t;
+        const auto& term = d.terms[slot];
+        if (term.pl_count == 0) continue;
+        if (term.pl_overlaps_previous && previous_slot + 1 == slot)
+            partition.add_overlap(previous->pl_form, previous_degree, term.pl_form, degree, out.activation);
+        partition.add(term.pl_form, degree, out.activation);
+        previous = &term;
+        previous_slot = slot;
+        previous_degree = degree;
+    }
+    return previous == nullptr ? nan_value : partition.centroid();
+}
+
 /// A MAX-accumulated output from the largest degree of each of its terms (best[t] < 0: not
 /// activated). MAX is idempotent: copies of one term activated by several rules aggregate to that
 /// term activated once at the largest degree (ACT is monotonic in the degree), so the defuzzifier
@@ -218,17 +241,17 @@ double defuzzify_activated(const detail::CompiledData& d, detail::WorkspaceData&
 double defuzzify_best(const detail::CompiledData& d, detail::WorkspaceData& w, std::uint32_t o, const double* best) noexcept {
     const auto& out = d.outputs[o];
     if (out.piecewise_linear) {
+        if (out.pl_partition) [[unlikely]] return partition_centroid(d, out, best);
         auto* inputs = w.pl_inputs.data();
         std::size_t m = 0;
-        bool any = false;
         for (std::uint32_t t = 0; t < out.term_end - out.term_begin; ++t) {
             if (!(best[t] > 0.0)) continue;
             const auto& term = d.terms[out.term_begin + t];
-            any = true;
             if (term.pl_count == 0) continue;
             inputs[m++] = {d.pl_vertices.data() + term.pl_begin, term.pl_count, 0, best[t], &term.pl_form};
         }
-        if (!any || m == 0) return nan_value;
+        // Nothing fired, or only terms without area.
+        if (m == 0) return nan_value;
         bool overflow = false;
         const double value = eval::pl::defuzzify(out.defuzzifier, std::span<eval::pl::Input>(inputs, m),
                                                  out.activation, nullptr, &overflow);

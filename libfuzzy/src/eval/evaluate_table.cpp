@@ -37,6 +37,17 @@ constexpr std::uint32_t max_dims = table_max_dims;
     return v;
 }
 
+/// μ(x) of an evaluated piece (x not NaN): a Gaussian's or Bell's formula from the piece
+/// (curved_membership's of evaluate.cpp, bit for bit), else shapes::evaluate of the term.
+[[gnu::always_inline]] inline double curved_or_other(const TablePiece& p, const Term* terms, double x,
+                                                     const WorkspaceData& w) noexcept {
+    using Kind = TablePiece::Kind;
+    if (p.kind == Kind::gaussian) return eval::shapes::gauss_hoisted(x, p.x0, p.dx);
+    if (p.kind == Kind::bell) return eval::shapes::bell_fractional(x, p.x0, p.dx, p.dy, p.value);
+    if (p.kind == Kind::bell_whole) return eval::shapes::bell(x, p.x0, p.dx, p.dy, static_cast<unsigned>(p.value));
+    return eval::shapes::evaluate(terms[p.slot].shape, x, w.values, {});
+}
+
 } // namespace
 
 namespace {
@@ -86,7 +97,7 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
                 // Finite: finite parameters, x inside a bounded interval.
                 mu = p.height * (p.value + (p.dy * (x - p.x0)) / p.dx);
             } else {
-                mu = p.height * eval::shapes::evaluate(terms[p.slot].shape, x, w.values, {});
+                mu = p.height * curved_or_other(p, terms, x, w);
                 // NaN, or ∞ (a degree could become NaN): the general path.
                 bad |= !(std::abs(mu) <= std::numeric_limits<double>::max());
             }
@@ -237,6 +248,23 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
                 value = kind == SparseOutput::Kind::weighted_sum ? sums[o] : (weights[o] == 0.0 ? nan_value : sums[o] / weights[o]);
             sums[o] = 0.0;
             weights[o] = 0.0;
+        } else if (mask != 0 && out.pl_partition) {
+            // defuzzify_best's partition (evaluate.cpp): every fired term has area.
+            eval::pl::Partition partition;
+            std::uint32_t previous_slot = no_index;
+            double previous_degree = 0.0;
+            for (; mask != 0; mask &= mask - 1) {
+                const std::uint32_t slot = out.term_begin + static_cast<std::uint32_t>(std::countr_zero(mask));
+                const Term& term = terms[slot];
+                const double degree = best[slot];
+                best[slot] = 0.0;
+                if (term.pl_overlaps_previous && previous_slot + 1 == slot)
+                    partition.add_overlap(terms[previous_slot].pl_form, previous_degree, term.pl_form, degree, out.activation);
+                partition.add(term.pl_form, degree, out.activation);
+                previous_slot = slot;
+                previous_degree = degree;
+            }
+            if (out.enabled) value = partition.centroid();
         } else if (mask != 0) {
             std::size_t n = 0;
             for (; mask != 0; mask &= mask - 1) {

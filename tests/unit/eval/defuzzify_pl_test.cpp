@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -461,6 +462,82 @@ TEST(PiecewiseLinearDefuzzifier, FormsGiveTheSameNumbers) {
     EXPECT_EQ(f.tent.h, 2.0);
     EXPECT_DOUBLE_EQ(0.5 * (f.area1 + f.area2), 4.0);                          // ∫ = 2·4/2
     EXPECT_DOUBLE_EQ((f.moment1 + f.moment2 + f.moment3) / 6.0, 4.0 * 5.0 / 3.0); // centroid (0+1+4)/3
+}
+
+TEST(PiecewiseLinearDefuzzifier, PartitionGivesTheCentroidBitForBit) {
+    // pl::Partition over the terms partition_of() accepts (every term of a random partition, as
+    // compile() lists them), fed the active ones in order, against pl::defuzzify on their list
+    // with forms: the same bits, for every subset the degrees pick.
+    Shapes gen(79, 0.0, 1.0);
+    int accepted = 0, overlapping = 0, compared = 0;
+    for (int trial = 0; trial < 12000; ++trial) {
+        const double low = gen.uniform(-10.0, 5.0), high = low + gen.uniform(0.5, 20.0);
+        const Partition p = random_partition(gen, low, high);
+        std::vector<std::vector<pl::Vertex>> vertices;
+        std::vector<pl::Form> forms;
+        forms.reserve(p.terms.size());
+        std::vector<pl::Input> all;
+        std::vector<double> degrees;
+        for (const Activated& t : p.terms) {
+            std::vector<pl::Vertex> v(pl::vertex_capacity(*t.shape));
+            const auto count = pl::build(*t.shape, t.height, low, high, v.data());
+            ASSERT_TRUE(count.has_value());
+            if (*count == 0) continue;
+            v.resize(*count);
+            vertices.push_back(std::move(v));
+            const auto& kept = vertices.back();
+            const auto n = static_cast<std::uint32_t>(kept.size());
+            forms.push_back(pl::form_of(kept.data(), n));
+            all.push_back({kept.data(), n, 0, 1.0, &forms.back()});
+            degrees.push_back(t.degree);
+        }
+        std::vector<std::uint8_t> overlaps(all.size());
+        if (all.empty() || !pl::partition_of(all, overlaps)) continue;
+        ++accepted;
+        for (const auto act : {TNorm::minimum, TNorm::product}) {
+            pl::Partition partition;
+            std::vector<pl::Input> active;
+            std::size_t previous = all.size();
+            for (std::size_t k = 0; k < all.size(); ++k) {
+                if (!(degrees[k] > 0.0)) continue;
+                if (overlaps[k] != 0 && previous == k - 1) {
+                    partition.add_overlap(*all[k - 1].form, degrees[k - 1], *all[k].form, degrees[k], act);
+                    ++overlapping;
+                }
+                partition.add(*all[k].form, degrees[k], act);
+                active.push_back(all[k]);
+                active.back().degree = degrees[k];
+                previous = k;
+            }
+            if (active.empty()) continue;
+            const double expected = pl::defuzzify(Defuzzifier::centroid, active, act);
+            const double got = partition.centroid();
+            ++compared;
+            EXPECT_TRUE((std::isnan(expected) && std::isnan(got)) ||
+                        std::bit_cast<std::uint64_t>(expected) == std::bit_cast<std::uint64_t>(got))
+                << "trial " << trial << ": " << got << " vs " << expected;
+        }
+    }
+    EXPECT_GT(accepted, 1000);
+    EXPECT_GT(overlapping, 500);
+    EXPECT_GT(compared, 2000);
+
+    // What partition_of() turns down: out of order, an overlap beyond the neighbour (a term
+    // inside another), a term that is not a Tent.
+    const std::vector<pl::Vertex> t1{{0.0, 0.0}, {1.0, 1.0}, {2.0, 0.0}}, t2{{1.0, 0.0}, {2.0, 1.0}, {3.0, 0.0}},
+        t3{{2.0, 0.0}, {3.0, 1.0}, {4.0, 0.0}}, wide{{0.0, 0.0}, {2.0, 1.0}, {5.0, 0.0}},
+        wave{{0.0, 0.0}, {1.0, 1.0}, {2.0, 0.5}, {3.0, 1.0}, {4.0, 0.0}};
+    const pl::Form f1 = pl::form_of(t1.data(), 3), f2 = pl::form_of(t2.data(), 3), f3 = pl::form_of(t3.data(), 3),
+                   fw = pl::form_of(wide.data(), 3), fv = pl::form_of(wave.data(), 5);
+    const pl::Input i1{t1.data(), 3, 0, 1.0, &f1}, i2{t2.data(), 3, 0, 1.0, &f2}, i3{t3.data(), 3, 0, 1.0, &f3},
+        iw{wide.data(), 3, 0, 1.0, &fw}, iv{wave.data(), 5, 0, 1.0, &fv};
+    std::vector<std::uint8_t> flags(3);
+    EXPECT_TRUE(pl::partition_of(std::vector<pl::Input>{i1, i2, i3}, flags));
+    EXPECT_EQ(flags, (std::vector<std::uint8_t>{0, 1, 1}));
+    EXPECT_FALSE(pl::partition_of(std::vector<pl::Input>{i2, i1, i3}, flags));
+    EXPECT_FALSE(pl::partition_of(std::vector<pl::Input>{iw, i2, i3}, flags));
+    flags.resize(1);
+    EXPECT_FALSE(pl::partition_of(std::vector<pl::Input>{iv}, flags));
 }
 
 TEST(PiecewiseLinearDefuzzifier, TinyDegrees) {

@@ -55,6 +55,16 @@ struct CompileOptions {
     /// input terms with values in [0, 1], no input ±0 (docs/performance.md, "The weighted
     /// evaluator"). Bit-identical either way.
     bool skip_zero_rules = true;
+    /// Whether the rule-table evaluator computes Gaussian and Bell input terms from their
+    /// compiled parameters (the general path's formulas, bit for bit) instead of through
+    /// eval::shapes::evaluate. Bit-identical either way.
+    bool table_curved_terms = true;
+    /// Whether the exact centroid of a piecewise-linear output whose terms form a fuzzy
+    /// partition in term order (every term a triangle or trapezoid overlapping only its
+    /// neighbours) is summed from the terms' compiled closed forms as the terms are visited,
+    /// instead of through a list for the piecewise-linear defuzzifier (docs/performance.md).
+    /// Bit-identical either way.
+    bool partition_centroid = true;
 };
 
 namespace detail {
