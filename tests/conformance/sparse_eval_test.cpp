@@ -1359,6 +1359,12 @@ bool has_partition_output(const CompiledEngine& e) {
     return std::any_of(outs.begin(), outs.end(), [](const detail::Output& o) { return o.pl_partition; });
 }
 
+bool has_flat_algebraic_sum(const CompiledEngine& e) {
+    const auto& rules = e.data().rules;
+    return std::any_of(rules.begin(), rules.end(),
+                       [](const detail::Rule& r) { return r.form == detail::Rule::Form::algebraic_sum; });
+}
+
 bool has_curved_table_piece(const CompiledEngine& e) {
     using Kind = detail::TablePiece::Kind;
     const auto& pieces = e.data().table_pieces;
@@ -1367,16 +1373,18 @@ bool has_curved_table_piece(const CompiledEngine& e) {
     });
 }
 
-// CompileOptions::partition_centroid and table_curved_terms against the same engine without them,
-// on the default evaluators and on the general path alone: every observable value bit-identical.
+// CompileOptions::partition_centroid, table_curved_terms and flat_algebraic_sum against the same
+// engine without them, on the default evaluators and on the general path alone: every observable
+// value bit-identical.
 TEST(PartitionCentroid, MatchesTheDefuzzifiersList) {
     if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
-    std::size_t partition_engines = 0, curved_engines = 0;
+    std::size_t partition_engines = 0, curved_engines = 0, sum_engines = 0;
     for (const auto& [name, model] : load_all()) {
         for (const bool general : {false, true}) {
             CompileOptions on, off;
             off.partition_centroid = false;
             off.table_curved_terms = false;
+            off.flat_algebraic_sum = false;
             if (general) {
                 for (CompileOptions* o : {&on, &off}) {
                     o->rule_table_evaluation = CompileOptions::RuleTable::never;
@@ -1386,16 +1394,19 @@ TEST(PartitionCentroid, MatchesTheDefuzzifiersList) {
                 }
             }
             const CompiledEngine fast = compile(model, on), slow = compile(model, off);
-            ASSERT_FALSE(has_partition_output(slow) || has_curved_table_piece(slow)) << name;
-            const bool partition = has_partition_output(fast), curved = has_curved_table_piece(fast);
-            if (!partition && !curved) continue;
+            ASSERT_FALSE(has_partition_output(slow) || has_curved_table_piece(slow) || has_flat_algebraic_sum(slow)) << name;
+            const bool partition = has_partition_output(fast), curved = has_curved_table_piece(fast),
+                       sum = has_flat_algebraic_sum(fast);
+            if (!partition && !curved && !sum) continue;
             partition_engines += partition && !general;
             curved_engines += curved;
+            sum_engines += sum && !general;
             EXPECT_EQ(compare_compilations(name, model, fast, slow, general ? 17 : 19), 0) << name << (general ? " (general)" : "");
         }
     }
     EXPECT_GT(partition_engines, 20u);
     EXPECT_GT(curved_engines, 2u);
+    EXPECT_GT(sum_engines, 0u);
 }
 
 TEST(PartitionCentroid, WhichEnginesTakeThePath) {
@@ -1436,11 +1447,12 @@ TEST(PartitionCentroid, WhichEnginesTakeThePath) {
         "rules/auv/pitch_paper.fcl",
         "rules/tipper.fcl",
     };
-    std::set<std::string> partition, curved;
+    std::set<std::string> partition, curved, sums;
     for (const auto& [name, model] : load_all()) {
         const CompiledEngine e = compile(model);
         if (has_partition_output(e)) partition.insert(name);
         if (has_curved_table_piece(e)) curved.insert(name);
+        if (has_flat_algebraic_sum(e)) sums.insert(name);
     }
     for (const auto& name : expected) EXPECT_TRUE(partition.count(name)) << name << " no longer takes the partition centroid";
     for (const auto& name : partition) EXPECT_TRUE(expected.count(name)) << name << " now takes the partition centroid: add it here";
@@ -1452,6 +1464,10 @@ TEST(PartitionCentroid, WhichEnginesTakeThePath) {
     };
     for (const auto& name : expected_curved) EXPECT_TRUE(curved.count(name)) << name << " no longer computes its curved terms";
     for (const auto& name : curved) EXPECT_TRUE(expected_curved.count(name)) << name << " now computes curved terms: add it here";
+    // Rules of memberships joined by OR : ASUM, computed flat.
+    const std::set<std::string> expected_sums{"fuzzylite/hybrid/tipper.fcl"};
+    for (const auto& name : expected_sums) EXPECT_TRUE(sums.count(name)) << name << " no longer has flat algebraic sums";
+    for (const auto& name : sums) EXPECT_TRUE(expected_sums.count(name)) << name << " now has flat algebraic sums: add it here";
 }
 
 } // namespace

@@ -387,7 +387,8 @@ private:
     /// conclusion then receives the antecedent's degree as it is (the sparse and rule-table paths).
     bool plain_flat_rule(const detail::Rule& rule) const {
         const auto& d = *data_;
-        if (rule.form == detail::Rule::Form::nodes || rule.weight != 1.0 || rule.weight_variable != no_index ||
+        if (rule.form == detail::Rule::Form::nodes || rule.form == detail::Rule::Form::algebraic_sum || rule.weight != 1.0 ||
+            rule.weight_variable != no_index ||
             rule.consequent_begin == rule.consequent_end)
             return false;
         for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
@@ -975,6 +976,8 @@ private:
         const auto& block = d.blocks[0];
         if (!block.enabled || !block.flat || block.rule_begin != 0 || block.rule_end != d.rules.size()) return;
         if (block.finished_outputs.size() != 1 || !d.unwritten_outputs.empty()) return;
+        for (const auto& rule : d.rules)
+            if (rule.form == detail::Rule::Form::algebraic_sum) return;
         const auto& out = d.outputs[0];
         if (!out.enabled || out.tsukamoto || out.merge_singletons || out.fuzzify_after) return;
         if (out.defuzzifier != model::Defuzzifier::weighted_average && out.defuzzifier != model::Defuzzifier::weighted_sum)
@@ -1312,7 +1315,7 @@ private:
             wr.inverses = !r.simple && std::all_of(first, last, [](const detail::WeightedConsequent& c) {
                 return c.plain && c.z_kind >= Z::ramp && c.z_kind <= Z::concave;
             });
-            if (r.form != detail::Rule::Form::nodes) {
+            if (r.form != detail::Rule::Form::nodes && r.form != detail::Rule::Form::algebraic_sum) {
                 wr.kind = detail::WeightedRule::Kind::flat;
                 wr.form = r.form;
                 wr.leaf_begin = r.leaf_begin;
@@ -1575,6 +1578,9 @@ private:
         else if (op == Op::s_norm && code == static_cast<std::uint8_t>(model::SNorm::maximum)) form = Form::maximum;
         else if (op == Op::t_norm && code == static_cast<std::uint8_t>(model::TNorm::product) && left_chain)
             form = Form::product;
+        else if (op == Op::s_norm && code == static_cast<std::uint8_t>(model::SNorm::algebraic_sum) && left_chain &&
+                 options_.flat_algebraic_sum)
+            form = Form::algebraic_sum;
         if (form == Form::nodes) return give_up();
         r.form = form;
         r.leaf_end = u32(d.rule_leaves.size());

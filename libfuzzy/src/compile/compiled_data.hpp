@@ -54,6 +54,10 @@ struct Rule {
         minimum, ///< MIN of the leaves (any tree of MIN: the order does not matter)
         maximum, ///< MAX of the leaves
         product, ///< ((l₀·l₁)·l₂)…, the order the nodes multiply in
+        /// ((l₀ ⊕ l₁) ⊕ l₂)…, a ⊕ b = a + b − a·b (eval::s_norm's algebraic sum), the order of the
+        /// nodes (CompileOptions::flat_algebraic_sum). Only the general path runs it: the
+        /// sparse, rule-table, small Takagi-Sugeno and weighted evaluators take such rules as nodes.
+        algebraic_sum,
     };
     Form form = Form::nodes;
     /// One consequent, no hedges, every weight 1 (no weight variables): the consequent's degree

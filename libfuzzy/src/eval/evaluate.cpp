@@ -122,6 +122,9 @@ double output_degree(const detail::CompiledData& d, const detail::WorkspaceData&
         case Form::product:
             for (; leaf != end; ++leaf) v *= m[*leaf];
             break;
+        case Form::algebraic_sum:
+            for (; leaf != end; ++leaf) v = eval::s_norm(model::SNorm::algebraic_sum, v, m[*leaf]);
+            break;
         default: break;
         }
         if (w.nan_membership) {
@@ -186,6 +189,8 @@ void run_flat_block(const detail::CompiledData& d, detail::WorkspaceData& w, con
             for (; leaf != end; ++leaf) { const double x = m[*leaf]; v = x > v ? x : v; }
         } else if (f.form == Form::product) {
             for (; leaf != end; ++leaf) v *= m[*leaf];
+        } else if (f.form == Form::algebraic_sum) {
+            for (; leaf != end; ++leaf) v = eval::s_norm(model::SNorm::algebraic_sum, v, m[*leaf]);
         }
         if (nan_check) {
             for (leaf = leaves + f.leaf_begin; leaf != end; ++leaf)

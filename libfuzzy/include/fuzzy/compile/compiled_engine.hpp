@@ -65,6 +65,10 @@ struct CompileOptions {
     /// instead of through a list for the piecewise-linear defuzzifier (docs/performance.md).
     /// Bit-identical either way.
     bool partition_centroid = true;
+    /// Whether an antecedent that is memberships joined by one algebraic sum (OR : ASUM), left
+    /// to right, is computed straight from the memberships on the general path instead of
+    /// through the rule's nodes (the same formula in the same order). Bit-identical either way.
+    bool flat_algebraic_sum = true;
 };
 
 namespace detail {
