@@ -205,6 +205,29 @@ TEST(Engine, PreparedCurvedEvaluateAllocatesNothing) {
     }
 }
 
+TEST(Engine, PartitionCentroidEvaluateAllocatesNothing) {
+    // The partition centroid (CompileOptions::partition_centroid) on the rule-table path with
+    // Gaussian inputs computed from their parameters (tank) and on the general path with flat
+    // OR : ASUM rules and a Takagi-Sugeno output beside (hybrid/tipper).
+    const std::string corpus = std::string(FUZZY_SHARED_DIR) + "/corpus/fuzzylite/";
+    if (!std::filesystem::exists(corpus)) GTEST_SKIP() << "corpus not found: " << corpus;
+    for (const char* file : {"mamdani/matlab/tank.fcl", "hybrid/tipper.fcl"}) {
+        SourceManager sources;
+        DiagnosticBag diags;
+        LoadOptions options;
+        options.dialect = model::Dialect::fuzzylite;
+        const auto engine = load_file(corpus + file, sources, diags, options);
+        ASSERT_TRUE(engine.has_value()) << file;
+        ASSERT_TRUE(engine->data().outputs[0].pl_partition) << file;
+        EXPECT_EQ(allocations_in_evaluations(*engine, [](int i, std::vector<double>& in) {
+                      for (std::size_t k = 0; k < in.size(); ++k)
+                          in[k] = ((i * (3 + 2 * static_cast<int>(k))) % 41) / 20.0 - 1.0 + 5.0 * static_cast<double>(k);
+                  }),
+                  0)
+            << file;
+    }
+}
+
 TEST(Engine, SmallTakagiSugenoEvaluateAllocatesNothing) {
     // The small Takagi-Sugeno evaluator (docs/architecture.md), with now and then a NaN input that
     // sends an evaluation to the general path and back.
