@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <cstring>
+#include <initializer_list>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -184,19 +185,20 @@ TEST(Engine, RuleTableEvaluateAllocatesNothing) {
     EXPECT_EQ(allocations_in_evaluations(engine, pitch_row), 0);
 }
 
-TEST(Engine, PreparedCurvedEvaluateAllocatesNothing) {
-    // Curved Mamdani outputs with what compile() prepared (eval::prepare_curved): the envelope
-    // method (AllTerms) and the smooth sums on prepared nodes (investment_portfolio).
-    const std::string corpus = std::string(FUZZY_SHARED_DIR) + "/corpus/fuzzylite/mamdani/";
+// No allocations in the evaluations of corpus files (fuzzylite dialect, relative to the
+// fuzzylite corpus) for which takes(engine) holds (the path under test).
+template <typename Takes>
+void expect_corpus_allocates_nothing(std::initializer_list<const char*> files, Takes takes) {
+    const std::string corpus = std::string(FUZZY_SHARED_DIR) + "/corpus/fuzzylite/";
     if (!std::filesystem::exists(corpus)) GTEST_SKIP() << "corpus not found: " << corpus;
-    for (const char* file : {"AllTerms.fcl", "octave/investment_portfolio.fcl"}) {
+    for (const char* file : files) {
         SourceManager sources;
         DiagnosticBag diags;
         LoadOptions options;
         options.dialect = model::Dialect::fuzzylite;
         const auto engine = load_file(corpus + file, sources, diags, options);
         ASSERT_TRUE(engine.has_value()) << file;
-        ASSERT_FALSE(engine->data().outputs[0].curved.own.empty()) << file;
+        ASSERT_TRUE(takes(*engine)) << file;
         EXPECT_EQ(allocations_in_evaluations(*engine, [](int i, std::vector<double>& in) {
                       for (std::size_t k = 0; k < in.size(); ++k) in[k] = ((i * (3 + 2 * static_cast<int>(k))) % 41) / 4.0;
                   }),
@@ -205,27 +207,19 @@ TEST(Engine, PreparedCurvedEvaluateAllocatesNothing) {
     }
 }
 
+TEST(Engine, PreparedCurvedEvaluateAllocatesNothing) {
+    // Curved Mamdani outputs with what compile() prepared (eval::prepare_curved): the envelope
+    // method (AllTerms) and the smooth sums on prepared nodes (investment_portfolio).
+    expect_corpus_allocates_nothing({"mamdani/AllTerms.fcl", "mamdani/octave/investment_portfolio.fcl"},
+                                    [](const CompiledEngine& e) { return !e.data().outputs[0].curved.own.empty(); });
+}
+
 TEST(Engine, PartitionCentroidEvaluateAllocatesNothing) {
     // The partition centroid (CompileOptions::partition_centroid) on the rule-table path with
     // Gaussian inputs computed from their parameters (tank) and on the general path with flat
     // OR : ASUM rules and a Takagi-Sugeno output beside (hybrid/tipper).
-    const std::string corpus = std::string(FUZZY_SHARED_DIR) + "/corpus/fuzzylite/";
-    if (!std::filesystem::exists(corpus)) GTEST_SKIP() << "corpus not found: " << corpus;
-    for (const char* file : {"mamdani/matlab/tank.fcl", "hybrid/tipper.fcl"}) {
-        SourceManager sources;
-        DiagnosticBag diags;
-        LoadOptions options;
-        options.dialect = model::Dialect::fuzzylite;
-        const auto engine = load_file(corpus + file, sources, diags, options);
-        ASSERT_TRUE(engine.has_value()) << file;
-        ASSERT_TRUE(engine->data().outputs[0].pl_partition) << file;
-        EXPECT_EQ(allocations_in_evaluations(*engine, [](int i, std::vector<double>& in) {
-                      for (std::size_t k = 0; k < in.size(); ++k)
-                          in[k] = ((i * (3 + 2 * static_cast<int>(k))) % 41) / 20.0 - 1.0 + 5.0 * static_cast<double>(k);
-                  }),
-                  0)
-            << file;
-    }
+    expect_corpus_allocates_nothing({"mamdani/matlab/tank.fcl", "hybrid/tipper.fcl"},
+                                    [](const CompiledEngine& e) { return e.data().outputs[0].pl_partition; });
 }
 
 TEST(Engine, SmallTakagiSugenoEvaluateAllocatesNothing) {

@@ -154,6 +154,65 @@ void random_row(const model::Engine& model, const std::vector<std::vector<double
     }
 }
 
+/// Output o's activated terms in two workspaces after the same row: the same terms, degrees bit-identical.
+void expect_same_activated(const std::string& at, const CompiledEngine& fa, const Workspace& a, const CompiledEngine& fb,
+                           const Workspace& b, std::size_t o) {
+    const auto af = activated_terms(fa, a, o), as = activated_terms(fb, b, o);
+    EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
+    for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
+        EXPECT_EQ(af[k].term, as[k].term) << at;
+        EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
+    }
+}
+
+/// Rule degrees and input memberships in two workspaces after the same row: whether they all
+/// agree bit for bit (each disagreement a failure); zeros_alike: −0 and +0 agree.
+bool same_degrees_and_memberships(const std::string& at, const model::Engine& model, const Workspace& a, const Workspace& b,
+                                  bool zeros_alike = true) {
+    const auto alike = [&](double x, double y) { return (zeros_alike && x == y) || same_bits(x, y); };
+    bool ok = true;
+    const auto rf = a.rule_degrees(), rs = b.rule_degrees();
+    EXPECT_EQ(rf.size(), rs.size()) << at;
+    for (std::size_t r = 0; r < std::min(rf.size(), rs.size()); ++r) {
+        const bool same = alike(rf[r], rs[r]);
+        ok &= same;
+        EXPECT_TRUE(same) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
+    }
+    for (const auto id : model.inputs) {
+        const auto& var = model.variable(id);
+        for (std::size_t t = 0; t < var.terms.size(); ++t) {
+            const auto tid = static_cast<model::TermId>(t);
+            const double x = a.membership(id, tid), y = b.membership(id, tid);
+            const bool same = alike(x, y);
+            ok &= same;
+            EXPECT_TRUE(same) << at << ": membership " << var.name << '.' << var.terms[t].name << ' ' << x << " vs " << y;
+        }
+    }
+    return ok;
+}
+
+/// Up to `trials` random rows (random_row) through two compilations of `model`, one Workspace
+/// each; check(at, out_fast, out_slow, ws_fast, ws_slow) after each row says whether it matched.
+/// Stops after five rows that did not.
+template <typename Check>
+void for_each_row(const std::string& name, const model::Engine& model, const CompiledEngine& fast,
+                  const CompiledEngine& slow, std::uint64_t seed, int trials, Check check) {
+    Workspace ws_fast(fast), ws_slow(slow);
+    const auto specials = input_specials(model);
+    std::mt19937_64 random(seed);
+    std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
+    int mismatches = 0;
+    for (int trial = 0; trial < trials && mismatches < 5; ++trial) {
+        random_row(model, specials, random, in);
+        evaluate(fast, in, out_fast, ws_fast);
+        evaluate(slow, in, out_slow, ws_slow);
+        std::ostringstream where;
+        where << name << " trial " << trial << " inputs";
+        for (const double x : in) where << ' ' << x;
+        if (!check(where.str(), out_fast, out_slow, ws_fast, ws_slow)) ++mismatches;
+    }
+}
+
 TEST(SparseEvaluation, MatchesTheGeneralPath) {
     if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
     const auto engines = load_all();
@@ -195,30 +254,9 @@ TEST(SparseEvaluation, MatchesTheGeneralPath) {
                 }
                 if (!ok) ++mismatches;
                 EXPECT_TRUE(ok) << at << ": output " << o << " sparse " << out_fast[o] << " general " << out_slow[o];
-                const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
-                EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
-                for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
-                    EXPECT_EQ(af[k].term, as[k].term) << at;
-                    EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
-                }
+                expect_same_activated(at, fast, ws_fast, slow, ws_slow, o);
             }
-            const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
-            ASSERT_EQ(rf.size(), rs.size());
-            for (std::size_t r = 0; r < rf.size(); ++r) {
-                // -0 and +0 are the same degree
-                if (!(rf[r] == rs[r] || same_bits(rf[r], rs[r]))) ++mismatches;
-                EXPECT_TRUE(rf[r] == rs[r] || same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
-            }
-            for (const auto id : model.inputs) {
-                const auto& var = model.variable(id);
-                for (std::size_t t = 0; t < var.terms.size(); ++t) {
-                    const auto tid = static_cast<model::TermId>(t);
-                    const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
-                    if (!(a == b || same_bits(a, b))) ++mismatches;
-                    EXPECT_TRUE(a == b || same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name
-                                                           << ' ' << a << " vs " << b;
-                }
-            }
+            if (!same_degrees_and_memberships(at, model, ws_fast, ws_slow)) ++mismatches;
             (void)d;
         }
     }
@@ -273,29 +311,14 @@ bool small_ts_matches_general(const std::string& name, const model::Engine& mode
     EXPECT_FALSE(slow.data().sparse) << name;
     if (!fast.data().small_ts) return false;
     EXPECT_FALSE(fast.data().sparse) << name;
-    Workspace ws_fast(fast), ws_slow(slow);
-    const auto specials = input_specials(model);
-    std::mt19937_64 random(seed);
-    std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
-    int mismatches = 0;
-    for (int trial = 0; trial < 2500 && mismatches < 5; ++trial) {
-        random_row(model, specials, random, in);
-        evaluate(fast, in, out_fast, ws_fast);
-        evaluate(slow, in, out_slow, ws_slow);
-        std::ostringstream where;
-        where << name << " trial " << trial << " inputs";
-        for (const double x : in) where << ' ' << x;
-        const std::string at = where.str();
+    for_each_row(name, model, fast, slow, seed, 2500,
+                 [&](const std::string& at, const std::vector<double>& out_fast, const std::vector<double>& out_slow,
+                     const Workspace& ws_fast, const Workspace& ws_slow) {
+        bool ok = true;
         for (std::size_t o = 0; o < out_fast.size(); ++o) {
-            const bool ok = same_bits(out_fast[o], out_slow[o]);
-            if (!ok) ++mismatches;
-            EXPECT_TRUE(ok) << at << ": output " << o << " small " << out_fast[o] << " general " << out_slow[o];
-            const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
-            EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
-            for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
-                EXPECT_EQ(af[k].term, as[k].term) << at;
-                EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
-            }
+            ok &= same_bits(out_fast[o], out_slow[o]);
+            EXPECT_TRUE(same_bits(out_fast[o], out_slow[o])) << at << ": output " << o << " small " << out_fast[o] << " general " << out_slow[o];
+            expect_same_activated(at, fast, ws_fast, slow, ws_slow, o);
             const auto& var = model.variable(model.outputs[o]);
             const double lo = std::isfinite(var.range_low) ? var.range_low : -1.0;
             const double hi = std::isfinite(var.range_high) ? var.range_high : 1.0;
@@ -307,23 +330,9 @@ bool small_ts_matches_general(const std::string& name, const model::Engine& mode
         }
         const auto vf = ws_fast.variable_values(), vs = ws_slow.variable_values();
         for (std::size_t v = 0; v < vf.size(); ++v) EXPECT_TRUE(same_bits(vf[v], vs[v])) << at << ": variable " << v;
-        const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
-        EXPECT_EQ(rf.size(), rs.size());
-        for (std::size_t r = 0; r < std::min(rf.size(), rs.size()); ++r) {
-            if (!same_bits(rf[r], rs[r])) ++mismatches;
-            EXPECT_TRUE(same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
-        }
-        for (const auto id : model.inputs) {
-            const auto& var = model.variable(id);
-            for (std::size_t t = 0; t < var.terms.size(); ++t) {
-                const auto tid = static_cast<model::TermId>(t);
-                const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
-                if (!same_bits(a, b)) ++mismatches;
-                EXPECT_TRUE(same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name << ' ' << a
-                                             << " vs " << b;
-            }
-        }
-    }
+        // Bit for bit here: the general path is the reference, with the signs of its zeros.
+        return same_degrees_and_memberships(at, model, ws_fast, ws_slow, false) && ok;
+    });
     return true;
 }
 
@@ -634,12 +643,7 @@ TEST(RuleTableEvaluation, MatchesTheGeneralAndSparsePaths) {
                 if (!ok) ++mismatches;
                 EXPECT_TRUE(ok) << at << ": output " << o << " table " << out_fast[o] << " general " << out_slow[o]
                                 << " sparse " << out_other[o];
-                const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
-                EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
-                for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
-                    EXPECT_EQ(af[k].term, as[k].term) << at;
-                    EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
-                }
+                expect_same_activated(at, fast, ws_fast, slow, ws_slow, o);
                 const auto& var = model.variable(model.outputs[o]);
                 const double lo = std::isfinite(var.range_low) ? var.range_low : -1.0;
                 const double hi = std::isfinite(var.range_high) ? var.range_high : 1.0;
@@ -649,23 +653,7 @@ TEST(RuleTableEvaluation, MatchesTheGeneralAndSparsePaths) {
                     EXPECT_TRUE(same_bits(a, b)) << at << ": aggregated membership at " << x;
                 }
             }
-            const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
-            ASSERT_EQ(rf.size(), rs.size());
-            for (std::size_t r = 0; r < rf.size(); ++r) {
-                // -0 and +0 are the same degree
-                if (!(rf[r] == rs[r] || same_bits(rf[r], rs[r]))) ++mismatches;
-                EXPECT_TRUE(rf[r] == rs[r] || same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
-            }
-            for (const auto id : model.inputs) {
-                const auto& var = model.variable(id);
-                for (std::size_t t = 0; t < var.terms.size(); ++t) {
-                    const auto tid = static_cast<model::TermId>(t);
-                    const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
-                    if (!(a == b || same_bits(a, b))) ++mismatches;
-                    EXPECT_TRUE(a == b || same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name
-                                                           << ' ' << a << " vs " << b;
-                }
-            }
+            if (!same_degrees_and_memberships(at, model, ws_fast, ws_slow)) ++mismatches;
         }
     }
     EXPECT_GT(table_engines, 20u);
@@ -805,29 +793,9 @@ END_FUNCTION_BLOCK
                 const bool ok = same_bits(out_fast[o], out_slow[o]);
                 if (!ok) ++mismatches;
                 EXPECT_TRUE(ok) << at << ": output " << o << " table " << out_fast[o] << " general " << out_slow[o];
-                const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
-                EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
-                for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
-                    EXPECT_EQ(af[k].term, as[k].term) << at;
-                    EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
-                }
+                expect_same_activated(at, fast, ws_fast, slow, ws_slow, o);
             }
-            const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
-            ASSERT_EQ(rf.size(), rs.size());
-            for (std::size_t r = 0; r < rf.size(); ++r) {
-                if (!(rf[r] == rs[r] || same_bits(rf[r], rs[r]))) ++mismatches;
-                EXPECT_TRUE(rf[r] == rs[r] || same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
-            }
-            for (const auto id : model.inputs) {
-                const auto& var = model.variable(id);
-                for (std::size_t t = 0; t < var.terms.size(); ++t) {
-                    const auto tid = static_cast<model::TermId>(t);
-                    const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
-                    if (!(a == b || same_bits(a, b))) ++mismatches;
-                    EXPECT_TRUE(a == b || same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name
-                                                           << ' ' << a << " vs " << b;
-                }
-            }
+            if (!same_degrees_and_memberships(at, model, ws_fast, ws_slow)) ++mismatches;
         }
         // The path runs (NaN inputs leave it), and rules fire.
         EXPECT_GT(taken, 15000) << model.name;
@@ -1293,32 +1261,17 @@ namespace {
 
 // Two compilations of one engine on the same rows, one Workspace each: outputs, variables,
 // memberships, rule degrees, activated terms and the aggregated set bit-identical (−0 and +0 the
-// same rule degree). The number of mismatching rows.
-int compare_compilations(const std::string& name, const model::Engine& model, const CompiledEngine& fast,
-                         const CompiledEngine& slow, std::uint64_t seed) {
-    Workspace ws_fast(fast), ws_slow(slow);
-    const auto specials = input_specials(model);
-    std::mt19937_64 random(seed);
-    std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
-    int mismatches = 0;
-    for (int trial = 0; trial < 2000 && mismatches < 5; ++trial) {
-        random_row(model, specials, random, in);
-        evaluate(fast, in, out_fast, ws_fast);
-        evaluate(slow, in, out_slow, ws_slow);
-        std::ostringstream where;
-        where << name << " trial " << trial << " inputs";
-        for (const double x : in) where << ' ' << x;
-        const std::string at = where.str();
+// same rule degree).
+void compare_compilations(const std::string& name, const model::Engine& model, const CompiledEngine& fast,
+                          const CompiledEngine& slow, std::uint64_t seed) {
+    for_each_row(name, model, fast, slow, seed, 2000,
+                 [&](const std::string& at, const std::vector<double>& out_fast, const std::vector<double>& out_slow,
+                     const Workspace& ws_fast, const Workspace& ws_slow) {
         bool row_ok = true;
         for (std::size_t o = 0; o < out_fast.size(); ++o) {
             row_ok &= same_bits(out_fast[o], out_slow[o]);
             EXPECT_TRUE(same_bits(out_fast[o], out_slow[o])) << at << ": output " << o << ' ' << out_fast[o] << " vs " << out_slow[o];
-            const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
-            EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
-            for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
-                EXPECT_EQ(af[k].term, as[k].term) << at;
-                EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
-            }
+            expect_same_activated(at, fast, ws_fast, slow, ws_slow, o);
             const auto& var = model.variable(model.outputs[o]);
             const double lo = std::isfinite(var.range_low) ? var.range_low : -1.0;
             const double hi = std::isfinite(var.range_high) ? var.range_high : 1.0;
@@ -1333,25 +1286,8 @@ int compare_compilations(const std::string& name, const model::Engine& model, co
             row_ok &= same_bits(vf[v], vs[v]);
             EXPECT_TRUE(same_bits(vf[v], vs[v])) << at << ": variable " << v;
         }
-        const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
-        EXPECT_EQ(rf.size(), rs.size());
-        for (std::size_t r = 0; r < std::min(rf.size(), rs.size()); ++r) {
-            row_ok &= rf[r] == rs[r] || same_bits(rf[r], rs[r]);
-            EXPECT_TRUE(rf[r] == rs[r] || same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
-        }
-        for (const auto id : model.inputs) {
-            const auto& var = model.variable(id);
-            for (std::size_t t = 0; t < var.terms.size(); ++t) {
-                const auto tid = static_cast<model::TermId>(t);
-                const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
-                row_ok &= a == b || same_bits(a, b);
-                EXPECT_TRUE(a == b || same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name << ' '
-                                                       << a << " vs " << b;
-            }
-        }
-        if (!row_ok) ++mismatches;
-    }
-    return mismatches;
+        return same_degrees_and_memberships(at, model, ws_fast, ws_slow) && row_ok;
+    });
 }
 
 bool has_partition_output(const CompiledEngine& e) {
@@ -1401,7 +1337,7 @@ TEST(PartitionCentroid, MatchesTheDefuzzifiersList) {
             partition_engines += partition && !general;
             curved_engines += curved;
             sum_engines += sum && !general;
-            EXPECT_EQ(compare_compilations(name, model, fast, slow, general ? 17 : 19), 0) << name << (general ? " (general)" : "");
+            compare_compilations(name + (general ? " (general)" : ""), model, fast, slow, general ? 17 : 19);
         }
     }
     EXPECT_GT(partition_engines, 20u);

@@ -414,33 +414,55 @@ TEST(PiecewiseLinearDefuzzifier, PartitionsMatchTheGeneralPath) {
     }
 }
 
+/// A random partition's terms over [low, high] as compile() keeps them: vertex lists (those 0 on
+/// the range left out; with only_active, also those of degree 0) and their Forms, each Input with
+/// its Form and the term's degree.
+struct Compiled {
+    double low = 0.0, high = 1.0;
+    Partition partition;
+    std::vector<std::vector<pl::Vertex>> vertices; // each list's buffer stays put when this grows
+    std::vector<pl::Form> forms;                   // reserved: the Inputs point into it
+    std::vector<pl::Input> inputs;
+};
+
+void compile_terms(const Partition& p, double low, double high, bool only_active, Compiled& c) {
+    c.forms.reserve(p.terms.size());
+    for (const Activated& t : p.terms) {
+        if (only_active && !(t.degree > 0.0)) continue;
+        std::vector<pl::Vertex> v(pl::vertex_capacity(*t.shape));
+        const auto count = pl::build(*t.shape, t.height, low, high, v.data());
+        ASSERT_TRUE(count.has_value());
+        if (*count == 0) continue;
+        v.resize(*count);
+        c.vertices.push_back(std::move(v));
+        const auto& kept = c.vertices.back();
+        const auto n = static_cast<std::uint32_t>(kept.size());
+        c.forms.push_back(pl::form_of(kept.data(), n));
+        c.inputs.push_back({kept.data(), n, 0, t.degree, &c.forms.back()});
+    }
+}
+
+/// compile_terms() of a random partition over a random range.
+void random_compiled(Shapes& gen, bool only_active, Compiled& c) {
+    c.low = gen.uniform(-10.0, 5.0);
+    c.high = c.low + gen.uniform(0.5, 20.0);
+    c.partition = random_partition(gen, c.low, c.high);
+    compile_terms(c.partition, c.low, c.high, only_active, c);
+}
+
 TEST(PiecewiseLinearDefuzzifier, FormsGiveTheSameNumbers) {
     // Input::form (form_of() of the vertices, kept at compile time) against recognising the
     // shape on each call, on random partitions.
     Shapes gen(77, 0.0, 1.0);
     int with_tent = 0;
     for (int trial = 0; trial < 3000; ++trial) {
-        const double low = gen.uniform(-10.0, 5.0), high = low + gen.uniform(0.5, 20.0);
-        const Partition p = random_partition(gen, low, high);
-        std::vector<std::vector<pl::Vertex>> vertices; // each list's buffer stays put when this grows
-        std::vector<pl::Form> forms;
-        forms.reserve(p.terms.size());
-        std::vector<pl::Input> plain, formed;
-        for (const Activated& t : p.terms) {
-            if (!(t.degree > 0.0)) continue;
-            std::vector<pl::Vertex> v(pl::vertex_capacity(*t.shape));
-            const auto count = pl::build(*t.shape, t.height, low, high, v.data());
-            ASSERT_TRUE(count.has_value());
-            if (*count == 0) continue;
-            v.resize(*count);
-            vertices.push_back(std::move(v));
-            const auto& kept = vertices.back();
-            const auto n = static_cast<std::uint32_t>(kept.size());
-            forms.push_back(pl::form_of(kept.data(), n));
-            with_tent += forms.back().tent.h > 0.0;
-            plain.push_back({kept.data(), n, 0, t.degree});
-            formed.push_back({kept.data(), n, 0, t.degree, &forms.back()});
-        }
+        Compiled c;
+        random_compiled(gen, true, c);
+        const double low = c.low, high = c.high;
+        const std::vector<pl::Input>& formed = c.inputs;
+        std::vector<pl::Input> plain = formed;
+        for (auto& t : plain) t.form = nullptr;
+        for (const auto& f : c.forms) with_tent += f.tent.h > 0.0;
         if (plain.empty()) continue;
         for (const auto d : {Defuzzifier::centroid, Defuzzifier::bisector, Defuzzifier::mean_of_maximum}) {
             for (const auto act : {TNorm::minimum, TNorm::product}) {
@@ -471,26 +493,11 @@ TEST(PiecewiseLinearDefuzzifier, PartitionGivesTheCentroidBitForBit) {
     Shapes gen(79, 0.0, 1.0);
     int accepted = 0, overlapping = 0, compared = 0;
     for (int trial = 0; trial < 12000; ++trial) {
-        const double low = gen.uniform(-10.0, 5.0), high = low + gen.uniform(0.5, 20.0);
-        const Partition p = random_partition(gen, low, high);
-        std::vector<std::vector<pl::Vertex>> vertices;
-        std::vector<pl::Form> forms;
-        forms.reserve(p.terms.size());
-        std::vector<pl::Input> all;
+        Compiled c;
+        random_compiled(gen, false, c);
+        const std::vector<pl::Input>& all = c.inputs;
         std::vector<double> degrees;
-        for (const Activated& t : p.terms) {
-            std::vector<pl::Vertex> v(pl::vertex_capacity(*t.shape));
-            const auto count = pl::build(*t.shape, t.height, low, high, v.data());
-            ASSERT_TRUE(count.has_value());
-            if (*count == 0) continue;
-            v.resize(*count);
-            vertices.push_back(std::move(v));
-            const auto& kept = vertices.back();
-            const auto n = static_cast<std::uint32_t>(kept.size());
-            forms.push_back(pl::form_of(kept.data(), n));
-            all.push_back({kept.data(), n, 0, 1.0, &forms.back()});
-            degrees.push_back(t.degree);
-        }
+        for (const auto& t : all) degrees.push_back(t.degree);
         std::vector<std::uint8_t> overlaps(all.size());
         if (all.empty() || !pl::partition_of(all, overlaps)) continue;
         ++accepted;
