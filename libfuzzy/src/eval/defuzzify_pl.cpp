@@ -593,10 +593,17 @@ namespace {
             for (std::size_t k = 0; k < terms.size(); ++k) {
                 const Vertex* v = terms[k].vertices;
                 const std::uint32_t n = terms[k].count;
-                // The largest one-sided limit: a vertex counts at the end of a segment that is not vertical.
+                const Form* form = terms[k].form;
+                // The largest one-sided limit: a vertex counts at the end of a segment that is not
+                // vertical. For a Tent of positive width that is its height (every vertex is 0 or h,
+                // and some h ends a segment that is not vertical).
                 double peak = 0.0;
-                for (std::uint32_t i = 0; i < n; ++i)
-                    if ((i > 0 && v[i - 1].x < v[i].x) || (i + 1 < n && v[i + 1].x > v[i].x)) peak = std::max(peak, v[i].y);
+                if (form != nullptr && form->tent.h > 0.0 && form->tent.d > form->tent.a) {
+                    peak = form->tent.h;
+                } else {
+                    for (std::uint32_t i = 0; i < n; ++i)
+                        if ((i > 0 && v[i - 1].x < v[i].x) || (i + 1 < n && v[i + 1].x > v[i].x)) peak = std::max(peak, v[i].y);
+                }
                 const double d = terms[k].degree;
                 top[k] = activation == TNorm::product ? d * peak : std::min(d, peak);
                 best = std::max(best, top[k]);
@@ -609,7 +616,9 @@ namespace {
             }
             terms = terms.first(kept);
             Tent t{};
-            if (kept == 1 && best > 0.0 && tent_of(terms[0].vertices, terms[0].count, t)) {
+            if (kept == 1 && best > 0.0 &&
+                (terms[0].form != nullptr ? (t = terms[0].form->tent).h > 0.0
+                                          : tent_of(terms[0].vertices, terms[0].count, t))) {
                 // One term holds the maximum: its plateau, cut at the degree under MIN.
                 double l = t.b, r = t.c;
                 if (activation == TNorm::minimum && terms[0].degree < t.h) {

@@ -464,12 +464,17 @@ TEST(PiecewiseLinearDefuzzifier, FormsGiveTheSameNumbers) {
         for (auto& t : plain) t.form = nullptr;
         for (const auto& f : c.forms) with_tent += f.tent.h > 0.0;
         if (plain.empty()) continue;
-        for (const auto d : {Defuzzifier::centroid, Defuzzifier::bisector, Defuzzifier::mean_of_maximum}) {
+        for (const auto d : {Defuzzifier::centroid, Defuzzifier::bisector, Defuzzifier::mean_of_maximum,
+                             Defuzzifier::smallest_of_maximum, Defuzzifier::largest_of_maximum}) {
             for (const auto act : {TNorm::minimum, TNorm::product}) {
                 auto a = plain, b = formed;
                 const double x = pl::defuzzify(d, a, act), y = pl::defuzzify(d, b, act);
                 ASSERT_EQ(std::isnan(x), std::isnan(y)) << "trial " << trial;
-                if (!std::isnan(x)) {
+                if (d != Defuzzifier::centroid && d != Defuzzifier::bisector) {
+                    // The maxima read the Tent's height and plateau from the Form: the same numbers.
+                    EXPECT_TRUE(std::isnan(x) || std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y))
+                        << "trial " << trial << ": " << x << " vs " << y;
+                } else if (!std::isnan(x)) {
                     EXPECT_NEAR(x, y, 1e-12 * std::max({std::abs(low), std::abs(high), high - low})) << "trial " << trial;
                 }
             }
