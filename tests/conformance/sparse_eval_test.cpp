@@ -1345,6 +1345,47 @@ TEST(PartitionCentroid, MatchesTheDefuzzifiersList) {
     EXPECT_GT(sum_engines, 0u);
 }
 
+// Flat OR : ASUM rules in a block of simple rules (the general path's flat block loop) and in a
+// block with a weighted rule (run_rule), chains of two and three leaves, a Mamdani output and a
+// Takagi-Sugeno one, NaN and infinite inputs (random_row): the same bits as through the nodes.
+TEST(PartitionCentroid, FlatAlgebraicSumsMatchTheNodes) {
+    const model::Engine engine = load_engine_text("asum.fcl", R"(
+FUNCTION_BLOCK asum
+VAR_INPUT a: REAL; b: REAL; c: REAL; END_VAR
+VAR_OUTPUT m: REAL; t: REAL; END_VAR
+FUZZIFY a RANGE := (0.000 .. 1.000); TERM lo := Triangle 0.0 0.0 0.6; TERM hi := Triangle 0.4 1.0 1.0; END_FUZZIFY
+FUZZIFY b RANGE := (0.000 .. 1.000); TERM lo := Trapezoid 0.0 0.0 0.3 0.7; TERM hi := Ramp 0.2 0.9; END_FUZZIFY
+FUZZIFY c RANGE := (0.000 .. 1.000); TERM lo := Gaussian 0.2 0.2; TERM hi := Bell 0.8 0.3 2.5; END_FUZZIFY
+DEFUZZIFY m RANGE := (0.000 .. 10.000);
+  TERM low := Triangle 0.0 2.5 5.0; TERM mid := Triangle 2.5 5.0 7.5; TERM high := Triangle 5.0 7.5 10.0;
+  METHOD : COG; ACCU : MAX; DEFAULT := nan; END_DEFUZZIFY
+DEFUZZIFY t RANGE := (0.000 .. 10.000);
+  TERM low := 2.0; TERM high := 8.0; METHOD : COGS; DEFAULT := nan; END_DEFUZZIFY
+RULEBLOCK plain
+  AND : MIN; OR : ASUM; ACT : MIN;
+  RULE 1 : if a is lo or b is lo then m is low
+  RULE 2 : if a is hi or b is hi or c is hi then m is high
+  RULE 3 : if b is hi or c is lo then m is mid
+END_RULEBLOCK
+RULEBLOCK weighted
+  AND : PROD; OR : ASUM;
+  RULE 1 : if a is lo or c is lo then t is low with 0.5
+  RULE 2 : if a is hi or b is hi or c is hi then t is high
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)");
+    CompileOptions off;
+    off.flat_algebraic_sum = false;
+    const CompiledEngine fast = compile(engine), slow = compile(engine, off);
+    ASSERT_TRUE(has_flat_algebraic_sum(fast));
+    ASSERT_FALSE(has_flat_algebraic_sum(slow));
+    ASSERT_EQ(fast.data().blocks.size(), 2u);
+    EXPECT_TRUE(fast.data().blocks[0].flat);
+    EXPECT_FALSE(fast.data().blocks[1].flat);
+    EXPECT_FALSE(fast.data().table || fast.data().sparse || fast.data().small_ts || fast.data().weighted);
+    compare_compilations("asum.fcl", engine, fast, slow, 23);
+}
+
 TEST(PartitionCentroid, WhichEnginesTakeThePath) {
     if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
     // Exact piecewise-linear centroid outputs whose triangles and trapezoids, in term order, each
