@@ -297,6 +297,37 @@ TEST(SparseEvaluation, WhichEnginesTakeThePath) {
 
 namespace {
 
+// Two compilations of one engine on the same rows, one Workspace each: outputs, variables,
+// memberships, rule degrees, activated terms and the aggregated set bit-identical (zeros_alike:
+// −0 and +0 the same rule degree or membership).
+void compare_compilations(const std::string& name, const model::Engine& model, const CompiledEngine& fast,
+                          const CompiledEngine& slow, std::uint64_t seed, int trials = 2000, bool zeros_alike = true) {
+    for_each_row(name, model, fast, slow, seed, trials,
+                 [&](const std::string& at, const std::vector<double>& out_fast, const std::vector<double>& out_slow,
+                     const Workspace& ws_fast, const Workspace& ws_slow) {
+        bool row_ok = true;
+        for (std::size_t o = 0; o < out_fast.size(); ++o) {
+            row_ok &= same_bits(out_fast[o], out_slow[o]);
+            EXPECT_TRUE(same_bits(out_fast[o], out_slow[o])) << at << ": output " << o << ' ' << out_fast[o] << " vs " << out_slow[o];
+            expect_same_activated(at, fast, ws_fast, slow, ws_slow, o);
+            const auto& var = model.variable(model.outputs[o]);
+            const double lo = std::isfinite(var.range_low) ? var.range_low : -1.0;
+            const double hi = std::isfinite(var.range_high) ? var.range_high : 1.0;
+            for (const double x : {lo, 0.5 * (lo + hi), 0.3 * lo + 0.7 * hi, hi}) {
+                const double a = aggregated_membership(fast, ws_fast, o, x);
+                const double b = aggregated_membership(slow, ws_slow, o, x);
+                EXPECT_TRUE(same_bits(a, b)) << at << ": aggregated membership at " << x;
+            }
+        }
+        const auto vf = ws_fast.variable_values(), vs = ws_slow.variable_values();
+        for (std::size_t v = 0; v < vf.size(); ++v) {
+            row_ok &= same_bits(vf[v], vs[v]);
+            EXPECT_TRUE(same_bits(vf[v], vs[v])) << at << ": variable " << v;
+        }
+        return same_degrees_and_memberships(at, model, ws_fast, ws_slow, zeros_alike) && row_ok;
+    });
+}
+
 // The small Takagi-Sugeno evaluator (CompileOptions::small_takagi_sugeno) against the general
 // path: outputs, memberships, rule degrees and activated terms bit-identical. False when the
 // engine does not take the path.
@@ -311,28 +342,8 @@ bool small_ts_matches_general(const std::string& name, const model::Engine& mode
     EXPECT_FALSE(slow.data().sparse) << name;
     if (!fast.data().small_ts) return false;
     EXPECT_FALSE(fast.data().sparse) << name;
-    for_each_row(name, model, fast, slow, seed, 2500,
-                 [&](const std::string& at, const std::vector<double>& out_fast, const std::vector<double>& out_slow,
-                     const Workspace& ws_fast, const Workspace& ws_slow) {
-        bool ok = true;
-        for (std::size_t o = 0; o < out_fast.size(); ++o) {
-            ok &= same_bits(out_fast[o], out_slow[o]);
-            EXPECT_TRUE(same_bits(out_fast[o], out_slow[o])) << at << ": output " << o << " small " << out_fast[o] << " general " << out_slow[o];
-            expect_same_activated(at, fast, ws_fast, slow, ws_slow, o);
-            const auto& var = model.variable(model.outputs[o]);
-            const double lo = std::isfinite(var.range_low) ? var.range_low : -1.0;
-            const double hi = std::isfinite(var.range_high) ? var.range_high : 1.0;
-            for (const double x : {lo, 0.5 * (lo + hi), hi}) {
-                const double a = aggregated_membership(fast, ws_fast, o, x);
-                const double b = aggregated_membership(slow, ws_slow, o, x);
-                EXPECT_TRUE(same_bits(a, b)) << at << ": aggregated membership at " << x;
-            }
-        }
-        const auto vf = ws_fast.variable_values(), vs = ws_slow.variable_values();
-        for (std::size_t v = 0; v < vf.size(); ++v) EXPECT_TRUE(same_bits(vf[v], vs[v])) << at << ": variable " << v;
-        // Bit for bit here: the general path is the reference, with the signs of its zeros.
-        return same_degrees_and_memberships(at, model, ws_fast, ws_slow, false) && ok;
-    });
+    // Bit for bit, zeros too: the general path is the reference, with the signs of its zeros.
+    compare_compilations(name, model, fast, slow, seed, 2500, false);
     return true;
 }
 
@@ -1258,37 +1269,6 @@ TEST(WeightedOutputs, WhichEnginesTakeThePath) {
 } // namespace
 
 namespace {
-
-// Two compilations of one engine on the same rows, one Workspace each: outputs, variables,
-// memberships, rule degrees, activated terms and the aggregated set bit-identical (−0 and +0 the
-// same rule degree).
-void compare_compilations(const std::string& name, const model::Engine& model, const CompiledEngine& fast,
-                          const CompiledEngine& slow, std::uint64_t seed) {
-    for_each_row(name, model, fast, slow, seed, 2000,
-                 [&](const std::string& at, const std::vector<double>& out_fast, const std::vector<double>& out_slow,
-                     const Workspace& ws_fast, const Workspace& ws_slow) {
-        bool row_ok = true;
-        for (std::size_t o = 0; o < out_fast.size(); ++o) {
-            row_ok &= same_bits(out_fast[o], out_slow[o]);
-            EXPECT_TRUE(same_bits(out_fast[o], out_slow[o])) << at << ": output " << o << ' ' << out_fast[o] << " vs " << out_slow[o];
-            expect_same_activated(at, fast, ws_fast, slow, ws_slow, o);
-            const auto& var = model.variable(model.outputs[o]);
-            const double lo = std::isfinite(var.range_low) ? var.range_low : -1.0;
-            const double hi = std::isfinite(var.range_high) ? var.range_high : 1.0;
-            for (const double x : {lo, 0.3 * lo + 0.7 * hi, hi}) {
-                const double a = aggregated_membership(fast, ws_fast, o, x);
-                const double b = aggregated_membership(slow, ws_slow, o, x);
-                EXPECT_TRUE(same_bits(a, b)) << at << ": aggregated membership at " << x;
-            }
-        }
-        const auto vf = ws_fast.variable_values(), vs = ws_slow.variable_values();
-        for (std::size_t v = 0; v < vf.size(); ++v) {
-            row_ok &= same_bits(vf[v], vs[v]);
-            EXPECT_TRUE(same_bits(vf[v], vs[v])) << at << ": variable " << v;
-        }
-        return same_degrees_and_memberships(at, model, ws_fast, ws_slow) && row_ok;
-    });
-}
 
 bool has_partition_output(const CompiledEngine& e) {
     const auto& outs = e.data().outputs;
