@@ -154,6 +154,65 @@ void random_row(const model::Engine& model, const std::vector<std::vector<double
     }
 }
 
+/// Output o's activated terms in two workspaces after the same row: the same terms, degrees bit-identical.
+void expect_same_activated(const std::string& at, const CompiledEngine& fa, const Workspace& a, const CompiledEngine& fb,
+                           const Workspace& b, std::size_t o) {
+    const auto af = activated_terms(fa, a, o), as = activated_terms(fb, b, o);
+    EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
+    for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
+        EXPECT_EQ(af[k].term, as[k].term) << at;
+        EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
+    }
+}
+
+/// Rule degrees and input memberships in two workspaces after the same row: whether they all
+/// agree bit for bit (each disagreement a failure); zeros_alike: −0 and +0 agree.
+bool same_degrees_and_memberships(const std::string& at, const model::Engine& model, const Workspace& a, const Workspace& b,
+                                  bool zeros_alike = true) {
+    const auto alike = [&](double x, double y) { return (zeros_alike && x == y) || same_bits(x, y); };
+    bool ok = true;
+    const auto rf = a.rule_degrees(), rs = b.rule_degrees();
+    EXPECT_EQ(rf.size(), rs.size()) << at;
+    for (std::size_t r = 0; r < std::min(rf.size(), rs.size()); ++r) {
+        const bool same = alike(rf[r], rs[r]);
+        ok &= same;
+        EXPECT_TRUE(same) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
+    }
+    for (const auto id : model.inputs) {
+        const auto& var = model.variable(id);
+        for (std::size_t t = 0; t < var.terms.size(); ++t) {
+            const auto tid = static_cast<model::TermId>(t);
+            const double x = a.membership(id, tid), y = b.membership(id, tid);
+            const bool same = alike(x, y);
+            ok &= same;
+            EXPECT_TRUE(same) << at << ": membership " << var.name << '.' << var.terms[t].name << ' ' << x << " vs " << y;
+        }
+    }
+    return ok;
+}
+
+/// Up to `trials` random rows (random_row) through two compilations of `model`, one Workspace
+/// each; check(at, out_fast, out_slow, ws_fast, ws_slow) after each row says whether it matched.
+/// Stops after five rows that did not.
+template <typename Check>
+void for_each_row(const std::string& name, const model::Engine& model, const CompiledEngine& fast,
+                  const CompiledEngine& slow, std::uint64_t seed, int trials, Check check) {
+    Workspace ws_fast(fast), ws_slow(slow);
+    const auto specials = input_specials(model);
+    std::mt19937_64 random(seed);
+    std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
+    int mismatches = 0;
+    for (int trial = 0; trial < trials && mismatches < 5; ++trial) {
+        random_row(model, specials, random, in);
+        evaluate(fast, in, out_fast, ws_fast);
+        evaluate(slow, in, out_slow, ws_slow);
+        std::ostringstream where;
+        where << name << " trial " << trial << " inputs";
+        for (const double x : in) where << ' ' << x;
+        if (!check(where.str(), out_fast, out_slow, ws_fast, ws_slow)) ++mismatches;
+    }
+}
+
 TEST(SparseEvaluation, MatchesTheGeneralPath) {
     if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
     const auto engines = load_all();
@@ -195,30 +254,9 @@ TEST(SparseEvaluation, MatchesTheGeneralPath) {
                 }
                 if (!ok) ++mismatches;
                 EXPECT_TRUE(ok) << at << ": output " << o << " sparse " << out_fast[o] << " general " << out_slow[o];
-                const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
-                EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
-                for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
-                    EXPECT_EQ(af[k].term, as[k].term) << at;
-                    EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
-                }
+                expect_same_activated(at, fast, ws_fast, slow, ws_slow, o);
             }
-            const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
-            ASSERT_EQ(rf.size(), rs.size());
-            for (std::size_t r = 0; r < rf.size(); ++r) {
-                // -0 and +0 are the same degree
-                if (!(rf[r] == rs[r] || same_bits(rf[r], rs[r]))) ++mismatches;
-                EXPECT_TRUE(rf[r] == rs[r] || same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
-            }
-            for (const auto id : model.inputs) {
-                const auto& var = model.variable(id);
-                for (std::size_t t = 0; t < var.terms.size(); ++t) {
-                    const auto tid = static_cast<model::TermId>(t);
-                    const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
-                    if (!(a == b || same_bits(a, b))) ++mismatches;
-                    EXPECT_TRUE(a == b || same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name
-                                                           << ' ' << a << " vs " << b;
-                }
-            }
+            if (!same_degrees_and_memberships(at, model, ws_fast, ws_slow)) ++mismatches;
             (void)d;
         }
     }
@@ -259,6 +297,37 @@ TEST(SparseEvaluation, WhichEnginesTakeThePath) {
 
 namespace {
 
+// Two compilations of one engine on the same rows, one Workspace each: outputs, variables,
+// memberships, rule degrees, activated terms and the aggregated set bit-identical (zeros_alike:
+// −0 and +0 the same rule degree or membership).
+void compare_compilations(const std::string& name, const model::Engine& model, const CompiledEngine& fast,
+                          const CompiledEngine& slow, std::uint64_t seed, int trials = 2000, bool zeros_alike = true) {
+    for_each_row(name, model, fast, slow, seed, trials,
+                 [&](const std::string& at, const std::vector<double>& out_fast, const std::vector<double>& out_slow,
+                     const Workspace& ws_fast, const Workspace& ws_slow) {
+        bool row_ok = true;
+        for (std::size_t o = 0; o < out_fast.size(); ++o) {
+            row_ok &= same_bits(out_fast[o], out_slow[o]);
+            EXPECT_TRUE(same_bits(out_fast[o], out_slow[o])) << at << ": output " << o << ' ' << out_fast[o] << " vs " << out_slow[o];
+            expect_same_activated(at, fast, ws_fast, slow, ws_slow, o);
+            const auto& var = model.variable(model.outputs[o]);
+            const double lo = std::isfinite(var.range_low) ? var.range_low : -1.0;
+            const double hi = std::isfinite(var.range_high) ? var.range_high : 1.0;
+            for (const double x : {lo, 0.5 * (lo + hi), 0.3 * lo + 0.7 * hi, hi}) {
+                const double a = aggregated_membership(fast, ws_fast, o, x);
+                const double b = aggregated_membership(slow, ws_slow, o, x);
+                EXPECT_TRUE(same_bits(a, b)) << at << ": aggregated membership at " << x;
+            }
+        }
+        const auto vf = ws_fast.variable_values(), vs = ws_slow.variable_values();
+        for (std::size_t v = 0; v < vf.size(); ++v) {
+            row_ok &= same_bits(vf[v], vs[v]);
+            EXPECT_TRUE(same_bits(vf[v], vs[v])) << at << ": variable " << v;
+        }
+        return same_degrees_and_memberships(at, model, ws_fast, ws_slow, zeros_alike) && row_ok;
+    });
+}
+
 // The small Takagi-Sugeno evaluator (CompileOptions::small_takagi_sugeno) against the general
 // path: outputs, memberships, rule degrees and activated terms bit-identical. False when the
 // engine does not take the path.
@@ -273,57 +342,8 @@ bool small_ts_matches_general(const std::string& name, const model::Engine& mode
     EXPECT_FALSE(slow.data().sparse) << name;
     if (!fast.data().small_ts) return false;
     EXPECT_FALSE(fast.data().sparse) << name;
-    Workspace ws_fast(fast), ws_slow(slow);
-    const auto specials = input_specials(model);
-    std::mt19937_64 random(seed);
-    std::vector<double> in(fast.input_count()), out_fast(fast.output_count()), out_slow(fast.output_count());
-    int mismatches = 0;
-    for (int trial = 0; trial < 2500 && mismatches < 5; ++trial) {
-        random_row(model, specials, random, in);
-        evaluate(fast, in, out_fast, ws_fast);
-        evaluate(slow, in, out_slow, ws_slow);
-        std::ostringstream where;
-        where << name << " trial " << trial << " inputs";
-        for (const double x : in) where << ' ' << x;
-        const std::string at = where.str();
-        for (std::size_t o = 0; o < out_fast.size(); ++o) {
-            const bool ok = same_bits(out_fast[o], out_slow[o]);
-            if (!ok) ++mismatches;
-            EXPECT_TRUE(ok) << at << ": output " << o << " small " << out_fast[o] << " general " << out_slow[o];
-            const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
-            EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
-            for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
-                EXPECT_EQ(af[k].term, as[k].term) << at;
-                EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
-            }
-            const auto& var = model.variable(model.outputs[o]);
-            const double lo = std::isfinite(var.range_low) ? var.range_low : -1.0;
-            const double hi = std::isfinite(var.range_high) ? var.range_high : 1.0;
-            for (const double x : {lo, 0.5 * (lo + hi), hi}) {
-                const double a = aggregated_membership(fast, ws_fast, o, x);
-                const double b = aggregated_membership(slow, ws_slow, o, x);
-                EXPECT_TRUE(same_bits(a, b)) << at << ": aggregated membership at " << x;
-            }
-        }
-        const auto vf = ws_fast.variable_values(), vs = ws_slow.variable_values();
-        for (std::size_t v = 0; v < vf.size(); ++v) EXPECT_TRUE(same_bits(vf[v], vs[v])) << at << ": variable " << v;
-        const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
-        EXPECT_EQ(rf.size(), rs.size());
-        for (std::size_t r = 0; r < std::min(rf.size(), rs.size()); ++r) {
-            if (!same_bits(rf[r], rs[r])) ++mismatches;
-            EXPECT_TRUE(same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
-        }
-        for (const auto id : model.inputs) {
-            const auto& var = model.variable(id);
-            for (std::size_t t = 0; t < var.terms.size(); ++t) {
-                const auto tid = static_cast<model::TermId>(t);
-                const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
-                if (!same_bits(a, b)) ++mismatches;
-                EXPECT_TRUE(same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name << ' ' << a
-                                             << " vs " << b;
-            }
-        }
-    }
+    // Bit for bit, zeros too: the general path is the reference, with the signs of its zeros.
+    compare_compilations(name, model, fast, slow, seed, 2500, false);
     return true;
 }
 
@@ -634,12 +654,7 @@ TEST(RuleTableEvaluation, MatchesTheGeneralAndSparsePaths) {
                 if (!ok) ++mismatches;
                 EXPECT_TRUE(ok) << at << ": output " << o << " table " << out_fast[o] << " general " << out_slow[o]
                                 << " sparse " << out_other[o];
-                const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
-                EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
-                for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
-                    EXPECT_EQ(af[k].term, as[k].term) << at;
-                    EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
-                }
+                expect_same_activated(at, fast, ws_fast, slow, ws_slow, o);
                 const auto& var = model.variable(model.outputs[o]);
                 const double lo = std::isfinite(var.range_low) ? var.range_low : -1.0;
                 const double hi = std::isfinite(var.range_high) ? var.range_high : 1.0;
@@ -649,23 +664,7 @@ TEST(RuleTableEvaluation, MatchesTheGeneralAndSparsePaths) {
                     EXPECT_TRUE(same_bits(a, b)) << at << ": aggregated membership at " << x;
                 }
             }
-            const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
-            ASSERT_EQ(rf.size(), rs.size());
-            for (std::size_t r = 0; r < rf.size(); ++r) {
-                // -0 and +0 are the same degree
-                if (!(rf[r] == rs[r] || same_bits(rf[r], rs[r]))) ++mismatches;
-                EXPECT_TRUE(rf[r] == rs[r] || same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
-            }
-            for (const auto id : model.inputs) {
-                const auto& var = model.variable(id);
-                for (std::size_t t = 0; t < var.terms.size(); ++t) {
-                    const auto tid = static_cast<model::TermId>(t);
-                    const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
-                    if (!(a == b || same_bits(a, b))) ++mismatches;
-                    EXPECT_TRUE(a == b || same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name
-                                                           << ' ' << a << " vs " << b;
-                }
-            }
+            if (!same_degrees_and_memberships(at, model, ws_fast, ws_slow)) ++mismatches;
         }
     }
     EXPECT_GT(table_engines, 20u);
@@ -805,29 +804,9 @@ END_FUNCTION_BLOCK
                 const bool ok = same_bits(out_fast[o], out_slow[o]);
                 if (!ok) ++mismatches;
                 EXPECT_TRUE(ok) << at << ": output " << o << " table " << out_fast[o] << " general " << out_slow[o];
-                const auto af = activated_terms(fast, ws_fast, o), as = activated_terms(slow, ws_slow, o);
-                EXPECT_EQ(af.size(), as.size()) << at << ": output " << o;
-                for (std::size_t k = 0; k < std::min(af.size(), as.size()); ++k) {
-                    EXPECT_EQ(af[k].term, as[k].term) << at;
-                    EXPECT_TRUE(same_bits(af[k].degree, as[k].degree)) << at;
-                }
+                expect_same_activated(at, fast, ws_fast, slow, ws_slow, o);
             }
-            const auto rf = ws_fast.rule_degrees(), rs = ws_slow.rule_degrees();
-            ASSERT_EQ(rf.size(), rs.size());
-            for (std::size_t r = 0; r < rf.size(); ++r) {
-                if (!(rf[r] == rs[r] || same_bits(rf[r], rs[r]))) ++mismatches;
-                EXPECT_TRUE(rf[r] == rs[r] || same_bits(rf[r], rs[r])) << at << ": rule " << r << ' ' << rf[r] << " vs " << rs[r];
-            }
-            for (const auto id : model.inputs) {
-                const auto& var = model.variable(id);
-                for (std::size_t t = 0; t < var.terms.size(); ++t) {
-                    const auto tid = static_cast<model::TermId>(t);
-                    const double a = ws_fast.membership(id, tid), b = ws_slow.membership(id, tid);
-                    if (!(a == b || same_bits(a, b))) ++mismatches;
-                    EXPECT_TRUE(a == b || same_bits(a, b)) << at << ": membership " << var.name << '.' << var.terms[t].name
-                                                           << ' ' << a << " vs " << b;
-                }
-            }
+            if (!same_degrees_and_memberships(at, model, ws_fast, ws_slow)) ++mismatches;
         }
         // The path runs (NaN inputs leave it), and rules fire.
         EXPECT_GT(taken, 15000) << model.name;
@@ -1356,6 +1335,167 @@ TEST(WeightedOutputs, WhichEnginesTakeThePath) {
         if (compile(model).data().weighted) weighted.insert(name);
     for (const auto& name : expected) EXPECT_TRUE(weighted.count(name)) << name << " no longer takes the weighted path";
     for (const auto& name : weighted) EXPECT_TRUE(expected.count(name)) << name << " now takes the weighted path: add it here";
+}
+
+} // namespace
+
+namespace {
+
+bool has_partition_output(const CompiledEngine& e) {
+    const auto& outs = e.data().outputs;
+    return std::any_of(outs.begin(), outs.end(), [](const detail::Output& o) { return o.pl_partition; });
+}
+
+bool has_flat_algebraic_sum(const CompiledEngine& e) {
+    const auto& rules = e.data().rules;
+    return std::any_of(rules.begin(), rules.end(),
+                       [](const detail::Rule& r) { return r.form == detail::Rule::Form::algebraic_sum; });
+}
+
+bool has_curved_table_piece(const CompiledEngine& e) {
+    using Kind = detail::TablePiece::Kind;
+    const auto& pieces = e.data().table_pieces;
+    return std::any_of(pieces.begin(), pieces.end(), [](const detail::TablePiece& p) {
+        return p.kind == Kind::gaussian || p.kind == Kind::bell || p.kind == Kind::bell_whole;
+    });
+}
+
+// CompileOptions::partition_centroid, table_curved_terms and flat_algebraic_sum against the same
+// engine without them, on the default evaluators and on the general path alone: every observable
+// value bit-identical.
+TEST(PartitionCentroid, MatchesTheDefuzzifiersList) {
+    if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
+    std::size_t partition_engines = 0, curved_engines = 0, sum_engines = 0;
+    for (const auto& [name, model] : load_all()) {
+        for (const bool general : {false, true}) {
+            CompileOptions on, off;
+            off.partition_centroid = false;
+            off.table_curved_terms = false;
+            off.flat_algebraic_sum = false;
+            if (general) {
+                for (CompileOptions* o : {&on, &off}) {
+                    o->rule_table_evaluation = CompileOptions::RuleTable::never;
+                    o->sparse_evaluation = CompileOptions::Sparse::never;
+                    o->small_takagi_sugeno = false;
+                    o->weighted_outputs = false;
+                }
+            }
+            const CompiledEngine fast = compile(model, on), slow = compile(model, off);
+            ASSERT_FALSE(has_partition_output(slow) || has_curved_table_piece(slow) || has_flat_algebraic_sum(slow)) << name;
+            const bool partition = has_partition_output(fast), curved = has_curved_table_piece(fast),
+                       sum = has_flat_algebraic_sum(fast);
+            if (!partition && !curved && !sum) continue;
+            partition_engines += partition && !general;
+            curved_engines += curved;
+            sum_engines += sum && !general;
+            compare_compilations(name + (general ? " (general)" : ""), model, fast, slow, general ? 17 : 19);
+        }
+    }
+    EXPECT_GT(partition_engines, 20u);
+    EXPECT_GT(curved_engines, 2u);
+    EXPECT_GT(sum_engines, 0u);
+}
+
+// Flat OR : ASUM rules in a block of simple rules (the general path's flat block loop) and in a
+// block with a weighted rule (run_rule), chains of two and three leaves, a Mamdani output and a
+// Takagi-Sugeno one, NaN and infinite inputs (random_row): the same bits as through the nodes.
+TEST(PartitionCentroid, FlatAlgebraicSumsMatchTheNodes) {
+    const model::Engine engine = load_engine_text("asum.fcl", R"(
+FUNCTION_BLOCK asum
+VAR_INPUT a: REAL; b: REAL; c: REAL; END_VAR
+VAR_OUTPUT m: REAL; t: REAL; END_VAR
+FUZZIFY a RANGE := (0.000 .. 1.000); TERM lo := Triangle 0.0 0.0 0.6; TERM hi := Triangle 0.4 1.0 1.0; END_FUZZIFY
+FUZZIFY b RANGE := (0.000 .. 1.000); TERM lo := Trapezoid 0.0 0.0 0.3 0.7; TERM hi := Ramp 0.2 0.9; END_FUZZIFY
+FUZZIFY c RANGE := (0.000 .. 1.000); TERM lo := Gaussian 0.2 0.2; TERM hi := Bell 0.8 0.3 2.5; END_FUZZIFY
+DEFUZZIFY m RANGE := (0.000 .. 10.000);
+  TERM low := Triangle 0.0 2.5 5.0; TERM mid := Triangle 2.5 5.0 7.5; TERM high := Triangle 5.0 7.5 10.0;
+  METHOD : COG; ACCU : MAX; DEFAULT := nan; END_DEFUZZIFY
+DEFUZZIFY t RANGE := (0.000 .. 10.000);
+  TERM low := 2.0; TERM high := 8.0; METHOD : COGS; DEFAULT := nan; END_DEFUZZIFY
+RULEBLOCK plain
+  AND : MIN; OR : ASUM; ACT : MIN;
+  RULE 1 : if a is lo or b is lo then m is low
+  RULE 2 : if a is hi or b is hi or c is hi then m is high
+  RULE 3 : if b is hi or c is lo then m is mid
+END_RULEBLOCK
+RULEBLOCK weighted
+  AND : PROD; OR : ASUM;
+  RULE 1 : if a is lo or c is lo then t is low with 0.5
+  RULE 2 : if a is hi or b is hi or c is hi then t is high
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)");
+    CompileOptions off;
+    off.flat_algebraic_sum = false;
+    const CompiledEngine fast = compile(engine), slow = compile(engine, off);
+    ASSERT_TRUE(has_flat_algebraic_sum(fast));
+    ASSERT_FALSE(has_flat_algebraic_sum(slow));
+    ASSERT_EQ(fast.data().blocks.size(), 2u);
+    EXPECT_TRUE(fast.data().blocks[0].flat);
+    EXPECT_FALSE(fast.data().blocks[1].flat);
+    EXPECT_FALSE(fast.data().table || fast.data().sparse || fast.data().small_ts || fast.data().weighted);
+    compare_compilations("asum.fcl", engine, fast, slow, 23);
+}
+
+TEST(PartitionCentroid, WhichEnginesTakeThePath) {
+    if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
+    // Exact piecewise-linear centroid outputs whose triangles and trapezoids, in term order, each
+    // overlap only their neighbours (at least one such output).
+    const std::set<std::string> expected{
+        "fuzzylite/hybrid/ObstacleAvoidance.fcl",
+        "fuzzylite/hybrid/tipper.fcl",
+        "fuzzylite/mamdani/ObstacleAvoidance.fcl",
+        "fuzzylite/mamdani/SimpleDimmer.fcl",
+        "fuzzylite/mamdani/SimpleDimmerChained.fcl",
+        "fuzzylite/mamdani/SimpleDimmerInverse.fcl",
+        "fuzzylite/mamdani/matlab/shower.fcl",
+        "fuzzylite/mamdani/matlab/tank.fcl",
+        "fuzzylite/mamdani/matlab/tank2.fcl",
+        "fuzzylite/mamdani/matlab/tipper.fcl",
+        "fuzzylite/mamdani/matlab/tipper1.fcl",
+        "jfuzzylogic/fcl/membershipFunctionsDemo.fcl",
+        "jfuzzylogic/fcl/qurat.fcl",
+        "jfuzzylogic/fcl/robot.fcl",
+        "jfuzzylogic/fcl/s2.fcl",
+        "jfuzzylogic/fcl/tipper.fcl",
+        "jfuzzylogic/fcl/tipper_with.fcl",
+        "jfuzzylogic/fcl/z.fcl",
+        "jfuzzylogic/html/fcl/tipper.fcl",
+        "jfuzzylogic/paper/caseStudy/robot.fcl",
+        "jfuzzylogic/src/net/sourceforge/jFuzzyLogic/demo/dynamics/tipper.fcl",
+        "jfuzzylogic/tests/junit4.fcl",
+        "jfuzzylogic/tests/junit_tipper.fcl",
+        "jfuzzylogic/tests/noRules.fcl",
+        "jfuzzylogic/tests/tipper.fcl",
+        "rules/auv/avoidance.fcl",
+        "rules/auv/depth.fcl",
+        "rules/auv/depth_paper.fcl",
+        "rules/auv/heading.fcl",
+        "rules/auv/pitch.fcl",
+        "rules/auv/pitch_paper.fcl",
+        "rules/tipper.fcl",
+    };
+    std::set<std::string> partition, curved, sums;
+    for (const auto& [name, model] : load_all()) {
+        const CompiledEngine e = compile(model);
+        if (has_partition_output(e)) partition.insert(name);
+        if (has_curved_table_piece(e)) curved.insert(name);
+        if (has_flat_algebraic_sum(e)) sums.insert(name);
+    }
+    for (const auto& name : expected) EXPECT_TRUE(partition.count(name)) << name << " no longer takes the partition centroid";
+    for (const auto& name : partition) EXPECT_TRUE(expected.count(name)) << name << " now takes the partition centroid: add it here";
+    // Rule-table engines with Gaussian or Bell input terms.
+    const std::set<std::string> expected_curved{
+        "fuzzylite/mamdani/matlab/tank.fcl",
+        "fuzzylite/mamdani/matlab/tipper.fcl",
+        "fuzzylite/mamdani/matlab/tipper1.fcl",
+    };
+    for (const auto& name : expected_curved) EXPECT_TRUE(curved.count(name)) << name << " no longer computes its curved terms";
+    for (const auto& name : curved) EXPECT_TRUE(expected_curved.count(name)) << name << " now computes curved terms: add it here";
+    // Rules of memberships joined by OR : ASUM, computed flat.
+    const std::set<std::string> expected_sums{"fuzzylite/hybrid/tipper.fcl"};
+    for (const auto& name : expected_sums) EXPECT_TRUE(sums.count(name)) << name << " no longer has flat algebraic sums";
+    for (const auto& name : sums) EXPECT_TRUE(expected_sums.count(name)) << name << " now has flat algebraic sums: add it here";
 }
 
 } // namespace

@@ -388,7 +388,8 @@ private:
     /// conclusion then receives the antecedent's degree as it is (the sparse and rule-table paths).
     bool plain_flat_rule(const detail::Rule& rule) const {
         const auto& d = *data_;
-        if (rule.form == detail::Rule::Form::nodes || rule.weight != 1.0 || rule.weight_variable != no_index ||
+        if (rule.form == detail::Rule::Form::nodes || rule.form == detail::Rule::Form::algebraic_sum || rule.weight != 1.0 ||
+            rule.weight_variable != no_index ||
             rule.consequent_begin == rule.consequent_end)
             return false;
         for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
@@ -598,7 +599,8 @@ private:
     /// breaks hold every finite vertex of Triangle, Trapezoid and Points terms, so each of them
     /// follows one branch of its shape function on the whole interval (see TablePiece).
     static std::optional<detail::TablePiece> table_piece(const detail::Term& term, std::uint32_t slot, std::uint32_t index,
-                                                         const std::vector<Piece>& support, double lo, double hi) {
+                                                         const std::vector<Piece>& support, double lo, double hi,
+                                                         bool curved) {
         (void)index;
         detail::TablePiece p;
         p.slot = slot;
@@ -648,7 +650,37 @@ private:
         const bool hit = std::any_of(support.begin(), support.end(), [&](const Piece& q) { return q.lo < hi && q.hi > lo; });
         if (!hit) return std::nullopt;
         p.kind = detail::TablePiece::Kind::other;
+        if (curved) curved_piece(term, p);
         return p;
+    }
+
+    /// A Gaussian or Bell input term's piece as the formula the general path's curved_membership
+    /// computes, with what depends on its parameters alone hoisted (the same bits; see
+    /// TablePiece). Leaves `other` for the parameters that take gauss()'s other branches.
+    static void curved_piece(const detail::Term& term, detail::TablePiece& p) {
+        using Kind = detail::Term::Kind;
+        if (term.bound) return;
+        if (term.kind == Kind::gaussian) {
+            // gauss() computes 2.0 * sd * sd the same way; a zero or infinite one takes its other
+            // branches.
+            const double sd = term.p[1], k = 2.0 * sd * sd;
+            if (sd == 0.0 || k == 0.0 || !std::isfinite(k)) return;
+            p.kind = detail::TablePiece::Kind::gaussian;
+            p.x0 = term.p[0];
+            p.dx = k;
+        } else if (term.kind == Kind::bell) {
+            // term.p: center, width, e = 2·slope, bell_whole_exponent (0: fast_pow)
+            p.x0 = term.p[0];
+            p.dx = term.p[1];
+            p.dy = term.p[2];
+            if (term.p[3] != 0.0) {
+                p.kind = detail::TablePiece::Kind::bell_whole;
+                p.value = term.p[3];
+            } else {
+                p.kind = detail::TablePiece::Kind::bell;
+                p.value = eval::pow_exponent_head(term.p[2]);
+            }
+        }
     }
 
     /// The shapes the rule-table evaluator follows piece by piece (others are evaluated): a
@@ -788,7 +820,8 @@ private:
                 const double hi = k == ends.size() ? inf : ends[k];
                 lists.push_back(u32(pieces.size()));
                 for (std::uint32_t slot = tv.slot_begin; slot < tv.slot_end; ++slot) {
-                    const auto piece = table_piece(d.terms[slot], slot, slot - tv.slot_begin, supports[slot - tv.slot_begin], lo, hi);
+                    const auto piece = table_piece(d.terms[slot], slot, slot - tv.slot_begin, supports[slot - tv.slot_begin], lo, hi,
+                                                   options_.table_curved_terms);
                     if (!piece) continue;
                     pieces.push_back(*piece);
                     candidates.push_back({slot, slot - tv.slot_begin});
@@ -800,6 +833,7 @@ private:
                 detail::TablePiece p;
                 p.slot = slot;
                 p.height = d.terms[slot].height;
+                if (options_.table_curved_terms) curved_piece(d.terms[slot], p);
                 pieces.push_back(p);
                 candidates.push_back({slot, slot - tv.slot_begin});
             }
@@ -943,6 +977,8 @@ private:
         const auto& block = d.blocks[0];
         if (!block.enabled || !block.flat || block.rule_begin != 0 || block.rule_end != d.rules.size()) return;
         if (block.finished_outputs.size() != 1 || !d.unwritten_outputs.empty()) return;
+        for (const auto& rule : d.rules)
+            if (rule.form == detail::Rule::Form::algebraic_sum) return;
         const auto& out = d.outputs[0];
         if (!out.enabled || out.tsukamoto || out.merge_singletons || out.fuzzify_after) return;
         if (out.defuzzifier != model::Defuzzifier::weighted_average && out.defuzzifier != model::Defuzzifier::weighted_sum)
@@ -1280,7 +1316,7 @@ private:
             wr.inverses = !r.simple && std::all_of(first, last, [](const detail::WeightedConsequent& c) {
                 return c.plain && c.z_kind >= Z::ramp && c.z_kind <= Z::concave;
             });
-            if (r.form != detail::Rule::Form::nodes) {
+            if (r.form != detail::Rule::Form::nodes && r.form != detail::Rule::Form::algebraic_sum) {
                 wr.kind = detail::WeightedRule::Kind::flat;
                 wr.form = r.form;
                 wr.leaf_begin = r.leaf_begin;
@@ -1593,6 +1629,9 @@ private:
         else if (op == Op::s_norm && code == static_cast<std::uint8_t>(model::SNorm::maximum)) form = Form::maximum;
         else if (op == Op::t_norm && code == static_cast<std::uint8_t>(model::TNorm::product) && left_chain)
             form = Form::product;
+        else if (op == Op::s_norm && code == static_cast<std::uint8_t>(model::SNorm::algebraic_sum) && left_chain &&
+                 options_.flat_algebraic_sum)
+            form = Form::algebraic_sum;
         if (form == Form::nodes) return give_up();
         r.form = form;
         r.leaf_end = u32(d.rule_leaves.size());
@@ -1645,6 +1684,25 @@ private:
         }
         out.piecewise_linear = true;
         d.max_pl_terms = std::max<std::size_t>(d.max_pl_terms, out.term_end - out.term_begin);
+        if (options_.partition_centroid && out.defuzzifier == model::Defuzzifier::centroid) {
+            std::vector<eval::pl::Input> listed;
+            std::vector<std::uint32_t> slots;
+            for (std::uint32_t slot = out.term_begin; slot < out.term_end; ++slot) {
+                const auto& term = d.terms[slot];
+                if (term.pl_count == 0) continue;
+                listed.push_back({d.pl_vertices.data() + term.pl_begin, term.pl_count, 0, 1.0, &term.pl_form});
+                slots.push_back(slot);
+            }
+            std::vector<std::uint8_t> overlaps(listed.size(), 0);
+            // evaluate() tests an overlap against the slot before (a term without area between
+            // two that overlap: the list instead).
+            bool adjacent = eval::pl::partition_of(listed, overlaps);
+            for (std::size_t k = 1; k < slots.size(); ++k) adjacent &= overlaps[k] == 0 || slots[k - 1] + 1 == slots[k];
+            if (adjacent) {
+                out.pl_partition = true;
+                for (std::size_t k = 1; k < slots.size(); ++k) d.terms[slots[k]].pl_overlaps_previous = overlaps[k] != 0;
+            }
+        }
     }
 
     const model::Engine& engine_;
