@@ -62,6 +62,9 @@ struct DefuzzifyReport {
     /// every piece was integrated exactly: piecewise polynomial, or closed-form Gaussian,
     /// Cosine and Spike moments (docs/numerics.md); false once Gauss–Kronrod was needed
     bool exact = true;
+    /// evaluations of the aggregate by adaptive rules (the smooth sums' prepared first panels
+    /// are not counted); 0 elsewhere
+    std::uint32_t evaluations = 0;
 };
 
 /// Defuzzifies μ(x) = ACCU_i ACT(degreeᵢ, heightᵢ·μᵢ(x)) on [low, high], accumulated from 0.

@@ -1714,20 +1714,28 @@ struct SumTerms {
         return mu(*s.term, x);
     }
 
+    /// ACT(d, v) = a/b for v = k·μ: EPROD dv/(1 + (1 − d)(1 − v)) = (dk)μ/((2 − d) − ((1 − d)k)μ),
+    /// b ∈ [1, 2] (the products with k are the same for every node of a copy).
+    template <TNorm Act>
+    static void activate(double mu, double k, double degree, double clip, double& a, double& b) noexcept {
+        b = 1.0;
+        if constexpr (Act == TNorm::einstein_product) {
+            a = (degree * k) * mu;
+            b = (2.0 - degree) - ((1.0 - degree) * k) * mu;
+        } else {
+            a = k * mu;
+            if constexpr (Act == TNorm::minimum) a = std::min(clip, a);
+            else if constexpr (Act == TNorm::hamacher_product) a = t_norm(Act, degree, a);
+        }
+    }
+
     /// One step of the fold, g = p/q accumulating ACT(dⱼ, v) = a/b, with one division at the end
     /// instead of two per term: ESUM (g + f)/(1 + gf) = (pb + aq)/(qb + pa), ASUM g + f − gf =
-    /// (pb + a(q − p))/qb, SUM (pb + aq)/qb; EPROD dv/(1 + (1 − d)(1 − v)) has b ∈ [1, 2], so
-    /// q ≥ 1 and grows by at most 3 per term: no overflow or underflow for 32 terms.
-    template <TNorm Act, SNorm Acc>
-    static void step(double& p, double& q, double v, double degree, double clip) noexcept {
-        double a = v, b = 1.0;
-        if constexpr (Act == TNorm::minimum) a = std::min(clip, v);
-        else if constexpr (Act == TNorm::einstein_product) {
-            a = degree * v;
-            b = 1.0 + (1.0 - degree) * (1.0 - v);
-        } else if constexpr (Act == TNorm::hamacher_product) {
-            a = t_norm(Act, degree, v);
-        }
+    /// (pb + a(q − p))/qb, SUM (pb + aq)/qb; EPROD has b ∈ [1, 2], so q ≥ 1 and grows by at most
+    /// 3 per term: no overflow or underflow for 32 terms. From p/q = 0/1 the first step gives a/b
+    /// exactly, so the fold starts there.
+    template <SNorm Acc>
+    static void accumulate(double& p, double& q, double a, double b) noexcept {
         if constexpr (Acc == SNorm::einstein_sum) {
             const double np = p * b + a * q;
             q = q * b + p * a;
@@ -1746,9 +1754,15 @@ struct SumTerms {
     template <TNorm Act, SNorm Acc>
     [[nodiscard]] double value(double x) const noexcept {
         std::array<double, max_terms> m{};
-        for (std::size_t i = 0; i < n_shapes; ++i) m[i] = shapes[i].term->k * shape_mu(shapes[i], x);
+        for (std::size_t i = 0; i < n_shapes; ++i) m[i] = shape_mu(shapes[i], x);
+        if (n == 0) return 0.0;
         double p = 0.0, q = 1.0;
-        for (std::size_t j = 0; j < n; ++j) step<Act, Acc>(p, q, m[shape_of[j]], degree[j], clip[j]);
+        activate<Act>(m[shape_of[0]], shapes[shape_of[0]].term->k, degree[0], clip[0], p, q);
+        for (std::size_t j = 1; j < n; ++j) {
+            double a = 0.0, b = 1.0;
+            activate<Act>(m[shape_of[j]], shapes[shape_of[j]].term->k, degree[j], clip[j], a, b);
+            accumulate<Acc>(p, q, a, b);
+        }
         return p / q;
     }
 
@@ -1756,13 +1770,24 @@ struct SumTerms {
     template <TNorm Act, SNorm Acc>
     void values(const double* const* mu, double* y) const noexcept {
         constexpr std::size_t points = quadrature::gauss_pair_size;
-        std::array<double, points> p, q;
-        p.fill(0.0);
-        q.fill(1.0);
-        for (std::size_t j = 0; j < n; ++j) {
+        std::array<double, points> p, q; // uninitialised: copy 0 sets them
+        if (n == 0) {
+            std::fill_n(y, points, 0.0);
+            return;
+        }
+        {
+            const double k = shapes[shape_of[0]].term->k, d = degree[0], c = clip[0];
+            const double* m = mu[0];
+            for (std::size_t i = 0; i < points; ++i) activate<Act>(m[i], k, d, c, p[i], q[i]);
+        }
+        for (std::size_t j = 1; j < n; ++j) {
             const double k = shapes[shape_of[j]].term->k, d = degree[j], c = clip[j];
             const double* m = mu[j];
-            for (std::size_t i = 0; i < points; ++i) step<Act, Acc>(p[i], q[i], k * m[i], d, c);
+            for (std::size_t i = 0; i < points; ++i) {
+                double a = 0.0, b = 1.0;
+                activate<Act>(m[i], k, d, c, a, b);
+                accumulate<Acc>(p[i], q[i], a, b);
+            }
         }
         for (std::size_t i = 0; i < points; ++i) y[i] = p[i] / q[i];
     }
@@ -1776,14 +1801,109 @@ struct SumNodes {
     std::array<std::uint32_t, max_terms> term{}; // by copy
 };
 
+/// A first Gauss–Legendre pair with its signed differences (quadrature::gauss_pair_values).
+struct PanelMoments { // no default member initialisers: max_breaks of them are held
+    double area, moment, error;
+    double d_area, d_moment, rounding;
+
+    /// The moments of a further integration (the first pair's differences stay).
+    void take(const Moments& m) noexcept {
+        area = m.area;
+        moment = m.moment;
+        error = m.error;
+    }
+
+    void add_to(Moments& total) const noexcept {
+        total.area += area;
+        total.moment += moment;
+        total.error += error;
+    }
+};
+
+/// The smallest tolerance on ∫μ per unit length worth asking for: the integrand's absolute
+/// resolution (subnormal values are multiples of 2⁻¹⁰⁷⁴), times the 34 rounded terms of a pair.
+/// Below it the estimates are rounding noise and bisection only fills the 200 panels.
+constexpr double resolution_density = 64.0 * std::numeric_limits<double>::denorm_min();
+
+/// The bisector's (and the area's) test of round 5: an error E (in units of ∫μ, the moment's
+/// divided by S = moment_scale) moves a centroid by up to S·E/A, so the pieces whose estimate is
+/// above 1e-9·A/S per unit length are integrated again to that tolerance.
+template <class Aggregate>
+void refine_area(const Aggregate& aggregate, const double* breaks, std::size_t n_breaks, double span, Quadrature& quad,
+                 PanelMoments* piece, Moments& total) noexcept {
+    if (!(total.area > 0.0) || !std::isfinite(total.area)) return; // no centroid or bisector: NaN
+    const double tol = std::max(1e-9 * total.area / quad.moment_scale, resolution_density);
+    if (!(total.error > tol * span)) return;
+    quad.tol_density = std::min(quad.tol_density, tol);
+    total = {};
+    for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
+        PanelMoments& p = piece[i];
+        if (p.error > quad.tol_density * (breaks[i + 1] - breaks[i]))
+            p.take(quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1]));
+        p.add_to(total);
+    }
+}
+
+/// The centroid's test. For the computed centroid ĉ = M̂/Â, c − ĉ = (M − ĉA)/A exactly, and
+/// M̂ − ĉÂ = 0, so c − ĉ is the error of ∫(x − ĉ)μ divided by A: the estimate that bounds the
+/// centroid is that of the moment about ĉ, Σ|Δ∫(x − ĉ)μ| ≤ 1e-9·(high − low)·A, not the area's
+/// and the moment's about 0 added up. Each first pair's differences are weighed again about ĉ
+/// of the first pass (a piece already bisected by the absolute test keeps its estimate, converted:
+/// |Δ∫(x − ĉ)μ| ≤ |ĉ|·|Δ∫μ| + |Δ∫xμ|). ĉ moves between the first pass and the result by at most
+/// twice the first pass's bound ρ = S·E/A on its error, which moves the moment about it by ρ·|Δ∫μ|
+/// per piece: the area's differences keep the weight 2ρ/(high − low). Only the pieces above that
+/// tolerance are bisected, to it.
+template <class Aggregate>
+void refine_centroid(const Aggregate& aggregate, const double* breaks, std::size_t n_breaks, double low, double high,
+                     const Quadrature& quad, const bool* first_only, PanelMoments* piece, Moments& total) noexcept {
+    if (!(total.area > 0.0) || !std::isfinite(total.area)) return; // no centroid: NaN
+    const double span = high - low;
+    const double c = std::clamp(total.moment / total.area, low, high);
+    const double rho = std::min(span, quad.moment_scale * total.error / total.area);
+    const double tol = std::max(1e-9 * total.area / span, resolution_density), w = std::min(1.0, 2.0 * rho / span);
+    // the estimates w·|Δ∫μ| + |Δ∫(x − ĉ)μ|/(high − low), in units of ∫μ like quad's
+    const auto about = [&](double u, double v) {
+        return quadrature::gauss_pair<Moments>(aggregate, u, v, span, c, w);
+    };
+    // one of quad's estimates E in these units: w·|Δa| + |Δm − ĉΔa|/span ≤ max(w + |ĉ|/span, S/span)·E
+    const double convert = std::max(w + std::abs(c) / span, quad.moment_scale / span);
+    std::array<double, max_breaks> error; // uninitialised: the first n_breaks − 1 are set
+    double sum = 0.0;
+    for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
+        const PanelMoments& f = piece[i];
+        const double x = std::max(std::abs(breaks[i]), std::abs(breaks[i + 1]));
+        error[i] = first_only[i] ? std::max(w * std::abs(f.d_area) + std::abs(f.d_moment - c * f.d_area) / span,
+                                            f.rounding * std::max(w, (std::abs(c) + x) / span))
+                                 : convert * f.error;
+        sum += error[i];
+    }
+    if (!(sum > tol * span)) return;
+    total = {};
+    for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
+        PanelMoments& p = piece[i];
+        if (const double u = breaks[i], v = breaks[i + 1]; error[i] > tol * (v - u)) {
+            // the reported estimate (in quad's units, of ∫μ) stays that of the coarser integration
+            const double area_error = p.error;
+            p.take(quadrature::adaptive<Moments>(about, u, v, tol * (v - u)));
+            p.error = area_error;
+        }
+        p.add_to(total);
+    }
+}
+
 /// Integrates a smooth sum over the terms' own pieces and finishes the centroid or bisector. With
 /// prepared nodes, each interval's first Gauss–Legendre pair folds the prepared μ (the same
 /// numbers as `aggregate` at those nodes), and only an interval whose estimate is too large
 /// integrates `aggregate` adaptively.
 template <class Aggregate, class Values>
-bool integrate_sums(const Aggregate& aggregate, const Values& values, const SumNodes& nodes, const CurvedOutput* cache,
+bool integrate_sums(const Aggregate& evaluate, const Values& values, const SumNodes& nodes, const CurvedOutput* cache,
                     const Engine& e, double peak, bool visible, const Aggregation& agg, Defuzzifier defuzzifier,
                     DefuzzifyReport* report, double& result) noexcept {
+    std::uint32_t evaluations = 0;
+    const auto aggregate = [&](double x) {
+        ++evaluations;
+        return evaluate(x);
+    };
     std::array<double, max_breaks> own_breaks; // uninitialised: only the first n_breaks are read
     const double* breaks = own_breaks.data();
     std::size_t n_breaks = 0;
@@ -1794,45 +1914,34 @@ bool integrate_sums(const Aggregate& aggregate, const Values& values, const SumN
         n_breaks = e.merged_breaks(own_breaks.data());
     }
     Quadrature quad{1e-10 * peak, std::max({std::abs(agg.low), std::abs(agg.high), 1.0})};
-    std::array<Moments, max_breaks> piece; // uninitialised: only the first n_breaks − 1 are read
+    // uninitialised: only the first n_breaks − 1 are read; a piece keeps its first pair's
+    // differences (valid where first_only) when it is integrated further
+    std::array<PanelMoments, max_breaks> piece;
+    std::array<bool, max_breaks> first_only;
     constexpr std::size_t points = quadrature::gauss_pair_size;
     Moments total;
     for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
-        Moments& m = piece[i];
+        PanelMoments& f = piece[i];
         if (nodes.mu) {
             std::array<const double*, max_terms> mu; // uninitialised: the first e.n are set
             for (std::size_t j = 0; j < e.n; ++j) mu[j] = nodes.mu + (i * nodes.n_terms + nodes.term[j]) * points;
             std::array<double, points> y; // uninitialised: values() fills it
             values(mu.data(), y.data());
-            m = quadrature::gauss_pair_values<Moments>(y.data(), breaks[i], breaks[i + 1], quad.moment_scale);
-            m.exact = false;
+            f = quadrature::gauss_pair_values<PanelMoments>(y.data(), breaks[i], breaks[i + 1], quad.moment_scale);
         } else {
-            m = quad.pair(aggregate, breaks[i], breaks[i + 1]);
+            f = quadrature::gauss_pair<PanelMoments>(aggregate, breaks[i], breaks[i + 1], quad.moment_scale);
         }
-        if (m.error > quad.tol_density * (breaks[i + 1] - breaks[i])) // adaptive_pair's test on its first panel
-            m = quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1], m);
-        total.area += m.area;
-        total.moment += m.moment;
-        total.error += m.error;
+        first_only[i] = !(f.error > quad.tol_density * (breaks[i + 1] - breaks[i])); // adaptive_pair's test
+        if (!first_only[i]) f.take(quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1], {f.area, f.moment, f.error, false}));
+        f.add_to(total);
     }
-    // An error E (in units of ∫μ, the moment's divided by S = moment_scale) moves the centroid by up
-    // to S·E/A. Where the area is far below peak·(high − low) (a tail, degrees of 1e-300), the
-    // pieces whose estimate is too large are integrated again, to E ≤ 1e-9·(high − low)·A/S.
-    if (const double tol = 1e-9 * total.area / quad.moment_scale; total.error > tol * (e.high - e.low)) {
-        quad.tol_density = std::min(quad.tol_density, tol);
-        total = {};
-        for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
-            Moments& m = piece[i];
-            if (m.error > quad.tol_density * (breaks[i + 1] - breaks[i]))
-                m = quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1]);
-            total.area += m.area;
-            total.moment += m.moment;
-            total.error += m.error;
-        }
-    }
+    if (defuzzifier == Defuzzifier::centroid)
+        refine_centroid(aggregate, breaks, n_breaks, e.low, e.high, quad, first_only.data(), piece.data(), total);
+    else
+        refine_area(aggregate, breaks, n_breaks, e.high - e.low, quad, piece.data(), total);
     if (report)
         *report = {.area_error = total.error, .area = total.area, .pieces = static_cast<std::uint32_t>(n_breaks - 1),
-                   .exact = false};
+                   .exact = false, .evaluations = evaluations};
     if (!(total.area > 0.0) || !std::isfinite(total.area) || !visible) {
         result = nan;
         return true;

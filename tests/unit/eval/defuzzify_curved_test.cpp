@@ -793,5 +793,46 @@ TEST(DefuzzifyCurved, QuadratureErrorBoundHoldsForTailsAndSmallAreas) {
     }
 }
 
+TEST(DefuzzifyCurved, SmoothSumsOfSubnormalAreaStopAtTheResolution) {
+    // A total area of 0 or subnormal made the area-relative tolerance 0 (or a few 2⁻¹⁰⁷⁴): the
+    // refinement then bisected after rounding noise (442 evaluations here where 68 suffice, up to
+    // the 200-panel cap per piece). Now an area of 0 is answered at once (NaN) and the tolerance has the floor of
+    // the integrand's resolution, 64·2⁻¹⁰⁷⁴ per unit length.
+    using model::SNorm;
+    const model::Membership gauss = model::Gaussian{5.0, 1.0};
+    const model::Membership other = model::Gaussian{3.0, 0.5};
+    for (const TNorm act : {TNorm::product, TNorm::einstein_product})
+        for (const double degree : {1e-318, 3e-322, 5e-324}) {
+            Aggregation agg;
+            agg.activation = act;
+            agg.accumulation = SNorm::einstein_sum;
+            agg.low = 0.0;
+            agg.high = 10.0;
+            Case c;
+            c.terms = {{&gauss, 1.0, degree, 0}, {&other, 1.0, degree, 1}};
+            const std::vector<const model::Membership*> shapes{&gauss, &other};
+            const CurvedOutput prepared = prepare_curved(Defuzzifier::centroid, shapes, agg);
+            Aggregation with = agg;
+            with.curved = &prepared;
+            for (const Aggregation* a : {&agg, &with}) {
+                SCOPED_TRACE(::testing::Message() << model::keyword(act) << " degree " << degree
+                                                  << (a == &with ? " prepared" : ""));
+                DefuzzifyReport report;
+                const double cog = run(Defuzzifier::centroid, c, *a, true, &report);
+                // the unprepared first pass is 34 evaluations per piece
+                EXPECT_LE(report.evaluations, 34u * report.pieces + 34u * 8u);
+                if (std::isnan(cog)) {
+                    EXPECT_FALSE(report.area > 0.0);
+                    continue;
+                }
+                // the areas' weighted means, to the bits that subnormals keep (about 20 at 1e-318;
+                // at 3e-322 the values are multiples of 2⁻¹⁰⁷⁴ and only the range can be asserted)
+                EXPECT_GE(cog, 0.0);
+                EXPECT_LE(cog, 10.0);
+                if (degree > 1e-320) EXPECT_NEAR(cog, (5.0 * 1.0 + 3.0 * 0.5) / 1.5, 1e-3);
+            }
+        }
+}
+
 } // namespace
 } // namespace fuzzy::eval
