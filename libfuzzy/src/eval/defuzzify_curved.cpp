@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "eval/defuzzify_curved.hpp"
 
+#include "eval/fast_erfc.hpp"
+#include "eval/fast_exp.hpp"
 #include "eval/norms.hpp"
 #include "eval/quadrature.hpp"
 #include "eval/shapes.hpp"
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -1440,7 +1443,7 @@ constexpr std::size_t max_sum_terms = 8; // ASUM expands into 2ⁿ − 1 product
 /// term), and so are ln(1 − cᵢ) of the clipped terms. Consecutive intervals share an end, where
 /// erfc(|z|) and e^{−z²} of each product are kept from the interval before.
 struct GaussSum {
-    std::array<double, max_terms> lambda{}, alpha{}, mean{};
+    std::array<double, max_terms> lambda, alpha, mean; // uninitialised: the first n are set
     std::size_t n = 0;
     bool asum = true;
 
@@ -1452,7 +1455,7 @@ struct GaussSum {
     };
     mutable std::array<Product, max_keys> products; // uninitialised: read only where known
     mutable std::array<bool, max_keys> known{};
-    mutable std::array<double, max_terms> log_clipped{}; // ln(1 − cᵢ), where log_known
+    mutable std::array<double, max_terms> log_clipped; // ln(1 − cᵢ), where log_known (else uninitialised)
     mutable std::array<bool, max_terms> log_known{};
 
     /// The product exp(e − a(x − m)²), computed once under `key`.
@@ -1460,7 +1463,7 @@ struct GaussSum {
         Product& p = products[key];
         if (!known[key]) {
             known[key] = true;
-            p = {std::exp(e), a, m, std::sqrt(a), nan, 0.0, 0.0};
+            p = {fast_exp(e), a, m, std::sqrt(a), nan, 0.0, 0.0};
         }
         return p;
     }
@@ -1471,15 +1474,16 @@ struct GaussSum {
         double d, gu, gv;
         if (zu < 0.0 && zv > 0.0) { // the mode inside: erf, no cancellation
             d = std::erf(zv) - std::erf(zu);
-            gu = std::exp(-zu * zu);
-            gv = std::exp(-zv * zv);
+            gu = fast_exp_nonpositive(-zu * zu);
+            gv = fast_exp_nonpositive(-zv * zv);
             p.x = nan;
         } else {
+            // erfc from e^{−z²}, which the moment needs too (eval/fast_erfc.hpp)
             const bool again = p.x == u;
-            const double eu = again ? p.erfc_z : std::erfc(std::abs(zu));
-            gu = again ? p.exp_z : std::exp(-zu * zu);
-            const double ev = std::erfc(std::abs(zv));
-            gv = std::exp(-zv * zv);
+            gu = again ? p.exp_z : fast_exp_nonpositive(-zu * zu);
+            const double eu = again ? p.erfc_z : erfc_from_gaussian(std::abs(zu), gu);
+            gv = fast_exp_nonpositive(-zv * zv);
+            const double ev = erfc_from_gaussian(std::abs(zv), gv);
             d = zu >= 0.0 ? eu - ev : ev - eu; // on the piece's side of the mode
             p.x = v;
             p.erfc_z = ev;
@@ -1491,7 +1495,7 @@ struct GaussSum {
 
     /// ∫ and ∫x of a constant e^{λ} over [u, v].
     static void constant_moments(double lambda, double u, double v, double& area, double& moment) noexcept {
-        const double c = std::exp(lambda);
+        const double c = fast_exp(lambda);
         area = c * (v - u);
         moment = c * (v - u) * 0.5 * (u + v);
     }
@@ -1517,32 +1521,35 @@ struct GaussSum {
         // The clipped terms are constants cᵢ = e^{λᵢ}: with C = Π(1 − cᵢ) over them,
         // 1 − Π(1 − fᵢ) = (1 − C) + C·(1 − Π(1 − fⱼ)) over the Gaussians only, so only those are
         // expanded (1 − C = −expm1(Σ ln(1 − cᵢ)), accurate for tiny cᵢ too).
-        std::array<std::size_t, max_terms> gauss{};
+        std::array<std::size_t, max_terms> gauss; // uninitialised: the first ng are set
         std::size_t ng = 0;
         double log_c = 0.0;
         for (std::size_t i = 0; i < n; ++i) {
             if (alpha[i] == 0.0) {
                 if (!log_known[i]) {
                     log_known[i] = true;
-                    log_clipped[i] = std::log1p(-std::exp(lambda[i]));
+                    log_clipped[i] = std::log1p(-fast_exp(lambda[i]));
                 }
                 log_c += log_clipped[i];
             } else {
                 gauss[ng++] = i;
             }
         }
-        const double c = std::exp(log_c), rest = -std::expm1(log_c);
+        const double c = fast_exp(log_c), rest = -std::expm1(log_c);
         area = rest * (v - u);
         moment = rest * (v - u) * 0.5 * (u + v);
         const std::uint32_t subsets = 1u << ng;
+        // a subset's key (its terms' bits) and the parity of its size from those of the subset
+        // without its lowest member
+        std::array<std::uint32_t, max_keys> keys; // uninitialised: entries below s are set
+        std::array<bool, max_keys> odd;
+        keys[0] = 0;
+        odd[0] = false;
         for (std::uint32_t s = 1; s < subsets; ++s) {
-            std::size_t key = 0;
-            int bits = 0;
-            for (std::size_t k = 0; k < ng; ++k)
-                if (s >> k & 1u) {
-                    key |= std::size_t{1} << gauss[k];
-                    ++bits;
-                }
+            const std::uint32_t rest = s & (s - 1);
+            keys[s] = keys[rest] | std::uint32_t{1} << gauss[static_cast<std::size_t>(std::countr_zero(s))];
+            odd[s] = !odd[rest];
+            const std::size_t key = keys[s];
             if (!known[key]) {
                 double l = 0.0, a = 0.0, b = 0.0;
                 for (std::size_t k = 0; k < ng; ++k) {
@@ -1560,7 +1567,7 @@ struct GaussSum {
             }
             double pa = 0.0, pm = 0.0;
             product_moments(products[key], u, v, pa, pm);
-            const double sign = bits % 2 == 1 ? c : -c;
+            const double sign = odd[s] ? c : -c;
             area += sign * pa;
             moment += sign * pm;
         }
@@ -1569,7 +1576,7 @@ struct GaussSum {
     [[nodiscard]] double value(double x) const noexcept {
         double g = asum ? 1.0 : 0.0;
         for (std::size_t i = 0; i < n; ++i) {
-            const double f = std::exp(lambda[i] - alpha[i] * (x - mean[i]) * (x - mean[i]));
+            const double f = fast_exp(lambda[i] - alpha[i] * (x - mean[i]) * (x - mean[i]));
             if (asum) g *= 1.0 - f;
             else g += f;
         }
@@ -1587,7 +1594,7 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
     if (!asum && !sum) return false;
     const double low = agg.low, high = agg.high;
     struct G { double k, clip, mean, alpha, r, log_k, log_clip; };
-    std::array<G, max_terms> g{};
+    std::array<G, max_terms> g; // uninitialised: the first n are set
     std::size_t n = 0;
     for (const Activated& a : terms) {
         if (!(a.degree > 0.0) || measure_zero(a)) continue;
@@ -1617,7 +1624,7 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
         const double d = g[i].mean < low ? low - g[i].mean : (g[i].mean > high ? g[i].mean - high : 0.0);
         visible = visible || std::exp(-g[i].alpha * d * d) >= 1e-17;
     }
-    std::array<double, 2 * max_terms + 2> breaks{};
+    std::array<double, 2 * max_terms + 2> breaks; // uninitialised: the first nb are set
     std::size_t nb = 0;
     breaks[nb++] = low;
     for (std::size_t i = 0; i < n; ++i) {
@@ -1640,7 +1647,7 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
             out.mean[i] = g[i].mean;
         }
     };
-    std::array<double, 2 * max_terms + 2> piece_area{};
+    std::array<double, 2 * max_terms + 2> piece_area; // uninitialised: the first nb − 1 are set
     double area = 0.0, moment = 0.0;
     GaussSum gs;
     for (std::size_t i = 0; i + 1 < nb; ++i) {

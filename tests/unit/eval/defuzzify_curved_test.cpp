@@ -793,6 +793,83 @@ TEST(DefuzzifyCurved, QuadratureErrorBoundHoldsForTailsAndSmallAreas) {
     }
 }
 
+TEST(DefuzzifyCurved, GaussianSumsInClosedFormMatchAPiecewiseReference) {
+    // The closed form of ASUM/SUM of Gaussians (erfc from e^{−z²}, eval/fast_erfc.hpp, and
+    // fast_exp since round 6; std::erfc and std::exp before) against the aggregate integrated by
+    // the 20-point Gauss–Legendre rule on 64 panels between every two clip points (where it is
+    // analytic), in long double: centroid to 1e-12 of the range and area to 1e-12 relative (the
+    // closed form before round 6 met the same). mamdani_tip_calculator's two outputs (three
+    // Gaussians, the middle one activated twice) and random mixes, at 600 random degree vectors.
+    using model::SNorm;
+    std::mt19937 rng(2026);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const auto& legendre = quadrature::legendre();
+    int checked = 0;
+    for (int k = 0; k < 600; ++k) {
+        Case c;
+        Aggregation agg;
+        if (k % 3 == 2) { // a random mix on [−2, 14]
+            const int n = 1 + static_cast<int>(rng() % 5);
+            c.shapes.reserve(static_cast<std::size_t>(n));
+            for (int i = 0; i < n; ++i) c.shapes.emplace_back(model::Gaussian{-5.0 + 22.0 * u(rng), 0.05 + 2.5 * u(rng)});
+            agg.low = -2.0;
+            agg.high = 14.0;
+        } else { // the tip calculator's Tip on [0, 30] or CheckPlusTip on [1, 1.3]
+            const bool tip = k % 3 == 0;
+            for (double m : {10.0, 15.0, 20.0})
+                c.shapes.emplace_back(model::Gaussian{tip ? m : 1.0 + m / 100.0, tip ? 2.0 : 0.02});
+            agg.low = tip ? 0.0 : 1.0;
+            agg.high = tip ? 30.0 : 1.3;
+        }
+        for (const auto& sh : c.shapes) c.terms.push_back({&sh, 1.0, u(rng)});
+        if (c.shapes.size() == 3) c.terms.push_back({&c.shapes[1], 1.0, u(rng)}); // rules 2 and 3
+        if (k % 7 == 0) c.terms.back().degree = 1e-3 * u(rng);
+        for (TNorm act : {TNorm::minimum, TNorm::product})
+            for (SNorm acc : {SNorm::algebraic_sum, SNorm::unbounded_sum}) {
+                agg.activation = act;
+                agg.accumulation = acc;
+                std::vector<double> cuts{agg.low, agg.high};
+                for (const Activated& t : c.terms) {
+                    const auto& g = std::get<model::Gaussian>(*t.shape);
+                    if (act != TNorm::minimum || !(t.degree < t.height)) continue;
+                    const double r = g.sd * std::sqrt(2.0 * std::log(t.height / t.degree));
+                    for (double x : {g.mean - r, g.mean + r})
+                        if (x > agg.low && x < agg.high) cuts.push_back(x);
+                }
+                std::sort(cuts.begin(), cuts.end());
+                long double area = 0, moment = 0;
+                for (std::size_t j = 0; j + 1 < cuts.size(); ++j) {
+                    const double width = (cuts[j + 1] - cuts[j]) / 64, half = 0.5 * width;
+                    for (int panel = 0; panel < 64; ++panel) {
+                        const double centre = cuts[j] + half + width * panel;
+                        for (std::size_t i = 0; i < 20; ++i) {
+                            const double x = centre + half * legendre.nodes[20][i];
+                            double g = 0.0;
+                            for (const Activated& t : c.terms)
+                                g = s_norm(acc, g, t_norm(act, t.degree, t.height * membership(*t.shape, x)));
+                            area += static_cast<long double>(legendre.weights[20][i]) * half * g;
+                            moment += static_cast<long double>(legendre.weights[20][i]) * half * g * x;
+                        }
+                    }
+                }
+                SCOPED_TRACE(::testing::Message() << "case " << k << " " << model::keyword(act) << "/"
+                                                  << model::keyword(acc));
+                DefuzzifyReport report;
+                const double cog = run(Defuzzifier::centroid, c, agg, true, &report);
+                ASSERT_TRUE(report.exact); // the closed form ran
+                if (std::isnan(cog)) { // the general method's tail cut: every Gaussian below 1e-17 in the range
+                    EXPECT_LT(area, 1e-17L * (agg.high - agg.low));
+                    continue;
+                }
+                if (!(area > 1e-200L)) continue;
+                EXPECT_NEAR(cog, static_cast<double>(moment / area), 1e-12 * (agg.high - agg.low));
+                EXPECT_NEAR(report.area, static_cast<double>(area), 1e-12 * static_cast<double>(area));
+                ++checked;
+            }
+    }
+    EXPECT_GT(checked, 2300);
+}
+
 TEST(DefuzzifyCurved, SmoothSumsOfSubnormalAreaStopAtTheResolution) {
     // A total area of 0 or subnormal made the area-relative tolerance 0 (or a few 2⁻¹⁰⁷⁴): the
     // refinement then bisected after rounding noise (442 evaluations here where 68 suffice, up to

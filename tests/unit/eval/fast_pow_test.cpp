@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
-// fast_pow (the Bell's power, eval/fast_pow.hpp) and fast_log (the Sigmoid's inverse, eval/fast_log.hpp)
-// against a long double reference and std::pow, std::log.
+// fast_pow (the Bell's power, eval/fast_pow.hpp), fast_log (the Sigmoid's inverse, eval/fast_log.hpp)
+// and erfc_from_gaussian (the Gaussian sums' erfc, eval/fast_erfc.hpp) against a long double
+// reference and std::pow, std::log, erfcl.
+#include "eval/fast_erfc.hpp"
+#include "eval/fast_exp.hpp"
 #include "eval/fast_log.hpp"
 #include "eval/fast_pow.hpp"
 #include "eval/shapes.hpp"
@@ -11,6 +14,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -214,6 +218,50 @@ TEST(FastLog, EdgeCasesAreStdLog) {
     for (const double x : {smallest_normal, std::nextafter(1.0, 0.0), std::nextafter(1.0, 2.0), 1.5, 10.0, 1e300,
                            std::numeric_limits<double>::max()})
         EXPECT_LE(ulps(fast_log(x), std::log(x)), 1u) << x;
+}
+
+TEST(FastErfc, WithinItsBoundOfErfcl) {
+    // erfc_from_gaussian(z, e^{−z²}) as the Gaussian sums call it (g from fast_exp), against erfcl
+    // of the same z: relative error at most 8 ulp plus z²·2⁻⁵³ (the rounding of z², which moves
+    // e^{−z²} by that much; at z = 26, where erfc is 1e-296, 3.8e-14), over 400 000 points of
+    // [0, 27] (every 2⁻¹⁴ up to 24, random beyond and across), the ends of the polynomials' pieces
+    // (t = k/8) and the tail where g becomes subnormal.
+    const auto check = [](double z, double& worst) {
+        const double g = fast_exp_nonpositive(-z * z);
+        const double got = erfc_from_gaussian(z, g);
+        const long double exact = erfcl(static_cast<long double>(z));
+        const long double bound = 8.0L * std::numeric_limits<double>::epsilon() / 2 +
+                                  static_cast<long double>(z) * z * std::numeric_limits<double>::epsilon() / 2;
+        if (exact < static_cast<long double>(smallest_normal)) { // subnormal: the bound of the smallest normal
+            EXPECT_LE(std::abs(static_cast<long double>(got) - exact),
+                      bound * smallest_normal + std::numeric_limits<double>::denorm_min())
+                << "z = " << z;
+            return;
+        }
+        const long double rel = std::abs(static_cast<long double>(got) - exact) / exact;
+        EXPECT_LE(rel, bound) << "z = " << z;
+        worst = std::max(worst, static_cast<double>(rel / (1.0L + static_cast<long double>(z) * z)));
+    };
+    double worst = 0.0;
+    for (int i = 0; i <= 24 * 16384; ++i) check(i / 16384.0, worst);
+    std::mt19937_64 rng(12);
+    std::uniform_real_distribution<double> u(0.0, 27.0);
+    for (int i = 0; i < 10000; ++i) check(u(rng), worst);
+    for (int k = 1; k <= 8; ++k) { // t = 2/(2 + z) = k/8 and its neighbours
+        const double z = 16.0 / k - 2.0;
+        for (double d : {-1e-15, 0.0, 1e-15}) check(std::max(0.0, z + d), worst);
+    }
+    for (double z = 26.0; z < 27.5; z += 1e-3) check(z, worst);
+    EXPECT_LT(worst, 8.0 * std::numeric_limits<double>::epsilon());
+    std::printf("erfc_from_gaussian: worst relative error / (1 + z^2) %.3g\n", worst);
+}
+
+TEST(FastErfc, EdgeCases) {
+    EXPECT_EQ(erfc_from_gaussian(0.0, 1.0), 1.0);
+    EXPECT_EQ(erfc_from_gaussian(inf, 0.0), 0.0);
+    EXPECT_EQ(erfc_from_gaussian(40.0, 0.0), 0.0);
+    EXPECT_TRUE(std::isnan(erfc_from_gaussian(nan, nan)));
+    EXPECT_EQ(erfc_from_gaussian(-1.0, 0.0), std::erfc(-1.0)); // negative z: std::erfc
 }
 
 } // namespace
