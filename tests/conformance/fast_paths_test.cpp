@@ -182,13 +182,8 @@ TEST(FastPaths, PreparedCurvedOutputsMatchUnprepared) {
     EXPECT_EQ(with_nodes, expected);
 }
 
-} // namespace
-
-// Found in review: an input term of height 2 gives a degree of 2, and Einstein's product
-// ab / (1 + (1 − a)(1 − b)) of 2 and μ has its pole where μ = 0, inside the range. The smooth sums
-// integrated it and, from the prepared nodes, answered −1.03 on the range [−1, 1]. Such terms
-// now go to the general method (inside the range, prepared or not the same within 1e-9).
-TEST(FastPaths, EinsteinProductOfADegreeAboveOneStaysInRange) {
+/// The engine of the review's case: an input term of height 2 (t4) feeding EPROD/ESUM.
+void load_height_two(model::Engine& engine) {
     const std::string fll = R"(Engine: e15
 InputVariable: x0
   range: -1.000 1.000
@@ -223,9 +218,21 @@ RuleBlock: rb
     options.lint = false;
     auto library = io::load_any(file, diags, io::Format::fll, options);
     ASSERT_TRUE(library && !library->engines.empty()) << render_json(diags.diagnostics(), sources);
+    engine = library->engines.front();
+}
+
+} // namespace
+
+// Found in review: an input term of height 2 gives a degree of 2, and Einstein's product
+// ab / (1 + (1 − a)(1 − b)) of 2 and μ has its pole where μ = 0, inside the range. The smooth sums
+// integrated it and, from the prepared nodes, answered −1.03 on the range [−1, 1]. Such terms
+// now go to the general method (inside the range, prepared or not the same within 1e-9).
+TEST(FastPaths, EinsteinProductOfADegreeAboveOneStaysInRange) {
+    model::Engine model_engine;
+    ASSERT_NO_FATAL_FAILURE(load_height_two(model_engine));
     CompileOptions off;
     off.prepare_curved_outputs = false;
-    const CompiledEngine on_engine = compile(library->engines.front()), off_engine = compile(library->engines.front(), off);
+    const CompiledEngine on_engine = compile(model_engine), off_engine = compile(model_engine, off);
     Workspace ws_on(on_engine), ws_off(off_engine);
     int compared = 0;
     for (const double x : {-0.18006693468278967, -0.5, -0.1, 0.1, 0.3}) {
@@ -241,4 +248,27 @@ RuleBlock: rb
         ++compared;
     }
     EXPECT_GT(compared, 0);
+}
+
+// The same engine where its aggregate is integrable: "very" squares the degree of t4 (height 2),
+// which stays in (1, 2) for x in (−0.5, −0.29), and there EPROD(d, v) = dv/((2 − d) + (d − 1)v) has
+// no pole for v ≥ 0. The general method (which such degrees take) must then agree with a fine
+// sampling (fuzzylite's midpoint rule at 400 000 points, error O(1/N²)). Beyond, at degrees above 2
+// (x = −0.25, −0.18, −0.1: 2.25, 2.69, 3.24), the pole at v = (d − 2)/(d − 1) lies inside the
+// range: the aggregate is not integrable, so no reference exists (the midpoint rule at 2·10⁵ and
+// 2·10⁶ points gives −0.56 and −0.59 at x = −0.18, −0.53 and −0.92 at x = −0.1).
+TEST(FastPaths, EinsteinProductOfADegreeBetweenOneAndTwoMatchesSampling) {
+    model::Engine model_engine;
+    ASSERT_NO_FATAL_FAILURE(load_height_two(model_engine));
+    model::Engine sampled_model = model_engine;
+    for (auto& v : sampled_model.variables) v.resolution = 400000;
+    const CompiledEngine exact = compile(model_engine), sampled = compile(sampled_model);
+    Workspace ws_exact(exact), ws_sampled(sampled);
+    for (const double x : {-0.45, -0.4, -0.35, -0.3}) {
+        const double in[] = {x};
+        double a[1], b[1];
+        evaluate(exact, in, a, ws_exact);
+        evaluate(sampled, in, b, ws_sampled);
+        EXPECT_NEAR(a[0], b[0], 1e-9) << "x = " << x; // the midpoint rule's error is about 1e-12
+    }
 }

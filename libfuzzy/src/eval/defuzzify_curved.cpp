@@ -1437,33 +1437,33 @@ struct Engine {
 
 constexpr std::size_t max_sum_terms = 8; // ASUM expands into 2ⁿ − 1 products
 
-/// Gaussians (or constants) exp(λᵢ − αᵢ(x − mᵢ)²) on one interval; α = 0 for a clipped term.
+/// Gaussians exp(λᵢ − αᵢ(x − mᵢ)²) or constants cᵢ (α = 0, a clipped term) on one interval.
 /// The products of unclipped Gaussians (one per subset under ASUM, one per term under SUM) do not
 /// depend on the interval: each is computed once per defuzzification, keyed by its subset (or
-/// term), and so are ln(1 − cᵢ) of the clipped terms. Consecutive intervals share an end, where
-/// erfc(|z|) and e^{−z²} of each product are kept from the interval before.
+/// term). Consecutive intervals share an end, where erfc(|z|) and e^{−z²} of each product are
+/// kept from the interval before.
 struct GaussSum {
-    std::array<double, max_terms> lambda, alpha, mean; // uninitialised: the first n are set
+    std::array<double, max_terms> lambda, alpha, mean, constant; // uninitialised: the first n are set
     std::size_t n = 0;
     bool asum = true;
 
     static constexpr std::size_t max_keys = std::size_t{1} << max_sum_terms;
     struct Product {
         double c, a, m, r; // e^{Λ − Σαᵢ(mᵢ − M)²}, A = Σαᵢ, M, √A
+        double area, first; // c·√π/(2√A) and c/(2A): ∫ = area·Δerf(z), ∫(x − M) = first·Δe^{−z²}
         double x;          // the last end seen (NaN: none), with erfc(|z|) and e^{−z²} there
         double erfc_z, exp_z;
     };
     mutable std::array<Product, max_keys> products; // uninitialised: read only where known
     mutable std::array<bool, max_keys> known{};
-    mutable std::array<double, max_terms> log_clipped; // ln(1 − cᵢ), where log_known (else uninitialised)
-    mutable std::array<bool, max_terms> log_known{};
 
     /// The product exp(e − a(x − m)²), computed once under `key`.
     const Product& product(std::size_t key, double e, double a, double m) const noexcept {
         Product& p = products[key];
         if (!known[key]) {
             known[key] = true;
-            p = {fast_exp(e), a, m, std::sqrt(a), nan, 0.0, 0.0};
+            const double c = fast_exp(e), r = std::sqrt(a);
+            p = {c, a, m, r, c * 0.5 * std::sqrt(std::numbers::pi) / r, c * 0.5 / a, nan, 0.0, 0.0};
         }
         return p;
     }
@@ -1471,31 +1471,24 @@ struct GaussSum {
     /// ∫ and ∫x of the product p over [u, v], reusing its values at u when u was its last end.
     static void product_moments(Product& p, double u, double v, double& area, double& moment) noexcept {
         const double zu = p.r * (u - p.m), zv = p.r * (v - p.m);
-        double d, gu, gv;
-        if (zu < 0.0 && zv > 0.0) { // the mode inside: erf, no cancellation
-            d = std::erf(zv) - std::erf(zu);
-            gu = fast_exp_nonpositive(-zu * zu);
-            gv = fast_exp_nonpositive(-zv * zv);
-            p.x = nan;
-        } else {
-            // erfc from e^{−z²}, which the moment needs too (eval/fast_erfc.hpp)
-            const bool again = p.x == u;
-            gu = again ? p.exp_z : fast_exp_nonpositive(-zu * zu);
-            const double eu = again ? p.erfc_z : erfc_from_gaussian(std::abs(zu), gu);
-            gv = fast_exp_nonpositive(-zv * zv);
-            const double ev = erfc_from_gaussian(std::abs(zv), gv);
-            d = zu >= 0.0 ? eu - ev : ev - eu; // on the piece's side of the mode
-            p.x = v;
-            p.erfc_z = ev;
-            p.exp_z = gv;
-        }
-        area = p.c * 0.5 * std::sqrt(std::numbers::pi) / p.r * d;
-        moment = p.m * area + p.c * 0.5 / p.a * (gu - gv);
+        // erfc from e^{−z²}, which the moment needs too (eval/fast_erfc.hpp)
+        const bool again = p.x == u;
+        const double gu = again ? p.exp_z : fast_exp_nonpositive(-zu * zu);
+        const double eu = again ? p.erfc_z : erfc_from_gaussian(std::abs(zu), gu);
+        const double gv = fast_exp_nonpositive(-zv * zv);
+        const double ev = erfc_from_gaussian(std::abs(zv), gv);
+        // on the piece's side of the mode a difference of erfc (no cancellation in the tails);
+        // across it erf(|z_u|) + erf(|z_v|), each 1 − erfc (exact where erfc ≥ ½)
+        const double d = zu < 0.0 && zv > 0.0 ? (1.0 - eu) + (1.0 - ev) : (zu >= 0.0 ? eu - ev : ev - eu);
+        p.x = v;
+        p.erfc_z = ev;
+        p.exp_z = gv;
+        area = p.area * d;
+        moment = p.m * area + p.first * (gu - gv);
     }
 
-    /// ∫ and ∫x of a constant e^{λ} over [u, v].
-    static void constant_moments(double lambda, double u, double v, double& area, double& moment) noexcept {
-        const double c = fast_exp(lambda);
+    /// ∫ and ∫x of a constant c over [u, v].
+    static void constant_moments(double c, double u, double v, double& area, double& moment) noexcept {
         area = c * (v - u);
         moment = c * (v - u) * 0.5 * (u + v);
     }
@@ -1508,7 +1501,7 @@ struct GaussSum {
         if (!asum) {
             for (std::size_t i = 0; i < n; ++i) {
                 double ai = 0.0, mi = 0.0;
-                if (alpha[i] == 0.0) constant_moments(lambda[i], u, v, ai, mi);
+                if (alpha[i] == 0.0) constant_moments(constant[i], u, v, ai, mi);
                 else {
                     product(i, lambda[i], alpha[i], mean[i]);
                     product_moments(products[i], u, v, ai, mi);
@@ -1518,24 +1511,21 @@ struct GaussSum {
             }
             return;
         }
-        // The clipped terms are constants cᵢ = e^{λᵢ}: with C = Π(1 − cᵢ) over them,
+        // The clipped terms are constants cᵢ: with C = Π(1 − cᵢ) over them,
         // 1 − Π(1 − fᵢ) = (1 − C) + C·(1 − Π(1 − fⱼ)) over the Gaussians only, so only those are
-        // expanded (1 − C = −expm1(Σ ln(1 − cᵢ)), accurate for tiny cᵢ too).
+        // expanded. 1 − C is their ASUM folded, r + c(1 − r), accurate for tiny cᵢ too (as
+        // −expm1(Σ ln(1 − cᵢ)) was); C the product, accurate near cᵢ = 1.
         std::array<std::size_t, max_terms> gauss; // uninitialised: the first ng are set
         std::size_t ng = 0;
-        double log_c = 0.0;
+        double c = 1.0, rest = 0.0;
         for (std::size_t i = 0; i < n; ++i) {
             if (alpha[i] == 0.0) {
-                if (!log_known[i]) {
-                    log_known[i] = true;
-                    log_clipped[i] = std::log1p(-fast_exp(lambda[i]));
-                }
-                log_c += log_clipped[i];
+                c *= 1.0 - constant[i];
+                rest += constant[i] * (1.0 - rest);
             } else {
                 gauss[ng++] = i;
             }
         }
-        const double c = fast_exp(log_c), rest = -std::expm1(log_c);
         area = rest * (v - u);
         moment = rest * (v - u) * 0.5 * (u + v);
         const std::uint32_t subsets = 1u << ng;
@@ -1576,7 +1566,7 @@ struct GaussSum {
     [[nodiscard]] double value(double x) const noexcept {
         double g = asum ? 1.0 : 0.0;
         for (std::size_t i = 0; i < n; ++i) {
-            const double f = fast_exp(lambda[i] - alpha[i] * (x - mean[i]) * (x - mean[i]));
+            const double f = alpha[i] == 0.0 ? constant[i] : fast_exp(lambda[i] - alpha[i] * (x - mean[i]) * (x - mean[i]));
             if (asum) g *= 1.0 - f;
             else g += f;
         }
@@ -1593,7 +1583,7 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
                      (agg.accumulation == SNorm::normalized_sum && agg.nsum == model::NormalizedSumMode::global);
     if (!asum && !sum) return false;
     const double low = agg.low, high = agg.high;
-    struct G { double k, clip, mean, alpha, r, log_k, log_clip; };
+    struct G { double k, clip, mean, alpha, r, log_k; };
     std::array<G, max_terms> g; // uninitialised: the first n are set
     std::size_t n = 0;
     for (const Activated& a : terms) {
@@ -1612,17 +1602,16 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
             t.k = a.height * a.degree;
             t.clip = inf;
         }
-        // clipped on |x − m| < r, where k·e^{−α(x−m)²} > clip
-        t.r = t.clip < t.k ? std::sqrt(std::log(t.k / t.clip) / t.alpha) : 0.0;
-        t.log_k = std::log(t.k);
-        t.log_clip = t.r > 0.0 ? std::log(t.clip) : 0.0;
+        // clipped on |x − m| < r, where k·e^{−α(x−m)²} > clip (a height of 1: one logarithm)
+        t.log_k = t.k == 1.0 ? 0.0 : std::log(t.k);
+        t.r = t.clip < t.k ? std::sqrt((t.k == 1.0 ? -std::log(t.clip) : std::log(t.k / t.clip)) / t.alpha) : 0.0;
     }
     if (n == 0) return false;
     // the general method's tail cut: Gaussians below 1e-17 over the whole range count as 0
     bool visible = false;
     for (std::size_t i = 0; i < n; ++i) {
         const double d = g[i].mean < low ? low - g[i].mean : (g[i].mean > high ? g[i].mean - high : 0.0);
-        visible = visible || std::exp(-g[i].alpha * d * d) >= 1e-17;
+        visible = visible || fast_exp_nonpositive(-g[i].alpha * d * d) >= 1e-17;
     }
     std::array<double, 2 * max_terms + 2> breaks; // uninitialised: the first nb are set
     std::size_t nb = 0;
@@ -1642,8 +1631,9 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
         out.asum = asum;
         for (std::size_t i = 0; i < n; ++i) {
             const bool clipped = std::abs(mid - g[i].mean) < g[i].r;
-            out.lambda[i] = clipped ? g[i].log_clip : g[i].log_k;
+            out.lambda[i] = g[i].log_k;
             out.alpha[i] = clipped ? 0.0 : g[i].alpha;
+            out.constant[i] = clipped ? g[i].clip : 0.0;
             out.mean[i] = g[i].mean;
         }
     };
