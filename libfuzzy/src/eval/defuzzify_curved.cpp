@@ -3,6 +3,7 @@
 
 #include "eval/fast_erfc.hpp"
 #include "eval/fast_exp.hpp"
+#include "eval/fast_log.hpp"
 #include "eval/norms.hpp"
 #include "eval/quadrature.hpp"
 #include "eval/shapes.hpp"
@@ -1449,7 +1450,7 @@ struct GaussSum {
 
     static constexpr std::size_t max_keys = std::size_t{1} << max_sum_terms;
     struct Product {
-        double c, a, m, r; // e^{Λ − Σαᵢ(mᵢ − M)²}, A = Σαᵢ, M, √A
+        double e, c, a, m, r; // Λ − Σαᵢ(mᵢ − M)², c = eᵉ, A = Σαᵢ, M, √A
         double area, first; // c·√π/(2√A) and c/(2A): ∫ = area·Δerf(z), ∫(x − M) = first·Δe^{−z²}
         double x;          // the last end seen (NaN: none), with erfc(|z|) and e^{−z²} there
         double erfc_z, exp_z;
@@ -1463,7 +1464,7 @@ struct GaussSum {
         if (!known[key]) {
             known[key] = true;
             const double c = fast_exp(e), r = std::sqrt(a);
-            p = {c, a, m, r, c * 0.5 * std::sqrt(std::numbers::pi) / r, c * 0.5 / a, nan, 0.0, 0.0};
+            p = {e, c, a, m, r, c * 0.5 * std::sqrt(std::numbers::pi) / r, c * 0.5 / a, nan, 0.0, 0.0};
         }
         return p;
     }
@@ -1536,24 +1537,22 @@ struct GaussSum {
         keys[0] = 0;
         odd[0] = false;
         for (std::uint32_t s = 1; s < subsets; ++s) {
-            const std::uint32_t rest = s & (s - 1);
-            keys[s] = keys[rest] | std::uint32_t{1} << gauss[static_cast<std::size_t>(std::countr_zero(s))];
-            odd[s] = !odd[rest];
+            const std::uint32_t smaller = s & (s - 1); // s without its lowest member
+            keys[s] = keys[smaller] | std::uint32_t{1} << gauss[static_cast<std::size_t>(std::countr_zero(s))];
+            odd[s] = !odd[smaller];
             const std::size_t key = keys[s];
             if (!known[key]) {
-                double l = 0.0, a = 0.0, b = 0.0;
-                for (std::size_t k = 0; k < ng; ++k) {
-                    if (!(s >> k & 1u)) continue;
-                    const std::size_t i = gauss[k];
-                    l += lambda[i];
-                    a += alpha[i];
-                    b += alpha[i] * mean[i];
+                // the product of the subset without its lowest member (made before: smaller < s)
+                // and that member's Gaussian: A = A' + α, M = (A'M' + αm)/A, and
+                // e = e' + λ − (A'α/A)(M' − m)², from e^{−A'(x−M')²}·e^{−α(x−m)²}
+                const std::size_t i = gauss[static_cast<std::size_t>(std::countr_zero(s))];
+                if (smaller == 0) {
+                    product(key, lambda[i], alpha[i], mean[i]);
+                } else {
+                    const Product& q = products[keys[smaller]];
+                    const double a = q.a + alpha[i], dm = q.m - mean[i];
+                    product(key, q.e + lambda[i] - q.a * alpha[i] / a * dm * dm, a, (q.a * q.m + alpha[i] * mean[i]) / a);
                 }
-                const double m = b / a;
-                double e = l; // Λ − Σ αᵢ(mᵢ − M)², the product's exponent at its own mode
-                for (std::size_t k = 0; k < ng; ++k)
-                    if (s >> k & 1u) e -= alpha[gauss[k]] * (mean[gauss[k]] - m) * (mean[gauss[k]] - m);
-                product(key, e, a, m);
             }
             double pa = 0.0, pm = 0.0;
             product_moments(products[key], u, v, pa, pm);
@@ -1603,15 +1602,15 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
             t.clip = inf;
         }
         // clipped on |x − m| < r, where k·e^{−α(x−m)²} > clip (a height of 1: one logarithm)
-        t.log_k = t.k == 1.0 ? 0.0 : std::log(t.k);
-        t.r = t.clip < t.k ? std::sqrt((t.k == 1.0 ? -std::log(t.clip) : std::log(t.k / t.clip)) / t.alpha) : 0.0;
+        t.log_k = t.k == 1.0 ? 0.0 : fast_log(t.k);
+        t.r = t.clip < t.k ? std::sqrt((t.k == 1.0 ? -fast_log(t.clip) : fast_log(t.k / t.clip)) / t.alpha) : 0.0;
     }
     if (n == 0) return false;
     // the general method's tail cut: Gaussians below 1e-17 over the whole range count as 0
     bool visible = false;
     for (std::size_t i = 0; i < n; ++i) {
         const double d = g[i].mean < low ? low - g[i].mean : (g[i].mean > high ? g[i].mean - high : 0.0);
-        visible = visible || fast_exp_nonpositive(-g[i].alpha * d * d) >= 1e-17;
+        visible = visible || d == 0.0 || fast_exp_nonpositive(-g[i].alpha * d * d) >= 1e-17;
     }
     std::array<double, 2 * max_terms + 2> breaks; // uninitialised: the first nb are set
     std::size_t nb = 0;
@@ -1622,24 +1621,42 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
             if (x > low && x < high) breaks[nb++] = x;
     }
     breaks[nb++] = high;
-    std::sort(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(nb));
-    nb = static_cast<std::size_t>(std::unique(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(nb)) - breaks.begin());
+    // at most 2n + 2 points, mostly in order already: insertion, then duplicates dropped
+    std::size_t kept = 1;
+    for (std::size_t i = 1; i < nb; ++i) {
+        const double x = breaks[i];
+        std::size_t j = kept;
+        while (j > 0 && breaks[j - 1] > x) {
+            breaks[j] = breaks[j - 1];
+            --j;
+        }
+        if (j > 0 && breaks[j - 1] == x) { // a duplicate: undo the shift
+            for (std::size_t k = j; k < kept; ++k) breaks[k] = breaks[k + 1];
+            continue;
+        }
+        breaks[j] = x;
+        ++kept;
+    }
+    nb = kept;
 
+    GaussSum gs;
+    gs.n = n;
+    gs.asum = asum;
+    for (std::size_t i = 0; i < n; ++i) {
+        gs.lambda[i] = g[i].log_k;
+        gs.mean[i] = g[i].mean;
+    }
+    // which terms are clipped on [u, v]
     const auto state = [&](double u, double v, GaussSum& out) {
         const double mid = 0.5 * (u + v);
-        out.n = n;
-        out.asum = asum;
         for (std::size_t i = 0; i < n; ++i) {
             const bool clipped = std::abs(mid - g[i].mean) < g[i].r;
-            out.lambda[i] = g[i].log_k;
             out.alpha[i] = clipped ? 0.0 : g[i].alpha;
             out.constant[i] = clipped ? g[i].clip : 0.0;
-            out.mean[i] = g[i].mean;
         }
     };
     std::array<double, 2 * max_terms + 2> piece_area; // uninitialised: the first nb − 1 are set
     double area = 0.0, moment = 0.0;
-    GaussSum gs;
     for (std::size_t i = 0; i + 1 < nb; ++i) {
         state(breaks[i], breaks[i + 1], gs);
         double pa = 0.0, pm = 0.0;

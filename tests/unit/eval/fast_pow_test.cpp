@@ -225,7 +225,7 @@ TEST(FastErfc, WithinItsBoundOfErfcl) {
     // of the same z: relative error at most 8 ulp plus z²·2⁻⁵³ (the rounding of z², which moves
     // e^{−z²} by that much; at z = 26, where erfc is 1e-296, 3.8e-14), over 400 000 points of
     // [0, 27] (every 2⁻¹⁴ up to 24, random beyond and across), the ends of the polynomials' pieces
-    // (t = k/8) and the tail where g becomes subnormal.
+    // (t = k/16) and the tail where g becomes subnormal.
     const auto check = [](double z, double& worst) {
         const double g = fast_exp_nonpositive(-z * z);
         const double got = erfc_from_gaussian(z, g);
@@ -247,8 +247,8 @@ TEST(FastErfc, WithinItsBoundOfErfcl) {
     std::mt19937_64 rng(12);
     std::uniform_real_distribution<double> u(0.0, 27.0);
     for (int i = 0; i < 10000; ++i) check(u(rng), worst);
-    for (int k = 1; k <= 8; ++k) { // t = 2/(2 + z) = k/8 and its neighbours
-        const double z = 16.0 / k - 2.0;
+    for (int k = 1; k <= 16; ++k) { // t = 2/(2 + z) = k/16 and its neighbours
+        const double z = 32.0 / k - 2.0;
         for (double d : {-1e-15, 0.0, 1e-15}) check(std::max(0.0, z + d), worst);
     }
     for (double z = 26.0; z < 27.5; z += 1e-3) check(z, worst);
