@@ -1815,10 +1815,30 @@ struct SumNodes {
     std::array<std::uint32_t, max_terms> term{}; // by copy
 };
 
-/// A first Gauss–Legendre pair with its signed differences (quadrature::gauss_pair_values).
+/// A first Gauss–Legendre pair: its moments and estimate as quadrature::gauss_pair_values gives
+/// them, with the signed 20 − 14 point differences of ∫μ and ∫xμ and the rounding floor, so that
+/// the estimate can be weighed again about another origin.
 struct PanelMoments { // no default member initialisers: max_breaks of them are held
     double area, moment, error;
     double d_area, d_moment, rounding;
+
+    /// From the integrand's values y at quadrature::gauss_pair_nodes(a, b).
+    static PanelMoments of(const double* y, double a, double b, double moment_scale) noexcept {
+        const quadrature::PairSums s = quadrature::gauss_pair_sums(y, a, b);
+        const double rounding = quadrature::pair_rounding(s);
+        return {s.ah * s.h, s.mh * s.h,
+                std::max((std::abs(s.ah - s.al) + std::abs(s.mh - s.ml) / moment_scale) * s.h, rounding),
+                (s.ah - s.al) * s.h, (s.mh - s.ml) * s.h, rounding};
+    }
+
+    /// The same from the integrand f.
+    template <class F>
+    static PanelMoments of_integrand(const F& f, double a, double b, double moment_scale) noexcept {
+        std::array<double, quadrature::gauss_pair_size> x, y; // uninitialised: all filled
+        quadrature::gauss_pair_nodes(a, b, x.data());
+        for (std::size_t i = 0; i < quadrature::gauss_pair_size; ++i) y[i] = f(x[i]);
+        return of(y.data(), a, b, moment_scale);
+    }
 
     /// The moments of a further integration (the first pair's differences stay).
     void take(const Moments& m) noexcept {
@@ -1875,9 +1895,16 @@ void refine_centroid(const Aggregate& aggregate, const double* breaks, std::size
     const double c = std::clamp(total.moment / total.area, low, high);
     const double rho = std::min(span, quad.moment_scale * total.error / total.area);
     const double tol = std::max(1e-9 * total.area / span, resolution_density), w = std::min(1.0, 2.0 * rho / span);
-    // the estimates w·|Δ∫μ| + |Δ∫(x − ĉ)μ|/(high − low), in units of ∫μ like quad's
+    // the estimate of a pair about ĉ, w·|Δ∫μ| + |Δ∫(x − ĉ)μ|/(high − low), in units of ∫μ like
+    // quad's, at least its rounding at the scale of |ĉ| + max(|u|, |v|)
+    const auto estimate = [&](const PanelMoments& f, double u, double v) {
+        const double x = std::max(std::abs(u), std::abs(v));
+        return std::max(w * std::abs(f.d_area) + std::abs(f.d_moment - c * f.d_area) / span,
+                        f.rounding * std::max(w, (std::abs(c) + x) / span));
+    };
     const auto about = [&](double u, double v) {
-        return quadrature::gauss_pair<Moments>(aggregate, u, v, span, c, w);
+        const PanelMoments f = PanelMoments::of_integrand(aggregate, u, v, span);
+        return Moments{f.area, f.moment, estimate(f, u, v), false};
     };
     // one of quad's estimates E in these units: w·|Δa| + |Δm − ĉΔa|/span ≤ max(w + |ĉ|/span, S/span)·E
     const double convert = std::max(w + std::abs(c) / span, quad.moment_scale / span);
@@ -1885,10 +1912,7 @@ void refine_centroid(const Aggregate& aggregate, const double* breaks, std::size
     double sum = 0.0;
     for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
         const PanelMoments& f = piece[i];
-        const double x = std::max(std::abs(breaks[i]), std::abs(breaks[i + 1]));
-        error[i] = first_only[i] ? std::max(w * std::abs(f.d_area) + std::abs(f.d_moment - c * f.d_area) / span,
-                                            f.rounding * std::max(w, (std::abs(c) + x) / span))
-                                 : convert * f.error;
+        error[i] = first_only[i] ? estimate(f, breaks[i], breaks[i + 1]) : convert * f.error;
         sum += error[i];
     }
     if (!(sum > tol * span)) return;
@@ -1941,9 +1965,9 @@ bool integrate_sums(const Aggregate& evaluate, const Values& values, const SumNo
             for (std::size_t j = 0; j < e.n; ++j) mu[j] = nodes.mu + (i * nodes.n_terms + nodes.term[j]) * points;
             std::array<double, points> y; // uninitialised: values() fills it
             values(mu.data(), y.data());
-            f = quadrature::gauss_pair_values<PanelMoments>(y.data(), breaks[i], breaks[i + 1], quad.moment_scale);
+            f = PanelMoments::of(y.data(), breaks[i], breaks[i + 1], quad.moment_scale);
         } else {
-            f = quadrature::gauss_pair<PanelMoments>(aggregate, breaks[i], breaks[i + 1], quad.moment_scale);
+            f = PanelMoments::of_integrand(aggregate, breaks[i], breaks[i + 1], quad.moment_scale);
         }
         first_only[i] = !(f.error > quad.tol_density * (breaks[i + 1] - breaks[i])); // adaptive_pair's test
         if (!first_only[i]) f.take(quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1], {f.area, f.moment, f.error, false}));

@@ -140,45 +140,44 @@ inline void gauss_pair_nodes(double a, double b, double* x) noexcept {
     for (std::size_t i = 0; i < 14; ++i) x[20 + i] = c + h * t.nodes[14][i];
 }
 
-/// gauss_pair() from the integrand's values y at gauss_pair_nodes(a, b). The error estimate is
-/// w·|Δ∫f| + |Δ∫(x − x₀)f|/moment_scale, Δ the difference of the two rules, w = `area_weight` and
-/// x₀ = `moment_origin` (by default 1 and 0), at least the rounding of the sums. Where M has them,
-/// also the signed differences (`d_area`, `d_moment`, the moment about 0) and that rounding
-/// (`rounding`, in units of ∫f), so that a caller can weigh them again about another origin.
-template <class M>
-M gauss_pair_values(const double* y, double a, double b, double moment_scale, double moment_origin = 0.0,
-                    double area_weight = 1.0) noexcept {
+/// The sums behind gauss_pair_values(): the 20- and 14-point rules' ∫f (ah, al) and ∫x·f (mh, ml)
+/// on [−1, 1]'s scale (times h = (b − a)/2 they are the integrals), and the 20-point rule's Σw|f|.
+struct PairSums {
+    double ah, mh, al, ml, abs_sum, h;
+};
+
+[[gnu::always_inline]] inline PairSums gauss_pair_sums(const double* y, double a, double b) noexcept {
     constexpr std::size_t hi = 20, lo = 14;
     const auto& t = legendre();
     const double c = 0.5 * (a + b), h = 0.5 * (b - a);
-    double ah = 0.0, mh = 0.0, al = 0.0, ml = 0.0, abs_sum = 0.0;
+    PairSums s{0.0, 0.0, 0.0, 0.0, 0.0, h};
     for (std::size_t i = 0; i < hi; ++i) {
         const double x = c + h * t.nodes[hi][i];
-        ah += t.weights[hi][i] * y[i];
-        mh += t.weights[hi][i] * y[i] * x;
-        abs_sum += t.weights[hi][i] * std::abs(y[i]);
+        s.ah += t.weights[hi][i] * y[i];
+        s.mh += t.weights[hi][i] * y[i] * x;
+        s.abs_sum += t.weights[hi][i] * std::abs(y[i]);
     }
     for (std::size_t i = 0; i < lo; ++i) {
         const double x = c + h * t.nodes[lo][i];
-        al += t.weights[lo][i] * y[hi + i];
-        ml += t.weights[lo][i] * y[hi + i] * x;
+        s.al += t.weights[lo][i] * y[hi + i];
+        s.ml += t.weights[lo][i] * y[hi + i] * x;
     }
+    return s;
+}
+
+/// The rounding floor of a pair's estimate, in units of ∫f.
+inline double pair_rounding(const PairSums& s) noexcept {
+    return 50.0 * std::numeric_limits<double>::epsilon() * s.abs_sum * s.h;
+}
+
+/// gauss_pair() from the integrand's values y at gauss_pair_nodes(a, b).
+template <class M>
+M gauss_pair_values(const double* y, double a, double b, double moment_scale) noexcept {
+    const PairSums s = gauss_pair_sums(y, a, b);
     M result{};
-    result.area = ah * h;
-    result.moment = mh * h;
-    const double rounding = 50.0 * std::numeric_limits<double>::epsilon() * abs_sum * h;
-    // about an origin x₀, the moment's sums round at the scale of |x₀| + max(|a|, |b|)
-    const bool plain = moment_origin == 0.0 && area_weight == 1.0;
-    const double rounding_scale =
-        plain ? 1.0 : std::max(area_weight, (std::abs(moment_origin) + std::max(std::abs(a), std::abs(b))) / moment_scale);
-    const double d_area = ah - al, d_about = plain ? mh - ml : (mh - ml) - moment_origin * d_area;
-    result.error = std::max((area_weight * std::abs(d_area) + std::abs(d_about) / moment_scale) * h,
-                            rounding * rounding_scale);
-    if constexpr (requires { result.d_area; }) {
-        result.d_area = d_area * h;
-        result.d_moment = (mh - ml) * h;
-        result.rounding = rounding;
-    }
+    result.area = s.ah * s.h;
+    result.moment = s.mh * s.h;
+    result.error = std::max((std::abs(s.ah - s.al) + std::abs(s.mh - s.ml) / moment_scale) * s.h, pair_rounding(s));
     return result;
 }
 
@@ -187,12 +186,11 @@ M gauss_pair_values(const double* y, double a, double b, double moment_scale, do
 /// panel what gk15() needs several bisections for: the estimate bounds the 14-point rule's error,
 /// and the 20-point rule's is smaller still. Fills M like gk15().
 template <class M, class F>
-M gauss_pair(const F& f, double a, double b, double moment_scale, double moment_origin = 0.0,
-             double area_weight = 1.0) noexcept {
+M gauss_pair(const F& f, double a, double b, double moment_scale) noexcept {
     std::array<double, gauss_pair_size> x, y; // uninitialised: all filled
     gauss_pair_nodes(a, b, x.data());
     for (std::size_t i = 0; i < gauss_pair_size; ++i) y[i] = f(x[i]);
-    return gauss_pair_values<M>(y.data(), a, b, moment_scale, moment_origin, area_weight);
+    return gauss_pair_values<M>(y.data(), a, b, moment_scale);
 }
 
 /// Globally adaptive Gauss–Kronrod (QUADPACK's QAG strategy): the segment with the largest
