@@ -872,7 +872,7 @@ TEST(DefuzzifyCurved, GaussianSumsInClosedFormMatchAPiecewiseReference) {
 
 TEST(DefuzzifyCurved, SmoothSumsOfSubnormalAreaStopAtTheResolution) {
     // A total area of 0 or subnormal made the area-relative tolerance 0 (or a few 2⁻¹⁰⁷⁴): the
-    // refinement then bisected after rounding noise (442 evaluations here where 68 suffice, up to
+    // refinement then bisected after rounding noise (up to 510 evaluations here where 68 suffice, up to
     // the 200-panel cap per piece). Now an area of 0 is answered at once (NaN) and the tolerance has the floor of
     // the integrand's resolution, 64·2⁻¹⁰⁷⁴ per unit length.
     using model::SNorm;
