@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "eval/defuzzify_curved.hpp"
 
+#include "eval/fast_erfc.hpp"
+#include "eval/fast_exp.hpp"
+#include "eval/fast_log.hpp"
 #include "eval/norms.hpp"
 #include "eval/quadrature.hpp"
 #include "eval/shapes.hpp"
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -1737,33 +1741,33 @@ struct Engine {
 
 constexpr std::size_t max_sum_terms = 8; // ASUM expands into 2ⁿ − 1 products
 
-/// Gaussians (or constants) exp(λᵢ − αᵢ(x − mᵢ)²) on one interval; α = 0 for a clipped term.
+/// Gaussians exp(λᵢ − αᵢ(x − mᵢ)²) or constants cᵢ (α = 0, a clipped term) on one interval.
 /// The products of unclipped Gaussians (one per subset under ASUM, one per term under SUM) do not
 /// depend on the interval: each is computed once per defuzzification, keyed by its subset (or
-/// term), and so are ln(1 − cᵢ) of the clipped terms. Consecutive intervals share an end, where
-/// erfc(|z|) and e^{−z²} of each product are kept from the interval before.
+/// term). Consecutive intervals share an end, where erfc(|z|) and e^{−z²} of each product are
+/// kept from the interval before.
 struct GaussSum {
-    std::array<double, max_terms> lambda{}, alpha{}, mean{};
+    std::array<double, max_terms> lambda, alpha, mean, constant; // uninitialised: the first n are set
     std::size_t n = 0;
     bool asum = true;
 
     static constexpr std::size_t max_keys = std::size_t{1} << max_sum_terms;
     struct Product {
-        double c, a, m, r; // e^{Λ − Σαᵢ(mᵢ − M)²}, A = Σαᵢ, M, √A
+        double e, c, a, m, r; // Λ − Σαᵢ(mᵢ − M)², c = eᵉ, A = Σαᵢ, M, √A
+        double area, first; // c·√π/(2√A) and c/(2A): ∫ = area·Δerf(z), ∫(x − M) = first·Δe^{−z²}
         double x;          // the last end seen (NaN: none), with erfc(|z|) and e^{−z²} there
         double erfc_z, exp_z;
     };
     mutable std::array<Product, max_keys> products; // uninitialised: read only where known
     mutable std::array<bool, max_keys> known{};
-    mutable std::array<double, max_terms> log_clipped{}; // ln(1 − cᵢ), where log_known
-    mutable std::array<bool, max_terms> log_known{};
 
     /// The product exp(e − a(x − m)²), computed once under `key`.
     const Product& product(std::size_t key, double e, double a, double m) const noexcept {
         Product& p = products[key];
         if (!known[key]) {
             known[key] = true;
-            p = {std::exp(e), a, m, std::sqrt(a), nan, 0.0, 0.0};
+            const double c = fast_exp(e), r = std::sqrt(a);
+            p = {e, c, a, m, r, c * 0.5 * std::sqrt(std::numbers::pi) / r, c * 0.5 / a, nan, 0.0, 0.0};
         }
         return p;
     }
@@ -1771,30 +1775,24 @@ struct GaussSum {
     /// ∫ and ∫x of the product p over [u, v], reusing its values at u when u was its last end.
     static void product_moments(Product& p, double u, double v, double& area, double& moment) noexcept {
         const double zu = p.r * (u - p.m), zv = p.r * (v - p.m);
-        double d, gu, gv;
-        if (zu < 0.0 && zv > 0.0) { // the mode inside: erf, no cancellation
-            d = std::erf(zv) - std::erf(zu);
-            gu = std::exp(-zu * zu);
-            gv = std::exp(-zv * zv);
-            p.x = nan;
-        } else {
-            const bool again = p.x == u;
-            const double eu = again ? p.erfc_z : std::erfc(std::abs(zu));
-            gu = again ? p.exp_z : std::exp(-zu * zu);
-            const double ev = std::erfc(std::abs(zv));
-            gv = std::exp(-zv * zv);
-            d = zu >= 0.0 ? eu - ev : ev - eu; // on the piece's side of the mode
-            p.x = v;
-            p.erfc_z = ev;
-            p.exp_z = gv;
-        }
-        area = p.c * 0.5 * std::sqrt(std::numbers::pi) / p.r * d;
-        moment = p.m * area + p.c * 0.5 / p.a * (gu - gv);
+        // erfc from e^{−z²}, which the moment needs too (eval/fast_erfc.hpp)
+        const bool again = p.x == u;
+        const double gu = again ? p.exp_z : fast_exp_nonpositive(-zu * zu);
+        const double eu = again ? p.erfc_z : erfc_from_gaussian(std::abs(zu), gu);
+        const double gv = fast_exp_nonpositive(-zv * zv);
+        const double ev = erfc_from_gaussian(std::abs(zv), gv);
+        // on the piece's side of the mode a difference of erfc (no cancellation in the tails);
+        // across it erf(|z_u|) + erf(|z_v|), each 1 − erfc (exact where erfc ≥ ½)
+        const double d = zu < 0.0 && zv > 0.0 ? (1.0 - eu) + (1.0 - ev) : (zu >= 0.0 ? eu - ev : ev - eu);
+        p.x = v;
+        p.erfc_z = ev;
+        p.exp_z = gv;
+        area = p.area * d;
+        moment = p.m * area + p.first * (gu - gv);
     }
 
-    /// ∫ and ∫x of a constant e^{λ} over [u, v].
-    static void constant_moments(double lambda, double u, double v, double& area, double& moment) noexcept {
-        const double c = std::exp(lambda);
+    /// ∫ and ∫x of a constant c over [u, v].
+    static void constant_moments(double c, double u, double v, double& area, double& moment) noexcept {
         area = c * (v - u);
         moment = c * (v - u) * 0.5 * (u + v);
     }
@@ -1807,7 +1805,7 @@ struct GaussSum {
         if (!asum) {
             for (std::size_t i = 0; i < n; ++i) {
                 double ai = 0.0, mi = 0.0;
-                if (alpha[i] == 0.0) constant_moments(lambda[i], u, v, ai, mi);
+                if (alpha[i] == 0.0) constant_moments(constant[i], u, v, ai, mi);
                 else {
                     product(i, lambda[i], alpha[i], mean[i]);
                     product_moments(products[i], u, v, ai, mi);
@@ -1817,53 +1815,51 @@ struct GaussSum {
             }
             return;
         }
-        // The clipped terms are constants cᵢ = e^{λᵢ}: with C = Π(1 − cᵢ) over them,
+        // The clipped terms are constants cᵢ: with C = Π(1 − cᵢ) over them,
         // 1 − Π(1 − fᵢ) = (1 − C) + C·(1 − Π(1 − fⱼ)) over the Gaussians only, so only those are
-        // expanded (1 − C = −expm1(Σ ln(1 − cᵢ)), accurate for tiny cᵢ too).
-        std::array<std::size_t, max_terms> gauss{};
+        // expanded. 1 − C is their ASUM folded, r + c(1 − r), accurate for tiny cᵢ too (as
+        // −expm1(Σ ln(1 − cᵢ)) was); C the product, accurate near cᵢ = 1.
+        std::array<std::size_t, max_terms> gauss; // uninitialised: the first ng are set
         std::size_t ng = 0;
-        double log_c = 0.0;
+        double c = 1.0, rest = 0.0;
         for (std::size_t i = 0; i < n; ++i) {
             if (alpha[i] == 0.0) {
-                if (!log_known[i]) {
-                    log_known[i] = true;
-                    log_clipped[i] = std::log1p(-std::exp(lambda[i]));
-                }
-                log_c += log_clipped[i];
+                c *= 1.0 - constant[i];
+                rest += constant[i] * (1.0 - rest);
             } else {
                 gauss[ng++] = i;
             }
         }
-        const double c = std::exp(log_c), rest = -std::expm1(log_c);
         area = rest * (v - u);
         moment = rest * (v - u) * 0.5 * (u + v);
         const std::uint32_t subsets = 1u << ng;
+        // a subset's key (its terms' bits) and the parity of its size from those of the subset
+        // without its lowest member
+        std::array<std::uint32_t, max_keys> keys; // uninitialised: entries below s are set
+        std::array<bool, max_keys> odd;
+        keys[0] = 0;
+        odd[0] = false;
         for (std::uint32_t s = 1; s < subsets; ++s) {
-            std::size_t key = 0;
-            int bits = 0;
-            for (std::size_t k = 0; k < ng; ++k)
-                if (s >> k & 1u) {
-                    key |= std::size_t{1} << gauss[k];
-                    ++bits;
-                }
+            const std::uint32_t smaller = s & (s - 1); // s without its lowest member
+            keys[s] = keys[smaller] | std::uint32_t{1} << gauss[static_cast<std::size_t>(std::countr_zero(s))];
+            odd[s] = !odd[smaller];
+            const std::size_t key = keys[s];
             if (!known[key]) {
-                double l = 0.0, a = 0.0, b = 0.0;
-                for (std::size_t k = 0; k < ng; ++k) {
-                    if (!(s >> k & 1u)) continue;
-                    const std::size_t i = gauss[k];
-                    l += lambda[i];
-                    a += alpha[i];
-                    b += alpha[i] * mean[i];
+                // the product of the subset without its lowest member (made before: smaller < s)
+                // and that member's Gaussian: A = A' + α, M = (A'M' + αm)/A, and
+                // e = e' + λ − (A'α/A)(M' − m)², from e^{−A'(x−M')²}·e^{−α(x−m)²}
+                const std::size_t i = gauss[static_cast<std::size_t>(std::countr_zero(s))];
+                if (smaller == 0) {
+                    product(key, lambda[i], alpha[i], mean[i]);
+                } else {
+                    const Product& q = products[keys[smaller]];
+                    const double a = q.a + alpha[i], dm = q.m - mean[i];
+                    product(key, q.e + lambda[i] - q.a * alpha[i] / a * dm * dm, a, (q.a * q.m + alpha[i] * mean[i]) / a);
                 }
-                const double m = b / a;
-                double e = l; // Λ − Σ αᵢ(mᵢ − M)², the product's exponent at its own mode
-                for (std::size_t k = 0; k < ng; ++k)
-                    if (s >> k & 1u) e -= alpha[gauss[k]] * (mean[gauss[k]] - m) * (mean[gauss[k]] - m);
-                product(key, e, a, m);
             }
             double pa = 0.0, pm = 0.0;
             product_moments(products[key], u, v, pa, pm);
-            const double sign = bits % 2 == 1 ? c : -c;
+            const double sign = odd[s] ? c : -c;
             area += sign * pa;
             moment += sign * pm;
         }
@@ -1872,7 +1868,7 @@ struct GaussSum {
     [[nodiscard]] double value(double x) const noexcept {
         double g = asum ? 1.0 : 0.0;
         for (std::size_t i = 0; i < n; ++i) {
-            const double f = std::exp(lambda[i] - alpha[i] * (x - mean[i]) * (x - mean[i]));
+            const double f = alpha[i] == 0.0 ? constant[i] : fast_exp(lambda[i] - alpha[i] * (x - mean[i]) * (x - mean[i]));
             if (asum) g *= 1.0 - f;
             else g += f;
         }
@@ -1889,8 +1885,8 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
                      (agg.accumulation == SNorm::normalized_sum && agg.nsum == model::NormalizedSumMode::global);
     if (!asum && !sum) return false;
     const double low = agg.low, high = agg.high;
-    struct G { double k, clip, mean, alpha, r, log_k, log_clip; };
-    std::array<G, max_terms> g{};
+    struct G { double k, clip, mean, alpha, r, log_k; };
+    std::array<G, max_terms> g; // uninitialised: the first n are set
     std::size_t n = 0;
     for (const Activated& a : terms) {
         if (!(a.degree > 0.0) || measure_zero(a)) continue;
@@ -1908,19 +1904,18 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
             t.k = a.height * a.degree;
             t.clip = inf;
         }
-        // clipped on |x − m| < r, where k·e^{−α(x−m)²} > clip
-        t.r = t.clip < t.k ? std::sqrt(std::log(t.k / t.clip) / t.alpha) : 0.0;
-        t.log_k = std::log(t.k);
-        t.log_clip = t.r > 0.0 ? std::log(t.clip) : 0.0;
+        // clipped on |x − m| < r, where k·e^{−α(x−m)²} > clip (a height of 1: one logarithm)
+        t.log_k = t.k == 1.0 ? 0.0 : fast_log(t.k);
+        t.r = t.clip < t.k ? std::sqrt((t.k == 1.0 ? -fast_log(t.clip) : fast_log(t.k / t.clip)) / t.alpha) : 0.0;
     }
     if (n == 0) return false;
     // the general method's tail cut: Gaussians below 1e-17 over the whole range count as 0
     bool visible = false;
     for (std::size_t i = 0; i < n; ++i) {
         const double d = g[i].mean < low ? low - g[i].mean : (g[i].mean > high ? g[i].mean - high : 0.0);
-        visible = visible || std::exp(-g[i].alpha * d * d) >= 1e-17;
+        visible = visible || d == 0.0 || fast_exp_nonpositive(-g[i].alpha * d * d) >= 1e-17;
     }
-    std::array<double, 2 * max_terms + 2> breaks{};
+    std::array<double, 2 * max_terms + 2> breaks; // uninitialised: the first nb are set
     std::size_t nb = 0;
     breaks[nb++] = low;
     for (std::size_t i = 0; i < n; ++i) {
@@ -1929,23 +1924,42 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
             if (x > low && x < high) breaks[nb++] = x;
     }
     breaks[nb++] = high;
-    std::sort(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(nb));
-    nb = static_cast<std::size_t>(std::unique(breaks.begin(), breaks.begin() + static_cast<std::ptrdiff_t>(nb)) - breaks.begin());
+    // at most 2n + 2 points, mostly in order already: insertion, then duplicates dropped
+    std::size_t kept = 1;
+    for (std::size_t i = 1; i < nb; ++i) {
+        const double x = breaks[i];
+        std::size_t j = kept;
+        while (j > 0 && breaks[j - 1] > x) {
+            breaks[j] = breaks[j - 1];
+            --j;
+        }
+        if (j > 0 && breaks[j - 1] == x) { // a duplicate: undo the shift
+            for (std::size_t k = j; k < kept; ++k) breaks[k] = breaks[k + 1];
+            continue;
+        }
+        breaks[j] = x;
+        ++kept;
+    }
+    nb = kept;
 
+    GaussSum gs;
+    gs.n = n;
+    gs.asum = asum;
+    for (std::size_t i = 0; i < n; ++i) {
+        gs.lambda[i] = g[i].log_k;
+        gs.mean[i] = g[i].mean;
+    }
+    // which terms are clipped on [u, v]
     const auto state = [&](double u, double v, GaussSum& out) {
         const double mid = 0.5 * (u + v);
-        out.n = n;
-        out.asum = asum;
         for (std::size_t i = 0; i < n; ++i) {
             const bool clipped = std::abs(mid - g[i].mean) < g[i].r;
-            out.lambda[i] = clipped ? g[i].log_clip : g[i].log_k;
             out.alpha[i] = clipped ? 0.0 : g[i].alpha;
-            out.mean[i] = g[i].mean;
+            out.constant[i] = clipped ? g[i].clip : 0.0;
         }
     };
-    std::array<double, 2 * max_terms + 2> piece_area{};
+    std::array<double, 2 * max_terms + 2> piece_area; // uninitialised: the first nb − 1 are set
     double area = 0.0, moment = 0.0;
-    GaussSum gs;
     for (std::size_t i = 0; i + 1 < nb; ++i) {
         state(breaks[i], breaks[i + 1], gs);
         double pa = 0.0, pm = 0.0;
@@ -2017,20 +2031,28 @@ struct SumTerms {
         return mu(*s.term, x);
     }
 
+    /// ACT(d, v) = a/b for v = k·μ: EPROD dv/(1 + (1 − d)(1 − v)) = (dk)μ/((2 − d) − ((1 − d)k)μ),
+    /// b ∈ [1, 2] (the products with k are the same for every node of a copy).
+    template <TNorm Act>
+    static void activate(double mu, double k, double degree, double clip, double& a, double& b) noexcept {
+        b = 1.0;
+        if constexpr (Act == TNorm::einstein_product) {
+            a = (degree * k) * mu;
+            b = (2.0 - degree) - ((1.0 - degree) * k) * mu;
+        } else {
+            a = k * mu;
+            if constexpr (Act == TNorm::minimum) a = std::min(clip, a);
+            else if constexpr (Act == TNorm::hamacher_product) a = t_norm(Act, degree, a);
+        }
+    }
+
     /// One step of the fold, g = p/q accumulating ACT(dⱼ, v) = a/b, with one division at the end
     /// instead of two per term: ESUM (g + f)/(1 + gf) = (pb + aq)/(qb + pa), ASUM g + f − gf =
-    /// (pb + a(q − p))/qb, SUM (pb + aq)/qb; EPROD dv/(1 + (1 − d)(1 − v)) has b ∈ [1, 2], so
-    /// q ≥ 1 and grows by at most 3 per term: no overflow or underflow for 32 terms.
-    template <TNorm Act, SNorm Acc>
-    static void step(double& p, double& q, double v, double degree, double clip) noexcept {
-        double a = v, b = 1.0;
-        if constexpr (Act == TNorm::minimum) a = std::min(clip, v);
-        else if constexpr (Act == TNorm::einstein_product) {
-            a = degree * v;
-            b = 1.0 + (1.0 - degree) * (1.0 - v);
-        } else if constexpr (Act == TNorm::hamacher_product) {
-            a = t_norm(Act, degree, v);
-        }
+    /// (pb + a(q − p))/qb, SUM (pb + aq)/qb; EPROD has b ∈ [1, 2], so q ≥ 1 and grows by at most
+    /// 3 per term: no overflow or underflow for 32 terms. From p/q = 0/1 the first step gives a/b
+    /// exactly, so the fold starts there.
+    template <SNorm Acc>
+    static void accumulate(double& p, double& q, double a, double b) noexcept {
         if constexpr (Acc == SNorm::einstein_sum) {
             const double np = p * b + a * q;
             q = q * b + p * a;
@@ -2049,9 +2071,15 @@ struct SumTerms {
     template <TNorm Act, SNorm Acc>
     [[nodiscard]] double value(double x) const noexcept {
         std::array<double, max_terms> m{};
-        for (std::size_t i = 0; i < n_shapes; ++i) m[i] = shapes[i].term->k * shape_mu(shapes[i], x);
+        for (std::size_t i = 0; i < n_shapes; ++i) m[i] = shape_mu(shapes[i], x);
+        if (n == 0) return 0.0;
         double p = 0.0, q = 1.0;
-        for (std::size_t j = 0; j < n; ++j) step<Act, Acc>(p, q, m[shape_of[j]], degree[j], clip[j]);
+        activate<Act>(m[shape_of[0]], shapes[shape_of[0]].term->k, degree[0], clip[0], p, q);
+        for (std::size_t j = 1; j < n; ++j) {
+            double a = 0.0, b = 1.0;
+            activate<Act>(m[shape_of[j]], shapes[shape_of[j]].term->k, degree[j], clip[j], a, b);
+            accumulate<Acc>(p, q, a, b);
+        }
         return p / q;
     }
 
@@ -2059,13 +2087,24 @@ struct SumTerms {
     template <TNorm Act, SNorm Acc>
     void values(const double* const* mu, double* y) const noexcept {
         constexpr std::size_t points = quadrature::gauss_pair_size;
-        std::array<double, points> p, q;
-        p.fill(0.0);
-        q.fill(1.0);
-        for (std::size_t j = 0; j < n; ++j) {
+        std::array<double, points> p, q; // uninitialised: copy 0 sets them
+        if (n == 0) {
+            std::fill_n(y, points, 0.0);
+            return;
+        }
+        {
+            const double k = shapes[shape_of[0]].term->k, d = degree[0], c = clip[0];
+            const double* m = mu[0];
+            for (std::size_t i = 0; i < points; ++i) activate<Act>(m[i], k, d, c, p[i], q[i]);
+        }
+        for (std::size_t j = 1; j < n; ++j) {
             const double k = shapes[shape_of[j]].term->k, d = degree[j], c = clip[j];
             const double* m = mu[j];
-            for (std::size_t i = 0; i < points; ++i) step<Act, Acc>(p[i], q[i], k * m[i], d, c);
+            for (std::size_t i = 0; i < points; ++i) {
+                double a = 0.0, b = 1.0;
+                activate<Act>(m[i], k, d, c, a, b);
+                accumulate<Acc>(p[i], q[i], a, b);
+            }
         }
         for (std::size_t i = 0; i < points; ++i) y[i] = p[i] / q[i];
     }
@@ -2079,14 +2118,133 @@ struct SumNodes {
     std::array<std::uint32_t, max_terms> term{}; // by copy
 };
 
+/// A first Gauss–Legendre pair: its moments and estimate as quadrature::gauss_pair_values gives
+/// them, with the signed 20 − 14 point differences of ∫μ and ∫xμ and the rounding floor, so that
+/// the estimate can be weighed again about another origin.
+struct PanelMoments { // no default member initialisers: max_breaks of them are held
+    double area, moment, error;
+    double d_area, d_moment, rounding;
+
+    /// From the integrand's values y at quadrature::gauss_pair_nodes(a, b).
+    static PanelMoments of(const double* y, double a, double b, double moment_scale) noexcept {
+        const quadrature::PairSums s = quadrature::gauss_pair_sums(y, a, b);
+        const double rounding = quadrature::pair_rounding(s);
+        return {s.ah * s.h, s.mh * s.h,
+                std::max((std::abs(s.ah - s.al) + std::abs(s.mh - s.ml) / moment_scale) * s.h, rounding),
+                (s.ah - s.al) * s.h, (s.mh - s.ml) * s.h, rounding};
+    }
+
+    /// The same from the integrand f.
+    template <class F>
+    static PanelMoments of_integrand(const F& f, double a, double b, double moment_scale) noexcept {
+        std::array<double, quadrature::gauss_pair_size> x, y; // uninitialised: all filled
+        quadrature::gauss_pair_nodes(a, b, x.data());
+        for (std::size_t i = 0; i < quadrature::gauss_pair_size; ++i) y[i] = f(x[i]);
+        return of(y.data(), a, b, moment_scale);
+    }
+
+    /// The moments of a further integration (the first pair's differences stay).
+    void take(const Moments& m) noexcept {
+        area = m.area;
+        moment = m.moment;
+        error = m.error;
+    }
+
+    void add_to(Moments& total) const noexcept {
+        total.area += area;
+        total.moment += moment;
+        total.error += error;
+    }
+};
+
+/// The smallest tolerance on ∫μ per unit length worth asking for: the integrand's absolute
+/// resolution (subnormal values are multiples of 2⁻¹⁰⁷⁴), times the 34 rounded terms of a pair.
+/// Below it the estimates are rounding noise and bisection only fills the 200 panels.
+constexpr double resolution_density = 64.0 * std::numeric_limits<double>::denorm_min();
+
+/// The bisector's (and the area's) test of round 5: an error E (in units of ∫μ, the moment's
+/// divided by S = moment_scale) moves a centroid by up to S·E/A, so the pieces whose estimate is
+/// above 1e-9·A/S per unit length are integrated again to that tolerance.
+template <class Aggregate>
+void refine_area(const Aggregate& aggregate, const double* breaks, std::size_t n_breaks, double span, Quadrature& quad,
+                 PanelMoments* piece, Moments& total) noexcept {
+    if (!(total.area > 0.0) || !std::isfinite(total.area)) return; // no centroid or bisector: NaN
+    const double tol = std::max(1e-9 * total.area / quad.moment_scale, resolution_density);
+    if (!(total.error > tol * span)) return;
+    quad.tol_density = std::min(quad.tol_density, tol);
+    total = {};
+    for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
+        PanelMoments& p = piece[i];
+        if (p.error > quad.tol_density * (breaks[i + 1] - breaks[i]))
+            p.take(quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1]));
+        p.add_to(total);
+    }
+}
+
+/// The centroid's test. For the computed centroid ĉ = M̂/Â, c − ĉ = (M − ĉA)/A exactly, and
+/// M̂ − ĉÂ = 0, so c − ĉ is the error of ∫(x − ĉ)μ divided by A: the estimate that bounds the
+/// centroid is that of the moment about ĉ, Σ|Δ∫(x − ĉ)μ| ≤ 1e-9·(high − low)·A, not the area's
+/// and the moment's about 0 added up. Each first pair's differences are weighed again about ĉ
+/// of the first pass (a piece already bisected by the absolute test keeps its estimate, converted:
+/// |Δ∫(x − ĉ)μ| ≤ |ĉ|·|Δ∫μ| + |Δ∫xμ|). ĉ moves between the first pass and the result by at most
+/// twice the first pass's bound ρ = S·E/A on its error, which moves the moment about it by ρ·|Δ∫μ|
+/// per piece: the area's differences keep the weight 2ρ/(high − low). Only the pieces above that
+/// tolerance are bisected, to it.
+template <class Aggregate>
+void refine_centroid(const Aggregate& aggregate, const double* breaks, std::size_t n_breaks, double low, double high,
+                     const Quadrature& quad, const bool* first_only, PanelMoments* piece, Moments& total) noexcept {
+    if (!(total.area > 0.0) || !std::isfinite(total.area)) return; // no centroid: NaN
+    const double span = high - low;
+    const double c = std::clamp(total.moment / total.area, low, high);
+    const double rho = std::min(span, quad.moment_scale * total.error / total.area);
+    const double tol = std::max(1e-9 * total.area / span, resolution_density), w = std::min(1.0, 2.0 * rho / span);
+    // the estimate of a pair about ĉ, w·|Δ∫μ| + |Δ∫(x − ĉ)μ|/(high − low), in units of ∫μ like
+    // quad's, at least its rounding at the scale of |ĉ| + max(|u|, |v|)
+    const auto estimate = [&](const PanelMoments& f, double u, double v) {
+        const double x = std::max(std::abs(u), std::abs(v));
+        return std::max(w * std::abs(f.d_area) + std::abs(f.d_moment - c * f.d_area) / span,
+                        f.rounding * std::max(w, (std::abs(c) + x) / span));
+    };
+    const auto about = [&](double u, double v) {
+        const PanelMoments f = PanelMoments::of_integrand(aggregate, u, v, span);
+        return Moments{f.area, f.moment, estimate(f, u, v), false};
+    };
+    // one of quad's estimates E in these units: w·|Δa| + |Δm − ĉΔa|/span ≤ max(w + |ĉ|/span, S/span)·E
+    const double convert = std::max(w + std::abs(c) / span, quad.moment_scale / span);
+    std::array<double, max_breaks> error; // uninitialised: the first n_breaks − 1 are set
+    double sum = 0.0;
+    for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
+        const PanelMoments& f = piece[i];
+        error[i] = first_only[i] ? estimate(f, breaks[i], breaks[i + 1]) : convert * f.error;
+        sum += error[i];
+    }
+    if (!(sum > tol * span)) return;
+    total = {};
+    for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
+        PanelMoments& p = piece[i];
+        if (const double u = breaks[i], v = breaks[i + 1]; error[i] > tol * (v - u)) {
+            // the reported estimate (in quad's units, of ∫μ) stays that of the coarser integration
+            const double area_error = p.error;
+            p.take(quadrature::adaptive<Moments>(about, u, v, tol * (v - u)));
+            p.error = area_error;
+        }
+        p.add_to(total);
+    }
+}
+
 /// Integrates a smooth sum over the terms' own pieces and finishes the centroid or bisector. With
 /// prepared nodes, each interval's first Gauss–Legendre pair folds the prepared μ (the same
 /// numbers as `aggregate` at those nodes), and only an interval whose estimate is too large
 /// integrates `aggregate` adaptively.
 template <class Aggregate, class Values>
-bool integrate_sums(const Aggregate& aggregate, const Values& values, const SumNodes& nodes, const CurvedOutput* cache,
+bool integrate_sums(const Aggregate& evaluate, const Values& values, const SumNodes& nodes, const CurvedOutput* cache,
                     const Engine& e, double peak, bool visible, const Aggregation& agg, Defuzzifier defuzzifier,
                     DefuzzifyReport* report, double& result) noexcept {
+    std::uint32_t evaluations = 0;
+    const auto aggregate = [&](double x) {
+        ++evaluations;
+        return evaluate(x);
+    };
     std::array<double, max_breaks> own_breaks; // uninitialised: only the first n_breaks are read
     const double* breaks = own_breaks.data();
     std::size_t n_breaks = 0;
@@ -2097,45 +2255,34 @@ bool integrate_sums(const Aggregate& aggregate, const Values& values, const SumN
         n_breaks = e.merged_breaks(own_breaks.data());
     }
     Quadrature quad{1e-10 * peak, std::max({std::abs(agg.low), std::abs(agg.high), 1.0})};
-    std::array<Moments, max_breaks> piece; // uninitialised: only the first n_breaks − 1 are read
+    // uninitialised: only the first n_breaks − 1 are read; a piece keeps its first pair's
+    // differences (valid where first_only) when it is integrated further
+    std::array<PanelMoments, max_breaks> piece;
+    std::array<bool, max_breaks> first_only;
     constexpr std::size_t points = quadrature::gauss_pair_size;
     Moments total;
     for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
-        Moments& m = piece[i];
+        PanelMoments& f = piece[i];
         if (nodes.mu) {
             std::array<const double*, max_terms> mu; // uninitialised: the first e.n are set
             for (std::size_t j = 0; j < e.n; ++j) mu[j] = nodes.mu + (i * nodes.n_terms + nodes.term[j]) * points;
             std::array<double, points> y; // uninitialised: values() fills it
             values(mu.data(), y.data());
-            m = quadrature::gauss_pair_values<Moments>(y.data(), breaks[i], breaks[i + 1], quad.moment_scale);
-            m.exact = false;
+            f = PanelMoments::of(y.data(), breaks[i], breaks[i + 1], quad.moment_scale);
         } else {
-            m = quad.pair(aggregate, breaks[i], breaks[i + 1]);
+            f = PanelMoments::of_integrand(aggregate, breaks[i], breaks[i + 1], quad.moment_scale);
         }
-        if (m.error > quad.tol_density * (breaks[i + 1] - breaks[i])) // adaptive_pair's test on its first panel
-            m = quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1], m);
-        total.area += m.area;
-        total.moment += m.moment;
-        total.error += m.error;
+        first_only[i] = !(f.error > quad.tol_density * (breaks[i + 1] - breaks[i])); // adaptive_pair's test
+        if (!first_only[i]) f.take(quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1], {f.area, f.moment, f.error, false}));
+        f.add_to(total);
     }
-    // An error E (in units of ∫μ, the moment's divided by S = moment_scale) moves the centroid by up
-    // to S·E/A. Where the area is far below peak·(high − low) (a tail, degrees of 1e-300), the
-    // pieces whose estimate is too large are integrated again, to E ≤ 1e-9·(high − low)·A/S.
-    if (const double tol = 1e-9 * total.area / quad.moment_scale; total.error > tol * (e.high - e.low)) {
-        quad.tol_density = std::min(quad.tol_density, tol);
-        total = {};
-        for (std::size_t i = 0; i + 1 < n_breaks; ++i) {
-            Moments& m = piece[i];
-            if (m.error > quad.tol_density * (breaks[i + 1] - breaks[i]))
-                m = quad.adaptive_pair(aggregate, breaks[i], breaks[i + 1]);
-            total.area += m.area;
-            total.moment += m.moment;
-            total.error += m.error;
-        }
-    }
+    if (defuzzifier == Defuzzifier::centroid)
+        refine_centroid(aggregate, breaks, n_breaks, e.low, e.high, quad, first_only.data(), piece.data(), total);
+    else
+        refine_area(aggregate, breaks, n_breaks, e.high - e.low, quad, piece.data(), total);
     if (report)
         *report = {.area_error = total.error, .area = total.area, .pieces = static_cast<std::uint32_t>(n_breaks - 1),
-                   .exact = false};
+                   .exact = false, .evaluations = evaluations};
     if (!(total.area > 0.0) || !std::isfinite(total.area) || !visible) {
         result = nan;
         return true;

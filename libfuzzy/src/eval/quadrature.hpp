@@ -140,29 +140,44 @@ inline void gauss_pair_nodes(double a, double b, double* x) noexcept {
     for (std::size_t i = 0; i < 14; ++i) x[20 + i] = c + h * t.nodes[14][i];
 }
 
-/// gauss_pair() from the integrand's values y at gauss_pair_nodes(a, b).
-template <class M>
-M gauss_pair_values(const double* y, double a, double b, double moment_scale) noexcept {
+/// The sums behind gauss_pair_values(): the 20- and 14-point rules' ∫f (ah, al) and ∫x·f (mh, ml)
+/// on [−1, 1]'s scale (times h = (b − a)/2 they are the integrals), and the 20-point rule's Σw|f|.
+struct PairSums {
+    double ah, mh, al, ml, abs_sum, h;
+};
+
+[[gnu::always_inline]] inline PairSums gauss_pair_sums(const double* y, double a, double b) noexcept {
     constexpr std::size_t hi = 20, lo = 14;
     const auto& t = legendre();
     const double c = 0.5 * (a + b), h = 0.5 * (b - a);
-    double ah = 0.0, mh = 0.0, al = 0.0, ml = 0.0, abs_sum = 0.0;
+    PairSums s{0.0, 0.0, 0.0, 0.0, 0.0, h};
     for (std::size_t i = 0; i < hi; ++i) {
         const double x = c + h * t.nodes[hi][i];
-        ah += t.weights[hi][i] * y[i];
-        mh += t.weights[hi][i] * y[i] * x;
-        abs_sum += t.weights[hi][i] * std::abs(y[i]);
+        s.ah += t.weights[hi][i] * y[i];
+        s.mh += t.weights[hi][i] * y[i] * x;
+        s.abs_sum += t.weights[hi][i] * std::abs(y[i]);
     }
     for (std::size_t i = 0; i < lo; ++i) {
         const double x = c + h * t.nodes[lo][i];
-        al += t.weights[lo][i] * y[hi + i];
-        ml += t.weights[lo][i] * y[hi + i] * x;
+        s.al += t.weights[lo][i] * y[hi + i];
+        s.ml += t.weights[lo][i] * y[hi + i] * x;
     }
+    return s;
+}
+
+/// The rounding floor of a pair's estimate, in units of ∫f.
+inline double pair_rounding(const PairSums& s) noexcept {
+    return 50.0 * std::numeric_limits<double>::epsilon() * s.abs_sum * s.h;
+}
+
+/// gauss_pair() from the integrand's values y at gauss_pair_nodes(a, b).
+template <class M>
+M gauss_pair_values(const double* y, double a, double b, double moment_scale) noexcept {
+    const PairSums s = gauss_pair_sums(y, a, b);
     M result{};
-    result.area = ah * h;
-    result.moment = mh * h;
-    result.error = std::max((std::abs(ah - al) + std::abs(mh - ml) / moment_scale) * h,
-                            50.0 * std::numeric_limits<double>::epsilon() * abs_sum * h);
+    result.area = s.ah * s.h;
+    result.moment = s.mh * s.h;
+    result.error = std::max((std::abs(s.ah - s.al) + std::abs(s.mh - s.ml) / moment_scale) * s.h, pair_rounding(s));
     return result;
 }
 
