@@ -808,6 +808,29 @@ void prepare_bell_table(unsigned p, CurvedOutput& c) {
     }
 }
 
+/// A Cosine's side as 1 − cos φ, φ = π − ω|x − c| ∈ [0, π] the angle from the support's end: its
+/// integrals G(φ) = ∫₀^φ (1 − cos ψ) = φ − sin φ and H(φ) = ∫₀^φ ψ(1 − cos ψ) = φ²/2 − φ sin φ −
+/// cos φ + 1, given sin φ and cos φ, by their series below φ = ½ (the closed forms cancel there: a
+/// clip of 1e-13 leaves φ ≈ 6e-7 at the tails).
+struct CosineAngle {
+    double g, h;
+};
+
+[[nodiscard]] CosineAngle cosine_angle(double phi, double sn, double cs) noexcept {
+    if (phi >= 0.5) return CosineAngle{phi - sn, 0.5 * phi * phi - phi * sn - cs + 1.0};
+    const double p2 = phi * phi;
+    // φ³/3! − φ⁵/5! + …, and φ⁴/8 − φ⁶/144 + … (Σ (−1)ᵏ⁺¹ φ^{2k+2}/((2k)!(2k + 2)))
+    double g = 0.0, h = 0.0, term = phi, fact = 1.0;
+    for (int k = 1; k <= 8; ++k) {
+        term *= p2; // φ^{2k+1}
+        fact *= (2.0 * k) * (2.0 * k + 1.0);
+        const double sign = k % 2 == 1 ? 1.0 : -1.0;
+        g += sign * term / fact;
+        h += sign * term * phi * (2.0 * k + 1.0) / (fact * (2.0 * k + 2.0));
+    }
+    return CosineAngle{g, h};
+}
+
 struct Moments {
     double area = 0.0;
     double moment = 0.0;
@@ -887,13 +910,22 @@ struct Quadrature {
             return r;
         }
         case Kind::cosine: {
-            // ½(1 + cos θ), θ = ω(x − c): ∫ = ½(Δx + Δ sin θ / ω); ∫x = ½(Δx²/2 + Δ[x sin θ/ω + cos θ/ω²])
+            // ½(1 − cos φ) on one side of the centre with x = e ∓ φ/ω, e the support's end on that
+            // side, φ = π − ω|x − c|: ∫ = ½ΔG/ω, ∫x = ½(e·ΔG ∓ ΔH/ω)/ω, Δ from the end nearer e
+            // to the other (cosine_angle(); ½(Δx + Δ sin θ/ω) cancels in the tails, and the bisector's
+            // Newton steps integrate from a piece's start)
             const auto& s = *std::get_if<model::Cosine>(t.shape);
-            const double w = 2.0 * std::numbers::pi / s.width;
-            const double tu = w * (u - s.center), tv = w * (v - s.center);
-            const double su = std::sin(tu), sv = std::sin(tv), cu = std::cos(tu), cv = std::cos(tv);
-            r.area = 0.5 * t.k * ((v - u) + (sv - su) / w);
-            r.moment = 0.5 * t.k * (0.5 * (v - u) * (v + u) + (v * sv - u * su) / w + (cv - cu) / (w * w));
+            const double omega = 2.0 * std::numbers::pi / s.width, half = 0.5 * s.width;
+            const auto at = [&](double x) {
+                const double phi = std::clamp(std::numbers::pi - omega * std::abs(x - s.center), 0.0, std::numbers::pi);
+                return cosine_angle(phi, std::sin(phi), std::cos(phi));
+            };
+            const CosineAngle au = at(u), av = at(v);
+            const bool right = mid >= s.center;
+            const double e = right ? s.center + half : s.center - half;
+            const double dg = right ? au.g - av.g : av.g - au.g, dh = right ? au.h - av.h : av.h - au.h;
+            r.area = 0.5 * t.k * dg / omega;
+            r.moment = 0.5 * t.k * (e * dg + (right ? -dh : dh) / omega) / omega;
             return r;
         }
         case Kind::spike: {
@@ -1184,37 +1216,18 @@ struct Engine {
         cut[nc++] = {high, 0, unknown_at};
         for (std::size_t i = 1; i < nc; ++i) // insertion sort: a few dozen points at most
             for (std::size_t j = i; j > 0 && cut[j].x < cut[j - 1].x; --j) std::swap(cut[j], cut[j - 1]);
-        // A Cosine's side as 1 − cos φ, φ = π − |θ| ∈ [0, π] the angle from the support's end: its
-        // integrals G(φ) = φ − sin φ and H(φ) = ∫₀^φ ψ(1 − cos ψ) = φ²/2 − φ sin φ − cos φ + 1 by
-        // their series below φ = ½ (they cancel there: a clip of 1e-13 leaves φ ≈ 6e-7 at the tails),
-        // with φ, sin φ and cos φ known at the clip points (sin²(φ/2) = l) and at the centre.
+        // A Cosine's side by cosine_angle(), with φ, sin φ and cos φ known at the clip points
+        // (sin²(φ/2) = l) and at the centre.
         const double omega = 2.0 * std::numbers::pi / w0;
-        struct Angle {
-            double g, h;
-        };
-        const auto integrals = [](double phi, double sn, double cs) {
-            if (phi >= 0.5) return Angle{phi - sn, 0.5 * phi * phi - phi * sn - cs + 1.0};
-            const double p2 = phi * phi;
-            // φ³/3! − φ⁵/5! + …, and φ⁴/8 − φ⁶/144 + … (Σ (−1)ᵏ⁺¹ φ^{2k+2}/((2k)!(2k + 2)))
-            double g = 0.0, h = 0.0, term = phi, fact = 1.0;
-            for (int k = 1; k <= 8; ++k) {
-                term *= p2;        // φ^{2k+1}
-                fact *= (2.0 * k) * (2.0 * k + 1.0);
-                const double sign = k % 2 == 1 ? 1.0 : -1.0;
-                g += sign * term / fact;
-                h += sign * term * phi * (2.0 * k + 1.0) / (fact * (2.0 * k + 2.0));
-            }
-            return Angle{g, h};
-        };
         const auto angle = [&](const Cut& q, std::size_t i) {
             if (q.term == i && q.at < max_symmetric) {
                 const double l = terms[q.at].clip / terms[q.at].k;
-                return integrals(phi_clip[q.at], 2.0 * std::sqrt(l * (1.0 - l)), 1.0 - 2.0 * l);
+                return cosine_angle(phi_clip[q.at], 2.0 * std::sqrt(l * (1.0 - l)), 1.0 - 2.0 * l);
             }
-            if (q.term == i && q.at == centre_at) return integrals(std::numbers::pi, 0.0, -1.0);
-            if (q.term == i && q.at == support_at) return Angle{0.0, 0.0};
+            if (q.term == i && q.at == centre_at) return cosine_angle(std::numbers::pi, 0.0, -1.0);
+            if (q.term == i && q.at == support_at) return CosineAngle{0.0, 0.0};
             const double phi = std::max(0.0, std::numbers::pi - omega * std::abs(q.x - centre[i]));
-            return integrals(phi, std::sin(phi), std::cos(phi));
+            return cosine_angle(phi, std::sin(phi), std::cos(phi));
         };
         std::size_t lead = max_terms;
         int regime = 0;
@@ -1228,7 +1241,7 @@ struct Engine {
             if (!cosine) { add_piece(u, v, lead, false); return; }
             // ½k(1 − cos φ) with x = e ∓ φ/ω, e the support's end on the piece's side: ∫ = ½k·ΔG/ω,
             // ∫x = ½k(e·ΔG ∓ ΔH/ω)/ω, Δ from the end nearer e to the other
-            const Angle au = angle(cut[start], lead), av = angle(cut[end], lead);
+            const CosineAngle au = angle(cut[start], lead), av = angle(cut[end], lead);
             const bool right = regime > 0;
             const double e = right ? centre[lead] + support : centre[lead] - support;
             const double dg = right ? au.g - av.g : av.g - au.g, dh = right ? au.h - av.h : av.h - au.h;
@@ -1558,8 +1571,10 @@ struct Engine {
     }
 
     /// [l.x, r.x] with the same leader ℓ at both ends has no other leader inside when, for every
-    /// other candidate c, (ℓ − c)(l) + (ℓ − c)(r) > L·(r.x − l.x) with L ≥ |(ℓ − c)'| there: the
-    /// difference stays positive (each end's margin falls by at most L per unit length).
+    /// other candidate c, one of these holds (every candidate is monotonic on the base interval):
+    /// ℓ and c do not move the same way (one constant, or opposite directions), so ℓ − c is
+    /// monotonic and above 0 at both ends; both rise and ℓ(l) > c(r), or both fall and ℓ(r) > c(l),
+    /// so min ℓ > max c on the cell; or the margins at the ends outlast bounds on the slopes (below).
     [[nodiscard]] bool certified(const Sample& l, const Sample& r, const std::size_t* cand, std::size_t nc) const noexcept {
         std::size_t li = 0;
         while (cand[li] != l.lead) ++li;
@@ -1570,11 +1585,20 @@ struct Engine {
         for (std::size_t c = 0; c < nc; ++c) {
             if (c == li) continue;
             const Term& tc = terms[cand[c]];
-            const double sc = slope_bound(tc, l.x, r.x, l.y[c], r.y[c]);
             const int dc = tc.constant ? 0 : (tc.vr > tc.vl ? 1 : -1);
-            // two terms moving the same way: |f' − g'| ≤ max(|f'|, |g'|)
-            const double lip = dl == dc ? std::max(sl, sc) : sl + sc;
-            if (!((l.y[li] - l.y[c]) + (r.y[li] - r.y[c]) > lip * width)) return false;
+            if (dl != dc || dl == 0) {
+                if (l.y[li] > l.y[c] && r.y[li] > r.y[c]) continue;
+            } else if (dl > 0 ? l.y[li] > r.y[c] : r.y[li] > l.y[c]) {
+                continue;
+            }
+            // Both move the same way. Falling: (ℓ − c)' ≥ ℓ' ≥ −sₗ, so the margin falls by at most sₗ
+            // per unit length going right from l, and by at most s_c going left from r (rising:
+            // s_c going right, sₗ going left). It stays above the larger of the two lines, whose
+            // lowest point is above 0 when Mₗ·s_back + Mᵣ·s_fwd > s_fwd·s_back·width.
+            const double sc = slope_bound(tc, l.x, r.x, l.y[c], r.y[c]);
+            const double s_fwd = dl > 0 ? sc : sl, s_back = dl > 0 ? sl : sc;
+            const double ml = l.y[li] - l.y[c], mr = r.y[li] - r.y[c];
+            if (!(ml * s_back + mr * s_fwd > s_fwd * s_back * width)) return false;
         }
         return true;
     }

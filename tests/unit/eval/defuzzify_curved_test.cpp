@@ -974,6 +974,50 @@ TEST(DefuzzifyCurved, EqualWidthCosinesAndBellsMatchGeneralMethod) {
                 checked, arbitrated);
 }
 
+TEST(DefuzzifyCurved, BisectorInACosineTailIsAccurate) {
+    // The output range holds only the tail of a Cosine near one end e of its support, [e − δ, e + δ]:
+    // μ = ½(1 − cos φ), φ = ω·s from that end (s the distance), so the bisector solves
+    // G(ω·s) = ½G(ω·δ) with G(φ) = φ − sin φ, and the centroid is at s = H(ωδ)/(ω·G(ωδ)), H(φ) =
+    // ∫₀^φ ψ(1 − cos ψ). Both in long double by their series. The bisector's Newton steps integrate
+    // the piece from its start; ½(Δx + Δ sin θ/ω) cancels there (10 % off at δ = 1e-5).
+    const auto series = [](long double phi, bool moment) {
+        long double sum = 0, term = phi, fact = 1;
+        for (int k = 1; k <= 12; ++k) {
+            term *= phi * phi;
+            fact *= (2.0L * k) * (2.0L * k + 1);
+            const long double sign = k % 2 == 1 ? 1 : -1;
+            sum += moment ? sign * term * phi * (2.0L * k + 1) / (fact * (2.0L * k + 2)) : sign * term / fact;
+        }
+        return sum;
+    };
+    for (const double width : {2.0, 0.3, 40.0})
+        for (const double delta : {1e-3, 1e-5, 1e-7})
+            for (const double side : {-1.0, 1.0}) {
+                const model::Membership cosine = model::Cosine{1.5, width};
+                const double e = 1.5 + side * 0.5 * width;
+                Case c;
+                c.terms = {{&cosine, 1.0, 1.0}};
+                Aggregation agg;
+                agg.low = e - delta;
+                agg.high = e + delta;
+                // 1e-9 of the range, or a few ulps of e where that is finer than the doubles there
+                const double tol = 1e-9 * (agg.high - agg.low) + 8 * std::numeric_limits<double>::epsilon() * std::abs(e);
+                const long double omega = 2 * std::numbers::pi_v<long double> / width;
+                const long double g = series(omega * delta, false);
+                long double lo = 0, hi = delta; // s with G(ω·s) = ½G(ω·δ)
+                for (int it = 0; it < 200; ++it) {
+                    const long double s = 0.5L * (lo + hi);
+                    (series(omega * s, false) < 0.5L * g ? lo : hi) = s;
+                }
+                const long double bar = series(omega * delta, true) / (omega * g);
+                SCOPED_TRACE(::testing::Message() << "width " << width << " delta " << delta << " side " << side);
+                // the mass lies on the support's side of e
+                EXPECT_NEAR(run(Defuzzifier::bisector, c, agg, true), static_cast<double>(e - side * 0.5L * (lo + hi)),
+                            tol);
+                EXPECT_NEAR(run(Defuzzifier::centroid, c, agg, true), static_cast<double>(e - side * bar), tol);
+            }
+}
+
 TEST(DefuzzifyCurved, BellTableMatchesPartialFractions) {
     // The prepared table of a Bell's antiderivatives (CurvedOutput::bell_table, Chebyshev panels of
     // a sixteenth of the roots' distance from the real axis) against the partial fractions it
