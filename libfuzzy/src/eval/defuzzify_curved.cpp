@@ -136,6 +136,31 @@ using shapes::whole_power;
 
 [[nodiscard]] double value(const Term& t, double x) noexcept { return std::min(t.clip, t.k * mu(t, x)); }
 
+/// μ of a SigmoidProduct or SigmoidDifference as mu() computes it (the same operations), with its
+/// derivative in dm: (s₁s₂)' = s₁s₂(r₁(1 − s₁) + r₂(1 − s₂)) and (s₁ − s₂)' = r₁s₁(1 − s₁) −
+/// r₂s₂(1 − s₂), each s(1 − s) = E/(1 + E)² from the exponential E = e^{±a} that gives s or 1 − s.
+[[nodiscard]] double sigmoid_pair(const Term& t, double x, double& dm) noexcept {
+    if (t.kind == Kind::sigmoid_product) {
+        const auto& s = *std::get_if<model::SigmoidProduct>(t.shape);
+        const double e1 = s.rising == 0.0 ? 1.0 : std::exp(-s.rising * (x - s.left));
+        const double e2 = s.falling == 0.0 ? 1.0 : std::exp(-s.falling * (x - s.right));
+        const double s1 = 1.0 / (1.0 + e1), s2 = 1.0 / (1.0 + e2);
+        const double m = s1 * s2;
+        dm = m * (s.rising * e1 * s1 + s.falling * e2 * s2);
+        return m;
+    }
+    const auto& s = *std::get_if<model::SigmoidDifference>(t.shape);
+    const double a1 = s.rising * (x - s.left), a2 = s.falling * (x - s.right);
+    const bool mirrored = a1 > 0.0 && a2 > 0.0;
+    const double e1 = std::exp(mirrored ? a1 : -a1), e2 = std::exp(mirrored ? a2 : -a2);
+    const double t1 = 1.0 / (1.0 + e1), t2 = 1.0 / (1.0 + e2);
+    const double d = mirrored ? t2 - t1 : t1 - t2;
+    const double slope = s.rising * e1 * t1 * t1 - s.falling * e2 * t2 * t2;
+    if (s.clamped && d < 0.0) { dm = 0.0; return 0.0; }
+    dm = d < 0.0 ? -slope : slope;
+    return std::abs(d);
+}
+
 /// A root of s on [a, b] given s(a)·s(b) < 0: Illinois steps (exact in one step when s is
 /// linear) inside a bracket that shrinks to rounding, with a bisection whenever a step fails to
 /// halve it. The tolerance is on x only: a crossing of two tails, where both values are tiny,
@@ -163,6 +188,28 @@ double find_root(S&& s, double a, double b, double fa, double fb, double ftol = 
             if (side == -1) fa *= 0.5;
             side = -1;
         }
+    }
+    return 0.5 * (a + b);
+}
+
+/// A root of s on [a, b] given s(a)·s(b) < 0, where s(x, ds) also gives s'(x) in ds: Newton steps
+/// from the secant point, inside a bracket that shrinks with every value, with a bisection whenever a
+/// step leaves it; until |s| ≤ ftol, a step below rounding, or a bracket at rounding.
+template <class S>
+double find_root_newton(S&& s, double a, double b, double fa, double fb, double ftol) noexcept {
+    if (a > b) { std::swap(a, b); std::swap(fa, fb); }
+    double x = a - fa * (b - a) / (fb - fa);
+    for (int it = 0; it < 100; ++it) {
+        if (b - a <= 2e-16 * std::max(std::abs(a), std::abs(b)) || b - a < 1e-300) break;
+        if (!(x > a && x < b)) x = 0.5 * (a + b);
+        double ds = 0.0;
+        const double fx = s(x, ds);
+        if (std::abs(fx) <= ftol) return x;
+        if ((fx > 0.0) == (fa > 0.0)) { a = x; fa = fx; } else { b = x; fb = fx; }
+        const double step = fx / ds;
+        if (std::abs(step) <= 2e-16 * std::abs(x)) return x; // the root within rounding of x
+        const double next = x - step;
+        x = next > a && next < b ? next : 0.5 * (a + b);
     }
     return 0.5 * (a + b);
 }
@@ -318,6 +365,16 @@ double level_crossing(const Term& t, double level, double p, double q, double pp
         if (x >= p && x <= q) return x;
     }
     // the level itself sets the scale: |k·μ − level| ≤ 4 ulp of it is as close as rounding allows
+    if (t.kind == Kind::sigmoid_product || t.kind == Kind::sigmoid_difference) {
+        return find_root_newton(
+            [&](double y, double& dy) {
+                double dm = 0.0;
+                const double m = sigmoid_pair(t, y, dm);
+                dy = t.k * dm;
+                return t.k * m - level;
+            },
+            pp, qq, gp - level, gq - level, 4e-16 * level);
+    }
     return find_root([&](double y) { return t.k * mu(t, y) - level; }, pp, qq, gp - level, gq - level, 4e-16 * level);
 }
 

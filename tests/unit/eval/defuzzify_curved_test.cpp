@@ -49,7 +49,12 @@ Case random_case(std::mt19937& rng, int flavour) {
     for (int i = 0; i < n; ++i) {
         const double m = -5.0 + 22.0 * u(rng);                            // may lie outside
         const double s = (flavour == 1 ? 0.01 : 0.2) + 2.5 * u(rng);        // narrow for flavour 1
-        const int kind = flavour == 2 ? static_cast<int>(rng() % 2) : static_cast<int>(rng() % 17);
+        // flavour 3: SigmoidProducts and SigmoidDifferences (their clip crossings by Newton steps)
+        // with the Sigmoids and Concaves they meet on AllTerms
+        static constexpr int sigmoid_pairs[] = {10, 11, 10, 11, 2, 12};
+        const int kind = flavour == 2   ? static_cast<int>(rng() % 2)
+                         : flavour == 3 ? sigmoid_pairs[rng() % 6]
+                                        : static_cast<int>(rng() % 17);
         switch (kind) {
         case 0: c.shapes.emplace_back(model::Gaussian{m, s}); break;
         case 1: // half-integer slopes take the squaring path
@@ -273,6 +278,7 @@ void compare_with_general(int flavour, unsigned seed, int cases) {
 TEST(DefuzzifyCurved, MatchesGeneralMethodOnRandomMixes) { compare_with_general(0, 99u, 1500); }
 TEST(DefuzzifyCurved, MatchesGeneralMethodOnNarrowShapes) { compare_with_general(1, 5u, 800); }
 TEST(DefuzzifyCurved, MatchesGeneralMethodOnGaussiansAndBells) { compare_with_general(2, 8u, 1500); }
+TEST(DefuzzifyCurved, MatchesGeneralMethodOnSigmoidPairs) { compare_with_general(3, 21u, 1500); }
 
 TEST(DefuzzifyCurved, GaussianSumsMatchGeneralMethodAndBruteForce) {
     std::mt19937 rng(1213);
