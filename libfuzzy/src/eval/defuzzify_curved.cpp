@@ -96,11 +96,15 @@ struct Term {
 };
 
 /// Shapes whose logarithm is concave between their kinks: straight segments and the quadratics
-/// of Pi, S and Z shapes, Gaussians and their products, sigmoids and their products, Spike and
-/// Cosine. (Concave, a hyperbola, is log-convex; Bell and SigmoidDifference are neither.)
+/// of Pi, S and Z shapes, Gaussians and their products, sigmoids and their products, Spike,
+/// Cosine, and SigmoidDifference: where s₁ > s₂, with sᵢ = σ(aᵢ), aᵢ affine in x,
+/// s₁ − s₂ = (e^{−a₂} − e^{−a₁})·σ(a₁)σ(a₂), so ln(s₁ − s₂) = −a₂ + ln(1 − e^{a₂ − a₁}) + ln σ(a₁) +
+/// ln σ(a₂), each concave (ln(1 − eᵘ) for u < 0, ln σ), and likewise s₂ − s₁ where s₂ > s₁; its
+/// kinks include where s₁ = s₂. (Concave, a hyperbola, is log-convex; a Bell is neither.)
 [[nodiscard]] bool log_concave(Kind k) noexcept {
     return k == Kind::polynomial || k == Kind::gaussian || k == Kind::gauss2 || k == Kind::gauss_product ||
-           k == Kind::sigmoid || k == Kind::sigmoid_product || k == Kind::spike || k == Kind::cosine;
+           k == Kind::sigmoid || k == Kind::sigmoid_product || k == Kind::spike || k == Kind::cosine ||
+           k == Kind::sigmoid_difference;
 }
 
 /// tⁿ by squaring (n ≥ 1), as the pointwise Bell takes it.
@@ -1493,15 +1497,20 @@ struct Engine {
                 return true;
             }
             if (el >= 0.0 && er >= 0.0) return true; // a concave function above 0 at both ends
-            // f/g is unimodal: golden-section search for a point where f > g
+            // f/g is unimodal: golden-section search for a point where f > g, stopped once
+            // below_on() shows that ψ = ln(f/g) < 0 on [lo, hi] (where the maximum lies)
             const double r = 0.5 * (std::sqrt(5.0) - 1.0);
             double lo = aa, hi = bb;
             double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
             const auto ratio = [&](double y) { return value(f, y) / value(g, y); };
             double y1 = ratio(x1), y2 = ratio(x2);
+            const double fa = concave_j ? ti.vl : tj.vl, ga = concave_j ? tj.vl : ti.vl;
+            const double fb = concave_j ? ti.vr : tj.vr, gb = concave_j ? tj.vr : ti.vr;
+            double y_lo = fa / ga, y_hi = fb / gb;
             for (int it = 0; it < 80 && y1 <= 1.0 && y2 <= 1.0 && (hi - lo) > 1e-13 * (bb - aa); ++it) {
-                if (y1 < y2) { lo = x1; x1 = x2; y1 = y2; x2 = lo + r * (hi - lo); y2 = ratio(x2); }
-                else { hi = x2; x2 = x1; y2 = y1; x1 = hi - r * (hi - lo); y1 = ratio(x1); }
+                if (it % 2 == 1 && below_on(lo, x1, x2, hi, y_lo, y1, y2, y_hi)) break;
+                if (y1 < y2) { lo = x1; y_lo = y1; x1 = x2; y1 = y2; x2 = lo + r * (hi - lo); y2 = ratio(x2); }
+                else { hi = x2; y_hi = y2; x2 = x1; y2 = y1; x1 = hi - r * (hi - lo); y1 = ratio(x1); }
             }
             if (!(std::isfinite(y1) && std::isfinite(y2))) return false;
             if (y1 <= 1.0 && y2 <= 1.0) return true; // f stays below g
@@ -1514,6 +1523,28 @@ struct Engine {
             return true;
         }
         return false;
+    }
+
+    /// Whether a concave ψ with ψ(pₖ) = ln yₖ at p₀ < p₁ < p₂ < p₃ is below 0 on [p₀, p₃]: a concave
+    /// function lies below the extension of any chord outside the chord's interval, so ψ is below
+    /// the line through p₁, p₂ on [p₀, p₁] and [p₂, p₃], and below both the line through p₀, p₁ and
+    /// the one through p₂, p₃ on [p₁, p₂] (their minimum is largest where they meet or at an end).
+    [[nodiscard]] static bool below_on(double p0, double p1, double p2, double p3, double y0, double y1, double y2,
+                                       double y3) noexcept {
+        const double q0 = std::log(y0), q1 = std::log(y1), q2 = std::log(y2), q3 = std::log(y3);
+        if (!(std::isfinite(q0) && std::isfinite(q1) && std::isfinite(q2) && std::isfinite(q3))) return false;
+        if (!(p0 < p1 && p1 < p2 && p2 < p3)) return false;
+        const auto line = [](double u, double qu, double v, double qv, double x) {
+            return qu + (qv - qu) * (x - u) / (v - u);
+        };
+        double bound = std::max(line(p1, q1, p2, q2, p0), line(p1, q1, p2, q2, p3));
+        const double l01_1 = q1, l01_2 = line(p0, q0, p1, q1, p2);
+        const double l23_1 = line(p2, q2, p3, q3, p1), l23_2 = q2;
+        bound = std::max({bound, std::min(l01_1, l23_1), std::min(l01_2, l23_2)});
+        const double d1 = l01_1 - l23_1, d2 = l01_2 - l23_2;
+        if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+            bound = std::max(bound, l01_1 + (l01_2 - l01_1) * d1 / (d1 - d2)); // where they meet
+        return bound < 0.0;
     }
 
     /// Term i leads at xl and term j at xr (the ends of one cell of uncertain_interval()): their

@@ -52,8 +52,12 @@ Case random_case(std::mt19937& rng, int flavour) {
         // flavour 3: SigmoidProducts and SigmoidDifferences (their clip crossings by Newton steps)
         // with the Sigmoids and Concaves they meet on AllTerms
         static constexpr int sigmoid_pairs[] = {10, 11, 10, 11, 2, 12};
+        // flavour 4: Concaves and Spikes (log-convex) with log-concave shapes, SigmoidDifference
+        // among them (the rule for a log-concave term against a log-convex one)
+        static constexpr int log_pairs[] = {12, 12, 12, 7, 11, 11, 2, 5, 6, 4, 0, 13, 15, 8, 3};
         const int kind = flavour == 2   ? static_cast<int>(rng() % 2)
                          : flavour == 3 ? sigmoid_pairs[rng() % 6]
+                         : flavour == 4 ? log_pairs[rng() % 15]
                                         : static_cast<int>(rng() % 17);
         switch (kind) {
         case 0: c.shapes.emplace_back(model::Gaussian{m, s}); break;
@@ -279,6 +283,42 @@ TEST(DefuzzifyCurved, MatchesGeneralMethodOnRandomMixes) { compare_with_general(
 TEST(DefuzzifyCurved, MatchesGeneralMethodOnNarrowShapes) { compare_with_general(1, 5u, 800); }
 TEST(DefuzzifyCurved, MatchesGeneralMethodOnGaussiansAndBells) { compare_with_general(2, 8u, 1500); }
 TEST(DefuzzifyCurved, MatchesGeneralMethodOnSigmoidPairs) { compare_with_general(3, 21u, 1500); }
+TEST(DefuzzifyCurved, MatchesGeneralMethodOnLogConvexPairs) { compare_with_general(4, 34u, 1500); }
+
+TEST(DefuzzifyCurved, SigmoidDifferenceIsLogConcaveWhereItHasOneSign) {
+    // The crossing rule for a log-concave term against a log-convex one counts a SigmoidDifference
+    // as log-concave between its kinks (numerics.md): ln|s₁ − s₂| has second differences ≤ 0
+    // wherever s₁ − s₂ keeps its sign, for slopes of any signs and sizes (long double, step 1e-3).
+    std::mt19937 rng(77);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int checked = 0;
+    for (int k = 0; k < 400; ++k) {
+        const long double r1 = (rng() % 2 ? 1 : -1) * (0.2L + 30 * u(rng)), r2 = (rng() % 2 ? 1 : -1) * (0.2L + 30 * u(rng));
+        const long double c1 = 10 * u(rng), c2 = 10 * u(rng);
+        // s₁ − s₂, as the mirrored sigmoids where both arguments are positive (as mu() takes it),
+        // with a bound on the rounding of ln|s₁ − s₂|: 10 ulp of the larger term over |s₁ − s₂|
+        long double err = 0;
+        const auto d = [&](long double x) {
+            const long double a1 = r1 * (x - c1), a2 = r2 * (x - c2);
+            const bool mirrored = a1 > 0 && a2 > 0;
+            const long double t1 = 1 / (1 + std::exp(mirrored ? a1 : -a1)), t2 = 1 / (1 + std::exp(mirrored ? a2 : -a2));
+            const long double v = mirrored ? t2 - t1 : t1 - t2;
+            err += 10 * std::numeric_limits<long double>::epsilon() * std::max(t1, t2) / std::abs(v);
+            return v;
+        };
+        constexpr long double h = 1e-3L;
+        for (long double x = -2; x < 12; x += 0.0137L) {
+            err = 0;
+            const long double a = d(x - h), b = d(x), c = d(x + h);
+            if (!((a > 0 && b > 0 && c > 0) || (a < 0 && b < 0 && c < 0))) continue;
+            if (!(err < 1e-6L)) continue; // rounding swamps the curvature
+            const long double second = std::log(std::abs(a)) + std::log(std::abs(c)) - 2 * std::log(std::abs(b));
+            EXPECT_LE(second, 2 * err + 1e-16L) << "x " << static_cast<double>(x);
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 100000);
+}
 
 TEST(DefuzzifyCurved, GaussianSumsMatchGeneralMethodAndBruteForce) {
     std::mt19937 rng(1213);
