@@ -100,11 +100,15 @@ struct Term {
 };
 
 /// Shapes whose logarithm is concave between their kinks: straight segments and the quadratics
-/// of Pi, S and Z shapes, Gaussians and their products, sigmoids and their products, Spike and
-/// Cosine. (Concave, a hyperbola, is log-convex; Bell and SigmoidDifference are neither.)
+/// of Pi, S and Z shapes, Gaussians and their products, sigmoids and their products, Spike,
+/// Cosine, and SigmoidDifference: where s₁ > s₂, with sᵢ = σ(aᵢ), aᵢ affine in x,
+/// s₁ − s₂ = (e^{−a₂} − e^{−a₁})·σ(a₁)σ(a₂), so ln(s₁ − s₂) = −a₂ + ln(1 − e^{a₂ − a₁}) + ln σ(a₁) +
+/// ln σ(a₂), each concave (ln(1 − eᵘ) for u < 0, ln σ), and likewise s₂ − s₁ where s₂ > s₁; its
+/// kinks include where s₁ = s₂. (Concave, a hyperbola, is log-convex; a Bell is neither.)
 [[nodiscard]] bool log_concave(Kind k) noexcept {
     return k == Kind::polynomial || k == Kind::gaussian || k == Kind::gauss2 || k == Kind::gauss_product ||
-           k == Kind::sigmoid || k == Kind::sigmoid_product || k == Kind::spike || k == Kind::cosine;
+           k == Kind::sigmoid || k == Kind::sigmoid_product || k == Kind::spike || k == Kind::cosine ||
+           k == Kind::sigmoid_difference;
 }
 
 /// tⁿ by squaring (n ≥ 1), as the pointwise Bell takes it.
@@ -140,6 +144,31 @@ using shapes::whole_power;
 
 [[nodiscard]] double value(const Term& t, double x) noexcept { return std::min(t.clip, t.k * mu(t, x)); }
 
+/// μ of a SigmoidProduct or SigmoidDifference as mu() computes it (the same operations), with its
+/// derivative in dm: (s₁s₂)' = s₁s₂(r₁(1 − s₁) + r₂(1 − s₂)) and (s₁ − s₂)' = r₁s₁(1 − s₁) −
+/// r₂s₂(1 − s₂), each s(1 − s) = E/(1 + E)² from the exponential E = e^{±a} that gives s or 1 − s.
+[[nodiscard]] double sigmoid_pair(const Term& t, double x, double& dm) noexcept {
+    if (t.kind == Kind::sigmoid_product) {
+        const auto& s = *std::get_if<model::SigmoidProduct>(t.shape);
+        const double e1 = s.rising == 0.0 ? 1.0 : std::exp(-s.rising * (x - s.left));
+        const double e2 = s.falling == 0.0 ? 1.0 : std::exp(-s.falling * (x - s.right));
+        const double s1 = 1.0 / (1.0 + e1), s2 = 1.0 / (1.0 + e2);
+        const double m = s1 * s2;
+        dm = m * (s.rising * e1 * s1 + s.falling * e2 * s2);
+        return m;
+    }
+    const auto& s = *std::get_if<model::SigmoidDifference>(t.shape);
+    const double a1 = s.rising * (x - s.left), a2 = s.falling * (x - s.right);
+    const bool mirrored = a1 > 0.0 && a2 > 0.0;
+    const double e1 = std::exp(mirrored ? a1 : -a1), e2 = std::exp(mirrored ? a2 : -a2);
+    const double t1 = 1.0 / (1.0 + e1), t2 = 1.0 / (1.0 + e2);
+    const double d = mirrored ? t2 - t1 : t1 - t2;
+    const double slope = s.rising * e1 * t1 * t1 - s.falling * e2 * t2 * t2;
+    if (s.clamped && d < 0.0) { dm = 0.0; return 0.0; }
+    dm = d < 0.0 ? -slope : slope;
+    return std::abs(d);
+}
+
 /// A root of s on [a, b] given s(a)·s(b) < 0: Illinois steps (exact in one step when s is
 /// linear) inside a bracket that shrinks to rounding, with a bisection whenever a step fails to
 /// halve it. The tolerance is on x only: a crossing of two tails, where both values are tiny,
@@ -167,6 +196,28 @@ double find_root(S&& s, double a, double b, double fa, double fb, double ftol = 
             if (side == -1) fa *= 0.5;
             side = -1;
         }
+    }
+    return 0.5 * (a + b);
+}
+
+/// A root of s on [a, b] given s(a)·s(b) < 0, where s(x, ds) also gives s'(x) in ds: Newton steps
+/// from the secant point, inside a bracket that shrinks with every value, with a bisection whenever a
+/// step leaves it; until |s| ≤ ftol, a step below rounding, or a bracket at rounding.
+template <class S>
+double find_root_newton(S&& s, double a, double b, double fa, double fb, double ftol) noexcept {
+    if (a > b) { std::swap(a, b); std::swap(fa, fb); }
+    double x = a - fa * (b - a) / (fb - fa);
+    for (int it = 0; it < 100; ++it) {
+        if (b - a <= 2e-16 * std::max(std::abs(a), std::abs(b)) || b - a < 1e-300) break;
+        if (!(x > a && x < b)) x = 0.5 * (a + b);
+        double ds = 0.0;
+        const double fx = s(x, ds);
+        if (std::abs(fx) <= ftol) return x;
+        if ((fx > 0.0) == (fa > 0.0)) { a = x; fa = fx; } else { b = x; fb = fx; }
+        const double step = fx / ds;
+        if (std::abs(step) <= 2e-16 * std::abs(x)) return x; // the root within rounding of x
+        const double next = x - step;
+        x = next > a && next < b ? next : 0.5 * (a + b);
     }
     return 0.5 * (a + b);
 }
@@ -322,6 +373,16 @@ double level_crossing(const Term& t, double level, double p, double q, double pp
         if (x >= p && x <= q) return x;
     }
     // the level itself sets the scale: |k·μ − level| ≤ 4 ulp of it is as close as rounding allows
+    if (t.kind == Kind::sigmoid_product || t.kind == Kind::sigmoid_difference) {
+        return find_root_newton(
+            [&](double y, double& dy) {
+                double dm = 0.0;
+                const double m = sigmoid_pair(t, y, dm);
+                dy = t.k * dm;
+                return t.k * m - level;
+            },
+            pp, qq, gp - level, gq - level, 4e-16 * level);
+    }
     return find_root([&](double y) { return t.k * mu(t, y) - level; }, pp, qq, gp - level, gq - level, 4e-16 * level);
 }
 
@@ -812,6 +873,29 @@ void prepare_bell_table(unsigned p, CurvedOutput& c) {
     }
 }
 
+/// A Cosine's side as 1 − cos φ, φ = π − ω|x − c| ∈ [0, π] the angle from the support's end: its
+/// integrals G(φ) = ∫₀^φ (1 − cos ψ) = φ − sin φ and H(φ) = ∫₀^φ ψ(1 − cos ψ) = φ²/2 − φ sin φ −
+/// cos φ + 1, given sin φ and cos φ, by their series below φ = ½ (the closed forms cancel there: a
+/// clip of 1e-13 leaves φ ≈ 6e-7 at the tails).
+struct CosineAngle {
+    double g, h;
+};
+
+[[nodiscard]] CosineAngle cosine_angle(double phi, double sn, double cs) noexcept {
+    if (phi >= 0.5) return CosineAngle{phi - sn, 0.5 * phi * phi - phi * sn - cs + 1.0};
+    const double p2 = phi * phi;
+    // φ³/3! − φ⁵/5! + …, and φ⁴/8 − φ⁶/144 + … (Σ (−1)ᵏ⁺¹ φ^{2k+2}/((2k)!(2k + 2)))
+    double g = 0.0, h = 0.0, term = phi, fact = 1.0;
+    for (int k = 1; k <= 8; ++k) {
+        term *= p2; // φ^{2k+1}
+        fact *= (2.0 * k) * (2.0 * k + 1.0);
+        const double sign = k % 2 == 1 ? 1.0 : -1.0;
+        g += sign * term / fact;
+        h += sign * term * phi * (2.0 * k + 1.0) / (fact * (2.0 * k + 2.0));
+    }
+    return CosineAngle{g, h};
+}
+
 struct Moments {
     double area = 0.0;
     double moment = 0.0;
@@ -891,13 +975,22 @@ struct Quadrature {
             return r;
         }
         case Kind::cosine: {
-            // ½(1 + cos θ), θ = ω(x − c): ∫ = ½(Δx + Δ sin θ / ω); ∫x = ½(Δx²/2 + Δ[x sin θ/ω + cos θ/ω²])
+            // ½(1 − cos φ) on one side of the centre with x = e ∓ φ/ω, e the support's end on that
+            // side, φ = π − ω|x − c|: ∫ = ½ΔG/ω, ∫x = ½(e·ΔG ∓ ΔH/ω)/ω, Δ from the end nearer e
+            // to the other (cosine_angle(); ½(Δx + Δ sin θ/ω) cancels in the tails, and the bisector's
+            // Newton steps integrate from a piece's start)
             const auto& s = *std::get_if<model::Cosine>(t.shape);
-            const double w = 2.0 * std::numbers::pi / s.width;
-            const double tu = w * (u - s.center), tv = w * (v - s.center);
-            const double su = std::sin(tu), sv = std::sin(tv), cu = std::cos(tu), cv = std::cos(tv);
-            r.area = 0.5 * t.k * ((v - u) + (sv - su) / w);
-            r.moment = 0.5 * t.k * (0.5 * (v - u) * (v + u) + (v * sv - u * su) / w + (cv - cu) / (w * w));
+            const double omega = 2.0 * std::numbers::pi / s.width, half = 0.5 * s.width;
+            const auto at = [&](double x) {
+                const double phi = std::clamp(std::numbers::pi - omega * std::abs(x - s.center), 0.0, std::numbers::pi);
+                return cosine_angle(phi, std::sin(phi), std::cos(phi));
+            };
+            const CosineAngle au = at(u), av = at(v);
+            const bool right = mid >= s.center;
+            const double e = right ? s.center + half : s.center - half;
+            const double dg = right ? au.g - av.g : av.g - au.g, dh = right ? au.h - av.h : av.h - au.h;
+            r.area = 0.5 * t.k * dg / omega;
+            r.moment = 0.5 * t.k * (e * dg + (right ? -dh : dh) / omega) / omega;
             return r;
         }
         case Kind::spike: {
@@ -1188,37 +1281,18 @@ struct Engine {
         cut[nc++] = {high, 0, unknown_at};
         for (std::size_t i = 1; i < nc; ++i) // insertion sort: a few dozen points at most
             for (std::size_t j = i; j > 0 && cut[j].x < cut[j - 1].x; --j) std::swap(cut[j], cut[j - 1]);
-        // A Cosine's side as 1 − cos φ, φ = π − |θ| ∈ [0, π] the angle from the support's end: its
-        // integrals G(φ) = φ − sin φ and H(φ) = ∫₀^φ ψ(1 − cos ψ) = φ²/2 − φ sin φ − cos φ + 1 by
-        // their series below φ = ½ (they cancel there: a clip of 1e-13 leaves φ ≈ 6e-7 at the tails),
-        // with φ, sin φ and cos φ known at the clip points (sin²(φ/2) = l) and at the centre.
+        // A Cosine's side by cosine_angle(), with φ, sin φ and cos φ known at the clip points
+        // (sin²(φ/2) = l) and at the centre.
         const double omega = 2.0 * std::numbers::pi / w0;
-        struct Angle {
-            double g, h;
-        };
-        const auto integrals = [](double phi, double sn, double cs) {
-            if (phi >= 0.5) return Angle{phi - sn, 0.5 * phi * phi - phi * sn - cs + 1.0};
-            const double p2 = phi * phi;
-            // φ³/3! − φ⁵/5! + …, and φ⁴/8 − φ⁶/144 + … (Σ (−1)ᵏ⁺¹ φ^{2k+2}/((2k)!(2k + 2)))
-            double g = 0.0, h = 0.0, term = phi, fact = 1.0;
-            for (int k = 1; k <= 8; ++k) {
-                term *= p2;        // φ^{2k+1}
-                fact *= (2.0 * k) * (2.0 * k + 1.0);
-                const double sign = k % 2 == 1 ? 1.0 : -1.0;
-                g += sign * term / fact;
-                h += sign * term * phi * (2.0 * k + 1.0) / (fact * (2.0 * k + 2.0));
-            }
-            return Angle{g, h};
-        };
         const auto angle = [&](const Cut& q, std::size_t i) {
             if (q.term == i && q.at < max_symmetric) {
                 const double l = terms[q.at].clip / terms[q.at].k;
-                return integrals(phi_clip[q.at], 2.0 * std::sqrt(l * (1.0 - l)), 1.0 - 2.0 * l);
+                return cosine_angle(phi_clip[q.at], 2.0 * std::sqrt(l * (1.0 - l)), 1.0 - 2.0 * l);
             }
-            if (q.term == i && q.at == centre_at) return integrals(std::numbers::pi, 0.0, -1.0);
-            if (q.term == i && q.at == support_at) return Angle{0.0, 0.0};
+            if (q.term == i && q.at == centre_at) return cosine_angle(std::numbers::pi, 0.0, -1.0);
+            if (q.term == i && q.at == support_at) return CosineAngle{0.0, 0.0};
             const double phi = std::max(0.0, std::numbers::pi - omega * std::abs(q.x - centre[i]));
-            return integrals(phi, std::sin(phi), std::cos(phi));
+            return cosine_angle(phi, std::sin(phi), std::cos(phi));
         };
         std::size_t lead = max_terms;
         int regime = 0;
@@ -1232,7 +1306,7 @@ struct Engine {
             if (!cosine) { add_piece(u, v, lead, false); return; }
             // ½k(1 − cos φ) with x = e ∓ φ/ω, e the support's end on the piece's side: ∫ = ½k·ΔG/ω,
             // ∫x = ½k(e·ΔG ∓ ΔH/ω)/ω, Δ from the end nearer e to the other
-            const Angle au = angle(cut[start], lead), av = angle(cut[end], lead);
+            const CosineAngle au = angle(cut[start], lead), av = angle(cut[end], lead);
             const bool right = regime > 0;
             const double e = right ? centre[lead] + support : centre[lead] - support;
             const double dg = right ? au.g - av.g : av.g - au.g, dh = right ? au.h - av.h : av.h - au.h;
@@ -1427,15 +1501,20 @@ struct Engine {
                 return true;
             }
             if (el >= 0.0 && er >= 0.0) return true; // a concave function above 0 at both ends
-            // f/g is unimodal: golden-section search for a point where f > g
+            // f/g is unimodal: golden-section search for a point where f > g, stopped once
+            // below_on() shows that ψ = ln(f/g) < 0 on [lo, hi] (where the maximum lies)
             const double r = 0.5 * (std::sqrt(5.0) - 1.0);
             double lo = aa, hi = bb;
             double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
             const auto ratio = [&](double y) { return value(f, y) / value(g, y); };
             double y1 = ratio(x1), y2 = ratio(x2);
+            const double fa = concave_j ? ti.vl : tj.vl, ga = concave_j ? tj.vl : ti.vl;
+            const double fb = concave_j ? ti.vr : tj.vr, gb = concave_j ? tj.vr : ti.vr;
+            double y_lo = fa / ga, y_hi = fb / gb;
             for (int it = 0; it < 80 && y1 <= 1.0 && y2 <= 1.0 && (hi - lo) > 1e-13 * (bb - aa); ++it) {
-                if (y1 < y2) { lo = x1; x1 = x2; y1 = y2; x2 = lo + r * (hi - lo); y2 = ratio(x2); }
-                else { hi = x2; x2 = x1; y2 = y1; x1 = hi - r * (hi - lo); y1 = ratio(x1); }
+                if (it % 2 == 1 && below_on(lo, x1, x2, hi, y_lo, y1, y2, y_hi)) break;
+                if (y1 < y2) { lo = x1; y_lo = y1; x1 = x2; y1 = y2; x2 = lo + r * (hi - lo); y2 = ratio(x2); }
+                else { hi = x2; y_hi = y2; x2 = x1; y2 = y1; x1 = hi - r * (hi - lo); y1 = ratio(x1); }
             }
             if (!(std::isfinite(y1) && std::isfinite(y2))) return false;
             if (y1 <= 1.0 && y2 <= 1.0) return true; // f stays below g
@@ -1448,6 +1527,28 @@ struct Engine {
             return true;
         }
         return false;
+    }
+
+    /// Whether a concave ψ with ψ(pₖ) = ln yₖ at p₀ < p₁ < p₂ < p₃ is below 0 on [p₀, p₃]: a concave
+    /// function lies below the extension of any chord outside the chord's interval, so ψ is below
+    /// the line through p₁, p₂ on [p₀, p₁] and [p₂, p₃], and below both the line through p₀, p₁ and
+    /// the one through p₂, p₃ on [p₁, p₂] (their minimum is largest where they meet or at an end).
+    [[nodiscard]] static bool below_on(double p0, double p1, double p2, double p3, double y0, double y1, double y2,
+                                       double y3) noexcept {
+        const double q0 = std::log(y0), q1 = std::log(y1), q2 = std::log(y2), q3 = std::log(y3);
+        if (!(std::isfinite(q0) && std::isfinite(q1) && std::isfinite(q2) && std::isfinite(q3))) return false;
+        if (!(p0 < p1 && p1 < p2 && p2 < p3)) return false;
+        const auto line = [](double u, double qu, double v, double qv, double x) {
+            return qu + (qv - qu) * (x - u) / (v - u);
+        };
+        double bound = std::max(line(p1, q1, p2, q2, p0), line(p1, q1, p2, q2, p3));
+        const double l01_1 = q1, l01_2 = line(p0, q0, p1, q1, p2);
+        const double l23_1 = line(p2, q2, p3, q3, p1), l23_2 = q2;
+        bound = std::max({bound, std::min(l01_1, l23_1), std::min(l01_2, l23_2)});
+        const double d1 = l01_1 - l23_1, d2 = l01_2 - l23_2;
+        if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+            bound = std::max(bound, l01_1 + (l01_2 - l01_1) * d1 / (d1 - d2)); // where they meet
+        return bound < 0.0;
     }
 
     /// Term i leads at xl and term j at xr (the ends of one cell of uncertain_interval()): their
@@ -1562,8 +1663,10 @@ struct Engine {
     }
 
     /// [l.x, r.x] with the same leader ℓ at both ends has no other leader inside when, for every
-    /// other candidate c, (ℓ − c)(l) + (ℓ − c)(r) > L·(r.x − l.x) with L ≥ |(ℓ − c)'| there: the
-    /// difference stays positive (each end's margin falls by at most L per unit length).
+    /// other candidate c, one of these holds (every candidate is monotonic on the base interval):
+    /// ℓ and c do not move the same way (one constant, or opposite directions), so ℓ − c is
+    /// monotonic and above 0 at both ends; both rise and ℓ(l) > c(r), or both fall and ℓ(r) > c(l),
+    /// so min ℓ > max c on the cell; or the margins at the ends outlast bounds on the slopes (below).
     [[nodiscard]] bool certified(const Sample& l, const Sample& r, const std::size_t* cand, std::size_t nc) const noexcept {
         std::size_t li = 0;
         while (cand[li] != l.lead) ++li;
@@ -1574,11 +1677,20 @@ struct Engine {
         for (std::size_t c = 0; c < nc; ++c) {
             if (c == li) continue;
             const Term& tc = terms[cand[c]];
-            const double sc = slope_bound(tc, l.x, r.x, l.y[c], r.y[c]);
             const int dc = tc.constant ? 0 : (tc.vr > tc.vl ? 1 : -1);
-            // two terms moving the same way: |f' − g'| ≤ max(|f'|, |g'|)
-            const double lip = dl == dc ? std::max(sl, sc) : sl + sc;
-            if (!((l.y[li] - l.y[c]) + (r.y[li] - r.y[c]) > lip * width)) return false;
+            if (dl != dc || dl == 0) {
+                if (l.y[li] > l.y[c] && r.y[li] > r.y[c]) continue;
+            } else if (dl > 0 ? l.y[li] > r.y[c] : r.y[li] > l.y[c]) {
+                continue;
+            }
+            // Both move the same way. Falling: (ℓ − c)' ≥ ℓ' ≥ −sₗ, so the margin falls by at most sₗ
+            // per unit length going right from l, and by at most s_c going left from r (rising:
+            // s_c going right, sₗ going left). It stays above the larger of the two lines, whose
+            // lowest point is above 0 when Mₗ·s_back + Mᵣ·s_fwd > s_fwd·s_back·width.
+            const double sc = slope_bound(tc, l.x, r.x, l.y[c], r.y[c]);
+            const double s_fwd = dl > 0 ? sc : sl, s_back = dl > 0 ? sl : sc;
+            const double ml = l.y[li] - l.y[c], mr = r.y[li] - r.y[c];
+            if (!(ml * s_back + mr * s_fwd > s_fwd * s_back * width)) return false;
         }
         return true;
     }
