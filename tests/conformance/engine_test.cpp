@@ -205,6 +205,25 @@ TEST(Engine, PreparedCurvedEvaluateAllocatesNothing) {
     }
 }
 
+TEST(Engine, WeightedInverseEvaluateAllocatesNothing) {
+    // The weighted evaluator's inverse form (CompiledData::weighted_inverse): Tsukamoto rules of
+    // plain conclusions, with now and then a NaN input that sends an evaluation to the general path.
+    const std::string file = std::string(FUZZY_SHARED_DIR) + "/corpus/fuzzylite/tsukamoto/tsukamoto.fcl";
+    if (!std::filesystem::exists(file)) GTEST_SKIP() << "corpus not found: " << file;
+    SourceManager sources;
+    DiagnosticBag diags;
+    LoadOptions options;
+    options.dialect = model::Dialect::fuzzylite;
+    const auto engine = load_file(file, sources, diags, options);
+    ASSERT_TRUE(engine.has_value());
+    ASSERT_TRUE(engine->data().weighted_inverse);
+    EXPECT_EQ(allocations_in_evaluations(*engine, [](int i, std::vector<double>& in) {
+                  in[0] = (i % 41) / 2.0 - 10.0;
+                  if (i % 100 == 0) in[0] = std::nan("");
+              }),
+              0);
+}
+
 TEST(Engine, SmallTakagiSugenoEvaluateAllocatesNothing) {
     // The small Takagi-Sugeno evaluator (docs/architecture.md), with now and then a NaN input that
     // sends an evaluation to the general path and back.

@@ -12,6 +12,7 @@
 #include <fuzzy/load.hpp>
 
 #include "compile/compiled_data.hpp"
+#include "eval/crisp.hpp"
 #include "eval/membership.hpp"
 #include "eval/workspace_data.hpp"
 #include "support/corpus.hpp"
@@ -909,13 +910,13 @@ TEST(WeightedOutputs, MatchesTheGeneralPath) {
     EXPECT_GE(weighted_engines, 3u);
 }
 
-// FCL text in fuzzylite's dialect, without lint; a failure (with the diagnostics) when it does
+// FCL text in a dialect, without lint; a failure (with the diagnostics) when it does
 // not load.
-std::optional<CompiledEngine> load_fuzzylite(const std::string& text, const std::string& name) {
+std::optional<CompiledEngine> load_in(const std::string& text, const std::string& name, model::Dialect dialect) {
     SourceManager sources;
     DiagnosticBag diags;
     LoadOptions options;
-    options.dialect = model::Dialect::fuzzylite;
+    options.dialect = dialect;
     options.lint = false;
     auto loaded = load_string(text, name, sources, diags, options);
     if (!loaded) {
@@ -924,6 +925,10 @@ std::optional<CompiledEngine> load_fuzzylite(const std::string& text, const std:
         ADD_FAILURE() << why.str();
     }
     return loaded;
+}
+
+std::optional<CompiledEngine> load_fuzzylite(const std::string& text, const std::string& name) {
+    return load_in(text, name, model::Dialect::fuzzylite);
 }
 
 // `trials` random rows through the weighted evaluator (fast) and the general path (slow):
@@ -1130,6 +1135,120 @@ END_FUNCTION_BLOCK
             }
         }
     });
+}
+
+// Rules whose conclusions are all plain Tsukamoto ones (CompileOptions::weighted_inverses): the
+// conclusions fired output by output after the rules, by runs of one inverse kind, give the general
+// path's bits. Several outputs, one concluded twice by a rule, kinds alternating within an output
+// (runs), rules a zero Triangle membership skips, an output no rule writes, NC and LOCK defaults,
+// in fuzzylite's dialect (threshold 1e-6: Sigmoids without the test at 0) and in IEC's
+// (threshold 0).
+TEST(WeightedOutputs, InverseFormMatchesTheGeneralPath) {
+    const std::string text = R"(
+FUNCTION_BLOCK inverses
+VAR_INPUT u : REAL; v : REAL; END_VAR
+VAR_OUTPUT a : REAL; b : REAL; c : REAL; e : REAL; END_VAR
+FUZZIFY u
+  RANGE := (0.000 .. 10.000);
+  TERM low := Triangle 0.000 0.000 6.000;
+  TERM mid := Triangle 2.000 5.000 8.000;
+  TERM high := Triangle 4.000 10.000 10.000;
+END_FUZZIFY
+FUZZIFY v
+  RANGE := (-10.000 .. 10.000);
+  TERM small := Bell -10.000 5.000 3.000;
+  TERM large := Bell 10.000 5.000 2.000;
+END_FUZZIFY
+DEFUZZIFY a
+  RANGE := (0.000 .. 1.000);
+  TERM r1 := Ramp 0.100 0.900;
+  TERM s1 := Sigmoid 0.500 20.000;
+  TERM s2 := Sigmoid 0.400 -15.000;
+  TERM r2 := Ramp 0.800 0.200;
+  METHOD : COGS;
+  DEFAULT := nan | NC;
+END_DEFUZZIFY
+DEFUZZIFY b
+  RANGE := (0.000 .. 1.000);
+  TERM z := ZShape 0.200 0.800;
+  TERM s := SShape 0.100 0.700;
+  TERM k := Concave 0.400 0.600;
+  TERM k2 := Concave 0.700 0.500;
+  METHOD : COGS;
+  DEFAULT := 0.250;
+  LOCK : RANGE;
+END_DEFUZZIFY
+DEFUZZIFY c
+  RANGE := (0.000 .. 1.000);
+  TERM s := Sigmoid 0.300 10.000;
+  METHOD : COGS;
+  DEFAULT := nan;
+END_DEFUZZIFY
+DEFUZZIFY e
+  RANGE := (0.000 .. 1.000);
+  TERM r := Ramp 0.000 1.000;
+  METHOD : COGS;
+  DEFAULT := 0.500;
+END_DEFUZZIFY
+RULEBLOCK
+  AND : MIN;
+  OR : MAX;
+  RULE 1 : if u is low then a is r1 and b is z and a is s1
+  RULE 2 : if u is mid and v is small then b is s and a is s2 and c is s
+  RULE 3 : if u is high or v is large then a is r2 and b is k and b is z
+  RULE 4 : if u is mid and u is high then b is k2 and a is s1
+  RULE 5 : if v is small then c is s and b is s and a is r1
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)";
+    for (const auto dialect : {model::Dialect::fuzzylite, model::Dialect::iec}) {
+        const auto loaded = load_in(text, "inverses.fcl", dialect);
+        ASSERT_TRUE(loaded.has_value());
+        const model::Engine& model = loaded->model();
+        const CompiledEngine fast = compile(model);
+        ASSERT_TRUE(fast.data().weighted_inverse);
+        CompileOptions rule_by_rule;
+        rule_by_rule.weighted_inverses = false;
+        EXPECT_FALSE(compile(model, rule_by_rule).data().weighted_inverse);
+        EXPECT_TRUE(compile(model, rule_by_rule).data().weighted);
+        using Kind = detail::WeightedInverseRun::Kind;
+        const Kind sigmoid = dialect == model::Dialect::fuzzylite ? Kind::sigmoid_above : Kind::sigmoid;
+        std::vector<Kind> kinds;
+        for (const auto& run : fast.data().weighted_inverse_runs) kinds.push_back(run.kind);
+        // a: r1 s1 | s2 | r2 | s1 r1; b: z | s | k z | k2 | s; c: s | s; e: nothing.
+        EXPECT_EQ(kinds, (std::vector<Kind>{Kind::ramp, sigmoid, Kind::ramp, sigmoid, Kind::ramp, Kind::z_shape,
+                                            Kind::s_shape, Kind::concave, Kind::z_shape, Kind::concave, Kind::s_shape,
+                                            sigmoid}));
+        EXPECT_EQ(fast.data().weighted_inverses.size(), 14u);
+        expect_weighted_rows_match(model, 29, 6000, [](const std::string&, const Workspace&, const Workspace&) {});
+    }
+}
+
+// The Sigmoid inverse's tests written without is_eq (eval::inverse::sigmoid_prepared, and
+// sigmoid_above_macheps above 1e-6) give is_eq's results bit for bit, at the boundaries too.
+TEST(WeightedOutputs, SigmoidInverseTestsAreIsEq) {
+    namespace inv = eval::inverse;
+    const auto reference = [](double w) {
+        if (inv::is_eq(w, 1.0)) return 0.75;
+        if (inv::is_eq(w, 0.0)) return 0.25;
+        return 0.5 + eval::fast_log(1.0 / w - 1.0) / -20.0;
+    };
+    const double eps = inv::macheps, inf = std::numeric_limits<double>::infinity();
+    std::vector<double> ws{0.0, -0.0, 1.0, eps, -eps, 1.0 + eps, 1.0 - eps, std::nextafter(eps, 0.0),
+                           std::nextafter(eps, 1.0), std::nextafter(1.0 - eps, 0.0), std::nextafter(1.0 - eps, 1.0),
+                           std::nextafter(1.0 + eps, 2.0), std::nextafter(1.0 + eps, 0.0), 4.9e-324, 0.5, 2.0, -1.0, inf,
+                           -inf, std::numeric_limits<double>::quiet_NaN()};
+    std::mt19937_64 random(31);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int k = 0; k < 20000; ++k) ws.push_back(k % 2 == 0 ? unit(random) : std::ldexp(unit(random), -static_cast<int>(k % 40)));
+    int above = 0;
+    for (const double w : ws) {
+        EXPECT_TRUE(same_bits(inv::sigmoid_prepared(0.5, -20.0, 0.25, 0.75, w), reference(w))) << w;
+        if (!(w > eps)) continue;
+        ++above;
+        EXPECT_TRUE(same_bits(inv::sigmoid_above_macheps(0.5, -20.0, 0.75, w), reference(w))) << w;
+    }
+    EXPECT_GT(above, 10000);
 }
 
 // Rules skipped at a zero membership (CompileOptions::skip_zero_rules): every T-norm over hedged
@@ -1356,6 +1475,11 @@ TEST(WeightedOutputs, WhichEnginesTakeThePath) {
         if (compile(model).data().weighted) weighted.insert(name);
     for (const auto& name : expected) EXPECT_TRUE(weighted.count(name)) << name << " no longer takes the weighted path";
     for (const auto& name : weighted) EXPECT_TRUE(expected.count(name)) << name << " now takes the weighted path: add it here";
+    // Of those, every rule concluding plain Tsukamoto terms only (CompiledData::weighted_inverse).
+    std::set<std::string> inverse;
+    for (const auto& [name, model] : load_all())
+        if (compile(model).data().weighted_inverse) inverse.insert(name);
+    EXPECT_EQ(inverse, (std::set<std::string>{"fuzzylite/tsukamoto/tsukamoto.fcl"}));
 }
 
 } // namespace

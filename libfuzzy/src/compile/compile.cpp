@@ -1424,6 +1424,42 @@ private:
                 for (std::uint32_t slot = 0; slot < d.weighted_guard_end; ++slot) d.weighted_slot_skips[slot] = d.weighted_skips[slot];
             }
         }
+        // Every rule's conclusions plain Tsukamoto ones at its degree: by output, in rule order.
+        d.weighted_inverse = options_.weighted_inverses && !rules.empty() &&
+                             std::all_of(rules.begin(), rules.end(),
+                                         [](const detail::WeightedRule& wr) { return wr.inverses && !wr.weighted; });
+        if (d.weighted_inverse) {
+            using RunKind = detail::WeightedInverseRun::Kind;
+            auto& runs = d.weighted_inverse_runs;
+            for (const std::uint32_t o : d.weighted_finish) {
+                detail::WeightedInverseOutput io;
+                io.output = o;
+                io.activated_begin = d.outputs[o].activated_begin;
+                io.run_begin = u32(runs.size());
+                for (std::uint32_t r = 0; r < rules.size(); ++r) {
+                    for (std::uint32_t k = rules[r].consequent_begin; k < rules[r].consequent_end; ++k) {
+                        const auto& wc = d.weighted_consequents[k];
+                        if (wc.output != o) continue;
+                        RunKind kind = RunKind::ramp;
+                        switch (wc.z_kind) {
+                        case Z::ramp: kind = RunKind::ramp; break;
+                        // The degree exceeds the threshold, 1e-6 with fuzzylite's: never is_eq to 0.
+                        case Z::sigmoid: kind = d.fuzzylite_thresholds ? RunKind::sigmoid_above : RunKind::sigmoid; break;
+                        case Z::s_shape: kind = RunKind::s_shape; break;
+                        case Z::z_shape: kind = RunKind::z_shape; break;
+                        default: kind = RunKind::concave; break; // inverses: nothing else
+                        }
+                        const bool sigmoid = wc.z_kind == Z::sigmoid;
+                        d.weighted_inverses.push_back({r, wc.term, wc.p0, wc.p1, sigmoid ? wc.low : wc.height, wc.high});
+                        if (u32(runs.size()) == io.run_begin || runs.back().kind != kind)
+                            runs.push_back({kind, u32(d.weighted_inverses.size() - 1), u32(d.weighted_inverses.size() - 1)});
+                        ++runs.back().end;
+                    }
+                }
+                io.run_end = u32(runs.size());
+                d.weighted_inverse_outputs.push_back(io);
+            }
+        }
         d.weighted_rules = std::move(rules);
         d.weighted = true;
     }

@@ -400,6 +400,30 @@ struct WeightedHedgeRun {
     std::uint32_t begin = 0, end = 0;
 };
 
+/// A conclusion of an engine on the weighted evaluator's inverse form (CompiledData::weighted_inverse):
+/// its rule, its term and its WeightedConsequent's prepared parameters (p0, p1; `a` the Sigmoid's
+/// value at degree 0 or the term's height, `b` the Sigmoid's value at degree 1).
+struct WeightedInverse {
+    std::uint32_t rule = 0, term = 0;
+    double p0 = 0.0, p1 = 0.0, a = 1.0, b = 0.0;
+};
+
+/// Consecutive conclusions of one output to terms of one inverse kind: CompiledData::weighted_inverses
+/// [begin, end). `sigmoid_above`: a Sigmoid whose degree is known to exceed fuzzylite's 1e-6
+/// (fuzzylite thresholds), so it is never is_eq to 0.
+struct WeightedInverseRun {
+    enum class Kind : std::uint8_t { ramp, sigmoid, sigmoid_above, s_shape, z_shape, concave };
+    Kind kind = Kind::ramp;
+    std::uint32_t begin = 0, end = 0;
+};
+
+/// An output of an engine on the weighted evaluator's inverse form, in weighted_finish order: its
+/// conclusions' runs, CompiledData::weighted_inverse_runs [run_begin, run_end).
+struct WeightedInverseOutput {
+    std::uint32_t output = 0, activated_begin = 0;
+    std::uint32_t run_begin = 0, run_end = 0;
+};
+
 struct CompiledData {
     model::Engine model;
     std::vector<std::string> input_names, output_names;
@@ -554,6 +578,13 @@ struct CompiledData {
     /// [+0, 1] and ordered parameters of magnitude at most 2¹⁰²² (each height·μ is +0 outside its
     /// support, and never NaN for an input that is not).
     std::vector<std::uint8_t> weighted_unit_inputs;
+    /// CompileOptions::weighted_inverses: every rule WeightedRule::inverses without a weight. The
+    /// rules then only write their degrees, and each output's conclusions (weighted_inverses, in
+    /// rule order: the general path's activated order) fire after them by runs of one kind.
+    bool weighted_inverse = false;
+    std::vector<WeightedInverse> weighted_inverses;
+    std::vector<WeightedInverseRun> weighted_inverse_runs;
+    std::vector<WeightedInverseOutput> weighted_inverse_outputs;
 };
 
 } // namespace fuzzy::detail

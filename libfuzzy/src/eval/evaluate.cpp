@@ -902,7 +902,10 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
     if (d.table) return detail::evaluate_table(d, inputs, outputs, w);
     if (d.small_ts) return evaluate_small_ts(d, inputs, outputs, w);
     if (d.sparse) return evaluate_sparse_or_general(d, w, inputs, outputs);
-    if (d.weighted) return evaluate_weighted(d, inputs, outputs, w);
+    if (d.weighted) {
+        if (d.weighted_inverse) return evaluate_weighted<true>(d, inputs, outputs, w);
+        return evaluate_weighted<false>(d, inputs, outputs, w);
+    }
     evaluate_general(d, w, inputs, outputs);
 }
 

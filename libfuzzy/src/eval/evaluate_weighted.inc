@@ -77,6 +77,19 @@
     return takagi_sugeno_value(d, w, out, count);
 }
 
+/// The memberships of an input whose terms are all Bells (x not NaN); whether one is NaN.
+[[gnu::always_inline]] inline bool weighted_bell_memberships(const detail::Term* terms, std::uint32_t begin, std::uint32_t end,
+                                                             double x, double* m) noexcept {
+    bool bad = false;
+    for (std::uint32_t slot = begin; slot < end; ++slot) {
+        const detail::Term& t = terms[slot];
+        const double mu = t.height * eval::shapes::bell(x, t.p[0], t.p[1], t.p[2], static_cast<unsigned>(t.p[3]));
+        bad |= std::isnan(mu);
+        m[slot] = mu;
+    }
+    return bad;
+}
+
 /// The memberships of an input whose terms are not all Triangles or all Trapezoids (x not NaN):
 /// slot_membership's values, the Bells and Gaussians of an input of only those inline; whether one
 /// is NaN. Out of line, once per input: evaluate_weighted's own loops compile as without it.
@@ -86,12 +99,7 @@
     const detail::Term* const terms = d.terms.data();
     bool bad = false;
     if (kind == detail::Term::Kind::bell) {
-        for (std::uint32_t slot = begin; slot < end; ++slot) {
-            const detail::Term& t = terms[slot];
-            const double mu = t.height * eval::shapes::bell(x, t.p[0], t.p[1], t.p[2], static_cast<unsigned>(t.p[3]));
-            bad |= std::isnan(mu);
-            m[slot] = mu;
-        }
+        bad = weighted_bell_memberships(terms, begin, end, x, m);
     } else if (kind == detail::Term::Kind::gaussian) {
         for (std::uint32_t slot = begin; slot < end; ++slot) {
             const detail::Term& t = terms[slot];
@@ -116,6 +124,78 @@
     std::fill(w.weighted_written.begin(), w.weighted_written.end(), ~std::uint64_t{0}); // every degree written
 }
 
+/// The conclusions of an engine on the weighted evaluator's inverse form (weighted_inverse), after
+/// its rules wrote their degrees, and its outputs finished: for each output in weighted_finish
+/// order, its conclusions in rule order (the order in which the rule-by-rule loop fills its
+/// activated slots and adds to its sums), each that fires (degree above the threshold: plain, no
+/// weights, so its level is the degree) in its slot, degree·z into Σ degree·z and Σ degree kept in
+/// locals; then defuzzify_output's last step and finish_output as in evaluate_weighted (a
+/// conclusion fired exactly when the count is not 0). One loop per run of one inverse kind.
+[[gnu::always_inline]] inline void finish_inverses(const detail::CompiledData& d, detail::WorkspaceData& w, double threshold,
+                                                   std::span<double> outputs) noexcept {
+    using Kind = detail::WeightedInverseRun::Kind;
+    const double* const degrees = w.rule_degrees.data();
+    std::uint32_t* const active_term = w.activated_term.data();
+    double* const active_degree = w.activated_degree.data();
+    std::uint32_t* const count = w.activated_count.data();
+    double* const values = w.values.data();
+    double* const previous = w.previous.data();
+    const detail::Output* const outs = d.outputs.data();
+    const detail::WeightedInverse* const inverses = d.weighted_inverses.data();
+    const detail::WeightedInverseRun* const runs = d.weighted_inverse_runs.data();
+    for (const detail::WeightedInverseOutput& io : d.weighted_inverse_outputs) {
+        double sum = 0.0, weights = 0.0;
+        std::uint32_t n = 0;
+        std::uint32_t* const terms_out = active_term + io.activated_begin;
+        double* const degrees_out = active_degree + io.activated_begin;
+        const auto fire = [&](const detail::WeightedInverseRun& run, auto z_at) {
+            for (const detail::WeightedInverse* c = inverses + run.begin, *const end = inverses + run.end; c != end; ++c) {
+                const double fired = degrees[c->rule];
+                if (!(fired > threshold)) continue;
+                terms_out[n] = c->term;
+                degrees_out[n] = fired;
+                ++n;
+                const double z = z_at(*c, fired);
+                sum += fired * z;
+                weights += fired;
+            }
+        };
+        for (std::uint32_t k = io.run_begin; k < io.run_end; ++k) {
+            const detail::WeightedInverseRun& run = runs[k];
+            namespace inv = eval::inverse;
+            using C = detail::WeightedInverse;
+            switch (run.kind) {
+            case Kind::ramp: fire(run, [](const C& c, double g) { return inv::ramp_span(c.p0, c.p1, g); }); break;
+            case Kind::sigmoid:
+                fire(run, [](const C& c, double g) { return inv::sigmoid_prepared(c.p0, c.p1, c.a, c.b, g); });
+                break;
+            case Kind::sigmoid_above:
+                fire(run, [](const C& c, double g) { return inv::sigmoid_above_macheps(c.p0, c.p1, c.b, g); });
+                break;
+            case Kind::s_shape:
+                fire(run, [](const C& c, double g) { return inv::s_shape(model::SShape{c.p0, c.p1}, g, c.a); });
+                break;
+            case Kind::z_shape:
+                fire(run, [](const C& c, double g) { return inv::z_shape(model::ZShape{c.p0, c.p1}, g, c.a); });
+                break;
+            case Kind::concave:
+                fire(run, [](const C& c, double g) { return inv::concave(model::Concave{c.p0, c.p1}, g, c.a); });
+                break;
+            }
+        }
+        const std::uint32_t o = io.output;
+        const detail::Output& out = outs[o];
+        count[o] = n;
+        double value = nan_value;
+        if (out.enabled && n != 0)
+            value = out.defuzzifier == model::Defuzzifier::weighted_sum ? sum : (weights == 0.0 ? nan_value : sum / weights);
+        value = settle(out, value, previous[o]);
+        values[model::index(out.variable)] = value;
+        outputs[o] = value;
+        previous[o] = value;
+    }
+}
+
 /// The weighted evaluator: the general path's values for one enabled block whose outputs are all
 /// weighted (Takagi-Sugeno or Tsukamoto). Memberships, rule degrees and the activated arrays are
 /// written as there; each activated conclusion's degree·z is added to its output's sums as it
@@ -123,7 +203,9 @@
 /// always, as defuzzify_output adds them: a zero degree adds exactly +0; every other z only at a
 /// non-zero degree). An output whose terms read other outputs is finished by defuzzify_output.
 /// On a NaN input or membership it runs the general path instead, before writing any output.
-/// (The parameters in evaluate()'s order: its tail call moves no registers.)
+/// (The parameters in evaluate()'s order: its tail call moves no registers.) Inverses: the engine
+/// is weighted_inverse; its rules only write their degrees, and finish_inverses does the rest.
+template <bool Inverses>
 [[gnu::noinline]] void evaluate_weighted(const detail::CompiledData& d, std::span<const double> inputs,
                                          std::span<double> outputs, detail::WorkspaceData& w) noexcept {
     double* const values = w.values.data();
@@ -209,7 +291,17 @@
                 zero_skips |= mu == 0.0 ? slot_skips[slot] : 0u;
             }
             break;
-        default: bad |= weighted_other_memberships(d, w, d.weighted_input_kinds[i], begin, end, x, m); break;
+        default:
+            // (Inline only here: in the other instance the Bells' loop moved the register
+            // allocation of the engines without Bells, round 3.)
+            if constexpr (Inverses) {
+                if (d.weighted_input_kinds[i] == Kind::bell) {
+                    bad |= weighted_bell_memberships(terms, begin, end, x, m);
+                    break;
+                }
+            }
+            bad |= weighted_other_memberships(d, w, d.weighted_input_kinds[i], begin, end, x, m);
+            break;
         }
     }
     if (bad) return weighted_fall_back(d, inputs, outputs, w);
@@ -270,6 +362,7 @@
             degree = run_rule(d, w, rules[r]);
         if (std::isnan(degree)) degree = 0.0;
         degrees[r] = degree;
+        if constexpr (Inverses) return;
         const detail::WeightedConsequent* c = consequents + wr.consequent_begin;
         if (wr.simple) {
             // Written always, counted when it fires, as in the general path.
@@ -370,6 +463,10 @@
             run(64 * chunk + static_cast<std::size_t>(std::countr_zero(k)));
     }
 
+    if constexpr (Inverses) {
+        finish_inverses(d, w, threshold, outputs);
+        return;
+    }
     // defuzzify_output's last step and finish_output, in the general path's order (every output
     // is in weighted_finish once: its activated count is stored there).
     std::uint32_t* const count = w.activated_count.data();

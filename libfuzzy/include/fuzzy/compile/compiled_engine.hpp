@@ -55,6 +55,11 @@ struct CompileOptions {
     /// input terms with values in [0, 1], no input ±0 (docs/performance.md, "The weighted
     /// evaluator"). Bit-identical either way.
     bool skip_zero_rules = true;
+    /// On the weighted evaluator: whether an engine whose rules all conclude plain Tsukamoto terms
+    /// (no hedges, no weights) fires its conclusions output by output after the rules, each
+    /// output's sums in locals and one loop per run of one inverse kind, instead of rule by rule
+    /// (docs/performance.md, "The weighted evaluator", round 5). Bit-identical either way.
+    bool weighted_inverses = true;
 };
 
 namespace detail {
