@@ -1174,6 +1174,8 @@ DEFUZZIFY b
   TERM s := SShape 0.100 0.700;
   TERM k := Concave 0.400 0.600;
   TERM k2 := Concave 0.700 0.500;
+  TERM back := SShape 0.500 0.500;
+  TERM zback := ZShape 0.400 0.400;
   METHOD : COGS;
   DEFAULT := 0.250;
   LOCK : RANGE;
@@ -1196,8 +1198,8 @@ RULEBLOCK
   RULE 1 : if u is low then a is r1 and b is z and a is s1
   RULE 2 : if u is mid and v is small then b is s and a is s2 and c is s
   RULE 3 : if u is high or v is large then a is r2 and b is k and b is z
-  RULE 4 : if u is mid and u is high then b is k2 and a is s1
-  RULE 5 : if v is small then c is s and b is s and a is r1
+  RULE 4 : if u is mid and u is high then b is back and b is k2 and a is s1
+  RULE 5 : if v is small then c is s and b is s and b is zback and a is r1
 END_RULEBLOCK
 END_FUNCTION_BLOCK
 )";
@@ -1215,11 +1217,12 @@ END_FUNCTION_BLOCK
         const Kind sigmoid = dialect == model::Dialect::fuzzylite ? Kind::sigmoid_above : Kind::sigmoid;
         std::vector<Kind> kinds;
         for (const auto& run : fast.data().weighted_inverse_runs) kinds.push_back(run.kind);
-        // a: r1 s1 | s2 | r2 | s1 r1; b: z | s | k z | k2 | s; c: s | s; e: nothing.
-        EXPECT_EQ(kinds, (std::vector<Kind>{Kind::ramp, sigmoid, Kind::ramp, sigmoid, Kind::ramp, Kind::z_shape,
-                                            Kind::s_shape, Kind::concave, Kind::z_shape, Kind::concave, Kind::s_shape,
-                                            sigmoid}));
-        EXPECT_EQ(fast.data().weighted_inverses.size(), 14u);
+        // a: r1 | s1 s2 | r2 | s1 | r1; b: z | s | k | z | back | k2 | s | zback; c: s s; e: nothing. The
+        // shapes with start < end have their second root past the shape, back and zback (start = end) not.
+        EXPECT_EQ(kinds, (std::vector<Kind>{Kind::ramp, sigmoid, Kind::ramp, sigmoid, Kind::ramp, Kind::z_shape_past,
+                                            Kind::s_shape_past, Kind::concave, Kind::z_shape_past, Kind::s_shape,
+                                            Kind::concave, Kind::s_shape_past, Kind::z_shape, sigmoid}));
+        EXPECT_EQ(fast.data().weighted_inverses.size(), 16u);
         expect_weighted_rows_match(model, 29, 6000, [](const std::string&, const Workspace&, const Workspace&) {});
     }
 }

@@ -1429,6 +1429,13 @@ private:
                              std::all_of(rules.begin(), rules.end(),
                                          [](const detail::WeightedRule& wr) { return wr.inverses && !wr.weighted; });
         if (d.weighted_inverse) {
+            d.weighted_inverse_inputs_read = false;
+            for (const auto v : d.fuzzified_variables)
+                for (std::uint32_t slot = d.term_base[v]; slot < d.term_base[v + 1]; ++slot) {
+                    const auto& shape = d.terms[slot].shape;
+                    if (std::holds_alternative<model::Linear>(shape) || std::holds_alternative<model::Function>(shape))
+                        d.weighted_inverse_inputs_read = true;
+                }
             using RunKind = detail::WeightedInverseRun::Kind;
             auto& runs = d.weighted_inverse_runs;
             for (const std::uint32_t o : d.weighted_finish) {
@@ -1449,8 +1456,15 @@ private:
                         case Z::z_shape: kind = RunKind::z_shape; break;
                         default: kind = RunKind::concave; break; // inverses: nothing else
                         }
+                        double b = wc.high;
+                        if ((kind == RunKind::s_shape || kind == RunKind::z_shape) && eval::inverse::second_root_past(wc.p0, wc.p1)) {
+                            // height·pi_left(b) = height·1, height·pi_right(b) = height·0, computed as then.
+                            const double past = kind == RunKind::s_shape ? 1.0 : 0.0;
+                            b = wc.height * past;
+                            kind = kind == RunKind::s_shape ? RunKind::s_shape_past : RunKind::z_shape_past;
+                        }
                         const bool sigmoid = wc.z_kind == Z::sigmoid;
-                        d.weighted_inverses.push_back({r, wc.term, wc.p0, wc.p1, sigmoid ? wc.low : wc.height, wc.high});
+                        d.weighted_inverses.push_back({r, wc.term, wc.p0, wc.p1, sigmoid ? wc.low : wc.height, b});
                         if (u32(runs.size()) == io.run_begin || runs.back().kind != kind)
                             runs.push_back({kind, u32(d.weighted_inverses.size() - 1), u32(d.weighted_inverses.size() - 1)});
                         ++runs.back().end;

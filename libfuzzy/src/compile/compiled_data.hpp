@@ -402,7 +402,8 @@ struct WeightedHedgeRun {
 
 /// A conclusion of an engine on the weighted evaluator's inverse form (CompiledData::weighted_inverse):
 /// its rule, its term and its WeightedConsequent's prepared parameters (p0, p1; `a` the Sigmoid's
-/// value at degree 0 or the term's height, `b` the Sigmoid's value at degree 1).
+/// value at degree 0 or the term's height, `b` the Sigmoid's value at degree 1 or, for SShapes and
+/// ZShapes whose second root is past the shape, height·1 or height·0).
 struct WeightedInverse {
     std::uint32_t rule = 0, term = 0;
     double p0 = 0.0, p1 = 0.0, a = 1.0, b = 0.0;
@@ -410,9 +411,10 @@ struct WeightedInverse {
 
 /// Consecutive conclusions of one output to terms of one inverse kind: CompiledData::weighted_inverses
 /// [begin, end). `sigmoid_above`: a Sigmoid whose degree is known to exceed fuzzylite's 1e-6
-/// (fuzzylite thresholds), so it is never is_eq to 0.
+/// (fuzzylite thresholds), so it is never is_eq to 0. `s_shape_past`, `z_shape_past`: the second
+/// root's membership is the constant in WeightedInverse::b (eval::inverse::second_root_past).
 struct WeightedInverseRun {
-    enum class Kind : std::uint8_t { ramp, sigmoid, sigmoid_above, s_shape, z_shape, concave };
+    enum class Kind : std::uint8_t { ramp, sigmoid, sigmoid_above, s_shape, z_shape, s_shape_past, z_shape_past, concave };
     Kind kind = Kind::ramp;
     std::uint32_t begin = 0, end = 0;
 };
@@ -585,6 +587,9 @@ struct CompiledData {
     std::vector<WeightedInverse> weighted_inverses;
     std::vector<WeightedInverseRun> weighted_inverse_runs;
     std::vector<WeightedInverseOutput> weighted_inverse_outputs;
+    /// weighted_inverse: some input term is a Linear or a Function, which could read an output
+    /// (so the outputs' values are NaN while the inputs are fuzzified, as on the general path).
+    bool weighted_inverse_inputs_read = true;
 };
 
 } // namespace fuzzy::detail

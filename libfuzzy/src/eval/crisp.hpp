@@ -72,6 +72,27 @@ inline constexpr double macheps = 1e-6;
     return std::abs(w - ma) < std::abs(w - mb) ? a : b;
 }
 
+/// s_shape and z_shape with the second branch's membership mb given (second_root_past): the same
+/// operations otherwise. (Apart from them: sharing their code moved GCC's inlining in the
+/// weighted evaluator's other instance.)
+[[nodiscard]] inline double s_shape_past(const model::SShape& s, double w, double height, double mb) noexcept {
+    const double diff = s.end - s.start;
+    const double a = s.start + std::sqrt(0.5 * w * diff * diff), b = s.end + std::sqrt(-0.5 * (w - 1.0) * diff * diff);
+    return std::abs(w - height * shapes::pi_left(a, s.start, s.end)) < std::abs(w - mb) ? a : b;
+}
+
+[[nodiscard]] inline double z_shape_past(const model::ZShape& z, double w, double height, double mb) noexcept {
+    const double diff = z.end - z.start;
+    const double a = z.start + std::sqrt(-0.5 * (w - 1.0) * diff * diff), b = z.end + std::sqrt(0.5 * w * diff * diff);
+    return std::abs(w - height * shapes::pi_right(a, z.start, z.end)) < std::abs(w - mb) ? a : b;
+}
+
+/// Whether the second root b = end + √… of s_shape and z_shape (b ≥ end, or NaN) lies past the
+/// shape for every degree: start < end and 0.5·(start + end) < end, so pi_left(b) takes none of
+/// its first three branches and gives 1, pi_right(b) gives 0. Then the second branch's membership
+/// is the constant height·1 or height·0 (the same bits).
+[[nodiscard]] inline bool second_root_past(double start, double end) noexcept { return start < end && 0.5 * (start + end) < end; }
+
 /// fuzzylite 6.0: (i − e) / μ(w) + 2e − i, with μ evaluated at the degree itself.
 [[nodiscard]] inline double concave(const model::Concave& c, double w, double height) noexcept {
     const double mu = height * shapes::concave(c, w);

@@ -178,6 +178,12 @@
             case Kind::z_shape:
                 fire(run, [](const C& c, double g) { return inv::z_shape(model::ZShape{c.p0, c.p1}, g, c.a); });
                 break;
+            case Kind::s_shape_past:
+                fire(run, [](const C& c, double g) { return inv::s_shape_past(model::SShape{c.p0, c.p1}, g, c.a, c.b); });
+                break;
+            case Kind::z_shape_past:
+                fire(run, [](const C& c, double g) { return inv::z_shape_past(model::ZShape{c.p0, c.p1}, g, c.a, c.b); });
+                break;
             case Kind::concave:
                 fire(run, [](const C& c, double g) { return inv::concave(model::Concave{c.p0, c.p1}, g, c.a); });
                 break;
@@ -219,7 +225,10 @@ template <bool Inverses>
     detail::WorkspaceData::WeightedSum* const sums = w.weighted_sums.data();
     // (The sums are all zero here: the finishing loop below clears each after reading it, and a
     // fallback to the general path happens before any is touched.)
-    for (std::size_t o = 0; o < output_count; ++o) values[model::index(outs[o].variable)] = nan_value;
+    // (Not on the inverse form when no input term reads a variable: nothing reads them before
+    // finish_inverses writes every output's.)
+    if (!Inverses || d.weighted_inverse_inputs_read)
+        for (std::size_t o = 0; o < output_count; ++o) values[model::index(outs[o].variable)] = nan_value;
     double* const m = w.memberships.data();
     const std::uint32_t* const term_base = d.term_base.data();
     const detail::Term* const terms = d.terms.data();
