@@ -1227,8 +1227,9 @@ END_FUNCTION_BLOCK
     }
 }
 
-// The Sigmoid inverse's tests written without is_eq (eval::inverse::sigmoid_prepared, and
-// sigmoid_above_macheps above 1e-6) give is_eq's results bit for bit, at the boundaries too.
+// The Sigmoid inverse above 1e-6 with its test written without is_eq
+// (eval::inverse::sigmoid_above_macheps) gives sigmoid_prepared's results bit for bit, at the
+// boundaries too.
 TEST(WeightedOutputs, SigmoidInverseTestsAreIsEq) {
     namespace inv = eval::inverse;
     const auto reference = [](double w) {

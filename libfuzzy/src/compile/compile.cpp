@@ -1424,6 +1424,17 @@ private:
                 for (std::uint32_t slot = 0; slot < d.weighted_guard_end; ++slot) d.weighted_slot_skips[slot] = d.weighted_skips[slot];
             }
         }
+        lower_weighted_inverses(rules);
+        d.weighted_rules = std::move(rules);
+        d.weighted = true;
+    }
+
+    /// The weighted evaluator's inverse form (CompiledData::weighted_inverse), after lower_weighted
+    /// built the rules and conclusions. (Its own function: inline in lower_weighted it changed
+    /// GCC's splitting of shapes::gauss in this file's copy of shapes::evaluate, the one linked.)
+    [[gnu::noinline]] void lower_weighted_inverses(const std::vector<detail::WeightedRule>& rules) {
+        auto& d = *data_;
+        using Z = detail::WeightedConsequent::Z;
         // Every rule's conclusions plain Tsukamoto ones at its degree: by output, in rule order.
         d.weighted_inverse = options_.weighted_inverses && !rules.empty() &&
                              std::all_of(rules.begin(), rules.end(),
@@ -1433,7 +1444,7 @@ private:
             for (const auto v : d.fuzzified_variables)
                 for (std::uint32_t slot = d.term_base[v]; slot < d.term_base[v + 1]; ++slot) {
                     const auto& shape = d.terms[slot].shape;
-                    if (std::holds_alternative<model::Linear>(shape) || std::holds_alternative<model::Function>(shape))
+                    if (std::get_if<model::Linear>(&shape) != nullptr || std::get_if<model::Function>(&shape) != nullptr)
                         d.weighted_inverse_inputs_read = true;
                 }
             using RunKind = detail::WeightedInverseRun::Kind;
@@ -1474,8 +1485,6 @@ private:
                 d.weighted_inverse_outputs.push_back(io);
             }
         }
-        d.weighted_rules = std::move(rules);
-        d.weighted = true;
     }
 
     /// A hedged leaf's identity for sharing: its hedge count, its hedges, its slot (so the map

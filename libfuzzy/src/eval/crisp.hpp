@@ -29,16 +29,17 @@ inline constexpr double macheps = 1e-6;
 
 /// sigmoid() with what does not depend on w computed once (the same bits): neg_slope = −slope,
 /// at_zero and at_one the values at degrees 0 and 1 (the range's ends, by the slope's sign).
-/// is_eq(w, 1.0) and is_eq(w, 0.0) are written as |w − 1| < macheps and |w| < macheps: the same
-/// for every w (w == 1 gives w − 1 = +0, w == ±0 gives |w| = +0; NaN fails both).
 [[nodiscard]] inline double sigmoid_prepared(double inflection, double neg_slope, double at_zero, double at_one,
                                              double w) noexcept {
-    if (std::abs(w - 1.0) < macheps) return at_one;
-    if (std::abs(w) < macheps) return at_zero;
+    if (is_eq(w, 1.0)) return at_one;
+    if (is_eq(w, 0.0)) return at_zero;
     return inflection + fast_log(1.0 / w - 1.0) / neg_slope;
 }
 
-/// sigmoid_prepared at a degree w > macheps, where is_eq(w, 0.0) is false: the same bits.
+/// sigmoid_prepared at a degree w > macheps, where is_eq(w, 0.0) is false: the same bits, with
+/// is_eq(w, 1.0) written as |w − 1| < macheps (the same for every w: w == 1 gives w − 1 = +0, NaN
+/// fails both). (Not in sigmoid_prepared: there it moved GCC's inlining of the Gaussian in
+/// shapes::evaluate.)
 [[nodiscard]] inline double sigmoid_above_macheps(double inflection, double neg_slope, double at_one, double w) noexcept {
     if (std::abs(w - 1.0) < macheps) return at_one;
     return inflection + fast_log(1.0 / w - 1.0) / neg_slope;
