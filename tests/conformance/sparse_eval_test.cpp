@@ -1223,6 +1223,7 @@ END_FUNCTION_BLOCK
                                             Kind::s_shape_past, Kind::concave, Kind::z_shape_past, Kind::s_shape,
                                             Kind::concave, Kind::s_shape_past, Kind::z_shape, sigmoid}));
         EXPECT_EQ(fast.data().weighted_inverses.size(), 16u);
+        EXPECT_NE(fast.data().weighted_rules[0].guard, 0u); // rule 1 is skipped where u is not low
         expect_weighted_rows_match(model, 29, 6000, [](const std::string&, const Workspace&, const Workspace&) {});
     }
 }
