@@ -36,6 +36,15 @@ inline constexpr double macheps = 1e-6;
     return inflection + fast_log(1.0 / w - 1.0) / neg_slope;
 }
 
+/// sigmoid_prepared at a degree w > macheps, where is_eq(w, 0.0) is false: the same bits, with
+/// is_eq(w, 1.0) written as |w − 1| < macheps (the same for every w: w == 1 gives w − 1 = +0, NaN
+/// fails both). (Not in sigmoid_prepared: there it moved GCC's inlining of the Gaussian in
+/// shapes::evaluate.)
+[[nodiscard]] inline double sigmoid_above_macheps(double inflection, double neg_slope, double at_one, double w) noexcept {
+    if (std::abs(w - 1.0) < macheps) return at_one;
+    return inflection + fast_log(1.0 / w - 1.0) / neg_slope;
+}
+
 /// sigmoid()'s at_zero and at_one: a rising (or flat) sigmoid reaches the range's high end at 1.
 [[nodiscard]] inline bool sigmoid_rising(double slope) noexcept { return slope > 0.0 || is_eq(slope, 0.0); }
 
@@ -63,6 +72,27 @@ inline constexpr double macheps = 1e-6;
     const double mb = height * shapes::pi_right(b, z.start, z.end);
     return std::abs(w - ma) < std::abs(w - mb) ? a : b;
 }
+
+/// s_shape and z_shape with the second branch's membership mb given (second_root_past): the same
+/// operations otherwise. (Apart from them: sharing their code moved GCC's inlining in the
+/// weighted evaluator's other instance.)
+[[nodiscard]] inline double s_shape_past(const model::SShape& s, double w, double height, double mb) noexcept {
+    const double diff = s.end - s.start;
+    const double a = s.start + std::sqrt(0.5 * w * diff * diff), b = s.end + std::sqrt(-0.5 * (w - 1.0) * diff * diff);
+    return std::abs(w - height * shapes::pi_left(a, s.start, s.end)) < std::abs(w - mb) ? a : b;
+}
+
+[[nodiscard]] inline double z_shape_past(const model::ZShape& z, double w, double height, double mb) noexcept {
+    const double diff = z.end - z.start;
+    const double a = z.start + std::sqrt(-0.5 * (w - 1.0) * diff * diff), b = z.end + std::sqrt(0.5 * w * diff * diff);
+    return std::abs(w - height * shapes::pi_right(a, z.start, z.end)) < std::abs(w - mb) ? a : b;
+}
+
+/// Whether the second root b = end + √… of s_shape and z_shape (b ≥ end, or NaN) lies past the
+/// shape for every degree: start < end and 0.5·(start + end) < end, so pi_left(b) takes none of
+/// its first three branches and gives 1, pi_right(b) gives 0. Then the second branch's membership
+/// is the constant height·1 or height·0 (the same bits).
+[[nodiscard]] inline bool second_root_past(double start, double end) noexcept { return start < end && 0.5 * (start + end) < end; }
 
 /// fuzzylite 6.0: (i − e) / μ(w) + 2e − i, with μ evaluated at the degree itself.
 [[nodiscard]] inline double concave(const model::Concave& c, double w, double height) noexcept {

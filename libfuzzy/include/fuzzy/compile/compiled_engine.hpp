@@ -69,6 +69,11 @@ struct CompileOptions {
     /// to right, is computed straight from the memberships on the general path instead of
     /// through the rule's nodes (the same formula in the same order). Bit-identical either way.
     bool flat_algebraic_sum = true;
+    /// On the weighted evaluator: whether an engine whose rules all conclude plain Tsukamoto terms
+    /// (no hedges, no weights) fires its conclusions output by output after the rules, each
+    /// output's sums in locals and one loop per run of one inverse kind, instead of rule by rule
+    /// (docs/performance.md, "The weighted evaluator", round 5). Bit-identical either way.
+    bool weighted_inverses = true;
 };
 
 namespace detail {
