@@ -369,8 +369,11 @@ TEST(Fis, BytesThatAreNotUtf8AreLocatedErrorsAndBinaryIsRefused) {
     DiagnosticBag bag;
     EXPECT_FALSE(io::from_fis(file, bag).has_value());
     ASSERT_EQ(count(bag, DiagId::invalid_character), 1u) << messages(bag);
-    for (const auto& d : bag.diagnostics())
-        if (d.id == DiagId::invalid_character) EXPECT_EQ(file.slice(d.span), "\xFF\xFE");
+    for (const auto& d : bag.diagnostics()) {
+        if (d.id == DiagId::invalid_character) {
+            EXPECT_EQ(file.slice(d.span), "\xFF\xFE");
+        }
+    }
     DiagnosticBag binary;
     EXPECT_FALSE(io::from_fis(sources.add("nul.fis", std::string("[System]\0", 9)), binary).has_value());
     EXPECT_EQ(count(binary, DiagId::binary_file), 1u) << messages(binary);
