@@ -194,10 +194,15 @@ TEST(Engine, RuleTableEvaluateAllocatesNothing) {
     EXPECT_EQ(allocations_in_evaluations(engine, pitch_row), 0);
 }
 
+// The inputs of expect_corpus_allocates_nothing unless a test gives its own: spread over 0..10.
+void corpus_row(int i, std::vector<double>& in) {
+    for (std::size_t k = 0; k < in.size(); ++k) in[k] = ((i * (3 + 2 * static_cast<int>(k))) % 41) / 4.0;
+}
+
 // No allocations in the evaluations of corpus files (fuzzylite dialect, relative to the
-// fuzzylite corpus) for which takes(engine) holds (the path under test).
-template <typename Takes>
-void expect_corpus_allocates_nothing(std::initializer_list<const char*> files, Takes takes) {
+// fuzzylite corpus) for which takes(engine) holds (the path under test), on the rows fill writes.
+template <typename Takes, typename Fill = decltype(&corpus_row)>
+void expect_corpus_allocates_nothing(std::initializer_list<const char*> files, Takes takes, Fill fill = &corpus_row) {
     const std::string corpus = std::string(FUZZY_SHARED_DIR) + "/corpus/fuzzylite/";
     if (!std::filesystem::exists(corpus)) GTEST_SKIP() << "corpus not found: " << corpus;
     for (const char* file : files) {
@@ -208,11 +213,7 @@ void expect_corpus_allocates_nothing(std::initializer_list<const char*> files, T
         const auto engine = load_file(corpus + file, sources, diags, options);
         ASSERT_TRUE(engine.has_value()) << file;
         ASSERT_TRUE(takes(*engine)) << file;
-        EXPECT_EQ(allocations_in_evaluations(*engine, [](int i, std::vector<double>& in) {
-                      for (std::size_t k = 0; k < in.size(); ++k) in[k] = ((i * (3 + 2 * static_cast<int>(k))) % 41) / 4.0;
-                  }),
-                  0)
-            << file;
+        EXPECT_EQ(allocations_in_evaluations(*engine, fill), 0) << file;
     }
 }
 
@@ -234,20 +235,12 @@ TEST(Engine, PartitionCentroidEvaluateAllocatesNothing) {
 TEST(Engine, WeightedInverseEvaluateAllocatesNothing) {
     // The weighted evaluator's inverse form (CompiledData::weighted_inverse): Tsukamoto rules of
     // plain conclusions, with now and then a NaN input that sends an evaluation to the general path.
-    const std::string file = std::string(FUZZY_SHARED_DIR) + "/corpus/fuzzylite/tsukamoto/tsukamoto.fcl";
-    if (!std::filesystem::exists(file)) GTEST_SKIP() << "corpus not found: " << file;
-    SourceManager sources;
-    DiagnosticBag diags;
-    LoadOptions options;
-    options.dialect = model::Dialect::fuzzylite;
-    const auto engine = load_file(file, sources, diags, options);
-    ASSERT_TRUE(engine.has_value());
-    ASSERT_TRUE(engine->data().weighted_inverse);
-    EXPECT_EQ(allocations_in_evaluations(*engine, [](int i, std::vector<double>& in) {
-                  in[0] = (i % 41) / 2.0 - 10.0;
-                  if (i % 100 == 0) in[0] = std::nan("");
-              }),
-              0);
+    expect_corpus_allocates_nothing(
+        {"tsukamoto/tsukamoto.fcl"}, [](const CompiledEngine& e) { return e.data().weighted_inverse; },
+        [](int i, std::vector<double>& in) {
+            in[0] = (i % 41) / 2.0 - 10.0;
+            if (i % 100 == 0) in[0] = std::nan("");
+        });
 }
 
 TEST(Engine, SmallTakagiSugenoEvaluateAllocatesNothing) {
