@@ -2,6 +2,7 @@
 #include <fuzzy/io/fll.hpp>
 
 #include "io/io_util.hpp"
+#include "syntax/prepare.hpp"
 
 #include <fmt/format.h>
 
@@ -267,8 +268,7 @@ private:
 
     void split_lines() {
         const std::string_view text = file_.text();
-        std::size_t pos = 0;
-        if (text.substr(0, 3) == "\xEF\xBB\xBF") pos = 3;
+        std::size_t pos = syntax::parser::bom_length(text);
         while (pos <= text.size()) {
             std::size_t nl = text.find('\n', pos);
             if (nl == std::string_view::npos) nl = text.size();

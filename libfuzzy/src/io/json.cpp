@@ -2,6 +2,7 @@
 #include <fuzzy/io/json.hpp>
 
 #include "io/io_util.hpp"
+#include "syntax/prepare.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -242,7 +243,7 @@ struct SchemaError {
 class Locator {
 public:
     explicit Locator(std::string_view text) : text_(text) {
-        if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;
+        pos_ = syntax::parser::bom_length(text_);
         skip_space();
         value(std::string(), 0);
     }

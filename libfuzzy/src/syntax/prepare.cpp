@@ -335,8 +335,7 @@ bool screen_text(const SourceFile& file, DiagnosticSink& sink, std::uint64_t max
                                         + std::to_string(max_file_bytes)));
         return false;
     }
-    std::size_t start = 0;
-    if (source.size() >= 3 && source.compare(0, 3, "\xEF\xBB\xBF") == 0) start = 3;
+    const std::size_t start = bom_length(source);
     bool only_blanks = true;
     for (std::size_t i = start; i < source.size() && only_blanks; ++i) only_blanks = is_blank(source[i]);
     if (only_blanks) {
@@ -383,8 +382,7 @@ std::optional<PreparedText> prepare(const SourceFile& file, DiagnosticSink& sink
     if (!screen_text(file, sink, options.max_file_bytes)) return std::nullopt;
     const std::string& source = file.text();
     const FileId id = file.id();
-    std::size_t start = 0;
-    if (source.size() >= 3 && source.compare(0, 3, "\xEF\xBB\xBF") == 0) start = 3;
+    const std::size_t start = bom_length(source);
 
     PreparedText prepared;
     prepared.text = source;

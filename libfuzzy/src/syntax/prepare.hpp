@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fuzzy::syntax::parser {
@@ -28,6 +29,11 @@ struct PreparedText {
 /// or binary (a NUL byte, or more than a tenth of its bytes neither text nor UTF-8). False when
 /// the file is refused; the reason has been reported.
 [[nodiscard]] bool screen_text(const SourceFile& file, DiagnosticSink& sink, std::uint64_t max_file_bytes);
+
+/// 3 when `text` starts with the UTF-8 byte-order mark (EF BB BF), which every reader skips; else 0.
+[[nodiscard]] inline std::size_t bom_length(std::string_view text) noexcept {
+    return text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+}
 
 /// Length (1 to 4) of the UTF-8 sequence at `p`, before `last`, and its code point; 0 when the
 /// bytes there are not UTF-8 (truncated, overlong, a UTF-16 surrogate or past U+10FFFF).

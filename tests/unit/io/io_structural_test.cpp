@@ -248,6 +248,14 @@ TEST(Fll, BytesThatAreNotUtf8AreLocatedErrorsOutsideComments) {
         << messages(clean);
 }
 
+TEST(Fll, ByteOrderMarkIsSkipped) {
+    DiagnosticBag bag;
+    const auto e = fll_from_text("bom.fll", "\xEF\xBB\xBF" + fll_a_to_b("low Triangle 0 0 1", "if a is low then b is u"), bag);
+    ASSERT_TRUE(e.has_value()) << messages(bag);
+    EXPECT_EQ(e->name, "x");
+    EXPECT_EQ(bag.error_count(), 0u) << messages(bag);
+}
+
 TEST(Fll, EmptyAndBinaryFilesAreRefusedLikeFcl) {
     DiagnosticBag empty;
     EXPECT_FALSE(fll_from_text("empty.fll", " \n\t\n", empty).has_value());
