@@ -1233,7 +1233,9 @@ TEST(DefuzzifyCurved, SmoothSumsOfSubnormalAreaStopAtTheResolution) {
                 // at 3e-322 the values are multiples of 2⁻¹⁰⁷⁴ and only the range can be asserted)
                 EXPECT_GE(cog, 0.0);
                 EXPECT_LE(cog, 10.0);
-                if (degree > 1e-320) EXPECT_NEAR(cog, (5.0 * 1.0 + 3.0 * 0.5) / 1.5, 1e-3);
+                if (degree > 1e-320) {
+                    EXPECT_NEAR(cog, (5.0 * 1.0 + 3.0 * 0.5) / 1.5, 1e-3);
+                }
             }
         }
 }
