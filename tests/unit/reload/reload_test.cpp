@@ -204,6 +204,8 @@ TEST(Reload, BrokenEditKeepsLastGoodEngineThenFixedEditLoads) {
 
     write_by_rename(file, variant(2));
     ASSERT_TRUE(eventually([&] { return engine.generation() == 2u; }));
+    // The watcher publishes the new engine before it calls on_reload: wait for the event too.
+    ASSERT_TRUE(eventually([&] { return events.last().generation == 2u; }));
     EXPECT_EQ(events.last().status, ReloadStatus::reloaded);
     EXPECT_EQ(value_of(engine), value_of(variant(2)));
 }
