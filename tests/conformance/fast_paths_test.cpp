@@ -280,3 +280,31 @@ TEST(FastPaths, EinsteinProductOfADegreeBetweenOneAndTwoMatchesSampling) {
         EXPECT_NEAR(a[0], b[0], 1e-9) << "x = " << x; // the midpoint rule's error is about 1e-12
     }
 }
+
+// Where the degree reaches 2 or more the aggregate has no integral (above), so exact evaluation
+// answers the output's DEFAULT (NaN here) instead of whatever its panels gave (−0.44 at
+// x = −0.18, NaN at −0.25; at x = 0.1 "very" takes t4's 1.6 to 2.56 too); below 2 it still
+// answers. Sampling, fuzzylite's way, is unchanged: it gives its own arbitrary but finite numbers
+// there, as fuzzylite does.
+TEST(FastPaths, EinsteinProductOfADegreeOfTwoOrMoreTakesTheDefault) {
+    model::Engine model_engine;
+    ASSERT_NO_FATAL_FAILURE(load_height_two(model_engine));
+    model::Engine sampled_model = model_engine;
+    for (auto& v : sampled_model.variables) v.resolution = 100;
+    const CompiledEngine exact = compile(model_engine), sampled = compile(sampled_model);
+    Workspace ws_exact(exact), ws_sampled(sampled);
+    for (const double x : {-0.25, -0.18006693468278967, -0.1}) {
+        const double in[] = {x};
+        double a[1], b[1];
+        evaluate(exact, in, a, ws_exact);
+        evaluate(sampled, in, b, ws_sampled);
+        EXPECT_TRUE(std::isnan(a[0])) << "x = " << x << ": " << a[0];
+        EXPECT_TRUE(std::isfinite(b[0])) << "x = " << x << ": " << b[0];
+    }
+    for (const double x : {-0.45, -0.3, 0.3, 0.45}) {
+        const double in[] = {x};
+        double a[1];
+        evaluate(exact, in, a, ws_exact);
+        EXPECT_TRUE(std::isfinite(a[0])) << "x = " << x;
+    }
+}

@@ -784,6 +784,25 @@ std::size_t scratch_size(std::span<const model::Term> output_terms, std::size_t 
     return layout_size(max_activated, max_activated * k_max, stack);
 }
 
+namespace {
+
+/// EPROD(d, v) = dv/((2 − d) + (d − 1)v) for v = h·μ between 0 and the height h: the denominator
+/// is linear in v, so it stays > 0 there exactly when it is at v = 0 and v = h. Otherwise (a degree
+/// ≥ 2 or a height above 2, reachable only with term heights above 1) the activated term is
+/// negative or has a pole inside the range, its integral does not exist, and no defuzzified value
+/// does (docs/numerics.md): the output takes its DEFAULT, as `fuzzyc check` warns
+/// (undefined-activation).
+bool einstein_pole(std::span<const Activated> terms) noexcept {
+    for (const Activated& t : terms) {
+        const double d = t.degree, h = t.height;
+        if (!(d > 0.0)) continue;
+        if (!(d < 2.0) || !((2.0 - d) + h * (d - 1.0) > 0.0)) return true;
+    }
+    return false;
+}
+
+} // namespace
+
 double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, const Aggregation& agg,
                  std::span<double> scratch, DefuzzifyReport* report) noexcept {
     if (report) *report = {};
@@ -791,6 +810,7 @@ double defuzzify(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     const double low = agg.low, high = agg.high;
     if (!std::isfinite(low) || !std::isfinite(high) || !(high > low)) return nan;
     if (scratch.size() < scratch_size(terms)) return nan;
+    if (agg.activation == TNorm::einstein_product && agg.resolution == 0 && einstein_pole(terms)) return nan;
     if (const auto fast = pl::try_defuzzify(defuzzifier, terms, agg, report)) return *fast;
     if (double r = nan; detail::defuzzify_curved(defuzzifier, terms, agg, report, r)) return r;
 

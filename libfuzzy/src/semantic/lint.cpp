@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <string>
 
 namespace fuzzy::semantic::detail {
 namespace {
@@ -40,6 +42,7 @@ public:
         lint_names();
         lint_usage();
         lint_operators();
+        lint_activation_poles();
         lint_ranges();
         lint_coverage();
         for (std::size_t b = 0; b < e.blocks.size(); ++b) {
@@ -111,6 +114,106 @@ private:
                 cx_.lint(make_diagnostic(DiagId::unused_term, v.terms[t].name_span,
                                          fmt::format("term '{}' of '{}' is not used by any rule", v.terms[t].name,
                                                      v.name)));
+            }
+        }
+    }
+
+    // --- EPROD activation of degrees or heights above 1 ------------------------------------------
+
+    /// An upper bound on a degree after hedge h, from an upper bound u on the degree before it
+    /// (degrees are ≥ 0). Above 1 (term heights above 1, which only FLL allows) `extremely`
+    /// falls again and `seldom` is NaN, which the rules take as 0.
+    static double hedged_bound(model::Hedge h, double u) {
+        using model::Hedge;
+        switch (h) {
+        case Hedge::negation: case Hedge::any: return 1.0;
+        case Hedge::very: return u * u;
+        case Hedge::somewhat: return std::sqrt(u);
+        case Hedge::extremely: return u <= 1.0 ? (u <= 0.5 ? 2.0 * u * u : 1.0 - 2.0 * (1.0 - u) * (1.0 - u)) : 1.0;
+        case Hedge::seldom: return std::min(u, 1.0);
+        }
+        return u;
+    }
+
+    /// An upper bound on a rule's degree (its antecedent times its weight): a term's height
+    /// (shapes peak at most at 1), hedged; the norms keep [0, 1], and above it MIN, MAX and PROD
+    /// are followed exactly (infinity for the others: unknown).
+    [[nodiscard]] double antecedent_bound(const model::RuleBlock& block, const model::Rule& r) const {
+        std::vector<double> u(r.nodes.size(), 1.0);
+        for (std::size_t i = 0; i < r.nodes.size(); ++i) {
+            const auto& n = r.nodes[i];
+            switch (n.kind) {
+            case ConditionNode::Kind::proposition: {
+                double b = 1.0;
+                if (n.variable != model::VariableId::none && n.term != model::TermId::none &&
+                    index(n.term) < st_.engine.variable(n.variable).terms.size())
+                    b = std::max(0.0, st_.engine.variable(n.variable).terms[index(n.term)].height);
+                for (auto h = n.hedges.rbegin(); h != n.hedges.rend(); ++h) b = hedged_bound(*h, b);
+                u[i] = b;
+                break;
+            }
+            case ConditionNode::Kind::degree: u[i] = 1.0; break;
+            case ConditionNode::Kind::negation: u[i] = 1.0; break;
+            case ConditionNode::Kind::conjunction: case ConditionNode::Kind::disjunction: {
+                const double a = n.a < i ? u[n.a] : 1.0, b = n.b < i ? u[n.b] : 1.0;
+                if (a <= 1.0 && b <= 1.0) { u[i] = 1.0; break; }
+                const bool conj = n.kind == ConditionNode::Kind::conjunction;
+                if (conj && block.conjunction == model::TNorm::minimum) u[i] = std::min(a, b);
+                else if (conj && block.conjunction == model::TNorm::product) u[i] = a * b;
+                else if (!conj && block.disjunction == model::SNorm::maximum) u[i] = std::max(a, b);
+                else u[i] = std::numeric_limits<double>::infinity();
+                break;
+            }
+            }
+        }
+        return (u.empty() ? 1.0 : u.back()) * std::max(0.0, r.weight);
+    }
+
+    /// EPROD(d, v) = dv/((2 − d) + (d − 1)v): at a degree d ≥ 2, or on a term of height above 2,
+    /// the denominator changes sign inside [0, height], so the activated term is negative or has a
+    /// pole and the output's integral does not exist (the evaluator answers DEFAULT there). Only
+    /// reachable with term heights above 1.
+    void lint_activation_poles() {
+        const auto& e = st_.engine;
+        for (const auto& block : e.blocks) {
+            if (block.activation != model::TNorm::einstein_product) continue;
+            for (const auto& r : block.rules) {
+                double running = antecedent_bound(block, r);
+                for (const auto& c : r.consequents) {
+                    if (c.variable == model::VariableId::none) continue;
+                    const auto& v = e.variable(c.variable);
+                    if (v.kind != model::VariableKind::output || !model::is_integral(v.defuzzifier)) continue;
+                    // fuzzylite hedges the running degree (evaluate.cpp); the others each conclusion alone.
+                    double u = e.dialect == model::Dialect::fuzzylite ? running : antecedent_bound(block, r);
+                    for (auto h = c.hedges.rbegin(); h != c.hedges.rend(); ++h) u = hedged_bound(*h, u);
+                    running = u;
+                    u *= std::max(0.0, c.weight);
+                    const double height =
+                        c.term != model::TermId::none && index(c.term) < v.terms.size() ? v.terms[index(c.term)].height : 1.0;
+                    const std::string term = c.term != model::TermId::none && index(c.term) < v.terms.size()
+                                                 ? v.terms[index(c.term)].name : v.name;
+                    const std::string shown = height == 1.0 ? fmt::format("'{}'", term)
+                                                            : fmt::format("'{}' (height {})", term, number_text(height));
+                    // Exact evaluation answers DEFAULT there; sampling (fuzzylite's way) some number.
+                    const std::string outcome =
+                        v.resolution == 0 ? fmt::format("'{}' then takes its DEFAULT", v.name)
+                                          : fmt::format("sampling '{}' at {} points then gives an arbitrary number",
+                                                        v.name, v.resolution);
+                    std::string message;
+                    if (height > 2.0) // the denominator 2 − h at degrees near 0
+                        message = fmt::format("rule '{}' activates {} under EPROD, where the activated term "
+                                              "has a pole at degrees up to {}; {}",
+                                              r.label, shown, number_text((height - 2.0) / (height - 1.0)), outcome);
+                    else if (u >= 2.0 || !((2.0 - u) + height * (u - 1.0) > 0.0)) // at the largest degree
+                        message = fmt::format("rule '{}' can activate {} at {} under EPROD, where the activated term "
+                                              "has a pole or turns negative; {}",
+                                              r.label, shown,
+                                              std::isfinite(u) ? fmt::format("degree {}", number_text(u)) : "degrees above 2",
+                                              outcome);
+                    if (message.empty()) continue;
+                    cx_.lint(make_diagnostic(DiagId::undefined_activation, c.span.is_valid() ? c.span : r.span,
+                                             std::move(message)));
+                }
             }
         }
     }
