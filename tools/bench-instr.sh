@@ -57,8 +57,11 @@ done
 # Geometric means of the instruction ratios: all files, and per corpus family.
 if [[ $vs -eq 1 && -s "$tmp/ratios" ]]; then
   echo
-  awk '{ r = log($3 / $2); all += r; n++; split($1, p, "/"); fam = (p[2] == "" ? "rules" : p[1]); s[fam] += r; c[fam]++ }
+  # The corpus figure (issue 4's target) leaves out the repository's own rules/ files.
+  awk '{ r = log($3 / $2); all += r; n++; split($1, p, "/"); fam = (p[2] == "" ? "rules" : p[1]); s[fam] += r; c[fam]++
+         if (fam != "rules") { corpus += r; m++ } }
        END { printf "geometric mean of the ratios: %.1fx over %d files", exp(all / n), n
+             if (m > 0 && m < n) printf " (%.1fx over the %d corpus files)", exp(corpus / m), m
              for (f in s) printf "; %s %.1fx (%d)", f, exp(s[f] / c[f]), c[f]
              printf "\n" }' "$tmp/ratios"
 fi
