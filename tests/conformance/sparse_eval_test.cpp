@@ -1207,6 +1207,142 @@ END_FUNCTION_BLOCK
     }
 }
 
+// The inverse form's own evaluator for one-leaf rules (CompileOptions::weighted_inverse_leaves):
+// Bells sharing the whole exponents 2, 4, 6 and 8 (the constant cases), an input of Bells with
+// mixed exponents and one of a fractional exponent (weighted_bell_memberships), Gaussian and
+// Triangle inputs (weighted_other_memberships), a weighted sum, LOCK-RANGE, NC, DEFAULT, an output
+// no rule writes, a disabled one and one that LOCK-RANGE clamps: the general path's bits, in fuzzylite's and IEC's dialects.
+TEST(WeightedOutputs, InverseLeavesMatchTheGeneralPath) {
+    const std::string text = R"(
+FUNCTION_BLOCK leaves
+VAR_INPUT a : REAL; b : REAL; c : REAL; d : REAL; e : REAL; g : REAL; t : REAL; END_VAR
+VAR_OUTPUT r : REAL; s : REAL; z : REAL; lk : REAL; k : REAL; n : REAL; off : REAL; END_VAR
+FUZZIFY a
+  RANGE := (-10.000 .. 10.000);
+  TERM small := Bell -10.000 5.000 3.000;
+  TERM medium := Bell 0.000 5.000 3.000;
+  TERM large := Bell 10.000 5.000 3.000;
+END_FUZZIFY
+FUZZIFY b
+  RANGE := (-10.000 .. 10.000);
+  TERM small := Bell -5.000 4.000 1.000;
+  TERM large := Bell 5.000 4.000 1.000;
+END_FUZZIFY
+FUZZIFY c
+  RANGE := (-10.000 .. 10.000);
+  TERM small := Bell -5.000 4.000 2.000;
+  TERM large := Bell 5.000 1e-300 2.000;
+END_FUZZIFY
+FUZZIFY d
+  RANGE := (-10.000 .. 10.000);
+  TERM small := Bell -5.000 3.000 4.000;
+  TERM large := Bell 5.000 3.000 4.000 0.500;
+END_FUZZIFY
+FUZZIFY e
+  RANGE := (-10.000 .. 10.000);
+  TERM mixed := Bell -5.000 3.000 1.000;
+  TERM other := Bell 5.000 3.000 3.000;
+  TERM frac := Bell 0.000 3.000 0.750;
+END_FUZZIFY
+FUZZIFY g
+  RANGE := (0.000 .. 10.000);
+  TERM low := Gaussian 0.000 3.000;
+  TERM high := Gaussian 10.000 3.000;
+END_FUZZIFY
+FUZZIFY t
+  RANGE := (0.000 .. 10.000);
+  TERM low := Triangle 0.000 0.000 6.000;
+  TERM high := Triangle 4.000 10.000 10.000;
+END_FUZZIFY
+DEFUZZIFY r
+  RANGE := (0.000 .. 1.000);
+  TERM up := Ramp 0.100 0.900;
+  TERM down := Ramp 0.800 0.200;
+  METHOD : COGS;
+  DEFAULT := nan | NC;
+END_DEFUZZIFY
+DEFUZZIFY s
+  RANGE := (0.020 .. 1.000);
+  TERM up := Sigmoid 0.500 30.000;
+  TERM down := Sigmoid 0.400 -30.000;
+  METHOD : COGSS;
+  DEFAULT := nan;
+END_DEFUZZIFY
+DEFUZZIFY z
+  RANGE := (0.000 .. 1.000);
+  TERM z := ZShape 0.300 0.600;
+  TERM s := SShape 0.000 0.250;
+  TERM back := SShape 0.500 0.500;
+  METHOD : COGS;
+  DEFAULT := 0.250;
+  LOCK : RANGE;
+END_DEFUZZIFY
+DEFUZZIFY lk
+  RANGE := (0.000 .. 1.000);
+  TERM c := SShape 0.700 1.000;
+  METHOD : COGS;
+  DEFAULT := nan;
+  LOCK : RANGE;
+END_DEFUZZIFY
+DEFUZZIFY k
+  RANGE := (0.000 .. 1.000);
+  TERM k := Concave 0.500 0.400;
+  TERM k2 := Concave 0.240 0.250;
+  METHOD : COGS;
+  DEFAULT := nan;
+END_DEFUZZIFY
+DEFUZZIFY n
+  RANGE := (0.000 .. 1.000);
+  TERM r := Ramp 0.000 1.000;
+  METHOD : COGS;
+  DEFAULT := 0.500;
+END_DEFUZZIFY
+DEFUZZIFY off
+  RANGE := (0.000 .. 1.000);
+  TERM r := Ramp 0.000 1.000;
+  METHOD : COGS;
+  DEFAULT := 0.750;
+END_DEFUZZIFY
+RULEBLOCK
+  RULE 1 : if a is small then r is up and s is up and z is s and k is k and off is r
+  RULE 2 : if a is medium then r is down and s is down and z is z and k is k2
+  RULE 3 : if a is large then r is up and s is up and z is back and k is k and lk is c
+  RULE 4 : if b is small then s is down and z is z
+  RULE 5 : if b is large then r is down and k is k2
+  RULE 6 : if c is small then s is up and z is s
+  RULE 7 : if c is large then k is k and r is up
+  RULE 8 : if d is small then z is back and s is down
+  RULE 9 : if d is large then r is up and s is down
+  RULE 10 : if e is mixed then s is up and k is k2
+  RULE 11 : if e is frac then z is z and r is down
+  RULE 12 : if g is low then r is down and s is down
+  RULE 13 : if g is high then k is k and z is s
+  RULE 14 : if t is low then lk is c and off is r
+  RULE 15 : if t is high then s is up and r is up
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)";
+    for (const auto dialect : {model::Dialect::fuzzylite, model::Dialect::iec}) {
+        const auto loaded = load_in(text, "leaves.fcl", dialect);
+        ASSERT_TRUE(loaded.has_value());
+        model::Engine model = loaded->model();
+        for (model::Variable& v : model.variables)
+            if (v.name == "off") v.enabled = false;
+        const CompiledEngine fast = compile(model);
+        ASSERT_TRUE(fast.data().weighted_inverse);
+        // a: exponent 6; b: 2; c: 4 (with a tiny width); d: 8 (the second Bell's height 0.5);
+        // e: mixed; g, t: not Bells.
+        EXPECT_EQ(fast.data().weighted_inverse_bell_whole, (std::vector<std::uint8_t>{6, 2, 4, 8, 0, 0, 0}));
+        EXPECT_EQ(fast.data().weighted_inverse_leaves.size(), 15u);
+        CompileOptions without;
+        without.weighted_inverse_leaves = false;
+        const CompiledEngine other = compile(model, without);
+        EXPECT_TRUE(other.data().weighted_inverse);
+        EXPECT_TRUE(other.data().weighted_inverse_leaves.empty());
+        expect_weighted_rows_match(model, 37, 8000, [](const std::string&, const Workspace&, const Workspace&) {});
+    }
+}
+
 // The Sigmoid inverse above 1e-6 with its test written without is_eq
 // (eval::inverse::sigmoid_above_macheps) gives sigmoid_prepared's results bit for bit, at the
 // boundaries too.
@@ -1460,10 +1596,15 @@ TEST(WeightedOutputs, WhichEnginesTakeThePath) {
     for (const auto& name : expected) EXPECT_TRUE(weighted.count(name)) << name << " no longer takes the weighted path";
     for (const auto& name : weighted) EXPECT_TRUE(expected.count(name)) << name << " now takes the weighted path: add it here";
     // Of those, every rule concluding plain Tsukamoto terms only (CompiledData::weighted_inverse).
-    std::set<std::string> inverse;
-    for (const auto& [name, model] : load_all())
-        if (compile(model).data().weighted_inverse) inverse.insert(name);
+    // And of those, every rule one membership (weighted_inverse_leaves).
+    std::set<std::string> inverse, leaves;
+    for (const auto& [name, model] : load_all()) {
+        const CompiledEngine engine = compile(model);
+        if (engine.data().weighted_inverse) inverse.insert(name);
+        if (!engine.data().weighted_inverse_leaves.empty()) leaves.insert(name);
+    }
     EXPECT_EQ(inverse, (std::set<std::string>{"fuzzylite/tsukamoto/tsukamoto.fcl"}));
+    EXPECT_EQ(leaves, (std::set<std::string>{"fuzzylite/tsukamoto/tsukamoto.fcl"}));
 }
 
 } // namespace

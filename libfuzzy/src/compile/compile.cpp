@@ -1489,6 +1489,9 @@ private:
                 detail::WeightedInverseOutput io;
                 io.output = o;
                 io.activated_begin = d.outputs[o].activated_begin;
+                io.variable = model::index(d.outputs[o].variable);
+                io.mode = !d.outputs[o].enabled ? 0 : d.outputs[o].defuzzifier == model::Defuzzifier::weighted_sum ? 2 : 1;
+                io.lock_range = d.outputs[o].lock_range;
                 io.run_begin = u32(runs.size());
                 for (std::uint32_t r = 0; r < rules.size(); ++r) {
                     for (std::uint32_t k = rules[r].consequent_begin; k < rules[r].consequent_end; ++k) {
@@ -1519,6 +1522,31 @@ private:
                 }
                 io.run_end = u32(runs.size());
                 d.weighted_inverse_outputs.push_back(io);
+            }
+            // One-leaf flat antecedents: the degrees are memberships, copied (flat_degree of one
+            // leaf; its NaN-to-0 never applies there). A zero guard would only write the +0 that
+            // the copy gives too: the guards are not used.
+            if (options_.weighted_inverse_leaves) {
+                std::vector<std::uint32_t> leaves;
+                for (const detail::WeightedRule& wr : rules) {
+                    if (wr.kind != detail::WeightedRule::Kind::flat || wr.leaf_end != wr.leaf_begin + 1) break;
+                    leaves.push_back(d.rule_leaves[wr.leaf_begin]);
+                }
+                if (leaves.size() == rules.size()) {
+                    d.weighted_inverse_leaves = std::move(leaves);
+                    for (std::size_t i = 0; i < d.fuzzified_variables.size(); ++i) {
+                        const auto v = d.fuzzified_variables[i];
+                        std::uint8_t whole = 0;
+                        if (d.weighted_input_kinds[i] == detail::Term::Kind::bell) {
+                            const double e = d.terms[d.term_base[v]].p[3];
+                            bool same = e == 2.0 || e == 4.0 || e == 6.0 || e == 8.0;
+                            for (std::uint32_t slot = d.term_base[v]; same && slot < d.term_base[v + 1]; ++slot)
+                                same = d.terms[slot].p[3] == e;
+                            if (same) whole = static_cast<std::uint8_t>(e);
+                        }
+                        d.weighted_inverse_bell_whole.push_back(whole);
+                    }
+                }
             }
         }
     }

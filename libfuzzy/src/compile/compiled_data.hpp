@@ -439,6 +439,10 @@ struct WeightedInverseRun {
 struct WeightedInverseOutput {
     std::uint32_t output = 0, activated_begin = 0;
     std::uint32_t run_begin = 0, run_end = 0;
+    std::uint32_t variable = 0; ///< the output's variable id
+    /// The defuzzifier's step: 0 the output is disabled (NaN), 1 weighted average, 2 weighted sum.
+    std::uint8_t mode = 0;
+    bool lock_range = false; ///< the Output's
 };
 
 struct CompiledData {
@@ -602,6 +606,13 @@ struct CompiledData {
     std::vector<WeightedInverse> weighted_inverses;
     std::vector<WeightedInverseRun> weighted_inverse_runs;
     std::vector<WeightedInverseOutput> weighted_inverse_outputs;
+    /// weighted_inverse and every rule's antecedent one leaf (WeightedRule::Kind::flat): rule r's
+    /// degree is memberships[weighted_inverse_leaves[r]] (never NaN there: a NaN
+    /// membership falls back to the general path). Else empty.
+    std::vector<std::uint32_t> weighted_inverse_leaves;
+    /// weighted_inverse_leaves, by fuzzified input: the whole exponent (bell_whole_exponent) that
+    /// all its terms share when they are all Bells and it is 2, 4, 6 or 8; else 0.
+    std::vector<std::uint8_t> weighted_inverse_bell_whole;
     /// weighted_inverse: some input term is a Linear or a Function, which could read an output
     /// (so the outputs' values are NaN while the inputs are fuzzified, as on the general path).
     bool weighted_inverse_inputs_read = true;

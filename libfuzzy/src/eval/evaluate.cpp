@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 #include <utility>
 
 namespace fuzzy {
@@ -931,7 +932,10 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
     if (d.small_ts) return evaluate_small_ts(d, inputs, outputs, w);
     if (d.sparse) return evaluate_sparse_or_general(d, w, inputs, outputs);
     if (d.weighted) {
-        if (d.weighted_inverse) return evaluate_weighted<true>(d, inputs, outputs, w);
+        if (d.weighted_inverse) {
+            if (!d.weighted_inverse_leaves.empty()) return evaluate_inverse_leaves(d, inputs, outputs, w);
+            return evaluate_weighted<true>(d, inputs, outputs, w);
+        }
         return evaluate_weighted<false>(d, inputs, outputs, w);
     }
     evaluate_general(d, w, inputs, outputs);

@@ -190,16 +190,66 @@
             }
         }
         const std::uint32_t o = io.output;
-        const detail::Output& out = outs[o];
         count[o] = n;
         double value = nan_value;
-        if (out.enabled && n != 0)
-            value = out.defuzzifier == model::Defuzzifier::weighted_sum ? sum : (weights == 0.0 ? nan_value : sum / weights);
-        value = settle(out, value, previous[o]);
-        values[model::index(out.variable)] = value;
+        if (io.mode != 0 && n != 0) value = io.mode == 2 ? sum : (weights == 0.0 ? nan_value : sum / weights);
+        // settle, which keeps a number when there is no LOCK-RANGE.
+        if (std::isnan(value) || io.lock_range) value = settle(outs[o], value, previous[o]);
+        values[io.variable] = value;
         outputs[o] = value;
         previous[o] = value;
     }
+}
+
+/// evaluate_weighted<true> for an engine with weighted_inverse_leaves: the inputs, their
+/// memberships (the Bells of an input of only Bells inline, the other inputs as
+/// weighted_other_memberships computes them), each rule's degree its leaf's membership (what
+/// flat_degree gives for one leaf), then finish_inverses. Its own function, small: the rule loop
+/// and its tables, which these engines do not need, cost evaluate_weighted<true> ≈ 100
+/// instructions of set-up and register spills.
+[[gnu::noinline]] void evaluate_inverse_leaves(const detail::CompiledData& d, std::span<const double> inputs,
+                                               std::span<double> outputs, detail::WorkspaceData& w) noexcept {
+    double* const values = w.values.data();
+    if (!store_inputs(d, values, inputs)) return weighted_fall_back(d, inputs, outputs, w);
+    // NaN while the inputs are fuzzified, as on the general path, when a term could read them.
+    if (d.weighted_inverse_inputs_read)
+        for (const detail::Output& out : d.outputs) values[model::index(out.variable)] = nan_value;
+    double* const m = w.memberships.data();
+    const std::uint32_t* const term_base = d.term_base.data();
+    const detail::Term* const terms = d.terms.data();
+    bool bad = false;
+    const std::size_t fuzzified_count = d.fuzzified_variables.size();
+    for (std::size_t i = 0; i < fuzzified_count; ++i) {
+        const std::uint32_t v = d.fuzzified_variables[i];
+        const double x = values[v];
+        const std::uint32_t begin = term_base[v], end = term_base[v + 1];
+        if (d.weighted_input_kinds[i] != detail::Term::Kind::bell) {
+            bad |= weighted_other_memberships(d, w, d.weighted_input_kinds[i], begin, end, x, m);
+            continue;
+        }
+        // Bells sharing a whole exponent: shapes::bell with that constant (whole_power's case).
+        const auto bells = [&](auto whole) {
+            for (std::uint32_t slot = begin; slot < end; ++slot) {
+                const detail::Term& t = terms[slot];
+                const double mu = t.height * eval::shapes::bell(x, t.p[0], t.p[1], t.p[2], decltype(whole)::value);
+                bad |= std::isnan(mu);
+                m[slot] = mu;
+            }
+        };
+        switch (d.weighted_inverse_bell_whole[i]) {
+        case 2: bells(std::integral_constant<unsigned, 2>{}); break;
+        case 4: bells(std::integral_constant<unsigned, 4>{}); break;
+        case 6: bells(std::integral_constant<unsigned, 6>{}); break;
+        case 8: bells(std::integral_constant<unsigned, 8>{}); break;
+        default: bad |= weighted_bell_memberships(terms, begin, end, x, m); break;
+        }
+    }
+    if (bad) return weighted_fall_back(d, inputs, outputs, w);
+    w.nan_membership = false;
+    const std::uint32_t* const leaf = d.weighted_inverse_leaves.data();
+    double* const degrees = w.rule_degrees.data();
+    for (std::size_t r = 0, n = d.weighted_inverse_leaves.size(); r < n; ++r) degrees[r] = m[leaf[r]];
+    finish_inverses(d, w, d.fire_threshold(), outputs);
 }
 
 /// The weighted evaluator: the general path's values for one enabled block whose outputs are all

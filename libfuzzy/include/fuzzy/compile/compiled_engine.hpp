@@ -74,6 +74,11 @@ struct CompileOptions {
     /// output's sums in locals and one loop per run of one inverse kind, instead of rule by rule
     /// (docs/performance.md, "The weighted evaluator", round 5). Bit-identical either way.
     bool weighted_inverses = true;
+    /// With weighted_inverses: whether an engine whose rules' antecedents are each one membership
+    /// runs a smaller evaluator of its own, the degrees copied from the
+    /// memberships and Bells sharing a whole exponent computed with it as a constant
+    /// (docs/performance.md, "The weighted evaluator", round 6). Bit-identical either way.
+    bool weighted_inverse_leaves = true;
 };
 
 namespace detail {
