@@ -1196,11 +1196,12 @@ END_FUNCTION_BLOCK
         const Kind sigmoid = dialect == model::Dialect::fuzzylite ? Kind::sigmoid_above : Kind::sigmoid;
         std::vector<Kind> kinds;
         for (const auto& run : fast.data().weighted_inverse_runs) kinds.push_back(run.kind);
-        // a: r1 | s1 s2 | r2 | s1 | r1; b: z | s | k | z | back | k2 | s | zback; c: s s; e: nothing. The
-        // shapes with start < end have their second root past the shape, back and zback (start = end) not.
-        EXPECT_EQ(kinds, (std::vector<Kind>{Kind::ramp, sigmoid, Kind::ramp, sigmoid, Kind::ramp, Kind::z_shape_past,
-                                            Kind::s_shape_past, Kind::concave, Kind::z_shape_past, Kind::s_shape,
-                                            Kind::concave, Kind::s_shape_past, Kind::z_shape, sigmoid}));
+        // a: r1 | s1 s2 | r2 | s1 | r1; b: z s | k | z | back | k2 | s | zback; c: s s; e: nothing. The
+        // shapes with start < end have their second root past the shape (one run for Z and S), back
+        // and zback (start = end) not.
+        EXPECT_EQ(kinds, (std::vector<Kind>{Kind::ramp, sigmoid, Kind::ramp, sigmoid, Kind::ramp, Kind::shape_past,
+                                            Kind::concave, Kind::shape_past, Kind::s_shape, Kind::concave,
+                                            Kind::shape_past, Kind::z_shape, sigmoid}));
         EXPECT_EQ(fast.data().weighted_inverses.size(), 16u);
         EXPECT_NE(fast.data().weighted_rules[0].guard, 0u); // rule 1 is skipped where u is not low
         expect_weighted_rows_match(model, 29, 6000, [](const std::string&, const Workspace&, const Workspace&) {});

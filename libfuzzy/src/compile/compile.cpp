@@ -1507,14 +1507,15 @@ private:
                         default: kind = RunKind::concave; break; // inverses: nothing else
                         }
                         double b = wc.high;
+                        bool z_shape = false;
                         if ((kind == RunKind::s_shape || kind == RunKind::z_shape) && eval::inverse::second_root_past(wc.p0, wc.p1)) {
                             // height·pi_left(b) = height·1, height·pi_right(b) = height·0, computed as then.
-                            const double past = kind == RunKind::s_shape ? 1.0 : 0.0;
-                            b = wc.height * past;
-                            kind = kind == RunKind::s_shape ? RunKind::s_shape_past : RunKind::z_shape_past;
+                            z_shape = kind == RunKind::z_shape;
+                            b = wc.height * (z_shape ? 0.0 : 1.0);
+                            kind = RunKind::shape_past;
                         }
                         const bool sigmoid = wc.z_kind == Z::sigmoid;
-                        d.weighted_inverses.push_back({r, wc.term, wc.p0, wc.p1, sigmoid ? wc.low : wc.height, b});
+                        d.weighted_inverses.push_back({r, wc.term, wc.p0, wc.p1, sigmoid ? wc.low : wc.height, b, z_shape});
                         if (u32(runs.size()) == io.run_begin || runs.back().kind != kind)
                             runs.push_back({kind, u32(d.weighted_inverses.size() - 1), u32(d.weighted_inverses.size() - 1)});
                         ++runs.back().end;

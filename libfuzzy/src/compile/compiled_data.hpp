@@ -418,18 +418,22 @@ struct WeightedHedgeRun {
 /// A conclusion of an engine on the weighted evaluator's inverse form (CompiledData::weighted_inverse):
 /// its rule, its term and its WeightedConsequent's prepared parameters (p0, p1; `a` the Sigmoid's
 /// value at degree 0 or the term's height, `b` the Sigmoid's value at degree 1 or, for SShapes and
-/// ZShapes whose second root is past the shape, height·1 or height·0).
+/// ZShapes whose second root is past the shape, height·1 or height·0; `z_shape` which of the two
+/// such a shape is).
 struct WeightedInverse {
     std::uint32_t rule = 0, term = 0;
     double p0 = 0.0, p1 = 0.0, a = 1.0, b = 0.0;
+    bool z_shape = false;
 };
 
 /// Consecutive conclusions of one output to terms of one inverse kind: CompiledData::weighted_inverses
 /// [begin, end). `sigmoid_above`: a Sigmoid whose degree is known to exceed fuzzylite's 1e-6
-/// (fuzzylite thresholds), so it is never is_eq to 0. `s_shape_past`, `z_shape_past`: the second
-/// root's membership is the constant in WeightedInverse::b (eval::inverse::second_root_past).
+/// (fuzzylite thresholds), so it is never is_eq to 0. `shape_past`: SShapes and ZShapes
+/// (WeightedInverse::z_shape) whose second root's membership is the constant in WeightedInverse::b
+/// (eval::inverse::second_root_past), in one run: one loop for both, as tsukamoto.fcl's
+/// S | Z | S conclusions are.
 struct WeightedInverseRun {
-    enum class Kind : std::uint8_t { ramp, sigmoid, sigmoid_above, s_shape, z_shape, s_shape_past, z_shape_past, concave };
+    enum class Kind : std::uint8_t { ramp, sigmoid, sigmoid_above, s_shape, z_shape, shape_past, concave };
     Kind kind = Kind::ramp;
     std::uint32_t begin = 0, end = 0;
 };

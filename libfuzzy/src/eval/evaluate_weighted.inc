@@ -178,15 +178,16 @@
             case Kind::z_shape:
                 fire(run, [](const C& c, double g) { return inv::z_shape(model::ZShape{c.p0, c.p1}, g, c.a); });
                 break;
-            case Kind::s_shape_past:
-                fire(run, [](const C& c, double g) { return inv::s_shape_past(model::SShape{c.p0, c.p1}, g, c.a, c.b); });
-                break;
-            case Kind::z_shape_past:
-                fire(run, [](const C& c, double g) { return inv::z_shape_past(model::ZShape{c.p0, c.p1}, g, c.a, c.b); });
+            case Kind::shape_past:
+                fire(run, [](const C& c, double g) {
+                    return c.z_shape ? inv::z_shape_past(model::ZShape{c.p0, c.p1}, g, c.a, c.b)
+                                     : inv::s_shape_past(model::SShape{c.p0, c.p1}, g, c.a, c.b);
+                });
                 break;
             case Kind::concave:
                 fire(run, [](const C& c, double g) { return inv::concave(model::Concave{c.p0, c.p1}, g, c.a); });
                 break;
+            default: __builtin_unreachable(); // compile() sets only the kinds above
             }
         }
         const std::uint32_t o = io.output;
