@@ -1210,13 +1210,13 @@ END_FUNCTION_BLOCK
 
 // The inverse form's own evaluator for one-leaf rules (CompileOptions::weighted_inverse_leaves):
 // Bells sharing the whole exponents 2, 4, 6 and 8 (the constant cases), an input of Bells with
-// mixed exponents and one of a fractional exponent (weighted_bell_memberships), Gaussian and
+// mixed exponents and one of a fractional exponent, one with a zero width (weighted_bell_memberships), Gaussian and
 // Triangle inputs (weighted_other_memberships), a weighted sum, LOCK-RANGE, NC, DEFAULT, an output
 // no rule writes, a disabled one and one that LOCK-RANGE clamps: the general path's bits, in fuzzylite's and IEC's dialects.
 TEST(WeightedOutputs, InverseLeavesMatchTheGeneralPath) {
     const std::string text = R"(
 FUNCTION_BLOCK leaves
-VAR_INPUT a : REAL; b : REAL; c : REAL; d : REAL; e : REAL; g : REAL; t : REAL; END_VAR
+VAR_INPUT a : REAL; b : REAL; c : REAL; d : REAL; e : REAL; g : REAL; t : REAL; h : REAL; END_VAR
 VAR_OUTPUT r : REAL; s : REAL; z : REAL; lk : REAL; k : REAL; n : REAL; off : REAL; END_VAR
 FUZZIFY a
   RANGE := (-10.000 .. 10.000);
@@ -1254,6 +1254,11 @@ FUZZIFY t
   RANGE := (0.000 .. 10.000);
   TERM low := Triangle 0.000 0.000 6.000;
   TERM high := Triangle 4.000 10.000 10.000;
+END_FUZZIFY
+FUZZIFY h
+  RANGE := (-1.000 .. 1.000);
+  TERM zero := Bell 0.000 1.000 3.000;
+  TERM one := Bell 1.000 1.000 3.000;
 END_FUZZIFY
 DEFUZZIFY r
   RANGE := (0.000 .. 1.000);
@@ -1320,6 +1325,8 @@ RULEBLOCK
   RULE 13 : if g is high then k is k and z is s
   RULE 14 : if t is low then lk is c and off is r
   RULE 15 : if t is high then s is up and r is up
+  RULE 16 : if h is zero then k is k2 and r is down
+  RULE 17 : if h is one then z is z and s is down
 END_RULEBLOCK
 END_FUNCTION_BLOCK
 )";
@@ -1327,14 +1334,17 @@ END_FUNCTION_BLOCK
         const auto loaded = load_in(text, "leaves.fcl", dialect);
         ASSERT_TRUE(loaded.has_value());
         model::Engine model = loaded->model();
-        for (model::Variable& v : model.variables)
+        for (model::Variable& v : model.variables) {
             if (v.name == "off") v.enabled = false;
+            // A width of 0, which check rejects: NaN at its center.
+            if (v.name == "h") std::get<model::Bell>(v.terms[0].shape).width = 0.0;
+        }
         const CompiledEngine fast = compile(model);
         ASSERT_TRUE(fast.data().weighted_inverse);
         // a: exponent 6; b: 2; c: 4 (with a tiny width); d: 8 (the second Bell's height 0.5);
-        // e: mixed; g, t: not Bells.
-        EXPECT_EQ(fast.data().weighted_inverse_bell_whole, (std::vector<std::uint8_t>{6, 2, 4, 8, 0, 0, 0}));
-        EXPECT_EQ(fast.data().weighted_inverse_leaves.size(), 15u);
+        // e: mixed; g, t: not Bells; h: a zero width.
+        EXPECT_EQ(fast.data().weighted_inverse_bell_whole, (std::vector<std::uint8_t>{6, 2, 4, 8, 0, 0, 0, 0}));
+        EXPECT_EQ(fast.data().weighted_inverse_leaves.size(), 17u);
         CompileOptions without;
         without.weighted_inverse_leaves = false;
         const CompiledEngine other = compile(model, without);

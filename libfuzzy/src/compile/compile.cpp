@@ -1539,10 +1539,16 @@ private:
                         const auto v = d.fuzzified_variables[i];
                         std::uint8_t whole = 0;
                         if (d.weighted_input_kinds[i] == detail::Term::Kind::bell) {
+                            // With a finite center and height and a finite non-zero width a Bell
+                            // is never NaN at an x that is not: (x − c)/w is a number or ±∞, and
+                            // 1/(1 + |…|ᵉ) is in [0, 1].
                             const double e = d.terms[d.term_base[v]].p[3];
                             bool same = e == 2.0 || e == 4.0 || e == 6.0 || e == 8.0;
-                            for (std::uint32_t slot = d.term_base[v]; same && slot < d.term_base[v + 1]; ++slot)
-                                same = d.terms[slot].p[3] == e;
+                            for (std::uint32_t slot = d.term_base[v]; same && slot < d.term_base[v + 1]; ++slot) {
+                                const detail::Term& t = d.terms[slot];
+                                same = t.p[3] == e && std::isfinite(t.p[0]) && std::isfinite(t.p[1]) && t.p[1] != 0.0 &&
+                                       std::isfinite(t.height);
+                            }
                             if (same) whole = static_cast<std::uint8_t>(e);
                         }
                         d.weighted_inverse_bell_whole.push_back(whole);

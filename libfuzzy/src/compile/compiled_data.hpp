@@ -615,7 +615,8 @@ struct CompiledData {
     /// membership falls back to the general path). Else empty.
     std::vector<std::uint32_t> weighted_inverse_leaves;
     /// weighted_inverse_leaves, by fuzzified input: the whole exponent (bell_whole_exponent) that
-    /// all its terms share when they are all Bells and it is 2, 4, 6 or 8; else 0.
+    /// all its terms share when they are all Bells with a finite center, height and non-zero width
+    /// (so never NaN at a number) and it is 2, 4, 6 or 8; else 0.
     std::vector<std::uint8_t> weighted_inverse_bell_whole;
     /// weighted_inverse: some input term is a Linear or a Function, which could read an output
     /// (so the outputs' values are NaN while the inputs are fuzzified, as on the general path).

@@ -74,18 +74,20 @@ inline constexpr double macheps = 1e-6;
 }
 
 /// s_shape and z_shape with the second branch's membership mb given (second_root_past): the same
-/// operations otherwise. (Apart from them: sharing their code moved GCC's inlining in the
-/// weighted evaluator's other instance.)
+/// operations otherwise, the second root only when it is the one returned. (Apart from them:
+/// sharing their code moved GCC's inlining in the weighted evaluator's other instance.)
 [[nodiscard]] inline double s_shape_past(const model::SShape& s, double w, double height, double mb) noexcept {
     const double diff = s.end - s.start;
-    const double a = s.start + std::sqrt(0.5 * w * diff * diff), b = s.end + std::sqrt(-0.5 * (w - 1.0) * diff * diff);
-    return std::abs(w - height * shapes::pi_left(a, s.start, s.end)) < std::abs(w - mb) ? a : b;
+    const double a = s.start + std::sqrt(0.5 * w * diff * diff);
+    if (std::abs(w - height * shapes::pi_left(a, s.start, s.end)) < std::abs(w - mb)) return a;
+    return s.end + std::sqrt(-0.5 * (w - 1.0) * diff * diff);
 }
 
 [[nodiscard]] inline double z_shape_past(const model::ZShape& z, double w, double height, double mb) noexcept {
     const double diff = z.end - z.start;
-    const double a = z.start + std::sqrt(-0.5 * (w - 1.0) * diff * diff), b = z.end + std::sqrt(0.5 * w * diff * diff);
-    return std::abs(w - height * shapes::pi_right(a, z.start, z.end)) < std::abs(w - mb) ? a : b;
+    const double a = z.start + std::sqrt(-0.5 * (w - 1.0) * diff * diff);
+    if (std::abs(w - height * shapes::pi_right(a, z.start, z.end)) < std::abs(w - mb)) return a;
+    return z.end + std::sqrt(0.5 * w * diff * diff);
 }
 
 /// Whether the second root b = end + √… of s_shape and z_shape (b ≥ end, or NaN) lies past the

@@ -228,13 +228,12 @@
             bad |= weighted_other_memberships(d, w, d.weighted_input_kinds[i], begin, end, x, m);
             continue;
         }
-        // Bells sharing a whole exponent: shapes::bell with that constant (whole_power's case).
+        // Bells sharing a whole exponent: shapes::bell with that constant (whole_power's case),
+        // never NaN (weighted_inverse_bell_whole).
         const auto bells = [&](auto whole) {
             for (std::uint32_t slot = begin; slot < end; ++slot) {
                 const detail::Term& t = terms[slot];
-                const double mu = t.height * eval::shapes::bell(x, t.p[0], t.p[1], t.p[2], decltype(whole)::value);
-                bad |= std::isnan(mu);
-                m[slot] = mu;
+                m[slot] = t.height * eval::shapes::bell(x, t.p[0], t.p[1], t.p[2], decltype(whole)::value);
             }
         };
         switch (d.weighted_inverse_bell_whole[i]) {
