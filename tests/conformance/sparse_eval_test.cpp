@@ -1209,106 +1209,33 @@ END_FUNCTION_BLOCK
 }
 
 // The inverse form's own evaluator for one-leaf rules (CompileOptions::weighted_inverse_leaves):
-// Bells sharing the whole exponents 2, 4, 6 and 8 (the constant cases), an input of Bells with
-// mixed exponents and one of a fractional exponent, one with a zero width (weighted_bell_memberships), Gaussian and
-// Triangle inputs (weighted_other_memberships), a weighted sum, LOCK-RANGE, NC, DEFAULT, an output
-// no rule writes, a disabled one and one that LOCK-RANGE clamps: the general path's bits, in fuzzylite's and IEC's dialects.
+// Bells sharing the whole exponents 2, 4, 6 and 8 (the constant cases); inputs of Bells with mixed
+// exponents, a fractional one and a zero width (weighted_bell_memberships); Gaussian and Triangle
+// inputs (weighted_other_memberships); a weighted sum, NC, DEFAULT, an output no rule writes, a
+// disabled one and one that LOCK-RANGE clamps: the general path's bits, in fuzzylite's and IEC's
+// dialects.
 TEST(WeightedOutputs, InverseLeavesMatchTheGeneralPath) {
     const std::string text = R"(
 FUNCTION_BLOCK leaves
 VAR_INPUT a : REAL; b : REAL; c : REAL; d : REAL; e : REAL; g : REAL; t : REAL; h : REAL; END_VAR
 VAR_OUTPUT r : REAL; s : REAL; z : REAL; lk : REAL; k : REAL; n : REAL; off : REAL; END_VAR
-FUZZIFY a
-  RANGE := (-10.000 .. 10.000);
-  TERM small := Bell -10.000 5.000 3.000;
-  TERM medium := Bell 0.000 5.000 3.000;
-  TERM large := Bell 10.000 5.000 3.000;
-END_FUZZIFY
-FUZZIFY b
-  RANGE := (-10.000 .. 10.000);
-  TERM small := Bell -5.000 4.000 1.000;
-  TERM large := Bell 5.000 4.000 1.000;
-END_FUZZIFY
-FUZZIFY c
-  RANGE := (-10.000 .. 10.000);
-  TERM small := Bell -5.000 4.000 2.000;
-  TERM large := Bell 5.000 1e-300 2.000;
-END_FUZZIFY
-FUZZIFY d
-  RANGE := (-10.000 .. 10.000);
-  TERM small := Bell -5.000 3.000 4.000;
-  TERM large := Bell 5.000 3.000 4.000 0.500;
-END_FUZZIFY
-FUZZIFY e
-  RANGE := (-10.000 .. 10.000);
-  TERM mixed := Bell -5.000 3.000 1.000;
-  TERM other := Bell 5.000 3.000 3.000;
-  TERM frac := Bell 0.000 3.000 0.750;
-END_FUZZIFY
-FUZZIFY g
-  RANGE := (0.000 .. 10.000);
-  TERM low := Gaussian 0.000 3.000;
-  TERM high := Gaussian 10.000 3.000;
-END_FUZZIFY
-FUZZIFY t
-  RANGE := (0.000 .. 10.000);
-  TERM low := Triangle 0.000 0.000 6.000;
-  TERM high := Triangle 4.000 10.000 10.000;
-END_FUZZIFY
-FUZZIFY h
-  RANGE := (-1.000 .. 1.000);
-  TERM zero := Bell 0.000 1.000 3.000;
-  TERM one := Bell 1.000 1.000 3.000;
-END_FUZZIFY
-DEFUZZIFY r
-  RANGE := (0.000 .. 1.000);
-  TERM up := Ramp 0.100 0.900;
-  TERM down := Ramp 0.800 0.200;
-  METHOD : COGS;
-  DEFAULT := nan | NC;
-END_DEFUZZIFY
-DEFUZZIFY s
-  RANGE := (0.020 .. 1.000);
-  TERM up := Sigmoid 0.500 30.000;
-  TERM down := Sigmoid 0.400 -30.000;
-  METHOD : COGSS;
-  DEFAULT := nan;
-END_DEFUZZIFY
-DEFUZZIFY z
-  RANGE := (0.000 .. 1.000);
-  TERM z := ZShape 0.300 0.600;
-  TERM s := SShape 0.000 0.250;
-  TERM back := SShape 0.500 0.500;
-  METHOD : COGS;
-  DEFAULT := 0.250;
-  LOCK : RANGE;
-END_DEFUZZIFY
-DEFUZZIFY lk
-  RANGE := (0.000 .. 1.000);
-  TERM c := SShape 0.700 1.000;
-  METHOD : COGS;
-  DEFAULT := nan;
-  LOCK : RANGE;
-END_DEFUZZIFY
-DEFUZZIFY k
-  RANGE := (0.000 .. 1.000);
-  TERM k := Concave 0.500 0.400;
-  TERM k2 := Concave 0.240 0.250;
-  METHOD : COGS;
-  DEFAULT := nan;
-END_DEFUZZIFY
-DEFUZZIFY n
-  RANGE := (0.000 .. 1.000);
-  TERM r := Ramp 0.000 1.000;
-  METHOD : COGS;
-  DEFAULT := 0.500;
-END_DEFUZZIFY
-DEFUZZIFY off
-  RANGE := (0.000 .. 1.000);
-  TERM r := Ramp 0.000 1.000;
-  METHOD : COGS;
-  DEFAULT := 0.750;
-END_DEFUZZIFY
+FUZZIFY a RANGE := (-10 .. 10); TERM small := Bell -10 5 3; TERM medium := Bell 0 5 3; TERM large := Bell 10 5 3; END_FUZZIFY
+FUZZIFY b RANGE := (-10 .. 10); TERM small := Bell -5 4 1; TERM large := Bell 5 4 1; END_FUZZIFY
+FUZZIFY c RANGE := (-10 .. 10); TERM small := Bell -5 4 2; TERM large := Bell 5 1e-300 2; END_FUZZIFY
+FUZZIFY d RANGE := (-10 .. 10); TERM small := Bell -5 3 4; TERM large := Bell 5 3 4 0.5; END_FUZZIFY
+FUZZIFY e RANGE := (-10 .. 10); TERM mixed := Bell -5 3 1; TERM other := Bell 5 3 3; TERM frac := Bell 0 3 0.75; END_FUZZIFY
+FUZZIFY g RANGE := (0 .. 10); TERM low := Gaussian 0 3; TERM high := Gaussian 10 3; END_FUZZIFY
+FUZZIFY t RANGE := (0 .. 10); TERM low := Triangle 0 0 6; TERM high := Triangle 4 10 10; END_FUZZIFY
+FUZZIFY h RANGE := (-1 .. 1); TERM zero := Bell 0 1 3; TERM one := Bell 1 1 3; END_FUZZIFY
+DEFUZZIFY r RANGE := (0 .. 1); TERM up := Ramp 0.1 0.9; TERM down := Ramp 0.8 0.2; METHOD : COGS; DEFAULT := nan | NC; END_DEFUZZIFY
+DEFUZZIFY s RANGE := (0.02 .. 1); TERM up := Sigmoid 0.5 30; TERM down := Sigmoid 0.4 -30; METHOD : COGSS; DEFAULT := nan;
+  END_DEFUZZIFY
+DEFUZZIFY z RANGE := (0 .. 1); TERM z := ZShape 0.3 0.6; TERM s := SShape 0 0.25; TERM back := SShape 0.5 0.5; METHOD : COGS;
+  DEFAULT := 0.25; LOCK : RANGE; END_DEFUZZIFY
+DEFUZZIFY lk RANGE := (0 .. 1); TERM c := SShape 0.7 1; METHOD : COGS; DEFAULT := nan; LOCK : RANGE; END_DEFUZZIFY
+DEFUZZIFY k RANGE := (0 .. 1); TERM k := Concave 0.5 0.4; TERM k2 := Concave 0.24 0.25; METHOD : COGS; DEFAULT := nan; END_DEFUZZIFY
+DEFUZZIFY n RANGE := (0 .. 1); TERM r := Ramp 0 1; METHOD : COGS; DEFAULT := 0.5; END_DEFUZZIFY
+DEFUZZIFY off RANGE := (0 .. 1); TERM r := Ramp 0 1; METHOD : COGS; DEFAULT := 0.75; END_DEFUZZIFY
 RULEBLOCK
   RULE 1 : if a is small then r is up and s is up and z is s and k is k and off is r
   RULE 2 : if a is medium then r is down and s is down and z is z and k is k2
