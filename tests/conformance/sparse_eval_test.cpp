@@ -1196,14 +1196,88 @@ END_FUNCTION_BLOCK
         const Kind sigmoid = dialect == model::Dialect::fuzzylite ? Kind::sigmoid_above : Kind::sigmoid;
         std::vector<Kind> kinds;
         for (const auto& run : fast.data().weighted_inverse_runs) kinds.push_back(run.kind);
-        // a: r1 | s1 s2 | r2 | s1 | r1; b: z | s | k | z | back | k2 | s | zback; c: s s; e: nothing. The
-        // shapes with start < end have their second root past the shape, back and zback (start = end) not.
-        EXPECT_EQ(kinds, (std::vector<Kind>{Kind::ramp, sigmoid, Kind::ramp, sigmoid, Kind::ramp, Kind::z_shape_past,
-                                            Kind::s_shape_past, Kind::concave, Kind::z_shape_past, Kind::s_shape,
-                                            Kind::concave, Kind::s_shape_past, Kind::z_shape, sigmoid}));
+        // a: r1 | s1 s2 | r2 | s1 | r1; b: z s | k | z | back | k2 | s | zback; c: s s; e: nothing. The
+        // shapes with start < end have their second root past the shape (one run for Z and S), back
+        // and zback (start = end) not.
+        EXPECT_EQ(kinds, (std::vector<Kind>{Kind::ramp, sigmoid, Kind::ramp, sigmoid, Kind::ramp, Kind::shape_past,
+                                            Kind::concave, Kind::shape_past, Kind::s_shape, Kind::concave,
+                                            Kind::shape_past, Kind::z_shape, sigmoid}));
         EXPECT_EQ(fast.data().weighted_inverses.size(), 16u);
         EXPECT_NE(fast.data().weighted_rules[0].guard, 0u); // rule 1 is skipped where u is not low
         expect_weighted_rows_match(model, 29, 6000, [](const std::string&, const Workspace&, const Workspace&) {});
+    }
+}
+
+// The inverse form's own evaluator for one-leaf rules (CompileOptions::weighted_inverse_leaves):
+// Bells sharing the whole exponents 2, 4, 6 and 8 (the constant cases); inputs of Bells with mixed
+// exponents, a fractional one and a zero width (weighted_bell_memberships); Gaussian and Triangle
+// inputs (weighted_other_memberships); a weighted sum, NC, DEFAULT, an output no rule writes, a
+// disabled one and one that LOCK-RANGE clamps: the general path's bits, in fuzzylite's and IEC's
+// dialects.
+TEST(WeightedOutputs, InverseLeavesMatchTheGeneralPath) {
+    const std::string text = R"(
+FUNCTION_BLOCK leaves
+VAR_INPUT a : REAL; b : REAL; c : REAL; d : REAL; e : REAL; g : REAL; t : REAL; h : REAL; END_VAR
+VAR_OUTPUT r : REAL; s : REAL; z : REAL; lk : REAL; k : REAL; n : REAL; off : REAL; END_VAR
+FUZZIFY a RANGE := (-10 .. 10); TERM small := Bell -10 5 3; TERM medium := Bell 0 5 3; TERM large := Bell 10 5 3; END_FUZZIFY
+FUZZIFY b RANGE := (-10 .. 10); TERM small := Bell -5 4 1; TERM large := Bell 5 4 1; END_FUZZIFY
+FUZZIFY c RANGE := (-10 .. 10); TERM small := Bell -5 4 2; TERM large := Bell 5 1e-300 2; END_FUZZIFY
+FUZZIFY d RANGE := (-10 .. 10); TERM small := Bell -5 3 4; TERM large := Bell 5 3 4 0.5; END_FUZZIFY
+FUZZIFY e RANGE := (-10 .. 10); TERM mixed := Bell -5 3 1; TERM other := Bell 5 3 3; TERM frac := Bell 0 3 0.75; END_FUZZIFY
+FUZZIFY g RANGE := (0 .. 10); TERM low := Gaussian 0 3; TERM high := Gaussian 10 3; END_FUZZIFY
+FUZZIFY t RANGE := (0 .. 10); TERM low := Triangle 0 0 6; TERM high := Triangle 4 10 10; END_FUZZIFY
+FUZZIFY h RANGE := (-1 .. 1); TERM zero := Bell 0 1 3; TERM one := Bell 1 1 3; END_FUZZIFY
+DEFUZZIFY r RANGE := (0 .. 1); TERM up := Ramp 0.1 0.9; TERM down := Ramp 0.8 0.2; METHOD : COGS; DEFAULT := nan | NC; END_DEFUZZIFY
+DEFUZZIFY s RANGE := (0.02 .. 1); TERM up := Sigmoid 0.5 30; TERM down := Sigmoid 0.4 -30; METHOD : COGSS; DEFAULT := nan;
+  END_DEFUZZIFY
+DEFUZZIFY z RANGE := (0 .. 1); TERM z := ZShape 0.3 0.6; TERM s := SShape 0 0.25; TERM back := SShape 0.5 0.5; METHOD : COGS;
+  DEFAULT := 0.25; LOCK : RANGE; END_DEFUZZIFY
+DEFUZZIFY lk RANGE := (0 .. 1); TERM c := SShape 0.7 1; METHOD : COGS; DEFAULT := nan; LOCK : RANGE; END_DEFUZZIFY
+DEFUZZIFY k RANGE := (0 .. 1); TERM k := Concave 0.5 0.4; TERM k2 := Concave 0.24 0.25; METHOD : COGS; DEFAULT := nan; END_DEFUZZIFY
+DEFUZZIFY n RANGE := (0 .. 1); TERM r := Ramp 0 1; METHOD : COGS; DEFAULT := 0.5; END_DEFUZZIFY
+DEFUZZIFY off RANGE := (0 .. 1); TERM r := Ramp 0 1; METHOD : COGS; DEFAULT := 0.75; END_DEFUZZIFY
+RULEBLOCK
+  RULE 1 : if a is small then r is up and s is up and z is s and k is k and off is r
+  RULE 2 : if a is medium then r is down and s is down and z is z and k is k2
+  RULE 3 : if a is large then r is up and s is up and z is back and k is k and lk is c
+  RULE 4 : if b is small then s is down and z is z
+  RULE 5 : if b is large then r is down and k is k2
+  RULE 6 : if c is small then s is up and z is s
+  RULE 7 : if c is large then k is k and r is up
+  RULE 8 : if d is small then z is back and s is down
+  RULE 9 : if d is large then r is up and s is down
+  RULE 10 : if e is mixed then s is up and k is k2
+  RULE 11 : if e is frac then z is z and r is down
+  RULE 12 : if g is low then r is down and s is down
+  RULE 13 : if g is high then k is k and z is s
+  RULE 14 : if t is low then lk is c and off is r
+  RULE 15 : if t is high then s is up and r is up
+  RULE 16 : if h is zero then k is k2 and r is down
+  RULE 17 : if h is one then z is z and s is down
+END_RULEBLOCK
+END_FUNCTION_BLOCK
+)";
+    for (const auto dialect : {model::Dialect::fuzzylite, model::Dialect::iec}) {
+        const auto loaded = load_in(text, "leaves.fcl", dialect);
+        ASSERT_TRUE(loaded.has_value());
+        model::Engine model = loaded->model();
+        for (model::Variable& v : model.variables) {
+            if (v.name == "off") v.enabled = false;
+            // A width of 0, which check rejects: NaN at its center.
+            if (v.name == "h") std::get<model::Bell>(v.terms[0].shape).width = 0.0;
+        }
+        const CompiledEngine fast = compile(model);
+        ASSERT_TRUE(fast.data().weighted_inverse);
+        // a: exponent 6; b: 2; c: 4 (with a tiny width); d: 8 (the second Bell's height 0.5);
+        // e: mixed; g, t: not Bells; h: a zero width.
+        EXPECT_EQ(fast.data().weighted_inverse_bell_whole, (std::vector<std::uint8_t>{6, 2, 4, 8, 0, 0, 0, 0}));
+        EXPECT_EQ(fast.data().weighted_inverse_leaves.size(), 17u);
+        CompileOptions without;
+        without.weighted_inverse_leaves = false;
+        const CompiledEngine other = compile(model, without);
+        EXPECT_TRUE(other.data().weighted_inverse);
+        EXPECT_TRUE(other.data().weighted_inverse_leaves.empty());
+        expect_weighted_rows_match(model, 37, 8000, [](const std::string&, const Workspace&, const Workspace&) {});
     }
 }
 
@@ -1460,10 +1534,15 @@ TEST(WeightedOutputs, WhichEnginesTakeThePath) {
     for (const auto& name : expected) EXPECT_TRUE(weighted.count(name)) << name << " no longer takes the weighted path";
     for (const auto& name : weighted) EXPECT_TRUE(expected.count(name)) << name << " now takes the weighted path: add it here";
     // Of those, every rule concluding plain Tsukamoto terms only (CompiledData::weighted_inverse).
-    std::set<std::string> inverse;
-    for (const auto& [name, model] : load_all())
-        if (compile(model).data().weighted_inverse) inverse.insert(name);
+    // And of those, every rule one membership (weighted_inverse_leaves).
+    std::set<std::string> inverse, leaves;
+    for (const auto& [name, model] : load_all()) {
+        const CompiledEngine engine = compile(model);
+        if (engine.data().weighted_inverse) inverse.insert(name);
+        if (!engine.data().weighted_inverse_leaves.empty()) leaves.insert(name);
+    }
     EXPECT_EQ(inverse, (std::set<std::string>{"fuzzylite/tsukamoto/tsukamoto.fcl"}));
+    EXPECT_EQ(leaves, (std::set<std::string>{"fuzzylite/tsukamoto/tsukamoto.fcl"}));
 }
 
 } // namespace

@@ -418,18 +418,22 @@ struct WeightedHedgeRun {
 /// A conclusion of an engine on the weighted evaluator's inverse form (CompiledData::weighted_inverse):
 /// its rule, its term and its WeightedConsequent's prepared parameters (p0, p1; `a` the Sigmoid's
 /// value at degree 0 or the term's height, `b` the Sigmoid's value at degree 1 or, for SShapes and
-/// ZShapes whose second root is past the shape, height·1 or height·0).
+/// ZShapes whose second root is past the shape, height·1 or height·0; `z_shape` which of the two
+/// such a shape is).
 struct WeightedInverse {
     std::uint32_t rule = 0, term = 0;
     double p0 = 0.0, p1 = 0.0, a = 1.0, b = 0.0;
+    bool z_shape = false;
 };
 
 /// Consecutive conclusions of one output to terms of one inverse kind: CompiledData::weighted_inverses
 /// [begin, end). `sigmoid_above`: a Sigmoid whose degree is known to exceed fuzzylite's 1e-6
-/// (fuzzylite thresholds), so it is never is_eq to 0. `s_shape_past`, `z_shape_past`: the second
-/// root's membership is the constant in WeightedInverse::b (eval::inverse::second_root_past).
+/// (fuzzylite thresholds), so it is never is_eq to 0. `shape_past`: SShapes and ZShapes
+/// (WeightedInverse::z_shape) whose second root's membership is the constant in WeightedInverse::b
+/// (eval::inverse::second_root_past), in one run: one loop for both, as tsukamoto.fcl's
+/// S | Z | S conclusions are.
 struct WeightedInverseRun {
-    enum class Kind : std::uint8_t { ramp, sigmoid, sigmoid_above, s_shape, z_shape, s_shape_past, z_shape_past, concave };
+    enum class Kind : std::uint8_t { ramp, sigmoid, sigmoid_above, s_shape, z_shape, shape_past, concave };
     Kind kind = Kind::ramp;
     std::uint32_t begin = 0, end = 0;
 };
@@ -439,6 +443,10 @@ struct WeightedInverseRun {
 struct WeightedInverseOutput {
     std::uint32_t output = 0, activated_begin = 0;
     std::uint32_t run_begin = 0, run_end = 0;
+    std::uint32_t variable = 0; ///< the output's variable id
+    /// The defuzzifier's step: 0 the output is disabled (NaN), 1 weighted average, 2 weighted sum.
+    std::uint8_t mode = 0;
+    bool lock_range = false; ///< the Output's
 };
 
 struct CompiledData {
@@ -602,6 +610,14 @@ struct CompiledData {
     std::vector<WeightedInverse> weighted_inverses;
     std::vector<WeightedInverseRun> weighted_inverse_runs;
     std::vector<WeightedInverseOutput> weighted_inverse_outputs;
+    /// weighted_inverse and every rule's antecedent one leaf (WeightedRule::Kind::flat): rule r's
+    /// degree is memberships[weighted_inverse_leaves[r]] (never NaN there: a NaN
+    /// membership falls back to the general path). Else empty.
+    std::vector<std::uint32_t> weighted_inverse_leaves;
+    /// weighted_inverse_leaves, by fuzzified input: the whole exponent (bell_whole_exponent) that
+    /// all its terms share when they are all Bells with a finite center, height and non-zero width
+    /// (so never NaN at a number) and it is 2, 4, 6 or 8; else 0.
+    std::vector<std::uint8_t> weighted_inverse_bell_whole;
     /// weighted_inverse: some input term is a Linear or a Function, which could read an output
     /// (so the outputs' values are NaN while the inputs are fuzzified, as on the general path).
     bool weighted_inverse_inputs_read = true;
