@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <optional>
 #include <random>
 #include <set>
@@ -345,6 +346,14 @@ bool small_ts_matches_general(const std::string& name, const model::Engine& mode
     EXPECT_FALSE(fast.data().sparse) << name;
     // Bit for bit, zeros too: the general path is the reference, with the signs of its zeros.
     compare_compilations(name, model, fast, slow, seed, 2500, false);
+    if (fast.data().small_ts_fixed != 0) {
+        // and the evaluator's general version, which the engine does not take by default
+        CompileOptions general_version;
+        general_version.small_takagi_sugeno_fixed = false;
+        const CompiledEngine unfixed = compile(model, general_version);
+        EXPECT_TRUE(unfixed.data().small_ts && unfixed.data().small_ts_fixed == 0) << name;
+        compare_compilations(name + " (general version)", model, unfixed, slow, seed, 2500, false);
+    }
     return true;
 }
 
@@ -543,6 +552,9 @@ END_FUNCTION_BLOCK
             finite += t.kind == detail::SmallTsTerm::Kind::triangle || t.kind == detail::SmallTsTerm::Kind::trapezoid ? 1 : 0;
         }
         EXPECT_EQ(others, 6u); // the three, c.one (Rectangle), b.g0 and b.gtiny (2·sd² not finite or 0)
+        std::size_t s_z = 0;
+        for (const auto& t : compiled.data().small_ts_terms) s_z += t.kind == detail::SmallTsTerm::Kind::s_z ? 1 : 0;
+        EXPECT_EQ(s_z, 2u); // a.s and a.zz: s_or_z, not Pi shapes
         EXPECT_EQ(finite, 1u); // a.tri
         EXPECT_TRUE(small_ts_matches_general("shoulders", engine, 7)) << "shoulders does not take the path";
     }
@@ -606,6 +618,47 @@ TEST(SmallTakagiSugeno, WhichEnginesTakeThePath) {
         if (compile(model).data().small_ts) small.insert(name);
     for (const auto& name : expected) EXPECT_TRUE(small.count(name)) << name << " no longer takes the small Takagi-Sugeno path";
     for (const auto& name : small) EXPECT_TRUE(expected.count(name)) << name << " now takes the small Takagi-Sugeno path: add it here";
+}
+
+// Which engines take an evaluator made for their combination (detail::small_ts_fixed_kernels,
+// by 1 + index), which the general version: every combination is taken by one engine at least.
+TEST(SmallTakagiSugeno, WhichEnginesTakeAFixedEvaluator) {
+    if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
+    const std::map<std::string, unsigned> expected{
+        {"fuzzylite/takagi-sugeno/SimpleDimmer.fcl", 1},           // Triangle, one leaf, Constant
+        {"fuzzylite/takagi-sugeno/octave/cubic_approximator.fcl", 2}, // Triangle, one leaf, Linear of 1
+        {"fuzzylite/takagi-sugeno/octave/heart_disease_risk.fcl", 3}, // Trapezoid, MIN, Constant
+        {"fuzzylite/takagi-sugeno/octave/linear_tip_calculator.fcl", 4}, // Trapezoid, MIN, zero Linear of 2
+        {"fuzzylite/takagi-sugeno/ObstacleAvoidance.fcl", 5},      // Ramp, one leaf, Constant
+        {"fuzzylite/takagi-sugeno/matlab/sltbu_fl.fcl", 6},        // S and Z, one leaf, Linear of 3
+        {"fuzzylite/takagi-sugeno/matlab/slcpp1.fcl", 7},          // Pi, S and Z, one leaf, Linear of 7
+        {"fuzzylite/takagi-sugeno/matlab/sugeno1.fcl", 8},         // Gaussian, one leaf, Linear of 1
+        {"fuzzylite/takagi-sugeno/matlab/slcp1.fcl", 9},           // Gaussian, one leaf, Linear of 5
+        {"fuzzylite/takagi-sugeno/matlab/tanksg.fcl", 10},         // Gaussian, PROD of 2, Constant
+        {"fuzzylite/takagi-sugeno/matlab/fpeaks.fcl", 11},         // fractional Bell, PROD of 2, Linear of 2
+        {"fuzzylite/takagi-sugeno/matlab/invkine1.fcl", 11},
+        {"fuzzylite/takagi-sugeno/matlab/invkine2.fcl", 11},
+        {"fuzzylite/takagi-sugeno/matlab/membrn1.fcl", 11},
+        {"fuzzylite/takagi-sugeno/matlab/membrn2.fcl", 11},
+        {"fuzzylite/takagi-sugeno/matlab/juggler.fcl", 12},        // whole Bell, PROD of 2, Linear of 2
+        {"fuzzylite/takagi-sugeno/matlab/slbb.fcl", 13},           // whole Bell, PROD of 4, Linear of 4
+        {"fuzzylite/takagi-sugeno/matlab/slcp.fcl", 13},
+        {"fuzzylite/takagi-sugeno/matlab/tippersg.fcl", 14},       // Trapezoid and Gaussian, MAX, zero Linear of 2
+    };
+    std::map<std::string, unsigned> fixed;
+    std::set<unsigned> taken;
+    for (const auto& [name, model] : load_all()) {
+        const CompiledEngine compiled = compile(model);
+        if (!compiled.data().small_ts || compiled.data().small_ts_fixed == 0) continue;
+        fixed[name] = compiled.data().small_ts_fixed;
+        taken.insert(compiled.data().small_ts_fixed);
+    }
+    for (const auto& [name, index] : expected) {
+        const auto it = fixed.find(name);
+        EXPECT_TRUE(it != fixed.end() && it->second == index) << name << " no longer takes fixed evaluator " << index;
+    }
+    for (const auto& [name, index] : fixed) EXPECT_TRUE(expected.count(name)) << name << " now takes fixed evaluator " << index << ": add it here";
+    EXPECT_EQ(taken.size(), std::size(detail::small_ts_fixed_kernels));
 }
 
 } // namespace

@@ -1122,6 +1122,24 @@ private:
         d.small_ts_rules = std::move(rules);
         d.small_ts_sum = out.defuzzifier == model::Defuzzifier::weighted_sum;
         d.small_ts = true;
+        if (options_.small_takagi_sugeno_fixed) d.small_ts_fixed = small_ts_fixed_index();
+    }
+
+    /// 1 + the index in small_ts_fixed_kernels of the small Takagi-Sugeno engine's combination,
+    /// or 0.
+    std::uint8_t small_ts_fixed_index() const {
+        const auto& d = *data_;
+        if (!d.small_ts_plain_inputs || d.small_ts_reads_output) return 0;
+        const auto finite_z = static_cast<detail::SmallTsZ>(d.small_ts_finite_kernel % 11u);
+        const auto& groups = d.small_ts_groups;
+        for (std::size_t i = 0; i < std::size(detail::small_ts_fixed_kernels); ++i) {
+            const auto& k = detail::small_ts_fixed_kernels[i];
+            if (k.form != d.small_ts_form || k.z != d.small_ts_z || k.finite_z != finite_z || k.groups != groups.size())
+                continue;
+            if (groups[0].kind != k.first || (k.groups == 2 && groups[1].kind != k.second)) continue;
+            return static_cast<std::uint8_t>(i + 1);
+        }
+        return 0;
     }
 
     /// The input terms of a small Takagi-Sugeno engine, grouped by the kind of their formula.
@@ -1129,7 +1147,6 @@ private:
         auto& d = *data_;
         using Kind = detail::SmallTsTerm::Kind;
         constexpr double inf = std::numeric_limits<double>::infinity();
-        constexpr double nan = std::numeric_limits<double>::quiet_NaN();
         std::vector<detail::SmallTsTerm> terms;
         bool nan_degrees = false;
         for (const auto v : d.fuzzified_variables) {
@@ -1154,10 +1171,9 @@ private:
                         if (s.a != -inf && s.d != inf) set(Kind::trapezoid, {s.a, s.b, s.c, s.d});
                     }
                     else if constexpr (std::is_same_v<S, model::Ramp>) set(Kind::ramp, {s.start, s.end});
-                    // S and Z join the Pi shapes (one loop): pi_right(x, ∞, NaN) and pi_left(x, NaN, NaN)
-                    // are 1 for every x that is not NaN, and times 1 each is itself.
-                    else if constexpr (std::is_same_v<S, model::SShape>) set(Kind::pi_shape, {s.start, s.end, inf, nan});
-                    else if constexpr (std::is_same_v<S, model::ZShape>) set(Kind::pi_shape, {nan, nan, s.start, s.end});
+                    // S and Z share a loop: pi_left is s_or_z with u = 0, s = 1, pi_right with u = 1, s = −1
+                    else if constexpr (std::is_same_v<S, model::SShape>) set(Kind::s_z, {s.start, s.end, 0.0, 1.0});
+                    else if constexpr (std::is_same_v<S, model::ZShape>) set(Kind::s_z, {s.start, s.end, 1.0, -1.0});
                     else if constexpr (std::is_same_v<S, model::PiShape>) {
                         // finite: the right half is never NaN, so a zero left half decides (below)
                         if (std::isfinite(s.bottom_left) && std::isfinite(s.top_left) && std::isfinite(s.top_right) &&
@@ -1193,6 +1209,7 @@ private:
         }
         d.small_ts_one_group = d.small_ts_groups.size() == 1;
         if (!d.small_ts_groups.empty()) d.small_ts_group = d.small_ts_groups[0];
+        if (d.small_ts_groups.size() > 1) d.small_ts_second_group = d.small_ts_groups[1];
         d.small_ts_nan_degrees = nan_degrees;
     }
 

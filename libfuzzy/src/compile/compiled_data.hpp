@@ -208,8 +208,8 @@ struct SmallTsTerm {
         gaussian,   ///< p: mean, 2·sd² (finite, non-zero: gauss_hoisted)
         bell,       ///< p: center, width, e = 2·slope, eval::pow_exponent_head(e) (fast_pow)
         bell_whole, ///< p: center, width, 2·slope; whole: bell_whole_exponent (squarings)
-        pi_shape,   ///< p: bottom left, top left, top right, bottom right (finite); SShape: start, end, ∞, NaN;
-                    ///< ZShape: NaN, NaN, start, end
+        pi_shape,   ///< p: bottom left, top left, top right, bottom right (finite)
+        s_z,        ///< SShape or ZShape, p: start, end, u, s (u = 0, s = 1 for S; 1, −1 for Z: s_or_z)
         other,      ///< eval::shapes::evaluate(*shape)
     };
     Kind kind = Kind::other;
@@ -262,6 +262,40 @@ enum class SmallTsZ : std::uint8_t { constant, dense1, dense2, dense3, dense4, d
 /// MAX of two (or one leaf), PROD of two (or one leaf, times 1), three or four, or (general)
 /// Rule::Form over its leaves, with the NaN test of products that can be 0·∞.
 enum class SmallTsForm : std::uint8_t { leaf, min2, max2, product2, product3, product4, general };
+
+/// A combination of input-term groups, rule form and z kinds for which evaluate() has a small
+/// Takagi-Sugeno evaluator of its own (CompiledData::small_ts_fixed): no dispatch on the group's
+/// kind nor on the rule loop, the one or two groups inline. finite_z is the z kind of the rule
+/// loop when every input is finite (CompiledData::small_ts_finite_kernel). Only for plain inputs
+/// (small_ts_plain_inputs) and an output that no term reads.
+struct SmallTsFixed {
+    SmallTsTerm::Kind first = SmallTsTerm::Kind::other;
+    SmallTsTerm::Kind second = SmallTsTerm::Kind::other; ///< groups == 2
+    unsigned groups = 1;
+    SmallTsForm form = SmallTsForm::general;
+    SmallTsZ z = SmallTsZ::products;
+    SmallTsZ finite_z = SmallTsZ::products;
+};
+
+/// The combinations that have an evaluator of their own: those of the Takagi-Sugeno engines of
+/// the fuzzylite and MATLAB examples (one kind of input term, or Trapezoids with Gaussians, or
+/// Pi shapes with their S and Z ends; one leaf, MIN, MAX or products of two or four).
+inline constexpr SmallTsFixed small_ts_fixed_kernels[] = {
+    {SmallTsTerm::Kind::triangle, SmallTsTerm::Kind::other, 1, SmallTsForm::leaf, SmallTsZ::constant, SmallTsZ::constant},
+    {SmallTsTerm::Kind::triangle, SmallTsTerm::Kind::other, 1, SmallTsForm::leaf, SmallTsZ::dense1, SmallTsZ::dense1},
+    {SmallTsTerm::Kind::trapezoid, SmallTsTerm::Kind::other, 1, SmallTsForm::min2, SmallTsZ::constant, SmallTsZ::constant},
+    {SmallTsTerm::Kind::trapezoid, SmallTsTerm::Kind::other, 1, SmallTsForm::min2, SmallTsZ::dense2, SmallTsZ::constant},
+    {SmallTsTerm::Kind::ramp, SmallTsTerm::Kind::other, 1, SmallTsForm::leaf, SmallTsZ::constant, SmallTsZ::constant},
+    {SmallTsTerm::Kind::s_z, SmallTsTerm::Kind::other, 1, SmallTsForm::leaf, SmallTsZ::dense3, SmallTsZ::dense3},
+    {SmallTsTerm::Kind::pi_shape, SmallTsTerm::Kind::s_z, 2, SmallTsForm::leaf, SmallTsZ::dense7, SmallTsZ::dense7},
+    {SmallTsTerm::Kind::gaussian, SmallTsTerm::Kind::other, 1, SmallTsForm::leaf, SmallTsZ::dense1, SmallTsZ::dense1},
+    {SmallTsTerm::Kind::gaussian, SmallTsTerm::Kind::other, 1, SmallTsForm::leaf, SmallTsZ::dense5, SmallTsZ::dense5},
+    {SmallTsTerm::Kind::gaussian, SmallTsTerm::Kind::other, 1, SmallTsForm::product2, SmallTsZ::constant, SmallTsZ::constant},
+    {SmallTsTerm::Kind::bell, SmallTsTerm::Kind::other, 1, SmallTsForm::product2, SmallTsZ::dense2, SmallTsZ::dense2},
+    {SmallTsTerm::Kind::bell_whole, SmallTsTerm::Kind::other, 1, SmallTsForm::product2, SmallTsZ::dense2, SmallTsZ::dense2},
+    {SmallTsTerm::Kind::bell_whole, SmallTsTerm::Kind::other, 1, SmallTsForm::product4, SmallTsZ::dense4, SmallTsZ::dense4},
+    {SmallTsTerm::Kind::trapezoid, SmallTsTerm::Kind::gaussian, 2, SmallTsForm::max2, SmallTsZ::dense2, SmallTsZ::constant},
+};
 
 /// A term of an input variable on one open interval between two breaks of the rule-table
 /// evaluator (CompiledData::table): height·μ there is a constant, or
@@ -526,6 +560,10 @@ struct CompiledData {
     std::vector<SmallTsGroup> small_ts_groups;
     bool small_ts_one_group = false;   ///< one group (the usual engine): small_ts_group, no group loop
     SmallTsGroup small_ts_group;       ///< small_ts_groups[0]
+    SmallTsGroup small_ts_second_group; ///< small_ts_groups[1], if any
+    /// 1 + the index of the engine's combination in small_ts_fixed_kernels: evaluate() runs the
+    /// evaluator made for it (CompileOptions::small_takagi_sugeno_fixed); 0: the general one.
+    std::uint8_t small_ts_fixed = 0;
 
     /// The rule-table evaluator (CompileOptions::rule_table_evaluation; sparse and small_ts are
     /// then off): enabled blocks of flat rules with plain conclusions (no hedges, weights 1) that

@@ -566,6 +566,22 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
     return eval::Double2{eval::fast_pow(x[0], y[0], y_head[0]), eval::fast_pow(x[1], y[1], y_head[1])};
 }
 
+/// shapes::pi_left(x, e0, e1) for u = 0, s = 1 (an SShape), shapes::pi_right(x, e0, e1) for
+/// u = 1, s = −1 (a ZShape), bit for bit: the same tests and pieces, 0 + 2t² being 2t² (t² ≥ +0)
+/// and 1 + (−1)·2t² being 1 − 2t².
+[[gnu::always_inline]] inline double s_or_z(double x, double e0, double e1, double u, double s) noexcept {
+    if (x <= e0) return u;
+    if (x <= 0.5 * (e0 + e1)) {
+        const double t = (x - e0) / (e1 - e0);
+        return u + s * (2.0 * t * t);
+    }
+    if (x < e1) {
+        const double t = (x - e1) / (e1 - e0);
+        return (1.0 - u) + -s * (2.0 * t * t);
+    }
+    return 1.0 - u;
+}
+
 /// height·μ at their inputs (not NaN) of a small Takagi-Sugeno engine's input terms of kind K,
 /// into the memberships: slot_membership's formulas, picked at compile time. Returns the sum of
 /// the memberships: NaN when one of them is (or, harmlessly, where +∞ meets −∞).
@@ -629,9 +645,10 @@ template <detail::SmallTsTerm::Kind K>
         else if constexpr (K == Kind::pi_shape) {
             // Outside (a, d) one half is +0 and the other finite and ≥ 0 (compile()): the product
             // is +0, as on the general path, without computing it. Most terms of a partition are
-            // 0 at x. (The NaN ends of S and Z never compare.)
+            // 0 at x.
             mu = x <= p[0] || x >= p[3] ? 0.0 : shapes::pi_left(x, p[0], p[1]) * shapes::pi_right(x, p[2], p[3]);
         }
+        else if constexpr (K == Kind::s_z) mu = s_or_z(x, p[0], p[1], p[2], p[3]);
         else mu = shapes::evaluate(*t->shape, x, w.values, {});
         mu = t->height * mu;
         m[t->slot] = mu;
@@ -658,6 +675,7 @@ struct SmallTsSums {
     case Kind::bell: return small_ts_fuzzify<Kind::bell>(begin, end, values, m, w);
     case Kind::bell_whole: return small_ts_fuzzify<Kind::bell_whole>(begin, end, values, m, w);
     case Kind::pi_shape: return small_ts_fuzzify<Kind::pi_shape>(begin, end, values, m, w);
+    case Kind::s_z: return small_ts_fuzzify<Kind::s_z>(begin, end, values, m, w);
     case Kind::other: return small_ts_fuzzify<Kind::other>(begin, end, values, m, w);
     default: __builtin_unreachable();
     }
@@ -768,6 +786,48 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
     return check;
 }
 
+/// The inputs of a small Takagi-Sugeno engine with plain inputs (small_ts_plain_inputs: input i
+/// is variable i, no LOCK-RANGE, at least one) into the values. Returns their sum: NaN when an
+/// input is (or, harmlessly, when +∞ meets −∞), finite only when all are.
+[[gnu::always_inline]] inline double small_ts_copy_inputs(double* values, std::span<const double> inputs) noexcept {
+    const double* const in = inputs.data();
+    const std::size_t n = inputs.size();
+    double check = in[0];
+    values[0] = in[0];
+    std::size_t i = 1;
+    if (n >= 3) {
+        // Two at a time (the sum's order does not matter for the tests on it).
+        eval::Double2 sums = {0.0, 0.0};
+        for (; i + 2 <= n; i += 2) {
+            eval::Double2 x;
+            std::memcpy(&x, in + i, sizeof x);
+            std::memcpy(values + i, &x, sizeof x);
+            sums += x;
+        }
+        check += sums[0] + sums[1];
+    }
+    if (i < n) {
+        values[i] = in[i];
+        check += in[i];
+    }
+    return check;
+}
+
+/// The output of a small Takagi-Sugeno engine from its sums: defuzzify_output's weighted
+/// average or sum, then settle, into the output's variable, the outputs and previous.
+[[gnu::always_inline]] inline void small_ts_finish(const detail::CompiledData& d, std::span<double> outputs,
+                                                   detail::WorkspaceData& w, SmallTsSums sums) noexcept {
+    const auto& out = d.outputs[0];
+    // Some rule fired exactly when weights > 0 (each adds a degree above the threshold ≥ 0).
+    double value = nan_value;
+    if (sums.weights > 0.0) value = d.small_ts_sum ? sums.sum : sums.sum / sums.weights;
+    value = settle(out, value, w.previous[0]);
+    w.values[model::index(out.variable)] = value;
+    outputs[0] = value;
+    w.previous[0] = value;
+    w.sparse_last = true;
+}
+
 /// The small Takagi-Sugeno evaluator (CompiledData::small_ts): the general path's values for one
 /// flat block and one weighted output, with the rules' degree·z summed as they run, in rule order
 /// (the order of the general path's activated array, so the sums are bit-identical). The input
@@ -781,54 +841,59 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
     double* const values = w.values.data();
     unsigned kernel = d.small_ts_kernel;
     if (d.small_ts_plain_inputs) {
-        // Input i is variable i, no LOCK-RANGE: copy, and one NaN test on their sum (NaN when an
-        // input is, or, harmlessly, when +∞ meets −∞; finite only when all are). There is at
-        // least one input (compile() sets small_ts_plain_inputs only then).
-        const double* const in = inputs.data();
-        const std::size_t n = inputs.size();
-        double check = in[0];
-        values[0] = in[0];
-        std::size_t i = 1;
-        if (n >= 3) {
-            // Two at a time (the sum's order does not matter for the tests below).
-            eval::Double2 sums = {0.0, 0.0};
-            for (; i + 2 <= n; i += 2) {
-                eval::Double2 x;
-                std::memcpy(&x, in + i, sizeof x);
-                std::memcpy(values + i, &x, sizeof x);
-                sums += x;
-            }
-            check += sums[0] + sums[1];
-        }
-        if (i < n) {
-            values[i] = in[i];
-            check += in[i];
-        }
+        const double check = small_ts_copy_inputs(values, inputs);
         if (std::isnan(check)) return small_ts_fall_back(d, inputs, outputs, w);
         if (d.small_ts_finite_kernel != kernel && std::isfinite(check)) kernel = d.small_ts_finite_kernel;
     } else if (!store_inputs(d, values, inputs)) {
         return small_ts_fall_back(d, inputs, outputs, w);
     }
-    const auto& out = d.outputs[0];
-    const auto out_variable = model::index(out.variable);
     // As the general path leaves it while the rules run, when a Linear reads it.
-    if (d.small_ts_reads_output) values[out_variable] = nan_value;
+    if (d.small_ts_reads_output) values[model::index(d.outputs[0].variable)] = nan_value;
     double* const m = w.memberships.data();
     // The usual engine: one kind of input term, one loop (no group loop around it).
     const double check = d.small_ts_one_group ? small_ts_fuzzify_group(d.small_ts_group, values, m, w)
                                               : small_ts_fuzzify_groups(d, values, m, w);
     if (std::isnan(check)) return small_ts_fall_back(d, inputs, outputs, w);
-
-    const auto [sum, weights] = small_ts_run_rules(d, kernel, m, values, w.rule_degrees.data(), d.small_ts_threshold);
-    // Some rule fired exactly when weights > 0 (each adds a degree above the threshold ≥ 0).
-    double value = nan_value;
-    if (weights > 0.0) value = d.small_ts_sum ? sum : sum / weights;
-    value = settle(out, value, w.previous[0]);
-    values[out_variable] = value;
-    outputs[0] = value;
-    w.previous[0] = value;
-    w.sparse_last = true;
+    small_ts_finish(d, outputs, w,
+                    small_ts_run_rules(d, kernel, m, values, w.rule_degrees.data(), d.small_ts_threshold));
 }
+
+/// evaluate_small_ts made for the engines of combination small_ts_fixed_kernels[I]
+/// (CompiledData::small_ts_fixed): plain inputs, an output that no term reads, the one or two
+/// groups of input terms and the rule loop picked at compile time. The same operations in the
+/// same order, so the same bits.
+template <std::size_t I>
+[[gnu::noinline]] void evaluate_small_ts_fixed(const detail::CompiledData& d, std::span<const double> inputs,
+                                               std::span<double> outputs, detail::WorkspaceData& w) noexcept {
+    constexpr detail::SmallTsFixed k = detail::small_ts_fixed_kernels[I];
+    double* const values = w.values.data();
+    const double inputs_check = small_ts_copy_inputs(values, inputs);
+    if (std::isnan(inputs_check)) return small_ts_fall_back(d, inputs, outputs, w);
+    double* const m = w.memberships.data();
+    double check = small_ts_fuzzify<k.first>(d.small_ts_group.begin, d.small_ts_group.end, values, m, w);
+    if constexpr (k.groups == 2)
+        check += small_ts_fuzzify<k.second>(d.small_ts_second_group.begin, d.small_ts_second_group.end, values, m, w);
+    if (std::isnan(check)) return small_ts_fall_back(d, inputs, outputs, w);
+    double* const degrees = w.rule_degrees.data();
+    const double threshold = d.small_ts_threshold;
+    if constexpr (k.finite_z != k.z) {
+        if (std::isfinite(inputs_check))
+            return small_ts_finish(d, outputs, w, small_ts_rules<k.form, k.finite_z>(d, m, values, degrees, threshold));
+    }
+    small_ts_finish(d, outputs, w, small_ts_rules<k.form, k.z>(d, m, values, degrees, threshold));
+}
+
+using SmallTsEvaluator = void (*)(const detail::CompiledData&, std::span<const double>, std::span<double>,
+                                  detail::WorkspaceData&) noexcept;
+
+/// By CompiledData::small_ts_fixed: evaluate_small_ts, then one evaluate_small_ts_fixed per
+/// combination.
+template <std::size_t... I>
+constexpr auto small_ts_evaluator_table(std::index_sequence<I...>) noexcept {
+    return std::array<SmallTsEvaluator, sizeof...(I) + 1>{&evaluate_small_ts, &evaluate_small_ts_fixed<I>...};
+}
+constexpr auto small_ts_evaluators =
+    small_ts_evaluator_table(std::make_index_sequence<std::size(detail::small_ts_fixed_kernels)>{});
 
 /// The general path: every engine.
 [[gnu::noinline]] void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, std::span<const double> inputs,
@@ -928,7 +993,7 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
     assert(inputs.size() == d.input_variables.size() && outputs.size() == d.outputs.size());
     // Tail calls: no frame here. The fast paths fall back to the general path themselves.
     if (d.table) return detail::evaluate_table(d, inputs, outputs, w);
-    if (d.small_ts) return evaluate_small_ts(d, inputs, outputs, w);
+    if (d.small_ts) return small_ts_evaluators[d.small_ts_fixed](d, inputs, outputs, w);
     if (d.sparse) return evaluate_sparse_or_general(d, w, inputs, outputs);
     if (d.weighted) {
         if (d.weighted_inverse) return evaluate_weighted<true>(d, inputs, outputs, w);

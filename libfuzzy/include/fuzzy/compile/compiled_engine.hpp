@@ -29,6 +29,10 @@ struct CompileOptions {
     /// Linear terms; docs/architecture.md) when the sparse evaluator is not taken. Bit-identical
     /// to the general path either way.
     bool small_takagi_sugeno = true;
+    /// Whether the small Takagi-Sugeno evaluator may run a version of itself made for the
+    /// engine's kinds of input terms, rule form and z (the common ones): no dispatch on them at
+    /// run time. Bit-identical to its general version either way.
+    bool small_takagi_sugeno_fixed = true;
     /// Whether evaluate() may run the rule-table evaluator (enabled blocks of flat MIN, PROD or
     /// MAX rules with plain conclusions over the inputs, exact piecewise-linear Mamdani outputs,
     /// Takagi-Sugeno ones beside them; docs/architecture.md): it computes only the input terms
