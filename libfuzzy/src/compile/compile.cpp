@@ -1123,6 +1123,7 @@ private:
         d.small_ts_sum = out.defuzzifier == model::Defuzzifier::weighted_sum;
         d.small_ts = true;
         if (options_.small_takagi_sugeno_fixed) d.small_ts_fixed = small_ts_fixed_index();
+        d.small_ts_evaluate = detail::small_ts_evaluator(d.small_ts_fixed);
     }
 
     /// 1 + the index in small_ts_fixed_kernels of the small Takagi-Sugeno engine's combination,

@@ -12,6 +12,7 @@
 #include "eval/defuzzify_pl.hpp"
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -475,6 +476,16 @@ struct WeightedInverseOutput {
     std::uint32_t run_begin = 0, run_end = 0;
 };
 
+struct CompiledData;
+struct WorkspaceData;
+
+/// The small Takagi-Sugeno evaluator that evaluate() runs for an engine (CompiledData::small_ts).
+using SmallTsEvaluator = void (*)(const CompiledData&, std::span<const double>, std::span<double>, WorkspaceData&) noexcept;
+
+/// By CompiledData::small_ts_fixed: the general small Takagi-Sugeno evaluator for 0, else the
+/// one made for small_ts_fixed_kernels[fixed − 1] (eval/evaluate.cpp).
+SmallTsEvaluator small_ts_evaluator(std::uint8_t fixed) noexcept;
+
 struct CompiledData {
     model::Engine model;
     std::vector<std::string> input_names, output_names;
@@ -564,6 +575,8 @@ struct CompiledData {
     /// 1 + the index of the engine's combination in small_ts_fixed_kernels: evaluate() runs the
     /// evaluator made for it (CompileOptions::small_takagi_sugeno_fixed); 0: the general one.
     std::uint8_t small_ts_fixed = 0;
+    /// small_ts_evaluator(small_ts_fixed): evaluate() tail-calls it.
+    SmallTsEvaluator small_ts_evaluate = nullptr;
 
     /// The rule-table evaluator (CompileOptions::rule_table_evaluation; sparse and small_ts are
     /// then off): enabled blocks of flat rules with plain conclusions (no hedges, weights 1) that

@@ -792,25 +792,22 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
 [[gnu::always_inline]] inline double small_ts_copy_inputs(double* values, std::span<const double> inputs) noexcept {
     const double* const in = inputs.data();
     const std::size_t n = inputs.size();
-    double check = in[0];
-    values[0] = in[0];
-    std::size_t i = 1;
-    if (n >= 3) {
-        // Two at a time (the sum's order does not matter for the tests on it).
-        eval::Double2 sums = {0.0, 0.0};
-        for (; i + 2 <= n; i += 2) {
-            eval::Double2 x;
-            std::memcpy(&x, in + i, sizeof x);
-            std::memcpy(values + i, &x, sizeof x);
-            sums += x;
-        }
-        check += sums[0] + sums[1];
+    if (n == 1) {
+        values[0] = in[0];
+        return in[0];
     }
-    if (i < n) {
-        values[i] = in[i];
-        check += in[i];
-    }
-    return check;
+    // Two at a time, the last two always (overlapping the pair before when n is odd: an input
+    // counted twice does not change the tests on the sum).
+    eval::Double2 sums = {0.0, 0.0};
+    const auto copy_two = [&](std::size_t i) {
+        eval::Double2 x;
+        std::memcpy(&x, in + i, sizeof x);
+        std::memcpy(values + i, &x, sizeof x);
+        sums += x;
+    };
+    for (std::size_t i = 0; i + 2 < n; i += 2) copy_two(i);
+    copy_two(n - 2);
+    return sums[0] + sums[1];
 }
 
 /// The output of a small Takagi-Sugeno engine from its sums: defuzzify_output's weighted
@@ -883,14 +880,11 @@ template <std::size_t I>
     small_ts_finish(d, outputs, w, small_ts_rules<k.form, k.z>(d, m, values, degrees, threshold));
 }
 
-using SmallTsEvaluator = void (*)(const detail::CompiledData&, std::span<const double>, std::span<double>,
-                                  detail::WorkspaceData&) noexcept;
-
 /// By CompiledData::small_ts_fixed: evaluate_small_ts, then one evaluate_small_ts_fixed per
 /// combination.
 template <std::size_t... I>
 constexpr auto small_ts_evaluator_table(std::index_sequence<I...>) noexcept {
-    return std::array<SmallTsEvaluator, sizeof...(I) + 1>{&evaluate_small_ts, &evaluate_small_ts_fixed<I>...};
+    return std::array<detail::SmallTsEvaluator, sizeof...(I) + 1>{&evaluate_small_ts, &evaluate_small_ts_fixed<I>...};
 }
 constexpr auto small_ts_evaluators =
     small_ts_evaluator_table(std::make_index_sequence<std::size(detail::small_ts_fixed_kernels)>{});
@@ -978,6 +972,10 @@ constexpr auto small_ts_evaluators =
 
 } // namespace
 
+detail::SmallTsEvaluator detail::small_ts_evaluator(std::uint8_t fixed) noexcept {
+    return fixed < small_ts_evaluators.size() ? small_ts_evaluators[fixed] : &evaluate_small_ts;
+}
+
 void detail::evaluate_table_fallback(const CompiledData& d, WorkspaceData& w, std::span<const double> inputs,
                                      std::span<double> outputs) noexcept {
     w.table_clean = false;
@@ -993,7 +991,7 @@ void evaluate(const CompiledEngine& engine, std::span<const double> inputs, std:
     assert(inputs.size() == d.input_variables.size() && outputs.size() == d.outputs.size());
     // Tail calls: no frame here. The fast paths fall back to the general path themselves.
     if (d.table) return detail::evaluate_table(d, inputs, outputs, w);
-    if (d.small_ts) return small_ts_evaluators[d.small_ts_fixed](d, inputs, outputs, w);
+    if (d.small_ts) return d.small_ts_evaluate(d, inputs, outputs, w);
     if (d.sparse) return evaluate_sparse_or_general(d, w, inputs, outputs);
     if (d.weighted) {
         if (d.weighted_inverse) return evaluate_weighted<true>(d, inputs, outputs, w);
