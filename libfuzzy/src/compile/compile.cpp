@@ -1124,6 +1124,7 @@ private:
         d.small_ts = true;
         if (options_.small_takagi_sugeno_fixed) d.small_ts_fixed = small_ts_fixed_index();
         d.small_ts_evaluate = detail::small_ts_evaluator(d.small_ts_fixed);
+        d.small_ts_output = {u32(out_variable), out.no_change, out.lock_range, out.default_value, out.low, out.high};
     }
 
     /// 1 + the index in small_ts_fixed_kernels of the small Takagi-Sugeno engine's combination,

@@ -577,6 +577,13 @@ struct CompiledData {
     std::uint8_t small_ts_fixed = 0;
     /// small_ts_evaluator(small_ts_fixed): evaluate() tail-calls it.
     SmallTsEvaluator small_ts_evaluate = nullptr;
+    /// What settle() reads of outputs[0], and its variable, here (no pointer to the output held
+    /// across the loops).
+    struct SmallTsOutput {
+        std::uint32_t variable = 0;
+        bool no_change = false, lock_range = false;
+        double default_value = 0.0, low = 0.0, high = 1.0;
+    } small_ts_output;
 
     /// The rule-table evaluator (CompileOptions::rule_table_evaluation; sparse and small_ts are
     /// then off): enabled blocks of flat rules with plain conclusions (no hedges, weights 1) that

@@ -386,7 +386,8 @@ double defuzzify_output(const detail::CompiledData& d, detail::WorkspaceData& w,
 
 /// An output's crisp value after the defuzzifier: NaN (nothing fired, no area) becomes the
 /// previous value under NC or DEFAULT, then LOCK-RANGE clamps it.
-[[gnu::always_inline]] inline double settle(const detail::Output& out, double value, double previous) noexcept {
+template <class Output> // detail::Output, CompiledData::SmallTsOutput
+[[gnu::always_inline]] inline double settle(const Output& out, double value, double previous) noexcept {
     if (std::isnan(value)) value = (out.no_change && !std::isnan(previous)) ? previous : out.default_value;
     if (out.lock_range && !std::isnan(value)) value = std::clamp(value, out.low, out.high);
     return value;
@@ -796,17 +797,17 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
         values[0] = in[0];
         return in[0];
     }
-    // Two at a time, the last two always (overlapping the pair before when n is odd: an input
-    // counted twice does not change the tests on the sum).
-    eval::Double2 sums = {0.0, 0.0};
-    const auto copy_two = [&](std::size_t i) {
+    // Two at a time: the last two, then from the first (overlapping the last two when n is odd:
+    // an input counted twice does not change the tests on the sum).
+    eval::Double2 sums;
+    std::memcpy(&sums, in + n - 2, sizeof sums);
+    std::memcpy(values + n - 2, &sums, sizeof sums);
+    for (std::size_t i = 0; i + 2 < n; i += 2) {
         eval::Double2 x;
         std::memcpy(&x, in + i, sizeof x);
         std::memcpy(values + i, &x, sizeof x);
         sums += x;
-    };
-    for (std::size_t i = 0; i + 2 < n; i += 2) copy_two(i);
-    copy_two(n - 2);
+    }
     return sums[0] + sums[1];
 }
 
@@ -814,12 +815,12 @@ void evaluate_general(const detail::CompiledData& d, detail::WorkspaceData& w, s
 /// average or sum, then settle, into the output's variable, the outputs and previous.
 [[gnu::always_inline]] inline void small_ts_finish(const detail::CompiledData& d, std::span<double> outputs,
                                                    detail::WorkspaceData& w, SmallTsSums sums) noexcept {
-    const auto& out = d.outputs[0];
+    const auto& out = d.small_ts_output;
     // Some rule fired exactly when weights > 0 (each adds a degree above the threshold ≥ 0).
     double value = nan_value;
     if (sums.weights > 0.0) value = d.small_ts_sum ? sums.sum : sums.sum / sums.weights;
     value = settle(out, value, w.previous[0]);
-    w.values[model::index(out.variable)] = value;
+    w.values[out.variable] = value;
     outputs[0] = value;
     w.previous[0] = value;
     w.sparse_last = true;
@@ -867,9 +868,12 @@ template <std::size_t I>
     const double inputs_check = small_ts_copy_inputs(values, inputs);
     if (std::isnan(inputs_check)) return small_ts_fall_back(d, inputs, outputs, w);
     double* const m = w.memberships.data();
-    double check = small_ts_fuzzify<k.first>(d.small_ts_group.begin, d.small_ts_group.end, values, m, w);
-    if constexpr (k.groups == 2)
-        check += small_ts_fuzzify<k.second>(d.small_ts_second_group.begin, d.small_ts_second_group.end, values, m, w);
+    const detail::SmallTsGroup& first = d.small_ts_group;
+    const detail::SmallTsGroup& second = d.small_ts_second_group;
+    // (a group holds one term at least: no test for an empty loop)
+    if (first.begin == first.end || (k.groups == 2 && second.begin == second.end)) __builtin_unreachable();
+    double check = small_ts_fuzzify<k.first>(first.begin, first.end, values, m, w);
+    if constexpr (k.groups == 2) check += small_ts_fuzzify<k.second>(second.begin, second.end, values, m, w);
     if (std::isnan(check)) return small_ts_fall_back(d, inputs, outputs, w);
     double* const degrees = w.rule_degrees.data();
     const double threshold = d.small_ts_threshold;
