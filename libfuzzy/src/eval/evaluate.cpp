@@ -585,8 +585,11 @@ template <class Output> // detail::Output, CompiledData::SmallTsOutput
 
 /// height·μ at their inputs (not NaN) of a small Takagi-Sugeno engine's input terms of kind K,
 /// into the memberships: slot_membership's formulas, picked at compile time. Returns the sum of
-/// the memberships: NaN when one of them is (or, harmlessly, where +∞ meets −∞).
-template <detail::SmallTsTerm::Kind K>
+/// the memberships: NaN when one of them is (or, harmlessly, where +∞ meets −∞). calls = false
+/// (the evaluators made for one combination, which then save fewer registers): a Gaussian's
+/// exponential outside fast_exp's inline range returns NaN at once, for the caller to run the
+/// general small evaluator instead of calling std::exp; a whole Bell has no fast_pow branch.
+template <detail::SmallTsTerm::Kind K, bool calls = true>
 [[gnu::always_inline]] inline double small_ts_fuzzify(const detail::SmallTsTerm* t, const detail::SmallTsTerm* const end,
                                                       const double* values, double* m,
                                                       const detail::WorkspaceData& w) noexcept {
@@ -601,14 +604,29 @@ template <detail::SmallTsTerm::Kind K>
                                     eval::Double2{t[0].p[0], t[1].p[0]};
             const eval::Double2 q = -((d * d) / eval::Double2{t[0].p[1], t[1].p[1]});
             eval::Double2 e;
-            if (!eval::fast_exp_pair_nonpositive(q, e)) [[unlikely]]
-                e = exp_lanes(q);
+            if (!eval::fast_exp_pair_nonpositive(q, e)) [[unlikely]] {
+                if constexpr (!calls) return nan_value;
+                else e = exp_lanes(q);
+            }
             const eval::Double2 mu = eval::Double2{t[0].height, t[1].height} * e;
             m[t[0].slot] = mu[0];
             m[t[1].slot] = mu[1];
             sums += mu;
         }
         check = sums[0] + sums[1];
+        if constexpr (!calls) {
+            if (t != end) {
+                // the odd one: gauss_hoisted's operations, fast_exp_nonpositive's range test
+                const double d = values[t->variable] - t->p[0];
+                const double q = -((d * d) / t->p[1]);
+                if (!(q >= -708.0)) [[unlikely]]
+                    return nan_value;
+                const double mu = t->height * eval::exp_detail::exp_in_range<double, std::uint64_t>(q);
+                m[t->slot] = mu;
+                check += mu;
+            }
+            return check;
+        }
     }
     if constexpr (K == Kind::bell) {
         // Two terms at a time, bell_fractional lane by lane (the same operations, so the same
@@ -642,6 +660,10 @@ template <detail::SmallTsTerm::Kind K>
         else if constexpr (K == Kind::ramp) mu = shapes::ramp(model::Ramp{p[0], p[1]}, x);
         else if constexpr (K == Kind::gaussian) mu = shapes::gauss_hoisted(x, p[0], p[1]);
         else if constexpr (K == Kind::bell) mu = shapes::bell_fractional(x, p[0], p[1], p[2], p[3]);
+        else if constexpr (K == Kind::bell_whole && !calls) {
+            // shapes::bell for a whole exponent (compile(): not 0), without its fast_pow branch
+            mu = 1.0 / (1.0 + shapes::whole_power(std::abs((x - p[0]) / p[1]), t->whole));
+        }
         else if constexpr (K == Kind::bell_whole) mu = shapes::bell(x, p[0], p[1], p[2], t->whole);
         else if constexpr (K == Kind::pi_shape) {
             // Outside (a, d) one half is +0 and the other finite and ≥ 0 (compile()): the product
@@ -872,9 +894,15 @@ template <std::size_t I>
     const detail::SmallTsGroup& second = d.small_ts_second_group;
     // (a group holds one term at least: no test for an empty loop)
     if (first.begin == first.end || (k.groups == 2 && second.begin == second.end)) __builtin_unreachable();
-    double check = small_ts_fuzzify<k.first>(first.begin, first.end, values, m, w);
-    if constexpr (k.groups == 2) check += small_ts_fuzzify<k.second>(second.begin, second.end, values, m, w);
-    if (std::isnan(check)) return small_ts_fall_back(d, inputs, outputs, w);
+    double check = small_ts_fuzzify<k.first, false>(first.begin, first.end, values, m, w);
+    if constexpr (k.groups == 2) check += small_ts_fuzzify<k.second, false>(second.begin, second.end, values, m, w);
+    if (std::isnan(check)) {
+        // A Gaussian's exponential outside the inline range (or a NaN membership): the general version.
+        if constexpr (k.first == detail::SmallTsTerm::Kind::gaussian ||
+                      (k.groups == 2 && k.second == detail::SmallTsTerm::Kind::gaussian))
+            return evaluate_small_ts(d, inputs, outputs, w);
+        return small_ts_fall_back(d, inputs, outputs, w);
+    }
     double* const degrees = w.rule_degrees.data();
     const double threshold = d.small_ts_threshold;
     if constexpr (k.finite_z != k.z) {
