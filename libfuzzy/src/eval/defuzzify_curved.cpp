@@ -1860,6 +1860,16 @@ constexpr std::size_t max_sum_terms = 8; // ASUM expands into 2ⁿ − 1 product
 /// kept from the interval before.
 struct GaussSum {
     std::array<double, max_terms> lambda, alpha, mean, constant; // uninitialised: the first n are set
+    // a copy's first and next copy of the same Gaussian (same λ, α and mean; next n: none): a
+    // subset's product depends only on how many copies of each Gaussian it holds, so it is keyed
+    // by the first ones (two rules concluding one term give one product, not two)
+    std::array<std::size_t, max_terms> first_twin, next_twin;
+    bool twins = false; // any copies of one Gaussian
+    // the prepared products (CurvedOutput::gauss_products; null: none) and each copy's term's bit
+    // there (0: its term is not prepared)
+    const CurvedOutput::GaussProduct* table = nullptr;
+    std::array<std::uint32_t, max_terms> term_bit;
+    double low = 0.0, high = 0.0;
     std::size_t n = 0;
     bool asum = true;
 
@@ -1869,30 +1879,59 @@ struct GaussSum {
         double area, first; // c·√π/(2√A) and c/(2A): ∫ = area·Δerf(z), ∫(x − M) = first·Δe^{−z²}
         double x;          // the last end seen (NaN: none), with erfc(|z|) and e^{−z²} there
         double erfc_z, exp_z;
+        double u, last_area, last_moment; // the moments over [u, x] (u NaN: none)
+        const CurvedOutput::GaussProduct* ends;    // its values at low and high (null: none)
     };
     mutable std::array<Product, max_keys> products; // uninitialised: read only where known
     mutable std::array<bool, max_keys> known{};
 
-    /// The product exp(e − a(x − m)²), computed once under `key`.
-    const Product& product(std::size_t key, double e, double a, double m) const noexcept {
+    /// The product exp(e − a(x − m)²), computed once under `key`; `ends` its prepared values at
+    /// low and high (or null), and the whole product when `whole` (its exponent has no λ).
+    const Product& product(std::size_t key, double e, double a, double m, const CurvedOutput::GaussProduct* ends = nullptr,
+                           bool whole = false) const noexcept {
         Product& p = products[key];
         if (!known[key]) {
             known[key] = true;
-            const double c = fast_exp(e), r = std::sqrt(a);
-            p = {e, c, a, m, r, c * 0.5 * std::sqrt(std::numbers::pi) / r, c * 0.5 / a, nan, 0.0, 0.0};
+            if (whole) {
+                const CurvedOutput::GaussProduct& t = *ends;
+                p = {t.e, t.c, t.a, t.m, t.r, t.area, t.first, nan, 0.0, 0.0, nan, 0.0, 0.0, ends};
+            } else {
+                const double c = fast_exp(e), r = std::sqrt(a);
+                p = {e, c, a, m, r, c * 0.5 * std::sqrt(std::numbers::pi) / r, c * 0.5 / a, nan, 0.0, 0.0, nan, 0.0, 0.0, ends};
+            }
         }
         return p;
     }
 
-    /// ∫ and ∫x of the product p over [u, v], reusing its values at u when u was its last end.
-    static void product_moments(Product& p, double u, double v, double& area, double& moment) noexcept {
+    /// ∫ and ∫x of the product p over [u, v], reusing its values at u when u was its last end (and
+    /// its moments when [u, v] was its last interval: another subset with the same product).
+    void product_moments(Product& p, double u, double v, double& area, double& moment) const noexcept {
+        if (twins && p.x == v && p.u == u) {
+            area = p.last_area;
+            moment = p.last_moment;
+            return;
+        }
         const double zu = p.r * (u - p.m), zv = p.r * (v - p.m);
         // erfc from e^{−z²}, which the moment needs too (eval/fast_erfc.hpp)
-        const bool again = p.x == u;
-        const double gu = again ? p.exp_z : fast_exp_nonpositive(-zu * zu);
-        const double eu = again ? p.erfc_z : erfc_from_gaussian(std::abs(zu), gu);
-        const double gv = fast_exp_nonpositive(-zv * zv);
-        const double ev = erfc_from_gaussian(std::abs(zv), gv);
+        // at low and high from the prepared products
+        double gu = 0.0, eu = 0.0, gv = 0.0, ev = 0.0;
+        if (p.x == u) {
+            gu = p.exp_z;
+            eu = p.erfc_z;
+        } else if (p.ends && u == low) {
+            gu = p.ends->exp_low;
+            eu = p.ends->erfc_low;
+        } else {
+            gu = fast_exp_nonpositive(-zu * zu);
+            eu = erfc_from_gaussian(std::abs(zu), gu);
+        }
+        if (p.ends && v == high) {
+            gv = p.ends->exp_high;
+            ev = p.ends->erfc_high;
+        } else {
+            gv = fast_exp_nonpositive(-zv * zv);
+            ev = erfc_from_gaussian(std::abs(zv), gv);
+        }
         // on the piece's side of the mode a difference of erfc (no cancellation in the tails);
         // across it erf(|z_u|) + erf(|z_v|), each 1 − erfc (exact where erfc ≥ ½)
         const double d = zu < 0.0 && zv > 0.0 ? (1.0 - eu) + (1.0 - ev) : (zu >= 0.0 ? eu - ev : ev - eu);
@@ -1901,6 +1940,9 @@ struct GaussSum {
         p.exp_z = gv;
         area = p.area * d;
         moment = p.m * area + p.first * (gu - gv);
+        p.u = u;
+        p.last_area = area;
+        p.last_moment = moment;
     }
 
     /// ∫ and ∫x of a constant c over [u, v].
@@ -1919,8 +1961,10 @@ struct GaussSum {
                 double ai = 0.0, mi = 0.0;
                 if (alpha[i] == 0.0) constant_moments(constant[i], u, v, ai, mi);
                 else {
-                    product(i, lambda[i], alpha[i], mean[i]);
-                    product_moments(products[i], u, v, ai, mi);
+                    const std::size_t key = first_twin[i];
+                    const CurvedOutput::GaussProduct* ends = table && term_bit[i] ? table + term_bit[i] : nullptr;
+                    product(key, lambda[i], alpha[i], mean[i], ends, ends && lambda[i] == 0.0);
+                    product_moments(products[key], u, v, ai, mi);
                 }
                 area += ai;
                 moment += mi;
@@ -1945,28 +1989,53 @@ struct GaussSum {
         area = rest * (v - u);
         moment = rest * (v - u) * 0.5 * (u + v);
         const std::uint32_t subsets = 1u << ng;
-        // a subset's key (its terms' bits) and the parity of its size from those of the subset
-        // without its lowest member
+        // a subset's key and the parity of its size from those of the subset without its lowest
+        // member: the key has, for each Gaussian, as many bits as the subset has copies of it, those
+        // of its first copies (so equal products share a key, and are integrated once per interval)
         std::array<std::uint32_t, max_keys> keys; // uninitialised: entries below s are set
         std::array<bool, max_keys> odd;
         keys[0] = 0;
         odd[0] = false;
         for (std::uint32_t s = 1; s < subsets; ++s) {
             const std::uint32_t smaller = s & (s - 1); // s without its lowest member
-            keys[s] = keys[smaller] | std::uint32_t{1} << gauss[static_cast<std::size_t>(std::countr_zero(s))];
+            const std::size_t i = gauss[static_cast<std::size_t>(std::countr_zero(s))];
+            std::size_t slot = i;
+            if (twins) {
+                slot = first_twin[i];
+                while (keys[smaller] >> slot & 1u) slot = next_twin[slot];
+            }
+            keys[s] = keys[smaller] | std::uint32_t{1} << slot;
             odd[s] = !odd[smaller];
             const std::size_t key = keys[s];
             if (!known[key]) {
                 // the product of the subset without its lowest member (made before: smaller < s)
                 // and that member's Gaussian: A = A' + α, M = (A'M' + αm)/A, and
                 // e = e' + λ − (A'α/A)(M' − m)², from e^{−A'(x−M')²}·e^{−α(x−m)²}
-                const std::size_t i = gauss[static_cast<std::size_t>(std::countr_zero(s))];
-                if (smaller == 0) {
-                    product(key, lambda[i], alpha[i], mean[i]);
+                // prepared under its terms' bits, unless it holds a term twice or one not prepared;
+                // whole when no member has a λ
+                const CurvedOutput::GaussProduct* ends = nullptr;
+                bool whole = true;
+                if (table) {
+                    std::uint32_t terms_key = 0;
+                    for (std::uint32_t b = s; b != 0; b &= b - 1) {
+                        const std::size_t j = gauss[static_cast<std::size_t>(std::countr_zero(b))];
+                        if (term_bit[j] == 0 || (terms_key & term_bit[j]) != 0) {
+                            terms_key = 0;
+                            break;
+                        }
+                        terms_key |= term_bit[j];
+                        whole = whole && lambda[j] == 0.0;
+                    }
+                    if (terms_key != 0) ends = table + terms_key;
+                }
+                if (ends && whole) {
+                    product(key, 0.0, 0.0, 0.0, ends, true);
+                } else if (smaller == 0) {
+                    product(key, lambda[i], alpha[i], mean[i], ends);
                 } else {
                     const Product& q = products[keys[smaller]];
                     const double a = q.a + alpha[i], dm = q.m - mean[i];
-                    product(key, q.e + lambda[i] - q.a * alpha[i] / a * dm * dm, a, (q.a * q.m + alpha[i] * mean[i]) / a);
+                    product(key, q.e + lambda[i] - q.a * alpha[i] / a * dm * dm, a, (q.a * q.m + alpha[i] * mean[i]) / a, ends);
                 }
             }
             double pa = 0.0, pm = 0.0;
@@ -2057,9 +2126,31 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
     GaussSum gs;
     gs.n = n;
     gs.asum = asum;
+    gs.low = low;
+    gs.high = high;
+    if (const CurvedOutput* c = agg.curved; c && !c->gauss_products.empty() && c->low == low && c->high == high) {
+        gs.table = c->gauss_products.data();
+        std::size_t i = 0;
+        for (const Activated& a : terms) {
+            if (!(a.degree > 0.0) || measure_zero(a)) continue;
+            // the copy's term as prepared (a shape bound at run time may differ)
+            const bool same = a.term < c->gauss_alpha.size() && c->gauss_alpha[a.term] == g[i].alpha &&
+                              c->gauss_mean[a.term] == g[i].mean;
+            gs.term_bit[i++] = same ? std::uint32_t{1} << a.term : 0;
+        }
+    }
     for (std::size_t i = 0; i < n; ++i) {
         gs.lambda[i] = g[i].log_k;
         gs.mean[i] = g[i].mean;
+        gs.first_twin[i] = i;
+        gs.next_twin[i] = n;
+        for (std::size_t j = i; j-- > 0;)
+            if (g[j].mean == g[i].mean && g[j].alpha == g[i].alpha && g[j].log_k == g[i].log_k) {
+                gs.first_twin[i] = gs.first_twin[j];
+                gs.next_twin[j] = i;
+                gs.twins = true;
+                break;
+            }
     }
     // which terms are clipped on [u, v]
     const auto state = [&](double u, double v, GaussSum& out) {
@@ -2680,10 +2771,45 @@ CurvedOutput prepare_curved(model::Defuzzifier defuzzifier, std::span<const mode
         if (c.bell_power == 0 && t.kind == detail::Kind::bell && t.bell_power >= 2) detail::prepare_bell_table(t.bell_power, c);
     }
 
-    // Smooth sums without a clip: the breakpoints of all prepared terms (a superset of those of the
-    // activated ones, so each interval is still smooth) and μ at their nodes, as SumTerms has it.
+    // Sums of Gaussians: the products of every subset of the terms, and their erfc and e^{−z²} at
+    // the range's ends, as GaussSum makes them from heights of 1
     model::SNorm acc = agg.accumulation;
     if (acc == model::SNorm::normalized_sum && agg.nsum == model::NormalizedSumMode::global) acc = model::SNorm::unbounded_sum;
+    const bool gauss_acc = acc == model::SNorm::algebraic_sum || acc == model::SNorm::unbounded_sum;
+    const bool min_prod = agg.activation == model::TNorm::minimum || agg.activation == model::TNorm::product;
+    bool all_gaussian = gauss_acc && min_prod && !shapes.empty() && shapes.size() <= detail::max_sum_terms;
+    for (std::size_t i = 0; i < shapes.size() && all_gaussian; ++i) {
+        const auto* g = shapes[i] ? std::get_if<model::Gaussian>(shapes[i]) : nullptr;
+        all_gaussian = g && std::isfinite(g->mean) && std::isfinite(g->sd) && g->sd != 0.0;
+    }
+    if (all_gaussian) {
+        for (const model::Membership* m : shapes) {
+            const auto& g = std::get<model::Gaussian>(*m);
+            c.gauss_alpha.push_back(0.5 / (g.sd * g.sd));
+            c.gauss_mean.push_back(g.mean);
+        }
+        c.gauss_products.resize(std::size_t{1} << shapes.size());
+        for (std::size_t s = 1; s < c.gauss_products.size(); ++s) {
+            const std::size_t i = static_cast<std::size_t>(std::countr_zero(s)), smaller = s & (s - 1);
+            const double alpha = c.gauss_alpha[i], mean = c.gauss_mean[i];
+            double e = 0.0, a = alpha, m = mean;
+            if (smaller != 0) { // as GaussSum::moments: from the product without the lowest member
+                const CurvedOutput::GaussProduct& q = c.gauss_products[smaller];
+                a = q.a + alpha;
+                const double dm = q.m - mean;
+                e = q.e - q.a * alpha / a * dm * dm;
+                m = (q.a * q.m + alpha * mean) / a;
+            }
+            const double k = fast_exp(e), r = std::sqrt(a);
+            const double zl = r * (low - m), zh = r * (high - m);
+            const double gl = fast_exp_nonpositive(-zl * zl), gh = fast_exp_nonpositive(-zh * zh);
+            c.gauss_products[s] = {e, k, a, m, r, k * 0.5 * std::sqrt(std::numbers::pi) / r, k * 0.5 / a,
+                                   erfc_from_gaussian(std::abs(zl), gl), gl, erfc_from_gaussian(std::abs(zh), gh), gh};
+        }
+    }
+
+    // Smooth sums without a clip: the breakpoints of all prepared terms (a superset of those of the
+    // activated ones, so each interval is still smooth) and μ at their nodes, as SumTerms has it.
     const bool smooth_acc = acc == model::SNorm::algebraic_sum || acc == model::SNorm::unbounded_sum ||
                             acc == model::SNorm::einstein_sum;
     const bool no_clip = agg.activation == model::TNorm::product || agg.activation == model::TNorm::einstein_product ||

@@ -34,6 +34,18 @@ struct CurvedOutput {
     /// sums_mu[(interval·terms + term)·34 + node] (20-point nodes first). Empty: not prepared.
     std::vector<double> sums_breaks;
     std::vector<double> sums_mu;
+    /// Sums of Gaussians (ASUM, SUM or global NSUM under MIN or PROD, every term a Gaussian, at
+    /// most 8 terms): per subset of the terms (bit i: term i; entry 0 unused) the product of their
+    /// Gaussians e^{−αᵢ(x − mᵢ)²} as the closed form makes it (exponent e, c = eᵉ, precision A, mean
+    /// M, √A, its area and moment factors), and erfc(|z|) and e^{−z²} at low and high, z = √A·(x − M),
+    /// which depend neither on the degrees nor on the heights; gauss_alpha and gauss_mean the terms'
+    /// α = 1/(2σ²) and means. Empty: not prepared.
+    struct GaussProduct {
+        double e, c, a, m, r, area, first;
+        double erfc_low, exp_low, erfc_high, exp_high;
+    };
+    std::vector<double> gauss_alpha, gauss_mean;
+    std::vector<GaussProduct> gauss_products;
     /// Bells of a whole 2·slope p = bell_power in [2, 64] (that of the first such term): the
     /// antiderivatives F(t) = ∫₀ᵗ ds/(1 + sᵖ) and G(t) = ∫₀ᵗ s ds/(1 + sᵖ) on [0, bell_end]
     /// (bell_endᵖ ≥ 16, where the tail series takes over), in panels of width bell_panel: per panel

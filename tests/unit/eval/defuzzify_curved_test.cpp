@@ -1151,6 +1151,13 @@ TEST(DefuzzifyCurved, GaussianSumsInClosedFormMatchAPiecewiseReference) {
         for (const auto& sh : c.shapes) c.terms.push_back({&sh, 1.0, u(rng)});
         if (c.shapes.size() == 3) c.terms.push_back({&c.shapes[1], 1.0, u(rng)}); // rules 2 and 3
         if (k % 7 == 0) c.terms.back().degree = 1e-3 * u(rng);
+        // copies of one Gaussian (equal products, shared since round 8): one term three times, one
+        // more at an equal degree (equal under PROD too)
+        if (k % 5 == 1) {
+            c.terms.push_back({c.terms[0].shape, 1.0, u(rng)});
+            c.terms.push_back({c.terms[0].shape, 1.0, u(rng)});
+            c.terms.push_back(c.terms.back());
+        }
         for (TNorm act : {TNorm::minimum, TNorm::product})
             for (SNorm acc : {SNorm::algebraic_sum, SNorm::unbounded_sum}) {
                 agg.activation = act;
