@@ -2213,6 +2213,62 @@ struct SumTerms {
     std::array<std::size_t, max_terms> shape_of{};
     std::array<double, max_terms> degree{}, clip{};
     std::size_t n = 0, n_shapes = 0;
+    /// Two copies of one shape (and height) under PROD or EPROD, where ACT(d, kμ) = αμ/(β − γμ) is
+    /// linear in μ above and below: their step of the fold is one fraction of quadratics in μ,
+    /// p = μ(P₁ + P₂μ), q = Q₀ + μ(Q₁ + Q₂μ) (no cancellation: see numerics.md, "Smooth sums"). The
+    /// fold takes the pairs first, then the other copies (`single`), in their order.
+    struct Pair { // no default member initialisers: set_pairs() makes them, max_terms are held
+        std::size_t copy;
+        double p1, p2, q0, q1, q2;
+    };
+    std::array<Pair, max_terms> pairs;
+    std::array<std::size_t, max_terms> single{};
+    std::size_t n_pairs = 0, n_single = 0;
+
+    /// Pairs the copies of each shape (only under PROD and EPROD; the others stay single).
+    template <TNorm Act, SNorm Acc>
+    void set_pairs() noexcept {
+        n_pairs = 0;
+        n_single = 0;
+        std::array<bool, max_terms> taken{};
+        for (std::size_t j = 0; j < n; ++j) {
+            if (taken[j]) continue;
+            std::size_t mate = n;
+            if constexpr (Act == TNorm::product || Act == TNorm::einstein_product)
+                for (std::size_t i = j + 1; i < n && mate == n; ++i)
+                    if (!taken[i] && shape_of[i] == shape_of[j]) mate = i;
+            if (mate == n) {
+                single[n_single++] = j;
+                continue;
+            }
+            taken[mate] = true;
+            // a = αμ, b = β − γμ for each copy: PROD kμ/1 (k holds the degree), EPROD (dk)μ/((2 − d) − ((1 − d)k)μ)
+            double al[2], be[2], ga[2];
+            for (int c = 0; c < 2; ++c) {
+                const std::size_t i = c == 0 ? j : mate;
+                const double k = shapes[shape_of[i]].term->k, d = degree[i];
+                al[c] = Act == TNorm::einstein_product ? d * k : k;
+                be[c] = Act == TNorm::einstein_product ? 2.0 - d : 1.0;
+                ga[c] = Act == TNorm::einstein_product ? (1.0 - d) * k : 0.0;
+            }
+            Pair& pr = pairs[n_pairs++];
+            pr.copy = j;
+            // ESUM p = a₁b₂ + a₂b₁, q = b₁b₂ + a₁a₂; ASUM p = a₁b₂ + a₂(b₁ − a₁), q = b₁b₂; SUM p = a₁b₂ + a₂b₁, q = b₁b₂
+            pr.p1 = al[0] * be[1] + al[1] * be[0];
+            pr.p2 = -(al[0] * ga[1] + al[1] * ga[0]);
+            if constexpr (Acc == SNorm::algebraic_sum) pr.p2 -= al[0] * al[1];
+            pr.q0 = be[0] * be[1];
+            pr.q1 = -(be[0] * ga[1] + be[1] * ga[0]);
+            pr.q2 = ga[0] * ga[1];
+            if constexpr (Acc == SNorm::einstein_sum) pr.q2 += al[0] * al[1];
+        }
+    }
+
+    /// A pair's step at μ: p/q.
+    static void pair_step(const Pair& pr, double mu, double& p, double& q) noexcept {
+        p = mu * (pr.p1 + pr.p2 * mu);
+        q = pr.q0 + mu * (pr.q1 + pr.q2 * mu);
+    }
 
     /// The shape of a term (a Gaussian's parameters for shape_mu()).
     [[nodiscard]] static Shape shape(const Term& t) noexcept {
@@ -2277,11 +2333,21 @@ struct SumTerms {
         for (std::size_t i = 0; i < n_shapes; ++i) m[i] = shape_mu(shapes[i], x);
         if (n == 0) return 0.0;
         double p = 0.0, q = 1.0;
-        activate<Act>(m[shape_of[0]], shapes[shape_of[0]].term->k, degree[0], clip[0], p, q);
-        for (std::size_t j = 1; j < n; ++j) {
+        for (std::size_t t = 0; t < n_pairs; ++t) {
+            double a = 0.0, b = 1.0;
+            pair_step(pairs[t], m[shape_of[pairs[t].copy]], t == 0 ? p : a, t == 0 ? q : b);
+            if (t > 0) accumulate<Acc>(p, q, a, b);
+        }
+        for (std::size_t t = 0; t < n_single; ++t) {
+            const std::size_t j = single[t];
             double a = 0.0, b = 1.0;
             activate<Act>(m[shape_of[j]], shapes[shape_of[j]].term->k, degree[j], clip[j], a, b);
-            accumulate<Acc>(p, q, a, b);
+            if (t == 0 && n_pairs == 0) {
+                p = a;
+                q = b;
+            } else {
+                accumulate<Acc>(p, q, a, b);
+            }
         }
         return p / q;
     }
@@ -2295,14 +2361,27 @@ struct SumTerms {
             std::fill_n(y, points, 0.0);
             return;
         }
-        {
-            const double k = shapes[shape_of[0]].term->k, d = degree[0], c = clip[0];
-            const double* m = mu[0];
-            for (std::size_t i = 0; i < points; ++i) activate<Act>(m[i], k, d, c, p[i], q[i]);
+        for (std::size_t t = 0; t < n_pairs; ++t) {
+            const Pair& pr = pairs[t];
+            const double* m = mu[pr.copy];
+            if (t == 0) {
+                for (std::size_t i = 0; i < points; ++i) pair_step(pr, m[i], p[i], q[i]);
+                continue;
+            }
+            for (std::size_t i = 0; i < points; ++i) {
+                double a = 0.0, b = 1.0;
+                pair_step(pr, m[i], a, b);
+                accumulate<Acc>(p[i], q[i], a, b);
+            }
         }
-        for (std::size_t j = 1; j < n; ++j) {
+        for (std::size_t t = 0; t < n_single; ++t) {
+            const std::size_t j = single[t];
             const double k = shapes[shape_of[j]].term->k, d = degree[j], c = clip[j];
             const double* m = mu[j];
+            if (t == 0 && n_pairs == 0) {
+                for (std::size_t i = 0; i < points; ++i) activate<Act>(m[i], k, d, c, p[i], q[i]);
+                continue;
+            }
             for (std::size_t i = 0; i < points; ++i) {
                 double a = 0.0, b = 1.0;
                 activate<Act>(m[i], k, d, c, a, b);
@@ -2593,6 +2672,7 @@ bool smooth_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
     const auto run = [&](auto act_c, auto acc_c) {
         constexpr TNorm Act = decltype(act_c)::value;
         constexpr SNorm Acc = decltype(acc_c)::value;
+        sums.set_pairs<Act, Acc>();
         return integrate_sums([&](double x) { return sums.value<Act, Acc>(x); },
                               [&](const double* const* mu, double* y) { sums.values<Act, Acc>(mu, y); }, nodes, cache,
                               e, peak, visible, agg, defuzzifier, report, result);
