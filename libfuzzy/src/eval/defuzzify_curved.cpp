@@ -2134,8 +2134,9 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
         for (const Activated& a : terms) {
             if (!(a.degree > 0.0) || measure_zero(a)) continue;
             // the copy's term as prepared (a shape bound at run time may differ)
-            const bool same = a.term < c->gauss_alpha.size() && c->gauss_alpha[a.term] == g[i].alpha &&
-                              c->gauss_mean[a.term] == g[i].mean;
+            const std::size_t bit = a.term < max_sum_terms ? std::size_t{1} << a.term : 0;
+            const bool same = bit != 0 && bit < c->gauss_products.size() && c->gauss_products[bit].a == g[i].alpha &&
+                              c->gauss_products[bit].m == g[i].mean;
             gs.term_bit[i++] = same ? std::uint32_t{1} << a.term : 0;
         }
     }
@@ -2221,20 +2222,20 @@ struct SumTerms {
         std::size_t copy;
         double p1, p2, q0, q1, q2;
     };
-    std::array<Pair, max_terms> pairs;
-    std::array<std::size_t, max_terms> single{};
+    std::array<Pair, max_terms> pairs;           // uninitialised: the first n_pairs are set
+    std::array<std::size_t, max_terms> single; // uninitialised: the first n_single are set
     std::size_t n_pairs = 0, n_single = 0;
 
     /// Pairs the copies of each shape (only under PROD and EPROD; the others stay single).
-    template <TNorm Act, SNorm Acc>
-    void set_pairs() noexcept {
+    void set_pairs(TNorm act, SNorm acc) noexcept {
         n_pairs = 0;
         n_single = 0;
         std::array<bool, max_terms> taken{};
         for (std::size_t j = 0; j < n; ++j) {
             if (taken[j]) continue;
             std::size_t mate = n;
-            if constexpr (Act == TNorm::product || Act == TNorm::einstein_product)
+            // (k ≤ 1: PROD admits heights and degrees above 1, where the quadratics could cancel)
+            if ((act == TNorm::product || act == TNorm::einstein_product) && shapes[shape_of[j]].term->k <= 1.0)
                 for (std::size_t i = j + 1; i < n && mate == n; ++i)
                     if (!taken[i] && shape_of[i] == shape_of[j]) mate = i;
             if (mate == n) {
@@ -2247,22 +2248,27 @@ struct SumTerms {
             for (int c = 0; c < 2; ++c) {
                 const std::size_t i = c == 0 ? j : mate;
                 const double k = shapes[shape_of[i]].term->k, d = degree[i];
-                al[c] = Act == TNorm::einstein_product ? d * k : k;
-                be[c] = Act == TNorm::einstein_product ? 2.0 - d : 1.0;
-                ga[c] = Act == TNorm::einstein_product ? (1.0 - d) * k : 0.0;
+                const bool einstein = act == TNorm::einstein_product;
+                al[c] = einstein ? d * k : k;
+                be[c] = einstein ? 2.0 - d : 1.0;
+                ga[c] = einstein ? (1.0 - d) * k : 0.0;
             }
             Pair& pr = pairs[n_pairs++];
             pr.copy = j;
             // ESUM p = a₁b₂ + a₂b₁, q = b₁b₂ + a₁a₂; ASUM p = a₁b₂ + a₂(b₁ − a₁), q = b₁b₂; SUM p = a₁b₂ + a₂b₁, q = b₁b₂
             pr.p1 = al[0] * be[1] + al[1] * be[0];
             pr.p2 = -(al[0] * ga[1] + al[1] * ga[0]);
-            if constexpr (Acc == SNorm::algebraic_sum) pr.p2 -= al[0] * al[1];
+            if (acc == SNorm::algebraic_sum) pr.p2 -= al[0] * al[1];
             pr.q0 = be[0] * be[1];
             pr.q1 = -(be[0] * ga[1] + be[1] * ga[0]);
             pr.q2 = ga[0] * ga[1];
-            if constexpr (Acc == SNorm::einstein_sum) pr.q2 += al[0] * al[1];
+            if (acc == SNorm::einstein_sum) pr.q2 += al[0] * al[1];
         }
     }
+
+    /// Whether ACT pairs copies (set_pairs()).
+    template <TNorm Act>
+    static constexpr bool pairing = Act == TNorm::product || Act == TNorm::einstein_product;
 
     /// A pair's step at μ: p/q.
     static void pair_step(const Pair& pr, double mu, double& p, double& q) noexcept {
@@ -2333,11 +2339,12 @@ struct SumTerms {
         for (std::size_t i = 0; i < n_shapes; ++i) m[i] = shape_mu(shapes[i], x);
         if (n == 0) return 0.0;
         double p = 0.0, q = 1.0;
-        for (std::size_t t = 0; t < n_pairs; ++t) {
-            double a = 0.0, b = 1.0;
-            pair_step(pairs[t], m[shape_of[pairs[t].copy]], t == 0 ? p : a, t == 0 ? q : b);
-            if (t > 0) accumulate<Acc>(p, q, a, b);
-        }
+        if constexpr (pairing<Act>)
+            for (std::size_t t = 0; t < n_pairs; ++t) {
+                double a = 0.0, b = 1.0;
+                pair_step(pairs[t], m[shape_of[pairs[t].copy]], t == 0 ? p : a, t == 0 ? q : b);
+                if (t > 0) accumulate<Acc>(p, q, a, b);
+            }
         for (std::size_t t = 0; t < n_single; ++t) {
             const std::size_t j = single[t];
             double a = 0.0, b = 1.0;
@@ -2361,19 +2368,20 @@ struct SumTerms {
             std::fill_n(y, points, 0.0);
             return;
         }
-        for (std::size_t t = 0; t < n_pairs; ++t) {
-            const Pair& pr = pairs[t];
-            const double* m = mu[pr.copy];
-            if (t == 0) {
-                for (std::size_t i = 0; i < points; ++i) pair_step(pr, m[i], p[i], q[i]);
-                continue;
+        if constexpr (pairing<Act>)
+            for (std::size_t t = 0; t < n_pairs; ++t) {
+                const Pair& pr = pairs[t];
+                const double* m = mu[pr.copy];
+                if (t == 0) {
+                    for (std::size_t i = 0; i < points; ++i) pair_step(pr, m[i], p[i], q[i]);
+                    continue;
+                }
+                for (std::size_t i = 0; i < points; ++i) {
+                    double a = 0.0, b = 1.0;
+                    pair_step(pr, m[i], a, b);
+                    accumulate<Acc>(p[i], q[i], a, b);
+                }
             }
-            for (std::size_t i = 0; i < points; ++i) {
-                double a = 0.0, b = 1.0;
-                pair_step(pr, m[i], a, b);
-                accumulate<Acc>(p[i], q[i], a, b);
-            }
-        }
         for (std::size_t t = 0; t < n_single; ++t) {
             const std::size_t j = single[t];
             const double k = shapes[shape_of[j]].term->k, d = degree[j], c = clip[j];
@@ -2392,10 +2400,10 @@ struct SumTerms {
     }
 };
 
-/// μ of every term at the nodes of every interval of CurvedOutput::sums_breaks, and which term
+/// μ of every term at the nodes of every interval between CurvedOutput's sums breakpoints, and which term
 /// each copy of a smooth sum is.
 struct SumNodes {
-    const double* mu = nullptr;  // CurvedOutput::sums_mu; null: not prepared
+    const double* mu = nullptr;  // CurvedOutput::sums_mu after the breakpoints; null: not prepared
     std::size_t n_terms = 0;
     std::array<std::uint32_t, max_terms> term{}; // by copy
 };
@@ -2531,8 +2539,8 @@ bool integrate_sums(const Aggregate& evaluate, const Values& values, const SumNo
     const double* breaks = own_breaks.data();
     std::size_t n_breaks = 0;
     if (nodes.mu) {
-        breaks = cache->sums_breaks.data();
-        n_breaks = cache->sums_breaks.size();
+        breaks = cache->sums_mu.data();
+        n_breaks = cache->sums_n_breaks;
     } else {
         n_breaks = e.merged_breaks(own_breaks.data());
     }
@@ -2665,14 +2673,14 @@ bool smooth_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
         sums.clip[j] = t.clip;
     }
     sums.n = e.n;
+    sums.set_pairs(act, acc);
     if (prepared) {
-        nodes.mu = cache->sums_mu.data();
+        nodes.mu = cache->sums_mu.data() + cache->sums_n_breaks;
         nodes.n_terms = cache->own.size();
     }
     const auto run = [&](auto act_c, auto acc_c) {
         constexpr TNorm Act = decltype(act_c)::value;
         constexpr SNorm Acc = decltype(acc_c)::value;
-        sums.set_pairs<Act, Acc>();
         return integrate_sums([&](double x) { return sums.value<Act, Acc>(x); },
                               [&](const double* const* mu, double* y) { sums.values<Act, Acc>(mu, y); }, nodes, cache,
                               e, peak, visible, agg, defuzzifier, report, result);
@@ -2863,15 +2871,11 @@ CurvedOutput prepare_curved(model::Defuzzifier defuzzifier, std::span<const mode
         all_gaussian = g && std::isfinite(g->mean) && std::isfinite(g->sd) && g->sd != 0.0;
     }
     if (all_gaussian) {
-        for (const model::Membership* m : shapes) {
-            const auto& g = std::get<model::Gaussian>(*m);
-            c.gauss_alpha.push_back(0.5 / (g.sd * g.sd));
-            c.gauss_mean.push_back(g.mean);
-        }
         c.gauss_products.resize(std::size_t{1} << shapes.size());
         for (std::size_t s = 1; s < c.gauss_products.size(); ++s) {
             const std::size_t i = static_cast<std::size_t>(std::countr_zero(s)), smaller = s & (s - 1);
-            const double alpha = c.gauss_alpha[i], mean = c.gauss_mean[i];
+            const auto& g = std::get<model::Gaussian>(*shapes[i]);
+            const double alpha = 0.5 / (g.sd * g.sd), mean = g.mean;
             double e = 0.0, a = alpha, m = mean;
             if (smaller != 0) { // as GaussSum::moments: from the product without the lowest member
                 const CurvedOutput::GaussProduct& q = c.gauss_products[smaller];
@@ -2880,11 +2884,12 @@ CurvedOutput prepare_curved(model::Defuzzifier defuzzifier, std::span<const mode
                 e = q.e - q.a * alpha / a * dm * dm;
                 m = (q.a * q.m + alpha * mean) / a;
             }
-            const double k = fast_exp(e), r = std::sqrt(a);
+            // std::exp and std::erfc (once per compiled output; the call's fast_exp and fast_erfc
+            // are within a few ulp of them)
+            const double k = std::exp(e), r = std::sqrt(a);
             const double zl = r * (low - m), zh = r * (high - m);
-            const double gl = fast_exp_nonpositive(-zl * zl), gh = fast_exp_nonpositive(-zh * zh);
             c.gauss_products[s] = {e, k, a, m, r, k * 0.5 * std::sqrt(std::numbers::pi) / r, k * 0.5 / a,
-                                   erfc_from_gaussian(std::abs(zl), gl), gl, erfc_from_gaussian(std::abs(zh), gh), gh};
+                                   std::erfc(std::abs(zl)), std::exp(-zl * zl), std::erfc(std::abs(zh)), std::exp(-zh * zh)};
         }
     }
 
@@ -2904,15 +2909,16 @@ CurvedOutput prepare_curved(model::Defuzzifier defuzzifier, std::span<const mode
     if (breaks.size() < 2 || breaks.size() > detail::max_breaks ||
         (breaks.size() - 1) * shapes.size() * points > std::size_t{1} << 16)
         return c;
-    c.sums_breaks = breaks;
-    c.sums_mu.assign((breaks.size() - 1) * shapes.size() * points, 0.0);
+    c.sums_n_breaks = static_cast<std::uint32_t>(breaks.size());
+    c.sums_mu.assign(breaks.size() + (breaks.size() - 1) * shapes.size() * points, 0.0);
+    std::copy(breaks.begin(), breaks.end(), c.sums_mu.begin());
     for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
         std::array<double, points> x{};
         quadrature::gauss_pair_nodes(breaks[i], breaks[i + 1], x.data());
         for (std::size_t j = 0; j < shapes.size(); ++j) {
             if (c.own[j].n == 0) continue;
             const detail::SumTerms::Shape s = detail::SumTerms::shape(terms[j]);
-            double* out = c.sums_mu.data() + (i * shapes.size() + j) * points;
+            double* out = c.sums_mu.data() + breaks.size() + (i * shapes.size() + j) * points;
             for (std::size_t k = 0; k < points; ++k) out[k] = detail::SumTerms::shape_mu(s, x[k]);
         }
     }

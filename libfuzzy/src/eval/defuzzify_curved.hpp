@@ -28,24 +28,24 @@ struct CurvedOutput {
     double low = 0.0, high = 0.0; ///< the range it was prepared for (others: not used)
     std::vector<Own> own;         ///< by term index (Activated::term)
     std::vector<double> own_x, own_mu_l, own_mu_r;
-    /// Smooth sums without a clip (PROD, EPROD or HPROD under ESUM, ASUM, SUM or global NSUM): the
-    /// own breakpoints of all terms together, and on each interval between them μ of every term
-    /// at the nodes of the 20- and 14-point Gauss–Legendre rules,
-    /// sums_mu[(interval·terms + term)·34 + node] (20-point nodes first). Empty: not prepared.
-    std::vector<double> sums_breaks;
-    std::vector<double> sums_mu;
     /// Sums of Gaussians (ASUM, SUM or global NSUM under MIN or PROD, every term a Gaussian, at
     /// most 8 terms): per subset of the terms (bit i: term i; entry 0 unused) the product of their
     /// Gaussians e^{−αᵢ(x − mᵢ)²} as the closed form makes it (exponent e, c = eᵉ, precision A, mean
     /// M, √A, its area and moment factors), and erfc(|z|) and e^{−z²} at low and high, z = √A·(x − M),
-    /// which depend neither on the degrees nor on the heights; gauss_alpha and gauss_mean the terms'
-    /// α = 1/(2σ²) and means. Empty: not prepared.
+    /// which depend neither on the degrees nor on the heights (entry 2ⁱ has term i's α = 1/(2σ²)
+    /// and mean). Empty: not prepared.
     struct GaussProduct {
         double e, c, a, m, r, area, first;
         double erfc_low, exp_low, erfc_high, exp_high;
     };
-    std::vector<double> gauss_alpha, gauss_mean;
     std::vector<GaussProduct> gauss_products;
+    /// Smooth sums without a clip (PROD, EPROD or HPROD under ESUM, ASUM, SUM or global NSUM): the
+    /// own breakpoints of all terms together at sums_mu[0 … sums_n_breaks − 1], then on each
+    /// interval between them μ of every term at the nodes of the 20- and 14-point Gauss–Legendre
+    /// rules, sums_mu[sums_n_breaks + (interval·terms + term)·34 + node] (20-point nodes first).
+    /// Empty: not prepared. (One vector: the compiled output stays the size it was.)
+    std::vector<double> sums_mu;
+    std::uint32_t sums_n_breaks = 0;
     /// Bells of a whole 2·slope p = bell_power in [2, 64] (that of the first such term): the
     /// antiderivatives F(t) = ∫₀ᵗ ds/(1 + sᵖ) and G(t) = ∫₀ᵗ s ds/(1 + sᵖ) on [0, bell_end]
     /// (bell_endᵖ ≥ 16, where the tail series takes over), in panels of width bell_panel: per panel

@@ -714,7 +714,7 @@ TEST(DefuzzifyCurved, PreparedSmoothSumsMatchAReferenceQuadrature) {
             agg.low = 0;
             agg.high = 100;
             const CurvedOutput prepared = prepare_curved(Defuzzifier::centroid, pointers, agg);
-            ASSERT_EQ(prepared.sums_breaks.size(), 5u); // 0, 15, 50, 85, 100
+            ASSERT_EQ(prepared.sums_n_breaks, 5u); // 0, 15, 50, 85, 100
             Aggregation with = agg;
             with.curved = &prepared;
             for (int k = 0; k < 60; ++k) {
@@ -754,6 +754,60 @@ TEST(DefuzzifyCurved, PreparedSmoothSumsMatchAReferenceQuadrature) {
         }
     }
     EXPECT_GT(checked, 400);
+}
+
+TEST(DefuzzifyCurved, SmoothSumsFoldPairedCopiesAsCopyByCopy) {
+    // Two copies of one shape and height under PROD or EPROD fold as one fraction of quadratics in
+    // μ (since round 8; numerics.md, "Smooth sums"). Against the same output with the second copy
+    // on an equal shape of its own, so that it is not paired and folds copy by copy as before: the
+    // aggregates differ by rounding (about 1e-16 relative), so centroid and bisector must agree to
+    // 1e-12 of the range and the area to 1e-12 relative, and the results differ in their last bits
+    // (the pairs ran). 300 random mixes with every term repeated (at its own degree, or at a random
+    // one: PROD pairs only equal degrees), EPROD and PROD × ESUM, ASUM, SUM.
+    using model::SNorm;
+    std::mt19937 rng(88);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int checked = 0, differ = 0;
+    for (int k = 0; k < 300; ++k) {
+        Case paired = random_case(rng, k % 3);
+        const std::size_t n = paired.terms.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            Activated copy = paired.terms[i];
+            if (k % 2 == 1) copy.degree = u(rng);
+            paired.terms.push_back(copy);
+        }
+        Case single;
+        const std::size_t m = paired.shapes.size();
+        single.shapes.reserve(2 * m);
+        for (int twice = 0; twice < 2; ++twice) single.shapes.insert(single.shapes.end(), paired.shapes.begin(), paired.shapes.end());
+        single.terms = paired.terms;
+        for (std::size_t i = 0; i < 2 * n; ++i)
+            single.terms[i].shape = &single.shapes[static_cast<std::size_t>(paired.terms[i].shape - paired.shapes.data()) + (i < n ? 0 : m)];
+        for (TNorm act : {TNorm::einstein_product, TNorm::product})
+            for (SNorm acc : {SNorm::einstein_sum, SNorm::algebraic_sum, SNorm::unbounded_sum}) {
+                Aggregation agg;
+                agg.activation = act;
+                agg.accumulation = acc;
+                agg.low = -2;
+                agg.high = 14;
+                const double range = agg.high - agg.low;
+                SCOPED_TRACE(::testing::Message() << "case " << k << " " << model::keyword(act) << "/" << model::keyword(acc));
+                for (Defuzzifier d : {Defuzzifier::centroid, Defuzzifier::bisector}) {
+                    DefuzzifyReport a, b;
+                    const double x = run(d, paired, agg, true, &a), y = run(d, single, agg, true, &b);
+                    if (std::isnan(x)) {
+                        EXPECT_TRUE(std::isnan(y)) << y;
+                        continue;
+                    }
+                    EXPECT_NEAR(x, y, 1e-12 * range);
+                    EXPECT_NEAR(a.area, b.area, 1e-12 * b.area);
+                    differ += a.area != b.area || x != y ? 1 : 0;
+                    ++checked;
+                }
+            }
+    }
+    EXPECT_GT(checked, 3000);
+    EXPECT_GT(differ, checked / 10); // the pairs took their own arithmetic (not the copy-by-copy fold)
 }
 
 TEST(DefuzzifyCurved, MatchesBruteForce) {
