@@ -1860,6 +1860,16 @@ constexpr std::size_t max_sum_terms = 8; // ASUM expands into 2ⁿ − 1 product
 /// kept from the interval before.
 struct GaussSum {
     std::array<double, max_terms> lambda, alpha, mean, constant; // uninitialised: the first n are set
+    // a copy's first and next copy of the same Gaussian (same λ, α and mean; next n: none): a
+    // subset's product depends only on how many copies of each Gaussian it holds, so it is keyed
+    // by the first ones (two rules concluding one term give one product, not two)
+    std::array<std::size_t, max_terms> first_twin, next_twin;
+    bool twins = false; // any copies of one Gaussian
+    // the prepared products (CurvedOutput::gauss_products; null: none) and each copy's term's bit
+    // there (0: its term is not prepared)
+    const CurvedOutput::GaussProduct* table = nullptr;
+    std::array<std::uint32_t, max_terms> term_bit;
+    double low = 0.0, high = 0.0;
     std::size_t n = 0;
     bool asum = true;
 
@@ -1869,30 +1879,59 @@ struct GaussSum {
         double area, first; // c·√π/(2√A) and c/(2A): ∫ = area·Δerf(z), ∫(x − M) = first·Δe^{−z²}
         double x;          // the last end seen (NaN: none), with erfc(|z|) and e^{−z²} there
         double erfc_z, exp_z;
+        double u, last_area, last_moment; // the moments over [u, x] (u NaN: none)
+        const CurvedOutput::GaussProduct* ends;    // its values at low and high (null: none)
     };
     mutable std::array<Product, max_keys> products; // uninitialised: read only where known
     mutable std::array<bool, max_keys> known{};
 
-    /// The product exp(e − a(x − m)²), computed once under `key`.
-    const Product& product(std::size_t key, double e, double a, double m) const noexcept {
+    /// The product exp(e − a(x − m)²), computed once under `key`; `ends` its prepared values at
+    /// low and high (or null), and the whole product when `whole` (its exponent has no λ).
+    const Product& product(std::size_t key, double e, double a, double m, const CurvedOutput::GaussProduct* ends = nullptr,
+                           bool whole = false) const noexcept {
         Product& p = products[key];
         if (!known[key]) {
             known[key] = true;
-            const double c = fast_exp(e), r = std::sqrt(a);
-            p = {e, c, a, m, r, c * 0.5 * std::sqrt(std::numbers::pi) / r, c * 0.5 / a, nan, 0.0, 0.0};
+            if (whole) {
+                const CurvedOutput::GaussProduct& t = *ends;
+                p = {t.e, t.c, t.a, t.m, t.r, t.area, t.first, nan, 0.0, 0.0, nan, 0.0, 0.0, ends};
+            } else {
+                const double c = fast_exp(e), r = std::sqrt(a);
+                p = {e, c, a, m, r, c * 0.5 * std::sqrt(std::numbers::pi) / r, c * 0.5 / a, nan, 0.0, 0.0, nan, 0.0, 0.0, ends};
+            }
         }
         return p;
     }
 
-    /// ∫ and ∫x of the product p over [u, v], reusing its values at u when u was its last end.
-    static void product_moments(Product& p, double u, double v, double& area, double& moment) noexcept {
+    /// ∫ and ∫x of the product p over [u, v], reusing its values at u when u was its last end (and
+    /// its moments when [u, v] was its last interval: another subset with the same product).
+    void product_moments(Product& p, double u, double v, double& area, double& moment) const noexcept {
+        if (twins && p.x == v && p.u == u) {
+            area = p.last_area;
+            moment = p.last_moment;
+            return;
+        }
         const double zu = p.r * (u - p.m), zv = p.r * (v - p.m);
         // erfc from e^{−z²}, which the moment needs too (eval/fast_erfc.hpp)
-        const bool again = p.x == u;
-        const double gu = again ? p.exp_z : fast_exp_nonpositive(-zu * zu);
-        const double eu = again ? p.erfc_z : erfc_from_gaussian(std::abs(zu), gu);
-        const double gv = fast_exp_nonpositive(-zv * zv);
-        const double ev = erfc_from_gaussian(std::abs(zv), gv);
+        // at low and high from the prepared products
+        double gu = 0.0, eu = 0.0, gv = 0.0, ev = 0.0;
+        if (p.x == u) {
+            gu = p.exp_z;
+            eu = p.erfc_z;
+        } else if (p.ends && u == low) {
+            gu = p.ends->exp_low;
+            eu = p.ends->erfc_low;
+        } else {
+            gu = fast_exp_nonpositive(-zu * zu);
+            eu = erfc_from_gaussian(std::abs(zu), gu);
+        }
+        if (p.ends && v == high) {
+            gv = p.ends->exp_high;
+            ev = p.ends->erfc_high;
+        } else {
+            gv = fast_exp_nonpositive(-zv * zv);
+            ev = erfc_from_gaussian(std::abs(zv), gv);
+        }
         // on the piece's side of the mode a difference of erfc (no cancellation in the tails);
         // across it erf(|z_u|) + erf(|z_v|), each 1 − erfc (exact where erfc ≥ ½)
         const double d = zu < 0.0 && zv > 0.0 ? (1.0 - eu) + (1.0 - ev) : (zu >= 0.0 ? eu - ev : ev - eu);
@@ -1901,6 +1940,9 @@ struct GaussSum {
         p.exp_z = gv;
         area = p.area * d;
         moment = p.m * area + p.first * (gu - gv);
+        p.u = u;
+        p.last_area = area;
+        p.last_moment = moment;
     }
 
     /// ∫ and ∫x of a constant c over [u, v].
@@ -1919,8 +1961,10 @@ struct GaussSum {
                 double ai = 0.0, mi = 0.0;
                 if (alpha[i] == 0.0) constant_moments(constant[i], u, v, ai, mi);
                 else {
-                    product(i, lambda[i], alpha[i], mean[i]);
-                    product_moments(products[i], u, v, ai, mi);
+                    const std::size_t key = first_twin[i];
+                    const CurvedOutput::GaussProduct* ends = table && term_bit[i] ? table + term_bit[i] : nullptr;
+                    product(key, lambda[i], alpha[i], mean[i], ends, ends && lambda[i] == 0.0);
+                    product_moments(products[key], u, v, ai, mi);
                 }
                 area += ai;
                 moment += mi;
@@ -1945,28 +1989,53 @@ struct GaussSum {
         area = rest * (v - u);
         moment = rest * (v - u) * 0.5 * (u + v);
         const std::uint32_t subsets = 1u << ng;
-        // a subset's key (its terms' bits) and the parity of its size from those of the subset
-        // without its lowest member
+        // a subset's key and the parity of its size from those of the subset without its lowest
+        // member: the key has, for each Gaussian, as many bits as the subset has copies of it, those
+        // of its first copies (so equal products share a key, and are integrated once per interval)
         std::array<std::uint32_t, max_keys> keys; // uninitialised: entries below s are set
         std::array<bool, max_keys> odd;
         keys[0] = 0;
         odd[0] = false;
         for (std::uint32_t s = 1; s < subsets; ++s) {
             const std::uint32_t smaller = s & (s - 1); // s without its lowest member
-            keys[s] = keys[smaller] | std::uint32_t{1} << gauss[static_cast<std::size_t>(std::countr_zero(s))];
+            const std::size_t i = gauss[static_cast<std::size_t>(std::countr_zero(s))];
+            std::size_t slot = i;
+            if (twins) {
+                slot = first_twin[i];
+                while (keys[smaller] >> slot & 1u) slot = next_twin[slot];
+            }
+            keys[s] = keys[smaller] | std::uint32_t{1} << slot;
             odd[s] = !odd[smaller];
             const std::size_t key = keys[s];
             if (!known[key]) {
                 // the product of the subset without its lowest member (made before: smaller < s)
                 // and that member's Gaussian: A = A' + α, M = (A'M' + αm)/A, and
                 // e = e' + λ − (A'α/A)(M' − m)², from e^{−A'(x−M')²}·e^{−α(x−m)²}
-                const std::size_t i = gauss[static_cast<std::size_t>(std::countr_zero(s))];
-                if (smaller == 0) {
-                    product(key, lambda[i], alpha[i], mean[i]);
+                // prepared under its terms' bits, unless it holds a term twice or one not prepared;
+                // whole when no member has a λ
+                const CurvedOutput::GaussProduct* ends = nullptr;
+                bool whole = true;
+                if (table) {
+                    std::uint32_t terms_key = 0;
+                    for (std::uint32_t b = s; b != 0; b &= b - 1) {
+                        const std::size_t j = gauss[static_cast<std::size_t>(std::countr_zero(b))];
+                        if (term_bit[j] == 0 || (terms_key & term_bit[j]) != 0) {
+                            terms_key = 0;
+                            break;
+                        }
+                        terms_key |= term_bit[j];
+                        whole = whole && lambda[j] == 0.0;
+                    }
+                    if (terms_key != 0) ends = table + terms_key;
+                }
+                if (ends && whole) {
+                    product(key, 0.0, 0.0, 0.0, ends, true);
+                } else if (smaller == 0) {
+                    product(key, lambda[i], alpha[i], mean[i], ends);
                 } else {
                     const Product& q = products[keys[smaller]];
                     const double a = q.a + alpha[i], dm = q.m - mean[i];
-                    product(key, q.e + lambda[i] - q.a * alpha[i] / a * dm * dm, a, (q.a * q.m + alpha[i] * mean[i]) / a);
+                    product(key, q.e + lambda[i] - q.a * alpha[i] / a * dm * dm, a, (q.a * q.m + alpha[i] * mean[i]) / a, ends);
                 }
             }
             double pa = 0.0, pm = 0.0;
@@ -2057,9 +2126,32 @@ bool gaussian_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, co
     GaussSum gs;
     gs.n = n;
     gs.asum = asum;
+    gs.low = low;
+    gs.high = high;
+    if (const CurvedOutput* c = agg.curved; c && !c->gauss_products.empty() && c->low == low && c->high == high) {
+        gs.table = c->gauss_products.data();
+        std::size_t i = 0;
+        for (const Activated& a : terms) {
+            if (!(a.degree > 0.0) || measure_zero(a)) continue;
+            // the copy's term as prepared (a shape bound at run time may differ)
+            const std::size_t bit = a.term < max_sum_terms ? std::size_t{1} << a.term : 0;
+            const bool same = bit != 0 && bit < c->gauss_products.size() && c->gauss_products[bit].a == g[i].alpha &&
+                              c->gauss_products[bit].m == g[i].mean;
+            gs.term_bit[i++] = same ? std::uint32_t{1} << a.term : 0;
+        }
+    }
     for (std::size_t i = 0; i < n; ++i) {
         gs.lambda[i] = g[i].log_k;
         gs.mean[i] = g[i].mean;
+        gs.first_twin[i] = i;
+        gs.next_twin[i] = n;
+        for (std::size_t j = i; j-- > 0;)
+            if (g[j].mean == g[i].mean && g[j].alpha == g[i].alpha && g[j].log_k == g[i].log_k) {
+                gs.first_twin[i] = gs.first_twin[j];
+                gs.next_twin[j] = i;
+                gs.twins = true;
+                break;
+            }
     }
     // which terms are clipped on [u, v]
     const auto state = [&](double u, double v, GaussSum& out) {
@@ -2122,6 +2214,67 @@ struct SumTerms {
     std::array<std::size_t, max_terms> shape_of{};
     std::array<double, max_terms> degree{}, clip{};
     std::size_t n = 0, n_shapes = 0;
+    /// Two copies of one shape (and height) under PROD or EPROD, where ACT(d, kμ) = αμ/(β − γμ) is
+    /// linear in μ above and below: their step of the fold is one fraction of quadratics in μ,
+    /// p = μ(P₁ + P₂μ), q = Q₀ + μ(Q₁ + Q₂μ) (no cancellation: see numerics.md, "Smooth sums"). The
+    /// fold takes the pairs first, then the other copies (`single`), in their order.
+    struct Pair { // no default member initialisers: set_pairs() makes them, max_terms are held
+        std::size_t copy;
+        double p1, p2, q0, q1, q2;
+    };
+    std::array<Pair, max_terms> pairs;           // uninitialised: the first n_pairs are set
+    std::array<std::size_t, max_terms> single; // uninitialised: the first n_single are set
+    std::size_t n_pairs = 0, n_single = 0;
+
+    /// Pairs the copies of each shape (only under PROD and EPROD; the others stay single).
+    void set_pairs(TNorm act, SNorm acc) noexcept {
+        n_pairs = 0;
+        n_single = 0;
+        std::array<bool, max_terms> taken{};
+        for (std::size_t j = 0; j < n; ++j) {
+            if (taken[j]) continue;
+            std::size_t mate = n;
+            // (k ≤ 1: PROD admits heights and degrees above 1, where the quadratics could cancel)
+            if ((act == TNorm::product || act == TNorm::einstein_product) && shapes[shape_of[j]].term->k <= 1.0)
+                for (std::size_t i = j + 1; i < n && mate == n; ++i)
+                    if (!taken[i] && shape_of[i] == shape_of[j]) mate = i;
+            if (mate == n) {
+                single[n_single++] = j;
+                continue;
+            }
+            taken[mate] = true;
+            // a = αμ, b = β − γμ for each copy: PROD kμ/1 (k holds the degree), EPROD (dk)μ/((2 − d) − ((1 − d)k)μ)
+            double al[2], be[2], ga[2];
+            for (int c = 0; c < 2; ++c) {
+                const std::size_t i = c == 0 ? j : mate;
+                const double k = shapes[shape_of[i]].term->k, d = degree[i];
+                const bool einstein = act == TNorm::einstein_product;
+                al[c] = einstein ? d * k : k;
+                be[c] = einstein ? 2.0 - d : 1.0;
+                ga[c] = einstein ? (1.0 - d) * k : 0.0;
+            }
+            Pair& pr = pairs[n_pairs++];
+            pr.copy = j;
+            // ESUM p = a₁b₂ + a₂b₁, q = b₁b₂ + a₁a₂; ASUM p = a₁b₂ + a₂(b₁ − a₁), q = b₁b₂; SUM p = a₁b₂ + a₂b₁, q = b₁b₂
+            pr.p1 = al[0] * be[1] + al[1] * be[0];
+            pr.p2 = -(al[0] * ga[1] + al[1] * ga[0]);
+            if (acc == SNorm::algebraic_sum) pr.p2 -= al[0] * al[1];
+            pr.q0 = be[0] * be[1];
+            pr.q1 = -(be[0] * ga[1] + be[1] * ga[0]);
+            pr.q2 = ga[0] * ga[1];
+            if (acc == SNorm::einstein_sum) pr.q2 += al[0] * al[1];
+        }
+    }
+
+    /// Whether ACT pairs copies (set_pairs()).
+    template <TNorm Act>
+    static constexpr bool pairing = Act == TNorm::product || Act == TNorm::einstein_product;
+
+    /// A pair's step at μ: p/q.
+    static void pair_step(const Pair& pr, double mu, double& p, double& q) noexcept {
+        p = mu * (pr.p1 + pr.p2 * mu);
+        q = pr.q0 + mu * (pr.q1 + pr.q2 * mu);
+    }
 
     /// The shape of a term (a Gaussian's parameters for shape_mu()).
     [[nodiscard]] static Shape shape(const Term& t) noexcept {
@@ -2186,11 +2339,22 @@ struct SumTerms {
         for (std::size_t i = 0; i < n_shapes; ++i) m[i] = shape_mu(shapes[i], x);
         if (n == 0) return 0.0;
         double p = 0.0, q = 1.0;
-        activate<Act>(m[shape_of[0]], shapes[shape_of[0]].term->k, degree[0], clip[0], p, q);
-        for (std::size_t j = 1; j < n; ++j) {
+        if constexpr (pairing<Act>)
+            for (std::size_t t = 0; t < n_pairs; ++t) {
+                double a = 0.0, b = 1.0;
+                pair_step(pairs[t], m[shape_of[pairs[t].copy]], t == 0 ? p : a, t == 0 ? q : b);
+                if (t > 0) accumulate<Acc>(p, q, a, b);
+            }
+        for (std::size_t t = 0; t < n_single; ++t) {
+            const std::size_t j = single[t];
             double a = 0.0, b = 1.0;
             activate<Act>(m[shape_of[j]], shapes[shape_of[j]].term->k, degree[j], clip[j], a, b);
-            accumulate<Acc>(p, q, a, b);
+            if (t == 0 && n_pairs == 0) {
+                p = a;
+                q = b;
+            } else {
+                accumulate<Acc>(p, q, a, b);
+            }
         }
         return p / q;
     }
@@ -2204,14 +2368,28 @@ struct SumTerms {
             std::fill_n(y, points, 0.0);
             return;
         }
-        {
-            const double k = shapes[shape_of[0]].term->k, d = degree[0], c = clip[0];
-            const double* m = mu[0];
-            for (std::size_t i = 0; i < points; ++i) activate<Act>(m[i], k, d, c, p[i], q[i]);
-        }
-        for (std::size_t j = 1; j < n; ++j) {
+        if constexpr (pairing<Act>)
+            for (std::size_t t = 0; t < n_pairs; ++t) {
+                const Pair& pr = pairs[t];
+                const double* m = mu[pr.copy];
+                if (t == 0) {
+                    for (std::size_t i = 0; i < points; ++i) pair_step(pr, m[i], p[i], q[i]);
+                    continue;
+                }
+                for (std::size_t i = 0; i < points; ++i) {
+                    double a = 0.0, b = 1.0;
+                    pair_step(pr, m[i], a, b);
+                    accumulate<Acc>(p[i], q[i], a, b);
+                }
+            }
+        for (std::size_t t = 0; t < n_single; ++t) {
+            const std::size_t j = single[t];
             const double k = shapes[shape_of[j]].term->k, d = degree[j], c = clip[j];
             const double* m = mu[j];
+            if (t == 0 && n_pairs == 0) {
+                for (std::size_t i = 0; i < points; ++i) activate<Act>(m[i], k, d, c, p[i], q[i]);
+                continue;
+            }
             for (std::size_t i = 0; i < points; ++i) {
                 double a = 0.0, b = 1.0;
                 activate<Act>(m[i], k, d, c, a, b);
@@ -2222,10 +2400,10 @@ struct SumTerms {
     }
 };
 
-/// μ of every term at the nodes of every interval of CurvedOutput::sums_breaks, and which term
+/// μ of every term at the nodes of every interval between CurvedOutput's sums breakpoints, and which term
 /// each copy of a smooth sum is.
 struct SumNodes {
-    const double* mu = nullptr;  // CurvedOutput::sums_mu; null: not prepared
+    const double* mu = nullptr;  // CurvedOutput::sums_mu after the breakpoints; null: not prepared
     std::size_t n_terms = 0;
     std::array<std::uint32_t, max_terms> term{}; // by copy
 };
@@ -2361,8 +2539,8 @@ bool integrate_sums(const Aggregate& evaluate, const Values& values, const SumNo
     const double* breaks = own_breaks.data();
     std::size_t n_breaks = 0;
     if (nodes.mu) {
-        breaks = cache->sums_breaks.data();
-        n_breaks = cache->sums_breaks.size();
+        breaks = cache->sums_mu.data();
+        n_breaks = cache->sums_n_breaks;
     } else {
         n_breaks = e.merged_breaks(own_breaks.data());
     }
@@ -2495,8 +2673,9 @@ bool smooth_sums(Defuzzifier defuzzifier, std::span<const Activated> terms, cons
         sums.clip[j] = t.clip;
     }
     sums.n = e.n;
+    sums.set_pairs(act, acc);
     if (prepared) {
-        nodes.mu = cache->sums_mu.data();
+        nodes.mu = cache->sums_mu.data() + cache->sums_n_breaks;
         nodes.n_terms = cache->own.size();
     }
     const auto run = [&](auto act_c, auto acc_c) {
@@ -2680,10 +2859,42 @@ CurvedOutput prepare_curved(model::Defuzzifier defuzzifier, std::span<const mode
         if (c.bell_power == 0 && t.kind == detail::Kind::bell && t.bell_power >= 2) detail::prepare_bell_table(t.bell_power, c);
     }
 
-    // Smooth sums without a clip: the breakpoints of all prepared terms (a superset of those of the
-    // activated ones, so each interval is still smooth) and μ at their nodes, as SumTerms has it.
+    // Sums of Gaussians: the products of every subset of the terms, and their erfc and e^{−z²} at
+    // the range's ends, as GaussSum makes them from heights of 1
     model::SNorm acc = agg.accumulation;
     if (acc == model::SNorm::normalized_sum && agg.nsum == model::NormalizedSumMode::global) acc = model::SNorm::unbounded_sum;
+    const bool gauss_acc = acc == model::SNorm::algebraic_sum || acc == model::SNorm::unbounded_sum;
+    const bool min_prod = agg.activation == model::TNorm::minimum || agg.activation == model::TNorm::product;
+    bool all_gaussian = gauss_acc && min_prod && !shapes.empty() && shapes.size() <= detail::max_sum_terms;
+    for (std::size_t i = 0; i < shapes.size() && all_gaussian; ++i) {
+        const auto* g = shapes[i] ? std::get_if<model::Gaussian>(shapes[i]) : nullptr;
+        all_gaussian = g && std::isfinite(g->mean) && std::isfinite(g->sd) && g->sd != 0.0;
+    }
+    if (all_gaussian) {
+        c.gauss_products.resize(std::size_t{1} << shapes.size());
+        for (std::size_t s = 1; s < c.gauss_products.size(); ++s) {
+            const std::size_t i = static_cast<std::size_t>(std::countr_zero(s)), smaller = s & (s - 1);
+            const auto& g = std::get<model::Gaussian>(*shapes[i]);
+            const double alpha = 0.5 / (g.sd * g.sd), mean = g.mean;
+            double e = 0.0, a = alpha, m = mean;
+            if (smaller != 0) { // as GaussSum::moments: from the product without the lowest member
+                const CurvedOutput::GaussProduct& q = c.gauss_products[smaller];
+                a = q.a + alpha;
+                const double dm = q.m - mean;
+                e = q.e - q.a * alpha / a * dm * dm;
+                m = (q.a * q.m + alpha * mean) / a;
+            }
+            // std::exp and std::erfc (once per compiled output; the call's fast_exp and fast_erfc
+            // are within a few ulp of them)
+            const double k = std::exp(e), r = std::sqrt(a);
+            const double zl = r * (low - m), zh = r * (high - m);
+            c.gauss_products[s] = {e, k, a, m, r, k * 0.5 * std::sqrt(std::numbers::pi) / r, k * 0.5 / a,
+                                   std::erfc(std::abs(zl)), std::exp(-zl * zl), std::erfc(std::abs(zh)), std::exp(-zh * zh)};
+        }
+    }
+
+    // Smooth sums without a clip: the breakpoints of all prepared terms (a superset of those of the
+    // activated ones, so each interval is still smooth) and μ at their nodes, as SumTerms has it.
     const bool smooth_acc = acc == model::SNorm::algebraic_sum || acc == model::SNorm::unbounded_sum ||
                             acc == model::SNorm::einstein_sum;
     const bool no_clip = agg.activation == model::TNorm::product || agg.activation == model::TNorm::einstein_product ||
@@ -2698,15 +2909,16 @@ CurvedOutput prepare_curved(model::Defuzzifier defuzzifier, std::span<const mode
     if (breaks.size() < 2 || breaks.size() > detail::max_breaks ||
         (breaks.size() - 1) * shapes.size() * points > std::size_t{1} << 16)
         return c;
-    c.sums_breaks = breaks;
-    c.sums_mu.assign((breaks.size() - 1) * shapes.size() * points, 0.0);
+    c.sums_n_breaks = static_cast<std::uint32_t>(breaks.size());
+    c.sums_mu.assign(breaks.size() + (breaks.size() - 1) * shapes.size() * points, 0.0);
+    std::copy(breaks.begin(), breaks.end(), c.sums_mu.begin());
     for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
         std::array<double, points> x{};
         quadrature::gauss_pair_nodes(breaks[i], breaks[i + 1], x.data());
         for (std::size_t j = 0; j < shapes.size(); ++j) {
             if (c.own[j].n == 0) continue;
             const detail::SumTerms::Shape s = detail::SumTerms::shape(terms[j]);
-            double* out = c.sums_mu.data() + (i * shapes.size() + j) * points;
+            double* out = c.sums_mu.data() + breaks.size() + (i * shapes.size() + j) * points;
             for (std::size_t k = 0; k < points; ++k) out[k] = detail::SumTerms::shape_mu(s, x[k]);
         }
     }
