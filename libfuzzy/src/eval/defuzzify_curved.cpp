@@ -114,19 +114,24 @@ struct Term {
 /// tⁿ by squaring (n ≥ 1), as the pointwise Bell takes it.
 using shapes::whole_power;
 
+/// μ of a term by its kind, the formulas of shapes::evaluate() inline (the same operations, so the
+/// same bits), without the variant's dispatch: the envelope evaluates memberships at every end,
+/// crossing and sample (about 170 per evaluation on AllTerms).
 [[nodiscard]] double mu(const Term& t, double x) noexcept {
-    if (t.kind == Kind::gaussian) {
+    switch (t.kind) {
+    case Kind::gaussian: {
         const auto& g = *std::get_if<model::Gaussian>(t.shape);
         return shapes::gauss(x, g.mean, g.sd);
     }
-    if (t.bell_power != 0) {
+    case Kind::bell: {
+        if (t.bell_power == 0) break;
         // 1/(1 + |u|^{2s}) with 2s a small integer (MATLAB's usual slopes): squarings instead of
         // pow, equal to it within a few ulps
         const auto& b = *std::get_if<model::Bell>(t.shape);
         if (std::isnan(x)) return x;
         return 1.0 / (1.0 + whole_power(std::abs((x - b.center) / b.width), t.bell_power));
     }
-    if (t.kind == Kind::sigmoid_difference) {
+    case Kind::sigmoid_difference: {
         // s₁ − s₂ as the integration of a piece takes it (Quadrature::single): where both
         // arguments are positive, as s̄₂ − s̄₁ of the mirrored sigmoids s̄ = 1 − s. The direct
         // difference of two sigmoids near 1 rounds to 0 over a whole neighbourhood of the point
@@ -138,6 +143,25 @@ using shapes::whole_power;
         const double d = a1 > 0.0 && a2 > 0.0 ? 1.0 / (1.0 + std::exp(a2)) - 1.0 / (1.0 + std::exp(a1))
                                               : 1.0 / (1.0 + std::exp(-a1)) - 1.0 / (1.0 + std::exp(-a2));
         return s.clamped ? std::max(0.0, d) : std::abs(d);
+    }
+    case Kind::sigmoid: {
+        const auto& s = *std::get_if<model::Sigmoid>(t.shape);
+        return shapes::sigmoid(x, s.inflection, s.slope);
+    }
+    case Kind::sigmoid_product: {
+        const auto& s = *std::get_if<model::SigmoidProduct>(t.shape);
+        return shapes::sigmoid(x, s.left, s.rising) * shapes::sigmoid(x, s.right, s.falling);
+    }
+    case Kind::concave:
+        if (std::isnan(x)) return x;
+        return shapes::concave(*std::get_if<model::Concave>(t.shape), x);
+    case Kind::spike: {
+        // exp(−|10/w · (x − c)|), 1 at the centre (where 10/w may overflow)
+        const auto& s = *std::get_if<model::Spike>(t.shape);
+        if (x == s.center) return 1.0;
+        return std::exp(-std::abs(10.0 / s.width * (x - s.center)));
+    }
+    default: break;
     }
     return shapes::evaluate(*t.shape, x, {}, {});
 }
