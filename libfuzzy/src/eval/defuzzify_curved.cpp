@@ -262,6 +262,30 @@ void quadratic_roots(double qa, double qb, double qc, double lo, double hi, doub
     else put(0.0);
 }
 
+/// Real roots of c₃t³ + c₂t² + c₁t + c₀ in (lo, hi), appended to out (at most three): between the
+/// zeros of its derivative the cubic is monotonic, so each part with a change of sign holds one
+/// root, bracketed (the polynomial itself, no memberships).
+void cubic_roots(double c3, double c2, double c1, double c0, double lo, double hi, double* out, std::size_t& n) noexcept {
+    const double scale = std::max({std::abs(c3), std::abs(c2), std::abs(c1), std::abs(c0)});
+    if (!(scale > 0.0) || !std::isfinite(scale)) return;
+    if (std::abs(c3) <= 1e-14 * scale) {
+        quadratic_roots(c2, c1, c0, lo, hi, out, n);
+        return;
+    }
+    std::array<double, 4> ends{lo, hi, hi, hi};
+    std::size_t ne = 1;
+    quadratic_roots(3.0 * c3, 2.0 * c2, c1, lo, hi, ends.data(), ne); // into ends[1], ends[2]
+    if (ne == 3 && ends[2] < ends[1]) std::swap(ends[1], ends[2]);
+    ends[ne++] = hi;
+    const auto f = [&](double t) { return ((c3 * t + c2) * t + c1) * t + c0; };
+    double fp = f(lo);
+    for (std::size_t i = 0; i + 1 < ne; ++i) {
+        const double q = ends[i + 1], fq = f(q);
+        if ((fp < 0.0 && fq > 0.0) || (fp > 0.0 && fq < 0.0)) out[n++] = find_root(f, ends[i], q, fp, fq);
+        fp = fq;
+    }
+}
+
 /// The Gaussian scale·e^{−(x−mean)²/2sd²} that gives μ on the piece around x (GaussianProduct
 /// and Gauss2 are one-sided Gaussians, 1 between their means; where both factors of a
 /// GaussianProduct apply, mean_a > mean_b, their product is one Gaussian); false where μ is not
@@ -1451,6 +1475,34 @@ struct Engine {
                 for (std::size_t i = before; i < nc; ++i) out[i] += mi;
                 return true;
             }
+        }
+        // A straight segment and a Concave (a hyperbola K/(σ(x − p)), σ = 1 falling, −1 rising):
+        // with t = x − p and the segment L = αt + β through its values just inside the ends,
+        // L = K/(σt) is the quadratic σαt² + σβt − K = 0 (any directions). A quadratic piece (Pi,
+        // S, Z) q(s) = q₂s² + q₁s + q₀, s = (x − mid)/h, interpolated at the ends and the middle as
+        // for two polynomials below: q·σ(m + hs) = K, m = mid − p, is a cubic in s.
+        if (si != 0 && sj != 0 &&
+            ((ti.kind == Kind::polynomial && tj.kind == Kind::concave) ||
+             (tj.kind == Kind::polynomial && ti.kind == Kind::concave))) {
+            const Term& poly = ti.kind == Kind::polynomial ? ti : tj;
+            const Term& hyper = ti.kind == Kind::polynomial ? tj : ti;
+            const auto& c = *std::get_if<model::Concave>(hyper.shape);
+            const double p = 2.0 * c.end - c.inflection, sigma = c.inflection > c.end ? 1.0 : -1.0;
+            const double big_k = hyper.k * std::abs(c.end - c.inflection);
+            const std::size_t before = nc;
+            if (poly.linear) {
+                const double alpha = (poly.vr - poly.vl) / (bb - aa), beta = poly.vl + alpha * (p - aa);
+                quadratic_roots(sigma * alpha, sigma * beta, -big_k, a - p, b - p, out, nc);
+                for (std::size_t i = before; i < nc; ++i) out[i] += p;
+                return true;
+            }
+            const double half = 0.5 * (bb - aa), fm = value(poly, mid);
+            const double q2 = 0.5 * (poly.vl + poly.vr) - fm, q1 = 0.5 * (poly.vr - poly.vl), q0 = fm;
+            const double m = mid - p;
+            cubic_roots(sigma * q2 * half, sigma * (q2 * m + q1 * half), sigma * (q1 * m + q0 * half), sigma * q0 * m - big_k,
+                        (a - mid) / half, (b - mid) / half, out, nc);
+            for (std::size_t i = before; i < nc; ++i) out[i] = mid + half * out[i];
+            return true;
         }
         if (si == 0 || sj == 0 || si != sj) {
             // a constant and a monotonic term, or two of opposite directions: at most one crossing
