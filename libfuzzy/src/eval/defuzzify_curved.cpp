@@ -1849,23 +1849,27 @@ struct Engine {
         return static_cast<std::size_t>(std::unique(out, out + m) - out);
     }
 
-    /// Sweeps the base intervals in increasing x and records the envelope's pieces.
-    void sweep(const double* breaks, std::size_t n_breaks) noexcept {
+    /// Sweeps the base intervals in increasing x and records the envelope's pieces. The base
+    /// intervals lie between consecutive own breakpoints of all terms (merged_breaks()), taken
+    /// here from the terms' own lists as the sweep goes: b is the nearest own breakpoint above a
+    /// (every list ends at high), so the lists are not merged and sorted first.
+    void sweep() noexcept {
         std::array<std::size_t, max_terms> cand{};
         std::array<double, max_cuts + 2> cuts{};
         std::array<double, max_terms> upper; // uninitialised: the first n are set per interval
-        for (std::size_t bi = 0; bi + 1 < n_breaks && !overflow; ++bi) {
-            const double a = breaks[bi], b = breaks[bi + 1];
-            if (!(b > a)) continue;
-            // coarse bounds from each term's own interval around [a, b]
+        for (double a = low, b = high; a < high && !overflow; a = b) {
+            // coarse bounds from each term's own interval around [a, b], and b
+            b = high;
             double floor = 0.0;
             for (std::size_t j = 0; j < n; ++j) {
                 Term& t = terms[j];
                 while (t.cursor + 2 < t.np && t.px[t.cursor + 1] <= a) ++t.cursor;
+                b = std::min(b, t.px[t.cursor + 1]);
                 const double l = t.in_l[t.cursor], r = t.in_r[t.cursor];
                 floor = std::max(floor, std::min(l, r));
                 upper[j] = std::max(l, r);
             }
+            if (!(b > a)) break; // not reached: every list holds low < … < high
             const double margin = 1e-12 * floor;
             std::size_t nk = 0;
             for (std::size_t j = 0; j < n; ++j)
@@ -2642,9 +2646,7 @@ bool envelope_method(Defuzzifier defuzzifier, std::span<const Activated> terms, 
     e.quad = {1e-10 * peak, std::max({std::abs(low), std::abs(high), 1.0})};
     if (!e.symmetric_envelope()) {
         if (!e.prepare(agg.activation)) return false;
-        std::array<double, max_breaks> breaks; // uninitialised: only the first n_breaks are read
-        const std::size_t n_breaks = e.merged_breaks(breaks.data());
-        e.sweep(breaks.data(), n_breaks);
+        e.sweep();
     }
     if (e.overflow) return false;
     // As in integrate_sums(): an error E moves the centroid by at most S·E/A, so where the area is
