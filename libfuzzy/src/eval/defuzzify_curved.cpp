@@ -1224,6 +1224,40 @@ struct Engine {
     /// A piece whose moments m are known.
     void add_piece(const Piece& piece, const Moments& m) noexcept {
         visible = visible || reaches_cut(terms[piece.term], piece.constant);
+        record(piece, m);
+    }
+
+    // The sweep's last piece, not integrated yet (term max_terms: none). The next piece extends it
+    // when it continues the same term on the same own interval (px[cursor], px[cursor + 1]), where
+    // the term is one formula, or continues the same constant: one integration where the term leads
+    // over several base intervals (on AllTerms a Concave's tail, between the breakpoints of terms
+    // below it), instead of one per base interval.
+    Piece pending{0.0, 0.0, max_terms, false, 0.0, 0.0};
+    std::size_t pending_own = 0;
+
+    /// add_piece() for the sweep, on the current base interval (where terms[term] is as the sweep
+    /// set it: its cursor, and its values vl, vr).
+    void sweep_piece(double u, double v, std::size_t term, bool constant) noexcept {
+        if (!(v > u)) return;
+        const Term& t = terms[term];
+        visible = visible || reaches_cut(t, constant);
+        if (pending.term == term && pending.v == u && pending.constant == constant &&
+            (constant ? pending.c == t.vl : pending_own == t.cursor)) {
+            pending.v = v;
+            return;
+        }
+        flush_pending();
+        pending = Piece{u, v, term, constant, t.vl, 0.0};
+        pending_own = t.cursor;
+    }
+
+    void flush_pending() noexcept {
+        if (pending.term == max_terms) return;
+        record(pending, integrate(pending, pending.u, pending.v));
+        pending.term = max_terms;
+    }
+
+    void record(const Piece& piece, const Moments& m) noexcept {
         if (n_pieces == max_pieces) { overflow = true; return; }
         Piece& p = pieces[n_pieces++];
         p = piece;
@@ -1837,7 +1871,7 @@ struct Engine {
             const double ends = on_interval(t, uu) + on_interval(t, vv);
             if (ends > best_ends) { best_v = y; best_ends = ends; best = cand[c]; }
         }
-        add_piece(u, v, best, terms[best].constant);
+        sweep_piece(u, v, best, terms[best].constant);
     }
 
     /// The own breakpoints of every term, sorted and without repeats, into out (max_breaks).
@@ -1880,7 +1914,7 @@ struct Engine {
                 t.constant = t.in_l[t.cursor] == t.in_r[t.cursor];
                 t.vl = t.in_l[t.cursor];
                 t.vr = t.in_r[t.cursor];
-                add_piece(a, b, cand[0], t.constant);
+                sweep_piece(a, b, cand[0], t.constant);
                 continue;
             }
             // exact end values of the candidates; drop those that stay below another's minimum
@@ -1908,7 +1942,7 @@ struct Engine {
             if (nkept == 0) continue;
             if (nkept == 1) {
                 const Term& t = terms[cand[0]];
-                add_piece(a, b, cand[0], t.constant);
+                sweep_piece(a, b, cand[0], t.constant);
                 continue;
             }
             std::size_t nc = 0;
@@ -1925,6 +1959,7 @@ struct Engine {
             std::sort(cuts.begin(), cuts.begin() + static_cast<std::ptrdiff_t>(nc));
             for (std::size_t i = 0; i + 1 < nc; ++i) add_leader_piece(cuts[i], cuts[i + 1], cand.data(), nkept);
         }
+        flush_pending();
     }
 };
 
