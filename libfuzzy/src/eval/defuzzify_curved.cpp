@@ -1469,6 +1469,45 @@ struct Engine {
         return true;
     }
 
+    /// Under MAX, leaves out the terms that the sweep would never take as candidates: every term is at least
+    /// min(l, r) on each own interval (monotonic there, l and r its values just inside the ends), so
+    /// the sweep's floor on every base interval is at least G = maxⱼ min over its own intervals, and
+    /// a term whose max(l, r) stays below G·(1 − 1e-12) fails the sweep's coarse test everywhere.
+    /// Without them the sweep has fewer terms and base intervals (on AllTerms the Concaves' tails
+    /// keep G near 0.09, and most terms with small degrees stay below it). `own`: before prepare(),
+    /// from the prepared own intervals, min(clip, k·μ) at their ends as prepare() computes them (its
+    /// clip crossings add only values between those), so that the terms left out need no clip
+    /// crossings; false when a term has none prepared or a value is NaN (then prepare() decides).
+    /// Otherwise after prepare(), from in_l and in_r.
+    bool drop_below_floor(bool own) noexcept {
+        double global_floor = 0.0;
+        std::array<double, max_terms> top; // uninitialised: the first n are set
+        for (std::size_t j = 0; j < n; ++j) {
+            const Term& t = terms[j];
+            double lowest = inf, highest = 0.0;
+            const std::size_t intervals = own ? (t.own_n > 0 ? t.own_n - 1 : 0) : t.np - 1;
+            if (own && intervals == 0) return false;
+            for (std::size_t i = 0; i < intervals; ++i) {
+                const double l = own ? std::min(t.clip, t.k * t.own_mu_l[i]) : t.in_l[i];
+                const double r = own ? std::min(t.clip, t.k * t.own_mu_r[i]) : t.in_r[i];
+                if (std::isnan(l) || std::isnan(r)) return false;
+                lowest = std::min(lowest, std::min(l, r));
+                highest = std::max(highest, std::max(l, r));
+            }
+            global_floor = std::max(global_floor, lowest);
+            top[j] = highest;
+        }
+        const double cut = global_floor - 1e-12 * global_floor;
+        std::size_t kept = 0;
+        for (std::size_t j = 0; j < n; ++j) {
+            if (!(top[j] > 0.0 && top[j] >= cut)) continue;
+            if (kept != j) terms[kept] = terms[j];
+            ++kept;
+        }
+        n = kept;
+        return true;
+    }
+
     /// The value of a candidate at x in the current base interval: a constant one's (it is
     /// monotonic there, with equal values just inside both ends) without evaluating it.
     [[nodiscard]] static double on_interval(const Term& t, double x) noexcept { return t.constant ? t.vl : value(t, x); }
@@ -2680,7 +2719,9 @@ bool envelope_method(Defuzzifier defuzzifier, std::span<const Activated> terms, 
     if (!any_curved || e.n == 0) return false;
     e.quad = {1e-10 * peak, std::max({std::abs(low), std::abs(high), 1.0})};
     if (!e.symmetric_envelope()) {
+        const bool dropped_before = e.drop_below_floor(true);
         if (!e.prepare(agg.activation)) return false;
+        if (!dropped_before) e.drop_below_floor(false);
         e.sweep();
     }
     if (e.overflow) return false;
