@@ -92,6 +92,7 @@ struct Term {
     const double* own_mu_l;
     const double* own_mu_r;
     std::size_t own_n;
+    double own_min, own_max; // CurvedOutput::Own's mu_min and mu_max (when own_n > 0)
     // A Bell's prepared antiderivatives (CurvedOutput::bell_table) when its power has them, else null.
     const CurvedOutput* bell_table;
     // On the current base interval: activated values just inside its ends.
@@ -140,17 +141,17 @@ using shapes::whole_power;
         // was integrated unclipped (2.3e-22 for the area 1.6e-299 at degree 1e-300).
         const auto& s = *std::get_if<model::SigmoidDifference>(t.shape);
         const double a1 = s.rising * (x - s.left), a2 = s.falling * (x - s.right);
-        const double d = a1 > 0.0 && a2 > 0.0 ? 1.0 / (1.0 + std::exp(a2)) - 1.0 / (1.0 + std::exp(a1))
-                                              : 1.0 / (1.0 + std::exp(-a1)) - 1.0 / (1.0 + std::exp(-a2));
+        const double d = a1 > 0.0 && a2 > 0.0 ? 1.0 / (1.0 + fast_exp(a2)) - 1.0 / (1.0 + fast_exp(a1))
+                                              : 1.0 / (1.0 + fast_exp(-a1)) - 1.0 / (1.0 + fast_exp(-a2));
         return s.clamped ? std::max(0.0, d) : std::abs(d);
     }
-    case Kind::sigmoid: {
+    case Kind::sigmoid: { // classify() admits no zero slope
         const auto& s = *std::get_if<model::Sigmoid>(t.shape);
-        return shapes::sigmoid(x, s.inflection, s.slope);
+        return 1.0 / (1.0 + fast_exp(-s.slope * (x - s.inflection)));
     }
     case Kind::sigmoid_product: {
         const auto& s = *std::get_if<model::SigmoidProduct>(t.shape);
-        return shapes::sigmoid(x, s.left, s.rising) * shapes::sigmoid(x, s.right, s.falling);
+        return 1.0 / (1.0 + fast_exp(-s.rising * (x - s.left))) * (1.0 / (1.0 + fast_exp(-s.falling * (x - s.right))));
     }
     case Kind::concave:
         if (std::isnan(x)) return x;
@@ -159,7 +160,7 @@ using shapes::whole_power;
         // exp(−|10/w · (x − c)|), 1 at the centre (where 10/w may overflow)
         const auto& s = *std::get_if<model::Spike>(t.shape);
         if (x == s.center) return 1.0;
-        return std::exp(-std::abs(10.0 / s.width * (x - s.center)));
+        return fast_exp_nonpositive(-std::abs(10.0 / s.width * (x - s.center)));
     }
     default: break;
     }
@@ -174,8 +175,7 @@ using shapes::whole_power;
 [[nodiscard]] double sigmoid_pair(const Term& t, double x, double& dm) noexcept {
     if (t.kind == Kind::sigmoid_product) {
         const auto& s = *std::get_if<model::SigmoidProduct>(t.shape);
-        const double e1 = s.rising == 0.0 ? 1.0 : std::exp(-s.rising * (x - s.left));
-        const double e2 = s.falling == 0.0 ? 1.0 : std::exp(-s.falling * (x - s.right));
+        const double e1 = fast_exp(-s.rising * (x - s.left)), e2 = fast_exp(-s.falling * (x - s.right));
         const double s1 = 1.0 / (1.0 + e1), s2 = 1.0 / (1.0 + e2);
         const double m = s1 * s2;
         dm = m * (s.rising * e1 * s1 + s.falling * e2 * s2);
@@ -184,7 +184,7 @@ using shapes::whole_power;
     const auto& s = *std::get_if<model::SigmoidDifference>(t.shape);
     const double a1 = s.rising * (x - s.left), a2 = s.falling * (x - s.right);
     const bool mirrored = a1 > 0.0 && a2 > 0.0;
-    const double e1 = std::exp(mirrored ? a1 : -a1), e2 = std::exp(mirrored ? a2 : -a2);
+    const double e1 = fast_exp(mirrored ? a1 : -a1), e2 = fast_exp(mirrored ? a2 : -a2);
     const double t1 = 1.0 / (1.0 + e1), t2 = 1.0 / (1.0 + e2);
     const double d = mirrored ? t2 - t1 : t1 - t2;
     const double slope = s.rising * e1 * t1 * t1 - s.falling * e2 * t2 * t2;
@@ -618,6 +618,8 @@ bool make_term(Term& t, const Activated& a, TNorm act, const CurvedOutput* cache
     if (cache && a.term < cache->own.size()) {
         const CurvedOutput::Own& o = cache->own[a.term];
         t.own_n = o.n;
+        t.own_min = o.mu_min;
+        t.own_max = o.mu_max;
         t.own_x = cache->own_x.data() + o.begin;
         t.own_mu_l = cache->own_mu_l.data() + o.begin;
         t.own_mu_r = cache->own_mu_r.data() + o.begin;
@@ -1485,12 +1487,15 @@ struct Engine {
         for (std::size_t j = 0; j < n; ++j) {
             const Term& t = terms[j];
             double lowest = inf, highest = 0.0;
-            const std::size_t intervals = own ? (t.own_n > 0 ? t.own_n - 1 : 0) : t.np - 1;
-            if (own && intervals == 0) return false;
-            for (std::size_t i = 0; i < intervals; ++i) {
-                const double l = own ? std::min(t.clip, t.k * t.own_mu_l[i]) : t.in_l[i];
-                const double r = own ? std::min(t.clip, t.k * t.own_mu_r[i]) : t.in_r[i];
-                if (std::isnan(l) || std::isnan(r)) return false;
+            if (own) {
+                // k·μ is monotonic in μ (k > 0), so min(clip, k·min μ) is the smallest of the
+                // min(clip, k·μ) at the prepared points, bit for bit, and likewise the largest
+                if (t.own_n == 0 || std::isnan(t.own_min) || std::isnan(t.own_max)) return false;
+                lowest = std::min(t.clip, t.k * t.own_min);
+                highest = std::min(t.clip, t.k * t.own_max);
+            }
+            for (std::size_t i = 0; !own && i + 1 < t.np; ++i) {
+                const double l = t.in_l[i], r = t.in_r[i];
                 lowest = std::min(lowest, std::min(l, r));
                 highest = std::max(highest, std::max(l, r));
             }
@@ -2827,7 +2832,14 @@ CurvedOutput prepare_curved(model::Defuzzifier defuzzifier, std::span<const mode
         if (!shapes[i] || !detail::make_shape(t, shapes[i], curved)) continue;
         std::array<double, max_own> xs{}, mu_l{}, mu_r{};
         const std::size_t m = detail::own_intervals(t, low, high, xs.data(), mu_l.data(), mu_r.data());
-        c.own[i] = {static_cast<std::uint32_t>(c.own_x.size()), static_cast<std::uint32_t>(m)};
+        c.own[i] = {static_cast<std::uint32_t>(c.own_x.size()), static_cast<std::uint32_t>(m), detail::inf, 0.0};
+        for (std::size_t k = 0; k + 1 < m; ++k) {
+            // NaN stays (std::min/max keep their first argument when a comparison fails)
+            for (const double v : {mu_l[k], mu_r[k]}) {
+                c.own[i].mu_min = std::isnan(v) ? v : std::min(c.own[i].mu_min, v);
+                c.own[i].mu_max = std::isnan(v) ? v : std::max(c.own[i].mu_max, v);
+            }
+        }
         c.own_x.insert(c.own_x.end(), xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(m));
         c.own_mu_l.insert(c.own_mu_l.end(), mu_l.begin(), mu_l.begin() + static_cast<std::ptrdiff_t>(m));
         c.own_mu_r.insert(c.own_mu_r.end(), mu_r.begin(), mu_r.begin() + static_cast<std::ptrdiff_t>(m));

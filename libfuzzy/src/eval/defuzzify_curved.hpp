@@ -24,6 +24,8 @@ struct CurvedOutput {
     /// does not know, or NaN there).
     struct Own {
         std::uint32_t begin = 0, n = 0;
+        /// the smallest and the largest of own_mu_l and own_mu_r over its own intervals
+        double mu_min = 0.0, mu_max = 0.0;
     };
     double low = 0.0, high = 0.0; ///< the range it was prepared for (others: not used)
     std::vector<Own> own;         ///< by term index (Activated::term)
