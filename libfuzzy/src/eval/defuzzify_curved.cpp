@@ -115,6 +115,10 @@ struct Term {
 /// tⁿ by squaring (n ≥ 1), as the pointwise Bell takes it.
 using shapes::whole_power;
 
+/// fast_exp for mu() and sigmoid_pair(), out of line: with their calls inline GCC stops inlining
+/// fast_exp into the Gaussian sums' loops (mamdani_tip_calculator 11 841 -> 12 184 instructions).
+[[gnu::noinline]] double exp_of(double x) noexcept { return fast_exp(x); }
+
 /// μ of a term by its kind, the formulas of shapes::evaluate() inline (the same operations, so the
 /// same bits), without the variant's dispatch: the envelope evaluates memberships at every end,
 /// crossing and sample (about 170 per evaluation on AllTerms).
@@ -141,17 +145,17 @@ using shapes::whole_power;
         // was integrated unclipped (2.3e-22 for the area 1.6e-299 at degree 1e-300).
         const auto& s = *std::get_if<model::SigmoidDifference>(t.shape);
         const double a1 = s.rising * (x - s.left), a2 = s.falling * (x - s.right);
-        const double d = a1 > 0.0 && a2 > 0.0 ? 1.0 / (1.0 + fast_exp(a2)) - 1.0 / (1.0 + fast_exp(a1))
-                                              : 1.0 / (1.0 + fast_exp(-a1)) - 1.0 / (1.0 + fast_exp(-a2));
+        const double d = a1 > 0.0 && a2 > 0.0 ? 1.0 / (1.0 + exp_of(a2)) - 1.0 / (1.0 + exp_of(a1))
+                                              : 1.0 / (1.0 + exp_of(-a1)) - 1.0 / (1.0 + exp_of(-a2));
         return s.clamped ? std::max(0.0, d) : std::abs(d);
     }
     case Kind::sigmoid: { // classify() admits no zero slope
         const auto& s = *std::get_if<model::Sigmoid>(t.shape);
-        return 1.0 / (1.0 + fast_exp(-s.slope * (x - s.inflection)));
+        return 1.0 / (1.0 + exp_of(-s.slope * (x - s.inflection)));
     }
     case Kind::sigmoid_product: {
         const auto& s = *std::get_if<model::SigmoidProduct>(t.shape);
-        return 1.0 / (1.0 + fast_exp(-s.rising * (x - s.left))) * (1.0 / (1.0 + fast_exp(-s.falling * (x - s.right))));
+        return 1.0 / (1.0 + exp_of(-s.rising * (x - s.left))) * (1.0 / (1.0 + exp_of(-s.falling * (x - s.right))));
     }
     case Kind::concave:
         if (std::isnan(x)) return x;
@@ -175,7 +179,7 @@ using shapes::whole_power;
 [[nodiscard]] double sigmoid_pair(const Term& t, double x, double& dm) noexcept {
     if (t.kind == Kind::sigmoid_product) {
         const auto& s = *std::get_if<model::SigmoidProduct>(t.shape);
-        const double e1 = fast_exp(-s.rising * (x - s.left)), e2 = fast_exp(-s.falling * (x - s.right));
+        const double e1 = exp_of(-s.rising * (x - s.left)), e2 = exp_of(-s.falling * (x - s.right));
         const double s1 = 1.0 / (1.0 + e1), s2 = 1.0 / (1.0 + e2);
         const double m = s1 * s2;
         dm = m * (s.rising * e1 * s1 + s.falling * e2 * s2);
@@ -184,7 +188,7 @@ using shapes::whole_power;
     const auto& s = *std::get_if<model::SigmoidDifference>(t.shape);
     const double a1 = s.rising * (x - s.left), a2 = s.falling * (x - s.right);
     const bool mirrored = a1 > 0.0 && a2 > 0.0;
-    const double e1 = fast_exp(mirrored ? a1 : -a1), e2 = fast_exp(mirrored ? a2 : -a2);
+    const double e1 = exp_of(mirrored ? a1 : -a1), e2 = exp_of(mirrored ? a2 : -a2);
     const double t1 = 1.0 / (1.0 + e1), t2 = 1.0 / (1.0 + e2);
     const double d = mirrored ? t2 - t1 : t1 - t2;
     const double slope = s.rising * e1 * t1 * t1 - s.falling * e2 * t2 * t2;
