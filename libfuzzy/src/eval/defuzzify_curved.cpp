@@ -1935,7 +1935,7 @@ struct Engine {
     /// intervals lie between consecutive own breakpoints of all terms (merged_breaks()), taken
     /// here from the terms' own lists as the sweep goes: b is the nearest own breakpoint above a
     /// (every list ends at high), so the lists are not merged and sorted first.
-    void sweep() noexcept {
+    [[gnu::noinline]] void sweep() noexcept {
         std::array<std::size_t, max_terms> cand{};
         std::array<double, max_cuts + 2> cuts{};
         std::array<double, max_terms> upper; // uninitialised: the first n are set per interval
