@@ -55,9 +55,14 @@ Case random_case(std::mt19937& rng, int flavour) {
         // flavour 4: Concaves and Spikes (log-convex) with log-concave shapes, SigmoidDifference
         // among them (the rule for a log-concave term against a log-convex one)
         static constexpr int log_pairs[] = {12, 12, 12, 7, 11, 11, 2, 5, 6, 4, 0, 13, 15, 8, 3};
+        // flavour 5: Concaves with straight and quadratic pieces (their crossings in closed form, a
+        // quadratic or a cubic) and a few curved shapes, some at small degrees under the Concaves'
+        // tails (terms that stay below the envelope's floor are left out of the sweep)
+        static constexpr int concave_polys[] = {12, 12, 12, 4, 5, 6, 13, 15, 17, 17, 0, 2};
         const int kind = flavour == 2   ? static_cast<int>(rng() % 2)
                          : flavour == 3 ? sigmoid_pairs[rng() % 6]
                          : flavour == 4 ? log_pairs[rng() % 15]
+                         : flavour == 5 ? concave_polys[rng() % 12]
                                         : static_cast<int>(rng() % 17);
         switch (kind) {
         case 0: c.shapes.emplace_back(model::Gaussian{m, s}); break;
@@ -77,6 +82,7 @@ Case random_case(std::mt19937& rng, int flavour) {
         case 12: c.shapes.emplace_back(model::Concave{m, m + (rng() % 2 ? 1.0 : -1.0) * s}); break;
         case 13: c.shapes.emplace_back(model::Trapezoid{m - 2 * s, m - s, m + s * u(rng), m + 2 * s}); break;
         case 14: c.shapes.emplace_back(model::GaussianProduct{m + s * u(rng), 0.3 + s * u(rng), m, s}); break; // reversed means
+        case 17: c.shapes.emplace_back(rng() % 2 ? model::Ramp{m - s, m + s} : model::Ramp{m + s, m - s}); break;
         default: c.shapes.emplace_back(model::Triangle{m - s, m, m + 2 * s}); break;
         }
     }
@@ -85,6 +91,7 @@ Case random_case(std::mt19937& rng, int flavour) {
     for (std::size_t i = 0; i < c.shapes.size(); ++i) {
         double d = 0.05 + 0.95 * u(rng);
         if (!degrees.empty() && rng() % 3 == 0) d = degrees.back(); // equal degrees
+        if (flavour == 5 && rng() % 3 == 0) d = std::pow(10.0, -4.0 * u(rng));
         degrees.push_back(d);
         c.terms.push_back({&c.shapes[i], rng() % 5 == 0 ? 0.5 + 0.5 * u(rng) : 1.0, d});
     }
@@ -284,6 +291,7 @@ TEST(DefuzzifyCurved, MatchesGeneralMethodOnNarrowShapes) { compare_with_general
 TEST(DefuzzifyCurved, MatchesGeneralMethodOnGaussiansAndBells) { compare_with_general(2, 8u, 1500); }
 TEST(DefuzzifyCurved, MatchesGeneralMethodOnSigmoidPairs) { compare_with_general(3, 21u, 1500); }
 TEST(DefuzzifyCurved, MatchesGeneralMethodOnLogConvexPairs) { compare_with_general(4, 34u, 1500); }
+TEST(DefuzzifyCurved, MatchesGeneralMethodOnConcavesAndPolynomialPieces) { compare_with_general(5, 55u, 1500); }
 
 TEST(DefuzzifyCurved, SigmoidDifferenceIsLogConcaveWhereItHasOneSign) {
     // The crossing rule for a log-concave term against a log-convex one counts a SigmoidDifference
