@@ -119,9 +119,11 @@ using shapes::whole_power;
 /// fast_exp into the Gaussian sums' loops (mamdani_tip_calculator 11 841 -> 12 184 instructions).
 [[gnu::noinline]] double exp_of(double x) noexcept { return fast_exp(x); }
 
-/// μ of a term by its kind, the formulas of shapes::evaluate() inline (the same operations, so the
-/// same bits), without the variant's dispatch: the envelope evaluates memberships at every end,
-/// crossing and sample (about 170 per evaluation on AllTerms).
+/// μ of a term by its kind, the formulas of shapes::evaluate() inline, without the variant's
+/// dispatch: the envelope evaluates memberships at every end, crossing and sample (on AllTerms
+/// about 170 per evaluation before round 8 of performance.md). The exponentials of sigmoids and
+/// Spikes are fast_exp (within 1 ulp of std::exp), so those may differ from shapes::evaluate() by
+/// an ulp; the other kinds are the same operations, so the same bits.
 [[nodiscard]] double mu(const Term& t, double x) noexcept {
     switch (t.kind) {
     case Kind::gaussian: {
