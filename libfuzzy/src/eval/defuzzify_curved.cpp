@@ -92,6 +92,7 @@ struct Term {
     const double* own_mu_l;
     const double* own_mu_r;
     std::size_t own_n;
+    double own_min, own_max; // CurvedOutput::Own's mu_min and mu_max (when own_n > 0)
     // A Bell's prepared antiderivatives (CurvedOutput::bell_table) when its power has them, else null.
     const CurvedOutput* bell_table;
     // On the current base interval: activated values just inside its ends.
@@ -114,19 +115,30 @@ struct Term {
 /// tⁿ by squaring (n ≥ 1), as the pointwise Bell takes it.
 using shapes::whole_power;
 
+/// fast_exp for mu() and sigmoid_pair(), out of line: with their calls inline GCC stops inlining
+/// fast_exp into the Gaussian sums' loops (mamdani_tip_calculator 11 841 -> 12 184 instructions).
+[[gnu::noinline]] double exp_of(double x) noexcept { return fast_exp(x); }
+
+/// μ of a term by its kind, the formulas of shapes::evaluate() inline, without the variant's
+/// dispatch: the envelope evaluates memberships at every end, crossing and sample (on AllTerms
+/// about 170 per evaluation before round 8 of performance.md). The exponentials of sigmoids and
+/// Spikes are fast_exp (within 1 ulp of std::exp), so those may differ from shapes::evaluate() by
+/// an ulp; the other kinds are the same operations, so the same bits.
 [[nodiscard]] double mu(const Term& t, double x) noexcept {
-    if (t.kind == Kind::gaussian) {
+    switch (t.kind) {
+    case Kind::gaussian: {
         const auto& g = *std::get_if<model::Gaussian>(t.shape);
         return shapes::gauss(x, g.mean, g.sd);
     }
-    if (t.bell_power != 0) {
+    case Kind::bell: {
+        if (t.bell_power == 0) break;
         // 1/(1 + |u|^{2s}) with 2s a small integer (MATLAB's usual slopes): squarings instead of
         // pow, equal to it within a few ulps
         const auto& b = *std::get_if<model::Bell>(t.shape);
         if (std::isnan(x)) return x;
         return 1.0 / (1.0 + whole_power(std::abs((x - b.center) / b.width), t.bell_power));
     }
-    if (t.kind == Kind::sigmoid_difference) {
+    case Kind::sigmoid_difference: {
         // s₁ − s₂ as the integration of a piece takes it (Quadrature::single): where both
         // arguments are positive, as s̄₂ − s̄₁ of the mirrored sigmoids s̄ = 1 − s. The direct
         // difference of two sigmoids near 1 rounds to 0 over a whole neighbourhood of the point
@@ -135,9 +147,28 @@ using shapes::whole_power;
         // was integrated unclipped (2.3e-22 for the area 1.6e-299 at degree 1e-300).
         const auto& s = *std::get_if<model::SigmoidDifference>(t.shape);
         const double a1 = s.rising * (x - s.left), a2 = s.falling * (x - s.right);
-        const double d = a1 > 0.0 && a2 > 0.0 ? 1.0 / (1.0 + std::exp(a2)) - 1.0 / (1.0 + std::exp(a1))
-                                              : 1.0 / (1.0 + std::exp(-a1)) - 1.0 / (1.0 + std::exp(-a2));
+        const double d = a1 > 0.0 && a2 > 0.0 ? 1.0 / (1.0 + exp_of(a2)) - 1.0 / (1.0 + exp_of(a1))
+                                              : 1.0 / (1.0 + exp_of(-a1)) - 1.0 / (1.0 + exp_of(-a2));
         return s.clamped ? std::max(0.0, d) : std::abs(d);
+    }
+    case Kind::sigmoid: { // classify() admits no zero slope
+        const auto& s = *std::get_if<model::Sigmoid>(t.shape);
+        return 1.0 / (1.0 + exp_of(-s.slope * (x - s.inflection)));
+    }
+    case Kind::sigmoid_product: {
+        const auto& s = *std::get_if<model::SigmoidProduct>(t.shape);
+        return 1.0 / (1.0 + exp_of(-s.rising * (x - s.left))) * (1.0 / (1.0 + exp_of(-s.falling * (x - s.right))));
+    }
+    case Kind::concave:
+        if (std::isnan(x)) return x;
+        return shapes::concave(*std::get_if<model::Concave>(t.shape), x);
+    case Kind::spike: {
+        // exp(−|10/w · (x − c)|), 1 at the centre (where 10/w may overflow)
+        const auto& s = *std::get_if<model::Spike>(t.shape);
+        if (x == s.center) return 1.0;
+        return fast_exp_nonpositive(-std::abs(10.0 / s.width * (x - s.center)));
+    }
+    default: break;
     }
     return shapes::evaluate(*t.shape, x, {}, {});
 }
@@ -150,8 +181,7 @@ using shapes::whole_power;
 [[nodiscard]] double sigmoid_pair(const Term& t, double x, double& dm) noexcept {
     if (t.kind == Kind::sigmoid_product) {
         const auto& s = *std::get_if<model::SigmoidProduct>(t.shape);
-        const double e1 = s.rising == 0.0 ? 1.0 : std::exp(-s.rising * (x - s.left));
-        const double e2 = s.falling == 0.0 ? 1.0 : std::exp(-s.falling * (x - s.right));
+        const double e1 = exp_of(-s.rising * (x - s.left)), e2 = exp_of(-s.falling * (x - s.right));
         const double s1 = 1.0 / (1.0 + e1), s2 = 1.0 / (1.0 + e2);
         const double m = s1 * s2;
         dm = m * (s.rising * e1 * s1 + s.falling * e2 * s2);
@@ -160,7 +190,7 @@ using shapes::whole_power;
     const auto& s = *std::get_if<model::SigmoidDifference>(t.shape);
     const double a1 = s.rising * (x - s.left), a2 = s.falling * (x - s.right);
     const bool mirrored = a1 > 0.0 && a2 > 0.0;
-    const double e1 = std::exp(mirrored ? a1 : -a1), e2 = std::exp(mirrored ? a2 : -a2);
+    const double e1 = exp_of(mirrored ? a1 : -a1), e2 = exp_of(mirrored ? a2 : -a2);
     const double t1 = 1.0 / (1.0 + e1), t2 = 1.0 / (1.0 + e2);
     const double d = mirrored ? t2 - t1 : t1 - t2;
     const double slope = s.rising * e1 * t1 * t1 - s.falling * e2 * t2 * t2;
@@ -236,6 +266,30 @@ void quadratic_roots(double qa, double qb, double qc, double lo, double hi, doub
     const double q = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
     if (q != 0.0) { put(q / qa); put(qc / q); }
     else put(0.0);
+}
+
+/// Real roots of c₃t³ + c₂t² + c₁t + c₀ in (lo, hi), appended to out (at most three): between the
+/// zeros of its derivative the cubic is monotonic, so each part with a change of sign holds one
+/// root, bracketed (the polynomial itself, no memberships).
+void cubic_roots(double c3, double c2, double c1, double c0, double lo, double hi, double* out, std::size_t& n) noexcept {
+    const double scale = std::max({std::abs(c3), std::abs(c2), std::abs(c1), std::abs(c0)});
+    if (!(scale > 0.0) || !std::isfinite(scale)) return;
+    if (std::abs(c3) <= 1e-14 * scale) {
+        quadratic_roots(c2, c1, c0, lo, hi, out, n);
+        return;
+    }
+    std::array<double, 4> ends{lo, hi, hi, hi};
+    std::size_t ne = 1;
+    quadratic_roots(3.0 * c3, 2.0 * c2, c1, lo, hi, ends.data(), ne); // into ends[1], ends[2]
+    if (ne == 3 && ends[2] < ends[1]) std::swap(ends[1], ends[2]);
+    ends[ne++] = hi;
+    const auto f = [&](double t) { return ((c3 * t + c2) * t + c1) * t + c0; };
+    double fp = f(lo);
+    for (std::size_t i = 0; i + 1 < ne; ++i) {
+        const double q = ends[i + 1], fq = f(q);
+        if ((fp < 0.0 && fq > 0.0) || (fp > 0.0 && fq < 0.0)) out[n++] = find_root(f, ends[i], q, fp, fq);
+        fp = fq;
+    }
 }
 
 /// The Gaussian scale·e^{−(x−mean)²/2sd²} that gives μ on the piece around x (GaussianProduct
@@ -570,6 +624,8 @@ bool make_term(Term& t, const Activated& a, TNorm act, const CurvedOutput* cache
     if (cache && a.term < cache->own.size()) {
         const CurvedOutput::Own& o = cache->own[a.term];
         t.own_n = o.n;
+        t.own_min = o.mu_min;
+        t.own_max = o.mu_max;
         t.own_x = cache->own_x.data() + o.begin;
         t.own_mu_l = cache->own_mu_l.data() + o.begin;
         t.own_mu_r = cache->own_mu_r.data() + o.begin;
@@ -1176,6 +1232,40 @@ struct Engine {
     /// A piece whose moments m are known.
     void add_piece(const Piece& piece, const Moments& m) noexcept {
         visible = visible || reaches_cut(terms[piece.term], piece.constant);
+        record(piece, m);
+    }
+
+    // The sweep's last piece, not integrated yet (term max_terms: none). The next piece extends it
+    // when it continues the same term on the same own interval (px[cursor], px[cursor + 1]), where
+    // the term is one formula, or continues the same constant: one integration where the term leads
+    // over several base intervals (on AllTerms a Concave's tail, between the breakpoints of terms
+    // below it), instead of one per base interval.
+    Piece pending{0.0, 0.0, max_terms, false, 0.0, 0.0};
+    std::size_t pending_own = 0;
+
+    /// add_piece() for the sweep, on the current base interval (where terms[term] is as the sweep
+    /// set it: its cursor, and its values vl, vr).
+    void sweep_piece(double u, double v, std::size_t term, bool constant) noexcept {
+        if (!(v > u)) return;
+        const Term& t = terms[term];
+        visible = visible || reaches_cut(t, constant);
+        if (pending.term == term && pending.v == u && pending.constant == constant &&
+            (constant ? pending.c == t.vl : pending_own == t.cursor)) {
+            pending.v = v;
+            return;
+        }
+        flush_pending();
+        pending = Piece{u, v, term, constant, t.vl, 0.0};
+        pending_own = t.cursor;
+    }
+
+    void flush_pending() noexcept {
+        if (pending.term == max_terms) return;
+        record(pending, integrate(pending, pending.u, pending.v));
+        pending.term = max_terms;
+    }
+
+    void record(const Piece& piece, const Moments& m) noexcept {
         if (n_pieces == max_pieces) { overflow = true; return; }
         Piece& p = pieces[n_pieces++];
         p = piece;
@@ -1387,6 +1477,48 @@ struct Engine {
         return true;
     }
 
+    /// Under MAX, leaves out the terms that the sweep would never take as candidates: every term is at least
+    /// min(l, r) on each own interval (monotonic there, l and r its values just inside the ends), so
+    /// the sweep's floor on every base interval is at least G = maxⱼ min over its own intervals, and
+    /// a term whose max(l, r) stays below G·(1 − 1e-12) fails the sweep's coarse test everywhere.
+    /// Without them the sweep has fewer terms and base intervals (on AllTerms the Concaves' tails
+    /// keep G near 0.09, and most terms with small degrees stay below it). `own`: before prepare(),
+    /// from the prepared own intervals, min(clip, k·μ) at their ends as prepare() computes them (its
+    /// clip crossings add only values between those), so that the terms left out need no clip
+    /// crossings; false when a term has none prepared or a value is NaN (then prepare() decides).
+    /// Otherwise after prepare(), from in_l and in_r.
+    bool drop_below_floor(bool own) noexcept {
+        double global_floor = 0.0;
+        std::array<double, max_terms> top; // uninitialised: the first n are set
+        for (std::size_t j = 0; j < n; ++j) {
+            const Term& t = terms[j];
+            double lowest = inf, highest = 0.0;
+            if (own) {
+                // k·μ is monotonic in μ (k > 0), so min(clip, k·min μ) is the smallest of the
+                // min(clip, k·μ) at the prepared points, bit for bit, and likewise the largest
+                if (t.own_n == 0 || std::isnan(t.own_min) || std::isnan(t.own_max)) return false;
+                lowest = std::min(t.clip, t.k * t.own_min);
+                highest = std::min(t.clip, t.k * t.own_max);
+            }
+            for (std::size_t i = 0; !own && i + 1 < t.np; ++i) {
+                const double l = t.in_l[i], r = t.in_r[i];
+                lowest = std::min(lowest, std::min(l, r));
+                highest = std::max(highest, std::max(l, r));
+            }
+            global_floor = std::max(global_floor, lowest);
+            top[j] = highest;
+        }
+        const double cut = global_floor - 1e-12 * global_floor;
+        std::size_t kept = 0;
+        for (std::size_t j = 0; j < n; ++j) {
+            if (!(top[j] > 0.0 && top[j] >= cut)) continue;
+            if (kept != j) terms[kept] = terms[j];
+            ++kept;
+        }
+        n = kept;
+        return true;
+    }
+
     /// The value of a candidate at x in the current base interval: a constant one's (it is
     /// monotonic there, with equal values just inside both ends) without evaluating it.
     [[nodiscard]] static double on_interval(const Term& t, double x) noexcept { return t.constant ? t.vl : value(t, x); }
@@ -1427,6 +1559,34 @@ struct Engine {
                 for (std::size_t i = before; i < nc; ++i) out[i] += mi;
                 return true;
             }
+        }
+        // A straight segment and a Concave (a hyperbola K/(σ(x − p)), σ = 1 falling, −1 rising):
+        // with t = x − p and the segment L = αt + β through its values just inside the ends,
+        // L = K/(σt) is the quadratic σαt² + σβt − K = 0 (any directions). A quadratic piece (Pi,
+        // S, Z) q(s) = q₂s² + q₁s + q₀, s = (x − mid)/h, interpolated at the ends and the middle as
+        // for two polynomials below: q·σ(m + hs) = K, m = mid − p, is a cubic in s.
+        if (si != 0 && sj != 0 &&
+            ((ti.kind == Kind::polynomial && tj.kind == Kind::concave) ||
+             (tj.kind == Kind::polynomial && ti.kind == Kind::concave))) {
+            const Term& poly = ti.kind == Kind::polynomial ? ti : tj;
+            const Term& hyper = ti.kind == Kind::polynomial ? tj : ti;
+            const auto& c = *std::get_if<model::Concave>(hyper.shape);
+            const double p = 2.0 * c.end - c.inflection, sigma = c.inflection > c.end ? 1.0 : -1.0;
+            const double big_k = hyper.k * std::abs(c.end - c.inflection);
+            const std::size_t before = nc;
+            if (poly.linear) {
+                const double alpha = (poly.vr - poly.vl) / (bb - aa), beta = poly.vl + alpha * (p - aa);
+                quadratic_roots(sigma * alpha, sigma * beta, -big_k, a - p, b - p, out, nc);
+                for (std::size_t i = before; i < nc; ++i) out[i] += p;
+                return true;
+            }
+            const double half = 0.5 * (bb - aa), fm = value(poly, mid);
+            const double q2 = 0.5 * (poly.vl + poly.vr) - fm, q1 = 0.5 * (poly.vr - poly.vl), q0 = fm;
+            const double m = mid - p;
+            cubic_roots(sigma * q2 * half, sigma * (q2 * m + q1 * half), sigma * (q1 * m + q0 * half), sigma * q0 * m - big_k,
+                        (a - mid) / half, (b - mid) / half, out, nc);
+            for (std::size_t i = before; i < nc; ++i) out[i] = mid + half * out[i];
+            return true;
         }
         if (si == 0 || sj == 0 || si != sj) {
             // a constant and a monotonic term, or two of opposite directions: at most one crossing
@@ -1761,7 +1921,7 @@ struct Engine {
             const double ends = on_interval(t, uu) + on_interval(t, vv);
             if (ends > best_ends) { best_v = y; best_ends = ends; best = cand[c]; }
         }
-        add_piece(u, v, best, terms[best].constant);
+        sweep_piece(u, v, best, terms[best].constant);
     }
 
     /// The own breakpoints of every term, sorted and without repeats, into out (max_breaks).
@@ -1773,23 +1933,27 @@ struct Engine {
         return static_cast<std::size_t>(std::unique(out, out + m) - out);
     }
 
-    /// Sweeps the base intervals in increasing x and records the envelope's pieces.
-    void sweep(const double* breaks, std::size_t n_breaks) noexcept {
+    /// Sweeps the base intervals in increasing x and records the envelope's pieces. The base
+    /// intervals lie between consecutive own breakpoints of all terms (merged_breaks()), taken
+    /// here from the terms' own lists as the sweep goes: b is the nearest own breakpoint above a
+    /// (every list ends at high), so the lists are not merged and sorted first.
+    [[gnu::noinline]] void sweep() noexcept {
         std::array<std::size_t, max_terms> cand{};
         std::array<double, max_cuts + 2> cuts{};
         std::array<double, max_terms> upper; // uninitialised: the first n are set per interval
-        for (std::size_t bi = 0; bi + 1 < n_breaks && !overflow; ++bi) {
-            const double a = breaks[bi], b = breaks[bi + 1];
-            if (!(b > a)) continue;
-            // coarse bounds from each term's own interval around [a, b]
+        for (double a = low, b = high; a < high && !overflow; a = b) {
+            // coarse bounds from each term's own interval around [a, b], and b
+            b = high;
             double floor = 0.0;
             for (std::size_t j = 0; j < n; ++j) {
                 Term& t = terms[j];
                 while (t.cursor + 2 < t.np && t.px[t.cursor + 1] <= a) ++t.cursor;
+                b = std::min(b, t.px[t.cursor + 1]);
                 const double l = t.in_l[t.cursor], r = t.in_r[t.cursor];
                 floor = std::max(floor, std::min(l, r));
                 upper[j] = std::max(l, r);
             }
+            if (!(b > a)) break; // not reached: every list holds low < … < high
             const double margin = 1e-12 * floor;
             std::size_t nk = 0;
             for (std::size_t j = 0; j < n; ++j)
@@ -1800,7 +1964,7 @@ struct Engine {
                 t.constant = t.in_l[t.cursor] == t.in_r[t.cursor];
                 t.vl = t.in_l[t.cursor];
                 t.vr = t.in_r[t.cursor];
-                add_piece(a, b, cand[0], t.constant);
+                sweep_piece(a, b, cand[0], t.constant);
                 continue;
             }
             // exact end values of the candidates; drop those that stay below another's minimum
@@ -1828,7 +1992,7 @@ struct Engine {
             if (nkept == 0) continue;
             if (nkept == 1) {
                 const Term& t = terms[cand[0]];
-                add_piece(a, b, cand[0], t.constant);
+                sweep_piece(a, b, cand[0], t.constant);
                 continue;
             }
             std::size_t nc = 0;
@@ -1845,6 +2009,7 @@ struct Engine {
             std::sort(cuts.begin(), cuts.begin() + static_cast<std::ptrdiff_t>(nc));
             for (std::size_t i = 0; i + 1 < nc; ++i) add_leader_piece(cuts[i], cuts[i + 1], cand.data(), nkept);
         }
+        flush_pending();
     }
 };
 
@@ -2744,10 +2909,10 @@ bool envelope_method(Defuzzifier defuzzifier, std::span<const Activated> terms, 
     if (!any_curved || e.n == 0) return false;
     e.quad = {1e-10 * peak, std::max({std::abs(low), std::abs(high), 1.0})};
     if (!e.symmetric_envelope()) {
+        const bool dropped_before = e.drop_below_floor(true);
         if (!e.prepare(agg.activation)) return false;
-        std::array<double, max_breaks> breaks; // uninitialised: only the first n_breaks are read
-        const std::size_t n_breaks = e.merged_breaks(breaks.data());
-        e.sweep(breaks.data(), n_breaks);
+        if (!dropped_before) e.drop_below_floor(false);
+        e.sweep();
     }
     if (e.overflow) return false;
     // As in integrate_sums(): an error E moves the centroid by at most S·E/A, so where the area is
@@ -2852,7 +3017,14 @@ CurvedOutput prepare_curved(model::Defuzzifier defuzzifier, std::span<const mode
         if (!shapes[i] || !detail::make_shape(t, shapes[i], curved)) continue;
         std::array<double, max_own> xs{}, mu_l{}, mu_r{};
         const std::size_t m = detail::own_intervals(t, low, high, xs.data(), mu_l.data(), mu_r.data());
-        c.own[i] = {static_cast<std::uint32_t>(c.own_x.size()), static_cast<std::uint32_t>(m)};
+        c.own[i] = {static_cast<std::uint32_t>(c.own_x.size()), static_cast<std::uint32_t>(m), detail::inf, 0.0};
+        for (std::size_t k = 0; k + 1 < m; ++k) {
+            // NaN stays (std::min/max keep their first argument when a comparison fails)
+            for (const double v : {mu_l[k], mu_r[k]}) {
+                c.own[i].mu_min = std::isnan(v) ? v : std::min(c.own[i].mu_min, v);
+                c.own[i].mu_max = std::isnan(v) ? v : std::max(c.own[i].mu_max, v);
+            }
+        }
         c.own_x.insert(c.own_x.end(), xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(m));
         c.own_mu_l.insert(c.own_mu_l.end(), mu_l.begin(), mu_l.begin() + static_cast<std::ptrdiff_t>(m));
         c.own_mu_r.insert(c.own_mu_r.end(), mu_r.begin(), mu_r.begin() + static_cast<std::ptrdiff_t>(m));
