@@ -1205,11 +1205,11 @@ struct Engine {
     /// or PROD with equal products): as φ decreases in |x − c|, min(clipᵢ, k·φ(|x − cᵢ|)) =
     /// k·φ(max(|x − cᵢ|, rᵢ)) with rᵢ the distance where k·φ = clipᵢ (0 when the clip is not
     /// reached), so the envelope is k·φ(D(x)) with D = minᵢ max(|x − cᵢ|, rᵢ), piecewise linear with
-    /// slopes −1, 0 and 1. Its kinks are among cᵢ, cⱼ ± rᵢ and (cᵢ + cⱼ)/2, and a Cosine ends where
-    /// D = w/2, at some cᵢ ± w/2. Between consecutive such points one term leads, at its clip or
-    /// unclipped on one side of its centre, found at the middle by comparing distances only: no
-    /// membership is evaluated, and each maximal piece is integrated once. False when the terms are
-    /// not of that form (then the sweep runs).
+    /// slopes −1, 0 and 1. The leaders follow the order of the centres, each from where it passes
+    /// the one before (a closed form in the centres and radii), and each leader's stretch is at most
+    /// three pieces: its sides and its top, a Cosine's sides ending at cᵢ ± w/2. No membership is
+    /// evaluated, and each maximal piece is integrated once. False when the terms are not of that
+    /// form (then the sweep runs).
     bool symmetric_envelope() noexcept {
         constexpr std::size_t max_symmetric = 8;
         if (n == 0 || n > max_symmetric) return false;
@@ -1238,102 +1238,108 @@ struct Engine {
         }
         const bool cosine = first.kind == Kind::cosine;
         const double support = 0.5 * w0; // a Cosine's half-width: 0 beyond it
-        // Each cut remembers the term whose side it lies on and its distance from that term's centre
-        // when that is a radius rⱼ (a Cosine's angle there is then known, φⱼ), 0 or the half-width.
-        struct Cut {
-            double x;
-            std::uint8_t term, at; // at: a radius index, or centre_at, support_at, unknown_at
-        };
+        // With gᵢ(x) = max(|x − cᵢ|, rᵢ) and cᵢ < cⱼ, the set where gⱼ ≤ gᵢ is a ray [t, ∞):
+        // |x − cⱼ| ≤ max(|x − cᵢ|, rᵢ) from a = min((cᵢ + cⱼ)/2, cⱼ − rᵢ) on, and rⱼ ≤ gᵢ(x) there
+        // everywhere when rⱼ ≤ rᵢ, else from cᵢ + rⱼ on (docs/numerics.md, "One symmetric shape"). So
+        // the leaders follow the centres' order, and the envelope is a stack of them, each leading
+        // from the point where it passes the one before (popped when that is not after its own
+        // start). Of terms with one centre, the one of smallest radius lies below the others.
         constexpr std::uint8_t centre_at = max_symmetric, support_at = max_symmetric + 1, unknown_at = max_symmetric + 2;
-        // per term: its centre, 2 per radius, a middle per later term, 2 support ends; and the range
-        std::array<Cut, max_symmetric * (3 * max_symmetric + 3) + 2> cut;
-        std::size_t nc = 0;
-        std::size_t who = 0;
-        // A candidate x where D would be `at_d` is a kink only if no term is lower there (with a
-        // margin for rounding: a cut too many is harmless, one too few is not).
-        const double margin = 1e-12 * w0;
-        const auto put = [&](double x, std::size_t at, double at_d) {
-            if (!(x > low && x < high)) return;
-            for (std::size_t k = 0; k < n; ++k)
-                if (std::max(std::abs(x - centre[k]), radius[k]) < at_d - margin) return;
-            cut[nc++] = {x, static_cast<std::uint8_t>(who), static_cast<std::uint8_t>(at)};
-        };
-        for (std::size_t i = 0; i < n; ++i) {
-            who = i;
-            // the bottom of an unclipped term (a clipped one's sides do not reach its centre)
-            if (radius[i] == 0.0) put(centre[i], centre_at, 0.0);
-            for (std::size_t j = 0; j < n; ++j) {
-                // the side of i meets the top of j at cᵢ ± rⱼ (rⱼ ≥ rᵢ); j's own clip points for j = i
-                const double r = radius[j];
-                if (r > 0.0 && r >= radius[i]) {
-                    put(centre[i] - r, j, r);
-                    put(centre[i] + r, j, r);
-                }
-                // two sides meet at the middle
-                if (j > i) {
-                    const double m = 0.5 * (centre[i] + centre[j]), h = std::abs(m - centre[i]);
-                    if (h * (1.0 + 1e-12) >= std::max(radius[i], radius[j])) put(m, unknown_at, h);
-                }
-            }
-            if (cosine) { put(centre[i] - support, support_at, support); put(centre[i] + support, support_at, support); }
+        std::array<std::uint8_t, max_symmetric> order;
+        for (std::size_t i = 0; i < n; ++i) { // insertion sort by centre
+            std::size_t j = i;
+            for (; j > 0 && centre[order[j - 1]] > centre[i]; --j) order[j] = order[j - 1];
+            order[j] = static_cast<std::uint8_t>(i);
         }
-        cut[nc++] = {low, 0, unknown_at};
-        cut[nc++] = {high, 0, unknown_at};
-        for (std::size_t i = 1; i < nc; ++i) // insertion sort: a few dozen points at most
-            for (std::size_t j = i; j > 0 && cut[j].x < cut[j - 1].x; --j) std::swap(cut[j], cut[j - 1]);
-        // A Cosine's side by cosine_angle(), with φ, sin φ and cos φ known at the clip points
-        // (sin²(φ/2) = l) and at the centre.
-        const double omega = 2.0 * std::numbers::pi / w0;
-        const auto angle = [&](const Cut& q, std::size_t i) {
-            if (q.term == i && q.at < max_symmetric) {
-                const double l = terms[q.at].clip / terms[q.at].k;
-                return cosine_angle(phi_clip[q.at], 2.0 * std::sqrt(l * (1.0 - l)), 1.0 - 2.0 * l);
+        // A leader from `from` on, where D = r_at when `at` is a radius index (a Cosine's angle there
+        // is then known, φ_at), else unknown_at.
+        struct Lead {
+            double from;
+            std::uint8_t term, at;
+        };
+        std::array<Lead, max_symmetric> stack;
+        std::size_t top = 0;
+        for (std::size_t q = 0; q < n; ++q) {
+            const std::size_t j = order[q];
+            Lead lead{-inf, static_cast<std::uint8_t>(j), unknown_at};
+            bool below = true;
+            while (top > 0) {
+                const std::size_t i = stack[top - 1].term;
+                if (centre[i] == centre[j]) {
+                    if (radius[j] >= radius[i]) { below = false; break; }
+                    --top;
+                    continue;
+                }
+                double t = 0.5 * (centre[i] + centre[j]);
+                std::uint8_t at = unknown_at;
+                if (centre[j] - radius[i] < t) { t = centre[j] - radius[i]; at = static_cast<std::uint8_t>(i); }
+                if (radius[j] > radius[i] && centre[i] + radius[j] > t) { t = centre[i] + radius[j]; at = static_cast<std::uint8_t>(j); }
+                if (t <= stack[top - 1].from) { --top; continue; }
+                lead.from = t;
+                lead.at = at;
+                break;
             }
-            if (q.term == i && q.at == centre_at) return cosine_angle(std::numbers::pi, 0.0, -1.0);
-            if (q.term == i && q.at == support_at) return CosineAngle{0.0, 0.0};
-            const double phi = std::max(0.0, std::numbers::pi - omega * std::abs(q.x - centre[i]));
+            if (below) stack[top++] = lead;
+        }
+        // A Cosine's side by cosine_angle(), with φ, sin φ and cos φ known at the clip points
+        // (sin²(φ/2) = l), the centre and the support's ends.
+        const double omega = 2.0 * std::numbers::pi / w0;
+        const auto angle = [&](double x, std::size_t i, std::size_t at) {
+            if (at < max_symmetric) {
+                const double l = terms[at].clip / terms[at].k;
+                return cosine_angle(phi_clip[at], 2.0 * std::sqrt(l * (1.0 - l)), 1.0 - 2.0 * l);
+            }
+            if (at == centre_at) return cosine_angle(std::numbers::pi, 0.0, -1.0);
+            if (at == support_at) return CosineAngle{0.0, 0.0};
+            const double phi = std::max(0.0, std::numbers::pi - omega * std::abs(x - centre[i]));
             return cosine_angle(phi, std::sin(phi), std::cos(phi));
         };
-        std::size_t lead = max_terms;
-        int regime = 0;
-        std::size_t start = 0;
-        const auto flush = [&](std::size_t end) {
-            if (lead == max_terms) return;
-            Term& t = terms[lead];
-            const double u = cut[start].x, v = cut[end].x;
-            if (regime == 0) { t.vl = t.vr = t.clip; add_piece(u, v, lead, true); return; }
+        const auto side = [&](std::size_t i, double u, std::size_t at_u, double v, std::size_t at_v, bool right) {
+            if (!(v > u)) return;
+            Term& t = terms[i];
             t.vl = t.vr = t.k; // only whether it is visible reads them on such a piece
-            if (!cosine) { add_piece(u, v, lead, false); return; }
+            if (!cosine) { add_piece(u, v, i, false); return; }
             // ½k(1 − cos φ) with x = e ∓ φ/ω, e the support's end on the piece's side: ∫ = ½k·ΔG/ω,
             // ∫x = ½k(e·ΔG ∓ ΔH/ω)/ω, Δ from the end nearer e to the other
-            const CosineAngle au = angle(cut[start], lead), av = angle(cut[end], lead);
-            const bool right = regime > 0;
-            const double e = right ? centre[lead] + support : centre[lead] - support;
+            const CosineAngle au = angle(u, i, at_u), av = angle(v, i, at_v);
+            const double e = right ? centre[i] + support : centre[i] - support;
             const double dg = right ? au.g - av.g : av.g - au.g, dh = right ? au.h - av.h : av.h - au.h;
             Moments m;
             m.area = 0.5 * t.k * dg / omega;
             m.moment = 0.5 * t.k * (e * dg + (right ? -dh : dh) / omega) / omega;
-            add_piece(Piece{u, v, lead, false, t.vl, 0.0}, m);
+            add_piece(Piece{u, v, i, false, t.vl, 0.0}, m);
         };
-        for (std::size_t c = 0; c + 1 < nc; ++c) {
-            const double a = cut[c].x, b = cut[c + 1].x;
-            if (!(b > a)) continue;
-            const double m = 0.5 * (a + b);
-            std::size_t best = max_terms;
-            double dist = inf;
-            for (std::size_t i = 0; i < n; ++i) {
-                const double e = std::max(std::abs(m - centre[i]), radius[i]);
-                if (e < dist) { dist = e; best = i; }
+        // Each leader's stretch in [low, high]: its left side (on a Cosine's support), its top
+        // [cᵢ − rᵢ, cᵢ + rᵢ] at the clip, its right side.
+        for (std::size_t s = 0; s < top; ++s) {
+            const std::size_t i = stack[s].term;
+            double u = stack[s].from, v = s + 1 < top ? stack[s + 1].from : inf;
+            std::size_t at_u = stack[s].at, at_v = s + 1 < top ? stack[s + 1].at : unknown_at;
+            if (!(u > low)) { u = low; at_u = unknown_at; }
+            if (!(v < high)) { v = high; at_v = unknown_at; }
+            if (!(v > u)) continue;
+            const double c = centre[i], r = radius[i], lo = c - r, hi = c + r;
+            const std::size_t at_top = r > 0.0 ? i : centre_at;
+            if (u < lo) {
+                double a = u;
+                std::size_t at_a = at_u;
+                if (cosine && a < c - support) { a = c - support; at_a = support_at; }
+                if (v <= lo) side(i, a, at_a, v, at_v, false);
+                else side(i, a, at_a, lo, at_top, false);
             }
-            int side = std::abs(m - centre[best]) < radius[best] ? 0 : (m < centre[best] ? -1 : 1);
-            if (cosine && side != 0 && dist >= support) best = max_terms; // nothing above 0 here
-            if (best == lead && side == regime) continue;
-            flush(c);
-            lead = best;
-            regime = side;
-            start = c;
+            if (r > 0.0 && v > lo && u < hi) {
+                Term& t = terms[i];
+                t.vl = t.vr = t.clip;
+                add_piece(std::max(u, lo), std::min(v, hi), i, true);
+            }
+            if (v > hi) {
+                double b = v;
+                std::size_t at_b = at_v;
+                if (cosine && b > c + support) { b = c + support; at_b = support_at; }
+                if (u >= hi) side(i, u, at_u, b, at_b, true);
+                else side(i, hi, at_top, b, at_b, true);
+            }
         }
-        flush(nc - 1);
         return true;
     }
 
