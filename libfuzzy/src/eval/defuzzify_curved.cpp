@@ -790,15 +790,9 @@ void bell_moments(unsigned p, double a, double b, double& f, double& g) noexcept
 constexpr std::size_t bell_n = CurvedOutput::bell_coefficients;
 constexpr std::size_t bell_stride = 2 * bell_n + 2; // F and G at the panel's start, then the pairs
 
-/// F − F(start) and G − G(start) on panel k of a prepared Bell table at t (Clenshaw), and the
-/// panel's F(start), G(start).
-void bell_panel_at(const CurvedOutput& c, std::size_t k, double t, double& f, double& g, double& f0,
-                   double& g0) noexcept {
-    const double* row = c.bell_table.data() + k * bell_stride;
-    f0 = row[0];
-    g0 = row[1];
-    const double* coef = row + 2;
-    const double z = 2.0 * (t - static_cast<double>(k) * c.bell_panel) / c.bell_panel - 1.0, z2 = 2.0 * z;
+/// The Chebyshev sums Σ cf_i T_i(z) and Σ cg_i T_i(z) of coefficients interleaved at coef (Clenshaw).
+void bell_clenshaw(const double* coef, double z, double& f, double& g) noexcept {
+    const double z2 = 2.0 * z;
     double bf1 = 0.0, bf2 = 0.0, bg1 = 0.0, bg2 = 0.0;
     for (std::size_t i = bell_n - 1; i > 0; --i) {
         const double nf = coef[2 * i] + z2 * bf1 - bf2, ng = coef[2 * i + 1] + z2 * bg1 - bg2;
@@ -809,32 +803,74 @@ void bell_panel_at(const CurvedOutput& c, std::size_t k, double t, double& f, do
     g = coef[1] + z * bg1 - bg2;
 }
 
-/// bell_moments() from a prepared table on the part of [a, b] below its end (the series above):
-/// F and G differenced within one panel where a and b share it, so a short piece loses only
-/// ε·(panel's F) to rounding. The table interpolates bell_moments() itself.
+/// F − F(start) and G − G(start) on panel k of a prepared Bell table at t (Clenshaw), and the
+/// panel's F(start), G(start).
+void bell_panel_at(const CurvedOutput& c, std::size_t k, double t, double& f, double& g, double& f0,
+                   double& g0) noexcept {
+    const double* row = c.bell_table.data() + k * bell_stride;
+    f0 = row[0];
+    g0 = row[1];
+    bell_clenshaw(row + 2, 2.0 * (t - static_cast<double>(k) * c.bell_panel) / c.bell_panel - 1.0, f, g);
+}
+
+/// R(t) and Q(t) of CurvedOutput::bell_tail, bell_end ≤ t ≤ bell_tail_end.
+void bell_tail_at(const CurvedOutput& c, double t, double& r, double& q) noexcept {
+    const std::size_t panels = c.bell_tail.size() / (2 * bell_n);
+    const double x = std::max(0.0, (t - c.bell_end) / c.bell_panel);
+    const std::size_t k = std::min(panels - 1, static_cast<std::size_t>(x));
+    bell_clenshaw(c.bell_tail.data() + k * 2 * bell_n, 2.0 * (x - static_cast<double>(k)) - 1.0, r, q);
+}
+
+/// bell_moments() from a prepared table: below bell_end F and G differenced within one panel where
+/// a and b share it, so a short piece loses only ε·(panel's F) to rounding; above it the tails,
+/// R(a) − R(b) losing ε·R(a) (R falls by at most e^{π/8} across a panel), on parts at least 1e-3·a
+/// long, and the series above bell_tail_end or on shorter parts. The tables interpolate
+/// bell_moments() and the tails' series.
 void bell_table_moments(const CurvedOutput& c, double a, double b, double& f, double& g) noexcept {
-    const double top = std::min(b, c.bell_end);
-    const std::size_t panels = c.bell_table.size() / bell_stride;
-    const auto panel = [&](double t) {
-        return std::min(panels - 1, static_cast<std::size_t>(t / c.bell_panel));
-    };
-    const std::size_t ka = panel(a), kb = panel(top);
-    double fa = 0.0, ga = 0.0, fa0 = 0.0, ga0 = 0.0, fb = 0.0, gb = 0.0, fb0 = 0.0, gb0 = 0.0;
-    bell_panel_at(c, ka, a, fa, ga, fa0, ga0);
-    bell_panel_at(c, kb, top, fb, gb, fb0, gb0);
-    if (ka == kb) {
-        f = fb - fa;
-        g = gb - ga;
+    f = 0.0;
+    g = 0.0;
+    if (a < c.bell_end) {
+        const double top = std::min(b, c.bell_end);
+        const std::size_t panels = c.bell_table.size() / bell_stride;
+        const auto panel = [&](double t) {
+            return std::min(panels - 1, static_cast<std::size_t>(t / c.bell_panel));
+        };
+        const std::size_t ka = panel(a), kb = panel(top);
+        double fa = 0.0, ga = 0.0, fa0 = 0.0, ga0 = 0.0, fb = 0.0, gb = 0.0, fb0 = 0.0, gb0 = 0.0;
+        bell_panel_at(c, ka, a, fa, ga, fa0, ga0);
+        bell_panel_at(c, kb, top, fb, gb, fb0, gb0);
+        if (ka == kb) {
+            f = fb - fa;
+            g = gb - ga;
+        } else {
+            f = (fb0 - fa0) + (fb - fa);
+            g = (gb0 - ga0) + (gb - ga);
+        }
+    }
+    if (!(b > c.bell_end)) return;
+    const double s = std::max(a, c.bell_end);
+    double tf = 0.0, tg = 0.0;
+    // R(s) − R(b) ≳ μ(s)(b − s) against R(s) ≈ s·μ(s)/(p − 1): at least 1e-3·s long, the tail
+    // loses about 1000ε/(p − 1) of itself (BellTailTableMatchesLongDoubleSeries); the series,
+    // exact to rounding, on shorter ones
+    if (s < c.bell_tail_end && b - s >= 1e-3 * s) {
+        const double e = std::min(b, c.bell_tail_end);
+        double rs = c.bell_tail_r0, qs = c.bell_tail_q0, re = 0.0, qe = 0.0;
+        if (s > c.bell_end) bell_tail_at(c, s, rs, qs);
+        bell_tail_at(c, e, re, qe);
+        tf = rs - re;
+        tg = qs - qe;
+        if (b > e) {
+            double sf = 0.0, sg = 0.0;
+            bell_moments(c.bell_power, e, b, sf, sg);
+            tf += sf;
+            tg += sg;
+        }
     } else {
-        f = (fb0 - fa0) + (fb - fa);
-        g = (gb0 - ga0) + (gb - ga);
+        bell_moments(c.bell_power, s, b, tf, tg);
     }
-    if (b > top) {
-        double tf = 0.0, tg = 0.0;
-        bell_moments(c.bell_power, top, b, tf, tg);
-        f += tf;
-        g += tg;
-    }
+    f += tf;
+    g += tg;
 }
 
 /// The table of CurvedOutput::bell_table for power p (2 ≤ p ≤ 64): panels of width sin(π/p)/8, a
@@ -869,6 +905,51 @@ void prepare_bell_table(unsigned p, CurvedOutput& c) {
             const double scale = (i == 0 ? 1.0 : 2.0) / bell_n;
             row[2 + 2 * i] = scale * cf;
             row[3 + 2 * i] = scale * cg;
+        }
+    }
+
+    // The tails above `end` (p ≥ 3; for p = 2, Q diverges): R and Q by their series in long double,
+    // Σₖ (−1)ᵏ⁺¹ t^{1−pk}/(pk − 1) and Σₖ (−1)ᵏ⁺¹ t^{2−pk}/(pk − 2) (tᵖ ≥ 16: terms fall by 1/16 at
+    // least), up to where tᵖ ≥ 2²⁴ (about three terms of the series left) or 96 panels. R falls by
+    // at most e^{(p−1)·width/end} < e^{π/8} across a panel, so its interpolant's rounding is ε·R.
+    c.bell_tail_end = end;
+    if (p < 3) return;
+    const auto tails = [p](double t, double& r, double& q) {
+        long double tp = 1.0L;
+        for (unsigned i = 0; i < p; ++i) tp *= t;
+        long double x = t, y = static_cast<long double>(t) * t, sr = 0.0L, sq = 0.0L, sign = 1.0L;
+        for (unsigned k = 1; k <= 40; ++k) {
+            x /= tp;
+            y /= tp;
+            sr += sign * x / (static_cast<long double>(p) * k - 1.0L);
+            sq += sign * y / (static_cast<long double>(p) * k - 2.0L);
+            sign = -sign;
+        }
+        r = static_cast<double>(sr);
+        q = static_cast<double>(sq);
+    };
+    const double far = std::pow(2.0, 24.0 / static_cast<double>(p));
+    const auto tail_panels = std::min<std::size_t>(96, static_cast<std::size_t>(std::ceil((far - end) / width)));
+    c.bell_tail.assign(tail_panels * 2 * bell_n, 0.0);
+    c.bell_tail_end = end + static_cast<double>(tail_panels) * width;
+    tails(end, c.bell_tail_r0, c.bell_tail_q0);
+    for (std::size_t k = 0; k < tail_panels; ++k) {
+        double* row = c.bell_tail.data() + k * 2 * bell_n;
+        const double s = end + static_cast<double>(k) * width;
+        for (std::size_t j = 0; j < bell_n; ++j) {
+            const double x = std::cos(std::numbers::pi * (static_cast<double>(j) + 0.5) / bell_n);
+            tails(s + 0.5 * width * (x + 1.0), vf[j], vg[j]);
+        }
+        for (std::size_t i = 0; i < bell_n; ++i) {
+            double cr = 0.0, cq = 0.0;
+            for (std::size_t j = 0; j < bell_n; ++j) {
+                const double w = std::cos(std::numbers::pi * static_cast<double>(i) * (static_cast<double>(j) + 0.5) / bell_n);
+                cr += vf[j] * w;
+                cq += vg[j] * w;
+            }
+            const double scale = (i == 0 ? 1.0 : 2.0) / bell_n;
+            row[2 * i] = scale * cr;
+            row[2 * i + 1] = scale * cq;
         }
     }
 }
@@ -1073,9 +1154,9 @@ struct Quadrature {
             const double near = std::max(0.0, (right ? u - s.center : s.center - v) / w);
             const double far = std::max(near, (right ? v - s.center : s.center - u) / w);
             double f = 0.0, g = 0.0;
-            // the prepared table where the piece starts below its end and is not so short that
+            // the prepared tables where the piece starts below their end and is not so short that
             // differencing its antiderivatives would lose more than the closed form's rounding
-            if (t.bell_table && near < t.bell_table->bell_end && far - near >= 1e-4)
+            if (t.bell_table && near < t.bell_table->bell_tail_end && far - near >= 1e-4)
                 bell_table_moments(*t.bell_table, near, far, f, g);
             else
                 bell_moments(t.bell_power, near, far, f, g);

@@ -43,6 +43,12 @@ struct CurvedOutput {
     unsigned bell_power = 0;
     double bell_panel = 0.0, bell_end = 0.0;
     std::vector<double> bell_table;
+    /// Above bell_end, for p ≥ 3: the tails R(t) = ∫ₜ^∞ ds/(1 + sᵖ) and Q(t) = ∫ₜ^∞ s ds/(1 + sᵖ) on
+    /// [bell_end, bell_tail_end] (bell_tail_endᵖ ≥ 2²⁴, or 96 panels), in panels of width bell_panel:
+    /// the Chebyshev coefficients of R and Q interleaved (bell_coefficients pairs a panel); R and Q at
+    /// bell_end. Empty: the series above bell_end.
+    double bell_tail_end = 0.0, bell_tail_r0 = 0.0, bell_tail_q0 = 0.0;
+    std::vector<double> bell_tail;
 };
 
 /// Prepares an output's terms for the curved fast path: `shapes` by term index (null: not

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -1118,6 +1119,70 @@ TEST(DefuzzifyCurved, BellTableMatchesPartialFractions) {
         ++compared;
     }
     EXPECT_GT(compared, 2500);
+}
+
+TEST(DefuzzifyCurved, BellTailTableMatchesLongDoubleSeries) {
+    // The prepared tails of a Bell (CurvedOutput::bell_tail: R(t) = ∫ₜ^∞ ds/(1 + sᵖ) and Q(t) =
+    // ∫ₜ^∞ s ds/(1 + sᵖ) in Chebyshev panels from tᵖ = 16 to tᵖ ≈ 2²⁴, the series beyond) against
+    // their series Σₖ (−1)ᵏ⁺¹ t^{1−pk}/(pk − 1) and Σₖ (−1)ᵏ⁺¹ t^{2−pk}/(pk − 2) in long double: lone
+    // unclipped Bells of 2·slope p from 3 to 64 on a range [a, b] (in widths from the centre, either
+    // side) inside the tail, from 1e-3·a long (shorter parts take the series) to across the whole
+    // table and beyond it: area to 2e-12 relative, centroid to 2e-10 of the range, which is the
+    // piece. The largest seen are 6.2e-13 and 8.4e-11, on the shortest pieces, where R(a) − R(b) ≈
+    // 1e-3·(p − 1)·R(a) keeps about 13 of R's digits; the reference loses 5e-17 relative there.
+    const auto tail = [](unsigned p, long double t, bool moment) {
+        long double tp = 1.0L;
+        for (unsigned i = 0; i < p; ++i) tp *= t;
+        long double x = moment ? t * t : t, sum = 0.0L, sign = 1.0L;
+        for (unsigned k = 1; k <= 60; ++k) {
+            x /= tp;
+            sum += sign * x / (static_cast<long double>(p) * k - (moment ? 2.0L : 1.0L));
+            sign = -sign;
+        }
+        return sum;
+    };
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    double worst_area = 0.0, worst_centroid = 0.0;
+    for (int k = 0; k < 3000; ++k) {
+        const unsigned p = 3 + static_cast<unsigned>(rng() % 62);
+        const double width = 0.05 + 3.0 * u(rng), centre = -3.0 + 6.0 * u(rng);
+        const double start = std::pow(16.0, 1.0 / p), far = 1.2 * std::pow(2.0, 24.0 / p);
+        const double a = start * (1.0 + 1e-9) + (far - start) * u(rng);
+        const double length = a * std::exp(std::log(1e-3) + (std::log(2.0 * far / a) - std::log(1e-3)) * u(rng));
+        const double b = a + length;
+        const double side = rng() % 2 ? 1.0 : -1.0;
+        const model::Membership bell = model::Bell{centre, rng() % 2 ? width : -width, 0.5 * p};
+        Case c;
+        c.terms = {{&bell, 1.0, 1.0, 0}};
+        Aggregation agg;
+        agg.low = side > 0 ? centre + a * width : centre - b * width;
+        agg.high = side > 0 ? centre + b * width : centre - a * width;
+        const std::array<const model::Membership*, 1> shapes{&bell};
+        const CurvedOutput prepared = prepare_curved(Defuzzifier::centroid, shapes, agg);
+        ASSERT_EQ(prepared.bell_power, p);
+        ASSERT_FALSE(prepared.bell_tail.empty());
+        agg.curved = &prepared;
+        // the range's ends are rounded: the reference takes them as they are
+        const long double ta = (side > 0 ? agg.low - centre : centre - agg.high) / static_cast<long double>(width);
+        const long double tb = (side > 0 ? agg.high - centre : centre - agg.low) / static_cast<long double>(width);
+        const long double area = width * (tail(p, ta, false) - tail(p, tb, false));
+        const long double first = static_cast<long double>(width) * width * (tail(p, ta, true) - tail(p, tb, true));
+        const long double centroid = centre + side * first / area;
+        DefuzzifyReport report;
+        const double got = run(Defuzzifier::centroid, c, agg, true, &report);
+        SCOPED_TRACE(::testing::Message() << "case " << k << " p " << p << " t " << a << " .. " << b);
+        const double range = agg.high - agg.low;
+        const double area_error = std::abs(report.area - static_cast<double>(area)) / static_cast<double>(area);
+        const double centroid_error = std::abs(got - static_cast<double>(centroid)) / range;
+        EXPECT_LE(area_error, 2e-12);
+        EXPECT_LE(centroid_error, 2e-10);
+        EXPECT_TRUE(report.exact);
+        worst_area = std::max(worst_area, area_error);
+        worst_centroid = std::max(worst_centroid, centroid_error);
+    }
+    std::printf("Bell tails: largest relative area error %.2g, centroid error %.2g of the range\n", worst_area,
+                worst_centroid);
 }
 
 TEST(DefuzzifyCurved, GaussianSumsInClosedFormMatchAPiecewiseReference) {
