@@ -558,7 +558,17 @@ bool make_shape(Term& t, const model::Membership* shape, bool& curved) noexcept 
 /// with its prepared own breakpoints when `cache` has them. False when classify() does not know
 /// the shape.
 bool make_term(Term& t, const Activated& a, TNorm act, const CurvedOutput* cache, bool& curved) noexcept {
-    if (!make_shape(t, a.shape, curved)) return false;
+    if (cache && a.term < cache->own.size() && cache->own[a.term].known) {
+        // classified by prepare_curved() (the same shape: Activated::term)
+        const CurvedOutput::Own& o = cache->own[a.term];
+        t.kind = static_cast<Kind>(o.kind);
+        t.linear = !o.curved;
+        t.bell_power = o.bell_power;
+        t.shape = a.shape;
+        curved = o.curved;
+    } else if (!make_shape(t, a.shape, curved)) {
+        return false;
+    }
     t.k = act == TNorm::product ? a.height * a.degree : a.height;
     t.clip = act == TNorm::minimum ? a.degree : inf;
     t.np = t.cursor = 0;
@@ -789,6 +799,12 @@ void bell_moments(unsigned p, double a, double b, double& f, double& g) noexcept
 /// The Chebyshev points' count and the panel layout of CurvedOutput::bell_table for power p.
 constexpr std::size_t bell_n = CurvedOutput::bell_coefficients;
 constexpr std::size_t bell_stride = 2 * bell_n + 2; // F and G at the panel's start, then the pairs
+constexpr std::size_t bell_header = CurvedOutput::bell_header;
+
+/// The panels of F and G, and those of the tails, of a prepared table; where the tails' table ends.
+[[nodiscard]] std::size_t bell_panels(const CurvedOutput& c) noexcept { return static_cast<std::size_t>(c.bell_table[0]); }
+[[nodiscard]] std::size_t bell_tail_panels(const CurvedOutput& c) noexcept { return static_cast<std::size_t>(c.bell_table[1]); }
+[[nodiscard]] double bell_tail_end(const CurvedOutput& c) noexcept { return c.bell_table[2]; }
 
 /// The Chebyshev sums Σ cf_i T_i(z) and Σ cg_i T_i(z) of coefficients interleaved at coef (Clenshaw).
 void bell_clenshaw(const double* coef, double z, double& f, double& g) noexcept {
@@ -807,31 +823,32 @@ void bell_clenshaw(const double* coef, double z, double& f, double& g) noexcept 
 /// panel's F(start), G(start).
 void bell_panel_at(const CurvedOutput& c, std::size_t k, double t, double& f, double& g, double& f0,
                    double& g0) noexcept {
-    const double* row = c.bell_table.data() + k * bell_stride;
+    const double* row = c.bell_table.data() + bell_header + k * bell_stride;
     f0 = row[0];
     g0 = row[1];
     bell_clenshaw(row + 2, 2.0 * (t - static_cast<double>(k) * c.bell_panel) / c.bell_panel - 1.0, f, g);
 }
 
-/// R(t) and Q(t) of CurvedOutput::bell_tail, bell_end ≤ t ≤ bell_tail_end.
+/// R(t) and Q(t) of a prepared table's tails, bell_end ≤ t ≤ bell_tail_end(c).
 void bell_tail_at(const CurvedOutput& c, double t, double& r, double& q) noexcept {
-    const std::size_t panels = c.bell_tail.size() / (2 * bell_n);
+    const std::size_t panels = bell_tail_panels(c);
     const double x = std::max(0.0, (t - c.bell_end) / c.bell_panel);
     const std::size_t k = std::min(panels - 1, static_cast<std::size_t>(x));
-    bell_clenshaw(c.bell_tail.data() + k * 2 * bell_n, 2.0 * (x - static_cast<double>(k)) - 1.0, r, q);
+    const double* row = c.bell_table.data() + bell_header + bell_panels(c) * bell_stride + k * 2 * bell_n;
+    bell_clenshaw(row, 2.0 * (x - static_cast<double>(k)) - 1.0, r, q);
 }
 
 /// bell_moments() from a prepared table: below bell_end F and G differenced within one panel where
 /// a and b share it, so a short piece loses only ε·(panel's F) to rounding; above it the tails,
 /// R(a) − R(b) losing ε·R(a) (R falls by at most e^{π/8} across a panel), on parts at least 1e-3·a
-/// long, and the series above bell_tail_end or on shorter parts. The tables interpolate
+/// long, and the series above the tails' table or on shorter parts. The tables interpolate
 /// bell_moments() and the tails' series.
 void bell_table_moments(const CurvedOutput& c, double a, double b, double& f, double& g) noexcept {
     f = 0.0;
     g = 0.0;
     if (a < c.bell_end) {
         const double top = std::min(b, c.bell_end);
-        const std::size_t panels = c.bell_table.size() / bell_stride;
+        const std::size_t panels = bell_panels(c);
         const auto panel = [&](double t) {
             return std::min(panels - 1, static_cast<std::size_t>(t / c.bell_panel));
         };
@@ -853,9 +870,9 @@ void bell_table_moments(const CurvedOutput& c, double a, double b, double& f, do
     // R(s) − R(b) ≳ μ(s)(b − s) against R(s) ≈ s·μ(s)/(p − 1): at least 1e-3·s long, the tail
     // loses about 1000ε/(p − 1) of itself (BellTailTableMatchesLongDoubleSeries); the series,
     // exact to rounding, on shorter ones
-    if (s < c.bell_tail_end && b - s >= 1e-3 * s) {
-        const double e = std::min(b, c.bell_tail_end);
-        double rs = c.bell_tail_r0, qs = c.bell_tail_q0, re = 0.0, qe = 0.0;
+    if (s < bell_tail_end(c) && b - s >= 1e-3 * s) {
+        const double e = std::min(b, bell_tail_end(c));
+        double rs = c.bell_table[3], qs = c.bell_table[4], re = 0.0, qe = 0.0; // R, Q at bell_end
         if (s > c.bell_end) bell_tail_at(c, s, rs, qs);
         bell_tail_at(c, e, re, qe);
         tf = rs - re;
@@ -885,10 +902,18 @@ void prepare_bell_table(unsigned p, CurvedOutput& c) {
     c.bell_power = p;
     c.bell_panel = width;
     c.bell_end = end;
-    c.bell_table.assign(panels * bell_stride, 0.0);
+    // The tails above `end` (p ≥ 3; for p = 2, Q diverges), up to where tᵖ ≥ 2²⁴ (about three terms
+    // of the series left) or 96 panels.
+    const double far = std::pow(2.0, 24.0 / static_cast<double>(p));
+    const std::size_t tail_panels =
+        p < 3 ? 0 : std::min<std::size_t>(96, static_cast<std::size_t>(std::ceil((far - end) / width)));
+    c.bell_table.assign(bell_header + panels * bell_stride + tail_panels * 2 * bell_n, 0.0);
+    c.bell_table[0] = static_cast<double>(panels);
+    c.bell_table[1] = static_cast<double>(tail_panels);
+    c.bell_table[2] = end + static_cast<double>(tail_panels) * width;
     std::array<double, bell_n> vf{}, vg{};
     for (std::size_t k = 0; k < panels; ++k) {
-        double* row = c.bell_table.data() + k * bell_stride;
+        double* row = c.bell_table.data() + bell_header + k * bell_stride;
         const double s = static_cast<double>(k) * width;
         bell_moments(p, 0.0, s, row[0], row[1]);
         for (std::size_t j = 0; j < bell_n; ++j) {
@@ -908,12 +933,10 @@ void prepare_bell_table(unsigned p, CurvedOutput& c) {
         }
     }
 
-    // The tails above `end` (p ≥ 3; for p = 2, Q diverges): R and Q by their series in long double,
-    // Σₖ (−1)ᵏ⁺¹ t^{1−pk}/(pk − 1) and Σₖ (−1)ᵏ⁺¹ t^{2−pk}/(pk − 2) (tᵖ ≥ 16: terms fall by 1/16 at
-    // least), up to where tᵖ ≥ 2²⁴ (about three terms of the series left) or 96 panels. R falls by
-    // at most e^{(p−1)·width/end} < e^{π/8} across a panel, so its interpolant's rounding is ε·R.
-    c.bell_tail_end = end;
-    if (p < 3) return;
+    // The tails' R and Q by their series in long double, Σₖ (−1)ᵏ⁺¹ t^{1−pk}/(pk − 1) and
+    // Σₖ (−1)ᵏ⁺¹ t^{2−pk}/(pk − 2) (tᵖ ≥ 16: terms fall by 1/16 at least). R falls by at most
+    // e^{(p−1)·width/end} < e^{π/8} across a panel, so its interpolant's rounding is ε·R.
+    if (tail_panels == 0) return;
     const auto tails = [p](double t, double& r, double& q) {
         long double tp = 1.0L;
         for (unsigned i = 0; i < p; ++i) tp *= t;
@@ -928,13 +951,9 @@ void prepare_bell_table(unsigned p, CurvedOutput& c) {
         r = static_cast<double>(sr);
         q = static_cast<double>(sq);
     };
-    const double far = std::pow(2.0, 24.0 / static_cast<double>(p));
-    const auto tail_panels = std::min<std::size_t>(96, static_cast<std::size_t>(std::ceil((far - end) / width)));
-    c.bell_tail.assign(tail_panels * 2 * bell_n, 0.0);
-    c.bell_tail_end = end + static_cast<double>(tail_panels) * width;
-    tails(end, c.bell_tail_r0, c.bell_tail_q0);
+    tails(end, c.bell_table[3], c.bell_table[4]);
     for (std::size_t k = 0; k < tail_panels; ++k) {
-        double* row = c.bell_tail.data() + k * 2 * bell_n;
+        double* row = c.bell_table.data() + bell_header + panels * bell_stride + k * 2 * bell_n;
         const double s = end + static_cast<double>(k) * width;
         for (std::size_t j = 0; j < bell_n; ++j) {
             const double x = std::cos(std::numbers::pi * (static_cast<double>(j) + 0.5) / bell_n);
@@ -1156,7 +1175,7 @@ struct Quadrature {
             double f = 0.0, g = 0.0;
             // the prepared tables where the piece starts below their end and is not so short that
             // differencing its antiderivatives would lose more than the closed form's rounding
-            if (t.bell_table && near < t.bell_table->bell_tail_end && far - near >= 1e-4)
+            if (t.bell_table && near < bell_tail_end(*t.bell_table) && far - near >= 1e-4)
                 bell_table_moments(*t.bell_table, near, far, f, g);
             else
                 bell_moments(t.bell_power, near, far, f, g);
@@ -2760,7 +2779,8 @@ CurvedOutput prepare_curved(model::Defuzzifier defuzzifier, std::span<const mode
         if (!shapes[i] || !detail::make_shape(t, shapes[i], curved)) continue;
         std::array<double, max_own> xs{}, mu_l{}, mu_r{};
         const std::size_t m = detail::own_intervals(t, low, high, xs.data(), mu_l.data(), mu_r.data());
-        c.own[i] = {static_cast<std::uint32_t>(c.own_x.size()), static_cast<std::uint32_t>(m)};
+        c.own[i] = {static_cast<std::uint32_t>(c.own_x.size()), static_cast<std::uint32_t>(m), true, curved,
+                    static_cast<std::uint8_t>(t.kind), static_cast<std::uint8_t>(t.bell_power)};
         c.own_x.insert(c.own_x.end(), xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(m));
         c.own_mu_l.insert(c.own_mu_l.end(), mu_l.begin(), mu_l.begin() + static_cast<std::ptrdiff_t>(m));
         c.own_mu_r.insert(c.own_mu_r.end(), mu_r.begin(), mu_r.begin() + static_cast<std::ptrdiff_t>(m));

@@ -22,8 +22,13 @@ struct CurvedOutput {
     /// own_x[begin …], and μ just inside the ends of own interval i (1e-12 of its length in) at
     /// own_mu_l[begin + i] and own_mu_r[begin + i]. n = 0: not prepared (a shape the fast path
     /// does not know, or NaN there).
+    /// Also the term's classification for the fast path, as the evaluation would find it from
+    /// the shape (known false: found on each call): its kind, whether it is curved, a Bell's
+    /// whole 2·slope.
     struct Own {
         std::uint32_t begin = 0, n = 0;
+        bool known = false, curved = false;
+        std::uint8_t kind = 0, bell_power = 0;
     };
     double low = 0.0, high = 0.0; ///< the range it was prepared for (others: not used)
     std::vector<Own> own;         ///< by term index (Activated::term)
@@ -36,19 +41,16 @@ struct CurvedOutput {
     std::vector<double> sums_mu;
     /// Bells of a whole 2·slope p = bell_power in [2, 64] (that of the first such term): the
     /// antiderivatives F(t) = ∫₀ᵗ ds/(1 + sᵖ) and G(t) = ∫₀ᵗ s ds/(1 + sᵖ) on [0, bell_end]
-    /// (bell_endᵖ ≥ 16, where the tail series takes over), in panels of width bell_panel: per panel
-    /// F and G at its start, then the Chebyshev coefficients of F − F(start) and G − G(start)
-    /// interleaved (bell_coefficients pairs). bell_power 0: not prepared.
-    static constexpr std::size_t bell_coefficients = 17;
+    /// (bell_endᵖ ≥ 16), in panels of width bell_panel: per panel F and G at its start, then the
+    /// Chebyshev coefficients of F − F(start) and G − G(start) interleaved (bell_coefficients
+    /// pairs). Then, for p ≥ 3, the tails R(t) = ∫ₜ^∞ ds/(1 + sᵖ) and Q(t) = ∫ₜ^∞ s ds/(1 + sᵖ) on
+    /// [bell_end, T₂] (T₂ᵖ ≥ 2²⁴, or 96 panels; the series above) in panels of the same width, their
+    /// coefficients interleaved. bell_table starts with the counts of both kinds of panels, T₂, and
+    /// R and Q at bell_end (bell_header doubles). bell_power 0: not prepared.
+    static constexpr std::size_t bell_coefficients = 17, bell_header = 5;
     unsigned bell_power = 0;
     double bell_panel = 0.0, bell_end = 0.0;
     std::vector<double> bell_table;
-    /// Above bell_end, for p ≥ 3: the tails R(t) = ∫ₜ^∞ ds/(1 + sᵖ) and Q(t) = ∫ₜ^∞ s ds/(1 + sᵖ) on
-    /// [bell_end, bell_tail_end] (bell_tail_endᵖ ≥ 2²⁴, or 96 panels), in panels of width bell_panel:
-    /// the Chebyshev coefficients of R and Q interleaved (bell_coefficients pairs a panel); R and Q at
-    /// bell_end. Empty: the series above bell_end.
-    double bell_tail_end = 0.0, bell_tail_r0 = 0.0, bell_tail_q0 = 0.0;
-    std::vector<double> bell_tail;
 };
 
 /// Prepares an output's terms for the curved fast path: `shapes` by term index (null: not

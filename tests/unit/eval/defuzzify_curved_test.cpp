@@ -1122,7 +1122,7 @@ TEST(DefuzzifyCurved, BellTableMatchesPartialFractions) {
 }
 
 TEST(DefuzzifyCurved, BellTailTableMatchesLongDoubleSeries) {
-    // The prepared tails of a Bell (CurvedOutput::bell_tail: R(t) = ∫ₜ^∞ ds/(1 + sᵖ) and Q(t) =
+    // The prepared tails of a Bell (in CurvedOutput::bell_table: R(t) = ∫ₜ^∞ ds/(1 + sᵖ) and Q(t) =
     // ∫ₜ^∞ s ds/(1 + sᵖ) in Chebyshev panels from tᵖ = 16 to tᵖ ≈ 2²⁴, the series beyond) against
     // their series Σₖ (−1)ᵏ⁺¹ t^{1−pk}/(pk − 1) and Σₖ (−1)ᵏ⁺¹ t^{2−pk}/(pk − 2) in long double: lone
     // unclipped Bells of 2·slope p from 3 to 64 on a range [a, b] (in widths from the centre, either
@@ -1161,7 +1161,7 @@ TEST(DefuzzifyCurved, BellTailTableMatchesLongDoubleSeries) {
         const std::array<const model::Membership*, 1> shapes{&bell};
         const CurvedOutput prepared = prepare_curved(Defuzzifier::centroid, shapes, agg);
         ASSERT_EQ(prepared.bell_power, p);
-        ASSERT_FALSE(prepared.bell_tail.empty());
+        ASSERT_GT(prepared.bell_table[1], 0.0); // panels of the tails
         agg.curved = &prepared;
         // the range's ends are rounded: the reference takes them as they are
         const long double ta = (side > 0 ? agg.low - centre : centre - agg.high) / static_cast<long double>(width);
