@@ -981,19 +981,35 @@ struct CosineAngle {
     double g, h;
 };
 
+/// The series' coefficients: G = φ³·Σₖ gₖ·φ^{2(k−1)}, gₖ = (−1)ᵏ⁺¹/(2k + 1)!, and
+/// H = φ⁴·Σₖ hₖ·φ^{2(k−1)}, hₖ = (−1)ᵏ⁺¹/((2k)!(2k + 2)), k = 1 … 8 (φ < ½: the ninth terms are
+/// below 1e-23 of the first).
+struct CosineSeries {
+    std::array<double, 8> g, h;
+};
+
+constexpr CosineSeries cosine_series = [] {
+    CosineSeries c{};
+    double fact = 1.0;
+    for (int k = 1; k <= 8; ++k) {
+        fact *= (2.0 * k) * (2.0 * k + 1.0); // (2k + 1)!
+        const double sign = k % 2 == 1 ? 1.0 : -1.0;
+        c.g[static_cast<std::size_t>(k - 1)] = sign / fact;
+        c.h[static_cast<std::size_t>(k - 1)] = sign * (2.0 * k + 1.0) / (fact * (2.0 * k + 2.0));
+    }
+    return c;
+}();
+
 [[nodiscard]] CosineAngle cosine_angle(double phi, double sn, double cs) noexcept {
     if (phi >= 0.5) return CosineAngle{phi - sn, 0.5 * phi * phi - phi * sn - cs + 1.0};
+    // φ³/3! − φ⁵/5! + …, and φ⁴/8 − φ⁶/144 + …, by Horner in φ²
     const double p2 = phi * phi;
-    // φ³/3! − φ⁵/5! + …, and φ⁴/8 − φ⁶/144 + … (Σ (−1)ᵏ⁺¹ φ^{2k+2}/((2k)!(2k + 2)))
-    double g = 0.0, h = 0.0, term = phi, fact = 1.0;
-    for (int k = 1; k <= 8; ++k) {
-        term *= p2; // φ^{2k+1}
-        fact *= (2.0 * k) * (2.0 * k + 1.0);
-        const double sign = k % 2 == 1 ? 1.0 : -1.0;
-        g += sign * term / fact;
-        h += sign * term * phi * (2.0 * k + 1.0) / (fact * (2.0 * k + 2.0));
+    double g = cosine_series.g[7], h = cosine_series.h[7];
+    for (std::size_t k = 7; k-- > 0;) {
+        g = g * p2 + cosine_series.g[k];
+        h = h * p2 + cosine_series.h[k];
     }
-    return CosineAngle{g, h};
+    return CosineAngle{g * p2 * phi, h * p2 * p2};
 }
 
 struct Moments {
