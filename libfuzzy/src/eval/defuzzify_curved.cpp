@@ -1283,14 +1283,14 @@ struct Engine {
     }
     bool visible = false;
 
-    void add_piece(double u, double v, std::size_t term, bool constant) noexcept {
+    [[gnu::always_inline]] void add_piece(double u, double v, std::size_t term, bool constant) noexcept {
         if (!(v > u)) return;
         const Piece p{u, v, term, constant, terms[term].vl, 0.0};
         add_piece(p, integrate(p, u, v));
     }
 
     /// A piece whose moments m are known.
-    void add_piece(const Piece& piece, const Moments& m) noexcept {
+    [[gnu::always_inline]] void add_piece(const Piece& piece, const Moments& m) noexcept {
         visible = visible || reaches_cut(terms[piece.term], piece.constant);
         if (n_pieces == max_pieces) { overflow = true; return; }
         Piece& p = pieces[n_pieces++];
@@ -1461,7 +1461,7 @@ struct Engine {
 
     /// The terms' own breakpoints, with the clip crossings, and their values (the own breakpoints
     /// and μ there from prepare_curved() when it has them: the same numbers).
-    bool prepare(TNorm act) noexcept {
+    [[gnu::always_inline]] bool prepare(TNorm act) noexcept {
         std::array<double, max_own> own_x, own_l, own_r; // uninitialised: filled by own_intervals
         for (std::size_t j = 0; j < n; ++j) {
             Term& t = terms[j];
@@ -1887,7 +1887,7 @@ struct Engine {
     }
 
     /// The own breakpoints of every term, sorted and without repeats, into out (max_breaks).
-    std::size_t merged_breaks(double* out) const noexcept {
+    [[gnu::always_inline]] std::size_t merged_breaks(double* out) const noexcept {
         std::size_t m = 0;
         for (std::size_t j = 0; j < n; ++j)
             for (std::size_t i = 0; i < terms[j].np; ++i) out[m++] = terms[j].px[i];
