@@ -890,6 +890,22 @@ void bell_table_moments(const CurvedOutput& c, double a, double b, double& f, do
     g += tg;
 }
 
+/// The Chebyshev coefficients of two functions from their values at the bell_n Chebyshev points
+/// cos(π(j + ½)/bell_n), interleaved at out (bell_clenshaw()'s layout).
+void bell_chebyshev(const std::array<double, bell_n>& vf, const std::array<double, bell_n>& vg, double* out) noexcept {
+    for (std::size_t i = 0; i < bell_n; ++i) {
+        double cf = 0.0, cg = 0.0;
+        for (std::size_t j = 0; j < bell_n; ++j) {
+            const double w = std::cos(std::numbers::pi * static_cast<double>(i) * (static_cast<double>(j) + 0.5) / bell_n);
+            cf += vf[j] * w;
+            cg += vg[j] * w;
+        }
+        const double scale = (i == 0 ? 1.0 : 2.0) / bell_n;
+        out[2 * i] = scale * cf;
+        out[2 * i + 1] = scale * cg;
+    }
+}
+
 /// The table of CurvedOutput::bell_table for power p (2 ≤ p ≤ 64): panels of width sin(π/p)/8, a
 /// sixteenth of the distance from the real axis of the roots of 1 + sᵖ nearest to it, so that the
 /// Bernstein ellipse through them has ρ ≈ 32 and the interpolant of degree 16 is within rounding of
@@ -920,17 +936,7 @@ void prepare_bell_table(unsigned p, CurvedOutput& c) {
             const double x = std::cos(std::numbers::pi * (static_cast<double>(j) + 0.5) / bell_n);
             bell_moments(p, s, s + 0.5 * width * (x + 1.0), vf[j], vg[j]);
         }
-        for (std::size_t i = 0; i < bell_n; ++i) {
-            double cf = 0.0, cg = 0.0;
-            for (std::size_t j = 0; j < bell_n; ++j) {
-                const double w = std::cos(std::numbers::pi * static_cast<double>(i) * (static_cast<double>(j) + 0.5) / bell_n);
-                cf += vf[j] * w;
-                cg += vg[j] * w;
-            }
-            const double scale = (i == 0 ? 1.0 : 2.0) / bell_n;
-            row[2 + 2 * i] = scale * cf;
-            row[3 + 2 * i] = scale * cg;
-        }
+        bell_chebyshev(vf, vg, row + 2);
     }
 
     // The tails' R and Q by their series in long double, Σₖ (−1)ᵏ⁺¹ t^{1−pk}/(pk − 1) and
@@ -959,17 +965,7 @@ void prepare_bell_table(unsigned p, CurvedOutput& c) {
             const double x = std::cos(std::numbers::pi * (static_cast<double>(j) + 0.5) / bell_n);
             tails(s + 0.5 * width * (x + 1.0), vf[j], vg[j]);
         }
-        for (std::size_t i = 0; i < bell_n; ++i) {
-            double cr = 0.0, cq = 0.0;
-            for (std::size_t j = 0; j < bell_n; ++j) {
-                const double w = std::cos(std::numbers::pi * static_cast<double>(i) * (static_cast<double>(j) + 0.5) / bell_n);
-                cr += vf[j] * w;
-                cq += vg[j] * w;
-            }
-            const double scale = (i == 0 ? 1.0 : 2.0) / bell_n;
-            row[2 * i] = scale * cr;
-            row[2 * i + 1] = scale * cq;
-        }
+        bell_chebyshev(vf, vg, row);
     }
 }
 
