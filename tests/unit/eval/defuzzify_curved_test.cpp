@@ -955,8 +955,9 @@ TEST(DefuzzifyCurved, EqualWidthCosinesAndBellsMatchGeneralMethod) {
     // method to 1e-9 of the range (centroid, bisector, area relative); where they differ, a midpoint
     // rule split at the support ends decides the centroid and area (the fast path within 1e-8 and no
     // farther than the general method, which misses a tail at tiny clips). Centres inside
-    // and outside [−2, 14], coinciding ones, degrees equal, above the height, or down to 1e-300,
-    // up to 9 terms (9 take the sweep), under MIN and under PROD with one degree.
+    // and outside [−2, 14] (half of them crowded into [4, 8]), coinciding ones, degrees equal, above
+    // the height, or down to 1e-300, up to 9 terms (9 take the sweep), under MIN and under PROD with
+    // one degree.
     std::mt19937 rng(46);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     int checked = 0, arbitrated = 0;
@@ -967,10 +968,13 @@ TEST(DefuzzifyCurved, EqualWidthCosinesAndBellsMatchGeneralMethod) {
         const double height = rng() % 3 == 0 ? 0.3 + 0.7 * u(rng) : 1.0;
         const TNorm act = rng() % 4 == 0 ? TNorm::product : TNorm::minimum;
         const std::size_t n = 1 + rng() % 9;
+        // every other triple crowded into [4, 8], where clipped tops hide other terms' sides and
+        // the leader stack pops (Engine::symmetric_envelope)
+        const bool crowded = (k / 3) % 2 == 1;
         Case c;
         c.shapes.reserve(n);
         for (std::size_t i = 0; i < n; ++i) {
-            double centre = -5.0 + 22.0 * u(rng);
+            double centre = crowded ? 4.0 + 4.0 * u(rng) : -5.0 + 22.0 * u(rng);
             if (i > 0 && rng() % 6 == 0) // coinciding centres
                 centre = family == 0 ? std::get<model::Cosine>(c.shapes[0]).center : std::get<model::Bell>(c.shapes[0]).center;
             if (family == 0) c.shapes.emplace_back(model::Cosine{centre, width});
