@@ -612,7 +612,17 @@ bool make_shape(Term& t, const model::Membership* shape, bool& curved) noexcept 
 /// with its prepared own breakpoints when `cache` has them. False when classify() does not know
 /// the shape.
 bool make_term(Term& t, const Activated& a, TNorm act, const CurvedOutput* cache, bool& curved) noexcept {
-    if (!make_shape(t, a.shape, curved)) return false;
+    if (cache && a.term < cache->own.size() && cache->own[a.term].known) {
+        // classified by prepare_curved() (the same shape: Activated::term)
+        const CurvedOutput::Own& o = cache->own[a.term];
+        t.kind = static_cast<Kind>(o.kind);
+        t.linear = !o.curved;
+        t.bell_power = o.bell_power;
+        t.shape = a.shape;
+        curved = o.curved;
+    } else if (!make_shape(t, a.shape, curved)) {
+        return false;
+    }
     t.k = act == TNorm::product ? a.height * a.degree : a.height;
     t.clip = act == TNorm::minimum ? a.degree : inf;
     t.np = t.cursor = 0;
@@ -845,16 +855,16 @@ void bell_moments(unsigned p, double a, double b, double& f, double& g) noexcept
 /// The Chebyshev points' count and the panel layout of CurvedOutput::bell_table for power p.
 constexpr std::size_t bell_n = CurvedOutput::bell_coefficients;
 constexpr std::size_t bell_stride = 2 * bell_n + 2; // F and G at the panel's start, then the pairs
+constexpr std::size_t bell_header = CurvedOutput::bell_header;
 
-/// F − F(start) and G − G(start) on panel k of a prepared Bell table at t (Clenshaw), and the
-/// panel's F(start), G(start).
-void bell_panel_at(const CurvedOutput& c, std::size_t k, double t, double& f, double& g, double& f0,
-                   double& g0) noexcept {
-    const double* row = c.bell_table.data() + k * bell_stride;
-    f0 = row[0];
-    g0 = row[1];
-    const double* coef = row + 2;
-    const double z = 2.0 * (t - static_cast<double>(k) * c.bell_panel) / c.bell_panel - 1.0, z2 = 2.0 * z;
+/// The panels of F and G, and those of the tails, of a prepared table; where the tails' table ends.
+[[nodiscard]] std::size_t bell_panels(const CurvedOutput& c) noexcept { return static_cast<std::size_t>(c.bell_table[0]); }
+[[nodiscard]] std::size_t bell_tail_panels(const CurvedOutput& c) noexcept { return static_cast<std::size_t>(c.bell_table[1]); }
+[[nodiscard]] double bell_tail_end(const CurvedOutput& c) noexcept { return c.bell_table[2]; }
+
+/// The Chebyshev sums Σ cf_i T_i(z) and Σ cg_i T_i(z) of coefficients interleaved at coef (Clenshaw).
+void bell_clenshaw(const double* coef, double z, double& f, double& g) noexcept {
+    const double z2 = 2.0 * z;
     double bf1 = 0.0, bf2 = 0.0, bg1 = 0.0, bg2 = 0.0;
     for (std::size_t i = bell_n - 1; i > 0; --i) {
         const double nf = coef[2 * i] + z2 * bf1 - bf2, ng = coef[2 * i + 1] + z2 * bg1 - bg2;
@@ -865,31 +875,90 @@ void bell_panel_at(const CurvedOutput& c, std::size_t k, double t, double& f, do
     g = coef[1] + z * bg1 - bg2;
 }
 
-/// bell_moments() from a prepared table on the part of [a, b] below its end (the series above):
-/// F and G differenced within one panel where a and b share it, so a short piece loses only
-/// ε·(panel's F) to rounding. The table interpolates bell_moments() itself.
+/// F − F(start) and G − G(start) on panel k of a prepared Bell table at t (Clenshaw), and the
+/// panel's F(start), G(start).
+void bell_panel_at(const CurvedOutput& c, std::size_t k, double t, double& f, double& g, double& f0,
+                   double& g0) noexcept {
+    const double* row = c.bell_table.data() + bell_header + k * bell_stride;
+    f0 = row[0];
+    g0 = row[1];
+    bell_clenshaw(row + 2, 2.0 * (t - static_cast<double>(k) * c.bell_panel) / c.bell_panel - 1.0, f, g);
+}
+
+/// R(t) and Q(t) of a prepared table's tails, bell_end ≤ t ≤ bell_tail_end(c).
+void bell_tail_at(const CurvedOutput& c, double t, double& r, double& q) noexcept {
+    const std::size_t panels = bell_tail_panels(c);
+    const double x = std::max(0.0, (t - c.bell_end) / c.bell_panel);
+    const std::size_t k = std::min(panels - 1, static_cast<std::size_t>(x));
+    const double* row = c.bell_table.data() + bell_header + bell_panels(c) * bell_stride + k * 2 * bell_n;
+    bell_clenshaw(row, 2.0 * (x - static_cast<double>(k)) - 1.0, r, q);
+}
+
+/// bell_moments() from a prepared table: below bell_end F and G differenced within one panel where
+/// a and b share it, so a short piece loses only ε·(panel's F) to rounding; above it the tails,
+/// R(a) − R(b) losing ε·R(a) (R falls by at most e^{π/8} across a panel), on parts at least 1e-3·a
+/// long, and the series above the tails' table or on shorter parts. The tables interpolate
+/// bell_moments() and the tails' series.
 void bell_table_moments(const CurvedOutput& c, double a, double b, double& f, double& g) noexcept {
-    const double top = std::min(b, c.bell_end);
-    const std::size_t panels = c.bell_table.size() / bell_stride;
-    const auto panel = [&](double t) {
-        return std::min(panels - 1, static_cast<std::size_t>(t / c.bell_panel));
-    };
-    const std::size_t ka = panel(a), kb = panel(top);
-    double fa = 0.0, ga = 0.0, fa0 = 0.0, ga0 = 0.0, fb = 0.0, gb = 0.0, fb0 = 0.0, gb0 = 0.0;
-    bell_panel_at(c, ka, a, fa, ga, fa0, ga0);
-    bell_panel_at(c, kb, top, fb, gb, fb0, gb0);
-    if (ka == kb) {
-        f = fb - fa;
-        g = gb - ga;
-    } else {
-        f = (fb0 - fa0) + (fb - fa);
-        g = (gb0 - ga0) + (gb - ga);
+    f = 0.0;
+    g = 0.0;
+    if (a < c.bell_end) {
+        const double top = std::min(b, c.bell_end);
+        const std::size_t panels = bell_panels(c);
+        const auto panel = [&](double t) {
+            return std::min(panels - 1, static_cast<std::size_t>(t / c.bell_panel));
+        };
+        const std::size_t ka = panel(a), kb = panel(top);
+        double fa = 0.0, ga = 0.0, fa0 = 0.0, ga0 = 0.0, fb = 0.0, gb = 0.0, fb0 = 0.0, gb0 = 0.0;
+        bell_panel_at(c, ka, a, fa, ga, fa0, ga0);
+        bell_panel_at(c, kb, top, fb, gb, fb0, gb0);
+        if (ka == kb) {
+            f = fb - fa;
+            g = gb - ga;
+        } else {
+            f = (fb0 - fa0) + (fb - fa);
+            g = (gb0 - ga0) + (gb - ga);
+        }
     }
-    if (b > top) {
-        double tf = 0.0, tg = 0.0;
-        bell_moments(c.bell_power, top, b, tf, tg);
-        f += tf;
-        g += tg;
+    if (!(b > c.bell_end)) return;
+    const double s = std::max(a, c.bell_end);
+    double tf = 0.0, tg = 0.0;
+    // R(s) − R(b) ≳ μ(s)(b − s) against R(s) ≈ s·μ(s)/(p − 1): at least 1e-3·s long, the tail
+    // loses about 1000ε/(p − 1) of itself (BellTailTableMatchesLongDoubleSeries); the series,
+    // exact to rounding, on shorter ones
+    if (s < bell_tail_end(c) && b - s >= 1e-3 * s) {
+        const double e = std::min(b, bell_tail_end(c));
+        double rs = c.bell_table[3], qs = c.bell_table[4], re = 0.0, qe = 0.0; // R, Q at bell_end
+        if (s > c.bell_end) bell_tail_at(c, s, rs, qs);
+        bell_tail_at(c, e, re, qe);
+        tf = rs - re;
+        tg = qs - qe;
+        if (b > e) {
+            double sf = 0.0, sg = 0.0;
+            bell_moments(c.bell_power, e, b, sf, sg);
+            tf += sf;
+            tg += sg;
+        }
+    } else {
+        bell_moments(c.bell_power, s, b, tf, tg);
+    }
+    f += tf;
+    g += tg;
+}
+
+/// The Chebyshev coefficients of two functions from their values at the bell_n Chebyshev points
+/// cos(π(j + ½)/bell_n), interleaved at out (bell_clenshaw()'s layout).
+void bell_chebyshev(const std::array<double, bell_n>& vf, const std::array<double, bell_n>& vg, double* out) noexcept {
+    for (std::size_t i = 0; i < bell_n; ++i) {
+        double cf = 0.0, cg = 0.0;
+        for (std::size_t j = 0; j < bell_n; ++j) {
+            const double w = std::cos(std::numbers::pi * static_cast<double>(i) * (static_cast<double>(j) + 0.5) / bell_n);
+            cf += vf[j] * w;
+            cg += vg[j] * w;
+        }
+        const double scale = (i == 0 ? 1.0 : 2.0) / bell_n;
+        out[2 * i] = scale * cf;
+        out[2 * i + 1] = scale * cg;
     }
 }
 
@@ -905,27 +974,54 @@ void prepare_bell_table(unsigned p, CurvedOutput& c) {
     c.bell_power = p;
     c.bell_panel = width;
     c.bell_end = end;
-    c.bell_table.assign(panels * bell_stride, 0.0);
+    // The tails above `end` (p ≥ 3; for p = 2, Q diverges), up to where tᵖ ≥ 2²⁴ (about three terms
+    // of the series left) or 96 panels.
+    const double far = std::pow(2.0, 24.0 / static_cast<double>(p));
+    const std::size_t tail_panels =
+        p < 3 ? 0 : std::min<std::size_t>(96, static_cast<std::size_t>(std::ceil((far - end) / width)));
+    c.bell_table.assign(bell_header + panels * bell_stride + tail_panels * 2 * bell_n, 0.0);
+    c.bell_table[0] = static_cast<double>(panels);
+    c.bell_table[1] = static_cast<double>(tail_panels);
+    c.bell_table[2] = end + static_cast<double>(tail_panels) * width;
     std::array<double, bell_n> vf{}, vg{};
     for (std::size_t k = 0; k < panels; ++k) {
-        double* row = c.bell_table.data() + k * bell_stride;
+        double* row = c.bell_table.data() + bell_header + k * bell_stride;
         const double s = static_cast<double>(k) * width;
         bell_moments(p, 0.0, s, row[0], row[1]);
         for (std::size_t j = 0; j < bell_n; ++j) {
             const double x = std::cos(std::numbers::pi * (static_cast<double>(j) + 0.5) / bell_n);
             bell_moments(p, s, s + 0.5 * width * (x + 1.0), vf[j], vg[j]);
         }
-        for (std::size_t i = 0; i < bell_n; ++i) {
-            double cf = 0.0, cg = 0.0;
-            for (std::size_t j = 0; j < bell_n; ++j) {
-                const double w = std::cos(std::numbers::pi * static_cast<double>(i) * (static_cast<double>(j) + 0.5) / bell_n);
-                cf += vf[j] * w;
-                cg += vg[j] * w;
-            }
-            const double scale = (i == 0 ? 1.0 : 2.0) / bell_n;
-            row[2 + 2 * i] = scale * cf;
-            row[3 + 2 * i] = scale * cg;
+        bell_chebyshev(vf, vg, row + 2);
+    }
+
+    // The tails' R and Q by their series in long double, Σₖ (−1)ᵏ⁺¹ t^{1−pk}/(pk − 1) and
+    // Σₖ (−1)ᵏ⁺¹ t^{2−pk}/(pk − 2) (tᵖ ≥ 16: terms fall by 1/16 at least). R falls by at most
+    // e^{(p−1)·width/end} < e^{π/8} across a panel, so its interpolant's rounding is ε·R.
+    if (tail_panels == 0) return;
+    const auto tails = [p](double t, double& r, double& q) {
+        long double tp = 1.0L;
+        for (unsigned i = 0; i < p; ++i) tp *= t;
+        long double x = t, y = static_cast<long double>(t) * t, sr = 0.0L, sq = 0.0L, sign = 1.0L;
+        for (unsigned k = 1; k <= 40; ++k) {
+            x /= tp;
+            y /= tp;
+            sr += sign * x / (static_cast<long double>(p) * k - 1.0L);
+            sq += sign * y / (static_cast<long double>(p) * k - 2.0L);
+            sign = -sign;
         }
+        r = static_cast<double>(sr);
+        q = static_cast<double>(sq);
+    };
+    tails(end, c.bell_table[3], c.bell_table[4]);
+    for (std::size_t k = 0; k < tail_panels; ++k) {
+        double* row = c.bell_table.data() + bell_header + panels * bell_stride + k * 2 * bell_n;
+        const double s = end + static_cast<double>(k) * width;
+        for (std::size_t j = 0; j < bell_n; ++j) {
+            const double x = std::cos(std::numbers::pi * (static_cast<double>(j) + 0.5) / bell_n);
+            tails(s + 0.5 * width * (x + 1.0), vf[j], vg[j]);
+        }
+        bell_chebyshev(vf, vg, row);
     }
 }
 
@@ -937,19 +1033,35 @@ struct CosineAngle {
     double g, h;
 };
 
+/// The series' coefficients: G = φ³·Σₖ gₖ·φ^{2(k−1)}, gₖ = (−1)ᵏ⁺¹/(2k + 1)!, and
+/// H = φ⁴·Σₖ hₖ·φ^{2(k−1)}, hₖ = (−1)ᵏ⁺¹/((2k)!(2k + 2)), k = 1 … 8 (φ < ½: the ninth terms are
+/// below 1e-23 of the first).
+struct CosineSeries {
+    std::array<double, 8> g, h;
+};
+
+constexpr CosineSeries cosine_series = [] {
+    CosineSeries c{};
+    double fact = 1.0;
+    for (int k = 1; k <= 8; ++k) {
+        fact *= (2.0 * k) * (2.0 * k + 1.0); // (2k + 1)!
+        const double sign = k % 2 == 1 ? 1.0 : -1.0;
+        c.g[static_cast<std::size_t>(k - 1)] = sign / fact;
+        c.h[static_cast<std::size_t>(k - 1)] = sign * (2.0 * k + 1.0) / (fact * (2.0 * k + 2.0));
+    }
+    return c;
+}();
+
 [[nodiscard]] CosineAngle cosine_angle(double phi, double sn, double cs) noexcept {
     if (phi >= 0.5) return CosineAngle{phi - sn, 0.5 * phi * phi - phi * sn - cs + 1.0};
+    // φ³/3! − φ⁵/5! + …, and φ⁴/8 − φ⁶/144 + …, by Horner in φ²
     const double p2 = phi * phi;
-    // φ³/3! − φ⁵/5! + …, and φ⁴/8 − φ⁶/144 + … (Σ (−1)ᵏ⁺¹ φ^{2k+2}/((2k)!(2k + 2)))
-    double g = 0.0, h = 0.0, term = phi, fact = 1.0;
-    for (int k = 1; k <= 8; ++k) {
-        term *= p2; // φ^{2k+1}
-        fact *= (2.0 * k) * (2.0 * k + 1.0);
-        const double sign = k % 2 == 1 ? 1.0 : -1.0;
-        g += sign * term / fact;
-        h += sign * term * phi * (2.0 * k + 1.0) / (fact * (2.0 * k + 2.0));
+    double g = cosine_series.g[7], h = cosine_series.h[7];
+    for (std::size_t k = 7; k-- > 0;) {
+        g = g * p2 + cosine_series.g[k];
+        h = h * p2 + cosine_series.h[k];
     }
-    return CosineAngle{g, h};
+    return CosineAngle{g * p2 * phi, h * p2 * p2};
 }
 
 struct Moments {
@@ -1129,9 +1241,9 @@ struct Quadrature {
             const double near = std::max(0.0, (right ? u - s.center : s.center - v) / w);
             const double far = std::max(near, (right ? v - s.center : s.center - u) / w);
             double f = 0.0, g = 0.0;
-            // the prepared table where the piece starts below its end and is not so short that
+            // the prepared tables where the piece starts below their end and is not so short that
             // differencing its antiderivatives would lose more than the closed form's rounding
-            if (t.bell_table && near < t.bell_table->bell_end && far - near >= 1e-4)
+            if (t.bell_table && near < bell_tail_end(*t.bell_table) && far - near >= 1e-4)
                 bell_table_moments(*t.bell_table, near, far, f, g);
             else
                 bell_moments(t.bell_power, near, far, f, g);
@@ -1223,14 +1335,14 @@ struct Engine {
     }
     bool visible = false;
 
-    void add_piece(double u, double v, std::size_t term, bool constant) noexcept {
+    [[gnu::always_inline]] void add_piece(double u, double v, std::size_t term, bool constant) noexcept {
         if (!(v > u)) return;
         const Piece p{u, v, term, constant, terms[term].vl, 0.0};
         add_piece(p, integrate(p, u, v));
     }
 
     /// A piece whose moments m are known.
-    void add_piece(const Piece& piece, const Moments& m) noexcept {
+    [[gnu::always_inline]] void add_piece(const Piece& piece, const Moments& m) noexcept {
         visible = visible || reaches_cut(terms[piece.term], piece.constant);
         record(piece, m);
     }
@@ -1295,11 +1407,11 @@ struct Engine {
     /// or PROD with equal products): as φ decreases in |x − c|, min(clipᵢ, k·φ(|x − cᵢ|)) =
     /// k·φ(max(|x − cᵢ|, rᵢ)) with rᵢ the distance where k·φ = clipᵢ (0 when the clip is not
     /// reached), so the envelope is k·φ(D(x)) with D = minᵢ max(|x − cᵢ|, rᵢ), piecewise linear with
-    /// slopes −1, 0 and 1. Its kinks are among cᵢ, cⱼ ± rᵢ and (cᵢ + cⱼ)/2, and a Cosine ends where
-    /// D = w/2, at some cᵢ ± w/2. Between consecutive such points one term leads, at its clip or
-    /// unclipped on one side of its centre, found at the middle by comparing distances only: no
-    /// membership is evaluated, and each maximal piece is integrated once. False when the terms are
-    /// not of that form (then the sweep runs).
+    /// slopes −1, 0 and 1. The leaders follow the order of the centres, each from where it passes
+    /// the one before (a closed form in the centres and radii), and each leader's stretch is at most
+    /// three pieces: its sides and its top, a Cosine's sides ending at cᵢ ± w/2. No membership is
+    /// evaluated, and each maximal piece is integrated once. False when the terms are not of that
+    /// form (then the sweep runs).
     bool symmetric_envelope() noexcept {
         constexpr std::size_t max_symmetric = 8;
         if (n == 0 || n > max_symmetric) return false;
@@ -1328,108 +1440,114 @@ struct Engine {
         }
         const bool cosine = first.kind == Kind::cosine;
         const double support = 0.5 * w0; // a Cosine's half-width: 0 beyond it
-        // Each cut remembers the term whose side it lies on and its distance from that term's centre
-        // when that is a radius rⱼ (a Cosine's angle there is then known, φⱼ), 0 or the half-width.
-        struct Cut {
-            double x;
-            std::uint8_t term, at; // at: a radius index, or centre_at, support_at, unknown_at
-        };
+        // With gᵢ(x) = max(|x − cᵢ|, rᵢ) and cᵢ < cⱼ, the set where gⱼ ≤ gᵢ is a ray [t, ∞):
+        // |x − cⱼ| ≤ max(|x − cᵢ|, rᵢ) from a = min((cᵢ + cⱼ)/2, cⱼ − rᵢ) on, and rⱼ ≤ gᵢ(x) there
+        // everywhere when rⱼ ≤ rᵢ, else from cᵢ + rⱼ on (docs/numerics.md, "One symmetric shape"). So
+        // the leaders follow the centres' order, and the envelope is a stack of them, each leading
+        // from the point where it passes the one before (popped when that is not after its own
+        // start). Of terms with one centre, the one of smallest radius lies below the others.
         constexpr std::uint8_t centre_at = max_symmetric, support_at = max_symmetric + 1, unknown_at = max_symmetric + 2;
-        // per term: its centre, 2 per radius, a middle per later term, 2 support ends; and the range
-        std::array<Cut, max_symmetric * (3 * max_symmetric + 3) + 2> cut;
-        std::size_t nc = 0;
-        std::size_t who = 0;
-        // A candidate x where D would be `at_d` is a kink only if no term is lower there (with a
-        // margin for rounding: a cut too many is harmless, one too few is not).
-        const double margin = 1e-12 * w0;
-        const auto put = [&](double x, std::size_t at, double at_d) {
-            if (!(x > low && x < high)) return;
-            for (std::size_t k = 0; k < n; ++k)
-                if (std::max(std::abs(x - centre[k]), radius[k]) < at_d - margin) return;
-            cut[nc++] = {x, static_cast<std::uint8_t>(who), static_cast<std::uint8_t>(at)};
-        };
-        for (std::size_t i = 0; i < n; ++i) {
-            who = i;
-            // the bottom of an unclipped term (a clipped one's sides do not reach its centre)
-            if (radius[i] == 0.0) put(centre[i], centre_at, 0.0);
-            for (std::size_t j = 0; j < n; ++j) {
-                // the side of i meets the top of j at cᵢ ± rⱼ (rⱼ ≥ rᵢ); j's own clip points for j = i
-                const double r = radius[j];
-                if (r > 0.0 && r >= radius[i]) {
-                    put(centre[i] - r, j, r);
-                    put(centre[i] + r, j, r);
-                }
-                // two sides meet at the middle
-                if (j > i) {
-                    const double m = 0.5 * (centre[i] + centre[j]), h = std::abs(m - centre[i]);
-                    if (h * (1.0 + 1e-12) >= std::max(radius[i], radius[j])) put(m, unknown_at, h);
-                }
-            }
-            if (cosine) { put(centre[i] - support, support_at, support); put(centre[i] + support, support_at, support); }
+        std::array<std::uint8_t, max_symmetric> order;
+        for (std::size_t i = 0; i < n; ++i) { // insertion sort by centre
+            std::size_t j = i;
+            for (; j > 0 && centre[order[j - 1]] > centre[i]; --j) order[j] = order[j - 1];
+            order[j] = static_cast<std::uint8_t>(i);
         }
-        cut[nc++] = {low, 0, unknown_at};
-        cut[nc++] = {high, 0, unknown_at};
-        for (std::size_t i = 1; i < nc; ++i) // insertion sort: a few dozen points at most
-            for (std::size_t j = i; j > 0 && cut[j].x < cut[j - 1].x; --j) std::swap(cut[j], cut[j - 1]);
-        // A Cosine's side by cosine_angle(), with φ, sin φ and cos φ known at the clip points
-        // (sin²(φ/2) = l) and at the centre.
-        const double omega = 2.0 * std::numbers::pi / w0;
-        const auto angle = [&](const Cut& q, std::size_t i) {
-            if (q.term == i && q.at < max_symmetric) {
-                const double l = terms[q.at].clip / terms[q.at].k;
-                return cosine_angle(phi_clip[q.at], 2.0 * std::sqrt(l * (1.0 - l)), 1.0 - 2.0 * l);
+        // A leader from `from` on, where D = r_at when `at` is a radius index (a Cosine's angle there
+        // is then known, φ_at), else unknown_at.
+        struct Lead {
+            double from;
+            std::uint8_t term, at;
+        };
+        std::array<Lead, max_symmetric> stack;
+        std::size_t top = 0;
+        for (std::size_t q = 0; q < n; ++q) {
+            const std::size_t j = order[q];
+            Lead lead{-inf, static_cast<std::uint8_t>(j), unknown_at};
+            bool below = true;
+            while (top > 0) {
+                const std::size_t i = stack[top - 1].term;
+                if (centre[i] == centre[j]) {
+                    if (radius[j] >= radius[i]) { below = false; break; }
+                    --top;
+                    continue;
+                }
+                double t = 0.5 * (centre[i] + centre[j]);
+                std::uint8_t at = unknown_at;
+                if (centre[j] - radius[i] < t) { t = centre[j] - radius[i]; at = static_cast<std::uint8_t>(i); }
+                if (radius[j] > radius[i] && centre[i] + radius[j] > t) { t = centre[i] + radius[j]; at = static_cast<std::uint8_t>(j); }
+                if (t <= stack[top - 1].from) { --top; continue; }
+                lead.from = t;
+                lead.at = at;
+                break;
             }
-            if (q.term == i && q.at == centre_at) return cosine_angle(std::numbers::pi, 0.0, -1.0);
-            if (q.term == i && q.at == support_at) return CosineAngle{0.0, 0.0};
-            const double phi = std::max(0.0, std::numbers::pi - omega * std::abs(q.x - centre[i]));
+            if (below) stack[top++] = lead;
+        }
+        // A Cosine's side by cosine_angle(), with φ, sin φ and cos φ known at the clip points
+        // (sin²(φ/2) = l), the centre and the support's ends.
+        const double omega = 2.0 * std::numbers::pi / w0;
+        const auto angle = [&](double x, std::size_t i, std::size_t at) {
+            if (at < max_symmetric) {
+                const double l = terms[at].clip / terms[at].k;
+                return cosine_angle(phi_clip[at], 2.0 * std::sqrt(l * (1.0 - l)), 1.0 - 2.0 * l);
+            }
+            if (at == centre_at) return cosine_angle(std::numbers::pi, 0.0, -1.0);
+            if (at == support_at) return CosineAngle{0.0, 0.0};
+            const double phi = std::max(0.0, std::numbers::pi - omega * std::abs(x - centre[i]));
             return cosine_angle(phi, std::sin(phi), std::cos(phi));
         };
-        std::size_t lead = max_terms;
-        int regime = 0;
-        std::size_t start = 0;
-        const auto flush = [&](std::size_t end) {
-            if (lead == max_terms) return;
-            Term& t = terms[lead];
-            const double u = cut[start].x, v = cut[end].x;
-            if (regime == 0) { t.vl = t.vr = t.clip; add_piece(u, v, lead, true); return; }
+        const auto side = [&](std::size_t i, double u, std::size_t at_u, double v, std::size_t at_v, bool right) {
+            if (!(v > u)) return;
+            Term& t = terms[i];
             t.vl = t.vr = t.k; // only whether it is visible reads them on such a piece
-            if (!cosine) { add_piece(u, v, lead, false); return; }
+            if (!cosine) { add_piece(u, v, i, false); return; }
             // ½k(1 − cos φ) with x = e ∓ φ/ω, e the support's end on the piece's side: ∫ = ½k·ΔG/ω,
             // ∫x = ½k(e·ΔG ∓ ΔH/ω)/ω, Δ from the end nearer e to the other
-            const CosineAngle au = angle(cut[start], lead), av = angle(cut[end], lead);
-            const bool right = regime > 0;
-            const double e = right ? centre[lead] + support : centre[lead] - support;
+            const CosineAngle au = angle(u, i, at_u), av = angle(v, i, at_v);
+            const double e = right ? centre[i] + support : centre[i] - support;
             const double dg = right ? au.g - av.g : av.g - au.g, dh = right ? au.h - av.h : av.h - au.h;
             Moments m;
             m.area = 0.5 * t.k * dg / omega;
             m.moment = 0.5 * t.k * (e * dg + (right ? -dh : dh) / omega) / omega;
-            add_piece(Piece{u, v, lead, false, t.vl, 0.0}, m);
+            add_piece(Piece{u, v, i, false, t.vl, 0.0}, m);
         };
-        for (std::size_t c = 0; c + 1 < nc; ++c) {
-            const double a = cut[c].x, b = cut[c + 1].x;
-            if (!(b > a)) continue;
-            const double m = 0.5 * (a + b);
-            std::size_t best = max_terms;
-            double dist = inf;
-            for (std::size_t i = 0; i < n; ++i) {
-                const double e = std::max(std::abs(m - centre[i]), radius[i]);
-                if (e < dist) { dist = e; best = i; }
+        // Each leader's stretch in [low, high]: its left side (on a Cosine's support), its top
+        // [cᵢ − rᵢ, cᵢ + rᵢ] at the clip, its right side.
+        for (std::size_t s = 0; s < top; ++s) {
+            const std::size_t i = stack[s].term;
+            double u = stack[s].from, v = s + 1 < top ? stack[s + 1].from : inf;
+            std::size_t at_u = stack[s].at, at_v = s + 1 < top ? stack[s + 1].at : unknown_at;
+            if (!(u > low)) { u = low; at_u = unknown_at; }
+            if (!(v < high)) { v = high; at_v = unknown_at; }
+            if (!(v > u)) continue;
+            const double c = centre[i], r = radius[i], lo = c - r, hi = c + r;
+            const std::size_t at_top = r > 0.0 ? i : centre_at;
+            if (u < lo) {
+                double a = u;
+                std::size_t at_a = at_u;
+                if (cosine && a < c - support) { a = c - support; at_a = support_at; }
+                if (v <= lo) side(i, a, at_a, v, at_v, false);
+                else side(i, a, at_a, lo, at_top, false);
             }
-            int side = std::abs(m - centre[best]) < radius[best] ? 0 : (m < centre[best] ? -1 : 1);
-            if (cosine && side != 0 && dist >= support) best = max_terms; // nothing above 0 here
-            if (best == lead && side == regime) continue;
-            flush(c);
-            lead = best;
-            regime = side;
-            start = c;
+            if (r > 0.0 && v > lo && u < hi) {
+                Term& t = terms[i];
+                t.vl = t.vr = t.clip;
+                add_piece(std::max(u, lo), std::min(v, hi), i, true);
+            }
+            if (v > hi) {
+                double b = v;
+                std::size_t at_b = at_v;
+                if (cosine && b > c + support) { b = c + support; at_b = support_at; }
+                if (u >= hi) side(i, u, at_u, b, at_b, true);
+                else side(i, hi, at_top, b, at_b, true);
+            }
         }
-        flush(nc - 1);
         return true;
     }
 
     /// The terms' own breakpoints, with the clip crossings, and their values (the own breakpoints
     /// and μ there from prepare_curved() when it has them: the same numbers).
-    bool prepare(TNorm act) noexcept {
+    [[gnu::always_inline]] bool prepare(TNorm act) noexcept {
         std::array<double, max_own> own_x, own_l, own_r; // uninitialised: filled by own_intervals
         for (std::size_t j = 0; j < n; ++j) {
             Term& t = terms[j];
@@ -1925,7 +2043,7 @@ struct Engine {
     }
 
     /// The own breakpoints of every term, sorted and without repeats, into out (max_breaks).
-    std::size_t merged_breaks(double* out) const noexcept {
+    [[gnu::always_inline]] std::size_t merged_breaks(double* out) const noexcept {
         std::size_t m = 0;
         for (std::size_t j = 0; j < n; ++j)
             for (std::size_t i = 0; i < terms[j].np; ++i) out[m++] = terms[j].px[i];
@@ -3017,7 +3135,8 @@ CurvedOutput prepare_curved(model::Defuzzifier defuzzifier, std::span<const mode
         if (!shapes[i] || !detail::make_shape(t, shapes[i], curved)) continue;
         std::array<double, max_own> xs{}, mu_l{}, mu_r{};
         const std::size_t m = detail::own_intervals(t, low, high, xs.data(), mu_l.data(), mu_r.data());
-        c.own[i] = {static_cast<std::uint32_t>(c.own_x.size()), static_cast<std::uint32_t>(m), detail::inf, 0.0};
+        c.own[i] = {static_cast<std::uint32_t>(c.own_x.size()), static_cast<std::uint32_t>(m), true, curved,
+                    static_cast<std::uint8_t>(t.kind), static_cast<std::uint8_t>(t.bell_power), detail::inf, 0.0};
         for (std::size_t k = 0; k + 1 < m; ++k) {
             // NaN stays (std::min/max keep their first argument when a comparison fails)
             for (const double v : {mu_l[k], mu_r[k]}) {

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -1016,8 +1017,9 @@ TEST(DefuzzifyCurved, EqualWidthCosinesAndBellsMatchGeneralMethod) {
     // method to 1e-9 of the range (centroid, bisector, area relative); where they differ, a midpoint
     // rule split at the support ends decides the centroid and area (the fast path within 1e-8 and no
     // farther than the general method, which misses a tail at tiny clips). Centres inside
-    // and outside [−2, 14], coinciding ones, degrees equal, above the height, or down to 1e-300,
-    // up to 9 terms (9 take the sweep), under MIN and under PROD with one degree.
+    // and outside [−2, 14] (half of them crowded into [4, 8]), coinciding ones, degrees equal, above
+    // the height, or down to 1e-300, up to 9 terms (9 take the sweep), under MIN and under PROD with
+    // one degree.
     std::mt19937 rng(46);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     int checked = 0, arbitrated = 0;
@@ -1028,10 +1030,13 @@ TEST(DefuzzifyCurved, EqualWidthCosinesAndBellsMatchGeneralMethod) {
         const double height = rng() % 3 == 0 ? 0.3 + 0.7 * u(rng) : 1.0;
         const TNorm act = rng() % 4 == 0 ? TNorm::product : TNorm::minimum;
         const std::size_t n = 1 + rng() % 9;
+        // every other triple crowded into [4, 8], where clipped tops hide other terms' sides and
+        // the leader stack pops (Engine::symmetric_envelope)
+        const bool crowded = (k / 3) % 2 == 1;
         Case c;
         c.shapes.reserve(n);
         for (std::size_t i = 0; i < n; ++i) {
-            double centre = -5.0 + 22.0 * u(rng);
+            double centre = crowded ? 4.0 + 4.0 * u(rng) : -5.0 + 22.0 * u(rng);
             if (i > 0 && rng() % 6 == 0) // coinciding centres
                 centre = family == 0 ? std::get<model::Cosine>(c.shapes[0]).center : std::get<model::Bell>(c.shapes[0]).center;
             if (family == 0) c.shapes.emplace_back(model::Cosine{centre, width});
@@ -1180,6 +1185,70 @@ TEST(DefuzzifyCurved, BellTableMatchesPartialFractions) {
         ++compared;
     }
     EXPECT_GT(compared, 2500);
+}
+
+TEST(DefuzzifyCurved, BellTailTableMatchesLongDoubleSeries) {
+    // The prepared tails of a Bell (in CurvedOutput::bell_table: R(t) = ∫ₜ^∞ ds/(1 + sᵖ) and Q(t) =
+    // ∫ₜ^∞ s ds/(1 + sᵖ) in Chebyshev panels from tᵖ = 16 to tᵖ ≈ 2²⁴, the series beyond) against
+    // their series Σₖ (−1)ᵏ⁺¹ t^{1−pk}/(pk − 1) and Σₖ (−1)ᵏ⁺¹ t^{2−pk}/(pk − 2) in long double: lone
+    // unclipped Bells of 2·slope p from 3 to 64 on a range [a, b] (in widths from the centre, either
+    // side) inside the tail, from 1e-3·a long (shorter parts take the series) to across the whole
+    // table and beyond it: area to 2e-12 relative, centroid to 2e-10 of the range, which is the
+    // piece. The largest seen are 6.2e-13 and 8.4e-11, on the shortest pieces, where R(a) − R(b) ≈
+    // 1e-3·(p − 1)·R(a) keeps about 13 of R's digits; the reference loses 5e-17 relative there.
+    const auto tail = [](unsigned p, long double t, bool moment) {
+        long double tp = 1.0L;
+        for (unsigned i = 0; i < p; ++i) tp *= t;
+        long double x = moment ? t * t : t, sum = 0.0L, sign = 1.0L;
+        for (unsigned k = 1; k <= 60; ++k) {
+            x /= tp;
+            sum += sign * x / (static_cast<long double>(p) * k - (moment ? 2.0L : 1.0L));
+            sign = -sign;
+        }
+        return sum;
+    };
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    double worst_area = 0.0, worst_centroid = 0.0;
+    for (int k = 0; k < 3000; ++k) {
+        const unsigned p = 3 + static_cast<unsigned>(rng() % 62);
+        const double width = 0.05 + 3.0 * u(rng), centre = -3.0 + 6.0 * u(rng);
+        const double start = std::pow(16.0, 1.0 / p), far = 1.2 * std::pow(2.0, 24.0 / p);
+        const double a = start * (1.0 + 1e-9) + (far - start) * u(rng);
+        const double length = a * std::exp(std::log(1e-3) + (std::log(2.0 * far / a) - std::log(1e-3)) * u(rng));
+        const double b = a + length;
+        const double side = rng() % 2 ? 1.0 : -1.0;
+        const model::Membership bell = model::Bell{centre, rng() % 2 ? width : -width, 0.5 * p};
+        Case c;
+        c.terms = {{&bell, 1.0, 1.0, 0}};
+        Aggregation agg;
+        agg.low = side > 0 ? centre + a * width : centre - b * width;
+        agg.high = side > 0 ? centre + b * width : centre - a * width;
+        const std::array<const model::Membership*, 1> shapes{&bell};
+        const CurvedOutput prepared = prepare_curved(Defuzzifier::centroid, shapes, agg);
+        ASSERT_EQ(prepared.bell_power, p);
+        ASSERT_GT(prepared.bell_table[1], 0.0); // panels of the tails
+        agg.curved = &prepared;
+        // the range's ends are rounded: the reference takes them as they are
+        const long double ta = (side > 0 ? agg.low - centre : centre - agg.high) / static_cast<long double>(width);
+        const long double tb = (side > 0 ? agg.high - centre : centre - agg.low) / static_cast<long double>(width);
+        const long double area = width * (tail(p, ta, false) - tail(p, tb, false));
+        const long double first = static_cast<long double>(width) * width * (tail(p, ta, true) - tail(p, tb, true));
+        const long double centroid = centre + side * first / area;
+        DefuzzifyReport report;
+        const double got = run(Defuzzifier::centroid, c, agg, true, &report);
+        SCOPED_TRACE(::testing::Message() << "case " << k << " p " << p << " t " << a << " .. " << b);
+        const double range = agg.high - agg.low;
+        const double area_error = std::abs(report.area - static_cast<double>(area)) / static_cast<double>(area);
+        const double centroid_error = std::abs(got - static_cast<double>(centroid)) / range;
+        EXPECT_LE(area_error, 2e-12);
+        EXPECT_LE(centroid_error, 2e-10);
+        EXPECT_TRUE(report.exact);
+        worst_area = std::max(worst_area, area_error);
+        worst_centroid = std::max(worst_centroid, centroid_error);
+    }
+    std::printf("Bell tails: largest relative area error %.2g, centroid error %.2g of the range\n", worst_area,
+                worst_centroid);
 }
 
 TEST(DefuzzifyCurved, GaussianSumsInClosedFormMatchAPiecewiseReference) {
