@@ -957,6 +957,9 @@ private:
                 dims[i] = {g.dims[i], u32(stride)};
                 stride *= variables[g.dims[i]].slot_end - variables[g.dims[i]].slot_begin;
             }
+            tg.variable0 = dims[0].variable;
+            tg.stride0 = dims[0].stride;
+            if (dims.size() > 1) tg.variable1 = dims[1].variable;
             d.table_dims.insert(d.table_dims.end(), dims.begin(), dims.end());
             d.table_cells.insert(d.table_cells.end(), g.cells.begin(), g.cells.end());
             d.table_groups.push_back(tg);
@@ -967,6 +970,7 @@ private:
         d.table_lists = std::move(lists);
         d.table_pieces = std::move(pieces);
         d.table_candidates = std::move(candidates);
+        d.table_threshold = d.fire_threshold();
         d.table = true;
     }
 

@@ -346,6 +346,9 @@ struct TableGroup {
     std::uint32_t dim_begin = 0, dim_count = 0; ///< into table_dims
     std::uint32_t cell_begin = 0;
     Rule::Form form = Rule::Form::minimum;       ///< minimum or product (leaf: one dimension)
+    /// table_dims[dim_begin]'s variable and stride and table_dims[dim_begin + 1]'s variable (0
+    /// when there is none): what the walk of one or two inputs reads, without table_dims.
+    std::uint32_t variable0 = 0, stride0 = 0, variable1 = 0;
 };
 
 /// Inputs of a rule-table rule at most (more: the evaluator is not used).
@@ -619,6 +622,7 @@ struct CompiledData {
     std::vector<eval::pl::Input> table_pl_inputs;
     std::vector<SparseOutput> table_outputs;     ///< by output: maximum, or the Takagi-Sugeno kind
     bool table_sums = false;                     ///< some output is Takagi-Sugeno
+    double table_threshold = 0.0;                ///< fire_threshold(), loaded without a branch
 
     /// The weighted evaluator (CompileOptions::weighted_outputs; not with sparse or small_ts): one
     /// enabled block, no bound parameters, no rule reading an output, every output weighted_average

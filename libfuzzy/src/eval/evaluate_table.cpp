@@ -64,13 +64,10 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
     const TablePiece* const pieces = d.table_pieces.data();
     const TableCandidate* const candidates = d.table_candidates.data();
     const std::uint32_t* const lists = d.table_lists.data();
-    const TableVariable* const variables = d.table_variables.data();
-    const std::size_t variable_count = d.table_variables.size();
-    std::uint32_t* const current = w.table_list.data();
     WorkspaceData::Range* const ranges = w.table_range.data();
     const Term* const terms = d.terms.data();
-    for (std::size_t i = 0; i < variable_count; ++i) {
-        const TableVariable& tv = variables[i];
+    WorkspaceData::Range* range = ranges;
+    for (const TableVariable& tv : d.table_variables) {
         double x = inputs[tv.input];
         if (std::isnan(x)) return evaluate_table_fallback(d, w, inputs, outputs);
         if (tv.lock_on) x = std::clamp(x, tv.lock_low, tv.lock_high);
@@ -81,12 +78,11 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
         const std::uint32_t* const offsets = lists + tv.list_begin;
         if (!clean) {
             std::fill(m + tv.slot_begin, m + tv.slot_end, 0.0);
-        } else if (const std::uint32_t previous = current[i]; previous != k) {
-            for (std::uint32_t c = offsets[previous]; c < offsets[previous + 1]; ++c) m[candidates[c].slot] = 0.0;
+        } else if (const std::uint32_t previous = range->list; previous != k) {
+            for (std::uint32_t c = range->begin; c < range->end; ++c) m[candidates[c].slot] = 0.0;
         }
-        current[i] = k;
         const std::uint32_t begin = offsets[k], end = offsets[k + 1];
-        ranges[i] = {begin, end};
+        *range++ = {begin, end, k};
         bool bad = false;
         for (std::uint32_t c = begin; c < end; ++c) {
             const TablePiece& p = pieces[c];
@@ -111,7 +107,7 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
     std::uint32_t* const written = w.table_written.data();
     clear_rule_degrees(w.rule_degrees, clean, written, w.table_written_count);
     std::uint32_t written_count = 0;
-    const double threshold = d.fire_threshold();
+    const double threshold = d.table_threshold;
     double* const best = w.table_best.data();
     std::uint64_t* const touched = w.table_touched.data();
     double* const sums = w.table_sum.data();
@@ -145,10 +141,9 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
     const std::uint32_t* const cells = d.table_cells.data();
     const TableDim* const all_dims = d.table_dims.data();
     for (const TableGroup& g : d.table_groups) {
-        const TableDim* const dims = all_dims + g.dim_begin;
         const std::uint32_t* const group_cells = cells + g.cell_begin;
         if (g.dim_count == 1) {
-            const WorkspaceData::Range r0 = ranges[dims[0].variable];
+            const WorkspaceData::Range r0 = ranges[g.variable0];
             for (std::uint32_t c = r0.begin; c < r0.end; ++c) {
                 const TableCandidate& p = candidates[c];
                 const std::uint32_t rule = group_cells[p.term]; // the last stride is 1
@@ -159,8 +154,8 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
             continue;
         }
         if (g.dim_count == 2) {
-            const WorkspaceData::Range r0 = ranges[dims[0].variable], r1 = ranges[dims[1].variable];
-            const std::uint32_t stride0 = dims[0].stride;
+            const WorkspaceData::Range r0 = ranges[g.variable0], r1 = ranges[g.variable1];
+            const std::uint32_t stride0 = g.stride0;
             const bool product = g.form == Rule::Form::product;
             for (std::uint32_t c0 = r0.begin; c0 < r0.end; ++c0) {
                 const TableCandidate& p0 = candidates[c0];
@@ -180,6 +175,7 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
             continue;
         }
         // More inputs: an odometer over the lists, the degree built up leaf by leaf.
+        const TableDim* const dims = all_dims + g.dim_begin;
         const std::uint32_t n = g.dim_count;
         std::uint32_t begin[max_dims], end[max_dims], pos[max_dims], offset[max_dims];
         double prefix[max_dims];
@@ -235,11 +231,10 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
 
     // Outputs: eval::pl over the fired terms in term order (defuzzify_best of evaluate.cpp), then
     // settle() of evaluate.cpp: NaN becomes the previous value (NC) or DEFAULT, then LOCK-RANGE.
-    const std::size_t output_count = d.outputs.size();
     const eval::pl::Input* const pl_inputs = d.table_pl_inputs.data();
     eval::pl::Input* const list = w.pl_inputs.data();
-    for (std::size_t o = 0; o < output_count; ++o) {
-        const Output& out = d.outputs[o];
+    std::size_t o = 0;
+    for (const Output& out : d.outputs) {
         std::uint64_t mask = touched[o];
         touched[o] = 0;
         double value = nan_value;
@@ -283,6 +278,7 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
         values[model::index(out.variable)] = value;
         outputs[o] = value;
         w.previous[o] = value;
+        ++o;
     }
     w.table_clean = true;
     w.sparse_last = true;

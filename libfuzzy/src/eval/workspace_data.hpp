@@ -46,9 +46,9 @@ struct WorkspaceData {
     // evaluations only the memberships of the last intervals and the degrees of the rules it ran
     // are non-zero, table_best is 0 and table_touched is 0.
     bool table_clean = false;                    ///< memberships and rule degrees as the table path left them
-    std::vector<std::uint32_t> table_list;       ///< by table variable: the list it used last time
-    struct Range { std::uint32_t begin, end; };
-    std::vector<Range> table_range;              ///< by table variable: that list's pieces
+    /// By table variable: the pieces of the list it used last time, and that list.
+    struct Range { std::uint32_t begin, end, list; };
+    std::vector<Range> table_range;
     std::vector<std::uint32_t> table_written;    ///< rules whose degrees the last evaluation wrote
     std::uint32_t table_written_count = 0;
     std::vector<double> table_best;              ///< by term slot (+ a sink): largest degree of the output term
