@@ -807,6 +807,7 @@ private:
             }
             std::sort(ends.begin(), ends.end());
             ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+            breaks.push_back(std::numeric_limits<double>::quiet_NaN()); // before the first: no x is at it
             tv.break_begin = u32(breaks.size());
             tv.break_count = u32(ends.size());
             while ((std::size_t{1} << tv.levels) - 1 < ends.size()) ++tv.levels;

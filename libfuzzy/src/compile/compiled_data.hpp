@@ -328,7 +328,8 @@ struct TableVariable {
     bool lock_on = false;
     std::uint32_t slot_begin = 0, slot_end = 0;
     /// Into CompiledData::table_breaks: the breaks, then NaN up to 2^levels − 1 entries (a
-    /// branch-free binary search counts the breaks ≤ x in `levels` steps).
+    /// branch-free binary search counts the breaks ≤ x in `levels` steps); a NaN before them
+    /// (the test for x at the break below needs no test for k = 0).
     std::uint32_t break_begin = 0, break_count = 0, levels = 0;
     std::uint32_t list_begin = 0; ///< into table_lists: break_count + 3 offsets
 };

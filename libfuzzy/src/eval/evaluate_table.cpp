@@ -74,7 +74,7 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
         values[tv.variable] = x;
         const double* const breaks = d.table_breaks.data() + tv.break_begin;
         std::uint32_t k = locate(breaks, tv.levels, x);
-        if (k > 0 && x == breaks[k - 1]) k = tv.break_count + 1; // at a break: every term
+        if (x == (breaks - 1)[k]) k = tv.break_count + 1; // at a break: every term (breaks[-1] is NaN)
         const std::uint32_t* const offsets = lists + tv.list_begin;
         if (!clean) {
             std::fill(m + tv.slot_begin, m + tv.slot_end, 0.0);
@@ -83,7 +83,6 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
         }
         const std::uint32_t begin = offsets[k], end = offsets[k + 1];
         *range++ = {begin, end, k};
-        bool bad = false;
         for (std::uint32_t c = begin; c < end; ++c) {
             const TablePiece& p = pieces[c];
             double mu;
@@ -94,12 +93,13 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
                 mu = p.height * (p.value + (p.dy * (x - p.x0)) / p.dx);
             } else {
                 mu = p.height * curved_or_other(p, terms, x, w);
-                // NaN, or ∞ (a degree could become NaN): the general path.
-                bad |= !(std::abs(mu) <= std::numeric_limits<double>::max());
+                // NaN, or ∞ (a degree could become NaN): the general path, which rewrites
+                // every membership.
+                if (!(std::abs(mu) <= std::numeric_limits<double>::max()))
+                    return evaluate_table_fallback(d, w, inputs, outputs);
             }
             m[p.slot] = mu;
         }
-        if (bad) return evaluate_table_fallback(d, w, inputs, outputs);
     }
 
     // Rule degrees: the last evaluation's back to 0, then the rules of the non-zero combinations.
