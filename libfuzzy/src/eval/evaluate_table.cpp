@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 namespace fuzzy::detail {
 
@@ -82,9 +83,12 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
             for (std::uint32_t c = range->begin; c < range->end; ++c) m[candidates[c].slot] = 0.0;
         }
         const std::uint32_t begin = offsets[k], end = offsets[k + 1];
-        *range++ = {begin, end, k};
-        for (std::uint32_t c = begin; c < end; ++c) {
-            const TablePiece& p = pieces[c];
+        range->begin = begin;
+        range->end = end;
+        range->list = k;
+        ++range;
+        for (const TablePiece *piece = pieces + begin, *const last = pieces + end; piece != last; ++piece) {
+            const TablePiece& p = *piece;
             double mu;
             if (p.kind == TablePiece::Kind::constant) {
                 mu = p.value;
@@ -156,22 +160,26 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
         if (g.dim_count == 2) {
             const WorkspaceData::Range r0 = ranges[g.variable0], r1 = ranges[g.variable1];
             const std::uint32_t stride0 = g.stride0;
-            const bool product = g.form == Rule::Form::product;
-            for (std::uint32_t c0 = r0.begin; c0 < r0.end; ++c0) {
-                const TableCandidate& p0 = candidates[c0];
-                const double m0 = m[p0.slot];
-                const std::uint32_t* const row = group_cells + p0.term * stride0;
-                for (std::uint32_t c1 = r1.begin; c1 < r1.end; ++c1) {
-                    const TableCandidate& p1 = candidates[c1];
-                    const std::uint32_t rule = row[p1.term];
-                    if (rule == no_index) continue;
-                    // flat_degree's MIN and PROD of two leaves, in leaf order.
-                    const double x = m[p1.slot];
-                    const double v = product ? m0 * x : (x < m0 ? x : m0);
-                    written[written_count++] = rule;
-                    fire(rule, v);
+            // One loop per form: the test out of the loop, a register freed in it.
+            const auto walk = [&](auto product) {
+                const TableCandidate* const first1 = candidates + r1.begin;
+                const TableCandidate* const last1 = candidates + r1.end;
+                for (const TableCandidate *p0 = candidates + r0.begin, *const last0 = candidates + r0.end; p0 != last0; ++p0) {
+                    const double m0 = m[p0->slot];
+                    const std::uint32_t* const row = group_cells + p0->term * stride0;
+                    for (const TableCandidate* p1 = first1; p1 != last1; ++p1) {
+                        const std::uint32_t rule = row[p1->term];
+                        if (rule == no_index) continue;
+                        // flat_degree's MIN and PROD of two leaves, in leaf order.
+                        const double x = m[p1->slot];
+                        const double v = product ? m0 * x : (x < m0 ? x : m0);
+                        written[written_count++] = rule;
+                        fire(rule, v);
+                    }
                 }
-            }
+            };
+            if (g.form == Rule::Form::product) walk(std::true_type{});
+            else walk(std::false_type{});
             continue;
         }
         // More inputs: an odometer over the lists, the degree built up leaf by leaf.
