@@ -80,11 +80,11 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
         if (!clean) {
             std::fill(m + tv.slot_begin, m + tv.slot_end, 0.0);
         } else if (const std::uint32_t previous = range->list; previous != k) {
-            for (std::uint32_t c = range->begin; c < range->end; ++c) m[candidates[c].slot] = 0.0;
+            for (const TableCandidate* c = range->begin; c != range->end; ++c) m[c->slot] = 0.0;
         }
         const std::uint32_t begin = offsets[k], end = offsets[k + 1];
-        range->begin = begin;
-        range->end = end;
+        range->begin = candidates + begin;
+        range->end = candidates + end;
         range->list = k;
         ++range;
         for (const TablePiece *piece = pieces + begin, *const last = pieces + end; piece != last; ++piece) {
@@ -148,8 +148,8 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
         const std::uint32_t* const group_cells = cells + g.cell_begin;
         if (g.dim_count == 1) {
             const WorkspaceData::Range r0 = ranges[g.variable0];
-            for (std::uint32_t c = r0.begin; c < r0.end; ++c) {
-                const TableCandidate& p = candidates[c];
+            for (const TableCandidate* c = r0.begin; c != r0.end; ++c) {
+                const TableCandidate& p = *c;
                 const std::uint32_t rule = group_cells[p.term]; // the last stride is 1
                 if (rule == no_index) continue;
                 written[written_count++] = rule;
@@ -162,12 +162,10 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
             const std::uint32_t stride0 = g.stride0;
             // One loop per form: the test out of the loop, a register freed in it.
             const auto walk = [&](auto product) {
-                const TableCandidate* const first1 = candidates + r1.begin;
-                const TableCandidate* const last1 = candidates + r1.end;
-                for (const TableCandidate *p0 = candidates + r0.begin, *const last0 = candidates + r0.end; p0 != last0; ++p0) {
+                for (const TableCandidate* p0 = r0.begin; p0 != r0.end; ++p0) {
                     const double m0 = m[p0->slot];
                     const std::uint32_t* const row = group_cells + p0->term * stride0;
-                    for (const TableCandidate* p1 = first1; p1 != last1; ++p1) {
+                    for (const TableCandidate* p1 = r1.begin; p1 != r1.end; ++p1) {
                         const std::uint32_t rule = row[p1->term];
                         if (rule == no_index) continue;
                         // flat_degree's MIN and PROD of two leaves, in leaf order.
@@ -185,7 +183,8 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
         // More inputs: an odometer over the lists, the degree built up leaf by leaf.
         const TableDim* const dims = all_dims + g.dim_begin;
         const std::uint32_t n = g.dim_count;
-        std::uint32_t begin[max_dims], end[max_dims], pos[max_dims], offset[max_dims];
+        const TableCandidate *begin[max_dims], *end[max_dims], *pos[max_dims];
+        std::uint32_t offset[max_dims];
         double prefix[max_dims];
         bool empty = false;
         for (std::uint32_t j = 0; j < n; ++j) {
@@ -199,7 +198,7 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
         std::uint32_t j = 0;
         for (;;) {
             for (; j < n; ++j) {
-                const TableCandidate& p = candidates[pos[j]];
+                const TableCandidate& p = *pos[j];
                 const double x = m[p.slot];
                 const std::uint32_t off = p.term * dims[j].stride;
                 if (j == 0) {

@@ -37,7 +37,7 @@ Workspace::Workspace(const CompiledEngine& engine) : data_(std::make_unique<deta
         w.sparse_fired.assign(d.outputs.size(), 0);
     }
     if (d.table) {
-        w.table_range.assign(d.table_variables.size(), {0, 0, 0});
+        w.table_range.assign(d.table_variables.size(), {nullptr, nullptr, 0});
         w.table_written.assign(d.rules.size(), 0);
         w.table_best.assign(d.terms.size() + 1, 0.0);
         w.table_touched.assign(d.outputs.size() + 1, 0);

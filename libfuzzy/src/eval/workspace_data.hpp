@@ -12,6 +12,8 @@
 
 namespace fuzzy::detail {
 
+struct TableCandidate;
+
 struct WorkspaceData {
     const CompiledData* owner = nullptr;
     std::vector<double> values;           ///< by variable id
@@ -46,8 +48,9 @@ struct WorkspaceData {
     // evaluations only the memberships of the last intervals and the degrees of the rules it ran
     // are non-zero, table_best is 0 and table_touched is 0.
     bool table_clean = false;                    ///< memberships and rule degrees as the table path left them
-    /// By table variable: the pieces of the list it used last time, and that list.
-    struct Range { std::uint32_t begin, end, list; };
+    /// By table variable: the candidates (CompiledData::table_candidates) of the list it used
+    /// last time, and that list.
+    struct Range { const TableCandidate *begin, *end; std::uint32_t list; };
     std::vector<Range> table_range;
     std::vector<std::uint32_t> table_written;    ///< rules whose degrees the last evaluation wrote
     std::uint32_t table_written_count = 0;
