@@ -972,6 +972,8 @@ private:
         d.table_pieces = std::move(pieces);
         d.table_candidates = std::move(candidates);
         d.table_threshold = d.fire_threshold();
+        d.table_gaussians = std::any_of(d.table_pieces.begin(), d.table_pieces.end(),
+                                        [](const detail::TablePiece& p) { return p.kind == detail::TablePiece::Kind::gaussian; });
         d.table = true;
     }
 

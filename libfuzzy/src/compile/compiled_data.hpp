@@ -624,6 +624,7 @@ struct CompiledData {
     std::vector<SparseOutput> table_outputs;     ///< by output: maximum, or the Takagi-Sugeno kind
     bool table_sums = false;                     ///< some output is Takagi-Sugeno
     double table_threshold = 0.0;                ///< fire_threshold(), loaded without a branch
+    bool table_gaussians = false;                ///< some table piece is TablePiece::Kind::gaussian
 
     /// The weighted evaluator (CompileOptions::weighted_outputs; not with sparse or small_ts): one
     /// enabled block, no bound parameters, no rule reading an output, every output weighted_average

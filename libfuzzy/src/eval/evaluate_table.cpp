@@ -49,13 +49,46 @@ constexpr std::uint32_t max_dims = table_max_dims;
     return eval::shapes::evaluate(terms[p.slot].shape, x, w.values, {});
 }
 
+/// The exponent shapes::gauss_hoisted passes to fast_exp_nonpositive, for a Gaussian piece.
+[[gnu::always_inline]] inline double gauss_exponent(const TablePiece& p, double x) noexcept {
+    const double d = x - p.x0;
+    return -((d * d) / p.dx);
+}
+
+/// height·μ of a linear piece (finite: finite parameters, x inside a bounded interval).
+[[gnu::always_inline]] inline double linear_piece(const TablePiece& p, double x) noexcept {
+    return p.height * (p.value + (p.dy * (x - p.x0)) / p.dx);
+}
+
+/// The memberships of the pieces [piece, last) of an input, the first not constant or linear.
+/// False when one is NaN or ∞ (a degree could become NaN): then the general path, which
+/// rewrites every membership.
+[[gnu::noinline]] bool curved_pieces(const TablePiece* piece, const TablePiece* last, const Term* terms, double x,
+                                     const WorkspaceData& w, double* m) noexcept {
+    for (; piece != last; ++piece) {
+        const TablePiece& p = *piece;
+        double mu;
+        if (p.kind == TablePiece::Kind::constant) {
+            mu = p.value;
+        } else if (p.kind == TablePiece::Kind::linear) {
+            mu = linear_piece(p, x);
+        } else {
+            mu = p.height * curved_or_other(p, terms, x, w);
+            if (!(std::abs(mu) <= std::numeric_limits<double>::max())) return false;
+        }
+        m[p.slot] = mu;
+    }
+    return true;
+}
+
 } // namespace
 
 namespace {
 
 /// The evaluator; with_sums: the engine has Takagi-Sugeno outputs (kept out of the Mamdani-only
-/// code, where the branch alone cost 5 % on the pitch controller).
-template <bool with_sums>
+/// code, where the branch alone cost 5 % on the pitch controller); gaussians: it has Gaussian
+/// pieces, computed in the loop over the pieces (else out of line, as the other curved ones).
+template <bool with_sums, bool gaussians>
 void run_table(const CompiledData& d, std::span<const double> inputs, std::span<double> outputs, WorkspaceData& w) noexcept {
     double* const values = w.values.data();
     // Per input: clamp (LOCK-RANGE), then the memberships of the terms of its interval; those of
@@ -93,14 +126,17 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
             if (p.kind == TablePiece::Kind::constant) {
                 mu = p.value;
             } else if (p.kind == TablePiece::Kind::linear) {
-                // Finite: finite parameters, x inside a bounded interval.
-                mu = p.height * (p.value + (p.dy * (x - p.x0)) / p.dx);
+                mu = linear_piece(p, x);
+            } else if (double e; gaussians && p.kind == TablePiece::Kind::gaussian &&
+                                 eval::fast_exp_nonpositive_inline(gauss_exponent(p, x), e) &&
+                                 std::abs(p.height * e) <= std::numeric_limits<double>::max()) {
+                // shapes::gauss_hoisted when it needs no call; else (and for a height of ∞) below.
+                mu = p.height * e;
             } else {
-                mu = p.height * curved_or_other(p, terms, x, w);
-                // NaN, or ∞ (a degree could become NaN): the general path, which rewrites
-                // every membership.
-                if (!(std::abs(mu) <= std::numeric_limits<double>::max()))
-                    return evaluate_table_fallback(d, w, inputs, outputs);
+                // The rest of the list out of line: no call in this loop, no registers moved
+                // around it.
+                if (!curved_pieces(piece, last, terms, x, w, m)) return evaluate_table_fallback(d, w, inputs, outputs);
+                break;
             }
             m[p.slot] = mu;
         }
@@ -295,8 +331,16 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
 
 void evaluate_table(const CompiledData& d, std::span<const double> inputs, std::span<double> outputs,
                     WorkspaceData& w) noexcept {
-    if (d.table_sums) run_table<true>(d, inputs, outputs, w);
-    else run_table<false>(d, inputs, outputs, w);
+    // Gaussian pieces inline only where there are some: their exponential costs the others'
+    // loop registers.
+    if (d.table_sums) {
+        if (d.table_gaussians) run_table<true, true>(d, inputs, outputs, w);
+        else run_table<true, false>(d, inputs, outputs, w);
+    } else if (d.table_gaussians) {
+        run_table<false, true>(d, inputs, outputs, w);
+    } else {
+        run_table<false, false>(d, inputs, outputs, w);
+    }
 }
 
 } // namespace fuzzy::detail

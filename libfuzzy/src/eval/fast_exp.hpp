@@ -255,6 +255,16 @@ inline double fast_exp_nonpositive(double x) noexcept {
     return exp_detail::exp_in_range<double, std::uint64_t>(x);
 }
 
+/// fast_exp_nonpositive(x) into `result` when it needs no call (x ≥ −708), bit for bit; else
+/// false and `result` untouched. For loops that would otherwise keep their registers around the
+/// call.
+[[gnu::always_inline]] inline bool fast_exp_nonpositive_inline(double x, double& result) noexcept {
+    assert(!(x > 0.0));
+    if (!(x >= -708.0)) return false;
+    result = exp_detail::exp_in_range<double, std::uint64_t>(x);
+    return true;
+}
+
 /// {fast_exp_nonpositive(x[0]), fast_exp_nonpositive(x[1])} (each ≤ 0 or NaN) bit for bit, one
 /// vector instruction where fast_exp has one (two table look-ups), into `result` when both are
 /// ≥ −708; else false and `result` untouched (then fast_exp_nonpositive lane by lane).
