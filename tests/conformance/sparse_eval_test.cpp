@@ -1613,6 +1613,13 @@ bool has_flat_algebraic_sum(const CompiledEngine& e) {
                        [](const detail::Rule& r) { return r.form == detail::Rule::Form::algebraic_sum; });
 }
 
+bool has_ramp_table_piece(const CompiledEngine& e) {
+    const auto& d = e.data();
+    return std::any_of(d.table_pieces.begin(), d.table_pieces.end(), [&](const detail::TablePiece& p) {
+        return p.kind == detail::TablePiece::Kind::linear && std::holds_alternative<model::Ramp>(d.terms[p.slot].shape);
+    });
+}
+
 bool has_curved_table_piece(const CompiledEngine& e) {
     using Kind = detail::TablePiece::Kind;
     const auto& pieces = e.data().table_pieces;
@@ -1621,17 +1628,18 @@ bool has_curved_table_piece(const CompiledEngine& e) {
     });
 }
 
-// CompileOptions::partition_centroid, table_curved_terms and flat_algebraic_sum against the same
+// CompileOptions::partition_centroid, table_curved_terms, table_ramp_terms and flat_algebraic_sum against the same
 // engine without them, on the default evaluators and on the general path alone: every observable
 // value bit-identical.
 TEST(PartitionCentroid, MatchesTheDefuzzifiersList) {
     if (!fs::exists(test::corpus_dir())) GTEST_SKIP() << "shared corpus not found at " << test::corpus_dir();
-    std::size_t partition_engines = 0, curved_engines = 0, sum_engines = 0;
+    std::size_t partition_engines = 0, curved_engines = 0, sum_engines = 0, ramp_engines = 0;
     for (const auto& [name, model] : load_all()) {
         for (const bool general : {false, true}) {
             CompileOptions on, off;
             off.partition_centroid = false;
             off.table_curved_terms = false;
+            off.table_ramp_terms = false;
             off.flat_algebraic_sum = false;
             if (general) {
                 for (CompileOptions* o : {&on, &off}) {
@@ -1642,10 +1650,13 @@ TEST(PartitionCentroid, MatchesTheDefuzzifiersList) {
                 }
             }
             const CompiledEngine fast = compile(model, on), slow = compile(model, off);
-            ASSERT_FALSE(has_partition_output(slow) || has_curved_table_piece(slow) || has_flat_algebraic_sum(slow)) << name;
+            ASSERT_FALSE(has_partition_output(slow) || has_curved_table_piece(slow) || has_ramp_table_piece(slow) ||
+                         has_flat_algebraic_sum(slow))
+                << name;
             const bool partition = has_partition_output(fast), curved = has_curved_table_piece(fast),
-                       sum = has_flat_algebraic_sum(fast);
-            if (!partition && !curved && !sum) continue;
+                       sum = has_flat_algebraic_sum(fast), ramp = has_ramp_table_piece(fast);
+            if (!partition && !curved && !sum && !ramp) continue;
+            ramp_engines += ramp;
             partition_engines += partition && !general;
             curved_engines += curved;
             sum_engines += sum && !general;
@@ -1655,6 +1666,7 @@ TEST(PartitionCentroid, MatchesTheDefuzzifiersList) {
     EXPECT_GT(partition_engines, 20u);
     EXPECT_GT(curved_engines, 2u);
     EXPECT_GT(sum_engines, 0u);
+    EXPECT_GE(ramp_engines, 2u); // fuzzylite's mamdani/ and hybrid/ObstacleAvoidance
 }
 
 // Flat OR : ASUM rules in a block of simple rules (the general path's flat block loop) and in a

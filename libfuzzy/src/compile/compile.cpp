@@ -600,7 +600,7 @@ private:
     /// follows one branch of its shape function on the whole interval (see TablePiece).
     static std::optional<detail::TablePiece> table_piece(const detail::Term& term, std::uint32_t slot, std::uint32_t index,
                                                          const std::vector<Piece>& support, double lo, double hi,
-                                                         bool curved) {
+                                                         bool curved, bool ramps) {
         (void)index;
         detail::TablePiece p;
         p.slot = slot;
@@ -634,6 +634,18 @@ private:
             if (hi <= b) return a == -inf ? constant(1.0) : linear(0.0, 1.0, a, b - a);
             if (hi <= c) return constant(1.0);
             return d == inf ? constant(1.0) : linear(0.0, -1.0, d, d - c);
+        }
+        if (const auto* r = table_ramp(term, ramps)) {
+            // shapes::ramp between its ends (both breaks): (x − start)/(end − start) rising,
+            // (start − x)/(start − end) = (−1·(x − start))/(start − end) falling.
+            if (r->start < r->end) {
+                if (hi <= r->start) return std::nullopt;
+                if (lo >= r->end) return constant(1.0);
+                return linear(0.0, 1.0, r->start, r->end - r->start);
+            }
+            if (lo >= r->start) return std::nullopt;
+            if (hi <= r->end) return constant(1.0);
+            return linear(0.0, -1.0, r->start, r->start - r->end);
         }
         if (table_kind(term) == detail::Term::Kind::points) {
             const auto& pts = *std::get_if<model::Points>(&term.shape);
@@ -686,6 +698,15 @@ private:
     /// The shapes the rule-table evaluator follows piece by piece (others are evaluated): a
     /// Triangle, Trapezoid or Points with finite vertices in order (infinite outer feet allowed for
     /// the first two), no −0 among the Points' values.
+    /// The Ramp of an input term the rule table computes as linear pieces (CompileOptions::
+    /// table_ramp_terms): finite, distinct ends, not bound to variables; else null.
+    static const model::Ramp* table_ramp(const detail::Term& term, bool ramps) {
+        if (!ramps || term.bound) return nullptr;
+        const auto* r = std::get_if<model::Ramp>(&term.shape);
+        if (r == nullptr || !std::isfinite(r->start) || !std::isfinite(r->end) || r->start == r->end) return nullptr;
+        return r;
+    }
+
     static detail::Term::Kind table_kind(const detail::Term& term) {
         using Kind = detail::Term::Kind;
         constexpr double inf = std::numeric_limits<double>::infinity();
@@ -800,6 +821,10 @@ private:
                         add_end(piece.lo);
                         add_end(piece.hi);
                     }
+                    if (const auto* r = table_ramp(term, options_.table_ramp_terms)) {
+                        add_end(r->start);
+                        add_end(r->end);
+                    }
                     break;
                 }
                 supports.push_back(std::move(*p));
@@ -822,7 +847,7 @@ private:
                 lists.push_back(u32(pieces.size()));
                 for (std::uint32_t slot = tv.slot_begin; slot < tv.slot_end; ++slot) {
                     const auto piece = table_piece(d.terms[slot], slot, slot - tv.slot_begin, supports[slot - tv.slot_begin], lo, hi,
-                                                   options_.table_curved_terms);
+                                                   options_.table_curved_terms, options_.table_ramp_terms);
                     if (!piece) continue;
                     pieces.push_back(*piece);
                     candidates.push_back({slot, slot - tv.slot_begin});

@@ -63,6 +63,10 @@ struct CompileOptions {
     /// compiled parameters (the general path's formulas, bit for bit) instead of through
     /// eval::shapes::evaluate. Bit-identical either way.
     bool table_curved_terms = true;
+    /// Whether the rule-table evaluator cuts an input's line at the ends of its Ramp terms and
+    /// computes them as the linear pieces they are between those ends (eval::shapes::ramp's
+    /// quotient, bit for bit) instead of through eval::shapes::evaluate. Bit-identical either way.
+    bool table_ramp_terms = true;
     /// Whether the exact centroid of a piecewise-linear output whose terms form a fuzzy
     /// partition in term order (every term a triangle or trapezoid overlapping only its
     /// neighbours) is summed from the terms' compiled closed forms as the terms are visited,
