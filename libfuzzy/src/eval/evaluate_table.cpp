@@ -67,16 +67,14 @@ constexpr std::uint32_t max_dims = table_max_dims;
                                      const WorkspaceData& w, double* m) noexcept {
     for (; piece != last; ++piece) {
         const TablePiece& p = *piece;
-        double mu;
-        if (p.kind == TablePiece::Kind::constant) {
-            mu = p.value;
-        } else if (p.kind == TablePiece::Kind::linear) {
-            mu = linear_piece(p, x);
-        } else {
-            mu = p.height * curved_or_other(p, terms, x, w);
+        switch (p.kind) {
+        case TablePiece::Kind::constant: m[p.slot] = p.value; break;
+        case TablePiece::Kind::linear: m[p.slot] = linear_piece(p, x); break;
+        default:
+            const double mu = p.height * curved_or_other(p, terms, x, w);
             if (!(std::abs(mu) <= std::numeric_limits<double>::max())) return false;
+            m[p.slot] = mu;
         }
-        m[p.slot] = mu;
     }
     return true;
 }
