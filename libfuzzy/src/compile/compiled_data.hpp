@@ -328,7 +328,8 @@ struct TableVariable {
     bool lock_on = false;
     std::uint32_t slot_begin = 0, slot_end = 0;
     /// Into CompiledData::table_breaks: the breaks, then NaN up to 2^levels − 1 entries (a
-    /// branch-free binary search counts the breaks ≤ x in `levels` steps).
+    /// branch-free binary search counts the breaks ≤ x in `levels` steps); a NaN before them
+    /// (the test for x at the break below needs no test for k = 0).
     std::uint32_t break_begin = 0, break_count = 0, levels = 0;
     std::uint32_t list_begin = 0; ///< into table_lists: break_count + 3 offsets
 };
@@ -346,6 +347,9 @@ struct TableGroup {
     std::uint32_t dim_begin = 0, dim_count = 0; ///< into table_dims
     std::uint32_t cell_begin = 0;
     Rule::Form form = Rule::Form::minimum;       ///< minimum or product (leaf: one dimension)
+    /// table_dims[dim_begin]'s variable and stride and table_dims[dim_begin + 1]'s variable (0
+    /// when there is none): what the walk of one or two inputs reads, without table_dims.
+    std::uint32_t variable0 = 0, stride0 = 0, variable1 = 0;
 };
 
 /// Inputs of a rule-table rule at most (more: the evaluator is not used).
@@ -619,6 +623,8 @@ struct CompiledData {
     std::vector<eval::pl::Input> table_pl_inputs;
     std::vector<SparseOutput> table_outputs;     ///< by output: maximum, or the Takagi-Sugeno kind
     bool table_sums = false;                     ///< some output is Takagi-Sugeno
+    double table_threshold = 0.0;                ///< fire_threshold(), loaded without a branch
+    bool table_gaussians = false;                ///< some table piece is TablePiece::Kind::gaussian
 
     /// The weighted evaluator (CompileOptions::weighted_outputs; not with sparse or small_ts): one
     /// enabled block, no bound parameters, no rule reading an output, every output weighted_average

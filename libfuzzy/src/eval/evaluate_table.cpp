@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 namespace fuzzy::detail {
 
@@ -48,13 +49,44 @@ constexpr std::uint32_t max_dims = table_max_dims;
     return eval::shapes::evaluate(terms[p.slot].shape, x, w.values, {});
 }
 
+/// The exponent shapes::gauss_hoisted passes to fast_exp_nonpositive, for a Gaussian piece.
+[[gnu::always_inline]] inline double gauss_exponent(const TablePiece& p, double x) noexcept {
+    const double d = x - p.x0;
+    return -((d * d) / p.dx);
+}
+
+/// height·μ of a linear piece (finite: finite parameters, x inside a bounded interval).
+[[gnu::always_inline]] inline double linear_piece(const TablePiece& p, double x) noexcept {
+    return p.height * (p.value + (p.dy * (x - p.x0)) / p.dx);
+}
+
+/// The memberships of the pieces [piece, last) of an input, the first not constant or linear.
+/// False when one is NaN or ∞ (a degree could become NaN): then the general path, which
+/// rewrites every membership.
+[[gnu::noinline]] bool curved_pieces(const TablePiece* piece, const TablePiece* last, const Term* terms, double x,
+                                     const WorkspaceData& w, double* m) noexcept {
+    for (; piece != last; ++piece) {
+        const TablePiece& p = *piece;
+        switch (p.kind) {
+        case TablePiece::Kind::constant: m[p.slot] = p.value; break;
+        case TablePiece::Kind::linear: m[p.slot] = linear_piece(p, x); break;
+        default:
+            const double mu = p.height * curved_or_other(p, terms, x, w);
+            if (!(std::abs(mu) <= std::numeric_limits<double>::max())) return false;
+            m[p.slot] = mu;
+        }
+    }
+    return true;
+}
+
 } // namespace
 
 namespace {
 
 /// The evaluator; with_sums: the engine has Takagi-Sugeno outputs (kept out of the Mamdani-only
-/// code, where the branch alone cost 5 % on the pitch controller).
-template <bool with_sums>
+/// code, where the branch alone cost 5 % on the pitch controller); gaussians: it has Gaussian
+/// pieces, computed in the loop over the pieces (else out of line, as the other curved ones).
+template <bool with_sums, bool gaussians>
 void run_table(const CompiledData& d, std::span<const double> inputs, std::span<double> outputs, WorkspaceData& w) noexcept {
     double* const values = w.values.data();
     // Per input: clamp (LOCK-RANGE), then the memberships of the terms of its interval; those of
@@ -64,46 +96,48 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
     const TablePiece* const pieces = d.table_pieces.data();
     const TableCandidate* const candidates = d.table_candidates.data();
     const std::uint32_t* const lists = d.table_lists.data();
-    const TableVariable* const variables = d.table_variables.data();
-    const std::size_t variable_count = d.table_variables.size();
-    std::uint32_t* const current = w.table_list.data();
     WorkspaceData::Range* const ranges = w.table_range.data();
     const Term* const terms = d.terms.data();
-    for (std::size_t i = 0; i < variable_count; ++i) {
-        const TableVariable& tv = variables[i];
+    WorkspaceData::Range* range = ranges;
+    for (const TableVariable& tv : d.table_variables) {
         double x = inputs[tv.input];
         if (std::isnan(x)) return evaluate_table_fallback(d, w, inputs, outputs);
         if (tv.lock_on) x = std::clamp(x, tv.lock_low, tv.lock_high);
         values[tv.variable] = x;
         const double* const breaks = d.table_breaks.data() + tv.break_begin;
         std::uint32_t k = locate(breaks, tv.levels, x);
-        if (k > 0 && x == breaks[k - 1]) k = tv.break_count + 1; // at a break: every term
+        if (x == (breaks - 1)[k]) k = tv.break_count + 1; // at a break: every term (breaks[-1] is NaN)
         const std::uint32_t* const offsets = lists + tv.list_begin;
         if (!clean) {
             std::fill(m + tv.slot_begin, m + tv.slot_end, 0.0);
-        } else if (const std::uint32_t previous = current[i]; previous != k) {
-            for (std::uint32_t c = offsets[previous]; c < offsets[previous + 1]; ++c) m[candidates[c].slot] = 0.0;
+        } else if (const std::uint32_t previous = range->list; previous != k) {
+            for (const TableCandidate* c = range->begin; c != range->end; ++c) m[c->slot] = 0.0;
         }
-        current[i] = k;
         const std::uint32_t begin = offsets[k], end = offsets[k + 1];
-        ranges[i] = {begin, end};
-        bool bad = false;
-        for (std::uint32_t c = begin; c < end; ++c) {
-            const TablePiece& p = pieces[c];
+        range->begin = candidates + begin;
+        range->end = candidates + end;
+        range->list = k;
+        ++range;
+        for (const TablePiece *piece = pieces + begin, *const last = pieces + end; piece != last; ++piece) {
+            const TablePiece& p = *piece;
             double mu;
             if (p.kind == TablePiece::Kind::constant) {
                 mu = p.value;
             } else if (p.kind == TablePiece::Kind::linear) {
-                // Finite: finite parameters, x inside a bounded interval.
-                mu = p.height * (p.value + (p.dy * (x - p.x0)) / p.dx);
+                mu = linear_piece(p, x);
+            } else if (double e; gaussians && p.kind == TablePiece::Kind::gaussian &&
+                                 eval::fast_exp_nonpositive_inline(gauss_exponent(p, x), e) &&
+                                 std::abs(p.height * e) <= std::numeric_limits<double>::max()) {
+                // shapes::gauss_hoisted when it needs no call; else (and for a height of ∞) below.
+                mu = p.height * e;
             } else {
-                mu = p.height * curved_or_other(p, terms, x, w);
-                // NaN, or ∞ (a degree could become NaN): the general path.
-                bad |= !(std::abs(mu) <= std::numeric_limits<double>::max());
+                // The rest of the list out of line: no call in this loop, no registers moved
+                // around it.
+                if (!curved_pieces(piece, last, terms, x, w, m)) return evaluate_table_fallback(d, w, inputs, outputs);
+                break;
             }
             m[p.slot] = mu;
         }
-        if (bad) return evaluate_table_fallback(d, w, inputs, outputs);
     }
 
     // Rule degrees: the last evaluation's back to 0, then the rules of the non-zero combinations.
@@ -111,7 +145,7 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
     std::uint32_t* const written = w.table_written.data();
     clear_rule_degrees(w.rule_degrees, clean, written, w.table_written_count);
     std::uint32_t written_count = 0;
-    const double threshold = d.fire_threshold();
+    const double threshold = d.table_threshold;
     double* const best = w.table_best.data();
     std::uint64_t* const touched = w.table_touched.data();
     double* const sums = w.table_sum.data();
@@ -145,12 +179,11 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
     const std::uint32_t* const cells = d.table_cells.data();
     const TableDim* const all_dims = d.table_dims.data();
     for (const TableGroup& g : d.table_groups) {
-        const TableDim* const dims = all_dims + g.dim_begin;
         const std::uint32_t* const group_cells = cells + g.cell_begin;
         if (g.dim_count == 1) {
-            const WorkspaceData::Range r0 = ranges[dims[0].variable];
-            for (std::uint32_t c = r0.begin; c < r0.end; ++c) {
-                const TableCandidate& p = candidates[c];
+            const WorkspaceData::Range r0 = ranges[g.variable0];
+            for (const TableCandidate* c = r0.begin; c != r0.end; ++c) {
+                const TableCandidate& p = *c;
                 const std::uint32_t rule = group_cells[p.term]; // the last stride is 1
                 if (rule == no_index) continue;
                 written[written_count++] = rule;
@@ -159,29 +192,33 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
             continue;
         }
         if (g.dim_count == 2) {
-            const WorkspaceData::Range r0 = ranges[dims[0].variable], r1 = ranges[dims[1].variable];
-            const std::uint32_t stride0 = dims[0].stride;
-            const bool product = g.form == Rule::Form::product;
-            for (std::uint32_t c0 = r0.begin; c0 < r0.end; ++c0) {
-                const TableCandidate& p0 = candidates[c0];
-                const double m0 = m[p0.slot];
-                const std::uint32_t* const row = group_cells + p0.term * stride0;
-                for (std::uint32_t c1 = r1.begin; c1 < r1.end; ++c1) {
-                    const TableCandidate& p1 = candidates[c1];
-                    const std::uint32_t rule = row[p1.term];
-                    if (rule == no_index) continue;
-                    // flat_degree's MIN and PROD of two leaves, in leaf order.
-                    const double x = m[p1.slot];
-                    const double v = product ? m0 * x : (x < m0 ? x : m0);
-                    written[written_count++] = rule;
-                    fire(rule, v);
+            const WorkspaceData::Range r0 = ranges[g.variable0], r1 = ranges[g.variable1];
+            const std::uint32_t stride0 = g.stride0;
+            // One loop per form: the test out of the loop, a register freed in it.
+            const auto walk = [&](auto product) {
+                for (const TableCandidate* p0 = r0.begin; p0 != r0.end; ++p0) {
+                    const double m0 = m[p0->slot];
+                    const std::uint32_t* const row = group_cells + p0->term * stride0;
+                    for (const TableCandidate* p1 = r1.begin; p1 != r1.end; ++p1) {
+                        const std::uint32_t rule = row[p1->term];
+                        if (rule == no_index) continue;
+                        // flat_degree's MIN and PROD of two leaves, in leaf order.
+                        const double x = m[p1->slot];
+                        const double v = product ? m0 * x : (x < m0 ? x : m0);
+                        written[written_count++] = rule;
+                        fire(rule, v);
+                    }
                 }
-            }
+            };
+            if (g.form == Rule::Form::product) walk(std::true_type{});
+            else walk(std::false_type{});
             continue;
         }
         // More inputs: an odometer over the lists, the degree built up leaf by leaf.
+        const TableDim* const dims = all_dims + g.dim_begin;
         const std::uint32_t n = g.dim_count;
-        std::uint32_t begin[max_dims], end[max_dims], pos[max_dims], offset[max_dims];
+        const TableCandidate *begin[max_dims], *end[max_dims], *pos[max_dims];
+        std::uint32_t offset[max_dims];
         double prefix[max_dims];
         bool empty = false;
         for (std::uint32_t j = 0; j < n; ++j) {
@@ -195,7 +232,7 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
         std::uint32_t j = 0;
         for (;;) {
             for (; j < n; ++j) {
-                const TableCandidate& p = candidates[pos[j]];
+                const TableCandidate& p = *pos[j];
                 const double x = m[p.slot];
                 const std::uint32_t off = p.term * dims[j].stride;
                 if (j == 0) {
@@ -235,11 +272,10 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
 
     // Outputs: eval::pl over the fired terms in term order (defuzzify_best of evaluate.cpp), then
     // settle() of evaluate.cpp: NaN becomes the previous value (NC) or DEFAULT, then LOCK-RANGE.
-    const std::size_t output_count = d.outputs.size();
     const eval::pl::Input* const pl_inputs = d.table_pl_inputs.data();
     eval::pl::Input* const list = w.pl_inputs.data();
-    for (std::size_t o = 0; o < output_count; ++o) {
-        const Output& out = d.outputs[o];
+    std::size_t o = 0;
+    for (const Output& out : d.outputs) {
         std::uint64_t mask = touched[o];
         touched[o] = 0;
         double value = nan_value;
@@ -283,6 +319,7 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
         values[model::index(out.variable)] = value;
         outputs[o] = value;
         w.previous[o] = value;
+        ++o;
     }
     w.table_clean = true;
     w.sparse_last = true;
@@ -292,8 +329,16 @@ void run_table(const CompiledData& d, std::span<const double> inputs, std::span<
 
 void evaluate_table(const CompiledData& d, std::span<const double> inputs, std::span<double> outputs,
                     WorkspaceData& w) noexcept {
-    if (d.table_sums) run_table<true>(d, inputs, outputs, w);
-    else run_table<false>(d, inputs, outputs, w);
+    // Gaussian pieces inline only where there are some: their exponential costs the others'
+    // loop registers.
+    if (d.table_sums) {
+        if (d.table_gaussians) run_table<true, true>(d, inputs, outputs, w);
+        else run_table<true, false>(d, inputs, outputs, w);
+    } else if (d.table_gaussians) {
+        run_table<false, true>(d, inputs, outputs, w);
+    } else {
+        run_table<false, false>(d, inputs, outputs, w);
+    }
 }
 
 } // namespace fuzzy::detail
