@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <random>
 #include <set>
 #include <sstream>
@@ -229,6 +230,25 @@ RuleBlock: rb
     engine = library->engines.front();
 }
 
+
+/// load_height_two's engine evaluated exactly and sampled at `resolution` midpoints, at each x:
+/// check(x, exact value, sampled value).
+template <typename Check>
+void evaluate_height_two(std::uint32_t resolution, std::initializer_list<double> xs, Check check) {
+    model::Engine model_engine;
+    ASSERT_NO_FATAL_FAILURE(load_height_two(model_engine));
+    model::Engine sampled_model = model_engine;
+    for (auto& v : sampled_model.variables) v.resolution = resolution;
+    const CompiledEngine exact = compile(model_engine), sampled = compile(sampled_model);
+    Workspace ws_exact(exact), ws_sampled(sampled);
+    for (const double x : xs) {
+        const double in[] = {x};
+        double a[1], b[1];
+        evaluate(exact, in, a, ws_exact);
+        evaluate(sampled, in, b, ws_sampled);
+        check(x, a[0], b[0]);
+    }
+}
 } // namespace
 
 // Found in review: an input term of height 2 gives a degree of 2, and Einstein's product
@@ -266,19 +286,9 @@ TEST(FastPaths, EinsteinProductOfADegreeAboveOneStaysInRange) {
 // range: the aggregate is not integrable, so no reference exists (the midpoint rule at 2·10⁵ and
 // 2·10⁶ points gives −0.56 and −0.59 at x = −0.18, −0.53 and −0.92 at x = −0.1).
 TEST(FastPaths, EinsteinProductOfADegreeBetweenOneAndTwoMatchesSampling) {
-    model::Engine model_engine;
-    ASSERT_NO_FATAL_FAILURE(load_height_two(model_engine));
-    model::Engine sampled_model = model_engine;
-    for (auto& v : sampled_model.variables) v.resolution = 400000;
-    const CompiledEngine exact = compile(model_engine), sampled = compile(sampled_model);
-    Workspace ws_exact(exact), ws_sampled(sampled);
-    for (const double x : {-0.45, -0.4, -0.35, -0.3}) {
-        const double in[] = {x};
-        double a[1], b[1];
-        evaluate(exact, in, a, ws_exact);
-        evaluate(sampled, in, b, ws_sampled);
-        EXPECT_NEAR(a[0], b[0], 1e-9) << "x = " << x; // the midpoint rule's error is about 1e-12
-    }
+    evaluate_height_two(400000, {-0.45, -0.4, -0.35, -0.3}, [](double x, double exact, double sampled) {
+        EXPECT_NEAR(exact, sampled, 1e-9) << "x = " << x; // the midpoint rule's error is about 1e-12
+    });
 }
 
 // Where the degree reaches 2 or more the aggregate has no integral (above), so exact evaluation
@@ -287,24 +297,11 @@ TEST(FastPaths, EinsteinProductOfADegreeBetweenOneAndTwoMatchesSampling) {
 // answers. Sampling, fuzzylite's way, is unchanged: it gives its own arbitrary but finite numbers
 // there, as fuzzylite does.
 TEST(FastPaths, EinsteinProductOfADegreeOfTwoOrMoreTakesTheDefault) {
-    model::Engine model_engine;
-    ASSERT_NO_FATAL_FAILURE(load_height_two(model_engine));
-    model::Engine sampled_model = model_engine;
-    for (auto& v : sampled_model.variables) v.resolution = 100;
-    const CompiledEngine exact = compile(model_engine), sampled = compile(sampled_model);
-    Workspace ws_exact(exact), ws_sampled(sampled);
-    for (const double x : {-0.25, -0.18006693468278967, -0.1}) {
-        const double in[] = {x};
-        double a[1], b[1];
-        evaluate(exact, in, a, ws_exact);
-        evaluate(sampled, in, b, ws_sampled);
-        EXPECT_TRUE(std::isnan(a[0])) << "x = " << x << ": " << a[0];
-        EXPECT_TRUE(std::isfinite(b[0])) << "x = " << x << ": " << b[0];
-    }
-    for (const double x : {-0.45, -0.3, 0.3, 0.45}) {
-        const double in[] = {x};
-        double a[1];
-        evaluate(exact, in, a, ws_exact);
-        EXPECT_TRUE(std::isfinite(a[0])) << "x = " << x;
-    }
+    evaluate_height_two(100, {-0.25, -0.18006693468278967, -0.1}, [](double x, double exact, double sampled) {
+        EXPECT_TRUE(std::isnan(exact)) << "x = " << x << ": " << exact;
+        EXPECT_TRUE(std::isfinite(sampled)) << "x = " << x << ": " << sampled;
+    });
+    evaluate_height_two(100, {-0.45, -0.3, 0.3, 0.45}, [](double x, double exact, double) {
+        EXPECT_TRUE(std::isfinite(exact)) << "x = " << x;
+    });
 }
