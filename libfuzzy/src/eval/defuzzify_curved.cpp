@@ -2517,10 +2517,12 @@ struct SumTerms {
         for (std::size_t j = 0; j < n; ++j) {
             if (taken[j]) continue;
             std::size_t mate = n;
-            // (k ≤ 1: PROD admits heights and degrees above 1, where the quadratics could cancel)
-            if ((act == TNorm::product || act == TNorm::einstein_product) && shapes[shape_of[j]].term->k <= 1.0)
+            // (k ≤ 1: PROD admits heights and degrees above 1, where the quadratics could cancel;
+            // likewise EPROD's degrees in (1, 2), where ASUM's b − a = 2 − d − kμ can turn negative)
+            const bool einstein = act == TNorm::einstein_product;
+            if ((act == TNorm::product || einstein) && shapes[shape_of[j]].term->k <= 1.0 && (!einstein || degree[j] <= 1.0))
                 for (std::size_t i = j + 1; i < n && mate == n; ++i)
-                    if (!taken[i] && shape_of[i] == shape_of[j]) mate = i;
+                    if (!taken[i] && shape_of[i] == shape_of[j] && (!einstein || degree[i] <= 1.0)) mate = i;
             if (mate == n) {
                 single[n_single++] = j;
                 continue;
@@ -2531,7 +2533,6 @@ struct SumTerms {
             for (int c = 0; c < 2; ++c) {
                 const std::size_t i = c == 0 ? j : mate;
                 const double k = shapes[shape_of[i]].term->k, d = degree[i];
-                const bool einstein = act == TNorm::einstein_product;
                 al[c] = einstein ? d * k : k;
                 be[c] = einstein ? 2.0 - d : 1.0;
                 ga[c] = einstein ? (1.0 - d) * k : 0.0;

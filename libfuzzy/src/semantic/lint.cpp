@@ -135,9 +135,24 @@ private:
         return u;
     }
 
-    /// An upper bound on a rule's degree (its antecedent times its weight): a term's height
-    /// (shapes peak at most at 1), hedged; the norms keep [0, 1], and above it MIN, MAX and PROD
-    /// are followed exactly (infinity for the others: unknown).
+    /// An upper bound on a term's membership: its height times the shape's peak (1, the largest y
+    /// of Points and Singletons, a Constant's value; unknown, infinity, for Linear and Function).
+    static double peak_bound(const model::Term& t) {
+        double peak = 1.0;
+        if (const auto* p = std::get_if<model::Points>(&t.shape); p && !p->y.empty())
+            peak = *std::max_element(p->y.begin(), p->y.end());
+        else if (const auto* q = std::get_if<model::Singletons>(&t.shape); q && !q->y.empty())
+            peak = *std::max_element(q->y.begin(), q->y.end());
+        else if (const auto* c = std::get_if<model::Constant>(&t.shape))
+            peak = c->value;
+        else if (std::holds_alternative<model::Linear>(t.shape) || std::holds_alternative<model::Function>(t.shape))
+            peak = std::numeric_limits<double>::infinity();
+        return std::max(0.0, t.height) * std::max(0.0, peak);
+    }
+
+    /// An upper bound on a rule's degree (its antecedent times its weight): its terms' peaks
+    /// (peak_bound), hedged; the norms keep [0, 1], and above it MIN, MAX and PROD are followed
+    /// exactly (infinity for the others: unknown).
     [[nodiscard]] double antecedent_bound(const model::RuleBlock& block, const model::Rule& r) const {
         std::vector<double> u(r.nodes.size(), 1.0);
         for (std::size_t i = 0; i < r.nodes.size(); ++i) {
@@ -147,7 +162,7 @@ private:
                 double b = 1.0;
                 if (n.variable != model::VariableId::none && n.term != model::TermId::none &&
                     index(n.term) < st_.engine.variable(n.variable).terms.size())
-                    b = std::max(0.0, st_.engine.variable(n.variable).terms[index(n.term)].height);
+                    b = peak_bound(st_.engine.variable(n.variable).terms[index(n.term)]);
                 for (auto h = n.hedges.rbegin(); h != n.hedges.rend(); ++h) b = hedged_bound(*h, b);
                 u[i] = b;
                 break;
