@@ -193,13 +193,14 @@ private:
         for (const auto& block : e.blocks) {
             if (block.activation != model::TNorm::einstein_product) continue;
             for (const auto& r : block.rules) {
-                double running = antecedent_bound(block, r);
+                const double rule_bound = antecedent_bound(block, r);
+                double running = rule_bound;
                 for (const auto& c : r.consequents) {
                     if (c.variable == model::VariableId::none) continue;
                     const auto& v = e.variable(c.variable);
                     if (v.kind != model::VariableKind::output || !model::is_integral(v.defuzzifier)) continue;
                     // fuzzylite hedges the running degree (evaluate.cpp); the others each conclusion alone.
-                    double u = e.dialect == model::Dialect::fuzzylite ? running : antecedent_bound(block, r);
+                    double u = e.dialect == model::Dialect::fuzzylite ? running : rule_bound;
                     for (auto h = c.hedges.rbegin(); h != c.hedges.rend(); ++h) u = hedged_bound(*h, u);
                     running = u;
                     u *= std::max(0.0, c.weight);
