@@ -26,7 +26,8 @@ inline double pow_exponent_head(double y) noexcept {
 /// in about [2⁻¹⁰²⁰, 2¹⁰²⁰]):
 ///   x = 2ᵉ·m, m in [1, 2) rounded to c = 1 + j/128 (|m − c| ≤ 2⁻⁸, m − c exact),
 ///   λ = 128·log₂ x = (128·e + 128·log₂ c) + v + g(v), v = (128/ln 2)·(m − c)/c (|v| ≤ 0.722),
-///   g(v) = (128/ln 2)·log1p(v·ln 2/128) − v by a degree-6 fit (error below 2⁻⁵⁵ in λ);
+///   g(v) = (128/ln 2)·log1p(v·ln 2/128) − v by a degree-6 fit (error below 2⁻⁵⁵ in λ; its
+///   polynomial and the exponential's below by Estrin's scheme, for a shorter dependent chain);
 /// the first part is a multiple of 2⁻¹⁵ below 2¹⁷ in magnitude, so its product with y_head is exact
 /// and only the small rest, |y·(v + g)| ≤ 24, is rounded. Then xʸ = 2^(yλ/128) as in fast_exp:
 /// 2^(k/128) from its table times eʳ, r = (yλ − k)·ln 2/128, by Taylor to r⁵. Each of the roundings
@@ -43,7 +44,8 @@ inline double fast_pow(double x, double y, double y_head) noexcept {
     const double hi = static_cast<double>(static_cast<std::int64_t>(r.biased << 7u)) + t.scaled_log_hi[j];
     constexpr double b2 = -0x1.62e42fefa39efp-9, b3 = 0x1.47fd3ffa9c4dcp-17, b4 = -0x1.55046a1402401p-25,
                      b5 = 0x1.7a3493a990949p-33, b6 = -0x1.b4eb97b375f5bp-41;
-    const double g = v * v * (b2 + v * (b3 + v * (b4 + v * (b5 + v * b6))));
+    const double v2 = v * v; // Estrin's scheme: a shorter chain of dependent steps than Horner's
+    const double g = v2 * ((b2 + v * b3) + v2 * ((b4 + v * b5) + v2 * b6));
     const double lo = v + (g + t.scaled_log_lo[j]);
     // y·λ = y_head·hi (exact: 21 + 32 bits) + (y − y_head)·hi + y·lo; NaN when y_head is
     const double w_hi = y_head * hi;
@@ -58,7 +60,8 @@ inline double fast_pow(double x, double y, double y_head) noexcept {
     const double scale = std::bit_cast<double>(exp_detail::split.bits[i] + (ki << 45));
     constexpr double a1 = 0x1.62e42fefa39efp-8, a2 = 0x1.ebfbdff82c58fp-17, a3 = 0x1.c6b08d704a0c0p-26,
                      a4 = 0x1.3b2ab6fba4e77p-35, a5 = 0x1.5d87fe78a6731p-45; // (ln 2/128)ⁿ/n!
-    const double p = f * (a1 + f * (a2 + f * (a3 + f * (a4 + f * a5))));
+    const double f2 = f * f;
+    const double p = f * ((a1 + f * a2) + f2 * ((a3 + f * a4) + f2 * a5));
     return scale + scale * (p + exp_detail::split.correction[i]);
 }
 
@@ -96,7 +99,8 @@ extern const PairConstants pair_constants;
     const Double2 hi = Double2{static_cast<double>(static_cast<std::int64_t>(r0.biased << 7u)),
                                static_cast<double>(static_cast<std::int64_t>(r1.biased << 7u))} +
                        Double2{t.scaled_log_hi[j0], t.scaled_log_hi[j1]};
-    const Double2 g = v * v * (k.b2 + v * (k.b3 + v * (k.b4 + v * (k.b5 + v * k.b6))));
+    const Double2 v2 = v * v;
+    const Double2 g = v2 * ((k.b2 + v * k.b3) + v2 * ((k.b4 + v * k.b5) + v2 * k.b6));
     const Double2 lo = v + (g + Double2{t.scaled_log_lo[j0], t.scaled_log_lo[j1]});
     const Double2 w_hi = y_head * hi;
     const Double2 w_lo = (y - y_head) * hi + y * lo;
@@ -110,7 +114,8 @@ extern const PairConstants pair_constants;
     const Double2 f = (w_hi - (k_shifted - k.shift)) + w_lo;
     const std::uint64_t i0 = ki[0] & 127u, i1 = ki[1] & 127u;
     const Double2 scale = std::bit_cast<Double2>(Bits2{exp_detail::split.bits[i0], exp_detail::split.bits[i1]} + (ki << 45));
-    const Double2 p = f * (k.a1 + f * (k.a2 + f * (k.a3 + f * (k.a4 + f * k.a5))));
+    const Double2 f2 = f * f;
+    const Double2 p = f * ((k.a1 + f * k.a2) + f2 * ((k.a3 + f * k.a4) + f2 * k.a5));
     result = scale + scale * (p + Double2{exp_detail::split.correction[i0], exp_detail::split.correction[i1]});
     return true;
 }
