@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "semantic/lint.hpp"
 
+#include "eval/norms.hpp"
 #include "semantic/intervals.hpp"
 #include "semantic/names.hpp"
 #include "semantic/terms.hpp"
@@ -121,18 +122,15 @@ private:
     // --- EPROD activation of degrees or heights above 1 ------------------------------------------
 
     /// An upper bound on a degree after hedge h, from an upper bound u on the degree before it
-    /// (degrees are ≥ 0). Above 1 (term heights above 1, which only FLL allows) `extremely`
-    /// falls again and `seldom` is NaN, which the rules take as 0.
+    /// (degrees are ≥ 0). On [0, 1] every hedge but `not` and `any` is non-decreasing, so the bound
+    /// is the hedge of u; so is it above 1 for `very` and `somewhat`. Above 1 (term heights above
+    /// 1, which only FLL allows) `extremely` falls again, so 1 bounds it, and `seldom` is NaN, which
+    /// the rules take as 0.
     static double hedged_bound(model::Hedge h, double u) {
         using model::Hedge;
-        switch (h) {
-        case Hedge::negation: case Hedge::any: return 1.0;
-        case Hedge::very: return u * u;
-        case Hedge::somewhat: return std::sqrt(u);
-        case Hedge::extremely: return u <= 1.0 ? (u <= 0.5 ? 2.0 * u * u : 1.0 - 2.0 * (1.0 - u) * (1.0 - u)) : 1.0;
-        case Hedge::seldom: return std::min(u, 1.0);
-        }
-        return u;
+        if (h == Hedge::negation || h == Hedge::any) return 1.0;
+        if (u <= 1.0 || h == Hedge::very || h == Hedge::somewhat) return eval::hedge(h, u);
+        return 1.0;
     }
 
     /// An upper bound on a term's membership: its height times the shape's peak (1, the largest y
